@@ -1,0 +1,33 @@
+# S1 — basic deployment of a 5 m net (shared/spec/scenarios.md, S1; physics in model.md §1-4).
+# Every value below is the published input unless the comment says it is netsim's choice.
+name: deploy_5m
+description: "S1: 5 m Technora-like net, 1 m mesh, four 0.5 kg corner masses, free flight for 6 s"
+net:
+  nodes_per_side: 6            # L_net 5 m / l0 1 m + 1 -> 40 nodes, 64 threads
+  mesh_length: 1.0             # l0 [m]
+  thread_radius: 1.0e-3        # r_net [m]
+  corner_thread_length: 1.4142 # l_CT0 [m]
+  corner_thread_radius: 2.0e-3 # r_CT [m]
+  corner_mass: 0.5             # m_CM [kg]
+  knot_length: 0.0             # l_knot [m] (scenarios.md: 0 unless stated)
+  density: 1390.0              # rho_net [kg/m^3], Technora-like
+  young_modulus: 70.0e+9       # E_net [Pa]
+  axial_damping_ratio: 0.106   # xi_a [-]
+  damping_frequency: null      # omega_n1: computed, lowest elastic mode of the taut net (model.md §3; 382 rad/s)
+  corner_mass_density: 2700.0  # aluminium bullets [kg/m^3] (sets the sphere radius only)
+ejection:
+  stowing_ratio: 0.25          # alpha_net [-]
+  corner_speed: 2.5            # v_e [m/s]
+  shooting_angle_deg: 36.87    # theta [deg] -> v_x0 = v_y0 = 1 m/s (in-plane 1.414 m/s), v_z0 = 2 m/s
+  net_speed: 0.0               # v_e,net [m/s]
+sim:
+  duration: 6.0                # t_f [s]
+  # netsim's choice: the implicit thread law at 5e-5 s keeps the sampled mechanical energy from rising
+  # (measured rise ~3e-8 E0, see README "Results"); 1e-3 s runs 20x faster but gains energy at snaps.
+  timestep: 5.0e-5
+  thread_law: implicit
+  integrator: euler
+  solver: cg
+  gravity: [0.0, 0.0, 0.0]     # space: no gravity
+output:
+  period: 0.01                 # [s]

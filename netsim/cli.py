@@ -1,0 +1,154 @@
+"""The ``netsim`` command line. Every user error is one line on stderr and a non-zero exit."""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import List, Optional
+
+import typer
+
+from netsim.config import ConfigError, config_reference, load_config
+
+app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+                  help="netsim: tether-net deployment and capture simulation on MuJoCo.")
+
+EXIT_USAGE, EXIT_DIVERGED, EXIT_INTERRUPTED = 2, 3, 130
+
+
+def fail(message: str, code: int = EXIT_USAGE) -> None:
+    typer.echo(f"error: {message}", err=True)
+    raise typer.Exit(code)
+
+
+def _load(config: Path, overrides: list[str] | None):
+    try:
+        return load_config(config, overrides or [])
+    except ConfigError as exc:
+        fail(str(exc))
+
+
+SetOption = typer.Option(None, "--set", help="override a config key: a.b.c=value (repeatable)")
+
+METRICS_SHOWN = [
+    ("mouth_area_max_ratio", "A_max / L^2", "{:.4f}"),
+    ("time_of_max_area_s", "time of A_max [s]", "{:.3f}"),
+    ("distance_travelled_m", "distance travelled at A_max [m]", "{:.3f}"),
+    ("effective_period_s", "effective period (A > 0.8 L^2) [s]", "{:.3f}"),
+    ("max_tension_N", "max thread tension [N]", "{:.1f}"),
+    ("momentum_drift_rel", "momentum drift (rel)", "{:.2e}"),
+    ("energy_balance_rel_error", "work-energy balance error (rel)", "{:.2e}"),
+    ("mechanical_energy_max_rise_rel", "mechanical energy rise (rel)", "{:.2e}"),
+    ("sim_duration_s", "simulated [s]", "{:.3f}"),
+    ("wall_time_s", "wall time [s]", "{:.2f}"),
+]
+
+
+def print_metrics(metrics: dict) -> None:
+    width = max(len(label) for _, label, _ in METRICS_SHOWN)
+    for key, label, fmt in METRICS_SHOWN:
+        if key in metrics:
+            typer.echo(f"  {label:<{width}}  {fmt.format(metrics[key])}")
+
+
+@app.command()
+def run(config: Path = typer.Argument(..., help="scenario YAML"),
+        set_: Optional[List[str]] = SetOption,
+        out: Optional[Path] = typer.Option(None, "--out", help="output folder (default runs/<name>)")):
+    """Run a scenario: writes run.mcap, metrics.json, config.yaml and scene.xml."""
+    cfg = _load(config, set_)
+    from netsim.scene.threads import ThreadMappingError
+    from netsim.sim.simulate import simulate
+
+    out_dir = out if out is not None else Path("runs") / cfg.name
+    try:
+        result = simulate(cfg, out_dir)
+    except ThreadMappingError as exc:
+        fail(str(exc))
+    typer.echo(f"{cfg.name}: {result.result.status}, {result.result.t_end:.3f} s simulated in "
+               f"{result.result.wall_time_s:.2f} s -> {out_dir}/")
+    print_metrics(result.metrics)
+    if result.result.status == "diverged":
+        fail(f"simulation diverged: {result.result.message} (log kept up to the last good sample)",
+             EXIT_DIVERGED)
+    if result.result.status == "interrupted":
+        fail(result.result.message + " (log kept)", EXIT_INTERRUPTED)
+
+
+@app.command()
+def scene(config: Path = typer.Argument(..., help="scenario YAML"),
+          set_: Optional[List[str]] = SetOption,
+          output: Path = typer.Option(..., "-o", "--output", help="MJCF file to write")):
+    """Write the generated MuJoCo scene (MJCF) of a scenario."""
+    cfg = _load(config, set_)
+    from netsim.sim.simulate import build
+
+    _, sc = build(cfg)
+    output.write_text(sc.to_xml())
+    typer.echo(f"wrote {output} ({sc.model.nbody - 1} bodies, {sc.model.ntendon} tendons)")
+
+
+@app.command()
+def export(log: Path = typer.Argument(..., help="run.mcap"), output: Path = typer.Argument(..., help="OUT.npz")):
+    """Export a log to numpy: t, pos, vel, mass, links, rest_length, tension."""
+    from netsim.log.reader import LogError, export_npz, read_log
+
+    try:
+        data = read_log(log)
+    except LogError as exc:
+        fail(str(exc))
+    export_npz(data, output)
+    typer.echo(f"wrote {output}: {len(data.t)} samples, {data.pos.shape[1]} nodes, {data.links.shape[0]} threads"
+               + (" (log was truncated)" if data.truncated else ""))
+
+
+@app.command()
+def metrics(log: Path = typer.Argument(..., help="run.mcap")):
+    """Recompute the metrics of a logged run and print them as JSON."""
+    from netsim.log.reader import LogError, read_log
+    from netsim.sim.simulate import metrics_from_log
+
+    try:
+        typer.echo(json.dumps(metrics_from_log(read_log(log)), indent=2))
+    except LogError as exc:
+        fail(str(exc))
+
+
+@app.command()
+def verify(cases: Optional[List[str]] = typer.Argument(None, help="case names (default: all)"),
+           as_json: bool = typer.Option(False, "--json", help="print {case: {quantity: value}} as JSON")):
+    """Run named verification cases and print measured against expected values."""
+    from netsim.verify import CASES, run_cases
+
+    names = cases or list(CASES)
+    unknown = [c for c in names if c not in CASES]
+    if unknown:
+        fail(f"unknown verification case {unknown[0]!r}; known: {', '.join(CASES)}")
+    results = run_cases(names)
+    if as_json:
+        typer.echo(json.dumps({name: r.values for name, r in results.items()}, indent=2))
+    else:
+        for name, r in results.items():
+            typer.echo(f"{name}: {'PASS' if r.passed else 'FAIL'}  ({r.description})")
+            for c in r.checks:
+                typer.echo(f"  {c.line()}")
+    if not all(r.passed for r in results.values()):
+        raise typer.Exit(1)
+
+
+@app.command("config-reference")
+def config_reference_cmd():
+    """Print every config key with its default and unit (Markdown)."""
+    typer.echo(config_reference())
+
+
+def main() -> None:
+    try:
+        app()
+    except KeyboardInterrupt:
+        typer.echo("interrupted", err=True)
+        sys.exit(EXIT_INTERRUPTED)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,260 @@
+"""Scenario configuration: YAML -> validated, typed, frozen models with SI units.
+
+Every field carries its unit in its description; ``netsim config-reference`` prints them all, and the
+README's config reference is generated from it. Errors are reported as one line
+``file:line: a.b.c: reason`` (:class:`ConfigError`), never as a traceback.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+
+class ConfigError(Exception):
+    """A configuration problem, already formatted as one line naming the file, field and reason."""
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True)
+
+
+class NetConfig(_Model):
+    """Square net of model.md §1-2 (lumped masses at the knots)."""
+
+    nodes_per_side: int = Field(6, ge=2, le=201, description="Ns, knots per side of the net proper [-]")
+    mesh_length: float = Field(1.0, gt=0, description="l0, unstretched length of an inner thread [m]")
+    thread_radius: float = Field(1e-3, gt=0, description="r_net, radius of an inner thread [m]")
+    corner_thread_length: float | None = Field(
+        None, gt=0, description="l_CT0, unstretched corner-thread length [m]; default sqrt(2)*mesh_length")
+    corner_thread_radius: float = Field(2e-3, gt=0, description="r_CT, corner-thread radius [m]")
+    corner_mass: float = Field(0.5, ge=0, description="m_CM, mass of each corner bullet (without thread) [kg]")
+    knot_length: float = Field(0.0, ge=0, description="l_knot, thread length lumped into each knot's mass [m]")
+    density: float = Field(1390.0, gt=0, description="rho_net, thread material density [kg/m^3]")
+    young_modulus: float = Field(70e9, gt=0, description="E_net, thread Young's modulus [Pa]")
+    axial_damping_ratio: float = Field(0.106, ge=0, description="xi_a, axial damping ratio of the threads [-]")
+    damping_frequency: float | None = Field(
+        None, gt=0,
+        description="omega_n1 in c = 2 xi_a k / omega_n1 [rad/s]; default: the lowest non-rigid natural "
+        "frequency of the flat taut net (model.md §3), computed")
+    corner_mass_density: float = Field(2700.0, gt=0, description="rho_CM, corner-mass density (sphere radius) [kg/m^3]")
+
+    @property
+    def corner_thread_length_m(self) -> float:
+        return self.corner_thread_length if self.corner_thread_length is not None else math.sqrt(2) * self.mesh_length
+
+
+class PerturbationConfig(_Model):
+    """Robustness perturbations of the ejection (model.md §4)."""
+
+    failed_corner: int | None = Field(None, ge=1, le=4, description="corner mass 1..4 that fails, or none [-]")
+    failed_corner_speed_factor: float = Field(
+        0.5, ge=0, le=1, description="speed of the failed corner mass as a fraction of v_e: 0.5 partial, 0 total [-]")
+    net_offset: tuple[float, float, float] = Field(
+        (0.0, 0.0, 0.0), description="rigid offset of the whole stowed net (x, y, z) [m]")
+
+
+class EjectionConfig(_Model):
+    """Stowed state and ejection velocities (model.md §4)."""
+
+    stowing_ratio: float = Field(0.25, gt=0, le=1, description="alpha_net, stowed pitch / mesh length [-]")
+    corner_speed: float = Field(2.5, ge=0, description="v_e, corner-mass ejection speed [m/s]")
+    shooting_angle_deg: float = Field(
+        36.87, ge=0, lt=90, description="theta, angle between a corner mass's velocity and -z [deg]")
+    net_speed: float = Field(0.0, ge=0, description="v_e,net, ejection speed of the net-proper knots along -z [m/s]")
+    perturbation: PerturbationConfig = Field(default_factory=PerturbationConfig)
+
+
+class DivergenceConfig(_Model):
+    """When a run counts as diverged (it then stops, keeps its log and reports why)."""
+
+    max_speed: float = Field(1e3, gt=0, description="any node faster than this [m/s] is divergence")
+    max_strain: float = Field(0.5, gt=0, description="any thread stretched beyond this fraction of its rest length [-]")
+
+
+class SimConfig(_Model):
+    """Integration settings of the MuJoCo engine."""
+
+    duration: float = Field(6.0, gt=0, description="simulated time t_f [s]")
+    timestep: float = Field(5e-5, gt=0, le=0.1, description="physics step h [s]")
+    thread_law: Literal["implicit", "explicit"] = Field(
+        "implicit",
+        description="how tendon limits realise the Kelvin-Voigt thread: 'implicit' (backward-Euler spring, "
+        "stable at large h) or 'explicit' (exact force law, needs omega*h < ~0.6)")
+    integrator: Literal["euler", "implicitfast"] = Field("euler", description="MuJoCo integrator")
+    solver: Literal["cg", "newton", "pgs"] = Field("cg", description="MuJoCo constraint solver")
+    solver_iterations: int = Field(200, ge=1, description="maximum constraint-solver iterations [-]")
+    solver_tolerance: float = Field(1e-12, gt=0, description="constraint-solver tolerance [-]")
+    gravity: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="gravity vector [m/s^2]")
+    node_contacts: bool = Field(False, description="sphere contacts between net nodes")
+    seed: int = Field(0, ge=0, description="random seed recorded with the run (stochastic inputs draw from it)")
+    divergence: DivergenceConfig = Field(default_factory=DivergenceConfig)
+
+
+class OutputConfig(_Model):
+    """What is logged and how often."""
+
+    period: float = Field(0.01, gt=0, description="output period of node states and scalars [s]")
+    progress: Literal["auto", "on", "off"] = Field("auto", description="progress bar (auto: only on a terminal)")
+
+
+class Config(_Model):
+    """A netsim scenario."""
+
+    name: str = Field("run", min_length=1, description="scenario name, recorded in the log")
+    description: str = Field("", description="free text")
+    engine: Literal["mujoco"] = Field("mujoco", description="physics engine")
+    net: NetConfig = Field(default_factory=NetConfig)
+    ejection: EjectionConfig = Field(default_factory=EjectionConfig)
+    sim: SimConfig = Field(default_factory=SimConfig)
+    output: OutputConfig = Field(default_factory=OutputConfig)
+
+    @model_validator(mode="after")
+    def _output_period_is_whole_steps(self) -> "Config":
+        ratio = self.output.period / self.sim.timestep
+        if ratio < 1 - 1e-9 or abs(ratio - round(ratio)) > 1e-6 * ratio:
+            raise ValueError(
+                f"output.period ({self.output.period:g} s) must be a whole multiple of sim.timestep "
+                f"({self.sim.timestep:g} s)")
+        return self
+
+    @property
+    def steps_per_output(self) -> int:
+        return int(round(self.output.period / self.sim.timestep))
+
+    @property
+    def n_outputs(self) -> int:
+        """Number of output intervals in the run (the log holds n_outputs + 1 samples, t = 0 included)."""
+        return int(math.floor(self.sim.duration / self.output.period + 1e-9))
+
+
+# ----------------------------------------------------------------------------------------------
+# loading, overrides, error formatting
+
+
+def _yaml_line(root: yaml.Node | None, path: tuple[Any, ...]) -> int | None:
+    """1-based line of the YAML node at ``path`` (or of its deepest existing parent)."""
+    node, line = root, (root.start_mark.line + 1 if root is not None else None)
+    for key in path:
+        if isinstance(node, yaml.MappingNode):
+            for k, v in node.value:
+                if k.value == str(key):
+                    node, line = v, k.start_mark.line + 1
+                    break
+            else:
+                return line
+        elif isinstance(node, yaml.SequenceNode) and isinstance(key, int) and key < len(node.value):
+            node = node.value[key]
+            line = node.start_mark.line + 1
+        else:
+            return line
+    return line
+
+
+def _format_validation_error(err: ValidationError, source: str, root: yaml.Node | None,
+                             overridden: set[str]) -> str:
+    first = err.errors()[0]
+    loc = tuple(x for x in first["loc"] if not (isinstance(x, str) and x.startswith("function-")))
+    dotted = ".".join(str(x) for x in loc) or "<root>"
+    msg = first["msg"]
+    if msg.startswith("Value error, "):
+        msg = msg[len("Value error, "):]
+    if first["type"] == "extra_forbidden":
+        msg = "unknown key"
+    elif "input" in first and first["type"] not in ("missing",) and not isinstance(first["input"], dict):
+        msg = f"{msg} (got {first['input']!r})"
+    where = "--set" if dotted in overridden else source
+    line = None if dotted in overridden else _yaml_line(root, loc)
+    prefix = f"{where}:{line}" if line else where
+    more = f" (and {len(err.errors()) - 1} more)" if len(err.errors()) > 1 else ""
+    return f"{prefix}: {dotted}: {msg}{more}"
+
+
+def parse_override(text: str) -> tuple[list[str], Any]:
+    """Parse ``a.b.c=value`` (value in YAML syntax) into (path, value)."""
+    if "=" not in text:
+        raise ConfigError(f"--set {text}: expected KEY=VALUE with a dotted key, e.g. sim.timestep=1e-4")
+    key, raw = text.split("=", 1)
+    path = [p for p in key.strip().split(".")]
+    if not all(path):
+        raise ConfigError(f"--set {text}: empty component in key {key!r}")
+    try:
+        value = yaml.safe_load(raw) if raw.strip() else None
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"--set {text}: value is not valid YAML ({exc.__class__.__name__})") from None
+    return path, value
+
+
+def apply_overrides(data: dict, overrides: list[str]) -> tuple[dict, set[str]]:
+    """Apply dotted ``--set`` overrides to a raw config mapping; returns (data, dotted keys set)."""
+    touched: set[str] = set()
+    for text in overrides:
+        path, value = parse_override(text)
+        node = data
+        for part in path[:-1]:
+            child = node.get(part)
+            if child is None:
+                child = node[part] = {}
+            if not isinstance(child, dict):
+                raise ConfigError(f"--set {text}: {part} is not a section")
+            node = child
+        node[path[-1]] = value
+        touched.add(".".join(path))
+    return data, touched
+
+
+def load_config(path: str | Path | None, overrides: list[str] | None = None) -> Config:
+    """Read, override and validate a scenario. Raises :class:`ConfigError` with a one-line message."""
+    overrides = overrides or []
+    root = None
+    source = "<defaults>"
+    data: dict = {}
+    if path is not None:
+        source = str(path)
+        p = Path(path)
+        if not p.is_file():
+            raise ConfigError(f"{source}: no such config file")
+        text = p.read_text()
+        try:
+            root = yaml.compose(text)
+            data = yaml.safe_load(text)
+        except yaml.YAMLError as exc:
+            mark = getattr(exc, "problem_mark", None)
+            line = f":{mark.line + 1}" if mark is not None else ""
+            problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+            raise ConfigError(f"{source}{line}: invalid YAML: {problem}") from None
+        if data is None:
+            data = {}
+        if not isinstance(data, dict):
+            raise ConfigError(f"{source}:1: <root>: expected a mapping of sections, got {type(data).__name__}")
+    data, touched = apply_overrides(data, overrides)
+    try:
+        return Config.model_validate(data)
+    except ValidationError as err:
+        raise ConfigError(_format_validation_error(err, source, root, touched)) from None
+
+
+def dump_config(cfg: Config) -> str:
+    """The resolved config as YAML (every field, defaults filled in); loads back to an equal Config."""
+    data = cfg.model_dump(mode="json")
+    return yaml.safe_dump(data, sort_keys=False)
+
+
+def config_reference() -> str:
+    """Markdown table of every config key with its default and description (units included)."""
+    rows = ["| key | default | meaning |", "|---|---|---|"]
+
+    def walk(model: type[BaseModel], prefix: str) -> None:
+        for name, field in model.model_fields.items():
+            ann = field.annotation
+            if isinstance(ann, type) and issubclass(ann, BaseModel):
+                walk(ann, f"{prefix}{name}.")
+                continue
+            default = field.get_default(call_default_factory=True)
+            rows.append(f"| `{prefix}{name}` | `{default!r}` | {field.description or ''} |")
+
+    walk(Config, "")
+    return "\n".join(rows)

@@ -1,0 +1,109 @@
+"""MCAP log writer: node states as foxglove PointClouds, scalars and tensions as netsim protobufs,
+the resolved config, the MJCF and the net topology as attachments, versions/seed as metadata.
+
+Header records go first so that a killed run still leaves a log whose start is readable; chunks are
+kept small and flushed so that little is lost (netsim.log.reader reads truncated files).
+"""
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+from foxglove_schemas_protobuf.PackedElementField_pb2 import PackedElementField
+from foxglove_schemas_protobuf.PointCloud_pb2 import PointCloud
+from mcap.writer import CompressionType, Writer
+
+from netsim.log import schemas
+from netsim.log.sinks import RunHeader, Sample
+
+CHUNK_BYTES = 256 * 1024
+
+
+def _pointcloud_fields() -> list[PackedElementField]:
+    return [PackedElementField(name=n, offset=8 * i, type=PackedElementField.FLOAT64)
+            for i, n in enumerate(schemas.NODE_FIELDS)]
+
+
+def encode_nodes(t: float, positions: np.ndarray, velocities: np.ndarray) -> bytes:
+    """A foxglove.PointCloud of node states (float64 x y z vx vy vz; identity pose)."""
+    msg = PointCloud(frame_id=schemas.FRAME_ID, point_stride=8 * len(schemas.NODE_FIELDS))
+    sec = int(np.floor(t))
+    msg.timestamp.seconds, msg.timestamp.nanos = sec, int(round((t - sec) * 1e9))
+    msg.pose.position.x = msg.pose.position.y = msg.pose.position.z = 0.0
+    msg.pose.orientation.w = 1.0  # Rerun needs an explicit pose (notes/ecosystem.md)
+    msg.fields.extend(_pointcloud_fields())
+    msg.data = np.ascontiguousarray(np.hstack([positions, velocities]), dtype="<f8").tobytes()
+    return msg.SerializeToString()
+
+
+class McapSink:
+    """Writes ``run.mcap``. Use as a sink of :class:`netsim.sim.runner.Runner`."""
+
+    def __init__(self, path: str | Path):
+        self.path = Path(path)
+        self._file = open(self.path, "wb")
+        self._writer = Writer(self._file, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
+        self._scalars_cls = schemas.message_class("netsim.RunScalars")
+        self._tensions_cls = schemas.message_class("netsim.ThreadTensions")
+        self._channels: dict[str, int] = {}
+        self._open = False
+
+    def _register(self, topic: str, descriptor) -> None:
+        sid = self._writer.register_schema(name=descriptor.full_name, encoding="protobuf",
+                                           data=schemas.file_descriptor_set(descriptor))
+        self._channels[topic] = self._writer.register_channel(topic=topic, message_encoding="protobuf",
+                                                              schema_id=sid)
+
+    def begin(self, header: RunHeader) -> None:
+        w = self._writer
+        w.start(profile="", library="netsim")
+        now = time.time_ns()
+        w.add_metadata("netsim", header.metadata)
+        w.add_attachment(now, 0, "config.yaml", "application/yaml", header.config_yaml.encode())
+        w.add_attachment(now, 0, "scene.xml", "application/xml", header.scene_xml.encode())
+        w.add_attachment(now, 0, "topology.json", "application/json", json.dumps(header.topology).encode())
+        self._register(schemas.NODES_TOPIC, PointCloud.DESCRIPTOR)
+        self._register(schemas.SCALARS_TOPIC, self._scalars_cls.DESCRIPTOR)
+        self._register(schemas.TENSIONS_TOPIC, self._tensions_cls.DESCRIPTOR)
+        self._file.flush()
+        self._open = True
+
+    def write(self, sample: Sample) -> None:
+        ns = int(round(sample.t * 1e9))
+        w = self._writer
+        w.add_message(self._channels[schemas.NODES_TOPIC], ns,
+                      encode_nodes(sample.t, sample.positions, sample.velocities), ns)
+        w.add_message(self._channels[schemas.SCALARS_TOPIC], ns,
+                      self._scalars_cls(**sample.scalars).SerializeToString(), ns)
+        ten = self._tensions_cls(t_s=sample.t)
+        ten.tension_N.extend(sample.tensions.tolist())
+        w.add_message(self._channels[schemas.TENSIONS_TOPIC], ns, ten.SerializeToString(), ns)
+
+    def end(self, status: dict[str, str]) -> None:
+        if not self._open:
+            return
+        self._writer.add_metadata("status", status)
+        self._writer.finish()
+        self._file.close()
+        self._open = False
+
+
+def topology_record(net) -> dict:
+    """JSON-able description of the lumped net (float64 round-trips exactly through repr)."""
+    topo = net.topology
+    return {
+        "n_nodes": net.n_nodes,
+        "n_threads": net.n_threads,
+        "nodes_per_side": topo.nodes_per_side if topo is not None else None,
+        "mass_kg": net.masses.tolist(),
+        "radius_m": net.radii.tolist(),
+        "is_corner_mass": net.is_corner_mass.tolist(),
+        "fixed": net.fixed.tolist(),
+        "links": net.links.tolist(),
+        "rest_length_m": net.rest_length.tolist(),
+        "stiffness_N_per_m": net.stiffness.tolist(),
+        "damping_Ns_per_m": net.damping.tolist(),
+        "damping_frequency_rad_s": net.damping_frequency,
+    }

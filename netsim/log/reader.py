@@ -1,0 +1,140 @@
+"""Read a netsim MCAP log back into numpy, also when the file was cut short by a killed run."""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from foxglove_schemas_protobuf.PointCloud_pb2 import PointCloud
+from mcap.exceptions import McapError
+from mcap.records import Attachment, Channel, Message, Metadata
+from mcap.stream_reader import StreamReader
+
+from netsim.log import schemas
+
+
+class LogError(Exception):
+    """The file is not a readable netsim log (one-line message)."""
+
+
+@dataclass
+class RunLog:
+    """A run as logged. Shapes: T samples, N nodes, K threads.
+
+    Attributes:
+        t: [T] [s]; pos, vel: [T, N, 3] [m], [m/s]; tension: [T, K] [N];
+        scalars: name -> [T] (names carry units); topology: masses, links, rest lengths (see
+        netsim.log.mcap_sink.topology_record); config_yaml, scene_xml: the attachments;
+        metadata: versions, seed; status: how the run ended (empty if the file was truncated);
+        truncated: True when the file ended before its footer (killed run).
+    """
+
+    t: np.ndarray
+    pos: np.ndarray
+    vel: np.ndarray
+    tension: np.ndarray
+    scalars: dict[str, np.ndarray]
+    topology: dict
+    config_yaml: str = ""
+    scene_xml: str = ""
+    metadata: dict[str, str] = field(default_factory=dict)
+    status: dict[str, str] = field(default_factory=dict)
+    truncated: bool = False
+
+    @property
+    def masses(self) -> np.ndarray:
+        return np.asarray(self.topology["mass_kg"])
+
+    @property
+    def links(self) -> np.ndarray:
+        return np.asarray(self.topology["links"], dtype=np.int64).reshape(-1, 2)
+
+    @property
+    def rest_length(self) -> np.ndarray:
+        return np.asarray(self.topology["rest_length_m"])
+
+    @property
+    def stiffness(self) -> np.ndarray:
+        return np.asarray(self.topology["stiffness_N_per_m"])
+
+    @property
+    def nodes_per_side(self) -> int | None:
+        return self.topology.get("nodes_per_side")
+
+
+def _decode_nodes(data: bytes) -> np.ndarray:
+    pc = PointCloud()
+    pc.ParseFromString(data)
+    names = [f.name for f in pc.fields]
+    if names[: len(schemas.NODE_FIELDS)] != list(schemas.NODE_FIELDS) or pc.point_stride != 48:
+        raise LogError(f"unexpected point-cloud layout {names} (stride {pc.point_stride})")
+    return np.frombuffer(pc.data, dtype="<f8").reshape(-1, 6)
+
+
+def read_log(path: str | Path) -> RunLog:
+    """Read every sample of a log. A truncated file yields the samples written before the cut."""
+    path = Path(path)
+    if not path.is_file():
+        raise LogError(f"{path}: no such log file")
+    scalars_cls = schemas.message_class("netsim.RunScalars")
+    tensions_cls = schemas.message_class("netsim.ThreadTensions")
+    topics: dict[int, str] = {}
+    nodes: dict[int, np.ndarray] = {}
+    scal: dict[int, object] = {}
+    tens: dict[int, np.ndarray] = {}
+    attachments: dict[str, bytes] = {}
+    metadata: dict[str, dict[str, str]] = {}
+    truncated = False
+    with open(path, "rb") as f:
+        try:
+            for rec in StreamReader(f, skip_magic=False).records:
+                if isinstance(rec, Channel):
+                    topics[rec.id] = rec.topic
+                elif isinstance(rec, Message):
+                    topic = topics.get(rec.channel_id)
+                    if topic == schemas.NODES_TOPIC:
+                        nodes[rec.log_time] = _decode_nodes(rec.data)
+                    elif topic == schemas.SCALARS_TOPIC:
+                        msg = scalars_cls()
+                        msg.ParseFromString(rec.data)
+                        scal[rec.log_time] = msg
+                    elif topic == schemas.TENSIONS_TOPIC:
+                        msg = tensions_cls()
+                        msg.ParseFromString(rec.data)
+                        tens[rec.log_time] = np.array(msg.tension_N)
+                elif isinstance(rec, Attachment):
+                    attachments[rec.name] = rec.data
+                elif isinstance(rec, Metadata):
+                    metadata[rec.name] = dict(rec.metadata)
+        except (McapError, EOFError, ValueError, OSError) as exc:
+            if not attachments:
+                raise LogError(f"{path}: not a readable netsim log ({exc.__class__.__name__}: {exc})") from None
+            truncated = True
+    if "topology.json" not in attachments:
+        raise LogError(f"{path}: no topology attachment (not a netsim log)")
+    topology = json.loads(attachments["topology.json"])
+    # keep only the sample times that have all three messages (a cut can split a sample)
+    times = sorted(set(nodes) & set(scal) & set(tens))
+    n, k = topology["n_nodes"], topology["n_threads"]
+    t = np.array([ns * 1e-9 for ns in times])
+    states = np.array([nodes[ns] for ns in times]).reshape(len(times), n, 6)
+    scalars = {name: np.array([getattr(scal[ns], name) for ns in times]) for name in schemas.SCALAR_FIELDS}
+    if len(times):
+        t = scalars["t_s"]  # exact float64 sample times (log_time is rounded to ns)
+    return RunLog(
+        t=t, pos=states[..., :3].copy(), vel=states[..., 3:].copy(),
+        tension=np.array([tens[ns] for ns in times]).reshape(len(times), k), scalars=scalars,
+        topology=topology, config_yaml=attachments.get("config.yaml", b"").decode(),
+        scene_xml=attachments.get("scene.xml", b"").decode(), metadata=metadata.get("netsim", {}),
+        status=metadata.get("status", {}), truncated=truncated)
+
+
+def export_npz(log: RunLog, out: str | Path) -> None:
+    """The export contract: t [T], pos [T,N,3], vel [T,N,3], mass [N], links [K,2] (0-based, thesis
+    order), rest_length [K], tension [T,K]; plus one [T] array per logged scalar."""
+    arrays = dict(t=log.t, pos=log.pos, vel=log.vel, mass=log.masses, links=log.links,
+                  rest_length=log.rest_length, tension=log.tension)
+    for name, values in log.scalars.items():
+        arrays[f"scalar_{name}"] = values
+    np.savez_compressed(out, **arrays)

@@ -1,0 +1,74 @@
+"""Message schemas of a netsim log (protobuf, built at run time: no protoc needed).
+
+Topics:
+- ``/net/nodes``: ``foxglove.PointCloud`` with packed float64 fields x y z vx vy vz per node, in the
+  thesis order (net knots row by row, then the four corner masses). Rerun and Foxglove open it as is.
+- ``/net/scalars``: ``netsim.RunScalars``, one per output sample (energies, work, tensions, momentum).
+- ``/net/tensions``: ``netsim.ThreadTensions``, the tension of every thread in thesis order.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
+
+NODES_TOPIC = "/net/nodes"
+SCALARS_TOPIC = "/net/scalars"
+TENSIONS_TOPIC = "/net/tensions"
+FRAME_ID = "world"
+NODE_FIELDS = ("x", "y", "z", "vx", "vy", "vz")
+
+#: Per-sample scalars, SI units in the names. Order is the protobuf field order (append only).
+SCALAR_FIELDS = (
+    "t_s",
+    "kinetic_energy_J",
+    "strain_energy_J",
+    "mechanical_energy_J",
+    "thread_work_J",
+    "external_work_J",
+    "max_tension_N",
+    "peak_tension_since_last_N",
+    "taut_threads",
+    "momentum_x_Ns",
+    "momentum_y_Ns",
+    "momentum_z_Ns",
+)
+
+
+@lru_cache(maxsize=None)
+def _netsim_pool() -> descriptor_pool.DescriptorPool:
+    f = descriptor_pb2.FieldDescriptorProto
+    fdp = descriptor_pb2.FileDescriptorProto(name="netsim/log.proto", package="netsim", syntax="proto3")
+    scal = fdp.message_type.add(name="RunScalars")
+    for number, name in enumerate(SCALAR_FIELDS, start=1):
+        scal.field.add(name=name, number=number, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
+    ten = fdp.message_type.add(name="ThreadTensions")
+    ten.field.add(name="t_s", number=1, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
+    ten.field.add(name="tension_N", number=2, type=f.TYPE_DOUBLE, label=f.LABEL_REPEATED)
+    pool = descriptor_pool.DescriptorPool()
+    pool.Add(fdp)
+    return pool
+
+
+def message_class(full_name: str):
+    """The generated class of a netsim message, e.g. ``netsim.RunScalars``."""
+    return message_factory.GetMessageClass(_netsim_pool().FindMessageTypeByName(full_name))
+
+
+def file_descriptor_set(descriptor) -> bytes:
+    """Serialized FileDescriptorSet of a message type and its dependencies (MCAP protobuf schema data)."""
+    fds = descriptor_pb2.FileDescriptorSet()
+    seen: set[str] = set()
+
+    def add(fd) -> None:
+        if fd.name in seen:
+            return
+        seen.add(fd.name)
+        for dep in fd.dependencies:
+            add(dep)
+        proto = descriptor_pb2.FileDescriptorProto()
+        fd.CopyToProto(proto)
+        fds.file.append(proto)
+
+    add(descriptor.file)
+    return fds.SerializeToString()

@@ -1,0 +1,19 @@
+"""MJCF element names, generated in one place. Thesis numbering: nodes and threads count from 1."""
+
+
+def node_body(index0: int) -> str:
+    """Body of node with 0-based index ``index0`` (thesis node index0 + 1)."""
+    return f"node_{index0 + 1}"
+
+
+def node_site(index0: int) -> str:
+    return f"node_{index0 + 1}"
+
+
+def node_joint(index0: int, axis: str) -> str:
+    return f"node_{index0 + 1}_{axis}"
+
+
+def thread_tendon(index0: int) -> str:
+    """Tendon of thread with 0-based index ``index0`` (thesis link index0 + 1)."""
+    return f"thread_{index0 + 1}"

@@ -1,0 +1,84 @@
+"""Tension-only Kelvin-Voigt threads as MuJoCo tendon limits: solver parameters from physics.
+
+A spatial tendon between two node sites with ``range = [0, L0]`` is a one-sided limit row that exists
+only while its length exceeds L0 and can only pull: the shape of a thread. What remains is to make
+the row's *force* the physical law T = K (l - L0) + C v (model.md §3) with K = EA/L0, C = c_k.
+
+MuJoCo's soft constraint (modeling.rst, "Solver parameters"; computation/index.rst) solves, per row,
+
+    (A + R) f = a_ref - a_u,      R = (1 - d)/d * w,      a_ref = -b v - k r,
+
+with ``A`` the row's inverse inertia (J M^-1 J^T), ``w = tendon_invweight0`` the compiler's diagonal
+estimate of it (frozen at qpos0: it does not change as the net moves), ``a_u`` the unconstrained
+acceleration, ``r = L0 - l`` (negative when stretched), ``d`` the impedance (solimp, constant when
+d0 = d_width) and, for the direct solref format ``(-S, -D)``, ``k = S / d`` and ``b = D / d``
+(MuJoCo's ``k = S d / d_w^2``, ``b = D / d_w`` with d = d_w). Two mappings follow.
+
+**explicit** (exact force law evaluated at the start of the step). With d -> 0 (MuJoCo clamps to
+1e-4), R -> inf dominates A and f -> (d/w)(-b v - k r) = (D v + S x)/w, so S = K w, D = C w gives
+f = K x + C v exactly (plus a feed-forward d a_u / w that vanishes with d). It is an explicit spring:
+stable only for omega h < ~0.6, omega = sqrt(4K/m), and its damping only for h < 2/(C w).
+
+**implicit** (backward-Euler spring over one step). Semi-implicit Euler advances
+v+ = v + h (a_u - A f) and x+ = x + h v+. Asking for the tension at the end of the step,
+f = K x+ + C v+ = K x + (K h + C) v+, and eliminating v+ gives
+
+    (A + 1/(h (K h + C))) f = K x / (h (K h + C)) + v / h + a_u,
+
+which is MuJoCo's row with R = 1/(h (K h + C)), b = 1/h, k = K / (h (K h + C)). Hence the constant
+impedance d = w / (w + R) and S = k d = K d / (h (K h + C)), D = b d = d / h. Because the solver
+uses the exact coupled A, threads sharing a node are integrated implicitly together, so the net is
+stable at millisecond steps; the row still appears only once a thread is stretched at the start of a
+step (a thread that snaps taut mid-step is caught one step late).
+
+Both mappings need ``w`` from the compiled model, so they are applied after compiling.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+MJ_MINIMP = 1e-4  # MuJoCo clamps the impedance to [mjMINIMP, mjMAXIMP]
+MJ_MAXIMP = 0.9999
+SOLIMP_WIDTH = 1e-3  # irrelevant when d0 = d_width (constant impedance), kept at MuJoCo's default
+SOLIMP_MID, SOLIMP_POWER = 0.5, 2.0
+
+
+class ThreadMappingError(ValueError):
+    """The requested thread law cannot be realised exactly with these parameters."""
+
+
+def thread_solver_parameters(law: str, stiffness: np.ndarray, damping: np.ndarray,
+                             invweight: np.ndarray, timestep: float) -> tuple[np.ndarray, np.ndarray]:
+    """solref [K, 2] and solimp [K, 5] for tendon-limit threads.
+
+    Args:
+        law: 'explicit' or 'implicit' (see the module docstring).
+        stiffness: [K] K = EA/L0 [N/m].
+        damping: [K] C [N s/m].
+        invweight: [K] ``model.tendon_invweight0`` [1/kg].
+        timestep: physics step h [s] (used by the implicit law only).
+    """
+    K = np.asarray(stiffness, float)
+    C = np.asarray(damping, float)
+    w = np.asarray(invweight, float)
+    solimp = np.empty((K.size, 5))
+    solimp[:, 2:] = (SOLIMP_WIDTH, SOLIMP_MID, SOLIMP_POWER)
+    if law == "explicit":
+        solref = np.stack([-K * w, -C * w], axis=1)
+        solimp[:, :2] = 0.0  # clamps to MJ_MINIMP: the feed-forward d a_u / w becomes negligible
+    elif law == "implicit":
+        h = timestep
+        R = 1.0 / (h * (K * h + C))
+        d = w / (w + R)
+        if np.any(d > MJ_MAXIMP) or np.any(d < MJ_MINIMP):
+            k = int(np.argmax(np.abs(d - 0.5)))
+            raise ThreadMappingError(
+                f"implicit thread law: impedance d = {d[k]:.6g} for thread {k + 1} is outside MuJoCo's "
+                f"[{MJ_MINIMP}, {MJ_MAXIMP}] (K = {K[k]:.4g} N/m, C = {C[k]:.4g} N s/m, h = {h:g} s); "
+                f"reduce sim.timestep or use sim.thread_law=explicit")
+        solref = np.stack([-K * d * R, -d / h], axis=1)
+        solimp[:, 0] = d
+        solimp[:, 1] = d
+    else:
+        raise ValueError(f"unknown thread law {law!r}")
+    return solref, solimp

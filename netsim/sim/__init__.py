@@ -1,0 +1,1 @@
+"""Stepping: the MuJoCo engine, the runner with its hook points, end-to-end simulation."""

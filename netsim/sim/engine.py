@@ -1,0 +1,137 @@
+"""The MuJoCo engine: steps a compiled scene and reads node states and thread tensions out of it.
+
+Timing convention: after :meth:`MujocoEngine.advance`, ``time``, node positions and velocities are at
+the end of the last step; thread tensions are the forces applied during that step (for the implicit
+thread law these are the end-of-step tensions K x+ + C v+, see netsim.scene.threads).
+"""
+from __future__ import annotations
+
+from typing import Protocol, Sequence
+
+import mujoco
+import numpy as np
+
+from netsim.scene import names
+from netsim.scene.builder import Scene
+
+_LIMIT_TENDON = mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON
+_FATAL_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
+                   mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_CNSTRFULL)
+
+
+class Controller(Protocol):
+    """Plug-in acting at the runner's hook points. Controllers read state and write controls or model
+    fields; they never step or forward the physics themselves."""
+
+    def before_step(self, engine: "MujocoEngine") -> None: ...
+
+    def after_step(self, engine: "MujocoEngine") -> None: ...
+
+
+class MujocoEngine:
+    """Owns ``MjData`` for a :class:`Scene`; the runner owns the clock and calls :meth:`advance`."""
+
+    name = "mujoco"
+
+    def __init__(self, scene: Scene):
+        self.scene = scene
+        self.model = m = scene.model
+        self.data = d = mujoco.MjData(m)
+        net = scene.net
+        self._free = np.flatnonzero(~net.fixed)
+        self._pos0 = net.positions.copy()
+        self.n_nodes = net.n_nodes
+        self.n_threads = net.n_threads
+        body_ids = np.array([m.body(names.node_body(i)).id for i in range(net.n_nodes)])
+        # slide joints x, y, z per free node in node order -> qpos/qvel rows are [n_free, 3]
+        first_dof = m.jnt_dofadr[m.body_jntadr[body_ids[self._free]]]
+        if not np.array_equal(first_dof, 3 * np.arange(self._free.size)):
+            raise RuntimeError("node joints are not laid out as 3 consecutive slides per free node")
+        self._qpos = d.qpos[: 3 * self._free.size].reshape(-1, 3)
+        self._qvel = d.qvel[: 3 * self._free.size].reshape(-1, 3)
+        self._qvel[:] = net.velocities[self._free]
+        tendon_ids = np.array([m.tendon(names.thread_tendon(k)).id for k in range(net.n_threads)])
+        self._tendon_to_thread = np.full(m.ntendon, -1, dtype=np.int64)
+        self._tendon_to_thread[tendon_ids] = np.arange(net.n_threads)
+        self._qvel_prev = np.empty(m.nv)
+        self.thread_work = 0.0  # J, work done on the nodes by thread tensions since t = 0
+        self.external_work = 0.0  # J, work of gravity and applied forces since t = 0
+        self.peak_tension = 0.0  # N, largest thread tension in any step since the last reset
+        self.steps = 0
+        mujoco.mj_forward(m, d)
+
+    @property
+    def time(self) -> float:
+        return float(self.data.time)
+
+    @property
+    def timestep(self) -> float:
+        return float(self.model.opt.timestep)
+
+    def advance(self, n_steps: int, controllers: Sequence[Controller] = ()) -> None:
+        """Take ``n_steps`` physics steps, calling the controllers' hooks around each one."""
+        m, d = self.model, self.data
+        half_h = 0.5 * m.opt.timestep
+        prev, qvel = self._qvel_prev, d.qvel
+        qfrc_constraint, qfrc_smooth = d.qfrc_constraint, d.qfrc_smooth
+        w_thread = w_ext = 0.0
+        peak = self.peak_tension
+        for _ in range(n_steps):
+            for c in controllers:
+                c.before_step(self)
+            np.copyto(prev, qvel)
+            mujoco.mj_step(m, d)
+            # Semi-implicit Euler with a constant mass matrix: dKE = h F.(v + v+)/2 exactly, so this
+            # sum closes the work-energy balance of the discrete trajectory.
+            w_thread += half_h * (qfrc_constraint @ prev + qfrc_constraint @ qvel)
+            w_ext += half_h * (qfrc_smooth @ prev + qfrc_smooth @ qvel)
+            if d.nefc:
+                f = d.efc_force[: d.nefc].max()
+                if f > peak:
+                    peak = f
+            for c in controllers:
+                c.after_step(self)
+        self.thread_work += w_thread
+        self.external_work += w_ext
+        self.peak_tension = peak
+        self.steps += n_steps
+
+    def positions(self) -> np.ndarray:
+        """[N, 3] node positions [m] (a new array)."""
+        pos = self._pos0.copy()
+        pos[self._free] += self._qpos
+        return pos
+
+    def velocities(self) -> np.ndarray:
+        """[N, 3] node velocities [m/s] (a new array)."""
+        vel = np.zeros_like(self._pos0)
+        vel[self._free] = self._qvel
+        return vel
+
+    def tensions(self) -> np.ndarray:
+        """[K] thread tensions [N] applied in the last step (0 for slack threads)."""
+        out = np.zeros(self.n_threads)
+        d = self.data
+        n = d.nefc
+        sel = d.efc_type[:n] == _LIMIT_TENDON
+        thread = self._tendon_to_thread[d.efc_id[:n][sel]]
+        ok = thread >= 0
+        out[thread[ok]] = d.efc_force[:n][sel][ok]
+        return out
+
+    def take_peak_tension(self) -> float:
+        """Largest constraint force since the last call [N]; resets the tracker."""
+        peak, self.peak_tension = self.peak_tension, 0.0
+        return peak
+
+    def problems(self) -> str | None:
+        """A description of any numerical failure MuJoCo flagged, or None."""
+        d = self.data
+        for w in _FATAL_WARNINGS:
+            info = d.warning[w]
+            if info.number:
+                return f"MuJoCo warning {mujoco.mjtWarning(w).name} (index {info.lastinfo}) at t = {d.time:.6g} s"
+        return None
+
+    def warning_count(self) -> int:
+        return int(sum(w.number for w in self.data.warning))

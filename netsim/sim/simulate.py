@@ -1,0 +1,116 @@
+"""One scenario end to end: config -> lumped net -> scene -> engine -> runner -> log -> metrics."""
+from __future__ import annotations
+
+import json
+import platform
+import signal
+import subprocess
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import yaml
+
+import netsim
+from netsim.config import Config, dump_config
+from netsim.log.mcap_sink import McapSink, topology_record
+from netsim.log.reader import RunLog, read_log
+from netsim.log.sinks import RunHeader, Sink
+from netsim.metrics.deployment import deployment_metrics
+from netsim.net.model import LumpedNet, build_square_net
+from netsim.net.topology import SquareNetTopology
+from netsim.scene.builder import Scene, SceneSettings, build_scene
+from netsim.sim.engine import MujocoEngine
+from netsim.sim.runner import Runner, RunResult, progress_wanted
+
+
+@dataclass
+class RunOutput:
+    result: RunResult
+    metrics: dict
+    out_dir: Path | None
+
+
+def build(cfg: Config) -> tuple[LumpedNet, Scene]:
+    """The lumped net and the compiled MuJoCo scene of a config."""
+    net = build_square_net(cfg)
+    return net, build_scene(net, SceneSettings.from_config(cfg.sim), model_name=cfg.name)
+
+
+def _git_sha() -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, timeout=5,
+                              cwd=Path(__file__).resolve().parent).stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+def run_metadata(cfg: Config) -> dict[str, str]:
+    return {"netsim": netsim.__version__, "mujoco": mujoco.__version__, "numpy": np.__version__,
+            "python": platform.python_version(), "engine": cfg.engine, "scenario": cfg.name,
+            "seed": str(cfg.sim.seed), "git_sha": _git_sha()}
+
+
+@contextmanager
+def _sigterm_as_interrupt():
+    """A SIGTERM (a killed job) ends the run like Ctrl-C: the log is closed properly."""
+    def handler(signum, frame):
+        raise KeyboardInterrupt
+
+    try:
+        old = signal.signal(signal.SIGTERM, handler)
+    except ValueError:  # not in the main thread
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
+
+
+def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[Sink, ...] = (),
+             progress: bool | None = None) -> RunOutput:
+    """Run a scenario. With ``out_dir``: writes run.mcap, metrics.json, config.yaml, scene.xml there."""
+    net, scene = build(cfg)
+    engine = MujocoEngine(scene)
+    config_yaml = dump_config(cfg)
+    scene_xml = scene.to_xml()
+    sinks: list[Sink] = list(extra_sinks)
+    out = Path(out_dir) if out_dir is not None else None
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "config.yaml").write_text(config_yaml)
+        (out / "scene.xml").write_text(scene_xml)
+        sinks.append(McapSink(out / "run.mcap"))
+    runner = Runner(engine, net, cfg.sim.duration, cfg.output.period, sinks,
+                    divergence=cfg.sim.divergence,
+                    progress=progress_wanted(cfg.output.progress) if progress is None else progress)
+    header = RunHeader(config_yaml=config_yaml, scene_xml=scene_xml, topology=topology_record(net),
+                       metadata=run_metadata(cfg))
+    with _sigterm_as_interrupt():
+        result = runner.run(header)
+    metrics: dict = {"status": result.status, "message": result.message}
+    if out is not None:
+        metrics.update(metrics_from_log(read_log(out / "run.mcap")))
+        metrics["wall_time_s"] = result.wall_time_s
+        metrics["mujoco_warnings"] = engine.warning_count()
+        (out / "metrics.json").write_text(json.dumps(metrics, indent=2) + "\n")
+    return RunOutput(result=result, metrics=metrics, out_dir=out)
+
+
+def metrics_from_log(log: RunLog) -> dict:
+    """Deployment metrics of a logged run (needs at least two samples)."""
+    if len(log.t) < 2:
+        return {"samples": len(log.t)}
+    cfg = yaml.safe_load(log.config_yaml) if log.config_yaml else {}
+    gravity = (cfg.get("sim") or {}).get("gravity", [0.0, 0.0, 0.0])
+    topo = SquareNetTopology(log.nodes_per_side)
+    mesh_length = float(log.rest_length[0])  # thread 1 = (1, 2) is an inner thread
+    m = deployment_metrics(log.t, log.pos, log.vel, log.masses, topo, mesh_length, log.scalars,
+                           gravity_free=not any(gravity))
+    m["samples"] = len(log.t)
+    m["max_tension_N"] = float(np.max(log.scalars["peak_tension_since_last_N"]))
+    m["log_truncated"] = log.truncated
+    return m

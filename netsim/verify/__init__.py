@@ -1,0 +1,19 @@
+"""Named verification cases (``netsim verify``): each returns measured against expected values."""
+from __future__ import annotations
+
+from typing import Callable
+
+from netsim.verify.checks import CaseResult, Check
+from netsim.verify.threads import hanging_mass, thread_pair
+
+CASES: dict[str, Callable[[], CaseResult]] = {
+    "thread_hanging_mass": hanging_mass,
+    "thread_pair": thread_pair,
+}
+
+
+def run_cases(names: list[str]) -> dict[str, CaseResult]:
+    return {name: CASES[name]() for name in names}
+
+
+__all__ = ["CASES", "CaseResult", "Check", "run_cases"]
