@@ -18,7 +18,10 @@ net:
 ejection:
   stowing_ratio: 0.25          # alpha_net [-]
   corner_speed: 2.5            # v_e [m/s]
-  shooting_angle_deg: 36.87    # theta [deg] -> v_x0 = v_y0 = 1 m/s (in-plane 1.414 m/s), v_z0 = 2 m/s
+  # theta [deg]. model.md §4 gives v_x0 = v_y0 = v_e sin(theta)/sqrt(2) = 1.061 m/s and v_z0 = v_e cos(theta)
+  # = 2.000 m/s. scenarios.md's "(v_x0 = v_y0 = 1, v_z0 = 2)" does not follow from 2.5 m/s and 36.87 deg
+  # (it would need v_e = 2.449 m/s, theta = 35.26 deg); netsim follows the equations.
+  shooting_angle_deg: 36.87
   net_speed: 0.0               # v_e,net [m/s]
 sim:
   duration: 6.0                # t_f [s]

@@ -1,9 +1,9 @@
 # S1c — cross-verification deployment, 0.5 m mesh (shared/spec/scenarios.md, S1 variants).
 # Every value below is the published input unless the comment says it is netsim's choice.
 name: deploy_5m_fine
-description: "S1c: cross-verification case, 5 m net with a 0.5 m mesh (125 nodes, 244 threads), 3 s"
+description: "S1c: cross-verification case, 5 m net with a 0.5 m mesh (125 nodes, 224 threads), 3 s"
 net:
-  nodes_per_side: 11           # L_net 5 m / l0 0.5 m + 1 -> 125 nodes, 244 threads
+  nodes_per_side: 11           # L_net 5 m / l0 0.5 m + 1 -> 125 nodes, 224 threads
   mesh_length: 0.5             # l0 [m]
   thread_radius: 1.0e-3        # r_net [m]
   corner_thread_length: 0.7071 # l_CT0 [m]
@@ -18,7 +18,10 @@ net:
 ejection:
   stowing_ratio: 0.25          # alpha_net [-]
   corner_speed: 2.5            # v_e [m/s]
-  shooting_angle_deg: 36.87    # theta [deg] -> v_x0 = v_y0 = 1 m/s (in-plane 1.414 m/s), v_z0 = 2 m/s
+  # theta [deg]. model.md §4 gives v_x0 = v_y0 = v_e sin(theta)/sqrt(2) = 1.061 m/s and v_z0 = v_e cos(theta)
+  # = 2.000 m/s. scenarios.md's "(v_x0 = v_y0 = 1, v_z0 = 2)" does not follow from 2.5 m/s and 36.87 deg
+  # (it would need v_e = 2.449 m/s, theta = 35.26 deg); netsim follows the equations.
+  shooting_angle_deg: 36.87
   net_speed: 0.0               # v_e,net [m/s]
 sim:
   duration: 3.0                # t_f [s]

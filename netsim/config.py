@@ -98,7 +98,7 @@ class OutputConfig(_Model):
     """What is logged and how often."""
 
     period: float = Field(0.01, gt=0, description="output period of node states and scalars [s]")
-    progress: Literal["auto", "on", "off"] = Field("auto", description="progress bar (auto: only on a terminal)")
+    progress: Literal["auto"] | bool = Field("auto", description="progress bar: true, false, or auto (only on a terminal)")
 
 
 class Config(_Model):

@@ -18,7 +18,7 @@ from mcap.writer import CompressionType, Writer
 from netsim.log import schemas
 from netsim.log.sinks import RunHeader, Sample
 
-CHUNK_BYTES = 256 * 1024
+CHUNK_BYTES = 64 * 1024  # uncompressed; a kill loses at most one chunk of samples
 
 
 def _pointcloud_fields() -> list[PackedElementField]:

@@ -7,7 +7,6 @@ from pathlib import Path
 
 import numpy as np
 from foxglove_schemas_protobuf.PointCloud_pb2 import PointCloud
-from mcap.exceptions import McapError
 from mcap.records import Attachment, Channel, Message, Metadata
 from mcap.stream_reader import StreamReader
 
@@ -107,7 +106,7 @@ def read_log(path: str | Path) -> RunLog:
                     attachments[rec.name] = rec.data
                 elif isinstance(rec, Metadata):
                     metadata[rec.name] = dict(rec.metadata)
-        except (McapError, EOFError, ValueError, OSError) as exc:
+        except Exception as exc:  # a cut file ends mid-record: decoder errors of any kind
             if not attachments:
                 raise LogError(f"{path}: not a readable netsim log ({exc.__class__.__name__}: {exc})") from None
             truncated = True

@@ -74,25 +74,29 @@ class MujocoEngine:
         half_h = 0.5 * m.opt.timestep
         prev, qvel = self._qvel_prev, d.qvel
         qfrc_constraint, qfrc_smooth = d.qfrc_constraint, d.qfrc_smooth
+        # Without gravity or controllers nothing but the threads does work; skip that bookkeeping.
+        track_external = bool(controllers) or bool(np.any(m.opt.gravity))
+        step, copyto, dot = mujoco.mj_step, np.copyto, np.dot
         w_thread = w_ext = 0.0
         peak = self.peak_tension
         for _ in range(n_steps):
             for c in controllers:
                 c.before_step(self)
-            np.copyto(prev, qvel)
-            mujoco.mj_step(m, d)
-            # Semi-implicit Euler with a constant mass matrix: dKE = h F.(v + v+)/2 exactly, so this
-            # sum closes the work-energy balance of the discrete trajectory.
-            w_thread += half_h * (qfrc_constraint @ prev + qfrc_constraint @ qvel)
-            w_ext += half_h * (qfrc_smooth @ prev + qfrc_smooth @ qvel)
-            if d.nefc:
-                f = d.efc_force[: d.nefc].max()
+            copyto(prev, qvel)
+            step(m, d)
+            # Semi-implicit Euler with a constant mass matrix: dKE = h F.(v + v+)/2 exactly, so these
+            # sums close the work-energy balance of the discrete trajectory.
+            w_thread += dot(qfrc_constraint, prev) + dot(qfrc_constraint, qvel)
+            if track_external:
+                w_ext += dot(qfrc_smooth, prev) + dot(qfrc_smooth, qvel)
+            if d.nefc:  # every constraint row is a thread limit today (no contacts/tether yet)
+                f = d.efc_force.max()
                 if f > peak:
                     peak = f
             for c in controllers:
                 c.after_step(self)
-        self.thread_work += w_thread
-        self.external_work += w_ext
+        self.thread_work += half_h * w_thread
+        self.external_work += half_h * w_ext
         self.peak_tension = peak
         self.steps += n_steps
 

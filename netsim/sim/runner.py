@@ -163,5 +163,5 @@ class _Progress:
         self._p.stop()
 
 
-def progress_wanted(setting: str) -> bool:
-    return setting == "on" or (setting == "auto" and sys.stderr.isatty())
+def progress_wanted(setting: str | bool) -> bool:
+    return setting is True or (setting == "auto" and sys.stderr.isatty())

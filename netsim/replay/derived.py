@@ -1,0 +1,103 @@
+"""Quantities derived from a :class:`~netsim.log.reader.RunLog` that both the Rerun replay and the
+plots use (computed once per log, lazily). numpy only."""
+from __future__ import annotations
+
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+
+from netsim.log.reader import RunLog, read_log
+from netsim.metrics import deployment
+from netsim.net.topology import SquareNetTopology
+
+
+def as_log(log_or_path) -> RunLog:
+    """A RunLog, reading the file when given a path."""
+    return log_or_path if isinstance(log_or_path, RunLog) else read_log(Path(log_or_path))
+
+
+class Derived:
+    """Lazy views on one log: square-net topology, net side, mouth area, net height, centroids."""
+
+    def __init__(self, log: RunLog):
+        self.log = log
+
+    @cached_property
+    def config(self) -> dict:
+        if not self.log.config_yaml:
+            return {}
+        import yaml
+
+        try:
+            cfg = yaml.safe_load(self.log.config_yaml)
+        except yaml.YAMLError:
+            return {}
+        return cfg if isinstance(cfg, dict) else {}
+
+    @cached_property
+    def topo(self) -> SquareNetTopology | None:
+        """The square-net topology, or None for a net that is not a square grid."""
+        ns = self.log.nodes_per_side
+        if not ns:
+            return None
+        topo = SquareNetTopology(int(ns))
+        return topo if topo.n_nodes == self.log.pos.shape[1] else None
+
+    @cached_property
+    def mesh_length(self) -> float | None:
+        l0 = (self.config.get("net") or {}).get("mesh_length")
+        if l0 is not None:
+            return float(l0)
+        if self.topo is not None:  # inner threads' rest length (knot length aside)
+            return float(np.median(self.log.rest_length[: self.topo.n_inner_threads]))
+        return None
+
+    @cached_property
+    def net_side(self) -> float | None:
+        """L_net [m] = (Ns - 1) l0."""
+        if self.topo is None or self.mesh_length is None:
+            return None
+        return (self.topo.nodes_per_side - 1) * self.mesh_length
+
+    @cached_property
+    def is_corner_mass(self) -> np.ndarray:
+        flags = self.log.topology.get("is_corner_mass")
+        if flags is not None and len(flags) == self.log.pos.shape[1]:
+            return np.asarray(flags, dtype=bool)
+        out = np.zeros(self.log.pos.shape[1], dtype=bool)
+        if self.topo is not None:
+            out[self.topo.corner_mass_nodes] = True
+        return out
+
+    @cached_property
+    def radii(self) -> np.ndarray:
+        r = self.log.topology.get("radius_m")
+        if r is not None and len(r) == self.log.pos.shape[1]:
+            return np.asarray(r, dtype=float)
+        return np.full(self.log.pos.shape[1], 0.01)
+
+    @cached_property
+    def mouth_area(self) -> np.ndarray | None:
+        return None if self.topo is None else deployment.mouth_area(self.log.pos, self.topo)
+
+    @cached_property
+    def net_height(self) -> np.ndarray | None:
+        return None if self.topo is None else deployment.net_height(self.log.pos, self.topo)
+
+    @cached_property
+    def centroid_velocities(self):
+        """(v_c, v_net) [T, 3] or None."""
+        if self.topo is None:
+            return None
+        return deployment.centroid_velocities(self.log.vel, self.log.masses, self.topo)
+
+    @cached_property
+    def centroid_bounds(self) -> dict | None:
+        if self.topo is None or len(self.log.t) == 0:
+            return None
+        return deployment.centroid_bounds(self.log.vel[0], self.log.masses, self.topo)
+
+    @cached_property
+    def i_max_area(self) -> int | None:
+        return None if self.mouth_area is None or len(self.mouth_area) == 0 else int(np.argmax(self.mouth_area))

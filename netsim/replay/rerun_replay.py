@@ -1,0 +1,426 @@
+"""A netsim log -> a Rerun recording (saved .rrd and/or a spawned viewer), with a blueprint.
+
+Everything is sent column-wise (``rr.send_columns``) in batches of frames, on a sim-time *duration*
+timeline (``sim_time``), so a 60 s, 500-node, 100 Hz log converts in about a second.
+
+The recording is assembled from **layers**. A layer logs its own entities and contributes views to
+the blueprint; adding a feature (tether, chaser, target meshes, contacts...) is adding a layer:
+
+    class TetherLayer(Layer):
+        name = "tether"
+        def applies(self, ctx): return "tether_length_m" in ctx.log.scalars
+        def log(self, ctx): ctx.send_scalar("plots/tether/length", ctx.log.scalars["tether_length_m"])
+        def views(self, ctx): return [Slot.PLOTS, time_series_view("plots/tether", "tether length [m]")]
+
+    build_recording("run.mcap", save="run.rrd", layers=[*default_layers(), TetherLayer()])
+
+3D entities go under ``/world`` (one 3D view shows all of it); time series under ``/plots/<panel>``.
+
+rerun is imported inside functions only, so ``import netsim`` stays light.
+"""
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Iterable, Sequence
+
+import numpy as np
+
+from netsim.log.reader import RunLog
+from netsim.metrics.deployment import EFFECTIVE_AREA_FRACTION
+from netsim.replay.derived import Derived, as_log
+
+TIMELINE = "sim_time"
+APPLICATION_ID = "netsim"
+BATCH_FRAMES = 256  # frames per send_columns call (one Rerun chunk each)
+
+KNOT_COLOR = (70, 130, 220)
+CORNER_MASS_COLOR = (235, 90, 40)
+THREAD_COLOR = (150, 150, 150)
+CORNER_THREAD_COLOR = (235, 160, 60)
+THREAD_RADIUS_UI = -1.0  # negative radius = UI points (a physical 1 mm thread would be invisible)
+
+
+class Slot(str, enum.Enum):
+    """Where a layer's view goes in the blueprint."""
+
+    SPATIAL = "spatial"  # left column, with the 3D view (e.g. a 2D top view, a camera)
+    PLOTS = "plots"      # right column, stacked time series
+    INFO = "info"        # under the 3D view (text: config, metadata)
+
+
+@dataclass
+class ReplayContext:
+    """What a layer gets: the log, derived quantities, the recording, and send helpers."""
+
+    log: RunLog
+    derived: Derived
+    rec: Any  # rr.RecordingStream
+    batch_frames: int = BATCH_FRAMES
+    timeline: str = TIMELINE
+
+    @property
+    def n_frames(self) -> int:
+        return len(self.log.t)
+
+    def batches(self) -> Iterable[slice]:
+        for start in range(0, self.n_frames, self.batch_frames):
+            yield slice(start, min(start + self.batch_frames, self.n_frames))
+
+    def time_column(self, sl: slice):
+        import rerun as rr
+
+        return rr.TimeColumn(self.timeline, duration=np.asarray(self.log.t[sl], dtype=np.float64))
+
+    def send_batched(self, entity: str, columns_for: Callable[[slice], Any]) -> None:
+        """``rr.send_columns(entity, [sim_time[sl]], columns_for(sl))`` for every batch of frames."""
+        import rerun as rr
+
+        for sl in self.batches():
+            rr.send_columns(entity, indexes=[self.time_column(sl)], columns=columns_for(sl), recording=self.rec)
+
+    def send_scalar(self, entity: str, values: np.ndarray, name: str | None = None,
+                    color: Sequence[int] | None = None, width: float | None = None) -> None:
+        """One time series [T] (with its name/colour logged once, static)."""
+        import rerun as rr
+
+        values = np.asarray(values, dtype=np.float64)
+        if name is not None or color is not None or width is not None:
+            rr.log(entity, rr.SeriesLines(names=name, colors=color, widths=width), static=True, recording=self.rec)
+        self.send_batched(entity, lambda sl: rr.Scalars.columns(scalars=values[sl]))
+
+    def log_static(self, entity: str, *archetypes) -> None:
+        import rerun as rr
+
+        rr.log(entity, *archetypes, static=True, recording=self.rec)
+
+
+class Layer:
+    """Base layer: override :meth:`log` and :meth:`views` (and :meth:`applies` if conditional)."""
+
+    name = "layer"
+
+    def applies(self, ctx: ReplayContext) -> bool:
+        return True
+
+    def log(self, ctx: ReplayContext) -> None:
+        raise NotImplementedError
+
+    def views(self, ctx: ReplayContext) -> list[tuple[Slot, Any]]:
+        return []
+
+
+def time_series_view(origin: str, name: str, **kwargs):
+    import rerun.blueprint as rrb
+
+    return rrb.TimeSeriesView(origin=origin, name=name, **kwargs)
+
+
+# --- the net: knots, corner masses, threads --------------------------------------------------------
+
+def thread_strips(links: np.ndarray, ref_pos: np.ndarray) -> list[np.ndarray]:
+    """Cover every link exactly once with polylines (node-index chains), preferring straight
+    continuation at each node (rows and columns of a grid come out as single strips).
+
+    Fewer, longer strips mean fewer points per frame than one 2-point strip per thread.
+    """
+    links = np.asarray(links, dtype=np.int64).reshape(-1, 2)
+    n = int(links.max()) + 1 if len(links) else 0
+    adj: list[list[int]] = [[] for _ in range(n)]
+    for k, (i, j) in enumerate(links):
+        adj[i].append(k)
+        adj[j].append(k)
+    used = np.zeros(len(links), dtype=bool)
+    remaining = np.array([len(a) for a in adj])
+
+    def other(k: int, i: int) -> int:
+        a, b = links[k]
+        return int(b if a == i else a)
+
+    strips = []
+    while not used.all():
+        # start at an odd-degree node with free links if any (fewer strips), else any free node
+        free_nodes = np.flatnonzero(remaining > 0)
+        odd = free_nodes[remaining[free_nodes] % 2 == 1]
+        start = int(odd[0] if len(odd) else free_nodes[0])
+        chain, node, direction = [start], start, None
+        while True:
+            cands = [k for k in adj[node] if not used[k]]
+            if not cands:
+                break
+            if direction is None:
+                k = cands[0]
+            else:
+                def alignment(k: int) -> float:
+                    d = ref_pos[other(k, node)] - ref_pos[node]
+                    nrm = np.linalg.norm(d)
+                    return float(d @ direction / nrm) if nrm > 0 else -1.0
+                k = max(cands, key=alignment)
+            used[k] = True
+            nxt = other(k, node)
+            remaining[node] -= 1
+            remaining[nxt] -= 1
+            d = ref_pos[nxt] - ref_pos[node]
+            nrm = np.linalg.norm(d)
+            direction = d / nrm if nrm > 0 else None
+            chain.append(nxt)
+            node = nxt
+        strips.append(np.array(chain, dtype=np.int64))
+    return strips
+
+
+def _line_strips_column(pos: np.ndarray, strips: list[np.ndarray]):
+    """LineStrips3D columns for frames pos [F, N, 3]: every frame holds the same strips."""
+    import pyarrow as pa
+    import rerun as rr
+
+    order = np.concatenate(strips)
+    lengths = np.array([len(s) for s in strips], dtype=np.int64)
+    frames = pos.shape[0]
+    pts = np.ascontiguousarray(pos[:, order, :], dtype=np.float32).reshape(-1)
+    offsets = np.concatenate([[0], np.cumsum(np.tile(lengths, frames))]).astype(np.int32)
+    dtype = rr.components.LineStrip3DBatch._ARROW_DATATYPE  # list<fixed_size_list<float32 not null>[3] not null>
+    inner = pa.FixedSizeListArray.from_arrays(pa.array(pts, type=pa.float32()), type=dtype.value_type)
+    strips_arr = pa.ListArray.from_arrays(pa.array(offsets, type=pa.int32()), inner, type=dtype)
+    return rr.LineStrips3D.columns(strips=strips_arr).partition(np.full(frames, len(strips)))
+
+
+class NetLayer(Layer):
+    """Knots and corner masses as points (physical radii), threads as line strips."""
+
+    name = "net"
+
+    def __init__(self, root: str = "world/net"):
+        self.root = root
+
+    def log(self, ctx: ReplayContext) -> None:
+        import rerun as rr
+
+        log, d = ctx.log, ctx.derived
+        cm = d.is_corner_mass
+        groups = [("knots", np.flatnonzero(~cm), KNOT_COLOR), ("corner_masses", np.flatnonzero(cm), CORNER_MASS_COLOR)]
+        for name, idx, color in groups:
+            if len(idx) == 0:
+                continue
+            entity = f"{self.root}/{name}"
+            ctx.log_static(entity, rr.Points3D.from_fields(radii=d.radii[idx].astype(np.float32), colors=color))
+            ctx.send_batched(entity, lambda sl, idx=idx: rr.Points3D.columns(
+                positions=log.pos[sl][:, idx, :].reshape(-1, 3).astype(np.float32)).partition(np.full(sl.stop - sl.start, len(idx))))
+
+        links = log.links
+        corner_thread = cm[links].any(axis=1)
+        ref = log.pos[0] if len(log.t) else np.zeros((log.pos.shape[1], 3))
+        for name, sel, color in (("threads", ~corner_thread, THREAD_COLOR),
+                                 ("corner_threads", corner_thread, CORNER_THREAD_COLOR)):
+            if not sel.any():
+                continue
+            strips = thread_strips(links[sel], ref)
+            entity = f"{self.root}/{name}"
+            ctx.log_static(entity, rr.LineStrips3D.from_fields(radii=THREAD_RADIUS_UI, colors=color))
+            ctx.send_batched(entity, lambda sl, strips=strips: _line_strips_column(log.pos[sl], strips))
+
+    def views(self, ctx):
+        return []  # drawn by the main 3D view (everything under /world)
+
+
+# --- time series -----------------------------------------------------------------------------------
+
+class DeploymentLayer(Layer):
+    """Mouth area with the 0.8 L^2 reference, and net height (square nets only)."""
+
+    name = "deployment"
+
+    def applies(self, ctx):
+        return ctx.derived.topo is not None
+
+    def log(self, ctx):
+        d = ctx.derived
+        ctx.send_scalar("plots/mouth_area/A", d.mouth_area, name="A(t) [m²]", color=(31, 119, 180))
+        if d.net_side is not None:
+            ref = np.full(ctx.n_frames, EFFECTIVE_AREA_FRACTION * d.net_side**2)
+            ctx.send_scalar("plots/mouth_area/ref_0_8_L2", ref, name=f"{EFFECTIVE_AREA_FRACTION} L² [m²]",
+                            color=(200, 60, 60), width=1.0)
+            ctx.send_scalar("plots/mouth_area/L2", np.full(ctx.n_frames, d.net_side**2), name="L² [m²]",
+                            color=(120, 120, 120), width=0.5)
+        ctx.send_scalar("plots/net_height/h", d.net_height, name="h(t) [m]", color=(44, 160, 44))
+
+    def views(self, ctx):
+        return [(Slot.PLOTS, time_series_view("plots/mouth_area", "mouth area [m²]")),
+                (Slot.PLOTS, time_series_view("plots/net_height", "net height [m]"))]
+
+
+class ScalarPanelLayer(Layer):
+    """A panel of logged scalars (``RunLog.scalars`` names) that are present in the log."""
+
+    def __init__(self, name: str, title: str, series: Sequence[tuple[str, str, tuple[int, int, int]]]):
+        self.name, self.title, self.series = name, title, list(series)
+
+    def applies(self, ctx):
+        return any(key in ctx.log.scalars for key, _, _ in self.series)
+
+    def log(self, ctx):
+        for key, label, color in self.series:
+            if key in ctx.log.scalars:
+                ctx.send_scalar(f"plots/{self.name}/{key}", ctx.log.scalars[key], name=label, color=color)
+
+    def views(self, ctx):
+        return [(Slot.PLOTS, time_series_view(f"plots/{self.name}", self.title))]
+
+
+class TensionLayer(ScalarPanelLayer):
+    """Max thread tension, plus the four corner threads' tensions."""
+
+    def __init__(self):
+        super().__init__("tension", "thread tension [N]", [("max_tension_N", "max tension [N]", (214, 39, 40))])
+
+    def applies(self, ctx):
+        return "max_tension_N" in ctx.log.scalars or ctx.log.tension.size > 0
+
+    def log(self, ctx):
+        super().log(ctx)
+        if ctx.log.tension.size == 0:
+            return
+        cm = ctx.derived.is_corner_mass
+        corner = np.flatnonzero(cm[ctx.log.links].any(axis=1))
+        if len(corner):
+            ctx.send_scalar("plots/tension/corner_threads_max", ctx.log.tension[:, corner].max(axis=1),
+                            name="max corner-thread tension [N]", color=(255, 150, 40))
+
+
+def energy_layer() -> ScalarPanelLayer:
+    return ScalarPanelLayer("energy", "energy [J]", [
+        ("kinetic_energy_J", "kinetic [J]", (31, 119, 180)),
+        ("strain_energy_J", "strain [J]", (255, 127, 14)),
+        ("mechanical_energy_J", "mechanical [J]", (44, 160, 44)),
+    ])
+
+
+class ConfigLayer(Layer):
+    """The resolved config (YAML) and the run metadata as a text document."""
+
+    name = "config"
+
+    def log(self, ctx):
+        import rerun as rr
+
+        lines = ["```yaml", ctx.log.config_yaml.rstrip() or "# (no config in the log)", "```"]
+        meta = {**ctx.log.metadata, **{f"status.{k}": v for k, v in ctx.log.status.items()}}
+        if meta:
+            lines += ["", "**run**", "", *(f"- {k}: `{v}`" for k, v in meta.items())]
+        ctx.log_static("info/config", rr.TextDocument("\n".join(lines), media_type=rr.MediaType.MARKDOWN))
+
+    def views(self, ctx):
+        import rerun.blueprint as rrb
+
+        return [(Slot.INFO, rrb.TextDocumentView(origin="info/config", name="config"))]
+
+
+def default_layers() -> list[Layer]:
+    """The layers of a deployment replay, in blueprint order."""
+    return [
+        NetLayer(),
+        DeploymentLayer(),
+        TensionLayer(),
+        energy_layer(),
+        ConfigLayer(),
+    ]
+
+
+# --- assembly --------------------------------------------------------------------------------------
+
+def make_blueprint(ctx: ReplayContext, layers: Sequence[Layer]):
+    import rerun.blueprint as rrb
+
+    slots: dict[Slot, list] = {s: [] for s in Slot}
+    for layer in layers:
+        for slot, view in layer.views(ctx):
+            slots[Slot(slot)].append(view)
+    spatial = [rrb.Spatial3DView(origin="world", name="net")] + slots[Slot.SPATIAL]
+    left_parts = [rrb.Tabs(*spatial) if len(spatial) > 1 else spatial[0]]
+    if slots[Slot.INFO]:
+        left_parts.append(rrb.Tabs(*slots[Slot.INFO]) if len(slots[Slot.INFO]) > 1 else slots[Slot.INFO][0])
+    left = rrb.Vertical(*left_parts, row_shares=[3, 1][: len(left_parts)]) if len(left_parts) > 1 else left_parts[0]
+    if not slots[Slot.PLOTS]:
+        return rrb.Blueprint(left, collapse_panels=False)
+    right = rrb.Vertical(*slots[Slot.PLOTS])
+    return rrb.Blueprint(rrb.Horizontal(left, right, column_shares=[3, 2]),
+                         rrb.TimePanel(state="expanded"), collapse_panels=False)
+
+
+@dataclass
+class Replay:
+    """The result of :func:`build_recording`."""
+
+    rec: Any                      # rr.RecordingStream (flushed)
+    blueprint: Any                # rrb.Blueprint
+    layers: list[Layer] = field(default_factory=list)
+    saved: Path | None = None
+    n_frames: int = 0
+
+
+def build_recording(log_path: str | Path | RunLog, save: Path | str | None = None, spawn: bool = False,
+                    layers: Sequence[Layer] | None = None, batch_frames: int = BATCH_FRAMES,
+                    recording_id: str | None = None) -> Replay:
+    """Convert a netsim log (``run.mcap`` path, or a RunLog) to a Rerun recording.
+
+    Args:
+        log_path: the log (a RunLog is used as is).
+        save: write an .rrd there (with the blueprint as default blueprint).
+        spawn: also stream to a spawned Rerun viewer.
+        layers: what to log (default :func:`default_layers`); layers whose ``applies`` is False are skipped.
+        batch_frames: frames per ``send_columns`` call.
+        recording_id: Rerun recording id (default: from the run metadata, else random).
+
+    Returns a :class:`Replay` (the recording stream, the blueprint, the layers used).
+    """
+    import rerun as rr
+
+    log = as_log(log_path)
+    if recording_id is None:
+        meta = log.metadata
+        recording_id = None if not meta else f"{meta.get('scenario', 'run')}-{meta.get('git_sha', '')[:8]}-seed{meta.get('seed', '')}"
+    rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id, send_properties=False)
+    ctx = ReplayContext(log=log, derived=Derived(log), rec=rec, batch_frames=batch_frames)
+    active = [layer for layer in (default_layers() if layers is None else list(layers)) if layer.applies(ctx)]
+    blueprint = make_blueprint(ctx, active)
+
+    sinks = []
+    if save is not None:
+        save = Path(save)
+        save.parent.mkdir(parents=True, exist_ok=True)
+        sinks.append(rr.FileSink(str(save)))
+    if spawn:
+        rr.spawn(connect=False, hide_welcome_screen=True)
+        sinks.append(rr.GrpcSink())
+    if sinks:
+        rec.set_sinks(*sinks, default_blueprint=blueprint)
+    else:
+        rec.memory_recording()  # keep the data in memory; the caller may inspect or save it
+
+    for layer in active:
+        layer.log(ctx)
+    rec.flush()
+    if save is not None and not spawn:
+        rec.disconnect()  # closes the file (footer written)
+    return Replay(rec=rec, blueprint=blueprint, layers=active, saved=save, n_frames=ctx.n_frames)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m netsim.replay.rerun_replay RUN.mcap [--save OUT.rrd] [--no-spawn]``."""
+    import argparse
+    import time
+
+    p = argparse.ArgumentParser(description=main.__doc__)
+    p.add_argument("log")
+    p.add_argument("--save", type=Path)
+    p.add_argument("--no-spawn", action="store_true")
+    a = p.parse_args(argv)
+    t0 = time.perf_counter()
+    r = build_recording(a.log, save=a.save, spawn=not a.no_spawn)
+    print(f"{r.n_frames} frames in {time.perf_counter() - t0:.2f} s" + (f" -> {r.saved}" if r.saved else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,77 @@
+"""Config validation and the CLI's one-line errors."""
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from netsim.config import ConfigError, dump_config, load_config
+
+NETSIM = [sys.executable, "-m", "netsim.cli"]
+
+
+def netsim(*args, cwd=None):
+    return subprocess.run([*NETSIM, *args], capture_output=True, text=True, cwd=cwd, timeout=120)
+
+
+def write(tmp_path, text, name="bad.yaml"):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+BAD = [
+    ("unknown key", "net:\n  nodes_per_side: 6\n  mesh_lenght: 1.0\n", "bad.yaml:3: net.mesh_lenght: unknown key"),
+    ("wrong type", "sim:\n  duration: six\n", "bad.yaml:2: sim.duration: Input should be a valid number"),
+    ("out of range", "net:\n  nodes_per_side: 1\n", "bad.yaml:2: net.nodes_per_side: Input should be greater than or equal to 2"),
+    ("negative timestep", "sim:\n  timestep: -1e-3\n", "bad.yaml:2: sim.timestep: Input should be greater than 0"),
+    ("invalid yaml", "sim:\n  duration: [1, 2\n", "bad.yaml:3: invalid YAML"),
+    ("not a mapping", "- a\n- b\n", "bad.yaml:1: <root>: expected a mapping"),
+    ("period not whole steps", "sim:\n  timestep: 3e-3\noutput:\n  period: 0.01\n",
+     "output.period (0.01 s) must be a whole multiple of sim.timestep"),
+]
+
+
+@pytest.mark.parametrize("label,text,expected", BAD, ids=[b[0] for b in BAD])
+def test_bad_config_is_one_line_error(tmp_path, label, text, expected):
+    path = write(tmp_path, text)
+    with pytest.raises(ConfigError) as exc:
+        load_config(path)
+    assert expected in str(exc.value)
+    assert "\n" not in str(exc.value)
+
+
+@pytest.mark.parametrize("label,text,expected", BAD[:3], ids=[b[0] for b in BAD[:3]])
+def test_cli_bad_config(tmp_path, label, text, expected):
+    path = write(tmp_path, text)
+    r = netsim("run", str(path), "--out", str(tmp_path / "out"))
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and expected in lines[0], r.stderr
+    assert "Traceback" not in r.stderr + r.stdout
+
+
+def test_cli_missing_file(tmp_path):
+    r = netsim("run", str(tmp_path / "nope.yaml"))
+    assert r.returncode == 2 and r.stderr.strip() == f"error: {tmp_path / 'nope.yaml'}: no such config file"
+
+
+def test_cli_bad_override(configs_dir, tmp_path):
+    r = netsim("run", str(configs_dir / "deploy_5m.yaml"), "--set", "sim.duratoin=1", "--out", str(tmp_path))
+    assert r.returncode == 2 and r.stderr.strip() == "error: --set: sim.duratoin: unknown key", r.stderr
+    r = netsim("run", str(configs_dir / "deploy_5m.yaml"), "--set", "sim.duration", "--out", str(tmp_path))
+    assert r.returncode == 2 and "expected KEY=VALUE" in r.stderr
+
+
+def test_overrides_and_resolved_config_round_trip(configs_dir, tmp_path):
+    cfg = load_config(configs_dir / "deploy_5m.yaml", ["sim.timestep=1e-4", "net.nodes_per_side=7",
+                                                         "sim.gravity=[0, 0, -9.81]"])
+    assert cfg.sim.timestep == 1e-4 and cfg.net.nodes_per_side == 7 and cfg.sim.gravity == (0, 0, -9.81)
+    resolved = write(tmp_path, dump_config(cfg), "resolved.yaml")
+    assert load_config(resolved) == cfg
+    assert yaml.safe_load(dump_config(cfg))["sim"]["duration"] == 6.0
+
+
+def test_required_keys_exist():
+    cfg = load_config(None)
+    assert cfg.sim.duration > 0 and cfg.sim.timestep > 0

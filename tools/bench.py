@@ -1,0 +1,88 @@
+"""Benchmark: the whole `netsim run` against a bare `mj_step` loop on the same model and timestep.
+
+    python tools/bench.py                 # S1, S1c at their config timesteps and at 1e-3 s, 21x21 net
+    python tools/bench.py --quick         # fewer cases (a smoke test)
+
+Each case is measured side by side in one process: bare loop, then the full run (scene build, stepping
+with work/peak bookkeeping, MCAP log, metrics), repeated; the best of the repeats is reported.
+Prints a Markdown table (paste it into BENCHMARKS.md).
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import tempfile
+import time
+
+import mujoco
+
+from netsim.config import load_config
+from netsim.sim.simulate import build, simulate
+
+CASES = [
+    # label, config, overrides
+    ("S1", "configs/deploy_5m.yaml", []),
+    ("S1 @1e-3", "configs/deploy_5m.yaml", ["sim.timestep=1e-3"]),
+    ("S1c", "configs/deploy_5m_fine.yaml", []),
+    ("S1c @1e-3", "configs/deploy_5m_fine.yaml", ["sim.timestep=1e-3"]),
+    ("21x21 net, 1 m mesh @1e-3", "configs/deploy_5m.yaml",
+     ["net.nodes_per_side=21", "sim.timestep=1e-3", "sim.duration=6", "name=net21"]),
+]
+QUICK = {"S1 @1e-3", "S1c @1e-3"}
+
+
+def bare_loop_seconds(cfg) -> float:
+    _, scene = build(cfg)
+    m = scene.model
+    d = mujoco.MjData(m)
+    from netsim.sim.engine import MujocoEngine
+
+    eng = MujocoEngine(scene)  # same initial state as the run
+    d = eng.data
+    n = int(round(cfg.sim.duration / cfg.sim.timestep))
+    t0 = time.perf_counter()
+    for _ in range(n):
+        mujoco.mj_step(m, d)
+    return time.perf_counter() - t0
+
+
+def full_run_seconds(cfg) -> float:
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        simulate(cfg, tmp, progress=False)
+        return time.perf_counter() - t0
+
+
+def cpu_name() -> str:
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--repeats", type=int, default=3)
+    args = ap.parse_args()
+    print(f"machine: {cpu_name()}, {os.cpu_count()} cores; mujoco {mujoco.__version__}\n")
+    print("| case | nodes | threads | timestep [s] | simulated [s] | bare mj_step [s] | netsim run [s] "
+          "| real-time factor | run / bare |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for label, path, overrides in CASES:
+        if args.quick and label not in QUICK:
+            continue
+        cfg = load_config(path, overrides + ["output.progress=false"])
+        bare = min(bare_loop_seconds(cfg) for _ in range(args.repeats))
+        full = min(full_run_seconds(cfg) for _ in range(args.repeats))
+        ns = cfg.net.nodes_per_side
+        print(f"| {label} | {ns * ns + 4} | {2 * ns * (ns - 1) + 4} | {cfg.sim.timestep:g} | {cfg.sim.duration:g} "
+              f"| {bare:.2f} | {full:.2f} | {cfg.sim.duration / full:.2f} | {full / bare:.2f} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
