@@ -80,10 +80,11 @@ class SimConfig(_Model):
 
     duration: float = Field(6.0, gt=0, description="simulated time t_f [s]")
     timestep: float = Field(5e-5, gt=0, le=0.1, description="physics step h [s]")
-    thread_law: Literal["implicit", "explicit"] = Field(
+    thread_law: Literal["implicit", "predictive", "explicit"] = Field(
         "implicit",
         description="how tendon limits realise the Kelvin-Voigt thread: 'implicit' (backward-Euler spring, "
-        "stable at large h) or 'explicit' (exact force law, needs omega*h < ~0.6)")
+        "stable at large h), 'predictive' (implicit, and threads going taut within a step act in that step) "
+        "or 'explicit' (exact force law, needs omega*h < ~0.6); see netsim/scene/threads.py")
     integrator: Literal["euler", "implicitfast"] = Field("euler", description="MuJoCo integrator")
     solver: Literal["cg", "newton", "pgs"] = Field("cg", description="MuJoCo constraint solver")
     solver_iterations: int = Field(200, ge=1, description="maximum constraint-solver iterations [-]")

@@ -91,18 +91,20 @@ class NetDynamics:
 
     # ------------------------------------------------------------------ thread kinematics
     def _kinematics(self, y: np.ndarray):
-        """(d [K,3] = r_j - r_i, l [K], v_r [K], x = y[:3F] view, v view)."""
+        """(d [..., K, 3] = r_j - r_i, l [..., K], v_r [..., K]) for a state or a stack of states
+        y [..., n_state]."""
         n3 = self.n3
-        x = y[:n3].reshape(-1, 3)
-        v = y[n3: 2 * n3].reshape(-1, 3)
+        lead = y.shape[:-1]
+        x = y[..., :n3].reshape(*lead, -1, 3)
+        v = y[..., n3: 2 * n3].reshape(*lead, -1, 3)
         if self.has_fixed:
-            xe = np.concatenate((x, self.x_fixed))
-            ve = np.concatenate((v, self.v_fixed))
+            xe = np.concatenate((x, np.broadcast_to(self.x_fixed, (*lead, *self.x_fixed.shape))), axis=-2)
+            ve = np.concatenate((v, np.zeros((*lead, *self.x_fixed.shape))), axis=-2)
         else:
             xe, ve = x, v
-        d = xe[self.rj] - xe[self.ri]
-        l = np.sqrt(np.einsum("ij,ij->i", d, d))
-        vr = np.einsum("ij,ij->i", ve[self.rj] - ve[self.ri], d) / l
+        d = xe[..., self.rj, :] - xe[..., self.ri, :]
+        l = np.sqrt(np.einsum("...j,...j->...", d, d))
+        vr = np.einsum("...j,...j->...", ve[..., self.rj, :] - ve[..., self.ri, :], d) / l
         return d, l, vr
 
     def raw_tension(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -115,8 +117,16 @@ class NetDynamics:
         T, _, l, _ = self.raw_tension(y)
         return np.where((l > self.L0) & (T > 0.0), T, 0.0)
 
+    def switching_and_tensions(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(:meth:`switching`, :meth:`tensions`) from one evaluation of the thread kinematics."""
+        _, l, vr = self._kinematics(y)
+        elastic = self.k * l - self.k_l0
+        cv = self.c * vr
+        T = elastic + cv
+        return elastic + np.minimum(cv, 0.0), np.where((l > self.L0) & (T > 0.0), T, 0.0)
+
     def switching(self, y: np.ndarray) -> np.ndarray:
-        """[K] g_k = k_k (l_k - l_k0) + min(0, c_k v_rk) [N], continuous along a trajectory:
+        """[..., K] g_k = k_k (l_k - l_k0) + min(0, c_k v_rk) [N], continuous along a trajectory:
         the physical law makes thread k carry tension iff g_k > 0 (that is l > l0 and T > 0)."""
         d, l, vr = self._kinematics(y)
         return self.k * l - self.k_l0 + np.minimum(self.c * vr, 0.0)

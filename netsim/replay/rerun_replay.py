@@ -59,6 +59,7 @@ class ReplayContext:
     rec: Any  # rr.RecordingStream
     batch_frames: int = BATCH_FRAMES
     timeline: str = TIMELINE
+    options: dict = field(default_factory=dict)  # blueprint options (collapse_panels, eye, ...)
 
     @property
     def n_frames(self) -> int:
@@ -198,6 +199,7 @@ class NetLayer(Layer):
         import rerun as rr
 
         log, d = ctx.log, ctx.derived
+        ctx.log_static("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP)
         cm = d.is_corner_mass
         groups = [("knots", np.flatnonzero(~cm), KNOT_COLOR), ("corner_masses", np.flatnonzero(cm), CORNER_MASS_COLOR)]
         for name, idx, color in groups:
@@ -336,16 +338,20 @@ def make_blueprint(ctx: ReplayContext, layers: Sequence[Layer]):
     for layer in layers:
         for slot, view in layer.views(ctx):
             slots[Slot(slot)].append(view)
-    spatial = [rrb.Spatial3DView(origin="world", name="net")] + slots[Slot.SPATIAL]
+    eye = ctx.options.get("eye")
+    main3d = rrb.Spatial3DView(origin="world", name="net", eye_controls=eye)
+    ctx.options["spatial_view_id"] = str(main3d.id)
+    spatial = [main3d] + slots[Slot.SPATIAL]
     left_parts = [rrb.Tabs(*spatial) if len(spatial) > 1 else spatial[0]]
     if slots[Slot.INFO]:
         left_parts.append(rrb.Tabs(*slots[Slot.INFO]) if len(slots[Slot.INFO]) > 1 else slots[Slot.INFO][0])
     left = rrb.Vertical(*left_parts, row_shares=[3, 1][: len(left_parts)]) if len(left_parts) > 1 else left_parts[0]
+    collapse = bool(ctx.options.get("collapse_panels", False))
+    time_panel = rrb.TimePanel(state="collapsed" if collapse else "expanded", timeline=ctx.timeline)
     if not slots[Slot.PLOTS]:
-        return rrb.Blueprint(left, collapse_panels=False)
+        return rrb.Blueprint(left, time_panel, collapse_panels=collapse)
     right = rrb.Vertical(*slots[Slot.PLOTS])
-    return rrb.Blueprint(rrb.Horizontal(left, right, column_shares=[3, 2]),
-                         rrb.TimePanel(state="expanded"), collapse_panels=False)
+    return rrb.Blueprint(rrb.Horizontal(left, right, column_shares=[3, 2]), time_panel, collapse_panels=collapse)
 
 
 @dataclass
@@ -357,11 +363,12 @@ class Replay:
     layers: list[Layer] = field(default_factory=list)
     saved: Path | None = None
     n_frames: int = 0
+    spatial_view_id: str | None = None  # the main 3D view (for a screenshot of that view only)
 
 
 def build_recording(log_path: str | Path | RunLog, save: Path | str | None = None, spawn: bool = False,
                     layers: Sequence[Layer] | None = None, batch_frames: int = BATCH_FRAMES,
-                    recording_id: str | None = None) -> Replay:
+                    recording_id: str | None = None, collapse_panels: bool = False, eye=None) -> Replay:
     """Convert a netsim log (``run.mcap`` path, or a RunLog) to a Rerun recording.
 
     Args:
@@ -371,6 +378,8 @@ def build_recording(log_path: str | Path | RunLog, save: Path | str | None = Non
         layers: what to log (default :func:`default_layers`); layers whose ``applies`` is False are skipped.
         batch_frames: frames per ``send_columns`` call.
         recording_id: Rerun recording id (default: from the run metadata, else random).
+        collapse_panels: blueprint with the viewer's side and time panels collapsed (screenshots).
+        eye: ``rrb.EyeControls3D`` of the 3D view (default: the viewer's automatic eye).
 
     Returns a :class:`Replay` (the recording stream, the blueprint, the layers used).
     """
@@ -381,7 +390,8 @@ def build_recording(log_path: str | Path | RunLog, save: Path | str | None = Non
         meta = log.metadata
         recording_id = None if not meta else f"{meta.get('scenario', 'run')}-{meta.get('git_sha', '')[:8]}-seed{meta.get('seed', '')}"
     rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id, send_properties=False)
-    ctx = ReplayContext(log=log, derived=Derived(log), rec=rec, batch_frames=batch_frames)
+    ctx = ReplayContext(log=log, derived=Derived(log), rec=rec, batch_frames=batch_frames,
+                        options={"collapse_panels": collapse_panels, "eye": eye})
     active = [layer for layer in (default_layers() if layers is None else list(layers)) if layer.applies(ctx)]
     blueprint = make_blueprint(ctx, active)
 
@@ -403,7 +413,8 @@ def build_recording(log_path: str | Path | RunLog, save: Path | str | None = Non
     rec.flush()
     if save is not None and not spawn:
         rec.disconnect()  # closes the file (footer written)
-    return Replay(rec=rec, blueprint=blueprint, layers=active, saved=save, n_frames=ctx.n_frames)
+    return Replay(rec=rec, blueprint=blueprint, layers=active, saved=save, n_frames=ctx.n_frames,
+                  spatial_view_id=ctx.options.get("spatial_view_id"))
 
 
 def main(argv: Sequence[str] | None = None) -> int:

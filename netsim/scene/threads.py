@@ -31,7 +31,23 @@ uses the exact coupled A, threads sharing a node are integrated implicitly toget
 stable at millisecond steps; the row still appears only once a thread is stretched at the start of a
 step (a thread that snaps taut mid-step is caught one step late).
 
-Both mappings need ``w`` from the compiled model, so they are applied after compiling.
+**predictive** (implicit, plus activation of threads that go taut *during* the step). The implicit
+row above exists only for threads stretched at the start of the step; a thread that snaps taut
+mid-step is caught one step late, overshoots by ~v h and gives back a spurious ½ K (v h)^2. The same
+backward-Euler law holds for a slack thread (x < 0): f = max(0, K x + (K h + C) v+). MuJoCo cannot
+represent the negative K x through the row's stiffness term (the row must be active, so its own
+r = range - l is <= 0), but over one step x is a known constant, so it can be folded into the damping
+term: with range = l (the row is active), k = 0 and
+
+    b = (1/h) (1 + K x / ((K h + C) v)),         (offered only when x + h v > 0, then b > 0)
+
+the row reads (A + R) f = b v + a_u = K x / (h (K h + C)) + v/h + a_u, exactly the implicit law with a
+slack start. The engine sets this, each step, for every slack thread whose start-of-step velocity
+carries it taut by the end of the step, x + h v > 0 (netsim.sim.engine): the law only holds for a
+thread that *ends* the step taut, so the damper never acts on a thread that stays slack; f >= 0
+(complementarity) takes care of predictions that do not come true. R and d are those of the implicit law.
+
+All mappings need ``w`` from the compiled model, so they are applied after compiling.
 """
 from __future__ import annotations
 
@@ -45,6 +61,19 @@ SOLIMP_MID, SOLIMP_POWER = 0.5, 2.0
 
 class ThreadMappingError(ValueError):
     """The requested thread law cannot be realised exactly with these parameters."""
+
+
+def predictive_damping_gain(stretch: np.ndarray, stretch_rate: np.ndarray, stiffness: np.ndarray,
+                            damping: np.ndarray, timestep: float) -> np.ndarray:
+    """b [1/s] of a slack thread's row under the predictive law (module docstring); NaN where the
+    start-of-step velocity does not carry the thread taut by the end of the step (x + h v <= 0).
+
+    The law f = K x + (K h + C) v+ holds only if the thread ends the step taut (x+ = x + h v+ > 0);
+    the damper must not act on a thread that stays slack, so the row is offered only then."""
+    h = timestep
+    with np.errstate(divide="ignore", invalid="ignore"):
+        b = (1.0 / h) * (1.0 + stiffness * stretch / ((stiffness * h + damping) * stretch_rate))
+    return np.where((stretch_rate > 0) & (stretch + h * stretch_rate > 0), b, np.nan)
 
 
 def thread_solver_parameters(law: str, stiffness: np.ndarray, damping: np.ndarray,
@@ -66,7 +95,7 @@ def thread_solver_parameters(law: str, stiffness: np.ndarray, damping: np.ndarra
     if law == "explicit":
         solref = np.stack([-K * w, -C * w], axis=1)
         solimp[:, :2] = 0.0  # clamps to MJ_MINIMP: the feed-forward d a_u / w becomes negligible
-    elif law == "implicit":
+    elif law in ("implicit", "predictive"):
         h = timestep
         R = 1.0 / (h * (K * h + C))
         d = w / (w + R)

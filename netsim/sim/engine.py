@@ -13,6 +13,7 @@ import numpy as np
 
 from netsim.scene import names
 from netsim.scene.builder import Scene
+from netsim.scene.threads import predictive_damping_gain
 
 _LIMIT_TENDON = mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON
 _FATAL_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
@@ -54,6 +55,8 @@ class MujocoEngine:
         self._tendon_to_thread = np.full(m.ntendon, -1, dtype=np.int64)
         self._tendon_to_thread[tendon_ids] = np.arange(net.n_threads)
         self._qvel_prev = np.empty(m.nv)
+        self._predictor = (_ThreadActivationPredictor(self, tendon_ids)
+                           if scene.settings.thread_law == "predictive" else None)
         self.thread_work = 0.0  # J, work done on the nodes by thread tensions since t = 0
         self.external_work = 0.0  # J, work of gravity and applied forces since t = 0
         self.peak_tension = 0.0  # N, largest thread tension in any step since the last reset
@@ -79,9 +82,12 @@ class MujocoEngine:
         step, copyto, dot = mujoco.mj_step, np.copyto, np.dot
         w_thread = w_ext = 0.0
         peak = self.peak_tension
+        predictor = self._predictor
         for _ in range(n_steps):
             for c in controllers:
                 c.before_step(self)
+            if predictor is not None:
+                predictor.before_step()
             copyto(prev, qvel)
             step(m, d)
             # Semi-implicit Euler with a constant mass matrix: dKE = h F.(v + v+)/2 exactly, so these
@@ -139,3 +145,45 @@ class MujocoEngine:
 
     def warning_count(self) -> int:
         return int(sum(w.number for w in self.data.warning))
+
+
+class _ThreadActivationPredictor:
+    """The per-step part of the 'predictive' thread law (derivation: netsim.scene.threads): before
+    each step, slack threads predicted taut by its end get an active row with k = 0 and the damping
+    gain that reproduces the implicit law from a slack start; all others get their normal row."""
+
+    def __init__(self, engine: MujocoEngine, tendon_ids: np.ndarray):
+        m = engine.model
+        net = engine.scene.net
+        self.engine, self.ids = engine, tendon_ids
+        self.i, self.j = net.links[:, 0], net.links[:, 1]
+        self.K, self.C, self.L0 = net.stiffness, net.damping, net.rest_length
+        self.h = m.opt.timestep
+        self.normal_solref = m.tendon_solref_lim[tendon_ids].copy()
+        self.d = m.tendon_solimp_lim[tendon_ids, 0].copy()
+        self.range_hi = m.tendon_range[tendon_ids, 1].copy()
+        self.predicted = np.zeros(len(tendon_ids), dtype=bool)
+
+    def before_step(self) -> None:
+        e, m = self.engine, self.engine.model
+        pos, vel = e.positions(), e.velocities()
+        dr = pos[self.j] - pos[self.i]
+        length = np.sqrt(np.einsum("kd,kd->k", dr, dr))
+        rate = np.einsum("kd,kd->k", vel[self.j] - vel[self.i], dr) / length
+        x = length - self.L0
+        b = predictive_damping_gain(x, rate, self.K, self.C, self.h)
+        now = (x <= 0) & ~np.isnan(b)
+        if not now.any() and not self.predicted.any():
+            return
+        undo = self.predicted & ~now
+        if undo.any():
+            ids = self.ids[undo]
+            m.tendon_range[ids, 1] = self.range_hi[undo]
+            m.tendon_solref_lim[ids] = self.normal_solref[undo]
+        if now.any():
+            ids = self.ids[now]
+            # range a hair below the current length: the row exists (MuJoCo needs l > range strictly)
+            m.tendon_range[ids, 1] = length[now] * (1.0 - 1e-13)
+            m.tendon_solref_lim[ids, 0] = 0.0
+            m.tendon_solref_lim[ids, 1] = -b[now] * self.d[now]
+        self.predicted = now

@@ -1,0 +1,329 @@
+"""Reference engine: an independent adaptive integrator of the LumpedNet equations (model.md §3).
+
+No MuJoCo anywhere here. It integrates, for every free node i,
+
+    m_i a_i = sum_k (+/-) T_k e_k + m_i g,   T_k = k_k (l_k - l_k0) + c_k v_rk  if l_k > l_k0 and T_k > 0, else 0,
+
+with a scipy ``OdeSolver`` (DOP853 by default) stepped one accepted step at a time, plus two extra
+ODE states for the work of the thread tensions (``-sum_k T_k v_rk``) and of gravity, so the
+work-energy balance closes to the solver tolerance. ``timestep`` is only the hook / sampling
+interval: the integrator chooses its own steps in between.
+
+Switching (why the law is integrated in "modes"). The tension law is not smooth: when a slack thread
+becomes taut (l crosses l0 with v_r > 0) the force *jumps* from 0 to c v_r, and it has a kink when T
+crosses 0 on a stretched thread. An adaptive RK step over such a point sees a discontinuous
+derivative: the step-size controller shrinks the step until h * jump ~ tol, and at rtol = 1e-9 with
+jumps of ~4e4 m/s^2 on a 6.5 g knot that needs h ~ 1e-14 s. Measured on S1 (configs/deploy_5m.yaml):
+plain DOP853 on the physical law (``events=False``) stalls at t ~ 1 s with "Required step size is
+less than spacing between numbers" (it also crawls through many such points before failing). So
+this engine does proper event handling of a switched system:
+
+1. The set of tension-carrying threads (the *mode*) is frozen during a step; in a frozen mode the
+   right-hand side is smooth, so the RK error estimate and dense output are valid over the step.
+2. After each accepted step, each thread's switching function
+   ``g_k = k_k (l_k - l_k0) + min(0, c_k v_rk)`` (continuous; the law makes the thread carry tension
+   iff g_k > 0) is checked at the step end, and at interior points (the solver's dense output where
+   it is free, i.e. for RK45/RK23/Radau/BDF/LSODA; a cubic Hermite interpolant of the positions
+   from the end states for DOP853, whose dense output costs 3 extra RHS evaluations, computed only
+   when a sign change is suspected) so that a thread that goes taut and slack inside one step is not
+   missed.
+3. A sign change against the mode is located with the dense output by a vectorised Illinois
+   (regula falsi) search to a few ulp of t, the state is taken from the dense output at the first
+   switching instant, the mode is recomputed from the signs of g there, and the solver is restarted
+   at that instant (first step = the step size it was using).
+
+With this, S1 runs through its 6 s at rtol = 1e-9; see tools/reference_speed.py for the cost.
+
+Solver choice (measured, see the report in tools/reference_speed.py): the threads are stiff
+(k ~ 2.2e5-6.2e5 N/m, c ~ 120-350 N s/m, knots of ~6.5 g: local eigenvalues down to ~ -1e5 1/s), so
+the explicit DOP853 is stability-limited to steps of ~1e-5 s while threads are taut. Radau and BDF
+with the analytic sparse Jacobian (:meth:`NetDynamics.jacobian`) are offered via ``method``; the
+default is the one that was fastest at equal accuracy.
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
+
+from netsim.net.model import LumpedNet
+from netsim.reference.dynamics import NetDynamics
+
+_METHODS = {"RK23": RK23, "RK45": RK45, "DOP853": DOP853, "Radau": Radau, "BDF": BDF, "LSODA": LSODA}
+_IMPLICIT = {"Radau", "BDF", "LSODA"}
+# Hermite sample points inside a step for the DOP853 pre-check, and dense-output sample points
+_HERMITE_THETA = np.array([0.25, 0.5, 0.75])
+_DENSE_THETA = np.linspace(0.0, 1.0, 9)[1:-1]
+
+
+class ReferenceEngine:
+    """Adaptive-step reference integrator with the MujocoEngine interface used by the Runner.
+
+    Args:
+        net: the lumped net (initial state included).
+        timestep: hook / sampling interval [s]; ``advance(n)`` advances ``n * timestep``.
+        rtol, atol: solver tolerances (atol in m, m/s and J: all states share it).
+        method: a scipy.integrate OdeSolver name: DOP853, RK45, RK23, Radau, BDF or LSODA.
+        gravity: [3] gravitational acceleration [m/s^2].
+        events: locate thread switching instants and restart there (True; see the module
+            docstring). False integrates the physical law directly (for the comparison only).
+        max_step: largest solver step [s].
+    """
+
+    name = "reference"
+
+    def __init__(self, net: LumpedNet, timestep: float, rtol: float = 1e-9, atol: float = 1e-12,
+                 method: str = "DOP853", gravity=(0.0, 0.0, 0.0), events: bool = True,
+                 max_step: float = np.inf):
+        if method not in _METHODS:
+            raise ValueError(f"unknown method {method!r}; choose one of {sorted(_METHODS)}")
+        if not timestep > 0:
+            raise ValueError(f"timestep must be > 0, got {timestep!r}")
+        self.net = net
+        self.n_nodes = net.n_nodes
+        self.n_threads = net.n_threads
+        self.method = method
+        self.rtol, self.atol = float(rtol), float(atol)
+        self.max_step = float(max_step)
+        self.events = bool(events)
+        self._h = float(timestep)
+        self.dyn = dyn = NetDynamics(net, gravity)
+        self._t = 0.0
+        self._y = dyn.pack(net.positions, net.velocities)
+        g, ten = dyn.switching_and_tensions(self._y)
+        self._mode = g > 0.0
+        self._tension = ten
+        self.peak_tension = float(ten.max(initial=0.0))
+        self.steps = 0
+        self._problem: str | None = None
+        self._first_step: float | None = None
+        # statistics
+        self.accepted_steps = 0
+        self.switch_events = 0
+        self.restarts = 0
+
+    # ------------------------------------------------------------------ Runner interface
+    @property
+    def time(self) -> float:
+        return self._t
+
+    @property
+    def timestep(self) -> float:
+        return self._h
+
+    @property
+    def thread_work(self) -> float:
+        """Work of the thread tensions on the nodes since t = 0 [J]."""
+        return float(self._y[-2])
+
+    @property
+    def external_work(self) -> float:
+        """Work of gravity on the nodes since t = 0 [J]."""
+        return float(self._y[-1])
+
+    @property
+    def rhs_evaluations(self) -> int:
+        return self.dyn.evaluations
+
+    def advance(self, n_steps: int, controllers: Sequence = ()) -> None:
+        """Advance ``n_steps * timestep``, calling the controllers' hooks around each timestep."""
+        if self._problem:
+            return
+        if controllers:
+            for _ in range(n_steps):
+                for c in controllers:
+                    c.before_step(self)
+                if not self._integrate_to((self.steps + 1) * self._h):
+                    return
+                self.steps += 1
+                for c in controllers:
+                    c.after_step(self)
+        else:
+            if self._integrate_to((self.steps + n_steps) * self._h):
+                self.steps += n_steps
+
+    def positions(self) -> np.ndarray:
+        """[N, 3] node positions [m] (a new array)."""
+        return self.dyn.positions(self._y)
+
+    def velocities(self) -> np.ndarray:
+        """[N, 3] node velocities [m/s] (a new array)."""
+        return self.dyn.velocities(self._y)
+
+    def tensions(self) -> np.ndarray:
+        """[K] thread tensions at the current state [N] (0 for slack threads; a new array)."""
+        return self._tension.copy()
+
+    def take_peak_tension(self) -> float:
+        """Largest thread tension since the last call [N] (checked at every accepted solver step and
+        every switching instant); resets the tracker."""
+        peak, self.peak_tension = self.peak_tension, 0.0
+        return peak
+
+    def problems(self) -> str | None:
+        return self._problem
+
+    def warning_count(self) -> int:
+        return 0
+
+    # ------------------------------------------------------------------ integration
+    def _fun(self, mode):
+        dyn = self.dyn
+        if mode is None:
+            return lambda t, y: dyn.rhs(y, None)
+        return lambda t, y: dyn.rhs(y, mode)
+
+    def _new_solver(self, t_bound: float):
+        mode = self._mode.copy() if self.events else None
+        kw = dict(rtol=self.rtol, atol=self.atol, max_step=self.max_step)
+        if self._first_step is not None:
+            kw["first_step"] = min(self._first_step, t_bound - self._t)
+        if self.method in ("Radau", "BDF"):
+            m = mode if mode is not None else None
+            kw["jac"] = (lambda t, y: self.dyn.jacobian(y, m)) if m is not None else \
+                (lambda t, y: self.dyn.jacobian(y, self.dyn.active_set(y)))
+        elif self.method == "LSODA":
+            m = mode
+            kw["jac"] = (lambda t, y: self.dyn.jacobian(y, m if m is not None else self.dyn.active_set(y)).toarray())
+        self.restarts += 1
+        return _METHODS[self.method](self._fun(mode), self._t, self._y.copy(), t_bound, **kw), mode
+
+    def _integrate_to(self, t_end: float) -> bool:
+        """Integrate from the current state to ``t_end``; False (and a problem set) on failure."""
+        if t_end <= self._t:
+            return True
+        solver, mode = self._new_solver(t_end)
+        dyn = self.dyn
+        while True:
+            t0, y0 = solver.t, solver.y
+            message = solver.step()
+            if solver.status == "failed":
+                self._problem = f"reference {self.method} failed at t = {solver.t:.9g} s: {message}"
+                return False
+            self.accepted_steps += 1
+            t1, y1 = solver.t, solver.y
+            h_next = getattr(solver, "h_abs", None) or solver.step_size
+            if mode is not None:
+                event = self._locate_switch(solver, mode, t0, y0, t1, y1)
+                if event is not None:
+                    t_s, y_s = event
+                    self.switch_events += 1
+                    self._accept(t_s, y_s)
+                    self._first_step = h_next
+                    if t_end - t_s <= 4.0 * np.spacing(t_end):
+                        self._t = t_end  # the switch is at the interval end
+                        return True
+                    solver, mode = self._new_solver(t_end)
+                    continue
+            self._accept(t1, y1)
+            if not np.all(np.isfinite(y1)):
+                self._problem = f"reference {self.method}: non-finite state at t = {t1:.9g} s"
+                return False
+            if solver.status == "finished":
+                self._t = t_end
+                self._first_step = h_next
+                return True
+
+    def _accept(self, t: float, y: np.ndarray) -> None:
+        self._t = float(t)
+        self._y = np.array(y, dtype=float)
+        g, ten = self.dyn.switching_and_tensions(self._y)
+        self._tension = ten
+        peak = float(ten.max(initial=0.0))
+        if peak > self.peak_tension:
+            self.peak_tension = peak
+        if self.events:
+            self._mode = g > 0.0
+
+    def _locate_switch(self, solver, mode, t0, y0, t1, y1):
+        """First instant in (t0, t1] where a thread's switching function leaves its mode, as
+        (t, y) from the dense output, or None."""
+        dyn = self.dyn
+        h = t1 - t0
+        g1 = dyn.switching(y1)
+        suspect = (g1 > 0.0) != mode
+        free_dense = self.method != "DOP853"
+        sol = None
+        if free_dense:
+            sol = solver.dense_output()
+            ts = t0 + h * _DENSE_THETA
+            Y = sol(ts).T  # [m, ny]
+            G = dyn.switching(Y)
+            suspect |= ((G > 0.0) != mode).any(axis=0)
+        else:
+            # cubic Hermite of the positions (and its derivative for the velocities)
+            n3 = dyn.n3
+            x0, v0, x1, v1 = y0[:n3], y0[n3:2 * n3], y1[:n3], y1[n3:2 * n3]
+            th = _HERMITE_THETA[:, None]
+            h00 = 2 * th**3 - 3 * th**2 + 1
+            h10 = th**3 - 2 * th**2 + th
+            h01 = -2 * th**3 + 3 * th**2
+            h11 = th**3 - th**2
+            d00 = (6 * th**2 - 6 * th) / h
+            d10 = 3 * th**2 - 4 * th + 1
+            d01 = (-6 * th**2 + 6 * th) / h
+            d11 = 3 * th**2 - 2 * th
+            Yh = np.zeros((th.shape[0], y0.size))
+            Yh[:, :n3] = h00 * x0 + h10 * h * v0 + h01 * x1 + h11 * h * v1
+            Yh[:, n3:2 * n3] = d00 * x0 + d10 * v0 + d01 * x1 + d11 * v1
+            suspect |= ((dyn.switching(Yh) > 0.0) != mode).any(axis=0)
+        if not suspect.any():
+            return None
+        cand = np.flatnonzero(suspect)
+        if sol is None:
+            sol = solver.dense_output()
+            ts = t0 + h * _DENSE_THETA
+            Y = sol(ts).T
+            G = dyn.switching(Y)
+        # samples: t0 (exact state), interior (dense output), t1 (exact state)
+        tt = np.concatenate(([t0], ts, [t1]))
+        GG = np.vstack((dyn.switching(y0)[None], G, g1[None]))[:, cand]  # [m+2, nc]
+        post = (GG > 0.0) != mode[cand]
+        has = post.any(axis=0)
+        if not has.any():
+            return None
+        cand, GG, post = cand[has], GG[:, has], post[:, has]
+        first = post.argmax(axis=0)  # first sample index on the post side (>= 1)
+        first = np.maximum(first, 1)
+        cols = np.arange(cand.size)
+        lo, hi = tt[first - 1], tt[first]
+        glo, ghi = GG[first - 1, cols], GG[first, cols]
+        # only the earliest brackets matter: drop candidates whose bracket starts after the first hi
+        keep = lo < hi.min()
+        cand, lo, hi, glo, ghi = cand[keep], lo[keep], hi[keep], glo[keep], ghi[keep]
+        mcand = mode[cand]
+        tol = 4.0 * np.spacing(max(abs(t1), h))
+        side_lo = np.zeros(cand.size, dtype=int)
+        side_hi = np.zeros(cand.size, dtype=int)
+        for _ in range(200):
+            open_ = (hi - lo) > tol
+            if not open_.any():
+                break
+            denom = ghi - glo
+            with np.errstate(divide="ignore", invalid="ignore"):
+                tm = (lo * ghi - hi * glo) / denom
+            mid = 0.5 * (lo + hi)
+            bad = ~np.isfinite(tm) | (tm <= lo) | (tm >= hi)
+            tm = np.where(bad, mid, tm)
+            # guard against slow one-sided convergence: bisect every few stalls
+            stall = (side_lo >= 3) | (side_hi >= 3)
+            tm = np.where(stall, mid, tm)
+            gm_all = dyn.switching(sol(tm).T)  # [nc, K]
+            gm = gm_all[np.arange(cand.size), cand]
+            is_post = (gm > 0.0) != mcand
+            upd_hi = open_ & is_post
+            upd_lo = open_ & ~is_post
+            # Illinois: halve the value at the endpoint that stays
+            glo = np.where(upd_hi & (side_hi >= 1), 0.5 * glo, glo)
+            ghi = np.where(upd_lo & (side_lo >= 1), 0.5 * ghi, ghi)
+            hi = np.where(upd_hi, tm, hi)
+            ghi = np.where(upd_hi, gm, ghi)
+            lo = np.where(upd_lo, tm, lo)
+            glo = np.where(upd_lo, gm, glo)
+            side_hi = np.where(upd_hi, side_hi + 1, np.where(upd_lo, 0, side_hi))
+            side_lo = np.where(upd_lo, side_lo + 1, np.where(upd_hi, 0, side_lo))
+        t_s = float(hi.min())
+        if t_s >= t1:
+            return t1, y1
+        return t_s, sol(t_s)
