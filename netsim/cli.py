@@ -54,9 +54,10 @@ def print_metrics(metrics: dict) -> None:
 @app.command()
 def run(config: Path = typer.Argument(..., help="scenario YAML"),
         set_: Optional[List[str]] = SetOption,
-        out: Optional[Path] = typer.Option(None, "--out", help="output folder (default runs/<name>)")):
+        out: Optional[Path] = typer.Option(None, "--out", help="output folder (default runs/<name>)"),
+        engine: Optional[str] = typer.Option(None, "--engine", help="mujoco or reference (same as --set engine=...)")):
     """Run a scenario: writes run.mcap, metrics.json, config.yaml and scene.xml."""
-    cfg = _load(config, set_)
+    cfg = _load(config, (set_ or []) + ([f"engine={engine}"] if engine else []))
     from netsim.scene.threads import ThreadMappingError
     from netsim.sim.simulate import simulate
 
@@ -115,6 +116,38 @@ def metrics(log: Path = typer.Argument(..., help="run.mcap")):
 
 
 @app.command()
+def compare(run_a: Path = typer.Argument(..., help="first run.mcap (or its folder)"),
+            run_b: Path = typer.Argument(..., help="second run.mcap (or its folder)"),
+            as_json: bool = typer.Option(False, "--json", help="print the comparison as JSON")):
+    """Compare two runs of the same net: RMSE of positions and velocities at common output times."""
+    from netsim.log.reader import LogError, read_log
+    from netsim.metrics.compare import compare_runs
+
+    logs = []
+    for p in (run_a, run_b):
+        try:
+            logs.append(read_log(p / "run.mcap" if p.is_dir() else p))
+        except LogError as exc:
+            fail(str(exc))
+    try:
+        result = compare_runs(*logs)
+    except ValueError as exc:
+        fail(str(exc))
+    if as_json:
+        typer.echo(json.dumps(result, indent=2))
+        return
+    typer.echo(f"{result['common_samples']} common samples up to t = {result['t_end_s']:.3f} s")
+    typer.echo(f"  position RMSE: max over nodes {1000 * result['max_rmse_pos_m']:.3f} mm "
+               f"(node {result['worst_node_pos']}), mean {1000 * result['mean_rmse_pos_m']:.3f} mm")
+    typer.echo(f"  velocity RMSE: max over nodes {result['max_rmse_vel_m_s']:.4f} m/s, "
+               f"mean {result['mean_rmse_vel_m_s']:.4f} m/s")
+    if "mouth_area_max_ratio_a" in result:
+        typer.echo(f"  A_max/L^2: {result['mouth_area_max_ratio_a']:.4f} vs {result['mouth_area_max_ratio_b']:.4f}; "
+                   f"largest difference in A/L^2 {result['max_mouth_area_ratio_difference']:.4f}, "
+                   f"in net height {1000 * result['max_net_height_difference_m']:.1f} mm")
+
+
+@app.command()
 def verify(cases: Optional[List[str]] = typer.Argument(None, help="case names (default: all)"),
            as_json: bool = typer.Option(False, "--json", help="print {case: {quantity: value}} as JSON")):
     """Run named verification cases and print measured against expected values."""
@@ -134,6 +167,36 @@ def verify(cases: Optional[List[str]] = typer.Argument(None, help="case names (d
                 typer.echo(f"  {c.line()}")
     if not all(r.passed for r in results.values()):
         raise typer.Exit(1)
+
+
+@app.command()
+def replay(log: Path = typer.Argument(..., help="run.mcap"),
+           save: Optional[Path] = typer.Option(None, "--save", help="write a Rerun .rrd instead of opening a viewer"),
+           spawn: Optional[bool] = typer.Option(None, "--spawn/--no-spawn", help="open a viewer (default: unless --save)")):
+    """Replay a log in Rerun: 3D net, mouth area, height, tensions, energies, config."""
+    from netsim.log.reader import LogError
+    from netsim.replay.rerun_replay import build_recording
+
+    try:
+        r = build_recording(log, save=save, spawn=(save is None) if spawn is None else spawn)
+    except LogError as exc:
+        fail(str(exc))
+    typer.echo(f"{r.n_frames} frames" + (f" -> {r.saved}" if r.saved else ""))
+
+
+@app.command()
+def plot(log: Path = typer.Argument(..., help="run.mcap"),
+         out: Optional[Path] = typer.Option(None, "--out", help="output folder (default: <log folder>/plots)")):
+    """PNG figures of a log: mouth area and shape, net height, centroid velocities, tensions, energy."""
+    from netsim.log.reader import LogError
+    from netsim.replay.plots import make_plots
+
+    try:
+        paths = make_plots(log, out if out is not None else log.parent / "plots")
+    except LogError as exc:
+        fail(str(exc))
+    for p in paths:
+        typer.echo(str(p))
 
 
 @app.command("config-reference")

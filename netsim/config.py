@@ -95,6 +95,17 @@ class SimConfig(_Model):
     divergence: DivergenceConfig = Field(default_factory=DivergenceConfig)
 
 
+class ReferenceConfig(_Model):
+    """The independent reference integrator (``engine: reference``; netsim/reference)."""
+
+    method: Literal["DOP853", "RK45", "RK23", "Radau", "BDF", "LSODA"] = Field(
+        "DOP853", description="scipy ODE method (adaptive step)")
+    rtol: float = Field(1e-9, gt=0, lt=1, description="relative tolerance [-]")
+    atol: float = Field(1e-12, gt=0, description="absolute tolerance [m, m/s, J]")
+    hook_interval: float | None = Field(
+        None, gt=0, description="interval of controller hooks and divergence checks [s]; default output.period")
+
+
 class OutputConfig(_Model):
     """What is logged and how often."""
 
@@ -107,10 +118,12 @@ class Config(_Model):
 
     name: str = Field("run", min_length=1, description="scenario name, recorded in the log")
     description: str = Field("", description="free text")
-    engine: Literal["mujoco"] = Field("mujoco", description="physics engine")
+    engine: Literal["mujoco", "reference"] = Field(
+        "mujoco", description="physics engine: 'mujoco', or 'reference' (independent adaptive RK integrator)")
     net: NetConfig = Field(default_factory=NetConfig)
     ejection: EjectionConfig = Field(default_factory=EjectionConfig)
     sim: SimConfig = Field(default_factory=SimConfig)
+    reference: ReferenceConfig = Field(default_factory=ReferenceConfig)
     output: OutputConfig = Field(default_factory=OutputConfig)
 
     @model_validator(mode="after")
@@ -120,6 +133,16 @@ class Config(_Model):
             raise ValueError(
                 f"output.period ({self.output.period:g} s) must be a whole multiple of sim.timestep "
                 f"({self.sim.timestep:g} s)")
+        return self
+
+    @model_validator(mode="after")
+    def _hook_interval_divides_output(self) -> "Config":
+        hi = self.reference.hook_interval
+        if hi is not None:
+            ratio = self.output.period / hi
+            if ratio < 1 - 1e-9 or abs(ratio - round(ratio)) > 1e-6 * ratio:
+                raise ValueError(f"output.period ({self.output.period:g} s) must be a whole multiple of "
+                                 f"reference.hook_interval ({hi:g} s)")
         return self
 
     @property

@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import os
 import shutil
+import signal
 import socket
 import subprocess
 import sys
@@ -39,6 +40,23 @@ def _rerun_exe() -> str:
     if not found:
         raise SystemExit("error: the `rerun` CLI (rerun-sdk) is not on PATH")
     return found
+
+
+def _stop_group(proc: subprocess.Popen) -> None:
+    for sig in (signal.SIGTERM, signal.SIGKILL):
+        try:
+            os.killpg(proc.pid, sig)
+        except ProcessLookupError:
+            return
+        try:
+            proc.wait(timeout=10)
+            time.sleep(0.2)
+        except subprocess.TimeoutExpired:
+            continue
+        try:  # children of the launcher may outlive it for a moment
+            os.killpg(proc.pid, 0)
+        except ProcessLookupError:
+            return
 
 
 def _eye(log, d, t: float):
@@ -77,7 +95,9 @@ def screenshot(log_path: Path, out: Path, when: str = "amax", size: str = "1600x
         env.setdefault("XDG_RUNTIME_DIR", tmp)
         viewer = subprocess.Popen([_rerun_exe(), "--headless", "--window-size", size, "--port", str(port),
                                    "--hide-welcome-screen"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                  env=env, text=True)
+                                  env=env, text=True, start_new_session=True)
+        # the venv's `rerun` is a launcher that starts the real binary as a child: end the whole
+        # (new, ours only) process group afterwards
         try:
             client = None
             deadline = time.monotonic() + timeout_s
@@ -104,11 +124,7 @@ def screenshot(log_path: Path, out: Path, when: str = "amax", size: str = "1600x
             client.set_time(TIMELINE, duration=t, play_state="paused")
             client.save_screenshot(str(out), view_id=replay.spatial_view_id if view == "3d" else None)
         finally:
-            viewer.terminate()
-            try:
-                viewer.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                viewer.kill()
+            _stop_group(viewer)
     if not out.is_file():
         raise RuntimeError(f"the viewer did not write {out}")
     return out

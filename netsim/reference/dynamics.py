@@ -52,6 +52,8 @@ class NetDynamics:
         self.rj = row[links[:, 1]]
         self.x_fixed = np.asarray(net.positions, float)[self.fixed_nodes].copy()
         self.v_fixed = np.zeros_like(self.x_fixed)
+        self._ext = np.zeros((2, n_free + self.fixed_nodes.size, 3))  # [x; v] of free + fixed nodes
+        self._ext[0, n_free:] = self.x_fixed
         self.L0 = np.asarray(net.rest_length, float)
         self.k = np.asarray(net.stiffness, float)
         self.c = np.asarray(net.damping, float)
@@ -94,6 +96,16 @@ class NetDynamics:
         """(d [..., K, 3] = r_j - r_i, l [..., K], v_r [..., K]) for a state or a stack of states
         y [..., n_state]."""
         n3 = self.n3
+        if y.ndim == 1:  # fast path: one gather for positions and velocities together
+            xv = y[: 2 * n3].reshape(2, -1, 3)
+            if self.has_fixed:
+                self._ext[:, : self.n_free] = xv
+                xv = self._ext
+            dd = xv.take(self.rj, axis=1) - xv.take(self.ri, axis=1)
+            d, dv = dd[0], dd[1]
+            l = np.sqrt(np.einsum("ij,ij->i", d, d))
+            vr = np.einsum("ij,ij->i", dv, d) / l
+            return d, l, vr
         lead = y.shape[:-1]
         x = y[..., :n3].reshape(*lead, -1, 3)
         v = y[..., n3: 2 * n3].reshape(*lead, -1, 3)
@@ -102,9 +114,9 @@ class NetDynamics:
             ve = np.concatenate((v, np.zeros((*lead, *self.x_fixed.shape))), axis=-2)
         else:
             xe, ve = x, v
-        d = xe[..., self.rj, :] - xe[..., self.ri, :]
+        d = xe.take(self.rj, axis=-2) - xe.take(self.ri, axis=-2)
         l = np.sqrt(np.einsum("...j,...j->...", d, d))
-        vr = np.einsum("...j,...j->...", ve[..., self.rj, :] - ve[..., self.ri, :], d) / l
+        vr = np.einsum("...j,...j->...", ve.take(self.rj, axis=-2) - ve.take(self.ri, axis=-2), d) / l
         return d, l, vr
 
     def raw_tension(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:

@@ -401,7 +401,7 @@ def build_recording(log_path: str | Path | RunLog, save: Path | str | None = Non
         save.parent.mkdir(parents=True, exist_ok=True)
         sinks.append(rr.FileSink(str(save)))
     if spawn:
-        rr.spawn(connect=False, hide_welcome_screen=True)
+        rec.spawn(connect=False, hide_welcome_screen=True)  # reuses a viewer already on the port
         sinks.append(rr.GrpcSink())
     if sinks:
         rec.set_sinks(*sinks, default_blueprint=blueprint)

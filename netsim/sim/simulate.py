@@ -70,19 +70,33 @@ def _sigterm_as_interrupt():
         signal.signal(signal.SIGTERM, old)
 
 
+def make_engine(cfg: Config):
+    """(lumped net, engine, MJCF text or '' for the reference engine) of a config."""
+    if cfg.engine == "reference":
+        from netsim.reference.engine import ReferenceEngine
+
+        net = build_square_net(cfg)
+        r = cfg.reference
+        engine = ReferenceEngine(net, timestep=r.hook_interval or cfg.output.period, rtol=r.rtol, atol=r.atol,
+                                 method=r.method, gravity=cfg.sim.gravity)
+        return net, engine, ""
+    net, scene = build(cfg)
+    return net, MujocoEngine(scene), scene.to_xml()
+
+
 def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[Sink, ...] = (),
              progress: bool | None = None) -> RunOutput:
-    """Run a scenario. With ``out_dir``: writes run.mcap, metrics.json, config.yaml, scene.xml there."""
-    net, scene = build(cfg)
-    engine = MujocoEngine(scene)
+    """Run a scenario. With ``out_dir``: writes run.mcap, metrics.json, config.yaml (and scene.xml
+    for the MuJoCo engine) there."""
+    net, engine, scene_xml = make_engine(cfg)
     config_yaml = dump_config(cfg)
-    scene_xml = scene.to_xml()
     sinks: list[Sink] = list(extra_sinks)
     out = Path(out_dir) if out_dir is not None else None
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
         (out / "config.yaml").write_text(config_yaml)
-        (out / "scene.xml").write_text(scene_xml)
+        if scene_xml:
+            (out / "scene.xml").write_text(scene_xml)
         sinks.append(McapSink(out / "run.mcap"))
     runner = Runner(engine, net, cfg.sim.duration, cfg.output.period, sinks,
                     divergence=cfg.sim.divergence,

@@ -1,0 +1,246 @@
+"""Tangential contact friction of model.md §9, pure numpy (no MuJoCo).
+
+SI units throughout: forces [N], velocities [m/s], bristle deflection ``s`` [m], stiffness [N/m],
+damping [N s/m], moduli [Pa], lengths [m]. Tangent vectors have their components on the last axis
+(2 for a plane, 3 for a contact tangent plane embedded in 3-D); leading axes index contacts and
+broadcast against ``F_n`` (shape ``s.shape[:-1]``) and against array-valued parameters.
+
+``v_t`` is the tangential velocity of the body (node) relative to the surface it touches; the
+friction force returned acts on that body (the surface gets the opposite).
+
+Models
+------
+* Coulomb limits: mu = mu_k if |v_t| > v_d else mu_s (:func:`friction_coefficient`); ideal sliding
+  friction ``-mu_k F_n v_hat_t`` (:func:`coulomb_sliding_force`).
+* Bristle (damped, or undamped with c_br = 0): a tangential spring-dashpot ``s`` between the body and
+  an anchor on the surface, ``F_t = -k_br s - c_br s_dot``, with the corrected sticking/sliding switch
+  of model.md §9 (:func:`bristle_law`):
+
+  - trial (sticking) force ``F* = -k_br s - c_br v_t``; mu from |v_t| as above;
+  - |F*| <= mu F_n: sticking, ``F_t = F*``, ``s_dot = v_t`` (the bristle integrates the slip velocity);
+  - otherwise sliding: ``s = (mu F_n / k_br) v_hat_t``, ``s_dot = 0``, hence ``F_t = -mu F_n v_hat_t``:
+    sliding friction lies exactly along -v_t with magnitude mu F_n (mu_k once |v_t| > v_d).
+
+  The reset of ``s`` while sliding is what makes the switch "corrected": when the body slows below
+  v_d the bristle is already deflected along the current slip direction (by mu_k F_n / k_br), so the
+  re-stick force is continuous in direction. Without it, ``s`` keeps the deflection it had when
+  sliding began, and a curved sliding path re-sticks with a force in a stale direction.
+* Johnson micro-slip (Mindlin no-slip tangential stiffness of a Hertz contact):
+  ``F_t = k_t delta_t``, ``k_t = 8 sqrt(R_eq delta) G*``, ``G* = [(2 - nu1)/G1 + (2 - nu2)/G2]^-1``,
+  capped by the same Coulomb switch. It is the undamped bristle with k_br = k_t(delta) (the
+  tangential displacement delta_t plays the role of s; the force opposes it): :func:`johnson_params`.
+
+Embedding in an ODE right-hand side (state ``s`` per contact as ODE states)
+---------------------------------------------------------------------------
+Two interfaces, both pure functions of (state, inputs):
+
+1. Fixed-step / explicit use: :func:`bristle_law` returns ``(force, s_dot, s, sticking)`` where
+   ``s`` is the consistent (projected) state; write it back into the state vector after each
+   evaluation used to advance the step, then advance ``s`` with ``s_dot``.
+2. Adaptive, event-driven use (as netsim.reference.engine does for the thread law): freeze a *mode*
+   per contact, ``sticking`` and ``fast`` (|v_t| > v_d) booleans; in a frozen mode
+   :func:`bristle_mode_force` is smooth (sticking: ``-k s - c v_t``, ``s_dot = v_t``; sliding:
+   ``-mu F_n v_hat_t``, ``s_dot = 0``). :func:`bristle_switching` gives two functions per contact
+   whose sign change (in the direction given by :func:`bristle_switching_directions`) ends the
+   mode; at that instant call :func:`bristle_decide`, which applies the physical law, returns the
+   new mode and resets ``s`` to its consistent value. :func:`bristle_initial_state` gives the state
+   at contact start.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+_TINY = 1e-300
+
+
+@dataclass(frozen=True)
+class BristleParams:
+    """k_br [N/m] bristle stiffness; c_br [N s/m] bristle damping (0: undamped bristle / Johnson);
+    mu_s, mu_k [-] static and kinetic friction coefficients; v_d [m/s] stick/slip velocity threshold.
+    Fields may be arrays broadcasting against the contact axes."""
+
+    k_br: float
+    c_br: float
+    mu_s: float
+    mu_k: float
+    v_d: float
+
+
+class BristleOutput(NamedTuple):
+    force: np.ndarray      # [..., d] friction force on the body [N]
+    s_dot: np.ndarray      # [..., d] bristle deflection rate [m/s]
+    s: np.ndarray          # [..., d] consistent bristle state [m] (projected while sliding)
+    sticking: np.ndarray   # [...] bool
+
+
+# ----------------------------------------------------------------------------- Coulomb
+
+
+def friction_coefficient(speed, mu_s, mu_k, v_d):
+    """mu [-]: mu_k where the tangential slip speed |v_t| [m/s] exceeds v_d [m/s], else mu_s."""
+    return np.where(np.asarray(speed, float) > v_d, mu_k, mu_s)
+
+
+def _norm(a):
+    return np.sqrt(np.sum(np.asarray(a, float) ** 2, axis=-1))
+
+
+def _unit(a, fallback=None):
+    """a / |a| along the last axis; where |a| == 0 use ``fallback``'s direction (or zero)."""
+    a = np.asarray(a, float)
+    n = _norm(a)[..., None]
+    u = np.divide(a, n, out=np.zeros_like(a), where=n > _TINY)
+    if fallback is not None:
+        fb = np.asarray(fallback, float)
+        nf = _norm(fb)[..., None]
+        ufb = np.divide(fb, nf, out=np.zeros_like(fb), where=nf > _TINY)
+        u = np.where(n > _TINY, u, ufb)
+    return u
+
+
+def coulomb_sliding_force(v_t, F_n, mu_k):
+    """Ideal Coulomb sliding friction -mu_k F_n v_hat_t [N] (zero where v_t = 0)."""
+    return -(np.asarray(mu_k, float) * np.asarray(F_n, float))[..., None] * _unit(v_t)
+
+
+# ----------------------------------------------------------------------------- Johnson micro-slip
+
+
+def johnson_tangential_stiffness(R_eq, delta, G_star):
+    """Mindlin/Johnson tangential stiffness k_t = 8 sqrt(R_eq delta) G* [N/m] of a Hertz contact with
+    equivalent radius R_eq [m], normal penetration delta [m] (>= 0) and effective shear modulus
+    G* [Pa] (netsim.reference.contact.effective_shear_modulus)."""
+    return 8.0 * np.sqrt(np.asarray(R_eq, float) * np.maximum(np.asarray(delta, float), 0.0)) * np.asarray(G_star, float)
+
+
+def johnson_params(R_eq, delta, G_star, mu_s, mu_k, v_d, c_t=0.0) -> BristleParams:
+    """Bristle parameters of the Johnson micro-slip model: k_br = k_t(delta), c_br = c_t (default 0:
+    F_t = k_t delta_t exactly while sticking), with the Coulomb cap and switch of the bristle model.
+    Recompute when delta changes (k_t depends on the current normal penetration)."""
+    return BristleParams(k_br=johnson_tangential_stiffness(R_eq, delta, G_star), c_br=c_t,
+                         mu_s=mu_s, mu_k=mu_k, v_d=v_d)
+
+
+# ----------------------------------------------------------------------------- bristle: physical law
+
+
+def _slip_direction(v_t, s):
+    """v_hat_t, or where v_t = 0 the direction of the deflection s (the bristle keeps its direction)."""
+    return _unit(v_t, fallback=s)
+
+
+def bristle_law(s, v_t, F_n, p: BristleParams) -> BristleOutput:
+    """The bristle friction law with the corrected sticking/sliding switch (module docstring).
+
+    s: [..., d] bristle deflection state [m]; v_t: [..., d] tangential slip velocity [m/s];
+    F_n: [...] normal force [N] (>= 0; 0 gives zero friction and a relaxed bristle).
+    Returns BristleOutput(force [N], s_dot [m/s], consistent s [m], sticking [bool]).
+    """
+    s = np.asarray(s, float)
+    v_t = np.asarray(v_t, float)
+    F_n = np.maximum(np.asarray(F_n, float), 0.0)
+    speed = _norm(v_t)
+    mu = friction_coefficient(speed, p.mu_s, p.mu_k, p.v_d)
+    k = np.asarray(p.k_br, float)[..., None] if np.ndim(p.k_br) else p.k_br
+    c = np.asarray(p.c_br, float)[..., None] if np.ndim(p.c_br) else p.c_br
+    trial = -k * s - c * v_t
+    limit = mu * F_n
+    sticking = _norm(trial) <= limit
+    st = sticking[..., None]
+    direction = _slip_direction(v_t, s)
+    s_slide = (limit[..., None] / k) * direction
+    force = np.where(st, trial, -limit[..., None] * direction)
+    s_dot = np.where(st, v_t, 0.0)
+    return BristleOutput(force, s_dot, np.where(st, s, s_slide), sticking)
+
+
+def bristle_initial_state(v_t, F_n, p: BristleParams):
+    """(s0 [m], s_dot0 [m/s], sticking) at contact start (model.md §9), the regime decided by the
+    velocity threshold: sliding where |v_t| > v_d, with s0 = mu_k F_n / k_br v_hat_t, s_dot0 = 0
+    (the friction force is the Coulomb one, -mu_k F_n v_hat_t, from the first instant); sticking
+    otherwise, with s0 = 0, s_dot0 = v_t (an unloaded bristle; force -c_br v_t)."""
+    v_t = np.asarray(v_t, float)
+    F_n = np.maximum(np.asarray(F_n, float), 0.0)
+    sliding = _norm(v_t) > p.v_d
+    k = np.asarray(p.k_br, float)[..., None] if np.ndim(p.k_br) else p.k_br
+    mu_k = np.asarray(p.mu_k, float)[..., None] if np.ndim(p.mu_k) else p.mu_k
+    s0 = np.where(sliding[..., None], mu_k * F_n[..., None] / k * _unit(v_t), 0.0)
+    s_dot0 = np.where(sliding[..., None], 0.0, v_t)
+    return s0, s_dot0, ~sliding
+
+
+# ----------------------------------------------------------------------------- bristle: frozen modes
+
+
+def bristle_mode_force(s, v_t, F_n, sticking, fast, p: BristleParams):
+    """(force [N], s_dot [m/s]) in a frozen mode: smooth in (s, v_t, F_n) while the mode holds.
+
+    sticking: [...] bool; fast: [...] bool (selects mu_k, else mu_s, for the sliding force).
+    Sliding: -mu F_n v_hat_t, s_dot = 0 (s is kept at its value from the last mode decision).
+    """
+    s = np.asarray(s, float)
+    v_t = np.asarray(v_t, float)
+    F_n = np.maximum(np.asarray(F_n, float), 0.0)
+    st = np.asarray(sticking, bool)[..., None]
+    mu = np.where(np.asarray(fast, bool), p.mu_k, p.mu_s)
+    k = np.asarray(p.k_br, float)[..., None] if np.ndim(p.k_br) else p.k_br
+    c = np.asarray(p.c_br, float)[..., None] if np.ndim(p.c_br) else p.c_br
+    stick_force = -k * s - c * v_t
+    slide_force = -(mu * F_n)[..., None] * _slip_direction(v_t, s)
+    return np.where(st, stick_force, slide_force), np.where(st, v_t, 0.0)
+
+
+def bristle_switching(s, v_t, F_n, sticking, fast, p: BristleParams):
+    """[..., 2] switching functions of a frozen mode (continuous along a trajectory in that mode):
+
+    0: |v_t| - v_d  (the mu regime; it ends the mode when it changes sign against ``fast``);
+    1: sticking: mu F_n - |k_br s + c_br v_t| (the stick limit; the mode ends when it turns negative);
+       sliding: v_t . s (the slip velocity turns more than 90 deg away from the bristle direction,
+       e.g. a reversal; the mode is then re-decided, which re-aligns s or re-sticks).
+    """
+    s = np.asarray(s, float)
+    v_t = np.asarray(v_t, float)
+    F_n = np.maximum(np.asarray(F_n, float), 0.0)
+    speed = _norm(v_t)
+    mu = np.where(np.asarray(fast, bool), p.mu_k, p.mu_s)
+    k = np.asarray(p.k_br, float)[..., None] if np.ndim(p.k_br) else p.k_br
+    c = np.asarray(p.c_br, float)[..., None] if np.ndim(p.c_br) else p.c_br
+    g_stick = mu * F_n - _norm(k * s + c * v_t)
+    g_slide = np.sum(v_t * s, axis=-1)
+    return np.stack([speed - p.v_d, np.where(np.asarray(sticking, bool), g_stick, g_slide)], axis=-1)
+
+
+def bristle_switching_directions(sticking, fast):
+    """[..., 2] the crossing direction (+1 rising, -1 falling) of each switching function that ends
+    the mode: regime: falling when fast, rising when slow; limit: always falling."""
+    fast = np.asarray(fast, bool)
+    return np.stack([np.where(fast, -1.0, 1.0), -np.ones(np.shape(sticking))], axis=-1)
+
+
+def bristle_decide(s, v_t, F_n, p: BristleParams, sticking_before=None, fast_before=None, fast=None):
+    """Apply the physical law at one instant (a mode boundary): returns (s_new, sticking, fast).
+
+    ``s`` is first made consistent with the mode that ended (a sliding bristle is re-aligned with
+    the slip, ``mu_before F_n / k_br v_hat_t``). ``fast`` (the new mu regime) defaults to
+    |v_t| > v_d; at a regime crossing pass it explicitly (the crossing direction decides, since
+    |v_t| = v_d there). Then the stick test |k s + c v_t| <= mu F_n decides the new mode; a sliding
+    contact gets s = mu F_n / k_br v_hat_t.
+    """
+    s = np.asarray(s, float)
+    v_t = np.asarray(v_t, float)
+    F_n = np.maximum(np.asarray(F_n, float), 0.0)
+    k = np.asarray(p.k_br, float)[..., None] if np.ndim(p.k_br) else p.k_br
+    c = np.asarray(p.c_br, float)[..., None] if np.ndim(p.c_br) else p.c_br
+    direction = _slip_direction(v_t, s)
+    if sticking_before is not None:
+        mu_before = np.where(np.asarray(fast_before if fast_before is not None else _norm(v_t) > p.v_d, bool),
+                             p.mu_k, p.mu_s)
+        s = np.where(np.asarray(sticking_before, bool)[..., None], s, (mu_before * F_n)[..., None] / k * direction)
+    fast = _norm(v_t) > p.v_d if fast is None else np.asarray(fast, bool)
+    mu = np.where(fast, p.mu_k, p.mu_s)
+    sticking = _norm(k * s + c * v_t) <= mu * F_n
+    s_new = np.where(sticking[..., None], s, (mu * F_n)[..., None] / k * direction)
+    return s_new, sticking, fast
