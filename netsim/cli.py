@@ -64,7 +64,7 @@ def run(config: Path = typer.Argument(..., help="scenario YAML"),
     out_dir = out if out is not None else Path("runs") / cfg.name
     try:
         result = simulate(cfg, out_dir)
-    except ThreadMappingError as exc:
+    except (ThreadMappingError, ConfigError, ValueError) as exc:
         fail(str(exc))
     typer.echo(f"{cfg.name}: {result.result.status}, {result.result.t_end:.3f} s simulated in "
                f"{result.result.wall_time_s:.2f} s -> {out_dir}/")

@@ -95,6 +95,80 @@ class SimConfig(_Model):
     divergence: DivergenceConfig = Field(default_factory=DivergenceConfig)
 
 
+class ChaserConfig(_Model):
+    """The chaser spacecraft (model.md §8): a free-floating cube above the stowed net."""
+
+    side: float = Field(1.5, gt=0, description="L_ch, cube side [m]")
+    mass: float = Field(1600.0, gt=0, description="m_ch [kg]")
+    standoff: float = Field(0.1, ge=0, description="d_ch, distance from the chaser's bottom face to the stowed net [m]")
+    velocity: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="initial velocity [m/s]")
+
+
+class WinchPhase(_Model):
+    """One window of the winch schedule: from ``start`` on, the winch runs in ``mode``."""
+
+    start: float = Field(0.0, ge=0, description="start of this phase [s]")
+    mode: Literal["free", "locked", "rate", "pd"] = Field(..., description="winch mode in this phase")
+    rate: float = Field(0.0, description="dL_t/dt for mode 'rate': > 0 pays out, < 0 reels in [m/s]")
+
+
+class WinchConfig(_Model):
+    """The winch on the chaser (model.md §8); its state is the deployed tether length L_t(t)."""
+
+    control: Literal["custom", "D1", "D2", "D3", "D4", "D5", "D6"] = Field(
+        "custom", description="a named deployment control of model.md §8 (sets the schedule), or 'custom'")
+    switch_time: float = Field(17.0, ge=0, description="t_w, when the named controls D2-D5 leave free spooling [s]")
+    schedule: tuple[WinchPhase, ...] = Field(
+        (WinchPhase(start=0.0, mode="free"),), description="phases in time order (used when control is 'custom')")
+    brake_force: float = Field(0.0, ge=0, description="friction of a free-spooling winch [N]")
+    radius: float = Field(0.05, gt=0, description="r_w, drum radius [m] (recorded; drum inertia not modelled)")
+    height: float = Field(0.02, gt=0, description="h_w, drum height [m] (recorded)")
+    mass: float = Field(0.1, gt=0, description="m_w, drum mass [kg] (added to the chaser)")
+    pd_quantity: Literal["tether_tension", "net_distance"] = Field(
+        "tether_tension", description="measured quantity of mode 'pd': winch tension [N] or chaser-net distance [m]")
+    pd_setpoint: float = Field(0.0, description="set point of mode 'pd' [N or m]")
+    pd_kp: float = Field(0.0, description="rate per unit error of mode 'pd' [m/s per N or 1/s]")
+    pd_kd: float = Field(0.0, description="rate per unit error rate of mode 'pd' [m per N or -]")
+    max_rate: float = Field(10.0, gt=0, description="largest |dL_t/dt| the winch can run [m/s]")
+    tension_limit: float | None = Field(
+        None, gt=0, description="lock the winch while any tether tension exceeds this (mode 'pd') [N]")
+
+    @model_validator(mode="after")
+    def _schedule_in_order(self) -> "WinchConfig":
+        starts = [p.start for p in self.schedule]
+        if not starts or starts[0] != 0.0 or any(b <= a for a, b in zip(starts, starts[1:])):
+            raise ValueError("schedule: phases must start at 0 and be in increasing time order")
+        return self
+
+    def phases(self) -> tuple[WinchPhase, ...]:
+        """The schedule in force: the named control's (model.md §8) or the custom one."""
+        tw = self.switch_time
+        named = {
+            "D1": (WinchPhase(start=0.0, mode="free"),),
+            "D2": (WinchPhase(start=0.0, mode="free"), WinchPhase(start=tw, mode="locked")),
+            "D3": (WinchPhase(start=0.0, mode="free"), WinchPhase(start=tw, mode="rate", rate=-1.5)),
+            "D4": (WinchPhase(start=0.0, mode="free"), WinchPhase(start=tw, mode="rate", rate=2.0)),
+            "D5": (WinchPhase(start=0.0, mode="free"), WinchPhase(start=tw, mode="rate", rate=4.0)),
+            "D6": (WinchPhase(start=0.0, mode="rate", rate=2.0),),
+        }
+        return named.get(self.control, self.schedule)
+
+
+class TetherConfig(_Model):
+    """Main tether from the chaser's winch to a net node (model.md §8): a chain of beads joined by
+    tension-only segments, paid out from the winch bead by bead (netsim/tether)."""
+
+    enabled: bool = Field(False, description="model the chaser, tether and winch")
+    radius: float = Field(2e-3, gt=0, description="r_t [m]")
+    density: float = Field(1390.0, gt=0, description="rho_t [kg/m^3]")
+    young_modulus: float = Field(70e9, gt=0, description="E_t [Pa]")
+    axial_damping_ratio: float = Field(0.5, ge=0, description="damping ratio of one segment's axial mode [-]")
+    bending: bool = Field(True, description="bending stiffness EI = E pi r^4/4 between segments")
+    segment_length: float = Field(0.5, gt=0, description="length of one paid-out segment [m]")
+    max_length: float = Field(60.0, gt=0, description="tether on the drum: deployable length [m]")
+    attach_node: int | None = Field(None, ge=1, description="thesis number of the net node it is tied to; default the central knot")
+
+
 class ReferenceConfig(_Model):
     """The independent reference integrator (``engine: reference``; netsim/reference)."""
 
@@ -123,6 +197,9 @@ class Config(_Model):
     net: NetConfig = Field(default_factory=NetConfig)
     ejection: EjectionConfig = Field(default_factory=EjectionConfig)
     sim: SimConfig = Field(default_factory=SimConfig)
+    chaser: ChaserConfig = Field(default_factory=ChaserConfig)
+    tether: TetherConfig = Field(default_factory=TetherConfig)
+    winch: WinchConfig = Field(default_factory=WinchConfig)
     reference: ReferenceConfig = Field(default_factory=ReferenceConfig)
     output: OutputConfig = Field(default_factory=OutputConfig)
 

@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 from foxglove_schemas_protobuf.PackedElementField_pb2 import PackedElementField
 from foxglove_schemas_protobuf.PointCloud_pb2 import PointCloud
+from foxglove_schemas_protobuf.PoseInFrame_pb2 import PoseInFrame
 from mcap.writer import CompressionType, Writer
 
 from netsim.log import schemas
@@ -21,20 +22,35 @@ from netsim.log.sinks import RunHeader, Sample
 CHUNK_BYTES = 64 * 1024  # uncompressed; a kill loses at most one chunk of samples
 
 
-def _pointcloud_fields() -> list[PackedElementField]:
-    return [PackedElementField(name=n, offset=8 * i, type=PackedElementField.FLOAT64)
-            for i, n in enumerate(schemas.NODE_FIELDS)]
+def _stamp(msg, t: float) -> None:
+    sec = int(np.floor(t))
+    msg.timestamp.seconds, msg.timestamp.nanos = sec, min(int(round((t - sec) * 1e9)), 999_999_999)
+
+
+def encode_points(t: float, columns: np.ndarray, fields) -> bytes:
+    """A foxglove.PointCloud of float64 columns [P, len(fields)] (identity pose)."""
+    msg = PointCloud(frame_id=schemas.FRAME_ID, point_stride=8 * len(fields))
+    _stamp(msg, t)
+    msg.pose.position.x = msg.pose.position.y = msg.pose.position.z = 0.0
+    msg.pose.orientation.w = 1.0  # Rerun needs an explicit pose (notes/ecosystem.md)
+    msg.fields.extend(PackedElementField(name=n, offset=8 * i, type=PackedElementField.FLOAT64)
+                      for i, n in enumerate(fields))
+    msg.data = np.ascontiguousarray(columns, dtype="<f8").tobytes()
+    return msg.SerializeToString()
 
 
 def encode_nodes(t: float, positions: np.ndarray, velocities: np.ndarray) -> bytes:
-    """A foxglove.PointCloud of node states (float64 x y z vx vy vz; identity pose)."""
-    msg = PointCloud(frame_id=schemas.FRAME_ID, point_stride=8 * len(schemas.NODE_FIELDS))
-    sec = int(np.floor(t))
-    msg.timestamp.seconds, msg.timestamp.nanos = sec, int(round((t - sec) * 1e9))
-    msg.pose.position.x = msg.pose.position.y = msg.pose.position.z = 0.0
-    msg.pose.orientation.w = 1.0  # Rerun needs an explicit pose (notes/ecosystem.md)
-    msg.fields.extend(_pointcloud_fields())
-    msg.data = np.ascontiguousarray(np.hstack([positions, velocities]), dtype="<f8").tobytes()
+    """A foxglove.PointCloud of node states (float64 x y z vx vy vz)."""
+    return encode_points(t, np.hstack([positions, velocities]), schemas.NODE_FIELDS)
+
+
+def encode_pose(t: float, pose: np.ndarray) -> bytes:
+    """foxglove.PoseInFrame from [x y z qw qx qy qz]."""
+    msg = PoseInFrame(frame_id=schemas.FRAME_ID)
+    _stamp(msg, t)
+    msg.pose.position.x, msg.pose.position.y, msg.pose.position.z = (float(v) for v in pose[:3])
+    o = msg.pose.orientation
+    o.w, o.x, o.y, o.z = (float(v) for v in pose[3:7])
     return msg.SerializeToString()
 
 
@@ -47,6 +63,7 @@ class McapSink:
         self._writer = Writer(self._file, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
         self._scalars_cls = schemas.message_class("netsim.RunScalars")
         self._tensions_cls = schemas.message_class("netsim.ThreadTensions")
+        self._tether_cls = schemas.message_class("netsim.TetherScalars")
         self._channels: dict[str, int] = {}
         self._open = False
 
@@ -67,6 +84,10 @@ class McapSink:
         self._register(schemas.NODES_TOPIC, PointCloud.DESCRIPTOR)
         self._register(schemas.SCALARS_TOPIC, self._scalars_cls.DESCRIPTOR)
         self._register(schemas.TENSIONS_TOPIC, self._tensions_cls.DESCRIPTOR)
+        if header.topology.get("tether"):
+            self._register(schemas.TETHER_SHAPE_TOPIC, PointCloud.DESCRIPTOR)
+            self._register(schemas.TETHER_SCALARS_TOPIC, self._tether_cls.DESCRIPTOR)
+            self._register(schemas.CHASER_POSE_TOPIC, PoseInFrame.DESCRIPTOR)
         self._file.flush()
         self._open = True
 
@@ -80,6 +101,13 @@ class McapSink:
         ten = self._tensions_cls(t_s=sample.t)
         ten.tension_N.extend(sample.tensions.tolist())
         w.add_message(self._channels[schemas.TENSIONS_TOPIC], ns, ten.SerializeToString(), ns)
+        extra = sample.extra
+        if extra and schemas.TETHER_SCALARS_TOPIC in self._channels:
+            w.add_message(self._channels[schemas.TETHER_SHAPE_TOPIC], ns,
+                          encode_points(sample.t, extra["tether_shape"], ("x", "y", "z")), ns)
+            w.add_message(self._channels[schemas.TETHER_SCALARS_TOPIC], ns,
+                          self._tether_cls(**extra["tether_scalars"]).SerializeToString(), ns)
+            w.add_message(self._channels[schemas.CHASER_POSE_TOPIC], ns, encode_pose(sample.t, extra["chaser_pose"]), ns)
 
     def end(self, status: dict[str, str]) -> None:
         if not self._open:

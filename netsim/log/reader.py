@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 from foxglove_schemas_protobuf.PointCloud_pb2 import PointCloud
+from foxglove_schemas_protobuf.PoseInFrame_pb2 import PoseInFrame
 from mcap.records import Attachment, Channel, Message, Metadata
 from mcap.stream_reader import StreamReader
 
@@ -40,6 +41,7 @@ class RunLog:
     metadata: dict[str, str] = field(default_factory=dict)
     status: dict[str, str] = field(default_factory=dict)
     truncated: bool = False
+    tether: dict = field(default_factory=dict)  # scalars [T] by name, "shape": list of [P, 3], "chaser_pose": [T, 7]
 
     @property
     def masses(self) -> np.ndarray:
@@ -82,6 +84,10 @@ def read_log(path: str | Path) -> RunLog:
     nodes: dict[int, np.ndarray] = {}
     scal: dict[int, object] = {}
     tens: dict[int, np.ndarray] = {}
+    tether_cls = schemas.message_class("netsim.TetherScalars")
+    tether_scal: dict[int, object] = {}
+    shapes: dict[int, np.ndarray] = {}
+    poses: dict[int, np.ndarray] = {}
     attachments: dict[str, bytes] = {}
     metadata: dict[str, dict[str, str]] = {}
     truncated = False
@@ -98,6 +104,19 @@ def read_log(path: str | Path) -> RunLog:
                         msg = scalars_cls()
                         msg.ParseFromString(rec.data)
                         scal[rec.log_time] = msg
+                    elif topic == schemas.TETHER_SCALARS_TOPIC:
+                        msg = tether_cls()
+                        msg.ParseFromString(rec.data)
+                        tether_scal[rec.log_time] = msg
+                    elif topic == schemas.TETHER_SHAPE_TOPIC:
+                        pc = PointCloud()
+                        pc.ParseFromString(rec.data)
+                        shapes[rec.log_time] = np.frombuffer(pc.data, dtype="<f8").reshape(-1, 3)
+                    elif topic == schemas.CHASER_POSE_TOPIC:
+                        pm = PoseInFrame()
+                        pm.ParseFromString(rec.data)
+                        p, o = pm.pose.position, pm.pose.orientation
+                        poses[rec.log_time] = np.array([p.x, p.y, p.z, o.w, o.x, o.y, o.z])
                     elif topic == schemas.TENSIONS_TOPIC:
                         msg = tensions_cls()
                         msg.ParseFromString(rec.data)
@@ -121,12 +140,18 @@ def read_log(path: str | Path) -> RunLog:
     scalars = {name: np.array([getattr(scal[ns], name) for ns in times]) for name in schemas.SCALAR_FIELDS}
     if len(times):
         t = scalars["t_s"]  # exact float64 sample times (log_time is rounded to ns)
+    tether: dict = {}
+    if topology.get("tether"):
+        tt = [ns for ns in times if ns in tether_scal and ns in shapes and ns in poses]
+        tether = {name: np.array([getattr(tether_scal[ns], name) for ns in tt]) for name in schemas.TETHER_SCALAR_FIELDS}
+        tether["shape"] = [shapes[ns] for ns in tt]
+        tether["chaser_pose"] = np.array([poses[ns] for ns in tt]).reshape(len(tt), 7)
     return RunLog(
         t=t, pos=states[..., :3].copy(), vel=states[..., 3:].copy(),
         tension=np.array([tens[ns] for ns in times]).reshape(len(times), k), scalars=scalars,
         topology=topology, config_yaml=attachments.get("config.yaml", b"").decode(),
         scene_xml=attachments.get("scene.xml", b"").decode(), metadata=metadata.get("netsim", {}),
-        status=metadata.get("status", {}), truncated=truncated)
+        status=metadata.get("status", {}), truncated=truncated, tether=tether)
 
 
 def export_npz(log: RunLog, out: str | Path) -> None:
@@ -136,4 +161,13 @@ def export_npz(log: RunLog, out: str | Path) -> None:
                   rest_length=log.rest_length, tension=log.tension)
     for name, values in log.scalars.items():
         arrays[f"scalar_{name}"] = values
+    if log.tether:  # other bodies go in their own named arrays
+        for name in schemas.TETHER_SCALAR_FIELDS:
+            arrays[f"tether_{name}" if not name.startswith("tether_") else name] = log.tether[name]
+        arrays["chaser_pose"] = log.tether["chaser_pose"]
+        n = max(len(s) for s in log.tether["shape"])
+        shape = np.full((len(log.tether["shape"]), n, 3), np.nan)
+        for k, s in enumerate(log.tether["shape"]):
+            shape[k, : len(s)] = s
+        arrays["tether_shape"] = shape  # [T, P, 3], NaN-padded (attach node, beads, port)
     np.savez_compressed(out, **arrays)

@@ -5,6 +5,9 @@ Topics:
   thesis order (net knots row by row, then the four corner masses). Rerun and Foxglove open it as is.
 - ``/net/scalars``: ``netsim.RunScalars``, one per output sample (energies, work, tensions, momentum).
 - ``/net/tensions``: ``netsim.ThreadTensions``, the tension of every thread in thesis order.
+- with a tether: ``/tether/shape`` (``foxglove.PointCloud``, float64 x y z: attach node, released
+  beads, port), ``/tether/scalars`` (``netsim.TetherScalars``), ``/chaser/pose``
+  (``foxglove.PoseInFrame``).
 """
 from __future__ import annotations
 
@@ -15,6 +18,9 @@ from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
 NODES_TOPIC = "/net/nodes"
 SCALARS_TOPIC = "/net/scalars"
 TENSIONS_TOPIC = "/net/tensions"
+TETHER_SHAPE_TOPIC = "/tether/shape"
+TETHER_SCALARS_TOPIC = "/tether/scalars"
+CHASER_POSE_TOPIC = "/chaser/pose"
 FRAME_ID = "world"
 NODE_FIELDS = ("x", "y", "z", "vx", "vy", "vz")
 
@@ -35,6 +41,26 @@ SCALAR_FIELDS = (
 )
 
 
+#: Tether/winch/chaser scalars (only in runs with a tether), SI units in the names.
+TETHER_SCALAR_FIELDS = (
+    "t_s",
+    "tether_length_m",
+    "tether_span_m",
+    "winch_rate_cmd_m_s",
+    "winch_tension_N",
+    "tether_max_tension_N",
+    "released_beads",
+    "bending_energy_J",
+    "system_kinetic_energy_J",
+    "system_momentum_x_Ns",
+    "system_momentum_y_Ns",
+    "system_momentum_z_Ns",
+    "chaser_vx_m_s",
+    "chaser_vy_m_s",
+    "chaser_vz_m_s",
+)
+
+
 @lru_cache(maxsize=None)
 def _netsim_pool() -> descriptor_pool.DescriptorPool:
     f = descriptor_pb2.FieldDescriptorProto
@@ -42,6 +68,9 @@ def _netsim_pool() -> descriptor_pool.DescriptorPool:
     scal = fdp.message_type.add(name="RunScalars")
     for number, name in enumerate(SCALAR_FIELDS, start=1):
         scal.field.add(name=name, number=number, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
+    tet = fdp.message_type.add(name="TetherScalars")
+    for number, name in enumerate(TETHER_SCALAR_FIELDS, start=1):
+        tet.field.add(name=name, number=number, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
     ten = fdp.message_type.add(name="ThreadTensions")
     ten.field.add(name="t_s", number=1, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
     ten.field.add(name="tension_N", number=2, type=f.TYPE_DOUBLE, label=f.LABEL_REPEATED)

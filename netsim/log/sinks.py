@@ -22,6 +22,7 @@ class Sample:
     velocities: np.ndarray
     tensions: np.ndarray
     scalars: dict[str, float]
+    extra: dict = field(default_factory=dict)  # tether_scalars, tether_shape [P, 3], chaser_pose [7]
 
 
 @dataclass

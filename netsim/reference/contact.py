@@ -290,3 +290,47 @@ def normal_force(model: str, delta, delta_dot, v0, params: ContactParams):
 def intended_restitution(alpha_c, v0):
     """The restitution law of model.md §9: e = 1 - alpha_c v0 [-]."""
     return 1.0 - np.asarray(alpha_c, float) * np.asarray(v0, float)
+
+
+# ----------------------------------------------------------------------------- 1-D impact
+
+
+def simulate_impact(model: str, params: ContactParams, m: float, v0: float, rtol: float = 1e-11,
+                    n_samples: int = 4001) -> dict:
+    """Integrate one sphere-plane impact in 1-D: m delta_ddot = -F_n(delta, delta_dot, v0), from
+    delta = 0, delta_dot = v0 [m/s] > 0 until separation (delta back to 0), mass m [kg].
+
+    Returns {"e": achieved restitution -delta_dot_end / v0, "contact_time_s", "delta_max_m",
+    "force_min_N" (minimum force while in contact, end point included), "force_max_N",
+    "t", "delta", "delta_dot", "force" (dense samples)}.
+    """
+    f = NORMAL_FORCE_MODELS[model]
+    d_scale = float(hertz_max_penetration(params.k_bar, m, v0, params.n))
+    t_scale = d_scale / v0
+
+    def rhs(t, y):
+        return [y[1], -float(f(y[0], y[1], v0, params)) / m]
+
+    def separation(t, y):
+        return y[0]
+
+    separation.terminal, separation.direction = True, -1
+    from scipy.integrate import solve_ivp
+
+    sol = solve_ivp(rhs, (0.0, 100.0 * t_scale), [0.0, v0], method="DOP853", rtol=rtol,
+                    atol=[1e-3 * rtol * d_scale, 1e-3 * rtol * v0], events=separation, dense_output=True,
+                    max_step=t_scale / 50)
+    if not sol.t_events[0].size:
+        raise RuntimeError(f"{model}: no separation within {100 * t_scale:g} s")
+    t_sep = float(sol.t_events[0][0])
+    y_sep = sol.y_events[0][0]
+    t = np.linspace(0.0, t_sep, n_samples)
+    Y = sol.sol(t)
+    Y[:, -1] = y_sep
+    delta = np.maximum(Y[0], 0.0)
+    force = np.array([float(f(d, dd, v0, params)) for d, dd in zip(Y[0], Y[1])])
+    # the force law at the separation instant itself, evaluated just inside the contact
+    f_end = float(f(max(y_sep[0], 0.0) + 1e-12 * d_scale, y_sep[1], v0, params))
+    return {"e": float(-y_sep[1] / v0), "contact_time_s": t_sep, "delta_max_m": float(delta.max()),
+            "force_min_N": float(min(force[1:-1].min(), f_end)), "force_max_N": float(force.max()),
+            "t": t, "delta": Y[0], "delta_dot": Y[1], "force": force}

@@ -14,9 +14,9 @@ becomes taut (l crosses l0 with v_r > 0) the force *jumps* from 0 to c v_r, and 
 crosses 0 on a stretched thread. An adaptive RK step over such a point sees a discontinuous
 derivative: the step-size controller shrinks the step until h * jump ~ tol, and at rtol = 1e-9 with
 jumps of ~4e4 m/s^2 on a 6.5 g knot that needs h ~ 1e-14 s. Measured on S1 (configs/deploy_5m.yaml):
-plain DOP853 on the physical law (``events=False``) stalls at t ~ 1 s with "Required step size is
-less than spacing between numbers" (it also crawls through many such points before failing). So
-this engine does proper event handling of a switched system:
+one plain solve_ivp(DOP853) over 6 s on the physical law stalls at t ~ 1 s with "Required step
+size is less than spacing between numbers" (numbers below). So this engine does event handling of a
+switched system:
 
 1. The set of tension-carrying threads (the *mode*) is frozen during a step; in a frozen mode the
    right-hand side is smooth, so the RK error estimate and dense output are valid over the step.
@@ -32,13 +32,23 @@ this engine does proper event handling of a switched system:
    switching instant, the mode is recomputed from the signs of g there, and the solver is restarted
    at that instant (first step = the step size it was using).
 
-With this, S1 runs through its 6 s at rtol = 1e-9; see tools/reference_speed.py for the cost.
+Measured on S1, 0-1.5 s, rtol 1e-9 (positions compared with an independent Radau run with events):
+with events DOP853 needs 85.8k RHS evaluations and agrees to 1.1e-8 m; without (``events=False``,
+solver restarted every 0.01 s) 102k evaluations (+19 %) and 4.7e-8 m; one uninterrupted solve_ivp
+over 6 s without events stalls at t ~ 1 s ("Required step size is less than spacing between
+numbers"). Event handling is therefore on by default.
 
-Solver choice (measured, see the report in tools/reference_speed.py): the threads are stiff
-(k ~ 2.2e5-6.2e5 N/m, c ~ 120-350 N s/m, knots of ~6.5 g: local eigenvalues down to ~ -1e5 1/s), so
-the explicit DOP853 is stability-limited to steps of ~1e-5 s while threads are taut. Radau and BDF
-with the analytic sparse Jacobian (:meth:`NetDynamics.jacobian`) are offered via ``method``; the
-default is the one that was fastest at equal accuracy.
+Solver choice (measured on S1 at rtol 1e-9): the threads are stiff (k ~ 2.2e5-6.2e5 N/m,
+c ~ 120-350 N s/m, knots of ~6.5-8.7 g; in the fully taut net the Jacobian has real eigenvalues down
+to ~ -6e4 1/s and no oscillatory mode), so DOP853 is stability-limited to steps of ~1.6e-5-3e-5 s
+while the net is taut, independent of rtol (same step count at 1e-7 and 1e-9). The implicit
+methods, with the analytic sparse Jacobian (:meth:`NetDynamics.jacobian`), do not do better here:
+on a 0.05 s window of the taut net DOP853 took 0.44 s wall (1725 steps, 20.8k evaluations), Radau
+9.6 s (3038 steps, 15.9k LU factorisations; its Newton iterations keep failing and shrinking the
+step), BDF 4.7 s (and 2.5e-10 m less accurate); on 0-1.5 s Radau 3.8 s vs DOP853 4.1 s, LSODA
+(dense Jacobian) 31 s, BDF 6.3 s, RK45 5.3 s; the full 6 s with Radau did not finish in 5 min where
+DOP853 took ~90-120 s. Default: DOP853. Its cost is ~12 RHS evaluations of ~20-30 us per ~2e-5 s
+step: S1 (6 s) ~2.8e6 evaluations, S1c more; see tools/reference_speed.py.
 """
 from __future__ import annotations
 
@@ -51,7 +61,6 @@ from netsim.net.model import LumpedNet
 from netsim.reference.dynamics import NetDynamics
 
 _METHODS = {"RK23": RK23, "RK45": RK45, "DOP853": DOP853, "Radau": Radau, "BDF": BDF, "LSODA": LSODA}
-_IMPLICIT = {"Radau", "BDF", "LSODA"}
 # Hermite sample points inside a step for the DOP853 pre-check, and dense-output sample points
 _HERMITE_THETA = np.array([0.25, 0.5, 0.75])
 _DENSE_THETA = np.linspace(0.0, 1.0, 9)[1:-1]
@@ -204,8 +213,9 @@ class ReferenceEngine:
             self.accepted_steps += 1
             t1, y1 = solver.t, solver.y
             h_next = getattr(solver, "h_abs", None) or solver.step_size
+            g1, ten1 = dyn.switching_and_tensions(y1)
             if mode is not None:
-                event = self._locate_switch(solver, mode, t0, y0, t1, y1)
+                event = self._locate_switch(solver, mode, t0, y0, t1, y1, g1)
                 if event is not None:
                     t_s, y_s = event
                     self.switch_events += 1
@@ -216,7 +226,7 @@ class ReferenceEngine:
                         return True
                     solver, mode = self._new_solver(t_end)
                     continue
-            self._accept(t1, y1)
+            self._accept(t1, y1, g1, ten1)
             if not np.all(np.isfinite(y1)):
                 self._problem = f"reference {self.method}: non-finite state at t = {t1:.9g} s"
                 return False
@@ -225,10 +235,11 @@ class ReferenceEngine:
                 self._first_step = h_next
                 return True
 
-    def _accept(self, t: float, y: np.ndarray) -> None:
+    def _accept(self, t: float, y: np.ndarray, g=None, ten=None) -> None:
         self._t = float(t)
         self._y = np.array(y, dtype=float)
-        g, ten = self.dyn.switching_and_tensions(self._y)
+        if g is None:
+            g, ten = self.dyn.switching_and_tensions(self._y)
         self._tension = ten
         peak = float(ten.max(initial=0.0))
         if peak > self.peak_tension:
@@ -236,12 +247,11 @@ class ReferenceEngine:
         if self.events:
             self._mode = g > 0.0
 
-    def _locate_switch(self, solver, mode, t0, y0, t1, y1):
+    def _locate_switch(self, solver, mode, t0, y0, t1, y1, g1):
         """First instant in (t0, t1] where a thread's switching function leaves its mode, as
         (t, y) from the dense output, or None."""
         dyn = self.dyn
         h = t1 - t0
-        g1 = dyn.switching(y1)
         suspect = (g1 > 0.0) != mode
         free_dense = self.method != "DOP853"
         sol = None

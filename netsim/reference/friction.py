@@ -44,7 +44,12 @@ Two interfaces, both pure functions of (state, inputs):
    whose sign change (in the direction given by :func:`bristle_switching_directions`) ends the
    mode; at that instant call :func:`bristle_decide`, which applies the physical law, returns the
    new mode and resets ``s`` to its consistent value. :func:`bristle_initial_state` gives the state
-   at contact start.
+   at contact start. A tie of the stick test (|F*| = mu F_n to rounding: the stick limit reached
+   from inside, or an undamped bristle re-checked while sliding, where |k s| = mu F_n exactly) must
+   be broken by the trend of |F*| (stick only if it is not growing); that needs the body's
+   acceleration, so the integrator does it (netsim.verify.friction.simulate_planar_contact).
+   With interface 1 and c_br = 0 the same tie makes a sliding contact alternate between the two
+   branches step by step; the force stays mu F_n in magnitude, its direction lags one step.
 """
 from __future__ import annotations
 

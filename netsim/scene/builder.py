@@ -47,6 +47,7 @@ class Scene:
     model: mujoco.MjModel
     net: LumpedNet
     settings: SceneSettings
+    tether: object = None  # netsim.tether.scene.TetherDesign when the chaser and tether are modelled
 
     def to_xml(self) -> str:
         """Exact MJCF of the compiled model (no 6-digit rounding: ``savecompiled=False``)."""
@@ -66,7 +67,11 @@ def build_spec(net: LumpedNet, settings: SceneSettings, model_name: str = "netsi
     opt.tolerance = settings.solver_tolerance
     opt.gravity = np.asarray(settings.gravity, float)
     # No contacts yet; a NaN must surface as divergence instead of a silent reset of the state.
-    opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT | mujoco.mjtDisableBit.mjDSBL_AUTORESET
+    # Islands off: with constraint islands (MuJoCo 4 default) the solution of a chaser held to its
+    # stowed tether beads was not M qacc = f to the solver tolerance, and the system momentum drifted
+    # by 1e-4 N s in 3 s (measured); without them it is conserved to 1e-15.
+    opt.disableflags |= (mujoco.mjtDisableBit.mjDSBL_CONTACT | mujoco.mjtDisableBit.mjDSBL_AUTORESET
+                         | mujoco.mjtDisableBit.mjDSBL_ISLAND)
 
     for i in range(net.n_nodes):
         body = spec.worldbody.add_body(name=names.node_body(i), pos=net.positions[i])
@@ -87,10 +92,26 @@ def build_spec(net: LumpedNet, settings: SceneSettings, model_name: str = "netsi
     return spec
 
 
-def build_scene(net: LumpedNet, settings: SceneSettings, model_name: str = "netsim") -> Scene:
-    """Build, compile, set the physical thread parameters, and copy them back into the spec."""
+def build_scene(net: LumpedNet, settings: SceneSettings, model_name: str = "netsim",
+                tether=None, chaser=None) -> Scene:
+    """Build, compile, set the physical thread parameters, and copy them back into the spec.
+
+    ``tether`` (a netsim.tether.scene.TetherDesign) and ``chaser`` (ChaserConfig) add the chaser,
+    tether and winch parts."""
     spec = build_spec(net, settings, model_name)
+    if tether is not None:
+        from netsim.tether import scene as tether_scene
+
+        tether_scene.add_tether(spec, tether, chaser, settings.timestep)
     model = spec.compile()
+    if tether is not None:
+        seg = np.array([model.tendon(tether_scene.segment(i)).id for i in range(1, tether.n_beads + 1)])
+        solref, solimp = thread_solver_parameters(
+            "implicit" if settings.thread_law == "predictive" else settings.thread_law,
+            np.full(seg.size, tether.EA / tether.segment_length), np.full(seg.size, tether.segment_damping),
+            model.tendon_invweight0[seg], settings.timestep)
+        model.tendon_solref_lim[seg] = solref
+        model.tendon_solimp_lim[seg] = solimp
     tendon_ids = np.array([model.tendon(names.thread_tendon(k)).id for k in range(net.n_threads)])
     solref, solimp = thread_solver_parameters(settings.thread_law, net.stiffness, net.damping,
                                               model.tendon_invweight0[tendon_ids], settings.timestep)
@@ -99,4 +120,4 @@ def build_scene(net: LumpedNet, settings: SceneSettings, model_name: str = "nets
     # The initial velocities are state, not model; they are set by the engine. Copy the solrefs
     # into the spec so that the saved MJCF is the model that runs.
     spec.copy_back(model)
-    return Scene(spec=spec, model=model, net=net, settings=settings)
+    return Scene(spec=spec, model=model, net=net, settings=settings, tether=tether)

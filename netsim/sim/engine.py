@@ -57,10 +57,17 @@ class MujocoEngine:
         self._qvel_prev = np.empty(m.nv)
         self._predictor = (_ThreadActivationPredictor(self, tendon_ids)
                            if scene.settings.thread_law == "predictive" else None)
+        self.tether = None
+        if scene.tether is not None:
+            from netsim.tether.runtime import TetherRuntime
+
+            self.tether = TetherRuntime(m, d, scene.tether, scene.settings.thread_law)
         self.thread_work = 0.0  # J, work done on the nodes by thread tensions since t = 0
         self.external_work = 0.0  # J, work of gravity and applied forces since t = 0
         self.peak_tension = 0.0  # N, largest thread tension in any step since the last reset
         self.steps = 0
+        if self.tether is not None:
+            self._set_chaser_velocity(net)
         mujoco.mj_forward(m, d)
 
     @property
@@ -82,12 +89,15 @@ class MujocoEngine:
         step, copyto, dot = mujoco.mj_step, np.copyto, np.dot
         w_thread = w_ext = 0.0
         peak = self.peak_tension
-        predictor = self._predictor
+        predictor, tether = self._predictor, self.tether
+        only_threads, n_thread = tether is None, self.n_threads
         for _ in range(n_steps):
             for c in controllers:
                 c.before_step(self)
             if predictor is not None:
                 predictor.before_step()
+            if tether is not None:
+                tether.before_step()
             copyto(prev, qvel)
             step(m, d)
             # Semi-implicit Euler with a constant mass matrix: dKE = h F.(v + v+)/2 exactly, so these
@@ -95,8 +105,12 @@ class MujocoEngine:
             w_thread += dot(qfrc_constraint, prev) + dot(qfrc_constraint, qvel)
             if track_external:
                 w_ext += dot(qfrc_smooth, prev) + dot(qfrc_smooth, qvel)
-            if d.nefc:  # every constraint row is a thread limit today (no contacts/tether yet)
-                f = d.efc_force.max()
+            if d.nefc:
+                if only_threads:  # every constraint row is a net thread
+                    f = d.efc_force.max()
+                else:  # tether, stow equalities: keep the rows of net threads (tendon ids < K)
+                    n = d.nefc
+                    f = d.efc_force[(d.efc_type[:n] == _LIMIT_TENDON) & (d.efc_id[:n] < n_thread)].max(initial=0.0)
                 if f > peak:
                     peak = f
             for c in controllers:
@@ -105,6 +119,44 @@ class MujocoEngine:
         self.external_work += half_h * w_ext
         self.peak_tension = peak
         self.steps += n_steps
+
+    def _set_chaser_velocity(self, net) -> None:
+        """The chaser and the tether on its drum start with the configured chaser velocity."""
+        rt = self.tether
+        v = np.asarray(rt.design.chaser_velocity, float)
+        self.data.qvel[rt.chaser_dof: rt.chaser_dof + 3] = v
+        self.data.qvel[rt.bead_dof[:, None] + np.arange(3)] = v
+
+    def system_momentum(self) -> np.ndarray:
+        """[3] linear momentum of every body in the model [N s]."""
+        m, d = self.model, self.data
+        mujoco.mj_subtreeVel(m, d)
+        return d.subtree_linvel[0] * m.body_subtreemass[0]
+
+    def system_kinetic_energy(self) -> float:
+        """Kinetic energy of every body in the model, qvel^T M qvel / 2 [J]."""
+        out = np.empty(self.model.nv)
+        mujoco.mj_mulM(self.model, self.data, out, self.data.qvel)
+        return 0.5 * float(self.data.qvel @ out)
+
+    def extra_sample(self) -> dict:
+        """Tether and chaser state for the log (empty without a tether)."""
+        rt = self.tether
+        if rt is None:
+            return {}
+        at_winch, max_t = rt.tensions()
+        pos, quat, vel, omega = rt.chaser_state()
+        p = self.system_momentum()
+        scalars = {
+            "tether_length_m": rt.rest_length, "tether_span_m": rt.deployed_length(),
+            "winch_rate_cmd_m_s": rt.commanded_rate, "winch_tension_N": at_winch, "tether_max_tension_N": max_t,
+            "released_beads": float(rt.released), "bending_energy_J": rt.bending_energy,
+            "system_kinetic_energy_J": self.system_kinetic_energy(),
+            "system_momentum_x_Ns": float(p[0]), "system_momentum_y_Ns": float(p[1]), "system_momentum_z_Ns": float(p[2]),
+            "chaser_vx_m_s": float(vel[0]), "chaser_vy_m_s": float(vel[1]), "chaser_vz_m_s": float(vel[2]),
+        }
+        return {"tether_scalars": scalars, "tether_shape": rt.shape(),
+                "chaser_pose": np.concatenate([pos, quat]), "chaser_twist": np.concatenate([vel, omega])}
 
     def positions(self) -> np.ndarray:
         """[N, 3] node positions [m] (a new array)."""

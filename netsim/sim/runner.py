@@ -74,7 +74,10 @@ class Runner:
             "taut_threads": float(np.count_nonzero(ten > 0)),
             "momentum_x_Ns": float(p[0]), "momentum_y_Ns": float(p[1]), "momentum_z_Ns": float(p[2]),
         }
-        return Sample(t=e.time, positions=pos, velocities=vel, tensions=ten, scalars=scalars)
+        extra = e.extra_sample() if hasattr(e, "extra_sample") else {}
+        if extra:
+            extra["tether_scalars"] = {"t_s": e.time, **extra["tether_scalars"]}
+        return Sample(t=e.time, positions=pos, velocities=vel, tensions=ten, scalars=scalars, extra=extra)
 
     def check(self, sample: Sample) -> str | None:
         """Why the state counts as diverged, or None."""
@@ -84,6 +87,9 @@ class Runner:
         if not (np.all(np.isfinite(sample.positions)) and np.all(np.isfinite(sample.velocities))):
             bad = int(np.flatnonzero(~np.isfinite(sample.positions).all(1) | ~np.isfinite(sample.velocities).all(1))[0])
             return f"non-finite state of node {bad + 1} at t = {sample.t:.6g} s"
+        if "tether_shape" in sample.extra and not (np.all(np.isfinite(sample.extra["tether_shape"]))
+                                                   and np.all(np.isfinite(sample.extra["chaser_pose"]))):
+            return f"non-finite tether or chaser state at t = {sample.t:.6g} s"
         speed = np.linalg.norm(sample.velocities, axis=1)
         if speed.max() > self.divergence.max_speed:
             i = int(speed.argmax())

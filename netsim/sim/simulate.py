@@ -14,7 +14,7 @@ import numpy as np
 import yaml
 
 import netsim
-from netsim.config import Config, dump_config
+from netsim.config import Config, ConfigError, dump_config
 from netsim.log.mcap_sink import McapSink, topology_record
 from netsim.log.reader import RunLog, read_log
 from netsim.log.sinks import RunHeader, Sink
@@ -36,7 +36,22 @@ class RunOutput:
 def build(cfg: Config) -> tuple[LumpedNet, Scene]:
     """The lumped net and the compiled MuJoCo scene of a config."""
     net = build_square_net(cfg)
-    return net, build_scene(net, SceneSettings.from_config(cfg.sim), model_name=cfg.name)
+    tether = None
+    if cfg.tether.enabled:
+        from netsim.tether.scene import design
+
+        tether = design(cfg.tether, cfg.chaser, cfg.winch, net)
+    return net, build_scene(net, SceneSettings.from_config(cfg.sim), model_name=cfg.name, tether=tether,
+                            chaser=cfg.chaser)
+
+
+def controllers_for(cfg: Config) -> list:
+    """The plug-ins acting at the runner's hooks for this scenario."""
+    if cfg.tether.enabled:
+        from netsim.tether.winch import WinchController
+
+        return [WinchController(cfg.winch)]
+    return []
 
 
 def _git_sha() -> str:
@@ -75,6 +90,8 @@ def make_engine(cfg: Config):
     if cfg.engine == "reference":
         from netsim.reference.engine import ReferenceEngine
 
+        if cfg.tether.enabled:
+            raise ConfigError("engine: the reference engine has no tether model yet; use engine: mujoco")
         net = build_square_net(cfg)
         r = cfg.reference
         engine = ReferenceEngine(net, timestep=r.hook_interval or cfg.output.period, rtol=r.rtol, atol=r.atol,
@@ -99,9 +116,14 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
             (out / "scene.xml").write_text(scene_xml)
         sinks.append(McapSink(out / "run.mcap"))
     runner = Runner(engine, net, cfg.sim.duration, cfg.output.period, sinks,
-                    divergence=cfg.sim.divergence,
+                    controllers=controllers_for(cfg), divergence=cfg.sim.divergence,
                     progress=progress_wanted(cfg.output.progress) if progress is None else progress)
-    header = RunHeader(config_yaml=config_yaml, scene_xml=scene_xml, topology=topology_record(net),
+    topology = topology_record(net)
+    if getattr(engine, "tether", None) is not None:
+        d = engine.tether.design
+        topology["tether"] = {"n_beads": d.n_beads, "segment_length_m": d.segment_length, "bead_mass_kg": d.bead_mass,
+                              "EA_N": d.EA, "EI_Nm2": d.EI, "attach_node": d.attach_node, "chaser_mass_kg": d.chaser_mass}
+    header = RunHeader(config_yaml=config_yaml, scene_xml=scene_xml, topology=topology,
                        metadata=run_metadata(cfg))
     with _sigterm_as_interrupt():
         result = runner.run(header)

@@ -96,34 +96,44 @@ def simulate_planar_contact(m, F_n, p: BristleParams, x0, v0, t_end, g_t=(0.0, 0
         stalls = stalls + 1 if t_new - t < 1e-12 else 0
         if stalls > 50 or len(events) > max_events:
             raise RuntimeError(f"friction mode switching stalls at t = {t_new}")
+        if np.linalg.norm(y[2:4]) < 1e-9 * p.v_d:
+            # the slip has stopped (a sliding contact's v_t . s crossed zero by v_t -> 0): take v_t = 0
+            # exactly, so that slip directions are not taken from rounding noise
+            y[2:4] = 0.0
         s, v = y[4:6], y[2:4]
         new_fast = (not fast) if kind == 0 else None
         s_new, st_new, fa_new = bristle_decide(s, v, F_n, p, sticking_before=sticking, fast_before=fast,
                                                fast=new_fast)
         st_new = bool(st_new)
-        if st_new and _stick_limit_tie(t_new, y[0:4], s_new, F_n, p, bool(fa_new), m, g_t, f_ext):
-            # |F*| = mu F_n to rounding and growing (the stick limit reached from inside, or an
-            # undamped bristle re-checked while sliding): the contact slides
-            st_new = False
-            d = v if np.linalg.norm(v) > 0 else s
-            s_new = (p.mu_k if fa_new else p.mu_s) * F_n / p.k_br * d / np.linalg.norm(d)
+        tie = _stick_limit_tie(t_new, y[0:4], s_new, F_n, p, bool(fa_new), m, g_t, f_ext)
+        if tie is not None:
+            # |F*| = mu F_n to rounding (the stick limit reached from inside, an undamped bristle
+            # re-checked while sliding, a slide that has just stopped): stick unless |F*| is growing
+            st_new = not tie
+            if not st_new:
+                d = v if np.linalg.norm(v) > 0 else s_new
+                s_new = (p.mu_k if fa_new else p.mu_s) * F_n / p.k_br * d / np.linalg.norm(d)
         y[4:6] = s_new
         t, sticking, fast = t_new, st_new, bool(fa_new)
         events.append((t, kind, sticking, fast))
     return segments, events
 
 
-def _stick_limit_tie(t, xv, s, F_n, p: BristleParams, fast, m, g_t, f_ext, rel=1e-9) -> bool:
-    """True where a candidate sticking state is at the stick limit (|F*| >= mu F_n (1 - rel)) and
-    |F*| is growing in the sticking mode, so sticking would end at once: the law's tie-break."""
+def _stick_limit_tie(t, xv, s, F_n, p: BristleParams, fast, m, g_t, f_ext, rel=1e-9):
+    """The law's tie-break. None unless the trial force is at the stick limit to rounding
+    (| |F*| - mu F_n | <= rel mu F_n); then True if |F*| is growing in the sticking mode (so sticking
+    would end at once: the contact slides), False if not (it sticks)."""
     v = xv[2:4]
     F = -p.k_br * s - p.c_br * v
     mu = p.mu_k if fast else p.mu_s
     nF = np.linalg.norm(F)
-    if nF < mu * F_n * (1.0 - rel) or nF == 0.0:
-        return False
+    if abs(nF - mu * F_n) > rel * mu * F_n or nF == 0.0:
+        return None
     a = (F + f_ext(t)) / m + g_t
-    return float(F @ (-p.k_br * v - p.c_br * a)) > 0.0
+    rate = float(F @ (-p.k_br * v - p.c_br * a))  # (1/2) d|F*|^2/dt in the sticking mode
+    if abs(rate) <= 1e-9 * nF * p.k_br * p.v_d:  # v = 0 and c = 0: the second derivative decides
+        rate = float(F @ (-p.k_br * a))
+    return rate > 0.0
 
 
 def sample(segments, F_n, p: BristleParams, n_per_segment=400):
@@ -300,3 +310,13 @@ def friction_F2(model: str = "bristle", t_end: float = 0.5) -> CaseResult:
                   abs_tol=1.0, unit="deg"),
         ],
         extra=extra)
+
+
+def friction_F1_johnson() -> CaseResult:
+    """F1 with the Johnson micro-slip model (aluminium sphere tip, see the module docstring)."""
+    return friction_F1("johnson")
+
+
+def friction_F2_johnson() -> CaseResult:
+    """F2 with the Johnson micro-slip model (aluminium sphere tip, see the module docstring)."""
+    return friction_F2("johnson")

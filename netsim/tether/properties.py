@@ -1,0 +1,35 @@
+"""Cable formulas for the tether (model.md §8, §6): one place for them. SI units, pure numpy."""
+from __future__ import annotations
+
+import numpy as np
+
+def linear_density(density: float, radius: float) -> float:
+    """rho_l = rho pi r^2 [kg/m]."""
+    return density * np.pi * radius**2
+
+
+def axial_rigidity(young_modulus: float, radius: float) -> float:
+    """EA [N] of a solid circular section."""
+    return young_modulus * np.pi * radius**2
+
+
+def bending_rigidity(young_modulus: float, radius: float) -> float:
+    """EI [N m^2] of a solid circular section (I = pi r^4 / 4)."""
+    return young_modulus * np.pi * radius**4 / 4.0
+
+
+def segment_axial_damping(EA: float, segment_length: float, bead_mass: float, damping_ratio: float) -> float:
+    """c [N s/m] giving one segment (two beads of ``bead_mass`` on a spring EA/l) the damping ratio.
+
+    The segment's own mode is omega = sqrt(2 k / m); c = 2 xi k / omega = xi sqrt(2 k m)."""
+    k = EA / segment_length
+    return damping_ratio * np.sqrt(2.0 * k * bead_mass)
+
+
+def joint_bending_stiffness(EI: float, segment_length: float) -> float:
+    """k_b = EI / l [N m/rad] of the rotational spring between two segments of length l.
+
+    A chain of rotational springs EI/l at the interior joints (and 2 EI/l at a clamped root, which
+    carries half a segment) reproduces the Euler-Bernoulli tip deflection of a cantilever to
+    (1 + 1/(2 n^2)) for n segments (tests/test_tether.py)."""
+    return EI / segment_length
