@@ -102,6 +102,7 @@ class ChaserConfig(_Model):
     mass: float = Field(1600.0, gt=0, description="m_ch [kg]")
     standoff: float = Field(0.1, ge=0, description="d_ch, distance from the chaser's bottom face to the stowed net [m]")
     velocity: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="initial velocity [m/s]")
+    fixed: bool = Field(False, description="fix the chaser in the inertial frame (a test stand, cable benchmarks)")
 
 
 class WinchPhase(_Model):
@@ -165,7 +166,7 @@ class TetherConfig(_Model):
     axial_damping_ratio: float = Field(0.5, ge=0, description="damping ratio of one segment's axial mode [-]")
     bending: bool = Field(True, description="bending stiffness EI = E pi r^4/4 between segments")
     segment_length: float = Field(0.5, gt=0, description="length of one paid-out segment [m]")
-    max_length: float = Field(60.0, gt=0, description="tether on the drum: deployable length [m]")
+    max_length: float = Field(60.0, ge=0, description="tether on the drum: deployable length [m] (0: a massless cord)")
     attach_node: int | None = Field(None, ge=1, description="thesis number of the net node it is tied to; default the central knot")
 
 

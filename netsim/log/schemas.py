@@ -58,6 +58,7 @@ TETHER_SCALAR_FIELDS = (
     "chaser_vx_m_s",
     "chaser_vy_m_s",
     "chaser_vz_m_s",
+    "tether_strain_energy_J",
 )
 
 

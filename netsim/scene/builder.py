@@ -105,14 +105,15 @@ def build_scene(net: LumpedNet, settings: SceneSettings, model_name: str = "nets
         tether_scene.add_tether(spec, tether, chaser, settings.timestep)
     model = spec.compile()
     if tether is not None:
-        seg = np.array([model.tendon(tether_scene.segment(i)).id for i in range(1, tether.n_beads + 1)])
+        seg = np.array([model.tendon(tether_scene.segment(i)).id for i in range(1, tether.n_beads + 1)], dtype=np.int64)
+        rest = tether_scene.segment_rest_lengths(tether)
         solref, solimp = thread_solver_parameters(
             "implicit" if settings.thread_law == "predictive" else settings.thread_law,
-            np.full(seg.size, tether.EA / tether.segment_length), np.full(seg.size, tether.segment_damping),
+            tether.EA / rest, np.full(seg.size, tether.segment_damping),
             model.tendon_invweight0[seg], settings.timestep)
         model.tendon_solref_lim[seg] = solref
         model.tendon_solimp_lim[seg] = solimp
-    tendon_ids = np.array([model.tendon(names.thread_tendon(k)).id for k in range(net.n_threads)])
+    tendon_ids = np.array([model.tendon(names.thread_tendon(k)).id for k in range(net.n_threads)], dtype=np.int64)
     solref, solimp = thread_solver_parameters(settings.thread_law, net.stiffness, net.damping,
                                               model.tendon_invweight0[tendon_ids], settings.timestep)
     model.tendon_solref_lim[tendon_ids] = solref

@@ -99,15 +99,21 @@ def thread_solver_parameters(law: str, stiffness: np.ndarray, damping: np.ndarra
         h = timestep
         R = 1.0 / (h * (K * h + C))
         d = w / (w + R)
-        if np.any(d > MJ_MAXIMP) or np.any(d < MJ_MINIMP):
-            k = int(np.argmax(np.abs(d - 0.5)))
+        if np.any(d > MJ_MAXIMP):
+            k = int(np.argmax(d))
             raise ThreadMappingError(
-                f"implicit thread law: impedance d = {d[k]:.6g} for thread {k + 1} is outside MuJoCo's "
-                f"[{MJ_MINIMP}, {MJ_MAXIMP}] (K = {K[k]:.4g} N/m, C = {C[k]:.4g} N s/m, h = {h:g} s); "
-                f"reduce sim.timestep or use sim.thread_law=explicit")
+                f"implicit thread law: impedance d = {d[k]:.6g} for thread {k + 1} is above MuJoCo's "
+                f"{MJ_MAXIMP} (K = {K[k]:.4g} N/m, C = {C[k]:.4g} N s/m, h = {h:g} s); "
+                f"reduce sim.timestep")
         solref = np.stack([-K * d * R, -d / h], axis=1)
         solimp[:, 0] = d
         solimp[:, 1] = d
+        # d < mjMINIMP means h (K h + C) w << 1: the spring is soft for this step, the explicit law is
+        # stable there (omega h << 1) and exact, so those rows use it.
+        soft = d < MJ_MINIMP
+        if soft.any():
+            solref[soft] = np.stack([-K[soft] * w[soft], -C[soft] * w[soft]], axis=1)
+            solimp[soft, :2] = 0.0
     else:
         raise ValueError(f"unknown thread law {law!r}")
     return solref, solimp

@@ -51,7 +51,7 @@ class MujocoEngine:
         self._qpos = d.qpos[: 3 * self._free.size].reshape(-1, 3)
         self._qvel = d.qvel[: 3 * self._free.size].reshape(-1, 3)
         self._qvel[:] = net.velocities[self._free]
-        tendon_ids = np.array([m.tendon(names.thread_tendon(k)).id for k in range(net.n_threads)])
+        tendon_ids = np.array([m.tendon(names.thread_tendon(k)).id for k in range(net.n_threads)], dtype=np.int64)
         self._tendon_to_thread = np.full(m.ntendon, -1, dtype=np.int64)
         self._tendon_to_thread[tendon_ids] = np.arange(net.n_threads)
         self._qvel_prev = np.empty(m.nv)
@@ -124,7 +124,8 @@ class MujocoEngine:
         """The chaser and the tether on its drum start with the configured chaser velocity."""
         rt = self.tether
         v = np.asarray(rt.design.chaser_velocity, float)
-        self.data.qvel[rt.chaser_dof: rt.chaser_dof + 3] = v
+        if not rt.chaser_fixed:
+            self.data.qvel[rt.chaser_dof: rt.chaser_dof + 3] = v
         self.data.qvel[rt.bead_dof[:, None] + np.arange(3)] = v
 
     def system_momentum(self) -> np.ndarray:
@@ -151,6 +152,7 @@ class MujocoEngine:
             "tether_length_m": rt.rest_length, "tether_span_m": rt.deployed_length(),
             "winch_rate_cmd_m_s": rt.commanded_rate, "winch_tension_N": at_winch, "tether_max_tension_N": max_t,
             "released_beads": float(rt.released), "bending_energy_J": rt.bending_energy,
+            "tether_strain_energy_J": rt.strain_energy(),
             "system_kinetic_energy_J": self.system_kinetic_energy(),
             "system_momentum_x_Ns": float(p[0]), "system_momentum_y_Ns": float(p[1]), "system_momentum_z_Ns": float(p[2]),
             "chaser_vx_m_s": float(vel[0]), "chaser_vy_m_s": float(vel[1]), "chaser_vz_m_s": float(vel[2]),
@@ -199,38 +201,42 @@ class MujocoEngine:
         return int(sum(w.number for w in self.data.warning))
 
 
-class _ThreadActivationPredictor:
-    """The per-step part of the 'predictive' thread law (derivation: netsim.scene.threads): before
-    each step, slack threads predicted taut by its end get an active row with k = 0 and the damping
-    gain that reproduces the implicit law from a slack start; all others get their normal row."""
+class ActivationPredictor:
+    """The per-step part of the 'predictive' thread law (derivation: netsim.scene.threads) for a set
+    of tension-only tendons: before each step, slack ones whose ends approach fast enough to be taut
+    by the end of the step get an active row with k = 0 and the damping gain that reproduces the
+    implicit law from a slack start; all others keep (or get back) their normal row.
 
-    def __init__(self, engine: MujocoEngine, tendon_ids: np.ndarray):
-        m = engine.model
-        net = engine.scene.net
-        self.engine, self.ids = engine, tendon_ids
-        self.i, self.j = net.links[:, 0], net.links[:, 1]
-        self.K, self.C, self.L0 = net.stiffness, net.damping, net.rest_length
-        self.h = m.opt.timestep
-        self.normal_solref = m.tendon_solref_lim[tendon_ids].copy()
-        self.d = m.tendon_solimp_lim[tendon_ids, 0].copy()
-        self.range_hi = m.tendon_range[tendon_ids, 1].copy()
-        self.predicted = np.zeros(len(tendon_ids), dtype=bool)
+    Args: tendon ids [K], stiffness K [K] N/m, damping C [K] N s/m, rest lengths [K] m, timestep h s.
+    """
 
-    def before_step(self) -> None:
-        e, m = self.engine, self.engine.model
-        pos, vel = e.positions(), e.velocities()
-        dr = pos[self.j] - pos[self.i]
+    def __init__(self, model: mujoco.MjModel, tendon_ids: np.ndarray, stiffness, damping, rest_length, h: float):
+        self.m, self.ids = model, np.asarray(tendon_ids)
+        self.K, self.C, self.L0 = np.asarray(stiffness, float), np.asarray(damping, float), np.asarray(rest_length, float)
+        self.h = h
+        self.normal_solref = model.tendon_solref_lim[self.ids].copy()
+        self.d = model.tendon_solimp_lim[self.ids, 0].copy()
+        self.predicted = np.zeros(len(self.ids), dtype=bool)
+
+    def before_step(self, pi, pj, vi, vj, normal_range: np.ndarray, eligible=None) -> None:
+        """pi, pj, vi, vj: [K, 3] end positions/velocities; normal_range: [K] the range each tendon has
+        when not predicted; eligible: [K] bool, tendons that may be predicted (default all)."""
+        m = self.m
+        dr = pj - pi
         length = np.sqrt(np.einsum("kd,kd->k", dr, dr))
-        rate = np.einsum("kd,kd->k", vel[self.j] - vel[self.i], dr) / length
+        with np.errstate(divide="ignore", invalid="ignore"):  # coincident ends (beads on the drum)
+            rate = np.einsum("kd,kd->k", vj - vi, dr) / length
         x = length - self.L0
         b = predictive_damping_gain(x, rate, self.K, self.C, self.h)
         now = (x <= 0) & ~np.isnan(b)
+        if eligible is not None:
+            now &= eligible
         if not now.any() and not self.predicted.any():
             return
         undo = self.predicted & ~now
         if undo.any():
             ids = self.ids[undo]
-            m.tendon_range[ids, 1] = self.range_hi[undo]
+            m.tendon_range[ids, 1] = normal_range[undo]
             m.tendon_solref_lim[ids] = self.normal_solref[undo]
         if now.any():
             ids = self.ids[now]
@@ -239,3 +245,19 @@ class _ThreadActivationPredictor:
             m.tendon_solref_lim[ids, 0] = 0.0
             m.tendon_solref_lim[ids, 1] = -b[now] * self.d[now]
         self.predicted = now
+
+
+class _ThreadActivationPredictor:
+    """The predictive law for the net's threads (ends are net nodes)."""
+
+    def __init__(self, engine: MujocoEngine, tendon_ids: np.ndarray):
+        net = engine.scene.net
+        self.engine = engine
+        self.i, self.j = net.links[:, 0], net.links[:, 1]
+        self.rest = net.rest_length
+        self.core = ActivationPredictor(engine.model, tendon_ids, net.stiffness, net.damping, net.rest_length,
+                                        engine.model.opt.timestep)
+
+    def before_step(self) -> None:
+        pos, vel = self.engine.positions(), self.engine.velocities()
+        self.core.before_step(pos[self.i], pos[self.j], vel[self.i], vel[self.j], self.rest)

@@ -96,7 +96,7 @@ class Runner:
             return (f"node {i + 1} moves at {speed[i]:.4g} m/s > sim.divergence.max_speed = "
                     f"{self.divergence.max_speed:g} m/s at t = {sample.t:.6g} s")
         strain = thread_lengths(sample.positions, self.net.links) / self.net.rest_length - 1.0
-        if strain.max() > self.divergence.max_strain:
+        if strain.max(initial=0.0) > self.divergence.max_strain:
             k = int(strain.argmax())
             return (f"thread {k + 1} is stretched {100 * strain[k]:.3g} % > sim.divergence.max_strain = "
                     f"{100 * self.divergence.max_strain:g} % at t = {sample.t:.6g} s")

@@ -148,5 +148,39 @@ def metrics_from_log(log: RunLog) -> dict:
                            gravity_free=not any(gravity))
     m["samples"] = len(log.t)
     m["max_tension_N"] = float(np.max(log.scalars["peak_tension_since_last_N"]))
+    if log.tether:
+        m.update(tether_metrics(log))
     m["log_truncated"] = log.truncated
     return m
+
+
+def tether_metrics(log: RunLog) -> dict:
+    """Metrics of a run with chaser and tether: the whole system's momentum and energy (the net's
+    own momentum is not conserved when the tether pulls it), tensions, winch tracking."""
+    t = log.tether
+    p = np.stack([t["system_momentum_x_Ns"], t["system_momentum_y_Ns"], t["system_momentum_z_Ns"]], axis=1)
+    ke = t["system_kinetic_energy_J"]
+    scale = max(float(np.linalg.norm(p[0])), float(np.sqrt(2 * ke[0] * log.topology["tether"]["chaser_mass_kg"])))
+    mech = ke + log.scalars["strain_energy_J"] + t["tether_strain_energy_J"] + t["bending_energy_J"]
+    work = log.scalars["thread_work_J"] + log.scalars["external_work_J"]
+    out = {
+        "momentum_drift_rel": float(np.linalg.norm(p - p[0], axis=1).max() / scale),
+        "energy_balance_rel_error": float(np.abs(ke - ke[0] - work).max() / ke[0]),
+        "mechanical_energy_max_rise_rel": float((mech - np.minimum.accumulate(mech)).max() / mech[0]),
+        "max_tether_tension_N": float(t["tether_max_tension_N"].max()),
+        "min_winch_tension_N": float(t["winch_tension_N"].min()),
+        "tether_length_final_m": float(t["tether_length_m"][-1]),
+    }
+    # achieved pay-out rate while a constant rate is commanded, after a 0.5 s transient
+    cmd = t["winch_rate_cmd_m_s"]
+    tt = log.t[: len(cmd)]
+    steady = ~np.isnan(cmd) & (cmd != 0)
+    if steady.sum() > 10:
+        c0 = cmd[steady][0]
+        window = steady & (cmd == c0) & (tt >= tt[steady][0] + 0.5)
+        if window.sum() > 5:
+            achieved = np.polyfit(tt[window], t["tether_span_m"][window], 1)[0]
+            out["winch_rate_commanded_m_s"] = float(c0)
+            out["winch_rate_achieved_m_s"] = float(achieved)
+            out["winch_rate_error_rel"] = float(abs(achieved - c0) / abs(c0))
+    return out

@@ -9,9 +9,9 @@ import mujoco
 import numpy as np
 
 from netsim.scene import names
-from netsim.scene.threads import thread_solver_parameters
+from netsim.scene.threads import predictive_damping_gain, thread_solver_parameters
 from netsim.tether import scene as ts
-from netsim.tether.bending import bending_forces, reel_joint_forces
+from netsim.tether.bending import bending_forces
 from netsim.tether.properties import joint_bending_stiffness
 
 _LIMIT_TENDON = mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON
@@ -26,25 +26,40 @@ class TetherRuntime:
         self.law = "implicit" if law == "predictive" else law
         n = d.n_beads
         self.h = model.opt.timestep
-        self.bead_body = np.array([model.body(ts.bead(i)).id for i in range(1, n + 1)])
-        self.bead_dof = np.array([model.jnt_dofadr[model.body_jntadr[b]] for b in self.bead_body])
-        self.bead_qpos = np.array([model.jnt_qposadr[model.body_jntadr[b]] for b in self.bead_body])
+        ids = lambda names: np.array([f(x).id for f, x in names], dtype=np.int64)  # noqa: E731
+        self.bead_body = ids([(model.body, ts.bead(i)) for i in range(1, n + 1)])
+        self.bead_dof = model.jnt_dofadr[model.body_jntadr[self.bead_body]]
+        self.bead_qpos = model.jnt_qposadr[model.body_jntadr[self.bead_body]]
         self.bead_pos0 = model.body_pos[self.bead_body].copy()
-        self.segment_ids = np.array([model.tendon(ts.segment(i)).id for i in range(1, n + 1)])
-        self.reel_ids = np.array([model.tendon(ts.reel(i)).id for i in range(0, n + 1)])
-        self.stow_ids = np.array([model.equality(ts.stow(i)).id for i in range(1, n + 1)])
+        self.segment_ids = ids([(model.tendon, ts.segment(i)) for i in range(1, n + 1)])
+        self.reel_ids = ids([(model.tendon, ts.reel(i)) for i in range(0, n + 1)])
+        self.stow_ids = ids([(model.equality, ts.stow(i)) for i in range(1, n + 1)])
         self.chaser = model.body(ts.CHASER).id
+        self.chaser_fixed = d.chaser_fixed
         cj = model.body_jntadr[self.chaser]
-        self.chaser_qpos, self.chaser_dof = model.jnt_qposadr[cj], model.jnt_dofadr[cj]
+        self.chaser_qpos, self.chaser_dof = (model.jnt_qposadr[cj], model.jnt_dofadr[cj]) if cj >= 0 else (-1, -1)
+        self.rings = np.asarray(d.rings, float).reshape(-1, 3)
         self.port = model.site(ts.PORT).id
         node_body = model.body(names.node_body(d.attach_node)).id
         self.node_dof = model.jnt_dofadr[model.body_jntadr[node_body]]
         self.node_qpos = model.jnt_qposadr[model.body_jntadr[node_body]]
         self.node_pos0 = model.body_pos[node_body].copy()
         # (the segments' tendon-limit law is set by the scene builder: it is part of the saved MJCF)
-        self.k_b = joint_bending_stiffness(d.EI, d.segment_length) if d.bending else 0.0
+        self.rest = ts.segment_rest_lengths(d)  # [n] rest length of segment i (node->bead 1 is l_s/2)
+        self.released_length = np.concatenate([[0.0], np.cumsum(self.rest)])  # [n+1] length held by k beads
+        # rotational spring EI / l at each bead, l the mean of its two segments (joint k-1 sits at bead k)
+        self.k_b = (joint_bending_stiffness(d.EI, 0.5 * (self.rest[:-1] + self.rest[1:]))
+                    if d.bending else np.zeros(max(n - 1, 0)))
+        self.k_b_reel = joint_bending_stiffness(d.EI, d.segment_length) if d.bending else 0.0
+        self.predictor = None
+        if law == "predictive":  # segments snap taut like threads: same predictive activation
+            from netsim.sim.engine import ActivationPredictor
+
+            self.predictor = ActivationPredictor(model, self.segment_ids, d.EA / self.rest,
+                                                 np.full(n, d.segment_damping), self.rest, model.opt.timestep)
         self.released = 0
-        self.reel_rest = float(np.linalg.norm(d.port_position - self.node_pos0))
+        path = np.vstack([d.port_position[None], np.asarray(d.rings, float).reshape(-1, 3), self.node_pos0[None]])
+        self.reel_rest = float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1)))
         self.free_spooling = False
         self.brake_force = 0.0
         self.commanded_rate = float("nan")  # set by the winch controller (NaN while free spooling)
@@ -59,6 +74,8 @@ class TetherRuntime:
     def port_position(self) -> np.ndarray:
         """World position of the port [m] (from the chaser's current pose)."""
         d = self.d
+        if self.chaser_fixed:
+            return self.m.body_pos[self.chaser] + self.m.site_pos[self.port]
         q = d.qpos[self.chaser_qpos: self.chaser_qpos + 7]
         R = np.empty(9)
         mujoco.mju_quat2Mat(R, q[3:])
@@ -66,6 +83,8 @@ class TetherRuntime:
 
     def port_velocity(self) -> np.ndarray:
         d = self.d
+        if self.chaser_fixed:
+            return np.zeros(3)
         q = d.qpos[self.chaser_qpos: self.chaser_qpos + 7]
         R = np.empty(9)
         mujoco.mju_quat2Mat(R, q[3:])
@@ -87,55 +106,69 @@ class TetherRuntime:
     def node_position(self) -> np.ndarray:
         return self.node_pos0 + self.d.qpos[self.node_qpos: self.node_qpos + 3]
 
+    def node_velocity(self) -> np.ndarray:
+        return self.d.qvel[self.node_dof: self.node_dof + 3].copy()
+
     def shape(self) -> np.ndarray:
         """[k + 2, 3] tether polyline: attach node, released beads (net end first), port."""
         return np.vstack([self.node_position()[None], self.bead_positions(), self.port_position()[None]])
 
     def reel_length(self) -> float:
         """Current length of the reel segment (port to the last released bead) [m]."""
-        last = self.bead_positions()[-1] if self.released else self.node_position()
-        return float(np.linalg.norm(self.port_position() - last))
+        if self.released:
+            return float(np.linalg.norm(self.port_position() - self.bead_positions()[-1]))
+        path = np.vstack([self.port_position()[None], self.rings, self.node_position()[None]])
+        return float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1)))
 
     def deployed_length(self) -> float:
         """Actual tether length from the port to the net [m] (released segments at their rest
         length plus the reel segment's current length)."""
-        return self.released * self.design.segment_length + self.reel_length()
+        return float(self.released_length[self.released]) + self.reel_length()
 
     # ------------------------------------------------------------------ winch interface
     def set_length(self, length: float) -> float:
         """Pay out / reel in to the deployed rest length ``length`` [m]; returns the length achieved
-        (reel-in stalls while the next bead is not yet at the port)."""
-        l_s, n = self.design.segment_length, self.design.n_beads
+        (reel-in stalls while the next bead is not yet at the port).
+
+        Bead k+1 leaves the drum as soon as the line paid out beyond bead k exceeds segment k+1's
+        rest length, so the reel segment is always in (0, l_s]; beads sit at the midpoints of the
+        physical segments (node -> bead 1 is l_s/2), which makes the static elongation and the
+        tension at the winch of a hanging cable exact for any segment count (tests/test_tether.py)."""
+        n, held = self.design.n_beads, self.released_length
         length = max(0.0, length)
-        while length - self.released * l_s >= l_s and self.released < n:
+        while self.released < n and length - held[self.released + 1] > 1e-12 * self.design.segment_length:
             self._release()
-        while length < self.released * l_s and self.released > 0:
+        while self.released > 0 and length < held[self.released]:
             gap = float(np.linalg.norm(self.bead_positions()[-1] - self.port_position()))
-            if gap > STOW_CAPTURE_FRACTION * l_s:
-                length = self.released * l_s  # the bead has not arrived: hold
+            if gap > STOW_CAPTURE_FRACTION * self.design.segment_length:
+                length = float(held[self.released])  # the bead has not arrived: hold
                 break
             self._stow()
-        self.reel_rest = length - self.released * l_s
-        return self.released * l_s + self.reel_rest
+        self.reel_rest = length - float(held[self.released])
+        return length
 
     def _release(self) -> None:
-        """Release the next bead from the drum where the paid-out line is exactly one segment long.
+        """Release the next bead from the drum where its segment is exactly at rest length.
 
-        Releases happen at step boundaries, when the reel segment has grown past l_s by up to v h;
-        placing the bead at the port would stretch its segment by that much at once (a spurious
-        K (v h)^2 / 2 of energy), so it is placed on the reel segment at l_s from the previous bead.
-        It leaves with the velocity it had on the drum: momentum is conserved."""
+        Releases happen at step boundaries, when the reel segment has grown past the rest length by up
+        to v h; placing the bead at the port would stretch its segment by that much at once (a spurious
+        K (v h)^2 / 2 of energy), so it is placed on the reel segment at the rest length from the
+        previous bead. It leaves with the velocity it had on the drum, so momentum is conserved, and
+        is then picked up by the line: with a drum of no inertia that is an inelastic pick-up, a short
+        tension spike in the segments next to the port (measured: the discrete solver shows it as a
+        strain-energy spike at the sample after a release, dissipated within a few steps).
+        (Releasing it at line speed instead, with the impulse taken from the chaser, fed back into
+        faster pay-out and gained energy: measured and rejected.)"""
         i = self.released  # 0-based index of the bead to release
+        rest = float(self.rest[i])
         self.data_eq_active[self.stow_ids[i]] = 0
         port = self.port_position()
         prev = self.bead_positions()[-1] if self.released else self.node_position()
         span = port - prev
         dist = float(np.linalg.norm(span))
-        at = prev + span * (self.design.segment_length / dist) if dist > self.design.segment_length else port
+        at = prev + span * (rest / dist) if dist > rest else port
         self.d.qpos[self.bead_qpos[i] + np.arange(3)] = at - self.bead_pos0[i]
-        # its velocity stays what it had on the drum (the port's, up to the holding constraint's
-        # compliance): overwriting it would change the system's momentum
-        self.m.tendon_range[self.segment_ids[i], 1] = self.design.segment_length
+        self.m.tendon_range[self.segment_ids[i], 1] = rest
         self.m.tendon_range[self.reel_ids[i], 1] = ts.UNREACHABLE_M
         self.released += 1
 
@@ -174,38 +207,68 @@ class TetherRuntime:
         m.tendon_range[tid, 1] = rest_next
         m.tendon_solref_lim[tid] = solref[0]
         m.tendon_solimp_lim[tid] = solimp[0]
+        if self.predictor is not None and solimp[0, 0] > 0:
+            # the limit moves: a line that ends the step longer than the new rest length must pull
+            # in this step (the predictive law of netsim.scene.threads, here for the reel)
+            length, rate = self._reel_length_and_rate()
+            x = length - rest_next
+            b = predictive_damping_gain(np.array([x]), np.array([rate]), np.array([K]), np.array([0.0]), self.h)[0]
+            if x <= 0 and not np.isnan(b):
+                m.tendon_range[tid, 1] = length * (1.0 - 1e-13)
+                m.tendon_solref_lim[tid] = [0.0, -b * solimp[0, 0]]
+
+    def _reel_length_and_rate(self) -> tuple[float, float]:
+        """Length [m] and lengthening rate [m/s] of the reel segment now."""
+        if self.released:
+            end, v_end = self.bead_positions()[-1], self.bead_velocities()[-1]
+        else:
+            end, v_end = self.node_position(), self.node_velocity()
+        before = self.rings[-1] if (len(self.rings) and not self.released) else self.port_position()
+        v_before = np.zeros(3) if (len(self.rings) and not self.released) else self.port_velocity()
+        u = end - before
+        piece = float(np.linalg.norm(u))
+        rate = float((v_end - v_before) @ u / piece) if piece > 0 else 0.0
+        return self.reel_length(), rate
 
     # ------------------------------------------------------------------ per step physics
     def before_step(self) -> None:
-        """Bending forces for the coming step (explicit), written to ``qfrc_applied``."""
+        """Predictive activation of the segments, then the bending forces for the coming step
+        (explicit), written to ``qfrc_applied``."""
         qfrc = self.d.qfrc_applied
         k = self.released
+        if self.predictor is not None and k:
+            n = self.design.n_beads
+            pts = np.zeros((n + 1, 3))
+            vel = np.zeros((n + 1, 3))
+            pts[0], vel[0] = self.node_position(), self.node_velocity()
+            pts[1: k + 1], vel[1: k + 1] = self.bead_positions(), self.bead_velocities()
+            pts[k + 1:] = pts[k] + 1.0  # stowed: any non-degenerate geometry, never eligible
+            eligible = np.arange(n) < k
+            normal = np.where(eligible, self.rest, ts.UNREACHABLE_M)
+            self.predictor.before_step(pts[:-1], pts[1:], vel[:-1], vel[1:], normal, eligible)
         dofs = self.bead_dof[:k, None] + np.arange(3)
         qfrc[self.node_dof: self.node_dof + 3] = 0.0
         qfrc[dofs] = 0.0
-        qfrc[self.chaser_dof: self.chaser_dof + 6] = 0.0
-        if self.k_b == 0.0 or k < 1:
+        if not self.chaser_fixed:
+            qfrc[self.chaser_dof: self.chaser_dof + 6] = 0.0
+        if not self.design.bending or k < 1:
             self.bending_energy = 0.0
             return
-        # chain points: attach node, beads 1..k, port; joints at beads 1..k (the last one next to the reel)
+        # chain points: attach node, beads 1..k, port; a joint at each bead (the last one next to the reel)
         port = self.port_position()
         pts = np.vstack([self.node_position()[None], self.bead_positions(), port[None]])
+        ref = np.concatenate([self.rest[:k], [self.design.segment_length]])  # segment rests, then the reel's
+        k_b = np.concatenate([self.k_b[: k - 1], [self.k_b_reel]])
+        fa, fb, fc, self.bending_energy = bending_forces(pts[:-2], pts[1:-1], pts[2:], k_b, ref[:-1], ref[1:])
         force = np.zeros((k + 2, 3))
-        energy = 0.0
-        if k >= 2:
-            fa, fb, fc, energy = bending_forces(pts[:-3], pts[1:-2], pts[2:-1], self.k_b)
-            np.add.at(force, np.arange(k - 1), fa)
-            np.add.at(force, np.arange(1, k), fb)
-            np.add.at(force, np.arange(2, k + 1), fc)
-        fa, fb, fc, e_reel = reel_joint_forces(pts[-3], pts[-2], pts[-1], self.k_b, self.design.segment_length)
-        force[-3] += fa
-        force[-2] += fb
-        force[-1] += fc
-        self.bending_energy = energy + e_reel
+        np.add.at(force, np.arange(k), fa)
+        np.add.at(force, np.arange(1, k + 1), fb)
+        np.add.at(force, np.arange(2, k + 2), fc)
         qfrc[self.node_dof: self.node_dof + 3] = force[0]
         qfrc[dofs] = force[1:-1]
         # the port's share acts on the chaser at the port
-        mujoco.mj_applyFT(self.m, self.d, force[-1], np.zeros(3), port, self.chaser, qfrc)
+        if not self.chaser_fixed:
+            mujoco.mj_applyFT(self.m, self.d, force[-1], np.zeros(3), port, self.chaser, qfrc)
 
     # ------------------------------------------------------------------ readout
     def tensions(self) -> tuple[float, float]:
@@ -219,8 +282,22 @@ class TetherRuntime:
         seg = (typ == _LIMIT_TENDON) & np.isin(ids, self.segment_ids[: self.released])
         return at_winch, float(max(f[seg].max(initial=0.0), at_winch))
 
+    def strain_energy(self) -> float:
+        """Elastic energy of the released segments and of a locked/driven reel segment [J]."""
+        pts = self.shape()
+        length = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+        k = self.released
+        stretch = np.maximum(length[:k] - self.rest[:k], 0.0)
+        energy = 0.5 * float(np.sum(self.design.EA / self.rest[:k] * stretch**2))
+        if not self.free_spooling:
+            r = max(self.reel_rest, MIN_REEL_FRACTION * self.design.segment_length)
+            energy += 0.5 * self.design.EA / r * max(length[k] - self.reel_rest, 0.0) ** 2
+        return energy
+
     def chaser_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(position [3] m, quaternion wxyz [4], linear velocity [3] m/s, angular velocity (body) [3] rad/s)."""
+        if self.chaser_fixed:
+            return self.m.body_pos[self.chaser].copy(), np.array([1.0, 0, 0, 0]), np.zeros(3), np.zeros(3)
         q = self.d.qpos[self.chaser_qpos: self.chaser_qpos + 7]
         v = self.d.qvel[self.chaser_dof: self.chaser_dof + 6]
         return q[:3].copy(), q[3:].copy(), v[:3].copy(), v[3:].copy()

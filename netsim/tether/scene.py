@@ -16,7 +16,8 @@ reel-in, a bead that reaches the port is stowed again. Elements (names are data)
 
 - ``chaser`` body (free joint), site ``chaser/port`` at the centre of its bottom face;
 - ``tether/bead_i`` (i = 1..n, bead 1 is nearest the net), stowed at the port;
-- ``tether/segment_i``: tendon (attach node or bead i-1) -> bead i, rest length l_s;
+- ``tether/segment_i``: tendon (attach node or bead i-1) -> bead i, rest length l_s (l_s/2 for i = 1:
+  each bead carries the mass of the physical segment it is the midpoint of);
 - ``tether/reel_i``: tendon port -> bead i (reel_0: port -> attach node); one is active at a time;
 - ``tether/stow_i``: connect equality holding bead i at the port while it is on the drum.
 Inactive segments and reels get an unreachable range, so they never create a constraint row.
@@ -71,9 +72,13 @@ class TetherDesign:
     chaser_mass: float
     chaser_velocity: tuple[float, float, float]
     bending: bool
+    chaser_fixed: bool = False
+    rings: tuple = ()  # world points the massless reel cord passes through while no bead is out
 
 
 def design(tether: TetherConfig, chaser: ChaserConfig, winch: WinchConfig, net) -> TetherDesign:
+    if tether.attach_node is None and net.topology is None:
+        raise ValueError("tether.attach_node: required for a net without square topology")
     attach = (tether.attach_node - 1) if tether.attach_node is not None else net.topology.central_node
     if not 0 <= attach < net.n_nodes:
         raise ValueError(f"tether.attach_node {tether.attach_node} is not a node of this net (1..{net.n_nodes})")
@@ -82,20 +87,30 @@ def design(tether: TetherConfig, chaser: ChaserConfig, winch: WinchConfig, net) 
     m_bead = rho_l * l_s
     EA = tp.axial_rigidity(tether.young_modulus, tether.radius)
     centre = np.array([0.0, 0.0, chaser.standoff + chaser.side / 2.0])
-    centre[:2] = net.positions[: net.topology.n_net_nodes, :2].mean(axis=0) if net.topology else 0.0
+    if net.topology is not None:
+        centre[:2] = net.positions[: net.topology.n_net_nodes, :2].mean(axis=0)
     port = centre - np.array([0.0, 0.0, chaser.side / 2.0])
     return TetherDesign(
-        n_beads=int(np.ceil(tether.max_length / l_s)), segment_length=l_s, bead_mass=m_bead, EA=EA,
+        n_beads=int(np.ceil(tether.max_length / l_s - 1e-9)), segment_length=l_s, bead_mass=m_bead, EA=EA,
         EI=tp.bending_rigidity(tether.young_modulus, tether.radius),
         segment_damping=tp.segment_axial_damping(EA, l_s, m_bead, tether.axial_damping_ratio),
         attach_node=int(attach), port_position=port, chaser_position=centre,
-        chaser_mass=chaser.mass + winch.mass, chaser_velocity=tuple(chaser.velocity), bending=tether.bending)
+        chaser_mass=chaser.mass + winch.mass, chaser_velocity=tuple(chaser.velocity), bending=tether.bending,
+        chaser_fixed=chaser.fixed)
+
+
+def segment_rest_lengths(d: "TetherDesign") -> np.ndarray:
+    """[n] rest lengths: l_s/2 from the attach node to bead 1, then l_s (beads at segment midpoints)."""
+    rest = np.full(d.n_beads, d.segment_length)
+    rest[:1] = 0.5 * d.segment_length
+    return rest
 
 
 def add_tether(spec: mujoco.MjSpec, d: TetherDesign, chaser: ChaserConfig, timestep: float) -> None:
     """Add the chaser, the stowed beads, the segment/reel tendons and the stow equalities."""
     body = spec.worldbody.add_body(name=CHASER, pos=d.chaser_position)
-    body.add_freejoint(name=CHASER)
+    if not d.chaser_fixed:
+        body.add_freejoint(name=CHASER)
     half = chaser.side / 2.0
     body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[half, half, half], mass=d.chaser_mass,
                   contype=0, conaffinity=0, rgba=(0.55, 0.55, 0.6, 1.0))
@@ -117,8 +132,13 @@ def add_tether(spec: mujoco.MjSpec, d: TetherDesign, chaser: ChaserConfig, times
                             range=[0.0, UNREACHABLE_M], width=0.003, rgba=TETHER_RGBA)
         t.wrap_site(ends[i - 1])
         t.wrap_site(ends[i])
+    for k, ring in enumerate(d.rings):
+        spec.worldbody.add_site(name=f"tether/ring_{k + 1}", pos=np.asarray(ring, float))
     for i in range(0, d.n_beads + 1):
         t = spec.add_tendon(name=reel(i), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
                             range=[0.0, UNREACHABLE_M], width=0.003, rgba=TETHER_RGBA)
         t.wrap_site(PORT)
+        if i == 0:  # a frictionless cord through rings: its length is the sum of the pieces
+            for k in range(len(d.rings)):
+                t.wrap_site(f"tether/ring_{k + 1}")
         t.wrap_site(ends[i])

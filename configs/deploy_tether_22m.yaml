@@ -1,0 +1,56 @@
+# S3 — deployment of a 22 m net with chaser, tether and winch (shared/spec/scenarios.md S3; model.md §8).
+# Controls D1-D6 by name:  netsim run configs/deploy_tether_22m.yaml --set winch.control=D4
+# No-tether baseline:     netsim run configs/deploy_tether_22m.yaml --set tether.enabled=false
+name: deploy_tether_22m
+description: "S3: 22 m net (1 m mesh) shot from a 1600 kg chaser, tied to it by a 2 mm tether on a winch, 30 s"
+net:
+  nodes_per_side: 23           # L_net 22 m / l0 1 m + 1 -> 533 nodes, 1016 threads
+  mesh_length: 1.0             # l0 [m]
+  thread_radius: 0.5e-3        # r_net [m]
+  corner_thread_length: 1.4142 # l_CT0 [m]
+  corner_thread_radius: 0.7e-3 # r_CT [m]
+  corner_mass: 0.5             # m_CM [kg]
+  knot_length: 0.0
+  density: 1390.0              # rho_net [kg/m^3]
+  young_modulus: 70.0e+9       # E_net [Pa]
+  axial_damping_ratio: 0.106   # xi_a [-]
+  damping_frequency: null      # computed (model.md §3)
+  corner_mass_density: 2700.0
+ejection:
+  stowing_ratio: 0.05          # alpha_net: stowed in a 1.1 m square (22 m x 0.05)
+  corner_speed: 2.5            # v_e [m/s]
+  shooting_angle_deg: 36.87    # theta [deg] (see configs/deploy_5m.yaml on the v_x0 = 1 parenthetical)
+  net_speed: 0.0               # corner masses only
+chaser:
+  side: 1.5                    # L_ch [m]
+  mass: 1600.0                 # m_ch [kg]
+  standoff: 0.1                # d_ch [m], net stowed this far below the chaser's bottom face
+  velocity: [0.0, 0.0, 0.0]
+winch:
+  control: D1                  # D1 free throughout (model.md §8); D2-D5 switch at t_w; D6 pays out 2 m/s from 0
+  switch_time: 17.0            # t_w [s]
+  brake_force: 0.0             # [N] free spooling without friction
+  radius: 0.05                 # r_w [m]
+  height: 0.02                 # h_w [m]
+  mass: 0.1                    # m_w [kg]
+tether:
+  enabled: true
+  radius: 2.0e-3               # r_t [m]
+  density: 1390.0              # rho_t [kg/m^3]
+  young_modulus: 70.0e+9       # E_t [Pa]
+  # netsim's choices (the source gives only xi_b): segment damping ratio, segment length, drum capacity
+  axial_damping_ratio: 0.5
+  bending: true                # EI = E pi r^4 / 4 (solid rod; model.md §6 gives the braid limits)
+  segment_length: 1.0          # [m]; stiffness is EA/L for any segment count (tests/test_tether.py)
+  max_length: 80.0             # [m] on the drum: D5 pays out 4 m/s for 13 s
+  attach_node: null            # the central knot (node 265)
+sim:
+  duration: 30.0               # t_f [s]
+  # netsim's choice: predictive threads at 2e-4 s keep the system's mechanical energy from rising at
+  # bead releases (1e-3 s shows release snaps, see README); the source used 1e-3 s.
+  timestep: 2.0e-4
+  thread_law: predictive
+  integrator: euler
+  solver: cg
+output:
+  period: 0.02                 # [s]

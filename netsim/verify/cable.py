@@ -1,0 +1,112 @@
+"""Cable and winch benchmarks B1, B2, B4 of model.md §8 on the real tether/winch model (bead chain,
+reel segment, winch controller), with the chaser as a fixed test stand."""
+from __future__ import annotations
+
+import numpy as np
+
+from netsim.config import ChaserConfig, TetherConfig, WinchConfig, WinchPhase
+from netsim.log.sinks import MemorySink, RunHeader
+from netsim.net.model import LumpedNet
+from netsim.scene.builder import SceneSettings, build_scene
+from netsim.sim.engine import MujocoEngine
+from netsim.sim.runner import Runner
+from netsim.tether.scene import design
+from netsim.tether.winch import WinchController
+from netsim.verify.checks import CaseResult, Check
+
+G = 9.81
+STAND = ChaserConfig(side=0.2, mass=1.0, standoff=0.0, fixed=True)
+
+
+def _tip(position, mass) -> LumpedNet:
+    return LumpedNet(positions=np.asarray([position], float), velocities=np.zeros((1, 3)), masses=np.array([mass]),
+                     radii=np.array([0.03]), fixed=np.zeros(1, bool), links=np.zeros((0, 2), np.int64),
+                     rest_length=np.zeros(0), stiffness=np.zeros(0), damping=np.zeros(0),
+                     is_corner_mass=np.zeros(1, bool))
+
+
+def _run(net, tether: TetherConfig, winch: WinchConfig, timestep: float, duration: float, rings=()):
+    d = design(tether, STAND, winch, net)
+    if rings:
+        from dataclasses import replace
+
+        d = replace(d, rings=tuple(map(tuple, rings)))
+    scene = build_scene(net, SceneSettings(timestep=timestep, thread_law="implicit", gravity=(0.0, 0.0, -G)),
+                        tether=d, chaser=STAND)
+    engine = MujocoEngine(scene)
+    sink = MemorySink()
+    Runner(engine, net, duration, output_period=0.01, sinks=[sink], controllers=[WinchController(winch)]).run(
+        RunHeader(config_yaml="", scene_xml="", topology={}, metadata={}))
+    return engine, sink, d
+
+
+def hanging_cable(linear_density: float, segments: int = 10, EA: float = 100.0, L0: float = 1.0,
+                  tip_mass: float = 1.0) -> tuple[float, float, float]:
+    """Static elongation [m], tension at the winch [N] and largest segment tension [N] of a cable of
+    rest length L0 hanging from a locked winch with a tip mass (critically damped to settle)."""
+    radius = 1e-3
+    area = np.pi * radius**2
+    l_s = L0 / segments
+    # damping: the tip mode (k = EA/L0, m = tip + cable) critically damped; the segments' dampers are
+    # in series, so each gets n times the total
+    c_total = 2.0 * np.sqrt(EA / L0 * (tip_mass + linear_density * L0))
+    k_seg, m_bead = EA / l_s, linear_density * l_s
+    xi = segments * c_total / np.sqrt(2.0 * k_seg * m_bead)
+    tether = TetherConfig(enabled=True, radius=radius, density=linear_density / area, young_modulus=EA / area,
+                          axial_damping_ratio=xi, bending=False, segment_length=l_s, max_length=L0, attach_node=1)
+    winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="locked"),))
+    net = _tip([0.0, 0.0, -L0], tip_mass)  # the stand's port is at the origin
+    h = 1e-3 if m_bead >= 1e-3 else 2e-4
+    engine, sink, _ = _run(net, tether, winch, h, 12.0)
+    rt = engine.tether
+    last = sink.samples[-1]
+    elongation = float(np.linalg.norm(last.positions[0] - rt.port_position()) - L0)
+    at_winch, max_seg = rt.tensions()
+    return elongation, at_winch, max_seg
+
+
+def cable_B1(segments: int = 10) -> CaseResult:
+    """B1: tip mass 1 kg, EA = 100 N, L0 = 1 m, near-massless cable (10 g/m) from a locked winch:
+    elongation (m g L0 + rho_l g L0^2/2)/EA = 0.0986 m (0.0981 m for a massless cable), tension 9.81 N
+    at the tip (+ the cable's weight at the winch)."""
+    rho = 0.01
+    e, t_winch, _ = hanging_cable(rho, segments)
+    return CaseResult(
+        description=f"B1: 1 kg on a {segments}-segment cable, EA = 100 N, L0 = 1 m, 10 g/m, locked winch",
+        checks=[Check("elongation_m", e, (1.0 * G + rho * G / 2) / 100.0, rel_tol=0.01, unit="m"),
+                Check("tension_N", t_winch, G * (1.0 + rho), rel_tol=0.01, unit="N")],
+        extra={"massless_elongation_m": 0.0981})
+
+
+def cable_B2(segments: int = 10) -> CaseResult:
+    """B2: as B1 with 1 kg/m: tension at the winch m g + rho_l g L0 = 19.62 N, tip elongation
+    (m g L0 + rho_l g L0^2/2)/EA = 0.1472 m."""
+    e, t_winch, _ = hanging_cable(1.0, segments)
+    return CaseResult(
+        description=f"B2: 1 kg on a {segments}-segment 1 kg/m cable, EA = 100 N, L0 = 1 m, locked winch",
+        checks=[Check("max_tension_N", t_winch, 2 * G, rel_tol=0.02, unit="N"),
+                Check("tip_elongation_m", e, (G + G / 2) / 100.0, rel_tol=0.02, unit="m")])
+
+
+def winch_B4(rate: float = -0.1) -> CaseResult:
+    """B4: the winch reels a cord in at 0.1 m/s through two rings on a fixed body, a 1 kg load
+    hanging from the second ring: the measured cord length follows the command."""
+    rings = [(1.0, 0.0, 0.0), (1.0, 0.0, -1.0)]
+    net = _tip([1.0, 0.0, -1.5], 1.0)
+    tether = TetherConfig(enabled=True, radius=1e-3, young_modulus=1e9, max_length=0.0, segment_length=0.5,
+                          bending=False, attach_node=1)
+    winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="locked"), WinchPhase(start=0.5, mode="rate", rate=rate)))
+    engine, sink, d = _run(net, tether, winch, 1e-3, 5.5, rings=rings)
+    # measured cord length: port -> rings -> load, from the logged positions
+    t = np.array([s.t for s in sink.samples])
+    tip = np.array([s.positions[0] for s in sink.samples])
+    port = engine.tether.port_position()
+    path = np.linalg.norm(np.asarray(rings[0]) - port) + np.linalg.norm(np.subtract(rings[1], rings[0]))
+    length = path + np.linalg.norm(tip - np.asarray(rings[1]), axis=1)
+    steady = t >= 1.5  # after the start transient
+    achieved = float(np.polyfit(t[steady], length[steady], 1)[0])
+    return CaseResult(
+        description="B4: 1 kg load reeled in at 0.1 m/s through two rings",
+        checks=[Check("length_rate_error_rel", abs(achieved - rate) / abs(rate), None, abs_tol=0.02)],
+        extra={"length_rate_achieved_m_s": achieved, "length_rate_commanded_m_s": rate,
+               "length_start_m": float(length[0]), "length_end_m": float(length[-1])})

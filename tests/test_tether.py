@@ -1,0 +1,95 @@
+"""Chaser, tether and winch: cable benchmarks, segment-count independence, winch modes,
+conservation of the whole system's momentum."""
+import numpy as np
+import pytest
+
+from netsim import load_config, read_log, simulate
+from netsim.verify.cable import cable_B1, cable_B2, hanging_cable, winch_B4
+
+G = 9.81
+
+
+@pytest.mark.parametrize("segments", [4, 10, 25])
+def test_hanging_cable_exact_for_any_segment_count(segments):
+    """B2 statics: elongation (m g L + rho g L^2/2)/EA and tension m g + rho g L at the winch,
+    independent of the discretisation (beads at segment midpoints; springs EA/l in series)."""
+    e, t_winch, _ = hanging_cable(1.0, segments)
+    assert abs(e - 0.14715) / 0.14715 < 1e-3, f"{segments} segments: elongation {e:.6f} m, expected 0.14715 m"
+    assert abs(t_winch - 2 * G) / (2 * G) < 1e-3, f"{segments} segments: tension {t_winch:.4f} N, expected 19.62 N"
+
+
+def test_B1_B2_B4_pass():
+    for case in (cable_B1(), cable_B2(), winch_B4()):
+        assert case.passed, "; ".join(c.line() for c in case.checks)
+
+
+def _run(tmp_path, name, overrides, duration=4.0):
+    cfg = load_config("configs/deploy_5m.yaml", [
+        "tether.enabled=true", "sim.thread_law=predictive", "sim.timestep=2e-4", f"sim.duration={duration}",
+        "tether.segment_length=0.5", "tether.max_length=20", "output.period=0.01", *overrides])
+    run = simulate(cfg, tmp_path / name, progress=False)
+    assert run.result.status == "completed", run.result.message
+    return run, read_log(tmp_path / name / "run.mcap")
+
+
+@pytest.fixture(scope="module")
+def free_run(tmp_path_factory):
+    return _run(tmp_path_factory.mktemp("free"), "free", ["winch.control=D1"])
+
+
+@pytest.fixture(scope="module")
+def locked_run(tmp_path_factory):
+    return _run(tmp_path_factory.mktemp("locked"), "locked",
+                ["winch.control=D2", "winch.switch_time=2.0"])
+
+
+@pytest.fixture(scope="module")
+def rate_run(tmp_path_factory):
+    """Free spooling, then paying out at 0.2 m/s once the net's centre flies away faster than that
+    (from ~2.2 s): the tether is taut, so its length at the winch follows the command."""
+    return _run(tmp_path_factory.mktemp("rate"), "rate",
+                ["winch.schedule=[{start: 0, mode: free}, {start: 2.5, mode: rate, rate: 0.2}]"], duration=5.0)
+
+
+MOMENTUM_TOL = 1e-9
+
+
+@pytest.mark.parametrize("case", ["free_run", "locked_run", "rate_run"])
+def test_system_momentum_conserved(case, request):
+    run, log = request.getfixturevalue(case)
+    drift = run.metrics["momentum_drift_rel"]
+    assert drift <= MOMENTUM_TOL, f"{case}: chaser + tether + net momentum drifted by {drift:.3g} (relative)"
+    assert run.metrics["mujoco_warnings"] == 0
+
+
+def test_free_payout_never_pushes(free_run):
+    run, log = free_run
+    t = log.tether
+    assert t["winch_tension_N"].min() >= 0.0, "a free winch pulled negative (pushed the net)"
+    assert t["released_beads"][-1] > 3, "the tether paid out"
+    assert np.all(np.diff(t["tether_length_m"]) >= 0), "a free winch never reels in"
+
+
+def test_locked_means_zero_rate(locked_run):
+    _, log = locked_run
+    t = log.tether
+    after = log.t >= 2.0 + 0.011
+    length = t["tether_length_m"][after]
+    assert np.ptp(length) == 0.0, f"locked winch length varied by {np.ptp(length):.3g} m"
+    assert t["tether_max_tension_N"][after].max() > 0, "the locked tether holds the net back"
+
+
+def test_commanded_rate_is_followed(rate_run):
+    run, log = rate_run
+    m = run.metrics
+    after = log.t > 3.0
+    gap = np.abs(log.tether["tether_span_m"][after] - log.tether["tether_length_m"][after]).max()
+    assert gap < 0.01, f"the line must stay (nearly) straight for this check: span differs by {gap:.3g} m"
+    assert log.tether["winch_tension_N"][after].max() > 0
+    assert m["winch_rate_error_rel"] <= 0.02, (
+        f"achieved {m['winch_rate_achieved_m_s']:.4f} m/s for a {m['winch_rate_commanded_m_s']} m/s command")
+
+
+def test_tether_changes_the_deployment(free_run, locked_run):
+    """Locking the winch holds the net back: it travels less than with free spooling."""
+    assert locked_run[0].metrics["distance_travelled_m"] < free_run[0].metrics["distance_travelled_m"] + 1e-9
