@@ -25,10 +25,11 @@ ejection:
   net_speed: 0.0               # v_e,net [m/s]
 sim:
   duration: 6.0                # t_f [s]
-  # netsim's choice: the implicit thread law at 5e-5 s keeps the sampled mechanical energy from rising
-  # (measured rise ~3e-8 E0, see README "Results"); 1e-3 s runs 20x faster but gains energy at snaps.
-  timestep: 5.0e-5
-  thread_law: implicit
+  # netsim's choice: the predictive thread law at 2e-4 s keeps the sampled mechanical energy from rising
+  # (measured rise < 4e-7 E0; the plain implicit law gains 0.4 % E0 at 2e-4 s and 36 % at 1e-3 s on S1b:
+  # README "Results").
+  timestep: 2.0e-4
+  thread_law: predictive
   integrator: euler
   solver: cg
   gravity: [0.0, 0.0, 0.0]     # space: no gravity

@@ -25,10 +25,11 @@ ejection:
   net_speed: 0.0               # v_e,net [m/s]
 sim:
   duration: 3.0                # t_f [s]
-  # netsim's choice: the implicit thread law at 5e-5 s keeps the sampled mechanical energy from rising
-  # (measured rise ~3e-8 E0, see README "Results"); 1e-3 s runs 20x faster but gains energy at snaps.
-  timestep: 5.0e-5
-  thread_law: implicit
+  # netsim's recommendation for accuracy (issue #3 cross-verification, README "Results"): the predictive
+  # thread law at 2e-5 s, position RMSE against the reference max 9.5 / mean 2.8 mm. For studies,
+  # --set sim.timestep=1e-3 runs ~25x faster at max 15.8 / mean 5.4 mm.
+  timestep: 2.0e-5
+  thread_law: predictive
   integrator: euler
   solver: cg
   gravity: [0.0, 0.0, 0.0]     # space: no gravity

@@ -356,7 +356,10 @@ def config_reference() -> str:
                 walk(ann, f"{prefix}{name}.")
                 continue
             default = field.get_default(call_default_factory=True)
-            rows.append(f"| `{prefix}{name}` | `{default!r}` | {field.description or ''} |")
+            if isinstance(default, tuple) and default and isinstance(default[0], BaseModel):
+                default = [d.model_dump() for d in default]
+            text = (field.description or "").replace("|", "\\|")
+            rows.append(f"| `{prefix}{name}` | `{default!r}` | {text} |")
 
     walk(Config, "")
     return "\n".join(rows)

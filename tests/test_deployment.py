@@ -77,3 +77,15 @@ def test_s1_deploys(s1):
     assert m["effective_period_s"] > 0.5
     assert np.isclose(m["sim_duration_s"], 6.0)
     assert len(log.t) == 601 and np.allclose(np.diff(log.t), 0.01)
+
+
+def test_predictive_law_removes_the_snap_energy_gain(configs_dir, tmp_path):
+    """At 1 ms the implicit law catches a thread that snaps taut one step late and gains energy
+    (measured ~36 % E0 on S1b); the predictive law must cut that by at least 10x."""
+    rises = {}
+    for law in ("implicit", "predictive"):
+        run = simulate(load_config(configs_dir / "deploy_5m_netvel.yaml", [f"sim.thread_law={law}", "sim.timestep=1e-3"]),
+                       tmp_path / law, progress=False)
+        rises[law] = run.metrics["mechanical_energy_max_rise_rel"]
+    assert rises["predictive"] < rises["implicit"] / 10, f"energy rise at 1 ms: {rises}"
+    assert rises["predictive"] < 0.05, f"predictive law gains {100 * rises['predictive']:.2f} % E0 at 1 ms"

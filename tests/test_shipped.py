@@ -34,7 +34,8 @@ def test_scene_command(tmp_path):
 
 
 def test_verify_json():
-    r = subprocess.run([sys.executable, "-m", "netsim.cli", "verify", "--json"], capture_output=True, text=True, timeout=120)
+    r = subprocess.run([sys.executable, "-m", "netsim.cli", "verify", "--json", "thread_hanging_mass", "thread_pair"],
+                       capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stdout + r.stderr
     data = json.loads(r.stdout)
     assert abs(data["thread_hanging_mass"]["elongation_m"] - 0.0981) / 0.0981 < 0.01

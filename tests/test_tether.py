@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from netsim import load_config, read_log, simulate
-from netsim.verify.cable import cable_B1, cable_B2, hanging_cable, winch_B4
+from netsim.verify.cable import cable_B1, cable_B2, cable_B3, cantilever_tip_deflection, hanging_cable, winch_B4
 
 G = 9.81
 
@@ -93,3 +93,16 @@ def test_commanded_rate_is_followed(rate_run):
 def test_tether_changes_the_deployment(free_run, locked_run):
     """Locking the winch holds the net back: it travels less than with free spooling."""
     assert locked_run[0].metrics["distance_travelled_m"] < free_run[0].metrics["distance_travelled_m"] + 1e-9
+
+
+def test_cantilever_bending_B3_10N():
+    """B3: EI = 50 N m^2, L0 = 1 m, 10 N at the tip, clamped at the winch: F L^3 / (3 EI) = 0.0667 m."""
+    delta = cantilever_tip_deflection(10.0, 50.0, 1.0, 10)
+    assert abs(delta - 10.0 / 150.0) / (10.0 / 150.0) < 0.02, f"tip deflection {delta:.5f} m, expected 0.06667 m"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("segments", [10, 20])
+def test_cantilever_B3_all_variants(segments):
+    r = cable_B3(segments)
+    assert r.passed, "; ".join(c.line() for c in r.checks)

@@ -1,10 +1,12 @@
 """Screenshot of the Rerun viewer showing a netsim log, headless.
 
     python tools/screenshot.py RUN.mcap OUT.png [--time amax|SECONDS] [--size 1600x900] [--view all|3d]
+                               [--eye-dir X Y Z] [--eye-scale S]
 
 Builds the replay (netsim.replay.rerun_replay) into a temporary .rrd, starts ``rerun --headless`` on
 a free port, opens the file, puts the time cursor at ``--time`` (default: the time of maximum mouth
-area) and saves a screenshot through ``rerun.experimental.ViewerClient``.
+area) and saves a screenshot through ``rerun.experimental.ViewerClient``. The 3D eye frames the net,
+and in a tethered run the tether and the chaser too.
 
 Needs a Vulkan driver; on Debian without a GPU: ``apt-get install mesa-vulkan-drivers`` (lavapipe,
 software rendering, a few seconds per picture). Without one the viewer exits with "No graphics
@@ -59,21 +61,53 @@ def _stop_group(proc: subprocess.Popen) -> None:
             return
 
 
-def _eye(log, d, t: float):
-    """An orbital eye looking at the net at time t from above and aside, about 2 net sides away."""
+# the eye's offset from the target is direction x scale x scene size: above and aside
+EYE_DIRECTION = (0.9, -1.25, 0.75)
+EYE_SCALE = 0.85
+# a tethered scene is tall (chaser far above the net): a little lower and farther, so all of it fits
+TETHER_EYE_DIRECTION = (0.9, -1.25, 0.6)
+TETHER_EYE_SCALE = 1.1
+
+
+def scene_points(log, d, i: int):
+    """Points the picture must show at sample i: the net, and with a tether its polyline and the
+    chaser cube's corners (extent of its bounding sphere)."""
+    import numpy as np
+
+    pts = [log.pos[i]]
+    if d.has_tether:
+        j = int(np.argmin(np.abs(d.tether_t - log.t[i])))
+        pts.append(np.asarray(log.tether["shape"][j]).reshape(-1, 3))
+        c = log.tether["chaser_pose"][j, :3]
+        r = 0.5 * np.sqrt(3.0) * d.chaser_side
+        pts.append(c + r * np.array([[1, 1, 1], [-1, -1, -1]], dtype=float))
+    return np.concatenate(pts)
+
+
+def _eye(log, d, t: float, direction=None, scale: float | None = None):
+    """An orbital eye looking at the middle of the scene (net; with a tether, the box around net,
+    tether and chaser) at time t from above and aside, ``scale`` x |direction| scene sizes away
+    (defaults per scene kind above)."""
     import numpy as np
     import rerun.blueprint as rrb
 
+    if direction is None:
+        direction = TETHER_EYE_DIRECTION if d.has_tether else EYE_DIRECTION
+    if scale is None:
+        scale = TETHER_EYE_SCALE if d.has_tether else EYE_SCALE
+
     i = int(np.argmin(np.abs(log.t - t)))
-    target = log.pos[i].mean(axis=0)
-    span = float(np.ptp(log.pos[i], axis=0).max()) or 1.0
-    offset = np.array([0.9, -1.25, 0.75]) * 0.85 * span
+    pts = scene_points(log, d, i)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    target = 0.5 * (lo + hi) if d.has_tether else log.pos[i].mean(axis=0)
+    span = float((hi - lo).max()) or 1.0
+    offset = np.asarray(direction, dtype=float) * scale * span
     return rrb.EyeControls3D(kind=rrb.Eye3DKind.Orbital, position=target + offset, look_target=target,
                              eye_up=(0.0, 0.0, 1.0))
 
 
 def screenshot(log_path: Path, out: Path, when: str = "amax", size: str = "1600x900", view: str = "all",
-               timeout_s: float = 60.0) -> Path:
+               timeout_s: float = 60.0, eye_direction=None, eye_scale: float | None = None) -> Path:
     """Write a PNG screenshot of the viewer at sim time ``when`` ("amax", or seconds)."""
     from rerun.experimental import ViewerClient
 
@@ -89,7 +123,7 @@ def screenshot(log_path: Path, out: Path, when: str = "amax", size: str = "1600x
     out.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         rrd = Path(tmp) / "replay.rrd"
-        replay = build_recording(log, save=rrd, collapse_panels=True, eye=_eye(log, d, t))
+        replay = build_recording(log, save=rrd, collapse_panels=True, eye=_eye(log, d, t, eye_direction, eye_scale))
         port = _free_port()
         env = dict(os.environ, RERUN_ANALYTICS="0")
         env.setdefault("XDG_RUNTIME_DIR", tmp)
@@ -137,9 +171,15 @@ def main(argv=None) -> int:
     p.add_argument("--time", default="amax", help="sim time [s] of the picture, or 'amax' (default)")
     p.add_argument("--size", default="1600x900", help="viewer size in logical points, e.g. 1600x900")
     p.add_argument("--view", choices=["all", "3d"], default="all", help="whole viewer, or the 3D view only")
+    p.add_argument("--eye-dir", type=float, nargs=3, default=None, metavar=("X", "Y", "Z"),
+                   help=f"direction from the scene's middle to the eye (default {EYE_DIRECTION}, "
+                        f"with a tether {TETHER_EYE_DIRECTION})")
+    p.add_argument("--eye-scale", type=float, default=None,
+                   help=f"eye distance per scene size along --eye-dir (default {EYE_SCALE}, "
+                        f"with a tether {TETHER_EYE_SCALE})")
     a = p.parse_args(argv)
     try:
-        path = screenshot(a.log, a.out, a.time, a.size, a.view)
+        path = screenshot(a.log, a.out, a.time, a.size, a.view, eye_direction=a.eye_dir, eye_scale=a.eye_scale)
     except RuntimeError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -101,3 +101,34 @@ class Derived:
     @cached_property
     def i_max_area(self) -> int | None:
         return None if self.mouth_area is None or len(self.mouth_area) == 0 else int(np.argmax(self.mouth_area))
+
+    # --- tether, winch, chaser (runs with a tether only) ----------------------------------------
+
+    @property
+    def has_tether(self) -> bool:
+        return bool(self.log.tether) and len(self.log.tether.get("t_s", ())) > 0
+
+    @cached_property
+    def tether_t(self) -> np.ndarray | None:
+        """Sample times of the tether series [s] (the net's sample times that carry a tether sample)."""
+        return np.asarray(self.log.tether["t_s"], dtype=float) if self.has_tether else None
+
+    @cached_property
+    def winch_rate_achieved(self) -> np.ndarray | None:
+        """dL_t/dt [m/s]: finite difference of the paid-out length over the sample times (central
+        inside, one-sided at the ends; zeros for a single sample), to 1e-9 m/s."""
+        if not self.has_tether:
+            return None
+        t, L = self.tether_t, np.asarray(self.log.tether["tether_length_m"], dtype=float)
+        if len(t) < 2:
+            return np.zeros_like(L)
+        # rounded to 1 nm/s: float round-off of L_t (~1e-12 m/s) would otherwise set a plot's scale
+        return np.round(np.gradient(L, t), 9)
+
+    @cached_property
+    def chaser_side(self) -> float | None:
+        """L_ch [m], the chaser cube's side (resolved config; None without a tether)."""
+        if not self.has_tether:
+            return None
+        side = (self.config.get("chaser") or {}).get("side")
+        return float(side) if side is not None else 1.5  # ChaserConfig's default

@@ -227,6 +227,48 @@ def energy(ctx: PlotContext):
     return ctx.finish(fig, ax, "energy [J]", "energies")
 
 
+# --- tether, winch (runs with a tether only) -------------------------------------------------------
+
+@panel("winch", order=70)
+def winch(ctx: PlotContext):
+    """Tether length (paid out by the winch, actual port-to-net span) over winch rate (commanded,
+    achieved = finite difference of the paid-out length)."""
+    d = ctx.derived
+    if not d.has_tether:
+        return None
+    tl, t = ctx.log.tether, d.tether_t
+    fig, (ax_l, ax_r) = ctx.figure(2, 1, figsize=(7.0, 5.6), sharex=True)
+    ax_l.plot(t, tl["tether_length_m"], color="C0", lw=1.5, label="paid out L_t")
+    ax_l.plot(t, tl["tether_span_m"], color="C1", lw=1.2, ls="--", label="actual span (port to net)")
+    ctx.finish(fig, ax_l, "tether length [m]", "winch: tether length", xlabel="")
+    cmd = np.asarray(tl["winch_rate_cmd_m_s"], dtype=float)
+    ax_r.plot(t, d.winch_rate_achieved, color="C0", lw=1.0, label="achieved dL_t/dt")
+    if np.isfinite(cmd).any():
+        ax_r.plot(t, cmd, color="C3", lw=1.5, ls="--", label="commanded")  # NaN (free spooling): gaps
+    else:
+        ax_r.plot([], [], color="C3", ls="--", label="commanded: none (free spooling)")
+    ctx.finish(fig, ax_r, "winch rate [m/s]", "winch rate")
+    ax_r.ticklabel_format(axis="y", useOffset=False)
+    vals = np.concatenate([d.winch_rate_achieved, cmd])
+    vals = vals[np.isfinite(vals)]
+    if len(vals) and np.ptp(vals) < 0.1:  # a constant rate: no axis zoomed on round-off
+        mid = 0.5 * (vals.min() + vals.max())
+        ax_r.set_ylim(mid - 0.5, mid + 0.5)
+    return fig
+
+
+@panel("tether_tension", order=80)
+def tether_tension(ctx: PlotContext):
+    d = ctx.derived
+    if not d.has_tether:
+        return None
+    tl, t = ctx.log.tether, d.tether_t
+    fig, ax = ctx.figure()
+    ax.plot(t, tl["tether_max_tension_N"], color="k", lw=1.4, label="max over tether segments")
+    ax.plot(t, tl["winch_tension_N"], color="C4", lw=1.0, label="at the winch")
+    return ctx.finish(fig, ax, "tension [N]", "tether tensions")
+
+
 # --- driver ----------------------------------------------------------------------------------------
 
 def make_plots(log_path: str | Path | RunLog, out_dir: str | Path,

@@ -4,15 +4,16 @@ Everything is sent column-wise (``rr.send_columns``) in batches of frames, on a 
 timeline (``sim_time``), so a 60 s, 500-node, 100 Hz log converts in about a second.
 
 The recording is assembled from **layers**. A layer logs its own entities and contributes views to
-the blueprint; adding a feature (tether, chaser, target meshes, contacts...) is adding a layer:
+the blueprint; adding a feature (target meshes, contacts...) is adding a layer (see
+:class:`TetherLayer` for the tether, winch and chaser):
 
-    class TetherLayer(Layer):
-        name = "tether"
-        def applies(self, ctx): return "tether_length_m" in ctx.log.scalars
-        def log(self, ctx): ctx.send_scalar("plots/tether/length", ctx.log.scalars["tether_length_m"])
-        def views(self, ctx): return [Slot.PLOTS, time_series_view("plots/tether", "tether length [m]")]
+    class TautLayer(Layer):
+        name = "taut"
+        def applies(self, ctx): return "taut_threads" in ctx.log.scalars
+        def log(self, ctx): ctx.send_scalar("plots/taut/n", ctx.log.scalars["taut_threads"])
+        def views(self, ctx): return [(Slot.PLOTS, time_series_view("plots/taut", "taut threads"))]
 
-    build_recording("run.mcap", save="run.rrd", layers=[*default_layers(), TetherLayer()])
+    build_recording("run.mcap", save="run.rrd", layers=[*default_layers(), TautLayer()])
 
 3D entities go under ``/world`` (one 3D view shows all of it); time series under ``/plots/<panel>``.
 
@@ -34,6 +35,7 @@ from netsim.replay.derived import Derived, as_log
 TIMELINE = "sim_time"
 APPLICATION_ID = "netsim"
 BATCH_FRAMES = 256  # frames per send_columns call (one Rerun chunk each)
+MAX_STACKED_PLOTS = 4  # more time-series views than this go in a two-column grid
 
 KNOT_COLOR = (70, 130, 220)
 CORNER_MASS_COLOR = (235, 90, 40)
@@ -69,27 +71,34 @@ class ReplayContext:
         for start in range(0, self.n_frames, self.batch_frames):
             yield slice(start, min(start + self.batch_frames, self.n_frames))
 
-    def time_column(self, sl: slice):
+    def time_column(self, sl: slice, times: np.ndarray | None = None):
         import rerun as rr
 
-        return rr.TimeColumn(self.timeline, duration=np.asarray(self.log.t[sl], dtype=np.float64))
+        t = self.log.t if times is None else times
+        return rr.TimeColumn(self.timeline, duration=np.asarray(t[sl], dtype=np.float64))
 
-    def send_batched(self, entity: str, columns_for: Callable[[slice], Any]) -> None:
-        """``rr.send_columns(entity, [sim_time[sl]], columns_for(sl))`` for every batch of frames."""
+    def send_batched(self, entity: str, columns_for: Callable[[slice], Any], times: np.ndarray | None = None) -> None:
+        """``rr.send_columns(entity, [sim_time[sl]], columns_for(sl))`` for every batch of frames.
+
+        ``times``: the sample times of the data (default the log's ``t``), for series sampled apart
+        from the net (e.g. the tether's)."""
         import rerun as rr
 
-        for sl in self.batches():
-            rr.send_columns(entity, indexes=[self.time_column(sl)], columns=columns_for(sl), recording=self.rec)
+        n = self.n_frames if times is None else len(times)
+        for start in range(0, n, self.batch_frames):
+            sl = slice(start, min(start + self.batch_frames, n))
+            rr.send_columns(entity, indexes=[self.time_column(sl, times)], columns=columns_for(sl), recording=self.rec)
 
     def send_scalar(self, entity: str, values: np.ndarray, name: str | None = None,
-                    color: Sequence[int] | None = None, width: float | None = None) -> None:
+                    color: Sequence[int] | None = None, width: float | None = None,
+                    times: np.ndarray | None = None) -> None:
         """One time series [T] (with its name/colour logged once, static)."""
         import rerun as rr
 
         values = np.asarray(values, dtype=np.float64)
         if name is not None or color is not None or width is not None:
             rr.log(entity, rr.SeriesLines(names=name, colors=color, widths=width), static=True, recording=self.rec)
-        self.send_batched(entity, lambda sl: rr.Scalars.columns(scalars=values[sl]))
+        self.send_batched(entity, lambda sl: rr.Scalars.columns(scalars=values[sl]), times=times)
 
     def log_static(self, entity: str, *archetypes) -> None:
         import rerun as rr
@@ -298,6 +307,89 @@ def energy_layer() -> ScalarPanelLayer:
     ])
 
 
+# --- tether, winch and chaser ----------------------------------------------------------------------
+
+TETHER_COLOR = (40, 200, 120)
+TETHER_RADIUS_UI = -2.0
+CHASER_COLOR = (175, 180, 195)
+
+
+def _polyline_column(shapes: Sequence[np.ndarray]):
+    """LineStrips3D columns of one strip per frame, with a point count that may vary by frame."""
+    import pyarrow as pa
+    import rerun as rr
+
+    lengths = np.array([len(s) for s in shapes], dtype=np.int64)
+    pts = np.ascontiguousarray(np.concatenate([np.asarray(s, dtype=np.float32).reshape(-1, 3) for s in shapes])
+                               if len(shapes) else np.zeros((0, 3), np.float32)).reshape(-1)
+    offsets = np.concatenate([[0], np.cumsum(lengths)]).astype(np.int32)
+    dtype = rr.components.LineStrip3DBatch._ARROW_DATATYPE
+    inner = pa.FixedSizeListArray.from_arrays(pa.array(pts, type=pa.float32()), type=dtype.value_type)
+    strips_arr = pa.ListArray.from_arrays(pa.array(offsets, type=pa.int32()), inner, type=dtype)
+    return rr.LineStrips3D.columns(strips=strips_arr).partition(np.ones(len(shapes), dtype=np.int64))
+
+
+def _contiguous_runs(mask: np.ndarray) -> list[slice]:
+    """Slices of the runs of True in a boolean array."""
+    edges = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
+    return [slice(int(a), int(b)) for a, b in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1))]
+
+
+class TetherLayer(Layer):
+    """The tether polyline (attach node, released beads, port) and the chaser cube per frame, plus
+    panels of tether length (paid out, actual span), winch rate (commanded, achieved) and tensions.
+
+    Applies to logs with a tether only (``RunLog.tether`` non-empty)."""
+
+    name = "tether"
+
+    def __init__(self, root: str = "world"):
+        self.root = root
+
+    def applies(self, ctx):
+        return ctx.derived.has_tether
+
+    def log(self, ctx):
+        import rerun as rr
+
+        d, tl = ctx.derived, ctx.log.tether
+        t = d.tether_t
+        shapes = tl["shape"]
+        entity = f"{self.root}/tether"
+        ctx.log_static(entity, rr.LineStrips3D.from_fields(radii=TETHER_RADIUS_UI, colors=TETHER_COLOR))
+        ctx.send_batched(entity, lambda sl: _polyline_column(shapes[sl]), times=t)
+
+        pose = np.asarray(tl["chaser_pose"], dtype=np.float64).reshape(-1, 7)
+        half = 0.5 * d.chaser_side
+        entity = f"{self.root}/chaser"
+        ctx.log_static(entity, rr.Boxes3D.from_fields(half_sizes=[(half, half, half)], colors=CHASER_COLOR,
+                                                      fill_mode=rr.components.FillMode.Solid))
+        xyzw = pose[:, [4, 5, 6, 3]].astype(np.float32)  # log: qw qx qy qz; Rerun: x y z w
+        ctx.send_batched(entity, lambda sl: rr.Boxes3D.columns(centers=pose[sl, :3].astype(np.float32),
+                                                               quaternions=xyzw[sl]), times=t)
+
+        ctx.send_scalar("plots/tether_length/paid_out", tl["tether_length_m"], name="paid out L_t [m]",
+                        color=(31, 119, 180), times=t)
+        ctx.send_scalar("plots/tether_length/span", tl["tether_span_m"], name="actual (port to net) [m]",
+                        color=(255, 127, 14), times=t)
+        cmd = np.asarray(tl["winch_rate_cmd_m_s"], dtype=float)
+        # NaN while free spooling: one series per commanded stretch, so no line bridges a free phase
+        for k, run in enumerate(_contiguous_runs(np.isfinite(cmd))):
+            ctx.send_scalar(f"plots/winch_rate/commanded_{k}", cmd[run], name="commanded [m/s]",
+                            color=(214, 39, 40), times=t[run])
+        ctx.send_scalar("plots/winch_rate/achieved", d.winch_rate_achieved, name="achieved dL_t/dt [m/s]",
+                        color=(31, 119, 180), width=1.0, times=t)
+        ctx.send_scalar("plots/tether_tension/winch", tl["winch_tension_N"], name="winch tension [N]",
+                        color=(148, 103, 189), times=t)
+        ctx.send_scalar("plots/tether_tension/max", tl["tether_max_tension_N"], name="max tether tension [N]",
+                        color=(214, 39, 40), times=t)
+
+    def views(self, ctx):
+        return [(Slot.PLOTS, time_series_view("plots/tether_length", "tether length [m]")),
+                (Slot.PLOTS, time_series_view("plots/winch_rate", "winch rate [m/s]")),
+                (Slot.PLOTS, time_series_view("plots/tether_tension", "tether tension [N]"))]
+
+
 class ConfigLayer(Layer):
     """The resolved config (YAML) and the run metadata as a text document."""
 
@@ -325,6 +417,7 @@ def default_layers() -> list[Layer]:
         DeploymentLayer(),
         TensionLayer(),
         energy_layer(),
+        TetherLayer(),
         ConfigLayer(),
     ]
 
@@ -350,8 +443,14 @@ def make_blueprint(ctx: ReplayContext, layers: Sequence[Layer]):
     time_panel = rrb.TimePanel(state="collapsed" if collapse else "expanded", timeline=ctx.timeline)
     if not slots[Slot.PLOTS]:
         return rrb.Blueprint(left, time_panel, collapse_panels=collapse)
-    right = rrb.Vertical(*slots[Slot.PLOTS])
-    return rrb.Blueprint(rrb.Horizontal(left, right, column_shares=[3, 2]), time_panel, collapse_panels=collapse)
+    plots = slots[Slot.PLOTS]
+    if len(plots) > MAX_STACKED_PLOTS:  # e.g. net + tether panels: two columns of plots, wider
+        right = rrb.Grid(*plots, grid_columns=2)
+        shares = [1, 1]
+    else:
+        right = rrb.Vertical(*plots)
+        shares = [3, 2]
+    return rrb.Blueprint(rrb.Horizontal(left, right, column_shares=shares), time_panel, collapse_panels=collapse)
 
 
 @dataclass

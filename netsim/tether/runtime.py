@@ -81,6 +81,14 @@ class TetherRuntime:
         mujoco.mju_quat2Mat(R, q[3:])
         return q[:3] + R.reshape(3, 3) @ self.m.site_pos[self.port]
 
+    def port_up(self) -> np.ndarray:
+        """Unit vector +z of the chaser in the world (the line leaves the port along -z)."""
+        if self.chaser_fixed:
+            return np.array([0.0, 0.0, 1.0])
+        R = np.empty(9)
+        mujoco.mju_quat2Mat(R, self.d.qpos[self.chaser_qpos + 3: self.chaser_qpos + 7])
+        return R.reshape(3, 3)[:, 2].copy()
+
     def port_velocity(self) -> np.ndarray:
         d = self.d
         if self.chaser_fixed:
@@ -257,18 +265,43 @@ class TetherRuntime:
         # chain points: attach node, beads 1..k, port; a joint at each bead (the last one next to the reel)
         port = self.port_position()
         pts = np.vstack([self.node_position()[None], self.bead_positions(), port[None]])
-        ref = np.concatenate([self.rest[:k], [self.design.segment_length]])  # segment rests, then the reel's
-        k_b = np.concatenate([self.k_b[: k - 1], [self.k_b_reel]])
+        # fade references (netsim.tether.bending): half the rest length for the segments (only a slack
+        # chain piling up reaches the fade), a quarter segment for the reel (it grows from 0 after a
+        # release, so its joint starts at zero energy). A fade active in normal tension would be a
+        # negative axial stiffness on tension-only segments: the chain then folds under a transverse
+        # load (measured on B3 with the fade at the rest lengths).
+        ref = np.concatenate([0.5 * self.rest[:k], [0.25 * self.design.segment_length]])
+        # the joint next to the reel: EI over the mean of its segments (the reel counted at least l_s/2)
+        l_s = self.design.segment_length
+        reel_len = max(self.reel_rest, 0.5 * l_s)
+        k_reel = (joint_bending_stiffness(self.design.EI, 0.5 * (self.rest[k - 1] + reel_len))
+                  if self.design.bending else 0.0)
+        k_b = np.concatenate([self.k_b[: k - 1], [k_reel]])
         fa, fb, fc, self.bending_energy = bending_forces(pts[:-2], pts[1:-1], pts[2:], k_b, ref[:-1], ref[1:])
         force = np.zeros((k + 2, 3))
         np.add.at(force, np.arange(k), fa)
         np.add.at(force, np.arange(1, k + 1), fb)
         np.add.at(force, np.arange(2, k + 2), fc)
+        clamp_force = None
+        if self.design.clamped:
+            # clamped root: a joint at the port between the reel segment and the chaser's -z axis (a
+            # virtual segment above the port); it carries half the reel segment: k = EI / (l_reel / 2)
+            up = self.port_up()
+            virtual = port + 0.5 * l_s * up
+            fa2, fb2, fc2, e2 = bending_forces(pts[-2][None], port[None], virtual[None],
+                                               joint_bending_stiffness(self.design.EI, 0.5 * reel_len),
+                                               0.25 * l_s, 0.25 * l_s)
+            force[-2] += fa2[0]
+            force[-1] += fb2[0]
+            clamp_force = (fc2[0], virtual)
+            self.bending_energy += e2
         qfrc[self.node_dof: self.node_dof + 3] = force[0]
         qfrc[dofs] = force[1:-1]
         # the port's share acts on the chaser at the port
         if not self.chaser_fixed:
             mujoco.mj_applyFT(self.m, self.d, force[-1], np.zeros(3), port, self.chaser, qfrc)
+            if clamp_force is not None:
+                mujoco.mj_applyFT(self.m, self.d, clamp_force[0], np.zeros(3), clamp_force[1], self.chaser, qfrc)
 
     # ------------------------------------------------------------------ readout
     def tensions(self) -> tuple[float, float]:

@@ -73,6 +73,7 @@ class TetherDesign:
     chaser_velocity: tuple[float, float, float]
     bending: bool
     chaser_fixed: bool = False
+    clamped: bool = False  # the line leaves the port along -z of the chaser with a bending moment (cantilever)
     rings: tuple = ()  # world points the massless reel cord passes through while no bead is out
 
 

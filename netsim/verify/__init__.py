@@ -4,7 +4,7 @@ from __future__ import annotations
 from typing import Callable
 
 from netsim.verify.checks import CaseResult, Check
-from netsim.verify.cable import cable_B1, cable_B2, winch_B4
+from netsim.verify.cable import cable_B1, cable_B2, cable_B3, winch_B4
 from netsim.verify.friction import friction_F1, friction_F1_johnson, friction_F2, friction_F2_johnson
 from netsim.verify.threads import hanging_mass, thread_pair
 
@@ -13,6 +13,7 @@ CASES: dict[str, Callable[[], CaseResult]] = {
     "thread_pair": thread_pair,
     "cable_B1": cable_B1,
     "cable_B2": cable_B2,
+    "cable_B3": cable_B3,
     "winch_B4": winch_B4,
     "friction_F1": friction_F1,
     "friction_F2": friction_F2,

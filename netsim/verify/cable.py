@@ -25,19 +25,68 @@ def _tip(position, mass) -> LumpedNet:
                      is_corner_mass=np.zeros(1, bool))
 
 
-def _run(net, tether: TetherConfig, winch: WinchConfig, timestep: float, duration: float, rings=()):
-    d = design(tether, STAND, winch, net)
-    if rings:
-        from dataclasses import replace
+def _run(net, tether: TetherConfig, winch: WinchConfig, timestep: float, duration: float, rings=(),
+         gravity=(0.0, 0.0, -G), clamped=False, extra_controllers=()):
+    from dataclasses import replace
 
-        d = replace(d, rings=tuple(map(tuple, rings)))
-    scene = build_scene(net, SceneSettings(timestep=timestep, thread_law="implicit", gravity=(0.0, 0.0, -G)),
+    d = replace(design(tether, STAND, winch, net), rings=tuple(map(tuple, rings)), clamped=clamped)
+    scene = build_scene(net, SceneSettings(timestep=timestep, thread_law="implicit", gravity=gravity),
                         tether=d, chaser=STAND)
     engine = MujocoEngine(scene)
     sink = MemorySink()
-    Runner(engine, net, duration, output_period=0.01, sinks=[sink], controllers=[WinchController(winch)]).run(
+    Runner(engine, net, duration, output_period=0.01, sinks=[sink],
+           controllers=[WinchController(winch), *extra_controllers]).run(
         RunHeader(config_yaml="", scene_xml="", topology={}, metadata={}))
     return engine, sink, d
+
+
+class _RampedTipForce:
+    """Hook plug-in: a transverse tip force ramped up slowly (quasi-static loading), then held."""
+
+    def __init__(self, force, ramp_s: float):
+        self.force, self.ramp = np.asarray(force, float), ramp_s
+
+    def before_step(self, engine) -> None:
+        body = engine.model.body("node_1").id
+        engine.data.xfrc_applied[body, :3] = self.force * min(1.0, engine.time / self.ramp)
+
+    def after_step(self, engine) -> None:
+        pass
+
+
+def cantilever_tip_deflection(force: float = 10.0, EI: float = 50.0, L0: float = 1.0, segments: int = 10) -> float:
+    """Tip deflection [m] of the tether clamped at a fixed stand (no gravity) under a transverse tip
+    force, loaded quasi-statically (ramped over 10 s, then the deflection averaged over 2 s)."""
+    radius = 1e-3
+    area = np.pi * radius**2
+    E = EI / (np.pi * radius**4 / 4)
+    rho_l = 1.0  # kg/m; statics do not depend on it (no gravity); it keeps omega h small for the explicit bending
+    tether = TetherConfig(enabled=True, radius=radius, density=rho_l / area, young_modulus=E,
+                          axial_damping_ratio=1.0, bending=True, segment_length=L0 / segments, max_length=L0,
+                          attach_node=1)
+    winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="locked"),))
+    net = _tip([0.0, 0.0, -L0], 0.1)
+    _, sink, _ = _run(net, tether, winch, 1e-4, 12.0, gravity=(0.0, 0.0, 0.0), clamped=True,
+                      extra_controllers=[_RampedTipForce([force, 0.0, 0.0], 10.0)])
+    t = np.array([s.t for s in sink.samples])
+    x = np.array([s.positions[0, 0] for s in sink.samples])
+    return float(x[t >= 10.0].mean())
+
+
+def cable_B3(segments: int = 10) -> CaseResult:
+    """B3: cable with EI = 50 N m^2, L0 = 1 m, clamped at the winch, 10 N transverse tip force, no
+    gravity: tip deflection F L^3 / (3 EI) = 0.0667 m (linear theory). Also 4 N, 30 N and L0 = 0.8 m."""
+    checks, extra = [], {}
+    for label, F, L in (("", 10.0, 1.0), ("_4N", 4.0, 1.0), ("_30N", 30.0, 1.0), ("_L0.8m", 10.0, 0.8)):
+        delta = cantilever_tip_deflection(F, 50.0, L, segments)
+        expected = F * L**3 / (3 * 50.0)
+        if label in ("", "_4N", "_L0.8m"):
+            checks.append(Check(f"tip_deflection{label}_m", delta, expected, rel_tol=0.02, unit="m"))
+        else:  # 20 % of the length: beyond linear theory, reported against it without a pass/fail claim
+            extra[f"tip_deflection{label}_m"] = delta
+            extra[f"tip_deflection{label}_linear_theory_m"] = expected
+    return CaseResult(description=f"B3: {segments}-segment cantilever tether, EI = 50 N m^2, tip force",
+                      checks=checks, extra=extra)
 
 
 def hanging_cable(linear_density: float, segments: int = 10, EA: float = 100.0, L0: float = 1.0,

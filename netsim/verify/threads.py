@@ -99,7 +99,7 @@ def thread_pair(thread_law: str = "implicit", timestep: float = 1e-4) -> CaseRes
     net = _two_nodes([[0, 0, 0], [L0 - gap, 0, 0]], [[0, 0, 0], [v0, 0, 0]], [m1, m2], [False, False],
                      k, c, L0)
     engine = MujocoEngine(build_scene(net, SceneSettings(timestep=timestep, thread_law=thread_law)))
-    monitor = _TensionLawMonitor(k, c, L0, evaluate_at_end=(thread_law == "implicit"))
+    monitor = _TensionLawMonitor(k, c, L0, evaluate_at_end=(thread_law in ("implicit", "predictive")))
     sink = MemorySink()
     Runner(engine, net, duration=t_end, output_period=timestep, sinks=[sink], controllers=[monitor]).run(_header())
     a = sink.arrays()

@@ -1,0 +1,47 @@
+"""S3 results table (issue #4): the 22 m net with chaser, tether and winch under controls D1-D6 and
+without a tether.
+
+    python tools/s3_table.py [--out runs/s3] [--duration 30]
+
+Each run is `netsim run configs/deploy_tether_22m.yaml --set winch.control=Dk` (or
+`--set tether.enabled=false`); logs and metrics stay under --out. Prints a Markdown table.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from netsim import load_config, simulate
+
+CONTROLS = [("no tether", ["tether.enabled=false"])] + [(f"D{k}", [f"winch.control=D{k}"]) for k in range(1, 7)]
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", default="runs/s3")
+    ap.add_argument("--duration", type=float, default=30.0)
+    ap.add_argument("--only", nargs="*", default=None)
+    args = ap.parse_args()
+    rows = {}
+    print("| control | A_max/L^2 | effective period [s] | distance travelled [m] | max tether tension [N] "
+          "| tether paid out [m] | momentum drift | wall [s] | status |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name, overrides in CONTROLS:
+        if args.only and name not in args.only:
+            continue
+        cfg = load_config("configs/deploy_tether_22m.yaml",
+                          overrides + [f"sim.duration={args.duration}", "output.progress=false"])
+        m = simulate(cfg, Path(args.out) / name.replace(" ", "_"), progress=False).metrics
+        rows[name] = m
+        tt = f"{m['max_tether_tension_N']:.1f}" if "max_tether_tension_N" in m else "—"
+        paid = f"{m['tether_length_final_m']:.1f}" if "tether_length_final_m" in m else "—"
+        print(f"| {name} | {m.get('mouth_area_max_ratio', float('nan')):.3f} | {m.get('effective_period_s', float('nan')):.2f} "
+              f"| {m.get('distance_travelled_m', float('nan')):.2f} | {tt} | {paid} | {m.get('momentum_drift_rel', float('nan')):.1e} "
+              f"| {m['wall_time_s']:.0f} | {m['status']} |", flush=True)
+    Path(args.out).mkdir(parents=True, exist_ok=True)
+    (Path(args.out) / "summary.json").write_text(json.dumps(rows, indent=2))
+
+
+if __name__ == "__main__":
+    main()
