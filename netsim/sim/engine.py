@@ -221,14 +221,17 @@ class ActivationPredictor:
     def before_step(self, pi, pj, vi, vj, normal_range: np.ndarray, eligible=None) -> None:
         """pi, pj, vi, vj: [K, 3] end positions/velocities; normal_range: [K] the range each tendon has
         when not predicted; eligible: [K] bool, tendons that may be predicted (default all)."""
-        m = self.m
         dr = pj - pi
         length = np.sqrt(np.einsum("kd,kd->k", dr, dr))
         with np.errstate(divide="ignore", invalid="ignore"):  # coincident ends (beads on the drum)
             rate = np.einsum("kd,kd->k", vj - vi, dr) / length
+        self.apply(length, rate, normal_range, eligible)
+
+    def apply(self, length: np.ndarray, rate: np.ndarray, normal_range, eligible=None) -> None:
+        """Set up the rows for the coming step from the tendons' current length [m] and rate [m/s]."""
+        m = self.m
         x = length - self.L0
-        b = predictive_damping_gain(x, rate, self.K, self.C, self.h)
-        now = (x <= 0) & ~np.isnan(b)
+        now = (x <= 0) & (x + self.h * rate > 0)  # slack now, taut by the end of the step
         if eligible is not None:
             now &= eligible
         if not now.any() and not self.predicted.any():
@@ -240,24 +243,41 @@ class ActivationPredictor:
             m.tendon_solref_lim[ids] = self.normal_solref[undo]
         if now.any():
             ids = self.ids[now]
+            b = predictive_damping_gain(x[now], rate[now], self.K[now], self.C[now], self.h)
             # range a hair below the current length: the row exists (MuJoCo needs l > range strictly)
             m.tendon_range[ids, 1] = length[now] * (1.0 - 1e-13)
             m.tendon_solref_lim[ids, 0] = 0.0
-            m.tendon_solref_lim[ids, 1] = -b[now] * self.d[now]
+            m.tendon_solref_lim[ids, 1] = -b * self.d[now]
         self.predicted = now
 
 
 class _ThreadActivationPredictor:
-    """The predictive law for the net's threads (ends are net nodes)."""
+    """The predictive law for the net's threads (ends are net nodes). Runs every step, so it works on
+    views of qpos/qvel with precomputed indices (no per-step allocation of node arrays)."""
 
     def __init__(self, engine: MujocoEngine, tendon_ids: np.ndarray):
         net = engine.scene.net
         self.engine = engine
-        self.i, self.j = net.links[:, 0], net.links[:, 1]
         self.rest = net.rest_length
         self.core = ActivationPredictor(engine.model, tendon_ids, net.stiffness, net.damping, net.rest_length,
                                         engine.model.opt.timestep)
+        # rows of the [n_free + 1, 3] "extended" displacement arrays; fixed nodes read the zero row
+        free = np.flatnonzero(~net.fixed)
+        row = np.full(net.n_nodes, free.size)
+        row[free] = np.arange(free.size)
+        self.ri, self.rj = row[net.links[:, 0]], row[net.links[:, 1]]
+        self.dpos0 = net.positions[net.links[:, 1]] - net.positions[net.links[:, 0]]
+        self.q = np.zeros((free.size + 1, 3))
+        self.v = np.zeros((free.size + 1, 3))
+        self.n_free = free.size
 
     def before_step(self) -> None:
-        pos, vel = self.engine.positions(), self.engine.velocities()
-        self.core.before_step(pos[self.i], pos[self.j], vel[self.i], vel[self.j], self.rest)
+        e = self.engine
+        q, v, n = self.q, self.v, self.n_free
+        q[:n] = e._qpos
+        v[:n] = e._qvel
+        dr = q[self.rj] - q[self.ri]
+        dr += self.dpos0
+        length = np.sqrt(np.einsum("kd,kd->k", dr, dr))
+        rate = np.einsum("kd,kd->k", v[self.rj] - v[self.ri], dr) / length
+        self.core.apply(length, rate, self.rest)
