@@ -156,7 +156,7 @@ def verify(cases: Optional[List[str]] = typer.Argument(None, help="case names (d
     """Run named verification cases and print measured against expected values."""
     from netsim.verify import CASES, run_cases
 
-    names = cases or list(CASES)
+    names = cases or [c for c in CASES if c != "crossverify_S1c"]  # that one takes minutes: ask for it
     unknown = [c for c in names if c not in CASES]
     if unknown:
         fail(f"unknown verification case {unknown[0]!r}; known: {', '.join(CASES)}")

@@ -51,10 +51,23 @@ def rate_run(tmp_path_factory):
                 ["winch.schedule=[{start: 0, mode: free}, {start: 2.5, mode: rate, rate: 0.2}]"], duration=5.0)
 
 
+@pytest.fixture(scope="module")
+def reel_in_run(tmp_path_factory):
+    """Free spooling, then reeling in at 1 m/s: beads go back onto the drum."""
+    return _run(tmp_path_factory.mktemp("reelin"), "reelin",
+                ["winch.schedule=[{start: 0, mode: free}, {start: 3.0, mode: rate, rate: -1.0}]"], duration=5.0)
+
+
 MOMENTUM_TOL = 1e-9
 
 
-@pytest.mark.parametrize("case", ["free_run", "locked_run", "rate_run"])
+def test_reel_in_stows_beads(reel_in_run):
+    _, log = reel_in_run
+    beads = log.tether["released_beads"]
+    assert beads[log.t >= 4.99][-1] < beads[log.t <= 3.0].max(), f"no bead was stowed: {beads[::50]}"
+
+
+@pytest.mark.parametrize("case", ["free_run", "locked_run", "rate_run", "reel_in_run"])
 def test_system_momentum_conserved(case, request):
     run, log = request.getfixturevalue(case)
     drift = run.metrics["momentum_drift_rel"]

@@ -65,6 +65,7 @@ class TetherRuntime:
         self.commanded_rate = float("nan")  # set by the winch controller (NaN while free spooling)
         self.rest_length = self.reel_rest  # L_t [m] as the winch last set it
         self.bending_energy = 0.0
+        self._forced_beads = 0
         self._reel_applied = -1
         self.data_eq_active = data.eq_active
         self.data_eq_active[self.stow_ids] = 1
@@ -244,6 +245,11 @@ class TetherRuntime:
         (explicit), written to ``qfrc_applied``."""
         qfrc = self.d.qfrc_applied
         k = self.released
+        # clear last step's bending forces on every bead that had one, including a bead stowed since
+        # (a force left on a stowed bead would be an external force: momentum would drift)
+        stale = max(k, self._forced_beads)
+        qfrc[self.bead_dof[:stale, None] + np.arange(3)] = 0.0
+        self._forced_beads = k
         if self.predictor is not None and k:
             n = self.design.n_beads
             pts = np.zeros((n + 1, 3))
@@ -256,7 +262,6 @@ class TetherRuntime:
             self.predictor.before_step(pts[:-1], pts[1:], vel[:-1], vel[1:], normal, eligible)
         dofs = self.bead_dof[:k, None] + np.arange(3)
         qfrc[self.node_dof: self.node_dof + 3] = 0.0
-        qfrc[dofs] = 0.0
         if not self.chaser_fixed:
             qfrc[self.chaser_dof: self.chaser_dof + 6] = 0.0
         if not self.design.bending or k < 1:
