@@ -1,5 +1,7 @@
 """Chaser, tether and winch: cable benchmarks, segment-count independence, winch modes,
 conservation of the whole system's momentum."""
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -7,6 +9,7 @@ from netsim import load_config, read_log, simulate
 from netsim.verify.cable import cable_B1, cable_B2, cable_B3, cantilever_tip_deflection, hanging_cable, winch_B4
 
 G = 9.81
+CONFIGS = Path(__file__).resolve().parents[1] / "configs"
 
 
 @pytest.mark.parametrize("segments", [4, 10, 25])
@@ -24,7 +27,7 @@ def test_B1_B2_B4_pass():
 
 
 def _run(tmp_path, name, overrides, duration=4.0):
-    cfg = load_config("configs/deploy_5m.yaml", [
+    cfg = load_config(CONFIGS / "deploy_5m.yaml", [
         "tether.enabled=true", "sim.thread_law=predictive", "sim.timestep=2e-4", f"sim.duration={duration}",
         "tether.segment_length=0.5", "tether.max_length=20", "output.period=0.01", *overrides])
     run = simulate(cfg, tmp_path / name, progress=False)

@@ -1,5 +1,10 @@
 """Benchmark: the whole `netsim run` against a bare `mj_step` loop on the same model and timestep.
 
+The bare loop steps the compiled model as it is: with the implicit law that is the run's physics, so
+the ratio is the runner's overhead (hooks, work/peak bookkeeping, log, metrics). The predictive law
+and the tether also do per-step work outside mj_step (activation, bending, winch): for those rows the
+ratio is that physics' cost on top of the bare implicit loop.
+
     python tools/bench.py                 # S1, S1c at their config timesteps and at 1e-3 s, 21x21 net
     python tools/bench.py --quick         # fewer cases (a smoke test)
 
@@ -22,20 +27,21 @@ from netsim.sim.simulate import build, simulate
 
 CASES = [
     # label, config, overrides
-    ("S1", "configs/deploy_5m.yaml", []),
-    ("S1 @1e-3", "configs/deploy_5m.yaml", ["sim.timestep=1e-3"]),
-    ("S1c", "configs/deploy_5m_fine.yaml", []),
-    ("S1c @1e-3", "configs/deploy_5m_fine.yaml", ["sim.timestep=1e-3"]),
-    ("21x21 net, 1 m mesh @1e-3", "configs/deploy_5m.yaml",
-     ["net.nodes_per_side=21", "sim.timestep=1e-3", "sim.duration=6", "name=net21"]),
+    ("S1 (default)", "configs/deploy_5m.yaml", []),
+    ("S1, implicit", "configs/deploy_5m.yaml", ["sim.thread_law=implicit"]),
+    ("S1c (default)", "configs/deploy_5m_fine.yaml", []),
+    ("S1c, implicit", "configs/deploy_5m_fine.yaml", ["sim.thread_law=implicit"]),
+    ("S1c, predictive @1e-3", "configs/deploy_5m_fine.yaml", ["sim.timestep=1e-3"]),
+    ("S1c, implicit @1e-3", "configs/deploy_5m_fine.yaml", ["sim.timestep=1e-3", "sim.thread_law=implicit"]),
+    ("21x21 net @1e-3", "configs/deploy_5m.yaml", ["net.nodes_per_side=21", "sim.timestep=1e-3", "name=net21"]),
+    ("S3 D1, first 5 s", "configs/deploy_tether_22m.yaml", ["sim.duration=5"]),
 ]
-QUICK = {"S1 @1e-3", "S1c @1e-3"}
+QUICK = {"S1c, predictive @1e-3", "S1c, implicit @1e-3"}
 
 
 def bare_loop_seconds(cfg) -> float:
     _, scene = build(cfg)
     m = scene.model
-    d = mujoco.MjData(m)
     from netsim.sim.engine import MujocoEngine
 
     eng = MujocoEngine(scene)  # same initial state as the run
@@ -70,9 +76,9 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args()
     print(f"machine: {cpu_name()}, {os.cpu_count()} cores; mujoco {mujoco.__version__}\n")
-    print("| case | nodes | threads | timestep [s] | simulated [s] | bare mj_step [s] | netsim run [s] "
+    print("| case | thread law | nodes | threads | timestep [s] | simulated [s] | bare mj_step [s] | netsim run [s] "
           "| real-time factor | run / bare |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for label, path, overrides in CASES:
         if args.quick and label not in QUICK:
             continue
@@ -80,7 +86,7 @@ def main() -> None:
         bare = min(bare_loop_seconds(cfg) for _ in range(args.repeats))
         full = min(full_run_seconds(cfg) for _ in range(args.repeats))
         ns = cfg.net.nodes_per_side
-        print(f"| {label} | {ns * ns + 4} | {2 * ns * (ns - 1) + 4} | {cfg.sim.timestep:g} | {cfg.sim.duration:g} "
+        print(f"| {label} | {cfg.sim.thread_law} | {ns * ns + 4} | {2 * ns * (ns - 1) + 4} | {cfg.sim.timestep:g} | {cfg.sim.duration:g} "
               f"| {bare:.2f} | {full:.2f} | {cfg.sim.duration / full:.2f} | {full / bare:.2f} |", flush=True)
 
 
