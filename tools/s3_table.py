@@ -12,7 +12,7 @@ import argparse
 import json
 from pathlib import Path
 
-from netsim import load_config, simulate
+from netsim import load_config, read_log, simulate
 
 CONTROLS = [("no tether", ["tether.enabled=false"])] + [(f"D{k}", [f"winch.control=D{k}"]) for k in range(1, 7)]
 
@@ -22,22 +22,33 @@ def main() -> None:
     ap.add_argument("--out", default="runs/s3")
     ap.add_argument("--duration", type=float, default=30.0)
     ap.add_argument("--only", nargs="*", default=None)
+    ap.add_argument("--from-logs", action="store_true", help="tabulate existing logs under --out instead of running")
     args = ap.parse_args()
     rows = {}
     print("| control | A_max/L^2 | effective period [s] | distance travelled [m] | max tether tension [N] "
-          "| tether paid out [m] | momentum drift | wall [s] | status |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "| max after t_w [N] | tether paid out [m] | momentum drift | wall [s] | status |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for name, overrides in CONTROLS:
         if args.only and name not in args.only:
             continue
         cfg = load_config("configs/deploy_tether_22m.yaml",
                           overrides + [f"sim.duration={args.duration}", "output.progress=false"])
-        m = simulate(cfg, Path(args.out) / name.replace(" ", "_"), progress=False).metrics
+        out = Path(args.out) / name.replace(" ", "_")
+        if args.from_logs:
+            m = json.loads((out / "metrics.json").read_text())
+        else:
+            m = simulate(cfg, out, progress=False).metrics
         rows[name] = m
         tt = f"{m['max_tether_tension_N']:.1f}" if "max_tether_tension_N" in m else "—"
+        after = "—"
+        if cfg.tether.enabled:  # D1-D5 share the free-spooling phase; what the control changes comes after t_w
+            log = read_log(out / "run.mcap")
+            late = log.t[: len(log.tether["tether_max_tension_N"])] >= cfg.winch.switch_time
+            after = f"{log.tether['tether_max_tension_N'][late].max():.1f}" if late.any() else "—"
+            m["max_tether_tension_after_switch_N"] = float(after) if after != "—" else None
         paid = f"{m['tether_length_final_m']:.1f}" if "tether_length_final_m" in m else "—"
         print(f"| {name} | {m.get('mouth_area_max_ratio', float('nan')):.3f} | {m.get('effective_period_s', float('nan')):.2f} "
-              f"| {m.get('distance_travelled_m', float('nan')):.2f} | {tt} | {paid} | {m.get('momentum_drift_rel', float('nan')):.1e} "
+              f"| {m.get('distance_travelled_m', float('nan')):.2f} | {tt} | {after} | {paid} | {m.get('momentum_drift_rel', float('nan')):.1e} "
               f"| {m['wall_time_s']:.0f} | {m['status']} |", flush=True)
     Path(args.out).mkdir(parents=True, exist_ok=True)
     (Path(args.out) / "summary.json").write_text(json.dumps(rows, indent=2))
