@@ -62,7 +62,8 @@ class MujocoEngine:
             from netsim.tether.runtime import TetherRuntime
 
             self.tether = TetherRuntime(m, d, scene.tether, scene.settings.thread_law)
-        self.thread_work = 0.0  # J, work done on the nodes by thread tensions since t = 0
+        self.thread_work = 0.0  # J, work of all constraint forces since t = 0 (the threads; with a tether
+        #                         also its segments, reel and drum equalities)
         self.external_work = 0.0  # J, work of gravity and applied forces since t = 0
         self.peak_tension = 0.0  # N, largest thread tension in any step since the last reset
         self.steps = 0
@@ -108,7 +109,7 @@ class MujocoEngine:
             if d.nefc:
                 if only_threads:  # every constraint row is a net thread
                     f = d.efc_force.max()
-                else:  # tether, stow equalities: keep the rows of net threads (tendon ids < K)
+                else:  # tether, stow equalities: keep the rows of net threads (built first: tendon ids < K)
                     n = d.nefc
                     f = d.efc_force[(d.efc_type[:n] == _LIMIT_TENDON) & (d.efc_id[:n] < n_thread)].max(initial=0.0)
                 if f > peak:
@@ -129,10 +130,18 @@ class MujocoEngine:
         self.data.qvel[rt.bead_dof[:, None] + np.arange(3)] = v
 
     def system_momentum(self) -> np.ndarray:
-        """[3] linear momentum of every body in the model [N s]."""
-        m, d = self.model, self.data
-        mujoco.mj_subtreeVel(m, d)
-        return d.subtree_linvel[0] * m.body_subtreemass[0]
+        """[3] linear momentum of every body in the model now [N s]: sum of m v over the bodies, with v
+        the translational dofs (3 slides, or a free joint whose body frame sits at its centre of mass;
+        checked at start-up)."""
+        if not hasattr(self, "_momentum_dofs"):
+            m = self.model
+            bodies = [b for b in range(1, m.nbody) if m.body_jntnum[b]]
+            for b in bodies:
+                if m.jnt_type[m.body_jntadr[b]] == mujoco.mjtJoint.mjJNT_FREE and np.any(m.body_ipos[b]):
+                    raise RuntimeError(f"body {m.body(b).name}: free body with an offset centre of mass")
+            self._momentum_mass = m.body_mass[bodies]
+            self._momentum_dofs = m.jnt_dofadr[m.body_jntadr[bodies]][:, None] + np.arange(3)
+        return self._momentum_mass @ self.data.qvel[self._momentum_dofs]
 
     def system_kinetic_energy(self) -> float:
         """Kinetic energy of every body in the model, qvel^T M qvel / 2 [J]."""
