@@ -60,13 +60,18 @@ def cantilever_tip_deflection(force: float = 10.0, EI: float = 50.0, L0: float =
     radius = 1e-3
     area = np.pi * radius**2
     E = EI / (np.pi * radius**4 / 4)
-    rho_l = 1.0  # kg/m; statics do not depend on it (no gravity); it keeps omega h small for the explicit bending
+    h = 1e-4
+    l_s = L0 / segments
+    # the bead mass does not change the statics (no gravity); it is chosen so that the explicit bending
+    # springs stay well inside their stability limit, omega h <= 0.2 with omega^2 ~ k_b / (m l_s^2)
+    k_b = EI / l_s
+    rho_l = max(1.0, k_b * h**2 / (0.2**2 * l_s**2) / l_s)
     tether = TetherConfig(enabled=True, radius=radius, density=rho_l / area, young_modulus=E,
-                          axial_damping_ratio=1.0, bending=True, segment_length=L0 / segments, max_length=L0,
+                          axial_damping_ratio=1.0, bending=True, segment_length=l_s, max_length=L0,
                           attach_node=1)
     winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="locked"),))
     net = _tip([0.0, 0.0, -L0], 0.1)
-    _, sink, _ = _run(net, tether, winch, 1e-4, 12.0, gravity=(0.0, 0.0, 0.0), clamped=True,
+    _, sink, _ = _run(net, tether, winch, h, 12.0, gravity=(0.0, 0.0, 0.0), clamped=True,
                       extra_controllers=[_RampedTipForce([force, 0.0, 0.0], 10.0)])
     t = np.array([s.t for s in sink.samples])
     x = np.array([s.positions[0, 0] for s in sink.samples])
