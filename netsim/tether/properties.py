@@ -27,9 +27,9 @@ def segment_axial_damping(EA: float, segment_length: float, bead_mass: float, da
 
 
 def joint_bending_stiffness(EI: float, segment_length: float) -> float:
-    """k_b = EI / l [N m/rad] of the rotational spring between two segments of length l.
+    """k_b = EI / l [N m/rad] of a rotational spring whose share of the cable is l: the mean of the
+    two segments at an interior joint, half the first segment at a clamped root.
 
-    A chain of rotational springs EI/l at the interior joints (and 2 EI/l at a clamped root, which
-    carries half a segment) reproduces the Euler-Bernoulli tip deflection of a cantilever to
-    (1 + 1/(2 n^2)) for n segments (tests/test_tether.py)."""
+    With these lengths the bead chain reproduces the Euler-Bernoulli tip deflection of a cantilever
+    within 0.3 % for 10 and 20 segments (netsim verify cable_B3, tests/test_tether.py)."""
     return EI / segment_length

@@ -50,7 +50,6 @@ class TetherRuntime:
         # rotational spring EI / l at each bead, l the mean of its two segments (joint k-1 sits at bead k)
         self.k_b = (joint_bending_stiffness(d.EI, 0.5 * (self.rest[:-1] + self.rest[1:]))
                     if d.bending else np.zeros(max(n - 1, 0)))
-        self.k_b_reel = joint_bending_stiffness(d.EI, d.segment_length) if d.bending else 0.0
         self.predictor = None
         if law == "predictive":  # segments snap taut like threads: same predictive activation
             from netsim.sim.engine import ActivationPredictor
@@ -101,14 +100,15 @@ class TetherRuntime:
         # free joint: linear velocity in world, angular velocity in the body frame
         return v[:3] + R.reshape(3, 3) @ np.cross(v[3:], self.m.site_pos[self.port])
 
-    def bead_positions(self, count: int | None = None) -> np.ndarray:
-        k = self.released if count is None else count
+    def bead_positions(self) -> np.ndarray:
+        """[k, 3] positions of the released beads (bead 1, nearest the net, first) [m]."""
+        k = self.released
         q = self.d.qpos
         idx = self.bead_qpos[:k, None] + np.arange(3)
         return self.bead_pos0[:k] + q[idx]
 
-    def bead_velocities(self, count: int | None = None) -> np.ndarray:
-        k = self.released if count is None else count
+    def bead_velocities(self) -> np.ndarray:
+        k = self.released
         idx = self.bead_dof[:k, None] + np.arange(3)
         return self.d.qvel[idx]
 
