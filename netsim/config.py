@@ -90,7 +90,6 @@ class SimConfig(_Model):
     solver_iterations: int = Field(200, ge=1, description="maximum constraint-solver iterations [-]")
     solver_tolerance: float = Field(1e-12, gt=0, description="constraint-solver tolerance [-]")
     gravity: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="gravity vector [m/s^2]")
-    node_contacts: bool = Field(False, description="sphere contacts between net nodes")
     seed: int = Field(0, ge=0, description="random seed recorded with the run (stochastic inputs draw from it)")
     divergence: DivergenceConfig = Field(default_factory=DivergenceConfig)
 
@@ -170,6 +169,52 @@ class TetherConfig(_Model):
     attach_node: int | None = Field(None, ge=1, description="thesis number of the net node it is tied to; default the central knot")
 
 
+class TargetConfig(_Model):
+    """The capture target (model.md §11). ``cylinder``: a fixed, infinitely massive cylinder with its
+    axis along z (scenario S4); its top, lateral and bottom faces (and rims) are contact surfaces."""
+
+    kind: Literal["none", "cylinder"] = Field("none", description="target type: 'none' or 'cylinder'")
+    radius: float = Field(1.0, gt=0, description="R, cylinder radius [m]")
+    height: float = Field(2.0, gt=0, description="H, cylinder height [m]")
+    centre: tuple[float, float, float] = Field(
+        (0.0, 0.0, -2.0), description="centre of the cylinder in the net frame (stowed net centred at the "
+        "origin in z = 0, ejected towards -z) [m]")
+    young_modulus: float = Field(69e9, gt=0, description="E_T, target material Young's modulus [Pa] (aluminium)")
+    poisson_ratio: float = Field(0.33, ge=0, lt=0.5, description="nu_T, target Poisson ratio [-]")
+
+
+class ContactConfig(_Model):
+    """Compliant contact and friction (model.md §9), used when a target is present. Materials: the
+    net threads (E_net of ``net``, ``net_poisson_ratio``), the aluminium corner masses and the target."""
+
+    normal_model: Literal["kelvin_voigt", "hunt_crossley", "herbert_mcwhannell", "lee_wang",
+                          "lankarani_nikravesh", "zhang_sharf"] = Field(
+        "hunt_crossley", description="normal-force model (the MuJoCo engine runs kelvin_voigt only)")
+    friction: Literal["none", "bristle", "bristle_undamped", "johnson"] = Field(
+        "bristle", description="node-target friction: none, damped bristle, undamped bristle (c_br = 0) or "
+        "Johnson micro-slip (the MuJoCo engine: Coulomb with mu_s for any of them but none)")
+    node_node: bool = Field(False, description="frictionless sphere contacts between all pairs of nodes")
+    hertz_divisor: float = Field(
+        10.0, ge=1, description="divide Hertz stiffnesses by this, the source's lumping correction (1: pure Hertz) [-]")
+    net_poisson_ratio: float = Field(0.36, ge=0, lt=0.5, description="nu_net [-]")
+    corner_mass_young_modulus: float = Field(69e9, gt=0, description="E_CM, corner-mass (aluminium) modulus [Pa]")
+    corner_mass_poisson_ratio: float = Field(0.33, ge=0, lt=0.5, description="nu_CM [-]")
+    restitution_slope_al_al: float = Field(
+        0.25, ge=0, description="alpha_c of corner mass-target and corner-corner contacts (e = 1 - alpha_c v0) [s/m]")
+    restitution_slope_al_net: float = Field(
+        0.05, ge=0, description="alpha_c of net knot-target and knot-corner contacts [s/m]")
+    restitution_slope_net_net: float = Field(0.05, ge=0, description="alpha_c of knot-knot contacts [s/m]")
+    static_friction_al_al: float = Field(0.42, ge=0, description="mu_s, corner mass on the target [-]")
+    static_friction_al_net: float = Field(0.19, ge=0, description="mu_s, net knot on the target [-]")
+    static_to_kinetic: float = Field(1.25, ge=1, description="mu_s / mu_k [-]")
+    bristle_stiffness: float = Field(1.05e8, gt=0, description="k_br [N/m]")
+    bristle_damping: float = Field(206.0, ge=0, description="c_br of the damped bristle [N s/m]")
+    stick_velocity: float = Field(1e-3, gt=0, description="v_d, stick/slip velocity threshold [m/s]")
+    linear_reference_speed: float = Field(
+        2.0, gt=0, description="impact speed v_ref that sizes the linear model: delta_max of an undamped Hertz "
+        "impact at v_ref, and xi giving e = 1 - alpha_c v_ref [m/s]")
+
+
 class ReferenceConfig(_Model):
     """The independent reference integrator (``engine: reference``; netsim/reference)."""
 
@@ -201,6 +246,8 @@ class Config(_Model):
     chaser: ChaserConfig = Field(default_factory=ChaserConfig)
     tether: TetherConfig = Field(default_factory=TetherConfig)
     winch: WinchConfig = Field(default_factory=WinchConfig)
+    target: TargetConfig = Field(default_factory=TargetConfig)
+    contact: ContactConfig = Field(default_factory=ContactConfig)
     reference: ReferenceConfig = Field(default_factory=ReferenceConfig)
     output: OutputConfig = Field(default_factory=OutputConfig)
 

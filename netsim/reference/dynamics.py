@@ -1,8 +1,11 @@
 """Vectorised equations of motion of a :class:`~netsim.net.model.LumpedNet` (model.md §3), pure numpy.
 
-State vector ``y`` (length ``6 F + 2``, F = number of free nodes)::
+State vector ``y`` (length ``6 F + 2 + n_extra``, F = number of free nodes)::
 
-    y = [x_free (F x 3, row-major), v_free (F x 3), W_thread, W_ext]
+    y = [x_free (F x 3, row-major), v_free (F x 3), W_thread, W_ext, extra (n_extra)]
+
+(the extra states belong to the contact model, netsim.reference.contacts; this module leaves
+their derivatives at zero)
 
 ``W_thread`` integrates the power of the thread tensions on the nodes, ``-sum_k T_k v_rk``, and
 ``W_ext`` the power of gravity, ``sum_i m_i g . v_i``, so both works come out of the ODE solver
@@ -29,9 +32,10 @@ class NetDynamics:
     Args:
         net: the lumped net (masses, links, rest lengths, stiffness, damping, fixed nodes).
         gravity: [3] gravitational acceleration [m/s^2] acting on every free node.
+        n_extra: number of extra states after the two works (contact model states).
     """
 
-    def __init__(self, net: LumpedNet, gravity=(0.0, 0.0, 0.0)):
+    def __init__(self, net: LumpedNet, gravity=(0.0, 0.0, 0.0), n_extra: int = 0):
         self.net = net
         self.gravity = np.asarray(gravity, dtype=float).reshape(3)
         fixed = np.asarray(net.fixed, dtype=bool)
@@ -40,7 +44,10 @@ class NetDynamics:
         n_free = self.free.size
         self.n_free = n_free
         self.n3 = 3 * n_free
-        self.n_state = 6 * n_free + 2
+        self.i_thread_work = 6 * n_free
+        self.i_external_work = 6 * n_free + 1
+        self.n_extra = int(n_extra)
+        self.n_state = 6 * n_free + 2 + self.n_extra
         self.has_fixed = self.fixed_nodes.size > 0
         # rows of the "extended" position array [x_free; x_fixed] for every node
         row = np.empty(net.n_nodes, dtype=np.int64)
@@ -76,7 +83,8 @@ class NetDynamics:
     def pack(self, positions: np.ndarray, velocities: np.ndarray, w_thread=0.0, w_ext=0.0) -> np.ndarray:
         """State vector from [N, 3] node positions/velocities (fixed nodes dropped) and the works."""
         return np.concatenate([np.asarray(positions, float)[self.free].ravel(),
-                               np.asarray(velocities, float)[self.free].ravel(), [w_thread, w_ext]])
+                               np.asarray(velocities, float)[self.free].ravel(), [w_thread, w_ext],
+                               np.zeros(self.n_extra)])
 
     def positions(self, y: np.ndarray) -> np.ndarray:
         """[N, 3] positions of all nodes from the state (a new array)."""
@@ -163,18 +171,21 @@ class NetDynamics:
         acc *= self._inv_m3
         out = np.empty(self.n_state)
         out[:n3] = y[n3: 2 * n3]
+        iw = self.i_external_work
         if self.has_gravity:
             acc += self._g_acc
-            out[-1] = np.einsum("ij,ij->", self._mg, y[n3: 2 * n3].reshape(-1, 3))
+            out[iw] = np.einsum("ij,ij->", self._mg, y[n3: 2 * n3].reshape(-1, 3))
         else:
-            out[-1] = 0.0
+            out[iw] = 0.0
         out[n3: 2 * n3] = acc
-        out[-2] = -(T @ vr)
+        out[self.i_thread_work] = -(T @ vr)
+        if self.n_extra:
+            out[iw + 1:] = 0.0
         return out
 
     def jacobian(self, y: np.ndarray, mode: np.ndarray) -> sp.csc_matrix:
         """Analytic sparse Jacobian of :meth:`rhs` in a fixed mode (the two work rows are left out:
-        they feed nothing back, so Newton iterations converge without them)."""
+        they feed nothing back, so Newton iterations converge without them; no contact terms)."""
         n3, F = self.n3, self.n_free
         d, l, vr = self._kinematics(y)
         act = np.flatnonzero(mode)

@@ -84,11 +84,15 @@ class ReferenceEngine:
 
     def __init__(self, net: LumpedNet, timestep: float, rtol: float = 1e-9, atol: float = 1e-12,
                  method: str = "DOP853", gravity=(0.0, 0.0, 0.0), events: bool = True,
-                 max_step: float = np.inf):
+                 max_step: float = np.inf, contacts=None):
         if method not in _METHODS:
             raise ValueError(f"unknown method {method!r}; choose one of {sorted(_METHODS)}")
         if not timestep > 0:
             raise ValueError(f"timestep must be > 0, got {timestep!r}")
+        if contacts is not None and not events:
+            raise ValueError("contacts need event handling (events=True): the impact speed is taken at onset")
+        if contacts is not None and method in ("Radau", "BDF", "LSODA"):
+            raise ValueError(f"contacts: method {method} needs a Jacobian with contact terms; use DOP853, RK45 or RK23")
         self.net = net
         self.n_nodes = net.n_nodes
         self.n_threads = net.n_threads
@@ -97,9 +101,15 @@ class ReferenceEngine:
         self.max_step = float(max_step)
         self.events = bool(events)
         self._h = float(timestep)
-        self.dyn = dyn = NetDynamics(net, gravity)
+        self.contacts = contacts
+        self.dyn = dyn = NetDynamics(net, gravity, n_extra=contacts.n_extra if contacts is not None else 0)
+        self._n_threads_switch = net.n_threads
         self._t = 0.0
         self._y = dyn.pack(net.positions, net.velocities)
+        self._cmode = None
+        if contacts is not None:
+            contacts.bind(dyn)
+            self._cmode, self._y = contacts.initial_mode(self._y)
         g, ten = dyn.switching_and_tensions(self._y)
         self._mode = g > 0.0
         self._tension = ten
@@ -111,6 +121,7 @@ class ReferenceEngine:
         self.accepted_steps = 0
         self.switch_events = 0
         self.restarts = 0
+        self._stalls = 0
 
     # ------------------------------------------------------------------ Runner interface
     @property
@@ -124,12 +135,21 @@ class ReferenceEngine:
     @property
     def thread_work(self) -> float:
         """Work of the thread tensions on the nodes since t = 0 [J]."""
-        return float(self._y[-2])
+        return float(self._y[self.dyn.i_thread_work])
 
     @property
     def external_work(self) -> float:
         """Work of gravity on the nodes since t = 0 [J]."""
-        return float(self._y[-1])
+        return float(self._y[self.dyn.i_external_work])
+
+    @property
+    def contact_work(self) -> float:
+        """Work of the contact forces on the nodes since t = 0 [J] (0 without contacts)."""
+        return float(self._y[self.contacts.i_work]) if self.contacts is not None else 0.0
+
+    def contact_state(self) -> dict | None:
+        """Contact counts and per-node normal/friction force magnitudes [N] now, or None."""
+        return self.contacts.readout(self._y, self._cmode) if self.contacts is not None else None
 
     @property
     def rhs_evaluations(self) -> int:
@@ -177,14 +197,36 @@ class ReferenceEngine:
         return 0
 
     # ------------------------------------------------------------------ integration
-    def _fun(self, mode):
-        dyn = self.dyn
-        if mode is None:
-            return lambda t, y: dyn.rhs(y, None)
-        return lambda t, y: dyn.rhs(y, mode)
+    def _rhs_fn(self, mode, cmode):
+        dyn, con = self.dyn, self.contacts
+        if con is None:
+            return lambda t, y: dyn.rhs(y, mode)
+
+        def f(t, y):
+            out = dyn.rhs(y, mode)
+            con.add_rhs(y, cmode, out)
+            return out
+        return f
+
+    def _switching(self, Y, cmode):
+        """[..., M] all switching functions: the threads', then the contacts'."""
+        G = self.dyn.switching(Y)
+        if self.contacts is None:
+            return G
+        return np.concatenate((G, self.contacts.switching(Y, cmode)), axis=-1)
+
+    def _post(self, G, mode, cmode):
+        """[..., M] True where a switching function is on the far side of the current mode."""
+        K = self._n_threads_switch
+        if self.contacts is None:
+            return (G > 0.0) != mode
+        exp = self.contacts.expected(cmode)
+        Gc = G[..., K:]
+        return np.concatenate(((G[..., :K] > 0.0) != mode, np.where(exp, Gc < 0.0, Gc > 0.0)), axis=-1)
 
     def _new_solver(self, t_bound: float):
         mode = self._mode.copy() if self.events else None
+        cmode = self._cmode
         kw = dict(rtol=self.rtol, atol=self.atol, max_step=self.max_step)
         if self._first_step is not None:
             kw["first_step"] = min(self._first_step, t_bound - self._t)
@@ -196,14 +238,13 @@ class ReferenceEngine:
             m = mode
             kw["jac"] = (lambda t, y: self.dyn.jacobian(y, m if m is not None else self.dyn.active_set(y)).toarray())
         self.restarts += 1
-        return _METHODS[self.method](self._fun(mode), self._t, self._y.copy(), t_bound, **kw), mode
+        return _METHODS[self.method](self._rhs_fn(mode, cmode), self._t, self._y.copy(), t_bound, **kw), mode
 
     def _integrate_to(self, t_end: float) -> bool:
         """Integrate from the current state to ``t_end``; False (and a problem set) on failure."""
         if t_end <= self._t:
             return True
         solver, mode = self._new_solver(t_end)
-        dyn = self.dyn
         while True:
             t0, y0 = solver.t, solver.y
             message = solver.step()
@@ -213,20 +254,22 @@ class ReferenceEngine:
             self.accepted_steps += 1
             t1, y1 = solver.t, solver.y
             h_next = getattr(solver, "h_abs", None) or solver.step_size
-            g1, ten1 = dyn.switching_and_tensions(y1)
             if mode is not None:
+                g1 = self._switching(y1, self._cmode)
                 event = self._locate_switch(solver, mode, t0, y0, t1, y1, g1)
                 if event is not None:
                     t_s, y_s = event
                     self.switch_events += 1
-                    self._accept(t_s, y_s)
+                    if not self._accept(t_s, y_s, switched=True):
+                        return False
                     self._first_step = h_next
                     if t_end - t_s <= 4.0 * np.spacing(t_end):
                         self._t = t_end  # the switch is at the interval end
                         return True
                     solver, mode = self._new_solver(t_end)
                     continue
-            self._accept(t1, y1, g1, ten1)
+            if not self._accept(t1, y1, switched=False):
+                return False
             if not np.all(np.isfinite(y1)):
                 self._problem = f"reference {self.method}: non-finite state at t = {t1:.9g} s"
                 return False
@@ -235,32 +278,47 @@ class ReferenceEngine:
                 self._first_step = h_next
                 return True
 
-    def _accept(self, t: float, y: np.ndarray, g=None, ten=None) -> None:
+    def _accept(self, t: float, y: np.ndarray, switched: bool) -> bool:
+        """Take the state at t; at a switching instant re-decide the modes. False on a problem."""
+        t_prev = self._t
         self._t = float(t)
         self._y = np.array(y, dtype=float)
-        if g is None:
-            g, ten = self.dyn.switching_and_tensions(self._y)
+        g, ten = self.dyn.switching_and_tensions(self._y)
         self._tension = ten
         peak = float(ten.max(initial=0.0))
         if peak > self.peak_tension:
             self.peak_tension = peak
         if self.events:
             self._mode = g > 0.0
+        if switched and self.contacts is not None:
+            from netsim.reference.contacts import ContactError
+
+            try:
+                self._cmode, self._y = self.contacts.decide(self._y, self._cmode)
+            except ContactError as exc:
+                self._problem = f"reference contact at t = {t:.9g} s: {exc}"
+                return False
+            self._stalls = self._stalls + 1 if self._t - t_prev <= 1e-12 * max(1.0, abs(t)) else 0
+            if self._stalls > 200:
+                self._problem = f"reference: contact mode switching stalls at t = {t:.9g} s"
+                return False
+        return True
 
     def _locate_switch(self, solver, mode, t0, y0, t1, y1, g1):
         """First instant in (t0, t1] where a thread's switching function leaves its mode, as
         (t, y) from the dense output, or None."""
         dyn = self.dyn
+        cm = self._cmode
         h = t1 - t0
-        suspect = (g1 > 0.0) != mode
+        suspect = self._post(g1, mode, cm)
         free_dense = self.method != "DOP853"
         sol = None
         if free_dense:
             sol = solver.dense_output()
             ts = t0 + h * _DENSE_THETA
             Y = sol(ts).T  # [m, ny]
-            G = dyn.switching(Y)
-            suspect |= ((G > 0.0) != mode).any(axis=0)
+            G = self._switching(Y, cm)
+            suspect |= self._post(G, mode, cm).any(axis=0)
         else:
             # cubic Hermite of the positions (and its derivative for the velocities)
             n3 = dyn.n3
@@ -274,10 +332,10 @@ class ReferenceEngine:
             d10 = 3 * th**2 - 4 * th + 1
             d01 = (-6 * th**2 + 6 * th) / h
             d11 = 3 * th**2 - 2 * th
-            Yh = np.zeros((th.shape[0], y0.size))
+            Yh = (1.0 - th) * y0 + th * y1  # works and contact states: linear
             Yh[:, :n3] = h00 * x0 + h10 * h * v0 + h01 * x1 + h11 * h * v1
             Yh[:, n3:2 * n3] = d00 * x0 + d10 * v0 + d01 * x1 + d11 * v1
-            suspect |= ((dyn.switching(Yh) > 0.0) != mode).any(axis=0)
+            suspect |= self._post(self._switching(Yh, cm), mode, cm).any(axis=0)
         if not suspect.any():
             return None
         cand = np.flatnonzero(suspect)
@@ -285,11 +343,12 @@ class ReferenceEngine:
             sol = solver.dense_output()
             ts = t0 + h * _DENSE_THETA
             Y = sol(ts).T
-            G = dyn.switching(Y)
+            G = self._switching(Y, cm)
         # samples: t0 (exact state), interior (dense output), t1 (exact state)
         tt = np.concatenate(([t0], ts, [t1]))
-        GG = np.vstack((dyn.switching(y0)[None], G, g1[None]))[:, cand]  # [m+2, nc]
-        post = (GG > 0.0) != mode[cand]
+        GG_all = np.vstack((self._switching(y0, cm)[None], G, g1[None]))
+        post = self._post(GG_all, mode, cm)[:, cand]
+        GG = GG_all[:, cand]  # [m+2, nc]
         has = post.any(axis=0)
         if not has.any():
             return None
@@ -302,7 +361,6 @@ class ReferenceEngine:
         # only the earliest brackets matter: drop candidates whose bracket starts after the first hi
         keep = lo < hi.min()
         cand, lo, hi, glo, ghi = cand[keep], lo[keep], hi[keep], glo[keep], ghi[keep]
-        mcand = mode[cand]
         tol = 4.0 * np.spacing(max(abs(t1), h))
         side_lo = np.zeros(cand.size, dtype=int)
         side_hi = np.zeros(cand.size, dtype=int)
@@ -319,9 +377,9 @@ class ReferenceEngine:
             # guard against slow one-sided convergence: bisect every few stalls
             stall = (side_lo >= 3) | (side_hi >= 3)
             tm = np.where(stall, mid, tm)
-            gm_all = dyn.switching(sol(tm).T)  # [nc, K]
+            gm_all = self._switching(sol(tm).T, cm)  # [nc, M]
+            is_post = self._post(gm_all, mode, cm)[np.arange(cand.size), cand]
             gm = gm_all[np.arange(cand.size), cand]
-            is_post = (gm > 0.0) != mcand
             upd_hi = open_ & is_post
             upd_lo = open_ & ~is_post
             # Illinois: halve the value at the endpoint that stays

@@ -94,11 +94,37 @@ def make_engine(cfg: Config):
             raise ConfigError("engine: the reference engine has no tether model yet; use engine: mujoco")
         net = build_square_net(cfg)
         r = cfg.reference
+        contacts = reference_contacts(cfg, net)
+        if contacts is not None and r.method in ("Radau", "BDF", "LSODA"):
+            raise ConfigError(f"reference.method: {r.method} has no contact Jacobian; use DOP853, RK45 or RK23 with a target")
         engine = ReferenceEngine(net, timestep=r.hook_interval or cfg.output.period, rtol=r.rtol, atol=r.atol,
-                                 method=r.method, gravity=cfg.sim.gravity)
+                                 method=r.method, gravity=cfg.sim.gravity, contacts=contacts)
         return net, engine, ""
     net, scene = build(cfg)
     return net, MujocoEngine(scene), scene.to_xml()
+
+
+def target_geometry(cfg: Config):
+    """The target's contact geometry, or None."""
+    if cfg.target.kind == "cylinder":
+        from netsim.contact.geometry import Cylinder
+
+        return Cylinder(tuple(cfg.target.centre), cfg.target.radius, cfg.target.height)
+    return None
+
+
+def reference_contacts(cfg: Config, net: LumpedNet):
+    """The reference engine's contact model of a config (None without a target)."""
+    cyl = target_geometry(cfg)
+    if cyl is None:
+        return None
+    from netsim.contact.pairs import node_pairs, target_pairs
+    from netsim.reference.contacts import NetContacts
+
+    c = cfg.contact
+    return NetContacts(cyl, target_pairs(net, c, cfg.target, cfg.net.young_modulus),
+                       node_pairs(net, c, cfg.net.young_modulus) if c.node_node else None,
+                       c.normal_model, c.friction, c.bristle_stiffness, c.bristle_damping, c.stick_velocity)
 
 
 def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[Sink, ...] = (),

@@ -1,0 +1,96 @@
+"""Per-pair contact parameters from the materials of model.md §9 and a scenario's config.
+
+One place owns these numbers; both engines read them. Materials: net knots (E_net of ``net``,
+``contact.net_poisson_ratio``), aluminium corner masses (``contact.corner_mass_*``) and the target
+(``target.*``). Every node is a sphere of the radius the lumped net gives it (from its mass and
+its material density). Pair quantities:
+
+- Hertz stiffness ``k_bar = 4/3 sqrt(R_eq) E* / hertz_divisor`` [N/m^1.5], sphere-plane R_eq = r_i
+  against every face of the target (the target's curvature, 1/R = 1 m^-1, is 1-2 % of a node's and
+  is neglected), R_eq = r_i r_j / (r_i + r_j) for node-node;
+- restitution slope alpha_c [s/m] by material pair (Al-Al, Al-net, net-net);
+- static/kinetic friction mu_s, mu_k (node-target only; node-node contacts are frictionless);
+- Johnson's G* [Pa] (node-target);
+- the linear model's k_c [N/m] and c_c [N s/m]: k_c = k_bar (2 delta_max / 3)^(1/2) with delta_max the
+  maximum penetration of an undamped Hertz impact at ``contact.linear_reference_speed`` v_ref
+  (model.md §9 leaves delta_max open), and c_c = 2 xi sqrt(m_c k_c) with xi the damping ratio whose
+  half-cycle restitution is e = 1 - alpha_c v_ref (netsim's choice, so that the linear model and the
+  Hunt-Crossley family dissipate alike at the reference speed).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from netsim.reference.contact import (damping_ratio_for_restitution, effective_modulus,
+                                      effective_shear_modulus, equivalent_radius, hertz_max_penetration,
+                                      hertz_stiffness)
+
+
+@dataclass(frozen=True)
+class PairSet:
+    """Contact pairs ``i[p]`` (and ``j[p]``, -1 for the target) with their parameters [P]."""
+
+    i: np.ndarray
+    j: np.ndarray
+    radius_sum: np.ndarray   # r_i (+ r_j) [m]: the surfaces touch when the centre distance equals it
+    R_eq: np.ndarray         # [m]
+    k_bar: np.ndarray        # [N/m^1.5]
+    alpha_c: np.ndarray      # [s/m]
+    m_c: np.ndarray          # [kg]: m_i (node-target) or the reduced mass
+    k_lin: np.ndarray        # [N/m]
+    c_lin: np.ndarray        # [N s/m]
+    mu_s: np.ndarray         # [-] (zero for node-node)
+    mu_k: np.ndarray         # [-]
+    G_star: np.ndarray       # [Pa]
+
+    @property
+    def size(self) -> int:
+        return int(self.i.size)
+
+
+def _linear(k_bar, m_c, alpha_c, v_ref):
+    delta_max = hertz_max_penetration(k_bar, m_c, v_ref)
+    k_lin = k_bar * np.sqrt(2.0 * delta_max / 3.0)
+    e = np.clip(1.0 - alpha_c * v_ref, 1e-6, 1.0)
+    return k_lin, 2.0 * damping_ratio_for_restitution(e) * np.sqrt(m_c * k_lin)
+
+
+def target_pairs(net, contact, target, young_modulus_net: float) -> PairSet:
+    """Every node against the target."""
+    corner = np.asarray(net.is_corner_mass, bool)
+    E = np.where(corner, contact.corner_mass_young_modulus, young_modulus_net)
+    nu = np.where(corner, contact.corner_mass_poisson_ratio, contact.net_poisson_ratio)
+    r = np.asarray(net.radii, float)
+    m = np.asarray(net.masses, float)
+    E_star = effective_modulus(E, nu, target.young_modulus, target.poisson_ratio)
+    G_star = effective_shear_modulus(E / (2 * (1 + nu)), nu, target.young_modulus / (2 * (1 + target.poisson_ratio)),
+                                     target.poisson_ratio)
+    k_bar = hertz_stiffness(r, E_star, contact.hertz_divisor)
+    alpha = np.where(corner, contact.restitution_slope_al_al, contact.restitution_slope_al_net)
+    mu_s = np.where(corner, contact.static_friction_al_al, contact.static_friction_al_net)
+    k_lin, c_lin = _linear(k_bar, m, alpha, contact.linear_reference_speed)
+    n = net.n_nodes
+    return PairSet(i=np.arange(n), j=np.full(n, -1), radius_sum=r, R_eq=r, k_bar=k_bar, alpha_c=alpha, m_c=m,
+                   k_lin=k_lin, c_lin=c_lin, mu_s=mu_s, mu_k=mu_s / contact.static_to_kinetic, G_star=G_star)
+
+
+def node_pairs(net, contact, young_modulus_net: float) -> PairSet:
+    """All pairs of nodes (i < j), frictionless."""
+    corner = np.asarray(net.is_corner_mass, bool)
+    E = np.where(corner, contact.corner_mass_young_modulus, young_modulus_net)
+    nu = np.where(corner, contact.corner_mass_poisson_ratio, contact.net_poisson_ratio)
+    r = np.asarray(net.radii, float)
+    m = np.asarray(net.masses, float)
+    i, j = np.triu_indices(net.n_nodes, k=1)
+    R_eq = equivalent_radius(r[i], r[j])
+    k_bar = hertz_stiffness(R_eq, effective_modulus(E[i], nu[i], E[j], nu[j]), contact.hertz_divisor)
+    n_corner = corner[i].astype(int) + corner[j].astype(int)
+    alpha = np.choose(n_corner, [contact.restitution_slope_net_net, contact.restitution_slope_al_net,
+                                 contact.restitution_slope_al_al])
+    m_c = m[i] * m[j] / (m[i] + m[j])
+    k_lin, c_lin = _linear(k_bar, m_c, alpha, contact.linear_reference_speed)
+    zero = np.zeros(i.size)
+    return PairSet(i=i, j=j, radius_sum=r[i] + r[j], R_eq=R_eq, k_bar=k_bar, alpha_c=alpha, m_c=m_c,
+                   k_lin=k_lin, c_lin=c_lin, mu_s=zero, mu_k=zero, G_star=zero)
