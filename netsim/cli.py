@@ -39,6 +39,10 @@ METRICS_SHOWN = [
     ("max_tether_tension_N", "max tether tension [N]", "{:.1f}"),
     ("tether_length_final_m", "tether length at the end [m]", "{:.2f}"),
     ("winch_rate_achieved_m_s", "achieved pay-out rate [m/s]", "{:.4f}"),
+    ("first_contact_s", "first contact with the target [s]", "{:.3f}"),
+    ("closure_s", "closure [s]", "{:.3f}"),
+    ("reopening_s", "re-opening [s]", "{:.3f}"),
+    ("max_target_contacts", "most simultaneous target contacts", "{:d}"),
     ("momentum_drift_rel", "momentum drift (rel)", "{:.2e}"),
     ("energy_balance_rel_error", "work-energy balance error (rel)", "{:.2e}"),
     ("mechanical_energy_max_rise_rel", "mechanical energy rise (rel)", "{:.2e}"),
@@ -51,7 +55,8 @@ def print_metrics(metrics: dict) -> None:
     width = max(len(label) for _, label, _ in METRICS_SHOWN)
     for key, label, fmt in METRICS_SHOWN:
         if key in metrics:
-            typer.echo(f"  {label:<{width}}  {fmt.format(metrics[key])}")
+            value = metrics[key]
+            typer.echo(f"  {label:<{width}}  {'none' if value is None else fmt.format(value)}")
 
 
 @app.command()

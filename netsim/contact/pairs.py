@@ -94,3 +94,20 @@ def node_pairs(net, contact, young_modulus_net: float) -> PairSet:
     zero = np.zeros(i.size)
     return PairSet(i=i, j=j, radius_sum=r[i] + r[j], R_eq=R_eq, k_bar=k_bar, alpha_c=alpha, m_c=m_c,
                    k_lin=k_lin, c_lin=c_lin, mu_s=zero, mu_k=zero, G_star=zero)
+
+
+def twin_pairs(net, contact, young_modulus_net: float) -> PairSet:
+    """Each node against an identical node (R_eq = r/2, m_c = m/2): per-node node-node parameters for
+    engines that mix two geoms' values (MuJoCo)."""
+    corner = np.asarray(net.is_corner_mass, bool)
+    E = np.where(corner, contact.corner_mass_young_modulus, young_modulus_net)
+    nu = np.where(corner, contact.corner_mass_poisson_ratio, contact.net_poisson_ratio)
+    r = np.asarray(net.radii, float)
+    m_c = 0.5 * np.asarray(net.masses, float)
+    k_bar = hertz_stiffness(0.5 * r, effective_modulus(E, nu, E, nu), contact.hertz_divisor)
+    alpha = np.where(corner, contact.restitution_slope_al_al, contact.restitution_slope_net_net)
+    k_lin, c_lin = _linear(k_bar, m_c, alpha, contact.linear_reference_speed)
+    idx = np.arange(net.n_nodes)
+    zero = np.zeros(idx.size)
+    return PairSet(i=idx, j=idx, radius_sum=2 * r, R_eq=0.5 * r, k_bar=k_bar, alpha_c=alpha, m_c=m_c,
+                   k_lin=k_lin, c_lin=c_lin, mu_s=zero, mu_k=zero, G_star=zero)

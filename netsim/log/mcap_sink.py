@@ -64,6 +64,7 @@ class McapSink:
         self._scalars_cls = schemas.message_class("netsim.RunScalars")
         self._tensions_cls = schemas.message_class("netsim.ThreadTensions")
         self._tether_cls = schemas.message_class("netsim.TetherScalars")
+        self._contact_cls = schemas.message_class("netsim.ContactState")
         self._channels: dict[str, int] = {}
         self._open = False
 
@@ -88,6 +89,8 @@ class McapSink:
             self._register(schemas.TETHER_SHAPE_TOPIC, PointCloud.DESCRIPTOR)
             self._register(schemas.TETHER_SCALARS_TOPIC, self._tether_cls.DESCRIPTOR)
             self._register(schemas.CHASER_POSE_TOPIC, PoseInFrame.DESCRIPTOR)
+        if header.topology.get("target"):
+            self._register(schemas.CONTACT_TOPIC, self._contact_cls.DESCRIPTOR)
         self._file.flush()
         self._open = True
 
@@ -102,7 +105,14 @@ class McapSink:
         ten.tension_N.extend(sample.tensions.tolist())
         w.add_message(self._channels[schemas.TENSIONS_TOPIC], ns, ten.SerializeToString(), ns)
         extra = sample.extra
-        if extra and schemas.TETHER_SCALARS_TOPIC in self._channels:
+        if "contact" in extra and schemas.CONTACT_TOPIC in self._channels:
+            c = extra["contact"]
+            msg = self._contact_cls(t_s=sample.t, target_contacts=float(c["target_contacts"]),
+                                    node_contacts=float(c["node_contacts"]))
+            msg.normal_force_N.extend(np.asarray(c["normal_force_N"], float).tolist())
+            msg.friction_force_N.extend(np.asarray(c["friction_force_N"], float).tolist())
+            w.add_message(self._channels[schemas.CONTACT_TOPIC], ns, msg.SerializeToString(), ns)
+        if "tether_scalars" in extra and schemas.TETHER_SCALARS_TOPIC in self._channels:
             w.add_message(self._channels[schemas.TETHER_SHAPE_TOPIC], ns,
                           encode_points(sample.t, extra["tether_shape"], ("x", "y", "z")), ns)
             w.add_message(self._channels[schemas.TETHER_SCALARS_TOPIC], ns,

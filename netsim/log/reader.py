@@ -41,6 +41,7 @@ class RunLog:
     metadata: dict[str, str] = field(default_factory=dict)
     status: dict[str, str] = field(default_factory=dict)
     truncated: bool = False
+    contact: dict = field(default_factory=dict)  # t, target_contacts, node_contacts [T]; normal_force_N, friction_force_N [T, N]
     tether: dict = field(default_factory=dict)  # scalars [T] by name, "shape": list of [P, 3], "chaser_pose": [T, 7]
 
     @property
@@ -86,6 +87,8 @@ def read_log(path: str | Path) -> RunLog:
     tens: dict[int, np.ndarray] = {}
     tether_cls = schemas.message_class("netsim.TetherScalars")
     tether_scal: dict[int, object] = {}
+    contact_cls = schemas.message_class("netsim.ContactState")
+    contacts: dict[int, object] = {}
     shapes: dict[int, np.ndarray] = {}
     poses: dict[int, np.ndarray] = {}
     attachments: dict[str, bytes] = {}
@@ -108,6 +111,10 @@ def read_log(path: str | Path) -> RunLog:
                         msg = tether_cls()
                         msg.ParseFromString(rec.data)
                         tether_scal[rec.log_time] = msg
+                    elif topic == schemas.CONTACT_TOPIC:
+                        msg = contact_cls()
+                        msg.ParseFromString(rec.data)
+                        contacts[rec.log_time] = msg
                     elif topic == schemas.TETHER_SHAPE_TOPIC:
                         pc = PointCloud()
                         pc.ParseFromString(rec.data)
@@ -146,12 +153,20 @@ def read_log(path: str | Path) -> RunLog:
         tether = {name: np.array([getattr(tether_scal[ns], name) for ns in tt]) for name in schemas.TETHER_SCALAR_FIELDS}
         tether["shape"] = [shapes[ns] for ns in tt]
         tether["chaser_pose"] = np.array([poses[ns] for ns in tt]).reshape(len(tt), 7)
+    contact: dict = {}
+    if topology.get("target"):
+        ct = [ns for ns in times if ns in contacts]
+        contact = {"t": np.array([contacts[ns].t_s for ns in ct]),
+                   "target_contacts": np.array([contacts[ns].target_contacts for ns in ct]),
+                   "node_contacts": np.array([contacts[ns].node_contacts for ns in ct]),
+                   "normal_force_N": np.array([contacts[ns].normal_force_N for ns in ct]).reshape(len(ct), n),
+                   "friction_force_N": np.array([contacts[ns].friction_force_N for ns in ct]).reshape(len(ct), n)}
     return RunLog(
         t=t, pos=states[..., :3].copy(), vel=states[..., 3:].copy(),
         tension=np.array([tens[ns] for ns in times]).reshape(len(times), k), scalars=scalars,
         topology=topology, config_yaml=attachments.get("config.yaml", b"").decode(),
         scene_xml=attachments.get("scene.xml", b"").decode(), metadata=metadata.get("netsim", {}),
-        status=metadata.get("status", {}), truncated=truncated, tether=tether)
+        status=metadata.get("status", {}), truncated=truncated, tether=tether, contact=contact)
 
 
 def export_npz(log: RunLog, out: str | Path) -> None:

@@ -5,6 +5,8 @@ Topics:
   thesis order (net knots row by row, then the four corner masses). Rerun and Foxglove open it as is.
 - ``/net/scalars``: ``netsim.RunScalars``, one per output sample (energies, work, tensions, momentum).
 - ``/net/tensions``: ``netsim.ThreadTensions``, the tension of every thread in thesis order.
+- with a target: ``/contact/state`` (``netsim.ContactState``: contact counts, and per node the normal
+  force and the friction force magnitude against the target).
 - with a tether: ``/tether/shape`` (``foxglove.PointCloud``, float64 x y z: attach node, released
   beads, port), ``/tether/scalars`` (``netsim.TetherScalars``), ``/chaser/pose``
   (``foxglove.PoseInFrame``).
@@ -21,6 +23,7 @@ TENSIONS_TOPIC = "/net/tensions"
 TETHER_SHAPE_TOPIC = "/tether/shape"
 TETHER_SCALARS_TOPIC = "/tether/scalars"
 CHASER_POSE_TOPIC = "/chaser/pose"
+CONTACT_TOPIC = "/contact/state"
 FRAME_ID = "world"
 NODE_FIELDS = ("x", "y", "z", "vx", "vy", "vz")
 
@@ -72,6 +75,12 @@ def _netsim_pool() -> descriptor_pool.DescriptorPool:
     tet = fdp.message_type.add(name="TetherScalars")
     for number, name in enumerate(TETHER_SCALAR_FIELDS, start=1):
         tet.field.add(name=name, number=number, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
+    con = fdp.message_type.add(name="ContactState")
+    con.field.add(name="t_s", number=1, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
+    con.field.add(name="target_contacts", number=2, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
+    con.field.add(name="node_contacts", number=3, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
+    con.field.add(name="normal_force_N", number=4, type=f.TYPE_DOUBLE, label=f.LABEL_REPEATED)
+    con.field.add(name="friction_force_N", number=5, type=f.TYPE_DOUBLE, label=f.LABEL_REPEATED)
     ten = fdp.message_type.add(name="ThreadTensions")
     ten.field.add(name="t_s", number=1, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
     ten.field.add(name="tension_N", number=2, type=f.TYPE_DOUBLE, label=f.LABEL_REPEATED)

@@ -134,8 +134,10 @@ class ReferenceEngine:
 
     @property
     def thread_work(self) -> float:
-        """Work of the thread tensions on the nodes since t = 0 [J]."""
-        return float(self._y[self.dyn.i_thread_work])
+        """Work of the constraint forces on the nodes since t = 0 [J]: the thread tensions and, with a
+        target, the contact forces (as the MuJoCo engine's, which sums every constraint row)."""
+        w = float(self._y[self.dyn.i_thread_work])
+        return w + self.contact_work if self.contacts is not None else w
 
     @property
     def external_work(self) -> float:

@@ -9,6 +9,7 @@ import numpy as np
 
 from netsim.net.model import LumpedNet
 from netsim.scene import names
+from netsim.scene import target as target_scene
 from netsim.scene.threads import thread_solver_parameters
 
 _INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER,
@@ -66,7 +67,7 @@ def build_spec(net: LumpedNet, settings: SceneSettings, model_name: str = "netsi
     opt.iterations = settings.solver_iterations
     opt.tolerance = settings.solver_tolerance
     opt.gravity = np.asarray(settings.gravity, float)
-    # No contacts yet; a NaN must surface as divergence instead of a silent reset of the state.
+    # Contacts only with a target (netsim.scene.target enables them); a NaN must surface as divergence instead of a silent reset of the state.
     # Islands off: with constraint islands (MuJoCo 4 default) the solution of a chaser held to its
     # stowed tether beads was not M qacc = f to the solver tolerance, and the system momentum drifted
     # by 1e-4 N s in 3 s (measured); without them it is conserved to 1e-15.
@@ -78,7 +79,7 @@ def build_spec(net: LumpedNet, settings: SceneSettings, model_name: str = "netsi
         if not net.fixed[i]:
             for axis, vec in _AXES.items():
                 body.add_joint(name=names.node_joint(i, axis), type=mujoco.mjtJoint.mjJNT_SLIDE, axis=vec)
-        body.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[net.radii[i], 0, 0],
+        body.add_geom(name=names.node_body(i), type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[net.radii[i], 0, 0],
                       mass=float(net.masses[i]), contype=0, conaffinity=0,
                       rgba=CORNER_RGBA if net.is_corner_mass[i] else NET_RGBA)
         body.add_site(name=names.node_site(i))
@@ -93,12 +94,16 @@ def build_spec(net: LumpedNet, settings: SceneSettings, model_name: str = "netsi
 
 
 def build_scene(net: LumpedNet, settings: SceneSettings, model_name: str = "netsim",
-                tether=None, chaser=None) -> Scene:
+                tether=None, chaser=None, target=None) -> Scene:
     """Build, compile, set the physical thread parameters, and copy them back into the spec.
 
     ``tether`` (a netsim.tether.scene.TetherDesign) and ``chaser`` (ChaserConfig) add the chaser,
-    tether and winch parts."""
+    tether and winch parts; ``target`` = (cylinder, target pairs, twin pairs or None) adds the capture
+    target (netsim.scene.target)."""
     spec = build_spec(net, settings, model_name)
+    if target is not None:
+        target_scene.add_target(spec, target[0], net, node_node=target[2] is not None,
+                                frictional=bool(np.any(target[1].mu_k > 0)))
     if tether is not None:
         from netsim.tether import scene as tether_scene
 
@@ -118,6 +123,9 @@ def build_scene(net: LumpedNet, settings: SceneSettings, model_name: str = "nets
                                               model.tendon_invweight0[tendon_ids], settings.timestep)
     model.tendon_solref_lim[tendon_ids] = solref
     model.tendon_solimp_lim[tendon_ids] = solimp
+    if target is not None:
+        body_ids = np.array([model.body(names.node_body(i)).id for i in range(net.n_nodes)])
+        target_scene.set_contact_parameters(model, target[1], target[2], body_ids, settings.timestep)
     # The initial velocities are state, not model; they are set by the engine. Copy the solrefs
     # into the spec so that the saved MJCF is the model that runs.
     spec.copy_back(model)

@@ -57,6 +57,13 @@ class MujocoEngine:
         self._qvel_prev = np.empty(m.nv)
         self._predictor = (_ThreadActivationPredictor(self, tendon_ids)
                            if scene.settings.thread_law == "predictive" else None)
+        self._has_contacts = not (m.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_CONTACT)
+        self._geom_to_node = np.full(m.ngeom, -1, dtype=np.int64)
+        for i in range(net.n_nodes):
+            gid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, names.node_body(i))
+            if gid >= 0:
+                self._geom_to_node[gid] = i
+        self._target_geom = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "target")
         self.tether = None
         if scene.tether is not None:
             from netsim.tether.runtime import TetherRuntime
@@ -91,7 +98,7 @@ class MujocoEngine:
         w_thread = w_ext = 0.0
         peak = self.peak_tension
         predictor, tether = self._predictor, self.tether
-        only_threads, n_thread = tether is None, self.n_threads
+        only_threads, n_thread = tether is None and not self._has_contacts, self.n_threads
         for _ in range(n_steps):
             for c in controllers:
                 c.before_step(self)
@@ -168,6 +175,33 @@ class MujocoEngine:
         }
         return {"tether_scalars": scalars, "tether_shape": rt.shape(),
                 "chaser_pose": np.concatenate([pos, quat]), "chaser_twist": np.concatenate([vel, omega])}
+
+    def contact_state(self) -> dict | None:
+        """Contacts of the last step: node-target and node-node counts, per-node normal force and
+        friction magnitude against the target [N]; None without a target."""
+        if self._target_geom < 0:
+            return None
+        m, d = self.model, self.data
+        F_n = np.zeros(self.n_nodes)
+        F_t = np.zeros(self.n_nodes)
+        n_target = n_node = 0
+        f6 = np.zeros(6)
+        for k in range(d.ncon):
+            c = d.contact[k]
+            if c.efc_address < 0:
+                continue
+            g1, g2 = c.geom
+            if self._target_geom in (g1, g2):
+                i = self._geom_to_node[g2 if g1 == self._target_geom else g1]
+                mujoco.mj_contactForce(m, d, k, f6)
+                if f6[0] > 0.0:
+                    n_target += 1
+                    F_n[i] += f6[0]
+                    F_t[i] += float(np.hypot(f6[1], f6[2]))
+            else:
+                mujoco.mj_contactForce(m, d, k, f6)
+                n_node += int(f6[0] > 0.0)
+        return {"target_contacts": n_target, "node_contacts": n_node, "normal_force_N": F_n, "friction_force_N": F_t}
 
     def positions(self) -> np.ndarray:
         """[N, 3] node positions [m] (a new array)."""

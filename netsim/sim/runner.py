@@ -77,6 +77,9 @@ class Runner:
         extra = e.extra_sample() if hasattr(e, "extra_sample") else {}
         if extra:
             extra["tether_scalars"] = {"t_s": e.time, **extra["tether_scalars"]}
+        contact = e.contact_state() if hasattr(e, "contact_state") else None
+        if contact is not None:
+            extra["contact"] = contact
         return Sample(t=e.time, positions=pos, velocities=vel, tensions=ten, scalars=scalars, extra=extra)
 
     def check(self, sample: Sample) -> str | None:

@@ -1,6 +1,7 @@
 """One scenario end to end: config -> lumped net -> scene -> engine -> runner -> log -> metrics."""
 from __future__ import annotations
 
+import dataclasses
 import json
 import platform
 import signal
@@ -41,8 +42,18 @@ def build(cfg: Config) -> tuple[LumpedNet, Scene]:
         from netsim.tether.scene import design
 
         tether = design(cfg.tether, cfg.chaser, cfg.winch, net)
+    target = None
+    cyl = target_geometry(cfg)
+    if cyl is not None:
+        from netsim.contact.pairs import target_pairs, twin_pairs
+
+        pairs = target_pairs(net, cfg.contact, cfg.target, cfg.net.young_modulus)
+        if cfg.contact.friction == "none":
+            pairs = dataclasses.replace(pairs, mu_s=0.0 * pairs.mu_s, mu_k=0.0 * pairs.mu_k)
+        target = (cyl, pairs,
+                  twin_pairs(net, cfg.contact, cfg.net.young_modulus) if cfg.contact.node_node else None)
     return net, build_scene(net, SceneSettings.from_config(cfg.sim), model_name=cfg.name, tether=tether,
-                            chaser=cfg.chaser)
+                            chaser=cfg.chaser, target=target)
 
 
 def controllers_for(cfg: Config) -> list:
@@ -149,6 +160,9 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
         d = engine.tether.design
         topology["tether"] = {"n_beads": d.n_beads, "segment_length_m": d.segment_length, "bead_mass_kg": d.bead_mass,
                               "EA_N": d.EA, "EI_Nm2": d.EI, "attach_node": d.attach_node, "chaser_mass_kg": d.chaser_mass}
+    if cfg.target.kind != "none":
+        topology["target"] = {"kind": cfg.target.kind, "centre_m": list(cfg.target.centre),
+                              "radius_m": cfg.target.radius, "height_m": cfg.target.height}
     header = RunHeader(config_yaml=config_yaml, scene_xml=scene_xml, topology=topology,
                        metadata=run_metadata(cfg))
     with _sigterm_as_interrupt():
@@ -176,6 +190,13 @@ def metrics_from_log(log: RunLog) -> dict:
     m["max_tension_N"] = float(np.max(log.scalars["peak_tension_since_last_N"]))
     if log.tether:
         m.update(tether_metrics(log))
+    if log.contact:
+        from netsim.metrics.capture import capture_metrics
+
+        m.update(capture_metrics(log))
+        # a fixed target takes momentum out of the net: the free-flight momentum checks do not apply
+        m["momentum_drift_rel"] = None
+        m["centroid_bound_violation_m_s"] = None
     m["log_truncated"] = log.truncated
     return m
 
