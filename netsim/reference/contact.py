@@ -212,11 +212,12 @@ def _lam_lankarani_nikravesh(k_bar, alpha_c, v0):
 
 
 def _lam_zhang_sharf(k_bar, alpha_c, v0):
-    v0 = np.asarray(v0, float)
+    k_bar, alpha_c, v0 = np.broadcast_arrays(np.asarray(k_bar, float), np.asarray(alpha_c, float),
+                                             np.asarray(v0, float))
     out = np.empty(v0.shape)
     for idx in np.ndindex(v0.shape):
         v = float(v0[idx])
-        out[idx] = 0.0 if v <= 0.0 else zhang_sharf_z(1.0 - alpha_c * v) * k_bar / v
+        out[idx] = 0.0 if v <= 0.0 else zhang_sharf_z(1.0 - float(alpha_c[idx]) * v) * float(k_bar[idx]) / v
     return out if out.ndim else float(out)
 
 
