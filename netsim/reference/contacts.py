@@ -22,6 +22,13 @@ switching functions of :meth:`NetContacts.switching` (a sign change to the "post
   continuous; if the load exceeds the stick limit the stick limit ends it again at once), a fast
   slide is re-aligned with the new slip direction.
 
+Chatter. Near v_t = 0 with the load at the stick limit while F_n changes (a bouncing knot), the
+stick/slip switch can flip without time advancing (Zeno behaviour of the discontinuous law): the
+measured S4 runs met it on the linear model. A contact that flips 8 times within 1e-9 s each is
+switched to a *regularised slow slip*, F_t = -mu_s F_n v_t / v_d (a stiff viscous ramp that reaches
+the static limit at v_d), until its slip exceeds v_d or the contact ends; ``regularised`` counts
+those switches and the engine reports it.
+
 Node-target kinematics: the closest feature of the cylinder (netsim.contact.geometry) gives the
 outward normal n and the distance d of the node centre; delta = r_i - d, d delta/dt = -v . n, the
 tangential slip velocity v_t = v - (v . n) n. The normal force acts along +n on the node, friction
@@ -47,6 +54,8 @@ FRICTION_MODELS = ("none", "bristle", "bristle_undamped", "johnson")
 _STICK_MARGIN = 1.0 - 1e-9  # a re-stuck bristle starts just inside its limit (see module docstring)
 _TINY = 1e-300
 _STOP_FRACTION = 1e-3  # a slide whose slip speed falls below this fraction of v_d sticks
+_CHATTER_WINDOW = 1e-9  # [s] stick/slip flips of one contact closer than this count as chatter...
+_CHATTER_FLIPS = 8      # ...and this many in a row switch it to the regularised slow slip
 
 
 @dataclass
@@ -60,13 +69,16 @@ class ContactMode:
     fast: np.ndarray            # [N] |v_t| > v_d at the last decision (mu = mu_k)
     slip_dir: np.ndarray        # [N, 3] slip direction at the start of the slide
     creep: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))  # [N] slide starting from rest
+    ramp: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))   # [N] regularised slow slip (chatter)
+    flips: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # [N] quick stick/slip flips in a row
+    last_flip_t: np.ndarray = field(default_factory=lambda: np.zeros(0))  # [N] time of the last flip [s]
     nn_in: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))   # [P]
     nn_lam: np.ndarray = field(default_factory=lambda: np.zeros(0))       # [P]
     nn_active: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # indices of nn_in
 
     def copy(self) -> "ContactMode":
         return replace(self, **{k: getattr(self, k).copy() for k in
-                                ("t_in", "t_v0", "t_lam", "stick", "fast", "slip_dir", "creep", "nn_in", "nn_lam", "nn_active")})
+                                ("t_in", "t_v0", "t_lam", "stick", "fast", "slip_dir", "creep", "ramp", "flips", "last_flip_t", "nn_in", "nn_lam", "nn_active")})
 
 
 def _unit(a, fallback):
@@ -109,6 +121,7 @@ class NetContacts:
         self.n_extra = 1 + (3 * n if self.has_friction else 0)
         self.n_switch = n * (3 if self.has_friction else 1) + (self.np_.size if self.np_ is not None else 0)
         self.dyn = None
+        self.regularised = 0  # how many times a chattering contact was regularised
 
     # ------------------------------------------------------------------ binding to the state layout
     def bind(self, dyn) -> None:
@@ -172,6 +185,7 @@ class NetContacts:
         f_stick = -k * s - self.c_br * v_t
         direction = np.where(mode.creep[:, None], mode.slip_dir, _unit(v_t, mode.slip_dir))
         f_slide = -(self._mu(mode.fast) * F_n)[..., None] * direction
+        f_slide = np.where(mode.ramp[:, None], -(self.tp.mu_s * F_n / self.v_d)[..., None] * v_t, f_slide)
         f = np.where(stick, f_stick, np.where(slide, f_slide, 0.0))
         f = f - np.einsum("...j,...j->...", f, n)[..., None] * n  # in the tangent plane
         return f, np.where(stick, v_t, 0.0)
@@ -231,7 +245,7 @@ class NetContacts:
             along = np.einsum("...j,...j->...", v_t, mode.slip_dir)
             g_slide = np.where(mode.creep, along + _STOP_FRACTION * self.v_d,
                                np.minimum(along, speed - _STOP_FRACTION * self.v_d))
-            g_lim = np.where(mode.t_in, np.where(mode.stick, g_stick, g_slide), one)
+            g_lim = np.where(mode.t_in & ~mode.ramp, np.where(mode.stick, g_stick, g_slide), one)
             parts += [g_reg, g_lim]
         if self.np_ is not None:
             dx = x[..., self.nn_rj, :] - x[..., self.nn_ri, :]
@@ -253,9 +267,10 @@ class NetContacts:
         n = self.n_target
         p = self.np_.size if self.np_ is not None else 0
         empty = ContactMode(t_in=np.zeros(n, bool), t_v0=np.zeros(n), t_lam=np.zeros(n), stick=np.zeros(n, bool),
-                            fast=np.zeros(n, bool), slip_dir=np.zeros((n, 3)), creep=np.zeros(n, bool), nn_in=np.zeros(p, bool),
+                            fast=np.zeros(n, bool), slip_dir=np.zeros((n, 3)), creep=np.zeros(n, bool),
+                            ramp=np.zeros(n, bool), flips=np.zeros(n, np.int64), last_flip_t=np.full(n, -np.inf), nn_in=np.zeros(p, bool),
                             nn_lam=np.zeros(p), nn_active=np.zeros(0, np.int64))
-        return self.decide(y, empty, initial=True)
+        return self.decide(y, empty, t=0.0, initial=True)
 
     def _lam(self, pairs: PairSet, idx, v0):
         if self.linear or idx.size == 0:
@@ -267,7 +282,8 @@ class NetContacts:
                                f"{alpha[bad] * v0[bad]:.3g} >= 1 (no restitution); lower alpha_c")
         return np.asarray(hysteresis_factor(self.normal_model, pairs.k_bar[idx], alpha, v0), float).reshape(-1)
 
-    def decide(self, y: np.ndarray, mode: ContactMode, initial: bool = False) -> tuple[ContactMode, np.ndarray]:
+    def decide(self, y: np.ndarray, mode: ContactMode, t: float = 0.0,
+               initial: bool = False) -> tuple[ContactMode, np.ndarray]:
         """Apply the physical law at a mode boundary: (new mode, state with the bristles reset)."""
         new = mode.copy()
         y = y.copy()
@@ -301,6 +317,8 @@ class NetContacts:
             new.stick[off] = False
             new.fast[off] = False
             new.creep[onset | off] = False
+            new.ramp[onset | off] = False
+            new.flips[onset | off] = 0
             if G_old is not None:
                 cont = now_in & mode.t_in
                 n_t = self.n_target
@@ -309,8 +327,22 @@ class NetContacts:
                 lim_x = cont & (g_lim < 0.0)
                 ch = np.flatnonzero(reg_x | lim_x)
                 for i in ch:  # few at a time; scalar logic reads plainly
+                    if mode.ramp[i]:  # leaves the regularised slip only by speeding up past v_d
+                        new.ramp[i], new.fast[i], new.stick[i], new.flips[i] = False, True, False, 0
+                        s[i] = mu_k[i] * F_n[i] / k[i] * vhat[i]
+                        new.slip_dir[i] = vhat[i]
+                        continue
                     self._decide_friction(i, s, v_t[i], speed[i], vhat[i], F_n[i], k[i], mode, new,
                                           bool(reg_x[i]), bool(lim_x[i]))
+                    if new.stick[i] != mode.stick[i]:
+                        quick = t - mode.last_flip_t[i] < _CHATTER_WINDOW
+                        new.flips[i] = mode.flips[i] + 1 if quick else 0
+                        new.last_flip_t[i] = t
+                        if new.flips[i] >= _CHATTER_FLIPS:
+                            # Zeno chatter between sticking and slipping at v_t ~ 0 (the load at the stick
+                            # limit while F_n changes): regularise this contact's slow slip
+                            new.ramp[i], new.stick[i], new.creep[i], new.fast[i] = True, False, False, False
+                            self.regularised += 1
             y[self.s_slice] = s.ravel()
         if self.np_ is not None:
             dx = x[self.nn_rj] - x[self.nn_ri]

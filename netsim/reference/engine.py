@@ -296,7 +296,7 @@ class ReferenceEngine:
             from netsim.reference.contacts import ContactError
 
             try:
-                self._cmode, self._y = self.contacts.decide(self._y, self._cmode)
+                self._cmode, self._y = self.contacts.decide(self._y, self._cmode, t=self._t)
             except ContactError as exc:
                 self._problem = f"reference contact at t = {t:.9g} s: {exc}"
                 return False
