@@ -224,6 +224,9 @@ class ReferenceConfig(_Model):
     atol: float = Field(1e-12, gt=0, description="absolute tolerance [m, m/s, J]")
     hook_interval: float | None = Field(
         None, gt=0, description="interval of controller hooks and divergence checks [s]; default output.period")
+    compiled: bool = Field(
+        True, description="run DOP853 in the compiled stepper (numba; same steps as scipy's) where it applies: "
+        "no target; false: scipy's DOP853 class")
 
 
 class OutputConfig(_Model):

@@ -208,3 +208,51 @@ def test_no_mujoco_in_reference_package():
             for n in names:
                 assert not n.startswith("mujoco") and not n.startswith("netsim.sim") and \
                     not n.startswith("netsim.scene"), f"{path.name} imports {n}"
+
+
+def test_compiled_kernels_match_the_numpy_law():
+    """The compiled right-hand side and switching functions (netsim.reference.kernels) are the numpy
+    ones of netsim.reference.dynamics to round-off, in a frozen mode and with the physical law."""
+    from netsim.config import load_config
+    from netsim.net import build_square_net
+    from netsim.reference import kernels
+    from netsim.reference.dynamics import NetDynamics
+
+    net = build_square_net(load_config(ROOT / "configs" / "deploy_5m.yaml"))
+    dyn = NetDynamics(net, gravity=(0.0, 0.0, -G))
+    rng = np.random.default_rng(1)
+    y = dyn.pack(net.positions * 3.0 + 0.01 * rng.standard_normal(net.positions.shape),
+                 rng.standard_normal(net.velocities.shape))
+    mode = rng.random(net.n_threads) > 0.3
+    args = (dyn.n_free, dyn.ri, dyn.rj, dyn.k, dyn.k_l0, dyn.c, dyn.L0)
+    tail = (1.0 / dyn.m_free, dyn.gravity, dyn.m_free, dyn.x_fixed.reshape(-1, 3), dyn.i_thread_work, dyn.i_external_work)
+    for physical, m in ((False, mode), (True, None)):
+        out = np.empty(dyn.n_state)
+        kernels.thread_rhs(y, out, *args, mode, physical, *tail)
+        ref = dyn.rhs(y, m)
+        err = np.max(np.abs(out - ref)) / np.max(np.abs(ref))
+        assert err < 1e-13, f"compiled rhs (physical={physical}) differs by {err:.2e} (relative)"
+    g = np.empty(net.n_threads)
+    kernels.thread_switching(y, g, *args[:6], dyn.x_fixed.reshape(-1, 3))
+    err = np.max(np.abs(g - dyn.switching(y))) / np.max(np.abs(g))
+    assert err < 1e-13, f"compiled switching differs by {err:.2e} (relative)"
+
+
+def test_compiled_stepper_follows_scipy_dop853():
+    """The compiled DOP853 stepper and scipy's class integrate S1 (0-1.2 s, through the first snaps)
+    to the same trajectory within the tolerance-level difference of two event-located runs."""
+    from netsim.config import load_config
+    from netsim.net import build_square_net
+
+    net = build_square_net(load_config(ROOT / "configs" / "deploy_5m.yaml"))
+    runs = {}
+    for compiled in (True, False):
+        eng = ReferenceEngine(net, timestep=0.01, compiled=compiled)
+        eng.advance(120)
+        assert eng.problems() is None, eng.problems()
+        runs[compiled] = (eng.positions(), eng.thread_work)
+    dx = float(np.abs(runs[True][0] - runs[False][0]).max())
+    tol = 1e-7  # [m]: rtol 1e-9 on ~3 m, grown through ~30 located snaps
+    assert dx < tol, f"compiled vs scipy positions differ by {dx:.2e} m (tol {tol:g} m)"
+    dw = abs(runs[True][1] - runs[False][1])
+    assert dw < 1e-8, f"thread work differs by {dw:.2e} J"

@@ -58,6 +58,7 @@ import numpy as np
 from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
 
 from netsim.net.model import LumpedNet
+from netsim.reference import kernels
 from netsim.reference.dynamics import NetDynamics
 
 _METHODS = {"RK23": RK23, "RK45": RK45, "DOP853": DOP853, "Radau": Radau, "BDF": BDF, "LSODA": LSODA}
@@ -78,13 +79,16 @@ class ReferenceEngine:
         events: locate thread switching instants and restart there (True; see the module
             docstring). False integrates the physical law directly (for the comparison only).
         max_step: largest solver step [s].
+        contacts: a netsim.reference.contacts.NetContacts, or None.
+        compiled: run DOP853 in the compiled stepper (netsim.reference.kernels) where it applies
+            (DOP853, events on, no contacts): the same steps as scipy's, ~20-50x faster.
     """
 
     name = "reference"
 
     def __init__(self, net: LumpedNet, timestep: float, rtol: float = 1e-9, atol: float = 1e-12,
                  method: str = "DOP853", gravity=(0.0, 0.0, 0.0), events: bool = True,
-                 max_step: float = np.inf, contacts=None):
+                 max_step: float = np.inf, contacts=None, compiled: bool = True):
         if method not in _METHODS:
             raise ValueError(f"unknown method {method!r}; choose one of {sorted(_METHODS)}")
         if not timestep > 0:
@@ -102,6 +106,7 @@ class ReferenceEngine:
         self.events = bool(events)
         self._h = float(timestep)
         self.contacts = contacts
+        self.compiled = bool(compiled) and method == "DOP853" and self.events and contacts is None
         self.dyn = dyn = NetDynamics(net, gravity, n_extra=contacts.n_extra if contacts is not None else 0)
         self._n_threads_switch = net.n_threads
         self._t = 0.0
@@ -246,6 +251,8 @@ class ReferenceEngine:
         """Integrate from the current state to ``t_end``; False (and a problem set) on failure."""
         if t_end <= self._t:
             return True
+        if self.compiled:
+            return self._integrate_to_compiled(t_end)
         solver, mode = self._new_solver(t_end)
         while True:
             t0, y0 = solver.t, solver.y
@@ -280,6 +287,78 @@ class ReferenceEngine:
                 self._first_step = h_next
                 return True
 
+    def _compiled_args(self):
+        d = self.dyn
+        if getattr(self, "_kargs", None) is None:
+            self._kargs = (d.n_free, d.ri, d.rj, d.k, d.k_l0, d.c, d.L0, 1.0 / d.m_free, d.gravity, d.m_free,
+                           np.ascontiguousarray(d.x_fixed.reshape(-1, 3)), d.i_thread_work, d.i_external_work)
+            n = d.n_state
+            self._K = np.empty((kernels.N_STAGES + 1, n))
+            self._g = np.empty(d.ri.size)
+            self._y_old = np.empty(n)
+            self._all_idx = np.arange(n)
+            self._g_accept = np.empty(d.ri.size)
+        return self._kargs
+
+    def _rhs_compiled(self, y: np.ndarray, mode) -> np.ndarray:
+        out = np.empty_like(y)
+        a = self._compiled_args()
+        kernels.thread_rhs(y, out, a[0], a[1], a[2], a[3], a[4], a[5], a[6], mode, False, *a[7:])
+        return out
+
+    def _integrate_to_compiled(self, t_end: float) -> bool:
+        """As :meth:`_integrate_to`, with the compiled DOP853 stepper (netsim.reference.kernels): it runs
+        steps until t_end or a step that may contain a switch; that one is located here from scipy's
+        DOP853 dense output of the step."""
+        args = self._compiled_args()
+        K, g, y_old = self._K, self._g, self._y_old
+        mode = self._mode.copy()
+        y = self._y.copy()
+        f = self._rhs_compiled(y, mode)
+        h_abs = self._first_step or _initial_step(self._rhs_compiled, self._t, y, f, mode, self.rtol, self.atol)
+        t = self._t
+        while True:
+            code, t, h_abs, t_old, steps = kernels.dop853_run(
+                t, y, f, t_end, h_abs, self.rtol, self.atol, self.max_step, 100000, mode, *args, K, g, y_old)
+            self.accepted_steps += steps
+            self.dyn.evaluations += 12 * steps
+            if code == kernels.TOO_SMALL:
+                self._problem = f"reference DOP853 failed at t = {t:.9g} s: required step size is too small"
+                return False
+            if code == kernels.SUSPECT:
+                dense = _StepDense(self, t_old, y_old.copy(), t, y.copy(), K, mode)
+                F = dense.coefficients()
+                g0 = self.dyn.switching(dense.y0)
+                t_s = kernels.locate_thread_switch(F, t_old, t, dense.y0, g0, g, mode, *args[:6], args[10])
+                if t_s < np.inf:
+                    if t_s >= t:
+                        y_s = y.copy()
+                    else:
+                        y_s = np.empty_like(y)
+                        kernels.dense_eval(F, t_old, t - t_old, dense.y0, t_s, self._all_idx, y_s)
+                    self.switch_events += 1
+                    self.restarts += 1
+                    if not self._accept(t_s, y_s, switched=True):
+                        return False
+                    if t_end - t_s <= 4.0 * np.spacing(t_end):
+                        self._t = t_end
+                        self._first_step = h_abs
+                        return True
+                    t, y = self._t, self._y.copy()
+                    mode = self._mode.copy()
+                    f = self._rhs_compiled(y, mode)
+                    continue
+            if not np.all(np.isfinite(y)):
+                self._problem = f"reference DOP853: non-finite state at t = {t:.9g} s"
+                return False
+            if code == kernels.REACHED_END or code == kernels.SUSPECT or code == kernels.MAX_STEPS:
+                # a suspected step without a switch is a normal accepted step
+                self._accept(t, y, switched=False)
+                if code == kernels.REACHED_END:
+                    self._t = t_end
+                    self._first_step = h_abs
+                    return True
+
     def _accept(self, t: float, y: np.ndarray, switched: bool) -> bool:
         """Take the state at t; at a switching instant re-decide the modes. False on a problem."""
         t_prev = self._t
@@ -290,8 +369,19 @@ class ReferenceEngine:
         peak = float(ten.max(initial=0.0))
         if peak > self.peak_tension:
             self.peak_tension = peak
-        if self.events:
+        if self.compiled:
+            # the mode from the compiled switching functions: the same rounding as the stepper's checks,
+            # so that a located switch is seen on its far side (numpy's sums round differently)
+            a = self._compiled_args()
+            kernels.thread_switching(self._y, self._g_accept, a[0], a[1], a[2], a[3], a[4], a[5], a[10])
+            self._mode = self._g_accept > 0.0
+        elif self.events:
             self._mode = g > 0.0
+        if switched and self.compiled:
+            self._stalls = self._stalls + 1 if self._t - t_prev <= 1e-12 * max(1.0, abs(t)) else 0
+            if self._stalls > 200:
+                self._problem = f"reference: thread switching stalls at t = {t:.9g} s"
+                return False
         if switched and self.contacts is not None:
             from netsim.reference.contacts import ContactError
 
@@ -397,3 +487,52 @@ class ReferenceEngine:
         if t_s >= t1:
             return t1, y1
         return t_s, sol(t_s)
+
+
+class _StepDense:
+    """The dense output of one compiled DOP853 step, as scipy's DOP853.dense_output() builds it."""
+
+    def __init__(self, engine, t0, y0, t1, y1, K, mode):
+        self.t0, self.y0, self.t1, self.y1 = t0, y0, t1, y1
+        self._engine, self._K, self._mode = engine, K, mode
+
+    def dense_output(self):
+        from scipy.integrate._ivp.rk import Dop853DenseOutput
+
+        return Dop853DenseOutput(self.t0, self.t1, self.y0, self.coefficients())
+
+    def coefficients(self) -> np.ndarray:
+        """F [7, n]: scipy's DOP853 interpolant coefficients of the step (3 extra stages)."""
+        from scipy.integrate._ivp import dop853_coefficients as dc
+
+        h = self.t1 - self.t0
+        n = self.y0.size
+        Kx = np.empty((dc.N_STAGES_EXTENDED, n))
+        Kx[: dc.N_STAGES + 1] = self._K
+        for s, (a, c) in enumerate(zip(dc.A[dc.N_STAGES + 1:], dc.C[dc.N_STAGES + 1:]), start=dc.N_STAGES + 1):
+            dy = Kx[:s].T @ a[:s] * h
+            Kx[s] = self._engine._rhs_compiled(self.y0 + dy, self._mode)
+        self._engine.dyn.evaluations += 3
+        F = np.empty((dc.INTERPOLATOR_POWER, n))
+        f_old, f_new = Kx[0], Kx[dc.N_STAGES]
+        dy = self.y1 - self.y0
+        F[0] = dy
+        F[1] = h * f_old - dy
+        F[2] = 2 * dy - h * (f_new + f_old)
+        F[3:] = h * (dc.D @ Kx)
+        return F
+
+
+def _initial_step(fun, t0, y0, f0, mode, rtol, atol):
+    """scipy's select_initial_step (Hairer's algorithm), as DOP853 calls it."""
+    scale = atol + np.abs(y0) * rtol
+    d0 = np.sqrt(np.mean((y0 / scale) ** 2))
+    d1 = np.sqrt(np.mean((f0 / scale) ** 2))
+    h0 = 1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1
+    f1 = fun(y0 + h0 * f0, mode)
+    d2 = np.sqrt(np.mean(((f1 - f0) / scale) ** 2)) / h0
+    if d1 <= 1e-15 and d2 <= 1e-15:
+        h1 = max(1e-6, h0 * 1e-3)
+    else:
+        h1 = (0.01 / max(d1, d2)) ** (1 / 8)  # scipy uses the error-estimator order, 7
+    return min(100 * h0, h1)

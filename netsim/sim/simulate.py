@@ -109,7 +109,7 @@ def make_engine(cfg: Config):
         if contacts is not None and r.method in ("Radau", "BDF", "LSODA"):
             raise ConfigError(f"reference.method: {r.method} has no contact Jacobian; use DOP853, RK45 or RK23 with a target")
         engine = ReferenceEngine(net, timestep=r.hook_interval or cfg.output.period, rtol=r.rtol, atol=r.atol,
-                                 method=r.method, gravity=cfg.sim.gravity, contacts=contacts)
+                                 method=r.method, gravity=cfg.sim.gravity, contacts=contacts, compiled=r.compiled)
         return net, engine, ""
     net, scene = build(cfg)
     return net, MujocoEngine(scene), scene.to_xml()
