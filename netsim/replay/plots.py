@@ -269,6 +269,27 @@ def tether_tension(ctx: PlotContext):
     return ctx.finish(fig, ax, "tension [N]", "tether tensions")
 
 
+@panel("contacts", order=90)
+def contacts(ctx: PlotContext):
+    """Capture runs: simultaneous contacts over time, and the normal and friction forces on the nodes
+    of metrics.capture.REPORTED_NODES (S4: node 15 on the top face, node 9 on the lateral one)."""
+    from netsim.metrics.capture import REPORTED_NODES
+
+    c = ctx.log.contact
+    if not c:
+        return None
+    fig, (ax_n, ax_f) = ctx.figure(2, 1, figsize=(7.0, 5.6), sharex=True)
+    ax_n.step(c["t"], c["target_contacts"], where="post", color="C0", lw=1.2, label="node-target")
+    ax_n.step(c["t"], c["node_contacts"], where="post", color="C1", lw=1.0, label="node-node")
+    ctx.finish(fig, ax_n, "contacts [-]", "simultaneous contacts", xlabel="")
+    for k, node in enumerate(REPORTED_NODES):
+        if node <= c["normal_force_N"].shape[1]:
+            ax_f.plot(c["t"], c["normal_force_N"][:, node - 1], color=f"C{k}", lw=1.2, label=f"node {node} normal")
+            ax_f.plot(c["t"], c["friction_force_N"][:, node - 1], color=f"C{k}", lw=1.0, ls="--",
+                      label=f"node {node} friction")
+    return ctx.finish(fig, ax_f, "force [N]", "contact forces (sampled)")
+
+
 # --- driver ----------------------------------------------------------------------------------------
 
 def make_plots(log_path: str | Path | RunLog, out_dir: str | Path,

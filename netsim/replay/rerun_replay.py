@@ -390,6 +390,36 @@ class TetherLayer(Layer):
                 (Slot.PLOTS, time_series_view("plots/tether_tension", "tether tension [N]"))]
 
 
+class TargetLayer(Layer):
+    """The capture target (a fixed cylinder, drawn once) and the contact count over time.
+
+    Applies to logs with a target (``topology["target"]``)."""
+
+    name = "target"
+
+    def __init__(self, root: str = "world"):
+        self.root = root
+
+    def applies(self, ctx):
+        return bool(ctx.log.topology.get("target")) and bool(ctx.log.contact)
+
+    def log(self, ctx):
+        import rerun as rr
+
+        tg = ctx.log.topology["target"]
+        ctx.log_static(f"{self.root}/target", rr.Cylinders3D(
+            lengths=[tg["height_m"]], radii=[tg["radius_m"]], centers=[tg["centre_m"]],
+            colors=[(140, 150, 175, 160)], fill_mode=rr.components.FillMode.Solid))
+        c = ctx.log.contact
+        ctx.send_scalar("plots/contacts/target", c["target_contacts"], name="node-target contacts",
+                        color=(31, 119, 180), times=c["t"])
+        ctx.send_scalar("plots/contacts/nodes", c["node_contacts"], name="node-node contacts",
+                        color=(255, 127, 14), times=c["t"])
+
+    def views(self, ctx):
+        return [(Slot.PLOTS, time_series_view("plots/contacts", "contacts [-]"))]
+
+
 class ConfigLayer(Layer):
     """The resolved config (YAML) and the run metadata as a text document."""
 
@@ -418,6 +448,7 @@ def default_layers() -> list[Layer]:
         TensionLayer(),
         energy_layer(),
         TetherLayer(),
+        TargetLayer(),
         ConfigLayer(),
     ]
 
