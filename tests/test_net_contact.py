@@ -125,9 +125,10 @@ def test_node_node_impact_conserves_momentum_and_restitution():
     assert zhang_sharf_z(e_expect) > 0
 
 
-def test_friction_on_top_face_stops_a_sliding_node():
+@pytest.mark.parametrize("friction", ["bristle", "bristle_undamped", "johnson"])
+def test_friction_on_top_face_stops_a_sliding_node(friction):
     """A node pressed on the top face by gravity slides at v0 and stops after v0^2 / (2 mu_k g) (Coulomb
-    sliding friction of the bristle law), then sticks. Started at the static Hertz penetration."""
+    sliding friction of each bristle-type law), then sticks. Started at the static Hertz penetration."""
     g, v0, m, r = 9.81, 0.3, 0.5, 0.035
     c = ContactConfig(normal_model="hunt_crossley", friction="bristle")
     probe = _pair_net([[0.0, 0.0, 0.0], [0.5, 0.5, 0.0]], np.zeros((2, 3)), m, r)
@@ -135,16 +136,17 @@ def test_friction_on_top_face_stops_a_sliding_node():
     delta = (m * g / k_bar) ** (1 / 1.5)
     z = -1.0 + r - delta
     net = _pair_net([[0.0, -0.4, z], [0.0, 0.4, z]], [[v0, 0, 0], [v0, 0, 0]], m, r)
-    eng, con = _engine(net, "hunt_crossley", friction="bristle", gravity=(0, 0, -g), h=1e-3)
+    eng, con = _engine(net, "hunt_crossley", friction=friction, gravity=(0, 0, -g), h=1e-3)
     mu_k = con.tp.mu_k[0]
     t_stop = v0 / (mu_k * g)
     eng.advance(int(round(1.5 * t_stop / 1e-3)))
     x = eng.positions()[:, 0]
     d_expect = v0**2 / (2 * mu_k * g)
-    tol = 1e-4  # [m]: the bristle's stick deflection is mu F_n / k_br ~ 2e-8 m; the HC micro-bounce at start
-    assert np.all(np.abs(x - d_expect) < tol), f"stopping distance {x} vs {d_expect:.6f} m (tol {tol} m)"
-    assert np.all(np.abs(eng.velocities()[:, 0]) < 1e-3), f"not stopped: v = {eng.velocities()[:, 0]}"
-    assert bool(eng._cmode.stick.all()), "the nodes should stick after stopping"
+    tol = 1e-6  # [m]: the sticking bristle's deflection (mu F_n / k_br ~ 2e-8 m) and the slip that is left
+    #             when a slide stops at 1e-3 v_d; measured 0.8e-7 (bristle) and 1.6e-7 m (Johnson)
+    assert np.all(np.abs(x - d_expect) < tol), f"{friction}: stopping distance {x} vs {d_expect:.6f} m (tol {tol} m)"
+    assert np.all(np.abs(eng.velocities()[:, 0]) < 1e-3), f"{friction}: not stopped: v = {eng.velocities()[:, 0]}"
+    assert bool(eng._cmode.stick.all()), f"{friction}: the nodes should stick after stopping"
 
 
 def test_shipped_s4_config_loads_and_mujoco_runs_a_capture(tmp_path):
