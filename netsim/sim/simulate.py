@@ -172,6 +172,12 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
         metrics.update(metrics_from_log(read_log(out / "run.mcap")))
         metrics["wall_time_s"] = result.wall_time_s
         metrics["mujoco_warnings"] = engine.warning_count()
+        if engine.name == "reference":
+            metrics["reference_accepted_steps"] = engine.accepted_steps
+            metrics["reference_switch_events"] = engine.switch_events
+            if engine.contacts is not None:
+                # contacts whose Zeno stick/slip chatter was regularised (netsim.reference.contacts)
+                metrics["friction_regularised"] = engine.contacts.regularised
         (out / "metrics.json").write_text(json.dumps(metrics, indent=2) + "\n")
     return RunOutput(result=result, metrics=metrics, out_dir=out)
 
