@@ -49,6 +49,15 @@ step), BDF 4.7 s (and 2.5e-10 m less accurate); on 0-1.5 s Radau 3.8 s vs DOP853
 (dense Jacobian) 31 s, BDF 6.3 s, RK45 5.3 s; the full 6 s with Radau did not finish in 5 min where
 DOP853 took ~90-120 s. Default: DOP853. Its cost is ~12 RHS evaluations of ~20-30 us per ~2e-5 s
 step: S1 (6 s) ~2.8e6 evaluations, S1c more; see tools/reference_speed.py.
+
+Compiled stepper (default for DOP853 without contacts): netsim.reference.kernels runs the same DOP853
+steps in numba and locates thread switches on the step's exact dense output there; only the
+mode decision and the restart come back to Python. Measured side by side: BENCHMARKS.md.
+
+Contacts (``contacts=``, netsim.reference.contacts): their switching functions (onset, separation,
+friction regime, stick limit, slip stop) join the threads' in the same location machinery; at a
+located instant the contact model decides the new mode and may reset its bristle states. Contacts run
+on scipy's stepper.
 """
 from __future__ import annotations
 
