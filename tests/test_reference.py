@@ -256,3 +256,36 @@ def test_compiled_stepper_follows_scipy_dop853():
     assert dx < tol, f"compiled vs scipy positions differ by {dx:.2e} m (tol {tol:g} m)"
     dw = abs(runs[True][1] - runs[False][1])
     assert dw < 1e-8, f"thread work differs by {dw:.2e} J"
+
+
+def test_compiled_locator_finds_the_earliest_switch_of_a_step():
+    """Two slack threads go taut inside one step, the one with the higher index first (x = 0.55 of
+    the step, between dense samples 0.5 and 0.625) and the other at x = 0.6: the locator must return
+    the earlier instant, whatever the order it examines the threads in. (A locator that stopped
+    sampling a thread at the best instant found so far missed such switches: S1c drifted by 2 cm.)"""
+    from netsim.reference import kernels
+
+    L0, t0, h = 1.0, 0.0, 1e-3
+    # threads (0, 1) and (2, 3) along x; node 0 and 2 at rest, nodes 1 and 3 move linearly
+    x_start = np.array([L0 - 0.6e-3, L0 - 0.55e-3])  # thread lengths at t0
+    dx = np.array([1e-3, 1e-3])                       # length change over the step
+    pos0 = np.array([[0, 0, 0], [x_start[0], 0, 0], [0, 5, 0], [x_start[1], 5, 0]], float)
+    vel = np.zeros((4, 3))
+    vel[1, 0], vel[3, 0] = dx[0] / h, dx[1] / h
+    n_free = 4
+    y0 = np.concatenate([pos0.ravel(), vel.ravel(), [0.0, 0.0]])
+    F = np.zeros((7, y0.size))
+    F[0, :12] = (vel * h).ravel()  # the interpolant y0 + x F[0]: exact linear motion
+    y1 = y0 + F[0]
+    ri, rj = np.array([0, 2]), np.array([1, 3])
+    k, c = np.array([1e5, 1e5]), np.array([10.0, 10.0])
+    kl0 = k * L0
+    x_fixed = np.zeros((0, 3))
+    g0 = np.empty(2)
+    g1 = np.empty(2)
+    kernels.thread_switching(y0, g0, n_free, ri, rj, k, kl0, c, x_fixed)
+    kernels.thread_switching(y1, g1, n_free, ri, rj, k, kl0, c, x_fixed)
+    mode = np.zeros(2, bool)
+    t_s = kernels.locate_thread_switch(F, t0, t0 + h, y0, g0, g1, mode, n_free, ri, rj, k, kl0, c, x_fixed)
+    expect = t0 + 0.55 * h
+    assert abs(t_s - expect) < 1e-12 * h + 1e-15, f"located {t_s:.15g} s, earliest switch at {expect:.15g} s"

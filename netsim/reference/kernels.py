@@ -338,8 +338,8 @@ def locate_thread_switch(F, t0, t1, y0, g0, g1, mode, n_free, ri, rj, k, kl0, c,
         for s in range(1, n_s):
             if s < n_s - 1:
                 ts = t0 + h * s / (n_s - 1)
-                if ts >= best:
-                    break
+                # (no early exit at ts >= best: a crossing between the previous sample and ts can
+                # still precede the best one found so far)
                 dense_eval(F, t0, h, y0, ts, idx, z)
                 gs = _pair_switching(z, a, b, n_free, e, k, kl0, c, x_fixed)
             else:
