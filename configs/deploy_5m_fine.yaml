@@ -26,8 +26,8 @@ ejection:
 sim:
   duration: 3.0                # t_f [s]
   # netsim's recommendation for accuracy (issue #3 cross-verification, README "Results"): the predictive
-  # thread law at 2e-5 s, position RMSE against the reference max 9.5 / mean 2.8 mm. For studies,
-  # --set sim.timestep=1e-3 runs ~25x faster at max 15.8 / mean 5.4 mm.
+  # thread law at 2e-5 s, position RMSE against the converged reference max 6.5 / mean 2.6 mm (17 s).
+  # For studies, --set sim.timestep=1e-3 runs ~15x faster at max 15.8 / mean 5.4 mm.
   timestep: 2.0e-5
   thread_law: predictive
   integrator: euler
