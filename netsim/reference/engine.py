@@ -425,14 +425,7 @@ class ReferenceEngine:
             n3 = dyn.n3
             x0, v0, x1, v1 = y0[:n3], y0[n3:2 * n3], y1[:n3], y1[n3:2 * n3]
             th = _HERMITE_THETA[:, None]
-            h00 = 2 * th**3 - 3 * th**2 + 1
-            h10 = th**3 - 2 * th**2 + th
-            h01 = -2 * th**3 + 3 * th**2
-            h11 = th**3 - th**2
-            d00 = (6 * th**2 - 6 * th) / h
-            d10 = 3 * th**2 - 4 * th + 1
-            d01 = (-6 * th**2 + 6 * th) / h
-            d11 = 3 * th**2 - 2 * th
+            h00, h10, h01, h11, d00, d10, d01, d11 = kernels.hermite_weights(th, h)
             Yh = (1.0 - th) * y0 + th * y1  # works and contact states: linear
             Yh[:, :n3] = h00 * x0 + h10 * h * v0 + h01 * x1 + h11 * h * v1
             Yh[:, n3:2 * n3] = d00 * x0 + d10 * v0 + d01 * x1 + d11 * v1

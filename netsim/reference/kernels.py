@@ -44,12 +44,31 @@ REACHED_END, SUSPECT, TOO_SMALL, MAX_STEPS = 0, 1, 2, 3
 
 
 @njit(cache=True)
-def node_position(y, r, n_free, x_fixed, out):
-    if r < n_free:
-        out[0], out[1], out[2] = y[3 * r], y[3 * r + 1], y[3 * r + 2]
+def _thread_kinematics(y, a, b, n_free, x_fixed):
+    """(d = x_b - x_a [3 values], l = |d|, v_r = (v_b - v_a) . d / l) of the thread between rows a and b
+    of the state (rows >= n_free are fixed nodes at x_fixed, at rest)."""
+    n3 = 3 * n_free
+    dvx = dvy = dvz = 0.0
+    if a < n_free:
+        dx, dy_, dz = -y[3 * a], -y[3 * a + 1], -y[3 * a + 2]
+        dvx, dvy, dvz = -y[n3 + 3 * a], -y[n3 + 3 * a + 1], -y[n3 + 3 * a + 2]
     else:
-        f = r - n_free
-        out[0], out[1], out[2] = x_fixed[f, 0], x_fixed[f, 1], x_fixed[f, 2]
+        f = a - n_free
+        dx, dy_, dz = -x_fixed[f, 0], -x_fixed[f, 1], -x_fixed[f, 2]
+    if b < n_free:
+        dx += y[3 * b]
+        dy_ += y[3 * b + 1]
+        dz += y[3 * b + 2]
+        dvx += y[n3 + 3 * b]
+        dvy += y[n3 + 3 * b + 1]
+        dvz += y[n3 + 3 * b + 2]
+    else:
+        f = b - n_free
+        dx += x_fixed[f, 0]
+        dy_ += x_fixed[f, 1]
+        dz += x_fixed[f, 2]
+    l = np.sqrt(dx * dx + dy_ * dy_ + dz * dz)
+    return dx, dy_, dz, l, (dvx * dx + dvy * dy_ + dvz * dz) / l
 
 
 @njit(cache=True)
@@ -67,28 +86,7 @@ def thread_rhs(y, out, n_free, ri, rj, k, kl0, c, L0, mode, physical, inv_m, gra
         a, b = ri[e], rj[e]
         if not physical and not mode[e]:
             continue
-        dx = dy_ = dz = 0.0
-        dvx = dvy = dvz = 0.0
-        if a < n_free:
-            dx, dy_, dz = -y[3 * a], -y[3 * a + 1], -y[3 * a + 2]
-            dvx, dvy, dvz = -y[n3 + 3 * a], -y[n3 + 3 * a + 1], -y[n3 + 3 * a + 2]
-        else:
-            f = a - n_free
-            dx, dy_, dz = -x_fixed[f, 0], -x_fixed[f, 1], -x_fixed[f, 2]
-        if b < n_free:
-            dx += y[3 * b]
-            dy_ += y[3 * b + 1]
-            dz += y[3 * b + 2]
-            dvx += y[n3 + 3 * b]
-            dvy += y[n3 + 3 * b + 1]
-            dvz += y[n3 + 3 * b + 2]
-        else:
-            f = b - n_free
-            dx += x_fixed[f, 0]
-            dy_ += x_fixed[f, 1]
-            dz += x_fixed[f, 2]
-        l = np.sqrt(dx * dx + dy_ * dy_ + dz * dz)
-        vr = (dvx * dx + dvy * dy_ + dvz * dz) / l
+        dx, dy_, dz, l, vr = _thread_kinematics(y, a, b, n_free, x_fixed)
         T = k[e] * l - kl0[e] + c[e] * vr
         if physical and not (l > L0[e] and T > 0.0):
             continue
@@ -116,44 +114,28 @@ def thread_rhs(y, out, n_free, ri, rj, k, kl0, c, L0, mode, physical, inv_m, gra
 
 
 @njit(cache=True)
-def thread_switching(y, out, n_free, ri, rj, k, kl0, c, x_fixed):
-    """g_k = k (l - l0) + min(0, c v_r) [N] of every thread at state y, into ``out``."""
-    n3 = 3 * n_free
-    for e in range(ri.size):
-        a, b = ri[e], rj[e]
-        dx = dy_ = dz = 0.0
-        dvx = dvy = dvz = 0.0
-        if a < n_free:
-            dx, dy_, dz = -y[3 * a], -y[3 * a + 1], -y[3 * a + 2]
-            dvx, dvy, dvz = -y[n3 + 3 * a], -y[n3 + 3 * a + 1], -y[n3 + 3 * a + 2]
-        else:
-            f = a - n_free
-            dx, dy_, dz = -x_fixed[f, 0], -x_fixed[f, 1], -x_fixed[f, 2]
-        if b < n_free:
-            dx += y[3 * b]
-            dy_ += y[3 * b + 1]
-            dz += y[3 * b + 2]
-            dvx += y[n3 + 3 * b]
-            dvy += y[n3 + 3 * b + 1]
-            dvz += y[n3 + 3 * b + 2]
-        else:
-            f = b - n_free
-            dx += x_fixed[f, 0]
-            dy_ += x_fixed[f, 1]
-            dz += x_fixed[f, 2]
-        l = np.sqrt(dx * dx + dy_ * dy_ + dz * dz)
-        vr = (dvx * dx + dvy * dy_ + dvz * dz) / l
-        cv = c[e] * vr
-        out[e] = k[e] * l - kl0[e] + (cv if cv < 0.0 else 0.0)
+def _switching_value(e, l, vr, k, kl0, c):
+    """g = k (l - l0) + min(0, c v_r) [N] of thread e: > 0 iff the law makes it carry tension."""
+    cv = c[e] * vr
+    return k[e] * l - kl0[e] + (cv if cv < 0.0 else 0.0)
 
 
 @njit(cache=True)
-def thread_switching_stack(Y, n_free, ri, rj, k, kl0, c, x_fixed):
-    """[m, K] switching functions of m states Y [m, n_state]."""
-    G = np.empty((Y.shape[0], ri.size))
-    for q in range(Y.shape[0]):
-        thread_switching(Y[q], G[q], n_free, ri, rj, k, kl0, c, x_fixed)
-    return G
+def thread_switching(y, out, n_free, ri, rj, k, kl0, c, x_fixed):
+    """g_k = k (l - l0) + min(0, c v_r) [N] of every thread at state y, into ``out``."""
+    for e in range(ri.size):
+        a, b = ri[e], rj[e]
+        dx, dy_, dz, l, vr = _thread_kinematics(y, a, b, n_free, x_fixed)
+        out[e] = _switching_value(e, l, vr, k, kl0, c)
+
+
+@njit(cache=True)
+def hermite_weights(th, h):
+    """Cubic Hermite basis at theta = (t - t0)/h of a step of length h [s]: (h00, h10, h01, h11) for
+    x(t) = h00 x0 + h10 h v0 + h01 x1 + h11 h v1, and (d00, d10, d01, d11) for its derivative
+    v(t) = d00 x0 + d10 v0 + d01 x1 + d11 v1. theta may be a scalar or an array."""
+    return (2 * th**3 - 3 * th**2 + 1, th**3 - 2 * th**2 + th, -2 * th**3 + 3 * th**2, th**3 - th**2,
+            (6 * th**2 - 6 * th) / h, 3 * th**2 - 4 * th + 1, (-6 * th**2 + 6 * th) / h, 3 * th**2 - 2 * th)
 
 
 @njit(cache=True)
@@ -260,14 +242,7 @@ def dop853_run(t, y, f, t_end, h_abs, rtol, atol, max_step, max_steps, mode,
             return SUSPECT, t, h_abs, t_old, steps
         # cubic Hermite interior checks (a thread that goes taut and slack within the step)
         for th in (0.25, 0.5, 0.75):
-            h00 = 2 * th**3 - 3 * th**2 + 1
-            h10 = th**3 - 2 * th**2 + th
-            h01 = -2 * th**3 + 3 * th**2
-            h11 = th**3 - th**2
-            d00 = (6 * th**2 - 6 * th) / h
-            d10 = 3 * th**2 - 4 * th + 1
-            d01 = (-6 * th**2 + 6 * th) / h
-            d11 = 3 * th**2 - 2 * th
+            h00, h10, h01, h11, d00, d10, d01, d11 = hermite_weights(th, h)
             for q in range(n3):
                 x0, x1 = y_old[q], y[q]
                 v0, v1 = y_old[n3 + q], y[n3 + q]
@@ -307,9 +282,7 @@ def _pair_switching(z, a, b, n_free, e, k, kl0, c, x_fixed):
     dx, dy_, dz = z[6] - z[0], z[7] - z[1], z[8] - z[2]
     dvx, dvy, dvz = z[9] - z[3], z[10] - z[4], z[11] - z[5]
     l = np.sqrt(dx * dx + dy_ * dy_ + dz * dz)
-    vr = (dvx * dx + dvy * dy_ + dvz * dz) / l
-    cv = c[e] * vr
-    return k[e] * l - kl0[e] + (cv if cv < 0.0 else 0.0)
+    return _switching_value(e, l, vr=(dvx * dx + dvy * dy_ + dvz * dz) / l, k=k, kl0=kl0, c=c)
 
 
 @njit(cache=True)
