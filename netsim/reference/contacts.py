@@ -138,18 +138,6 @@ class NetContacts:
             self.nn_rj = dyn.node_row[self.np_.j]
         self.n_ext = dyn.n_free + dyn.fixed_nodes.size
 
-    def _states(self, y):
-        """(x [..., n_ext, 3], v [..., n_ext, 3]) of the free then the fixed nodes."""
-        d = self.dyn
-        n3 = d.n3
-        lead = y.shape[:-1]
-        x = y[..., :n3].reshape(*lead, -1, 3)
-        v = y[..., n3: 2 * n3].reshape(*lead, -1, 3)
-        if d.has_fixed:
-            x = np.concatenate((x, np.broadcast_to(d.x_fixed, (*lead, *d.x_fixed.shape))), axis=-2)
-            v = np.concatenate((v, np.zeros((*lead, *d.x_fixed.shape))), axis=-2)
-        return x, v
-
     # ------------------------------------------------------------------ kinematics and laws
     def _target_kinematics(self, x, v):
         xt = x[..., self.t_rows, :]
@@ -160,13 +148,14 @@ class NetContacts:
         v_t = vt_full - vn[..., None] * n
         return delta, -vn, n, v_t
 
-    def _normal(self, delta, ddot, in_contact, lam, pairs: PairSet):
-        """Normal force [N] in a frozen mode (0 out of contact; the linear law unclipped)."""
+    def _normal(self, delta, ddot, in_contact, lam, pairs: PairSet, idx=slice(None)):
+        """Normal force [N] in a frozen mode (0 out of contact; the linear law unclipped) of the pairs
+        ``idx`` of ``pairs`` (all by default)."""
         if self.linear:
-            f = pairs.k_lin * delta + pairs.c_lin * ddot
+            f = pairs.k_lin[idx] * delta + pairs.c_lin[idx] * ddot
         else:
             dn = np.maximum(delta, 0.0) ** 1.5
-            f = np.maximum(0.0, dn * (pairs.k_bar + lam * ddot))
+            f = np.maximum(0.0, dn * (pairs.k_bar[idx] + lam * ddot))
         return np.where(in_contact, f, 0.0)
 
     def _bristle_k(self, delta):
@@ -194,7 +183,7 @@ class NetContacts:
     def add_rhs(self, y: np.ndarray, mode: ContactMode, out: np.ndarray) -> None:
         """Add the contact accelerations, the contact power and ds/dt to ``out`` = dy/dt (1-D y)."""
         d = self.dyn
-        x, v = self._states(y)
+        x, v = self.dyn.node_states(y)
         F = np.zeros((self.n_ext, 3))
         if mode.t_in.any():
             delta, ddot, n, v_t = self._target_kinematics(x, v)
@@ -217,8 +206,7 @@ class NetContacts:
             e = dx / dist[:, None]
             delta = p.radius_sum[a] - dist
             ddot = -np.einsum("ij,ij->i", v[rj] - v[ri], e)
-            sub = PairSet(*(getattr(p, f)[a] for f in PairSet.__dataclass_fields__))
-            F_n = self._normal(delta, ddot, np.ones(a.size, bool), mode.nn_lam[a], sub)
+            F_n = self._normal(delta, ddot, True, mode.nn_lam[a], p, a)
             fij = F_n[:, None] * e
             np.add.at(F, rj, fij)
             np.add.at(F, ri, -fij)
@@ -229,7 +217,7 @@ class NetContacts:
     # ------------------------------------------------------------------ switching
     def switching(self, y: np.ndarray, mode: ContactMode) -> np.ndarray:
         """[..., M] switching functions (see :meth:`expected`) for a state or a stack of states."""
-        x, v = self._states(y)
+        x, v = self.dyn.node_states(y)
         delta, ddot, n, v_t = self._target_kinematics(x, v)
         parts = [delta]
         if self.has_friction:
@@ -287,7 +275,7 @@ class NetContacts:
         """Apply the physical law at a mode boundary: (new mode, state with the bristles reset)."""
         new = mode.copy()
         y = y.copy()
-        x, v = self._states(y)
+        x, v = self.dyn.node_states(y)
         delta, ddot, n, v_t = self._target_kinematics(x, v)
         G_old = None if initial else self.switching(y, mode)
         now_in = delta > 0.0
@@ -406,7 +394,7 @@ class NetContacts:
     # ------------------------------------------------------------------ readout
     def readout(self, y: np.ndarray, mode: ContactMode) -> dict:
         """Current contact state: counts, per-node normal force and friction magnitude [N]."""
-        x, v = self._states(y)
+        x, v = self.dyn.node_states(y)
         delta, ddot, n, v_t = self._target_kinematics(x, v)
         F_n = self._normal(delta, ddot, mode.t_in, mode.t_lam, self.tp)
         if self.has_friction:

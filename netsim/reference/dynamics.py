@@ -99,6 +99,18 @@ class NetDynamics:
         out[self.free] = y[self.n3: 2 * self.n3].reshape(-1, 3)
         return out
 
+    def node_states(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(x [..., n_ext, 3], v [..., n_ext, 3]): positions and velocities of the free nodes, then the
+        fixed ones (at rest), for a state or a stack of states y [..., n_state]; rows are ``node_row``."""
+        n3 = self.n3
+        lead = y.shape[:-1]
+        x = y[..., :n3].reshape(*lead, -1, 3)
+        v = y[..., n3: 2 * n3].reshape(*lead, -1, 3)
+        if not self.has_fixed:
+            return x, v
+        return (np.concatenate((x, np.broadcast_to(self.x_fixed, (*lead, *self.x_fixed.shape))), axis=-2),
+                np.concatenate((v, np.zeros((*lead, *self.x_fixed.shape))), axis=-2))
+
     # ------------------------------------------------------------------ thread kinematics
     def _kinematics(self, y: np.ndarray):
         """(d [..., K, 3] = r_j - r_i, l [..., K], v_r [..., K]) for a state or a stack of states
@@ -114,14 +126,7 @@ class NetDynamics:
             l = np.sqrt(np.einsum("ij,ij->i", d, d))
             vr = np.einsum("ij,ij->i", dv, d) / l
             return d, l, vr
-        lead = y.shape[:-1]
-        x = y[..., :n3].reshape(*lead, -1, 3)
-        v = y[..., n3: 2 * n3].reshape(*lead, -1, 3)
-        if self.has_fixed:
-            xe = np.concatenate((x, np.broadcast_to(self.x_fixed, (*lead, *self.x_fixed.shape))), axis=-2)
-            ve = np.concatenate((v, np.zeros((*lead, *self.x_fixed.shape))), axis=-2)
-        else:
-            xe, ve = x, v
+        xe, ve = self.node_states(y)
         d = xe.take(self.rj, axis=-2) - xe.take(self.ri, axis=-2)
         l = np.sqrt(np.einsum("...j,...j->...", d, d))
         vr = np.einsum("...j,...j->...", ve.take(self.rj, axis=-2) - ve.take(self.ri, axis=-2), d) / l
