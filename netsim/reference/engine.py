@@ -386,11 +386,6 @@ class ReferenceEngine:
             self._mode = self._g_accept > 0.0
         elif self.events:
             self._mode = g > 0.0
-        if switched and self.compiled:
-            self._stalls = self._stalls + 1 if self._t - t_prev <= 1e-12 * max(1.0, abs(t)) else 0
-            if self._stalls > 200:
-                self._problem = f"reference: thread switching stalls at t = {t:.9g} s"
-                return False
         if switched and self.contacts is not None:
             from netsim.reference.contacts import ContactError
 
@@ -399,9 +394,12 @@ class ReferenceEngine:
             except ContactError as exc:
                 self._problem = f"reference contact at t = {t:.9g} s: {exc}"
                 return False
+        if switched:
+            # switches that keep coming without time advancing (a mode the law cannot leave)
             self._stalls = self._stalls + 1 if self._t - t_prev <= 1e-12 * max(1.0, abs(t)) else 0
             if self._stalls > 200:
-                self._problem = f"reference: contact mode switching stalls at t = {t:.9g} s"
+                self._problem = (f"reference: mode switching stalls at t = {t:.9g} s "
+                                 "(200 switches without time advancing)")
                 return False
         return True
 
