@@ -66,7 +66,7 @@ def run(config: Path = typer.Argument(..., help="scenario YAML"),
         engine: Optional[str] = typer.Option(None, "--engine", help="mujoco or reference (same as --set engine=...)")):
     """Run a scenario: writes run.mcap, metrics.json, config.yaml and scene.xml."""
     cfg = _load(config, (set_ or []) + ([f"engine={engine}"] if engine else []))
-    from netsim.scene.threads import ThreadMappingError
+    from netsim.laws.tendon_limit import ThreadMappingError
     from netsim.sim.simulate import simulate
 
     out_dir = out if out is not None else Path("runs") / cfg.name

@@ -84,7 +84,7 @@ class SimConfig(_Model):
         "implicit",
         description="how tendon limits realise the Kelvin-Voigt thread: 'implicit' (backward-Euler spring, "
         "stable at large h), 'predictive' (implicit, and threads going taut within a step act in that step) "
-        "or 'explicit' (exact force law, needs omega*h < ~0.6); see netsim/scene/threads.py")
+        "or 'explicit' (exact force law, needs omega*h < ~0.6); see netsim/laws/tendon_limit.py")
     integrator: Literal["euler", "implicitfast"] = Field("euler", description="MuJoCo integrator")
     solver: Literal["cg", "newton", "pgs"] = Field("cg", description="MuJoCo constraint solver")
     solver_iterations: int = Field(200, ge=1, description="maximum constraint-solver iterations [-]")
@@ -113,17 +113,24 @@ class WinchPhase(_Model):
 
 
 class WinchConfig(_Model):
-    """The winch on the chaser (model.md §8); its state is the deployed tether length L_t(t)."""
+    """The winch on the chaser (model.md §8): a slider whose position is the paid-out length L_t, with
+    the drum's inertia, a brake and a force-limited velocity servo (netsim/components/winch.py)."""
 
     control: Literal["custom", "D1", "D2", "D3", "D4", "D5", "D6"] = Field(
         "custom", description="a named deployment control of model.md §8 (sets the schedule), or 'custom'")
     switch_time: float = Field(17.0, ge=0, description="t_w, when the named controls D2-D5 leave free spooling [s]")
     schedule: tuple[WinchPhase, ...] = Field(
         (WinchPhase(start=0.0, mode="free"),), description="phases in time order (used when control is 'custom')")
-    brake_force: float = Field(0.0, ge=0, description="friction of a free-spooling winch [N]")
-    radius: float = Field(0.05, gt=0, description="r_w, drum radius [m] (recorded; drum inertia not modelled)")
+    brake_force: float = Field(0.0, ge=0, description="dry friction of a free-spooling winch: it pays out only "
+                               "while the line tension exceeds this [N]")
+    motor_force_limit: float = Field(
+        2000.0, gt=0, description="largest force the winch motor exerts on the line in modes locked, rate and pd; "
+        "beyond it the drum slips [N]")
+    radius: float = Field(0.05, gt=0, description="r_w, drum radius [m]; the drum's inertia seen by the line is "
+                          "I_w / r_w^2 = m_w / 2 (solid cylinder) plus the cable on it")
     height: float = Field(0.02, gt=0, description="h_w, drum height [m] (recorded)")
-    mass: float = Field(0.1, gt=0, description="m_w, drum mass [kg] (added to the chaser)")
+    mass: float = Field(0.1, gt=0, description="m_w, drum mass [kg] (carried by the chaser; its spin inertia is the "
+                        "winch slider's armature)")
     pd_quantity: Literal["tether_tension", "net_distance"] = Field(
         "tether_tension", description="measured quantity of mode 'pd': winch tension [N] or chaser-net distance [m]")
     pd_setpoint: float = Field(0.0, description="set point of mode 'pd' [N or m]")

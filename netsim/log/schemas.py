@@ -62,6 +62,10 @@ TETHER_SCALAR_FIELDS = (
     "chaser_vy_m_s",
     "chaser_vz_m_s",
     "tether_strain_energy_J",
+    "winch_speed_m_s",
+    "motor_force_N",
+    "motor_work_J",
+    "winch_slipping",
 )
 
 

@@ -75,11 +75,12 @@ class Runner:
             "momentum_x_Ns": float(p[0]), "momentum_y_Ns": float(p[1]), "momentum_z_Ns": float(p[2]),
         }
         extra = e.extra_sample() if hasattr(e, "extra_sample") else {}
-        if extra:
+        if "tether_scalars" in extra:
             extra["tether_scalars"] = {"t_s": e.time, **extra["tether_scalars"]}
-        contact = e.contact_state() if hasattr(e, "contact_state") else None
-        if contact is not None:
-            extra["contact"] = contact
+        if "contact" not in extra and hasattr(e, "contact_state"):  # engines without components
+            contact = e.contact_state()
+            if contact is not None:
+                extra["contact"] = contact
         return Sample(t=e.time, positions=pos, velocities=vel, tensions=ten, scalars=scalars, extra=extra)
 
     def check(self, sample: Sample) -> str | None:

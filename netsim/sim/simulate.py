@@ -22,6 +22,7 @@ from netsim.log.sinks import RunHeader, Sink
 from netsim.metrics.deployment import deployment_metrics
 from netsim.net.model import LumpedNet, build_square_net
 from netsim.net.topology import SquareNetTopology
+from netsim.components import components_for
 from netsim.scene.builder import Scene, SceneSettings, build_scene
 from netsim.sim.engine import MujocoEngine
 from netsim.sim.runner import Runner, RunResult, progress_wanted
@@ -35,34 +36,13 @@ class RunOutput:
 
 
 def build(cfg: Config) -> tuple[LumpedNet, Scene]:
-    """The lumped net and the compiled MuJoCo scene of a config."""
+    """The lumped net and the compiled MuJoCo scene of a config (its components from the registry)."""
     net = build_square_net(cfg)
-    tether = None
-    if cfg.tether.enabled:
-        from netsim.tether.scene import design
-
-        tether = design(cfg.tether, cfg.chaser, cfg.winch, net)
-    target = None
-    cyl = target_geometry(cfg)
-    if cyl is not None:
-        from netsim.contact.pairs import target_pairs, twin_pairs
-
-        pairs = target_pairs(net, cfg.contact, cfg.target, cfg.net.young_modulus)
-        if cfg.contact.friction == "none":
-            pairs = dataclasses.replace(pairs, mu_s=0.0 * pairs.mu_s, mu_k=0.0 * pairs.mu_k)
-        target = (cyl, pairs,
-                  twin_pairs(net, cfg.contact, cfg.net.young_modulus) if cfg.contact.node_node else None)
-    return net, build_scene(net, SceneSettings.from_config(cfg.sim), model_name=cfg.name, tether=tether,
-                            chaser=cfg.chaser, target=target)
-
-
-def controllers_for(cfg: Config) -> list:
-    """The plug-ins acting at the runner's hooks for this scenario."""
-    if cfg.tether.enabled:
-        from netsim.tether.winch import WinchController
-
-        return [WinchController(cfg.winch)]
-    return []
+    try:
+        components = components_for(cfg, net)
+    except ValueError as err:  # a config that names something the scene cannot have
+        raise ConfigError(str(err)) from None
+    return net, build_scene(net, SceneSettings.from_config(cfg.sim), components, model_name=cfg.name)
 
 
 def _git_sha() -> str:
@@ -116,7 +96,7 @@ def make_engine(cfg: Config):
 
 
 def target_geometry(cfg: Config):
-    """The target's contact geometry, or None."""
+    """The target's contact geometry for the reference engine, or None."""
     if cfg.target.kind == "cylinder":
         from netsim.contact.geometry import Cylinder
 
@@ -152,15 +132,19 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
         if scene_xml:
             (out / "scene.xml").write_text(scene_xml)
         sinks.append(McapSink(out / "run.mcap"))
-    runner = Runner(engine, net, cfg.sim.duration, cfg.output.period, sinks,
-                    controllers=controllers_for(cfg), divergence=cfg.sim.divergence,
+    runner = Runner(engine, net, cfg.sim.duration, cfg.output.period, sinks, divergence=cfg.sim.divergence,
                     progress=progress_wanted(cfg.output.progress) if progress is None else progress)
     topology = topology_record(net)
-    if getattr(engine, "tether", None) is not None:
-        d = engine.tether.design
-        topology["tether"] = {"n_beads": d.n_beads, "segment_length_m": d.segment_length, "bead_mass_kg": d.bead_mass,
-                              "EA_N": d.EA, "EI_Nm2": d.EI, "attach_node": d.attach_node, "chaser_mass_kg": d.chaser_mass}
-    if cfg.target.kind != "none":
+    parts = getattr(engine, "parts", None)
+    if parts is not None:  # what each component records of itself (tether shapes, masses, the target)
+        for kind in ("tether", "target"):
+            c = parts.get(kind)
+            if c is not None:
+                topology[kind] = c.topology()
+        if parts.get("tether") is not None:
+            for kind in ("chaser", "winch"):
+                topology["tether"].update(parts.get(kind).topology())
+    elif cfg.target.kind != "none":
         topology["target"] = {"kind": cfg.target.kind, "centre_m": list(cfg.target.centre),
                               "radius_m": cfg.target.radius, "height_m": cfg.target.height}
     header = RunHeader(config_yaml=config_yaml, scene_xml=scene_xml, topology=topology,
@@ -214,12 +198,15 @@ def tether_metrics(log: RunLog) -> dict:
     p = np.stack([t["system_momentum_x_Ns"], t["system_momentum_y_Ns"], t["system_momentum_z_Ns"]], axis=1)
     ke = t["system_kinetic_energy_J"]
     scale = max(float(np.linalg.norm(p[0])), float(np.sqrt(2 * ke[0] * log.topology["tether"]["chaser_mass_kg"])))
-    mech = ke + log.scalars["strain_energy_J"] + t["tether_strain_energy_J"] + t["bending_energy_J"]
+    # the motor's work is energy put in from outside: what the books must not gain is mech - W_motor
+    mech = (ke + log.scalars["strain_energy_J"] + t["tether_strain_energy_J"] + t["bending_energy_J"]
+            - t["motor_work_J"])
     work = log.scalars["thread_work_J"] + log.scalars["external_work_J"]
     out = {
         "momentum_drift_rel": float(np.linalg.norm(p - p[0], axis=1).max() / scale),
         "energy_balance_rel_error": float(np.abs(ke - ke[0] - work).max() / ke[0]),
         "mechanical_energy_max_rise_rel": float((mech - np.minimum.accumulate(mech)).max() / mech[0]),
+        "motor_work_J": float(t["motor_work_J"][-1]),
         "max_tether_tension_N": float(t["tether_max_tension_N"].max()),
         "min_winch_tension_N": float(t["winch_tension_N"].min()),
         "tether_length_final_m": float(t["tether_length_m"][-1]),

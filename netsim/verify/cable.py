@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from netsim.components import tethered_system
+from netsim.components.net import NetComponent
 from netsim.config import ChaserConfig, TetherConfig, WinchConfig, WinchPhase
 from netsim.log.sinks import MemorySink, RunHeader
 from netsim.net.model import LumpedNet
 from netsim.scene.builder import SceneSettings, build_scene
 from netsim.sim.engine import MujocoEngine
 from netsim.sim.runner import Runner
-from netsim.tether.scene import design
-from netsim.tether.winch import WinchController
 from netsim.verify.checks import CaseResult, Check
 
 G = 9.81
@@ -27,17 +27,16 @@ def _tip(position, mass) -> LumpedNet:
 
 def _run(net, tether: TetherConfig, winch: WinchConfig, timestep: float, duration: float, rings=(),
          gravity=(0.0, 0.0, -G), clamped=False, extra_controllers=()):
-    from dataclasses import replace
-
-    d = replace(design(tether, STAND, winch, net), rings=tuple(map(tuple, rings)), clamped=clamped)
-    scene = build_scene(net, SceneSettings(timestep=timestep, thread_law="implicit", gravity=gravity),
-                        tether=d, chaser=STAND)
-    engine = MujocoEngine(scene)
+    """Run the real chaser/winch/tether components on the fixed stand with ``net`` as the load."""
+    settings = SceneSettings(timestep=timestep, thread_law="implicit", gravity=gravity)
+    components = [NetComponent(net, settings.thread_law, timestep),
+                  *tethered_system(STAND, winch, tether, net, settings.thread_law, timestep, rings=rings,
+                                   clamped=clamped)]
+    engine = MujocoEngine(build_scene(net, settings, components))
     sink = MemorySink()
-    Runner(engine, net, duration, output_period=0.01, sinks=[sink],
-           controllers=[WinchController(winch), *extra_controllers]).run(
+    Runner(engine, net, duration, output_period=0.01, sinks=[sink], controllers=list(extra_controllers)).run(
         RunHeader(config_yaml="", scene_xml="", topology={}, metadata={}))
-    return engine, sink, d
+    return engine, sink, engine.component("tether").design
 
 
 class _RampedTipForce:
@@ -112,11 +111,10 @@ def hanging_cable(linear_density: float, segments: int = 10, EA: float = 100.0, 
     net = _tip([0.0, 0.0, -L0], tip_mass)  # the stand's port is at the origin
     h = 1e-3 if m_bead >= 1e-3 else 2e-4
     engine, sink, _ = _run(net, tether, winch, h, 12.0)
-    rt = engine.tether
+    tether = engine.component("tether")
     last = sink.samples[-1]
-    elongation = float(np.linalg.norm(last.positions[0] - rt.port_position()) - L0)
-    at_winch, max_seg = rt.tensions()
-    return elongation, at_winch, max_seg
+    elongation = float(np.linalg.norm(last.positions[0] - engine.component("chaser").port_position()) - L0)
+    return elongation, tether.winch_tension(), tether.max_tension()
 
 
 def cable_B1(segments: int = 10) -> CaseResult:
@@ -154,7 +152,7 @@ def winch_B4(rate: float = -0.1) -> CaseResult:
     # measured cord length: port -> rings -> load, from the logged positions
     t = np.array([s.t for s in sink.samples])
     tip = np.array([s.positions[0] for s in sink.samples])
-    port = engine.tether.port_position()
+    port = engine.component("chaser").port_position()
     path = np.linalg.norm(np.asarray(rings[0]) - port) + np.linalg.norm(np.subtract(rings[1], rings[0]))
     length = path + np.linalg.norm(tip - np.asarray(rings[1]), axis=1)
     steady = t >= 1.5  # after the start transient

@@ -1,11 +1,11 @@
-"""The capture target in the MuJoCo scene: a fixed cylinder and one explicit contact pair per node.
+"""The capture target as a component: a fixed cylinder and one explicit contact pair per node.
 
 Contact law (the MuJoCo engine runs the linear model of model.md §9 only). Each node-target contact
 is an explicit ``<pair>`` (so its stiffness, damping and friction are exactly the pair's, not a mix
 of two geoms' values) with condim 3, an elliptic friction cone and mu = mu_k (MuJoCo has one
 Coulomb coefficient; the nodes slide for most of a capture). The normal row is a linear
 spring-damper F = k_c delta + c_c d delta/dt with the pair's k_c, c_c (netsim.contact.pairs), mapped to
-solver parameters by the same backward-Euler derivation as the threads (netsim.scene.threads,
+solver parameters by the same backward-Euler derivation as the threads (netsim.laws.tendon_limit,
 'implicit' law, with w = the node body's invweight0): stable at the thread timesteps. Two
 differences from the reference engine's linear model follow from MuJoCo's constraint formulation:
 the normal force cannot pull (f >= 0), and a contact exists from the step after it starts.
@@ -19,7 +19,9 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from netsim.scene.threads import thread_solver_parameters
+from netsim.components.base import Component, SceneParts
+from netsim.laws.tendon_limit import thread_solver_parameters
+from netsim.scene import names
 
 TARGET_GEOM = "target"
 TARGET_RGBA = (0.55, 0.6, 0.7, 1.0)
@@ -70,3 +72,64 @@ def set_contact_parameters(model: mujoco.MjModel, pairs, twin_pairs, node_body_i
         sr, si = thread_solver_parameters("implicit", twin_pairs.k_lin, twin_pairs.c_lin, 2.0 * w, timestep)
         model.geom_solref[geom_ids] = sr
         model.geom_solimp[geom_ids] = si
+
+
+class CylinderTarget(Component):
+    """A fixed cylinder (scenario S4) with per-node contact pairs.
+
+    Args: cylinder: netsim.contact.geometry.Cylinder; pairs: node-target PairSet; twin_pairs: per-node
+    node-node parameters or None (no node-node contacts); timestep h [s]."""
+
+    kind = "target"
+    channels = ("contact",)
+
+    def __init__(self, cylinder, pairs, twin_pairs, timestep: float):
+        self.cylinder, self.pairs, self.twin_pairs, self.h = cylinder, pairs, twin_pairs, timestep
+
+    def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
+        self.net = parts.require("net", "the target").net
+        add_target(spec, self.cylinder, self.net, node_node=self.twin_pairs is not None,
+                   frictional=bool(np.any(self.pairs.mu_k > 0)))
+
+    def after_compile(self, model: mujoco.MjModel) -> None:
+        body_ids = np.array([model.body(names.node_body(i)).id for i in range(self.net.n_nodes)])
+        set_contact_parameters(model, self.pairs, self.twin_pairs, body_ids, self.h)
+
+    def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        self.model, self.data = model, data
+        self._geom = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, TARGET_GEOM)
+        self._geom_to_node = np.full(model.ngeom, -1, dtype=np.int64)
+        for i in range(self.net.n_nodes):
+            gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, names.node_body(i))
+            if gid >= 0:
+                self._geom_to_node[gid] = i
+        self._f6 = np.zeros(6)
+
+    def sample(self, engine) -> dict:
+        """Contacts of the last step: node-target and node-node counts, per-node normal force and
+        friction magnitude against the target [N]."""
+        m, d = self.model, self.data
+        n = self.net.n_nodes
+        F_n, F_t = np.zeros(n), np.zeros(n)
+        n_target = n_node = 0
+        f6 = self._f6
+        for k in range(d.ncon):
+            c = d.contact[k]
+            if c.efc_address < 0:
+                continue
+            g1, g2 = c.geom
+            mujoco.mj_contactForce(m, d, k, f6)
+            if self._geom in (g1, g2):
+                if f6[0] > 0.0:
+                    i = self._geom_to_node[g2 if g1 == self._geom else g1]
+                    n_target += 1
+                    F_n[i] += f6[0]
+                    F_t[i] += float(np.hypot(f6[1], f6[2]))
+            else:
+                n_node += int(f6[0] > 0.0)
+        return {"contact": {"target_contacts": n_target, "node_contacts": n_node, "normal_force_N": F_n,
+                            "friction_force_N": F_t}}
+
+    def topology(self) -> dict:
+        c = self.cylinder
+        return {"kind": "cylinder", "centre_m": list(c.centre), "radius_m": c.radius, "height_m": c.height}

@@ -1,0 +1,81 @@
+"""The components of a scene and the one registry that builds them from a config.
+
+Each entry of :data:`REGISTRY` reads its config section(s) and returns the components it stands for
+(or none). Adding a physical part means: its module here, its config section, and one entry below.
+The scene builder and the engine only see :class:`~netsim.components.base.Component` objects.
+"""
+from __future__ import annotations
+
+from typing import Callable
+
+
+from netsim.components.base import Component, SceneParts
+from netsim.config import Config
+from netsim.net.model import LumpedNet
+
+
+def _net(cfg: Config, net: LumpedNet) -> list[Component]:
+    from netsim.components.net import NetComponent
+
+    return [NetComponent(net, cfg.sim.thread_law, cfg.sim.timestep)]
+
+
+def _target(cfg: Config, net: LumpedNet) -> list[Component]:
+    if cfg.target.kind == "none":
+        return []
+    import dataclasses
+
+    from netsim.components.target import CylinderTarget
+    from netsim.contact.geometry import Cylinder
+    from netsim.contact.pairs import target_pairs, twin_pairs
+
+    cyl = Cylinder(tuple(cfg.target.centre), cfg.target.radius, cfg.target.height)
+    pairs = target_pairs(net, cfg.contact, cfg.target, cfg.net.young_modulus)
+    if cfg.contact.friction == "none":
+        pairs = dataclasses.replace(pairs, mu_s=0.0 * pairs.mu_s, mu_k=0.0 * pairs.mu_k)
+    twins = twin_pairs(net, cfg.contact, cfg.net.young_modulus) if cfg.contact.node_node else None
+    return [CylinderTarget(cyl, pairs, twins, cfg.sim.timestep)]
+
+
+def _tethered(cfg: Config, net: LumpedNet) -> list[Component]:
+    if not cfg.tether.enabled:
+        return []
+    return tethered_system(cfg.chaser, cfg.winch, cfg.tether, net, cfg.sim.thread_law, cfg.sim.timestep)
+
+
+def tethered_system(chaser_cfg, winch_cfg, tether_cfg, net: LumpedNet, law: str, timestep: float,
+                    rings=(), clamped: bool = False) -> list[Component]:
+    """Chaser, winch and tether (model.md §8), in build order. ``rings``: world points the massless
+    reel cord passes through while no bead is out; ``clamped``: a cantilever root at the port."""
+    import dataclasses
+
+    from netsim.components.chaser import ChaserComponent
+    from netsim.components.tether import TetherComponent, chaser_centre, design, initial_line_length
+    from netsim.components.winch import WinchComponent
+
+    d = dataclasses.replace(design(tether_cfg, net), rings=tuple(map(tuple, rings)), clamped=clamped)
+    chaser = ChaserComponent(chaser_cfg, chaser_centre(chaser_cfg, net), extra_mass=winch_cfg.mass)
+    L0 = initial_line_length(d, chaser.port_position0, net.positions[d.attach_node])
+    winch = WinchComponent(winch_cfg, capacity=max(d.capacity, L0 + d.segment_length), initial_length=L0,
+                           timestep=timestep)
+    return [chaser, winch, TetherComponent(d, law, timestep)]
+
+
+#: config section(s) -> the components they stand for, in build order (the net first: its threads are
+#: the first tendons)
+REGISTRY: list[tuple[str, Callable[[Config, LumpedNet], list[Component]]]] = [
+    ("net", _net),
+    ("target", _target),
+    ("chaser, winch, tether", _tethered),
+]
+
+
+def components_for(cfg: Config, net: LumpedNet) -> list[Component]:
+    """Every component of a scenario, in build order."""
+    out: list[Component] = []
+    for _, factory in REGISTRY:
+        out.extend(factory(cfg, net))
+    return out
+
+
+__all__ = ["Component", "SceneParts", "REGISTRY", "components_for", "tethered_system"]

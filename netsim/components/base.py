@@ -1,0 +1,99 @@
+"""The component lifecycle: every physical part of a scene (net, chaser, winch, tether, target, and
+later closing cords and mesh targets) is a :class:`Component` built from its config section.
+
+Lifecycle, in the order the scene builder and the engine call it:
+
+1. ``add_to_spec(spec, scene)``: add bodies, joints, tendons, actuators, equalities to the MjSpec,
+   under the component's ``prefix`` when there can be several instances.
+2. ``after_compile(model)``: set what needs the compiled model (solver parameters that depend on
+   ``*_invweight0``); the builder then copies the model back into the spec, so the saved MJCF is
+   the model that runs.
+3. ``bind(model, data)``: look up ids by name and build index tables and views, once.
+4. ``initialize(engine)``: write the initial state (velocities, run-time masses) into ``data``.
+5. ``before_step(engine)`` / ``after_step(engine)``: per-step physics that lives outside ``mj_step``.
+   They are the runner's hook points; a component that does not override one is never called there
+   (dm_control's rule: hooks that do nothing are skipped), so a passive part costs nothing per step.
+6. ``sample(engine)``: the component's channels for the log, once per output period (``channels``
+   names them), and ``problems(engine)``: a reason to stop the run, or None.
+
+Components find each other through the :class:`SceneParts` they are built into (``parts.get(kind)``),
+never by importing each other's modules' internals; the engine imports no component at all.
+"""
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, ClassVar
+
+if TYPE_CHECKING:  # pragma: no cover
+    import mujoco
+
+
+class Component:
+    """Base class: every hook is optional. ``kind`` names the component's role (one registry entry);
+    ``prefix`` namespaces its MJCF names when there can be several instances."""
+
+    kind: ClassVar[str] = "component"
+    channels: ClassVar[tuple[str, ...]] = ()  # keys this component adds to a log sample
+    prefix: str = ""
+
+    def add_to_spec(self, spec: "mujoco.MjSpec", parts: "SceneParts") -> None:
+        pass
+
+    def after_compile(self, model: "mujoco.MjModel") -> None:
+        pass
+
+    def bind(self, model: "mujoco.MjModel", data: "mujoco.MjData") -> None:
+        pass
+
+    def initialize(self, engine: Any) -> None:
+        pass
+
+    def before_step(self, engine: Any) -> None:
+        pass
+
+    def after_step(self, engine: Any) -> None:
+        pass
+
+    def sample(self, engine: Any) -> dict:
+        return {}
+
+    def problems(self, engine: Any) -> str | None:
+        return None
+
+    def topology(self) -> dict:
+        """What the log's topology attachment records of this component (shapes, masses, names)."""
+        return {}
+
+    def overrides(self, hook: str) -> bool:
+        """True if this component's class implements ``hook`` (a hook left as the base's no-op is skipped)."""
+        return getattr(type(self), hook) is not getattr(Component, hook)
+
+
+class SceneParts:
+    """The components of one scene, in build order, with lookup by kind."""
+
+    def __init__(self, components: list[Component]):
+        self.components = list(components)
+        kinds = [c.kind for c in self.components]
+        for k in set(kinds):
+            if kinds.count(k) > 1 and any(not c.prefix for c in self.components if c.kind == k):
+                raise ValueError(f"{kinds.count(k)} components of kind {k!r}: each needs its own prefix")
+
+    def get(self, kind: str, prefix: str | None = None) -> Component | None:
+        """The component of this kind (and prefix), or None."""
+        for c in self.components:
+            if c.kind == kind and (prefix is None or c.prefix == prefix):
+                return c
+        return None
+
+    def require(self, kind: str, by: str) -> Component:
+        c = self.get(kind)
+        if c is None:
+            raise ValueError(f"{by} needs a {kind} component in the scene")
+        return c
+
+    def __iter__(self):
+        return iter(self.components)
+
+    def with_hook(self, hook: str) -> list:
+        """Bound methods of the components that implement ``hook``, in build order."""
+        return [getattr(c, hook) for c in self.components if c.overrides(hook)]

@@ -1,0 +1,129 @@
+"""The chaser spacecraft as a component (model.md §8): a free-floating cube above the stowed net, with
+the tether port at the centre of its bottom face.
+
+The chaser's body mass at run time includes the cable still on the winch drum (the tether component
+moves a bead's mass between the chaser and the bead when it leaves or returns to the drum), so the
+system's linear momentum is that of the bodies: sum of m v.
+"""
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from netsim.components.base import Component, SceneParts
+from netsim.config import ChaserConfig
+from netsim.jit import njit
+
+CHASER, PORT = "chaser", "chaser/port"
+
+
+@njit(cache=True)
+def quat_to_mat(q, out):
+    """Rotation matrix [3, 3] of a unit quaternion (w, x, y, z), written into ``out``."""
+    w, x, y, z = q[0], q[1], q[2], q[3]
+    out[0, 0] = 1 - 2 * (y * y + z * z)
+    out[0, 1] = 2 * (x * y - w * z)
+    out[0, 2] = 2 * (x * z + w * y)
+    out[1, 0] = 2 * (x * y + w * z)
+    out[1, 1] = 1 - 2 * (x * x + z * z)
+    out[1, 2] = 2 * (y * z - w * x)
+    out[2, 0] = 2 * (x * z - w * y)
+    out[2, 1] = 2 * (y * z + w * x)
+    out[2, 2] = 1 - 2 * (x * x + y * y)
+
+
+@njit(cache=True)
+def chaser_point_state(qpos, qvel, qadr, dadr, fixed_pos, local, R, out_p, out_v):
+    """World position and velocity of a point fixed in the chaser (``local`` [3] in its frame);
+    ``qadr`` < 0: the chaser is fixed at ``fixed_pos``. Writes R [3, 3], out_p [3], out_v [3]."""
+    if qadr < 0:
+        for a in range(3):
+            out_p[a] = fixed_pos[a] + local[a]
+            out_v[a] = 0.0
+            for b in range(3):
+                R[a, b] = 1.0 if a == b else 0.0
+        return
+    quat_to_mat(qpos[qadr + 3: qadr + 7], R)
+    # free joint: linear velocity in the world frame, angular velocity in the body frame
+    wx, wy, wz = qvel[dadr + 3], qvel[dadr + 4], qvel[dadr + 5]
+    cx = wy * local[2] - wz * local[1]
+    cy = wz * local[0] - wx * local[2]
+    cz = wx * local[1] - wy * local[0]
+    for a in range(3):
+        out_p[a] = qpos[qadr + a] + R[a, 0] * local[0] + R[a, 1] * local[1] + R[a, 2] * local[2]
+        out_v[a] = qvel[dadr + a] + R[a, 0] * cx + R[a, 1] * cy + R[a, 2] * cz
+
+
+class ChaserComponent(Component):
+    """Args: cfg: the chaser section; centre: world position of the cube's centre at t = 0 [3] m;
+    extra_mass: mass carried rigidly by the chaser besides m_ch (the winch drum m_w) [kg]."""
+
+    kind = "chaser"
+    channels = ("chaser_pose", "chaser_twist")
+
+    def __init__(self, cfg: ChaserConfig, centre, extra_mass: float = 0.0):
+        self.cfg = cfg
+        self.centre = np.asarray(centre, float)
+        self.dry_mass = cfg.mass + extra_mass  # kg, without cable on the drum
+        self.fixed = cfg.fixed
+        self.port_local = np.array([0.0, 0.0, -cfg.side / 2.0])
+
+    @property
+    def port_position0(self) -> np.ndarray:
+        return self.centre + self.port_local
+
+    def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
+        body = spec.worldbody.add_body(name=CHASER, pos=self.centre)
+        if not self.fixed:
+            body.add_freejoint(name=CHASER)
+        half = self.cfg.side / 2.0
+        body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[half, half, half], mass=self.dry_mass,
+                      contype=0, conaffinity=0, rgba=(0.55, 0.55, 0.6, 1.0))
+        body.add_site(name=PORT, pos=self.port_local)
+
+    def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        self.model, self.data = model, data
+        self.body = model.body(CHASER).id
+        j = model.body_jntadr[self.body]
+        self.qadr, self.dadr = (int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j])) if j >= 0 else (-1, -1)
+        self._R = np.eye(3)
+        self._p = np.zeros(3)
+        self._v = np.zeros(3)
+
+    def initialize(self, engine) -> None:
+        if not self.fixed:
+            self.data.qvel[self.dadr: self.dadr + 3] = self.cfg.velocity
+
+    # ------------------------------------------------------------------ state
+    @property
+    def mass(self) -> float:
+        """Current body mass [kg] (dry mass plus the cable on the drum)."""
+        return float(self.model.body_mass[self.body])
+
+    def port_state(self) -> tuple[np.ndarray, np.ndarray]:
+        """(world position [3] m, velocity [3] m/s) of the port now (new arrays)."""
+        chaser_point_state(self.data.qpos, self.data.qvel, self.qadr, self.dadr, self.centre, self.port_local,
+                           self._R, self._p, self._v)
+        return self._p.copy(), self._v.copy()
+
+    def port_position(self) -> np.ndarray:
+        return self.port_state()[0]
+
+    def up(self) -> np.ndarray:
+        """Unit vector +z of the chaser in the world (the line leaves the port along -z)."""
+        self.port_state()
+        return self._R[:, 2].copy()
+
+    def state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(position [3] m, quaternion wxyz [4], linear velocity [3] m/s, angular velocity (body) [3] rad/s)."""
+        if self.fixed:
+            return self.centre.copy(), np.array([1.0, 0, 0, 0]), np.zeros(3), np.zeros(3)
+        q, v = self.data.qpos[self.qadr: self.qadr + 7], self.data.qvel[self.dadr: self.dadr + 6]
+        return q[:3].copy(), q[3:].copy(), v[:3].copy(), v[3:].copy()
+
+    def sample(self, engine) -> dict:
+        pos, quat, vel, omega = self.state()
+        return {"chaser_pose": np.concatenate([pos, quat]), "chaser_twist": np.concatenate([vel, omega])}
+
+    def topology(self) -> dict:
+        return {"chaser_mass_kg": self.dry_mass, "chaser_side_m": self.cfg.side}

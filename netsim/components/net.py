@@ -1,0 +1,151 @@
+"""The net as a component: nodes as sphere bodies on three slide joints, threads as tension-only
+spatial tendons whose solver parameters come from the tendon-limit law (netsim.laws.tendon_limit).
+
+Per step it runs the predictive law's activation (compiled, :class:`PointTendonPredictor`) and tracks
+the peak thread tension (compiled); everything else it reads out once per output sample.
+"""
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from netsim.components.base import Component, SceneParts
+from netsim.jit import njit
+from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
+from netsim.net.model import LumpedNet
+from netsim.scene import names
+
+_LIMIT_TENDON = int(mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
+_AXES = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
+NET_RGBA = (0.9, 0.75, 0.2, 1.0)
+CORNER_RGBA = (0.7, 0.7, 0.75, 1.0)
+
+
+@njit(cache=True)
+def peak_limit_force(efc_force, efc_type, efc_id, limit_type, first_id, end_id, peak):
+    """max(peak, largest force of the limit rows of tendons first_id <= id < end_id) [N]."""
+    for r in range(efc_force.shape[0]):
+        if efc_type[r] == limit_type and first_id <= efc_id[r] < end_id and efc_force[r] > peak:
+            peak = efc_force[r]
+    return peak
+
+
+class NetComponent(Component):
+    """The lumped net (netsim.net.model.LumpedNet) in the scene.
+
+    Args: net: the lumped net; thread_law: 'implicit', 'predictive' or 'explicit'; timestep: h [s]."""
+
+    kind = "net"
+
+    def __init__(self, net: LumpedNet, thread_law: str, timestep: float):
+        self.net, self.law, self.h = net, thread_law, timestep
+        self.peak_tension = 0.0  # N, largest thread tension in any step since the last take
+        self._predictor: PointTendonPredictor | None = None
+
+    # ------------------------------------------------------------------ build
+    def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
+        net = self.net
+        for i in range(net.n_nodes):
+            body = spec.worldbody.add_body(name=names.node_body(i), pos=net.positions[i])
+            if not net.fixed[i]:
+                for axis, vec in _AXES.items():
+                    body.add_joint(name=names.node_joint(i, axis), type=mujoco.mjtJoint.mjJNT_SLIDE, axis=vec)
+            body.add_geom(name=names.node_body(i), type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[net.radii[i], 0, 0],
+                          mass=float(net.masses[i]), contype=0, conaffinity=0,
+                          rgba=CORNER_RGBA if net.is_corner_mass[i] else NET_RGBA)
+            body.add_site(name=names.node_site(i))
+        for k, (i, j) in enumerate(net.links):
+            tendon = spec.add_tendon(name=names.thread_tendon(k), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+                                     range=[0.0, float(net.rest_length[k])], width=0.002,
+                                     rgba=(0.95, 0.95, 0.95, 1.0))
+            tendon.wrap_site(names.node_site(int(i)))
+            tendon.wrap_site(names.node_site(int(j)))
+
+    def after_compile(self, model: mujoco.MjModel) -> None:
+        ids = self._tendon_ids(model)
+        solref, solimp = thread_solver_parameters(self.law, self.net.stiffness, self.net.damping,
+                                                  model.tendon_invweight0[ids], self.h)
+        model.tendon_solref_lim[ids] = solref
+        model.tendon_solimp_lim[ids] = solimp
+
+    def _tendon_ids(self, model) -> np.ndarray:
+        return np.array([model.tendon(names.thread_tendon(k)).id for k in range(self.net.n_threads)], dtype=np.int64)
+
+    # ------------------------------------------------------------------ bind
+    def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        net = self.net
+        self.model, self.data = model, data
+        self._free = np.flatnonzero(~net.fixed)
+        self._pos0 = net.positions.copy()
+        body_ids = np.array([model.body(names.node_body(i)).id for i in range(net.n_nodes)])
+        self.body_ids = body_ids
+        # qpos address of each node's x slide (-1: fixed node); slides are qpos = qvel rows
+        self.qadr = np.full(net.n_nodes, -1, dtype=np.int64)
+        self.qadr[self._free] = model.jnt_qposadr[model.body_jntadr[body_ids[self._free]]]
+        if not np.array_equal(model.jnt_dofadr[model.body_jntadr[body_ids[self._free]]], self.qadr[self._free]):
+            raise RuntimeError("node joints are not laid out as 3 slides with qpos rows = dof rows")
+        self._rows = self.qadr[self._free][:, None] + np.arange(3)
+        tendon_ids = self._tendon_ids(model)
+        if tendon_ids.size and not np.array_equal(tendon_ids, np.arange(net.n_threads)):
+            raise RuntimeError("net threads must be the first tendons (peak tracking reads ids 0..K-1)")
+        self._tendon_to_thread = np.full(model.ntendon, -1, dtype=np.int64)
+        self._tendon_to_thread[tendon_ids] = np.arange(net.n_threads)
+        self._qpos, self._qvel = data.qpos, data.qvel
+        if self.law == "predictive":
+            links = net.links
+            self._predictor = PointTendonPredictor(
+                model, tendon_ids, self.qadr[links[:, 0]], self.qadr[links[:, 1]], self.qadr[links[:, 0]],
+                self.qadr[links[:, 1]], net.positions[links[:, 0]],
+                net.positions[links[:, 1]], net.rest_length, net.stiffness, net.damping, self.h)
+
+    def initialize(self, engine) -> None:
+        self._qvel[self._rows] = self.net.velocities[self._free]
+
+    # ------------------------------------------------------------------ per step
+    def before_step(self, engine) -> None:
+        if self._predictor is not None:
+            self._predictor.before_step(self._qpos, self._qvel)
+
+    def after_step(self, engine) -> None:
+        d = self.data
+        if d.nefc:
+            self.peak_tension = peak_limit_force(d.efc_force, d.efc_type, d.efc_id, _LIMIT_TENDON, 0,
+                                                 self.net.n_threads, self.peak_tension)
+
+    # ------------------------------------------------------------------ readout
+    @property
+    def n_nodes(self) -> int:
+        return self.net.n_nodes
+
+    def positions(self) -> np.ndarray:
+        """[N, 3] node positions [m] (a new array)."""
+        pos = self._pos0.copy()
+        pos[self._free] += self._qpos[self._rows]
+        return pos
+
+    def velocities(self) -> np.ndarray:
+        """[N, 3] node velocities [m/s] (a new array)."""
+        vel = np.zeros_like(self._pos0)
+        vel[self._free] = self._qvel[self._rows]
+        return vel
+
+    def tensions(self) -> np.ndarray:
+        """[K] thread tensions [N] applied in the last step (0 for slack threads)."""
+        out = np.zeros(self.net.n_threads)
+        d = self.data
+        n = d.nefc
+        sel = d.efc_type[:n] == _LIMIT_TENDON
+        thread = self._tendon_to_thread[d.efc_id[:n][sel]]
+        ok = thread >= 0
+        out[thread[ok]] = d.efc_force[:n][sel][ok]
+        return out
+
+    def take_peak_tension(self) -> float:
+        """Largest thread tension since the last call [N]; resets the tracker."""
+        peak, self.peak_tension = self.peak_tension, 0.0
+        return peak
+
+    def node_point(self, index0: int) -> tuple[int, int, np.ndarray]:
+        """(qpos and qvel address of node ``index0``'s x slide or -1, its body position at qpos = 0 [3] m);
+        the net's nodes come first in the model, so the two addresses are equal."""
+        return int(self.qadr[index0]), int(self.qadr[index0]), self._pos0[index0].copy()

@@ -1,0 +1,237 @@
+"""The winch as a slider actuator with a drum (model.md §8), a component.
+
+Design. The paid-out length L_t is a MuJoCo degree of freedom: a slide joint ``winch/drum`` in the
+chaser, along the chaser's -z axis through the port. Its inertia is the drum's,
+
+    m_drum = I_w / r_w^2 + m_cable_on_drum,      I_w = m_w r_w^2 / 2 (a solid cylinder),
+
+put on the joint as *armature*: rotor inertia reflected through the drum radius, which carries no
+linear momentum (the drum spins; it does not translate relative to the chaser) and whose reaction
+torque on the chaser is neglected, as for any armature. The cable still on the drum is part of it:
+the tether component moves a bead's mass between the drum (armature and chaser mass) and the bead
+when the bead leaves or returns. The slider's body (``winch/spool``) carries a negligible mass.
+
+The tether's *reel* tendon runs from a site on the slider, along the axis to the chaser's port, and
+on to the last released bead (netsim.components.tether): its length is (D - L_t) + the paid-out
+piece, so the line's tension pulls the slider towards the port, and the same tension acts on the
+chaser at the port. The winch reaction on the chaser comes out of the constraint solver, and the
+system's linear momentum stays exact.
+
+The motor. Modes of the schedule (config ``winch``):
+
+- ``free``: no motor; a dry-friction brake (``brake_force``, the joint's frictionloss, a constraint
+  row): the drum pays out only while the line tension exceeds it.
+- ``locked``, ``rate``, ``pd``: a velocity servo with a force limit. The servo tracks the integrated
+  command, L_ref(t + h) = L_ref(t) + h v_cmd (MuJoCo's intvelocity semantics), through a joint
+  equality L_t = L_ref: a constraint row, so the solver integrates it implicitly and it is stiff at
+  1 ms without tuning a gain. ``locked`` is v_cmd = 0, ``rate`` the phase's rate, ``pd`` writes
+  v_cmd = K_P e + K_D de/dt (locked while a tether tension exceeds ``tension_limit``). When the servo
+  force exceeds ``motor_force_limit`` the motor slips: the equality lets go and the motor pushes its
+  limit force (an actuator) until the line tension drops below the limit, when it takes hold again
+  where the drum is.
+
+The motor's work, h f (v + v+)/2 per step, is logged (``motor_work_J``), so the energy books close:
+the drum's kinetic energy is part of the system's (the armature is in the mass matrix).
+"""
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from netsim.components.base import Component, SceneParts
+from netsim.components.chaser import CHASER
+from netsim.config import WinchConfig
+from netsim.jit import njit
+
+SPOOL, DRUM_JOINT, DRUM_SITE, SERVO, MOTOR = "winch/spool", "winch/drum", "winch/drum", "winch/servo", "winch/motor"
+SPOOL_MASS_KG = 1e-6  # the slider body: negligible (the drum's inertia is the joint's armature)
+DRUM_MARGIN_M = 0.5  # the slider's site never comes closer than this to the port (no degenerate tendon piece)
+_EQUALITY = int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
+
+
+@njit(cache=True)
+def row_force(efc_force, efc_type, efc_id, row_type, row_id):
+    """Sum of the forces of the constraint rows of one element (type, id) in the last step."""
+    f = 0.0
+    for r in range(efc_force.shape[0]):
+        if efc_type[r] == row_type and efc_id[r] == row_id:
+            f += efc_force[r]
+    return f
+
+
+def drum_inertia(cfg: WinchConfig) -> float:
+    """I_w / r_w^2 [kg] of a solid cylindrical drum (I_w = m_w r_w^2 / 2): its inertia seen by the line."""
+    return 0.5 * cfg.mass
+
+
+class WinchComponent(Component):
+    """Args: cfg: the winch section; capacity: the largest paid-out length the drum allows [m];
+    initial_length: L_t at t = 0 [m] (the line from the port to the stowed net); timestep h [s]."""
+
+    kind = "winch"
+    channels = ("tether_scalars",)
+
+    def __init__(self, cfg: WinchConfig, capacity: float, initial_length: float, timestep: float):
+        self.cfg = cfg
+        self.phases = cfg.phases()
+        self.capacity = float(max(capacity, initial_length))
+        self.initial_length = float(initial_length)
+        self.drum_offset = self.capacity + DRUM_MARGIN_M  # D: slider site -> port distance at L_t = 0
+        self.h = timestep
+        self.stored_cable_mass = 0.0  # kg, set by the tether component
+        self.commanded_rate = float("nan")  # m/s (NaN while free spooling)
+        self.motor_work = 0.0  # J since t = 0
+        self.motor_force = 0.0  # N on the drum in the last step (> 0 pays out)
+        self.slipping = False
+        self.locked_by_tension = False
+        self._phase_index = 0
+        self._servo_on = False
+        self._ref = 0.0
+        self._err_prev: float | None = None
+        self._v_before = 0.0
+
+    # ------------------------------------------------------------------ build
+    def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
+        self.parts = parts
+        chaser = parts.require("chaser", "the winch")
+        body = spec.body(CHASER).add_body(name=SPOOL, pos=chaser.port_local + np.array([0.0, 0.0, self.drum_offset]))
+        body.add_joint(name=DRUM_JOINT, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, -1.0],
+                       range=[0.0, self.capacity], limited=mujoco.mjtLimited.mjLIMITED_TRUE)
+        # compiled with the drum's inertia as the slider's mass, so that the compiler's invweight0 of
+        # the dof and of the reel tendons are those of the drum; at bind the inertia moves to the
+        # armature and the body keeps a negligible mass
+        body.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.01, 0, 0], mass=drum_inertia(self.cfg),
+                      contype=0, conaffinity=0, group=3)
+        body.add_site(name=DRUM_SITE)
+        # the motor at its force limit while slipping (ctrl = force on the drum [N], > 0 pays out)
+        spec.add_actuator(name=MOTOR, trntype=mujoco.mjtTrn.mjTRN_JOINT, target=DRUM_JOINT)
+        # the servo: L_t = L_ref (eq_data[0]); critically damped with time constant 2 h, and the largest
+        # impedance MuJoCo allows (a hard servo: a static load offsets it by ~1e-4 of the load's
+        # acceleration scale instead of 5 % with the default impedance)
+        spec.add_equality(name=SERVO, type=mujoco.mjtEq.mjEQ_JOINT, name1=DRUM_JOINT, active=False,
+                          data=np.zeros(12), solref=[2 * self.h, 1.0], solimp=[0.9999, 0.9999, 0.001, 0.5, 2.0])
+
+    def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        self.model, self.data = model, data
+        j = model.joint(DRUM_JOINT).id
+        self.qadr, self.dadr = int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j])
+        self.eq = model.equality(SERVO).id
+        self.actuator = model.actuator(MOTOR).id
+        self.spool_body = model.body(SPOOL).id
+        self._drum_armature = drum_inertia(self.cfg)
+        model.body_mass[self.spool_body] = SPOOL_MASS_KG
+        self.set_stored_cable_mass(0.0)
+        self.tether = self.parts.get("tether")
+        self.net = self.parts.get("net")
+
+    def initialize(self, engine) -> None:
+        self.data.qpos[self.qadr] = self.initial_length
+        self._ref = self.initial_length
+        self._apply_free()
+
+    # ------------------------------------------------------------------ state
+    @property
+    def length(self) -> float:
+        """Paid-out length L_t [m] (the slider's position)."""
+        return float(self.data.qpos[self.qadr])
+
+    @property
+    def speed(self) -> float:
+        """dL_t/dt [m/s] (> 0 pays out)."""
+        return float(self.data.qvel[self.dadr])
+
+    def set_stored_cable_mass(self, mass: float) -> None:
+        """The cable on the drum [kg] spins with it: it adds to the drum's inertia seen by the line."""
+        self.stored_cable_mass = mass
+        inertia = self._drum_armature + mass
+        self.model.dof_armature[self.dadr] = inertia
+        # the solver sizes the servo's and the drum limit's softness from invweight0 (compile-time):
+        # keep it the drum's actual inverse inertia
+        self.model.dof_invweight0[self.dadr] = 1.0 / (inertia + SPOOL_MASS_KG)
+
+    # ------------------------------------------------------------------ per step
+    def phase(self, t: float):
+        while self._phase_index + 1 < len(self.phases) and t + 1e-12 >= self.phases[self._phase_index + 1].start:
+            self._phase_index += 1
+        return self.phases[self._phase_index]
+
+    def _apply_free(self) -> None:
+        m, d = self.model, self.data
+        d.eq_active[self.eq] = 0
+        d.ctrl[self.actuator] = 0.0
+        m.dof_frictionloss[self.dadr] = self.cfg.brake_force
+        self._servo_on = False
+
+    def before_step(self, engine) -> None:
+        phase = self.phase(engine.time)
+        d, cfg = self.data, self.cfg
+        self._v_before = float(d.qvel[self.dadr])
+        if phase.mode == "free":
+            if self._servo_on or self.slipping:
+                self.slipping = False
+                self._apply_free()
+            self.commanded_rate = float("nan")
+            return
+        if phase.mode == "locked":
+            rate = 0.0
+        elif phase.mode == "rate":
+            rate = float(np.clip(phase.rate, -cfg.max_rate, cfg.max_rate))
+        else:  # pd on the measured quantity, with the tension lock
+            err = self._measure() - cfg.pd_setpoint
+            derr = 0.0 if self._err_prev is None else (err - self._err_prev) / self.h
+            self._err_prev = err
+            rate = float(np.clip(cfg.pd_kp * err + cfg.pd_kd * derr, -cfg.max_rate, cfg.max_rate))
+            self.locked_by_tension = (cfg.tension_limit is not None and self.tether is not None
+                                      and self.tether.max_tension() > cfg.tension_limit)
+            if self.locked_by_tension:
+                rate = 0.0
+        self.commanded_rate = rate
+        if not self._servo_on and not self.slipping:  # take hold where the drum is
+            self._ref = float(d.qpos[self.qadr])
+            self.model.dof_frictionloss[self.dadr] = 0.0
+            d.eq_active[self.eq] = 1
+            self._servo_on = True
+        if self.slipping:
+            tension = self.tether.winch_tension() if self.tether is not None else 0.0
+            if tension < cfg.motor_force_limit:  # the motor can hold again
+                self.slipping = False
+                self._ref = float(d.qpos[self.qadr])
+                d.ctrl[self.actuator] = 0.0
+                d.eq_active[self.eq] = 1
+            else:
+                self._ref = float(d.qpos[self.qadr])
+                return
+        self._ref += rate * self.h  # the end-of-step reference: the row is set up for it
+        self._ref = min(max(self._ref, 0.0), self.capacity)
+        self.model.eq_data[self.eq, 0] = self._ref
+
+    def after_step(self, engine) -> None:
+        d = self.data
+        if self._servo_on and not self.slipping:
+            # a joint equality's row has Jacobian +1 on its joint: the row force is the force on the drum
+            f = row_force(d.efc_force, d.efc_type, d.efc_id, _EQUALITY, self.eq) if d.nefc else 0.0
+            if abs(f) > self.cfg.motor_force_limit:
+                self.slipping = True
+                d.eq_active[self.eq] = 0
+                d.ctrl[self.actuator] = float(np.clip(f, -self.cfg.motor_force_limit, self.cfg.motor_force_limit))
+        else:
+            f = float(d.ctrl[self.actuator]) if self.slipping else 0.0
+        self.motor_force = f
+        self.motor_work += 0.5 * self.h * f * (self._v_before + float(d.qvel[self.dadr]))
+
+    def _measure(self) -> float:
+        if self.cfg.pd_quantity == "tether_tension":
+            return self.tether.winch_tension() if self.tether is not None else 0.0
+        chaser = self.parts.get("chaser")
+        pos = self.net.positions()
+        n = self.net.net.topology.n_net_nodes if self.net.net.topology is not None else pos.shape[0]
+        return float(np.linalg.norm(pos[:n].mean(axis=0) - chaser.state()[0]))
+
+    def sample(self, engine) -> dict:
+        return {"tether_scalars": {
+            "winch_speed_m_s": self.speed, "motor_force_N": self.motor_force, "motor_work_J": self.motor_work,
+            "winch_slipping": float(self.slipping), "tether_length_m": self.length,
+            "winch_rate_cmd_m_s": self.commanded_rate}}
+
+    def topology(self) -> dict:
+        return {"winch_drum_inertia_kg": drum_inertia(self.cfg), "winch_capacity_m": self.capacity}

@@ -1,0 +1,250 @@
+"""Tension-only Kelvin-Voigt threads as MuJoCo tendon limits: solver parameters from physics.
+
+A spatial tendon between two node sites with ``range = [0, L0]`` is a one-sided limit row that exists
+only while its length exceeds L0 and can only pull: the shape of a thread. What remains is to make
+the row's *force* the physical law T = K (l - L0) + C v (model.md §3) with K = EA/L0, C = c_k.
+
+MuJoCo's soft constraint (modeling.rst, "Solver parameters"; computation/index.rst) solves, per row,
+
+    (A + R) f = a_ref - a_u,      R = (1 - d)/d * w,      a_ref = -b v - k r,
+
+with ``A`` the row's inverse inertia (J M^-1 J^T), ``w = tendon_invweight0`` the compiler's diagonal
+estimate of it (frozen at qpos0: it does not change as the net moves), ``a_u`` the unconstrained
+acceleration, ``r = L0 - l`` (negative when stretched), ``d`` the impedance (solimp, constant when
+d0 = d_width) and, for the direct solref format ``(-S, -D)``, ``k = S / d`` and ``b = D / d``
+(MuJoCo's ``k = S d / d_w^2``, ``b = D / d_w`` with d = d_w). Two mappings follow.
+
+**explicit** (exact force law evaluated at the start of the step). With d -> 0 (MuJoCo clamps to
+1e-4), R -> inf dominates A and f -> (d/w)(-b v - k r) = (D v + S x)/w, so S = K w, D = C w gives
+f = K x + C v exactly (plus a feed-forward d a_u / w that vanishes with d). It is an explicit spring:
+stable only for omega h < ~0.6, omega = sqrt(4K/m), and its damping only for h < 2/(C w).
+
+**implicit** (backward-Euler spring over one step). Semi-implicit Euler advances
+v+ = v + h (a_u - A f) and x+ = x + h v+. Asking for the tension at the end of the step,
+f = K x+ + C v+ = K x + (K h + C) v+, and eliminating v+ gives
+
+    (A + 1/(h (K h + C))) f = K x / (h (K h + C)) + v / h + a_u,
+
+which is MuJoCo's row with R = 1/(h (K h + C)), b = 1/h, k = K / (h (K h + C)). Hence the constant
+impedance d = w / (w + R) and S = k d = K d / (h (K h + C)), D = b d = d / h. Because the solver
+uses the exact coupled A, threads sharing a node are integrated implicitly together, so the net is
+stable at millisecond steps; the row still appears only once a thread is stretched at the start of a
+step (a thread that snaps taut mid-step is caught one step late).
+
+**predictive** (implicit, plus activation of threads that go taut *during* the step). The implicit
+row above exists only for threads stretched at the start of the step; a thread that snaps taut
+mid-step is caught one step late, overshoots by ~v h and gives back a spurious ½ K (v h)^2. The same
+backward-Euler law holds for a slack thread (x < 0): f = max(0, K x + (K h + C) v+). MuJoCo cannot
+represent the negative K x through the row's stiffness term (the row must be active, so its own
+r = range - l is <= 0), but over one step x is a known constant, so it can be folded into the damping
+term: with range = l (the row is active), k = 0 and
+
+    b = (1/h) (1 + K x / ((K h + C) v)),         (offered only when x + h v > 0, then b > 0)
+
+the row reads (A + R) f = b v + a_u = K x / (h (K h + C)) + v/h + a_u, exactly the implicit law with a
+slack start. The engine sets this, each step, for every slack thread whose start-of-step velocity
+carries it taut by the end of the step, x + h v > 0 (:class:`PointTendonPredictor`): the law only holds for a
+thread that *ends* the step taut, so the damper never acts on a thread that stays slack; f >= 0
+(complementarity) takes care of predictions that do not come true. R and d are those of the implicit law.
+
+All mappings need ``w`` from the compiled model, so they are applied after compiling.
+
+This module is the one place of the law: net threads, tether segments, the winch's reel segment and
+(later) closing cords all use it. The per-step part of the predictive law and the per-step mapping
+of a tendon whose stiffness changes (the reel) are compiled kernels (:func:`activate_point_tendons`,
+:func:`implicit_row`) that write the model's tendon fields in place; :class:`PointTendonPredictor`
+binds them to a set of tendons once.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from netsim.jit import njit
+
+MJ_MINIMP = 1e-4  # MuJoCo clamps the impedance to [mjMINIMP, mjMAXIMP]
+MJ_MAXIMP = 0.9999
+SOLIMP_WIDTH = 1e-3  # irrelevant when d0 = d_width (constant impedance), kept at MuJoCo's default
+SOLIMP_MID, SOLIMP_POWER = 0.5, 2.0
+
+
+class ThreadMappingError(ValueError):
+    """The requested thread law cannot be realised exactly with these parameters."""
+
+
+def predictive_damping_gain(stretch: np.ndarray, stretch_rate: np.ndarray, stiffness: np.ndarray,
+                            damping: np.ndarray, timestep: float) -> np.ndarray:
+    """b [1/s] of a slack thread's row under the predictive law (module docstring); NaN where the
+    start-of-step velocity does not carry the thread taut by the end of the step (x + h v <= 0).
+
+    The law f = K x + (K h + C) v+ holds only if the thread ends the step taut (x+ = x + h v+ > 0);
+    the damper must not act on a thread that stays slack, so the row is offered only then."""
+    h = timestep
+    with np.errstate(divide="ignore", invalid="ignore"):
+        b = (1.0 / h) * (1.0 + stiffness * stretch / ((stiffness * h + damping) * stretch_rate))
+    return np.where((stretch_rate > 0) & (stretch + h * stretch_rate > 0), b, np.nan)
+
+
+def thread_solver_parameters(law: str, stiffness: np.ndarray, damping: np.ndarray,
+                             invweight: np.ndarray, timestep: float) -> tuple[np.ndarray, np.ndarray]:
+    """solref [K, 2] and solimp [K, 5] for tendon-limit threads.
+
+    Args:
+        law: 'explicit' or 'implicit' (see the module docstring).
+        stiffness: [K] K = EA/L0 [N/m].
+        damping: [K] C [N s/m].
+        invweight: [K] ``model.tendon_invweight0`` [1/kg].
+        timestep: physics step h [s] (used by the implicit law only).
+    """
+    K = np.asarray(stiffness, float)
+    C = np.asarray(damping, float)
+    w = np.asarray(invweight, float)
+    solimp = np.empty((K.size, 5))
+    solimp[:, 2:] = (SOLIMP_WIDTH, SOLIMP_MID, SOLIMP_POWER)
+    if law == "explicit":
+        solref = np.stack([-K * w, -C * w], axis=1)
+        solimp[:, :2] = 0.0  # clamps to MJ_MINIMP: the feed-forward d a_u / w becomes negligible
+    elif law in ("implicit", "predictive"):
+        h = timestep
+        R = 1.0 / (h * (K * h + C))
+        d = w / (w + R)
+        if np.any(d > MJ_MAXIMP):
+            k = int(np.argmax(d))
+            raise ThreadMappingError(
+                f"implicit thread law: impedance d = {d[k]:.6g} for thread {k + 1} is above MuJoCo's "
+                f"{MJ_MAXIMP} (K = {K[k]:.4g} N/m, C = {C[k]:.4g} N s/m, h = {h:g} s); "
+                f"reduce sim.timestep")
+        solref = np.stack([-K * d * R, -d / h], axis=1)
+        solimp[:, 0] = d
+        solimp[:, 1] = d
+        # d < mjMINIMP means h (K h + C) w << 1: the spring is soft for this step, the explicit law is
+        # stable there (omega h << 1) and exact, so those rows use it.
+        soft = d < MJ_MINIMP
+        if soft.any():
+            solref[soft] = np.stack([-K[soft] * w[soft], -C[soft] * w[soft]], axis=1)
+            solimp[soft, :2] = 0.0
+    else:
+        raise ValueError(f"unknown thread law {law!r}")
+    return solref, solimp
+
+
+@njit(cache=True)
+def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, pos0_b, rest, stiffness, damping, h, impedance,
+                           normal_range, normal_solref, eligible, predicted, tendon_ids, tendon_range,
+                           tendon_solref):
+    """The per-step part of the predictive law for tendons between two points on 3-slide bodies.
+
+    Before each step, a slack tendon whose ends approach fast enough to be taut by the end of the step
+    (x <= 0 < x + h v) gets an active row with k = 0 and the damping gain of
+    :func:`predictive_damping_gain`; a tendon predicted in the last step but not now gets its normal
+    row back. Writes ``tendon_range`` [ntendon, 2] and ``tendon_solref`` [ntendon, 2] of the model in
+    place; ``predicted`` [K] is the state between calls.
+
+    Args: qpos, qvel: the model's state; qadr_a/b, dadr_a/b [K]: qpos and qvel address of the x slide
+    of each end, -1 for a fixed end; pos0_a/b [K, 3]: the ends' body positions at qpos = 0 [m];
+    rest [K] m, stiffness [K] N/m, damping [K] N s/m, h s; impedance [K] the rows' d; normal_range [K]
+    m and normal_solref [K, 2]: what an unpredicted row has; eligible [K]: tendons that may be predicted.
+    """
+    for k in range(rest.shape[0]):
+        ia, ib = qadr_a[k], qadr_b[k]
+        ja, jb = dadr_a[k], dadr_b[k]
+        pax, pay, paz = pos0_a[k, 0], pos0_a[k, 1], pos0_a[k, 2]
+        pbx, pby, pbz = pos0_b[k, 0], pos0_b[k, 1], pos0_b[k, 2]
+        vax = vay = vaz = vbx = vby = vbz = 0.0
+        if ia >= 0:
+            pax += qpos[ia]
+            pay += qpos[ia + 1]
+            paz += qpos[ia + 2]
+            vax, vay, vaz = qvel[ja], qvel[ja + 1], qvel[ja + 2]
+        if ib >= 0:
+            pbx += qpos[ib]
+            pby += qpos[ib + 1]
+            pbz += qpos[ib + 2]
+            vbx, vby, vbz = qvel[jb], qvel[jb + 1], qvel[jb + 2]
+        dx, dy, dz = pbx - pax, pby - pay, pbz - paz
+        length = np.sqrt(dx * dx + dy * dy + dz * dz)
+        now = False
+        if eligible[k] and length > 0.0:
+            rate = ((vbx - vax) * dx + (vby - vay) * dy + (vbz - vaz) * dz) / length
+            x = length - rest[k]
+            now = x <= 0.0 and x + h * rate > 0.0
+        tid = tendon_ids[k]
+        if now:
+            K = stiffness[k]
+            b = (1.0 / h) * (1.0 + K * x / ((K * h + damping[k]) * rate))
+            # range a hair below the current length: the row exists (MuJoCo needs l > range strictly)
+            tendon_range[tid, 1] = length * (1.0 - 1e-13)
+            tendon_solref[tid, 0] = 0.0
+            tendon_solref[tid, 1] = -b * impedance[k]
+            predicted[k] = True
+        elif predicted[k]:
+            tendon_range[tid, 1] = normal_range[k]
+            tendon_solref[tid, 0] = normal_solref[k, 0]
+            tendon_solref[tid, 1] = normal_solref[k, 1]
+            predicted[k] = False
+
+
+@njit(cache=True)
+def implicit_row(stiffness, damping, invweight, h, out_solref, out_solimp):
+    """The implicit (backward-Euler) row of one tendon limit, written into ``out_solref`` [2] and
+    ``out_solimp`` [5] (the scalar form of :func:`thread_solver_parameters`, for a tendon whose
+    stiffness changes every step: the winch's reel segment). Returns the impedance d.
+
+    A spring too stiff for MuJoCo's impedance range at this step (d > mjMAXIMP) is represented by the
+    stiffest row there is, d = mjMAXIMP (its R fixes the effective K): it is then rigid for practical
+    purposes, which is what such a spring is over one step. A soft one (d < mjMINIMP) uses the exact
+    explicit law, as :func:`thread_solver_parameters` does."""
+    R = 1.0 / (h * (stiffness * h + damping))
+    d = invweight / (invweight + R)
+    if d < MJ_MINIMP:
+        out_solref[0] = -stiffness * invweight
+        out_solref[1] = -damping * invweight
+        out_solimp[0] = 0.0
+        out_solimp[1] = 0.0
+        return d
+    if d > MJ_MAXIMP:
+        d = MJ_MAXIMP
+        R = invweight * (1.0 - d) / d
+        stiffness = max((1.0 / (h * R) - damping) / h, 0.0)
+    out_solref[0] = -stiffness * d * R
+    out_solref[1] = -d / h
+    out_solimp[0] = d
+    out_solimp[1] = d
+    return d
+
+
+class PointTendonPredictor:
+    """The predictive law bound to a set of tension-only tendons whose ends are points on 3-slide
+    bodies (net threads, tether segments): index tables are built once, and :meth:`before_step` is one
+    compiled call over preallocated buffers.
+
+    Args: model: the compiled MjModel (its tendon_range / tendon_solref_lim are written in place);
+    tendon_ids [K]; qadr_a, qadr_b, dadr_a, dadr_b [K] qpos and qvel address of each end's x slide
+    (-1: fixed end);
+    pos0_a, pos0_b [K, 3] the ends' body positions at qpos = 0 [m]; rest [K] m; stiffness [K] N/m;
+    damping [K] N s/m; h: the step [s].
+    """
+
+    def __init__(self, model, tendon_ids, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, pos0_b, rest, stiffness,
+                 damping, h: float):
+        self.ids = np.ascontiguousarray(tendon_ids, dtype=np.int64)
+        self.qadr_a = np.ascontiguousarray(qadr_a, dtype=np.int64)
+        self.qadr_b = np.ascontiguousarray(qadr_b, dtype=np.int64)
+        self.dadr_a = np.ascontiguousarray(dadr_a, dtype=np.int64)
+        self.dadr_b = np.ascontiguousarray(dadr_b, dtype=np.int64)
+        self.pos0_a = np.ascontiguousarray(pos0_a, dtype=float)
+        self.pos0_b = np.ascontiguousarray(pos0_b, dtype=float)
+        self.rest = np.ascontiguousarray(rest, dtype=float)
+        self.K = np.ascontiguousarray(stiffness, dtype=float)
+        self.C = np.ascontiguousarray(damping, dtype=float)
+        self.h = float(h)
+        self.impedance = model.tendon_solimp_lim[self.ids, 0].copy()
+        self.normal_solref = model.tendon_solref_lim[self.ids].copy()
+        self.normal_range = model.tendon_range[self.ids, 1].copy()
+        self.eligible = np.ones(self.ids.size, dtype=np.bool_)
+        self.predicted = np.zeros(self.ids.size, dtype=np.bool_)
+        self._range, self._solref = model.tendon_range, model.tendon_solref_lim
+
+    def before_step(self, qpos, qvel) -> None:
+        activate_point_tendons(qpos, qvel, self.qadr_a, self.qadr_b, self.dadr_a, self.dadr_b, self.pos0_a, self.pos0_b, self.rest, self.K,
+                               self.C, self.h, self.impedance, self.normal_range, self.normal_solref, self.eligible,
+                               self.predicted, self.ids, self._range, self._solref)

@@ -1,0 +1,155 @@
+"""Compiled per-step kernels of the bead-chain tether: bending forces (the numba form of
+:func:`netsim.tether.bending.bending_forces`, which stays as the readable numpy form and the test
+oracle) and the reel segment's row for the coming step. They read MjData state and write model and
+data fields in place; nothing is allocated per step."""
+from __future__ import annotations
+
+import numpy as np
+
+from netsim.jit import njit
+from netsim.laws.tendon_limit import implicit_row
+
+DEGENERATE_M = 1e-12  # coincident chain points: no direction (and the fade is ~0 anyway)
+
+
+@njit(cache=True)
+def _fade(length, ref):
+    if length < ref:
+        return (length / ref) ** 2, 2.0 * length / ref**2
+    return 1.0, 0.0
+
+
+@njit(cache=True)
+def bending_joint(pa, pb, pc, k_b, ref1, ref2, fa, fb, fc):
+    """Forces on the three points of one joint (written into fa, fb, fc [3]) and its energy [J]:
+    E = k_b s1 s2 (1 - e1.e2) with the length fades s (netsim.tether.bending)."""
+    d1 = pb - pa
+    d2 = pc - pb
+    l1 = np.sqrt(d1[0] ** 2 + d1[1] ** 2 + d1[2] ** 2)
+    l2 = np.sqrt(d2[0] ** 2 + d2[1] ** 2 + d2[2] ** 2)
+    if l1 < DEGENERATE_M or l2 < DEGENERATE_M or k_b == 0.0:
+        fa[:] = 0.0
+        fb[:] = 0.0
+        fc[:] = 0.0
+        return 0.0
+    e1 = d1 / l1
+    e2 = d2 / l2
+    s1, ds1 = _fade(l1, ref1)
+    s2, ds2 = _fade(l2, ref2)
+    c = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2]
+    om = 1.0 - c
+    for a in range(3):
+        dca = -(e2[a] - c * e1[a]) / l1
+        dcc = (e1[a] - c * e2[a]) / l2
+        gA = k_b * (s2 * om * ds1 * (-e1[a]) - s1 * s2 * dca)
+        gC = k_b * (s1 * om * ds2 * e2[a] - s1 * s2 * dcc)
+        fa[a] = -gA
+        fc[a] = -gC
+        fb[a] = gA + gC
+    return k_b * s1 * s2 * om
+
+
+@njit(cache=True)
+def _add_chaser_force(qfrc, dadr, R, centre, point, f):
+    """Generalised force of a world force f applied at ``point`` on the free chaser (origin ``centre``,
+    rotation R): the force on the translational dofs, R^T ((p - x) x f) on the rotational ones."""
+    rx, ry, rz = point[0] - centre[0], point[1] - centre[1], point[2] - centre[2]
+    tx, ty, tz = ry * f[2] - rz * f[1], rz * f[0] - rx * f[2], rx * f[1] - ry * f[0]
+    for a in range(3):
+        qfrc[dadr + a] += f[a]
+        qfrc[dadr + 3 + a] += R[0, a] * tx + R[1, a] * ty + R[2, a] * tz
+
+
+@njit(cache=True)
+def _deposit(qfrc, p, f, k, node_dadr, bead_dadr, port_force):
+    """Add the force f on chain point p (0: attach node, 1..k: beads, k+1: the port)."""
+    if p == 0:
+        if node_dadr >= 0:
+            for a in range(3):
+                qfrc[node_dadr + a] += f[a]
+    elif p == k + 1:
+        for a in range(3):
+            port_force[a] += f[a]
+    else:
+        for a in range(3):
+            qfrc[bead_dadr[p - 1] + a] += f[a]
+
+
+@njit(cache=True)
+def tether_bending(qpos, qfrc, node_qadr, node_dadr, node_pos0, bead_qadr, bead_dadr, bead_pos0, n_released, n_clear, port, R,
+                   chaser_dadr, chaser_centre, k_b, k_reel, rest, segment_length, clamped, k_clamp, pts):
+    """Bending forces of the released chain (attach node, beads 1..k, port) for the coming step,
+    written to ``qfrc`` (qfrc_applied); clears the forces of beads k+1..n_clear and returns the
+    bending energy [J]. Fade references: half the rest length for the segments (only a slack chain
+    piling up reaches them), a quarter segment for the reel piece (it grows from zero after a
+    release, so its joint starts at zero energy). ``clamped``: the line leaves the port along the
+    chaser's -z with a bending moment (a cantilever root, k_clamp), the B3 test stand."""
+    k = n_released
+    for i in range(n_clear):
+        a = bead_dadr[i]
+        qfrc[a] = 0.0
+        qfrc[a + 1] = 0.0
+        qfrc[a + 2] = 0.0
+    if node_dadr >= 0:
+        qfrc[node_dadr] = 0.0
+        qfrc[node_dadr + 1] = 0.0
+        qfrc[node_dadr + 2] = 0.0
+    if chaser_dadr >= 0:
+        for a in range(6):
+            qfrc[chaser_dadr + a] = 0.0
+    if k < 1:
+        return 0.0
+    # chain points
+    for a in range(3):
+        pts[0, a] = node_pos0[a] + (qpos[node_qadr + a] if node_qadr >= 0 else 0.0)
+        pts[k + 1, a] = port[a]
+    for i in range(k):
+        for a in range(3):
+            pts[i + 1, a] = bead_pos0[i, a] + qpos[bead_qadr[i] + a]
+    fa = np.empty(3)
+    fb = np.empty(3)
+    fc = np.empty(3)
+    port_force = np.zeros(3)
+    energy = 0.0
+    for j in range(k):  # the joint at bead j+1, between pieces j and j+1 (piece k is the reel)
+        kj = k_b[j] if j < k - 1 else k_reel
+        r1 = 0.5 * rest[j]
+        r2 = 0.5 * rest[j + 1] if j < k - 1 else 0.25 * segment_length
+        energy += bending_joint(pts[j], pts[j + 1], pts[j + 2], kj, r1, r2, fa, fb, fc)
+        _deposit(qfrc, j, fa, k, node_dadr, bead_dadr, port_force)
+        _deposit(qfrc, j + 1, fb, k, node_dadr, bead_dadr, port_force)
+        _deposit(qfrc, j + 2, fc, k, node_dadr, bead_dadr, port_force)
+    if clamped:
+        virtual = pts[k + 1] + 0.5 * segment_length * R[:, 2]
+        energy += bending_joint(pts[k], pts[k + 1], virtual, k_clamp, 0.25 * segment_length,
+                                0.25 * segment_length, fa, fb, fc)
+        for a in range(3):
+            qfrc[bead_dadr[k - 1] + a] += fa[a]
+        port_force += fb
+        if chaser_dadr >= 0:
+            _add_chaser_force(qfrc, chaser_dadr, R, chaser_centre, virtual, fc)
+    if chaser_dadr >= 0:
+        _add_chaser_force(qfrc, chaser_dadr, R, chaser_centre, port, port_force)
+    return energy
+
+
+@njit(cache=True)
+def reel_row(tid, upper, reel_rest, length, rate, stiffness_length_floor, EA, relaxation_time, invweight, h,
+             predictive, tendon_range, tendon_solref, tendon_solimp):
+    """Set the reel tendon's limit row for the coming step: a tension-only Kelvin-Voigt piece of rest
+    length ``reel_rest`` (stiffness EA / max(reel_rest, floor), damping relaxation_time x stiffness:
+    the same material as the segments), implicit law; with ``predictive``, a slack reel whose
+    length [m] and rate [m/s] carry it past ``upper`` within the step acts in this step. Returns
+    the stiffness used [N/m]."""
+    K = EA / max(reel_rest, stiffness_length_floor)
+    C = relaxation_time * K
+    d = implicit_row(K, C, invweight, h, tendon_solref[tid], tendon_solimp[tid])
+    tendon_range[tid, 1] = upper
+    if predictive and d >= 1e-4:
+        x = length - upper
+        if x <= 0.0 and x + h * rate > 0.0:
+            b = (1.0 / h) * (1.0 + K * x / ((K * h + C) * rate))
+            tendon_range[tid, 1] = length * (1.0 - 1e-13)
+            tendon_solref[tid, 0] = 0.0
+            tendon_solref[tid, 1] = -b * d
+    return K
