@@ -126,6 +126,9 @@ class WinchConfig(_Model):
     motor_force_limit: float = Field(
         2000.0, gt=0, description="largest force the winch motor exerts on the line in modes locked, rate and pd; "
         "beyond it the drum slips [N]")
+    servo_stiffness: float = Field(
+        1e6, gt=0, description="stiffness of the winch's velocity servo (locked, rate, pd) about its integrated "
+        "reference; critically damped on the drum's inertia [N/m]")
     radius: float = Field(0.05, gt=0, description="r_w, drum radius [m]; the drum's inertia seen by the line is "
                           "I_w / r_w^2 = m_w / 2 (solid cylinder) plus the cable on it")
     height: float = Field(0.02, gt=0, description="h_w, drum height [m] (recorded)")

@@ -87,11 +87,15 @@ def test_free_payout_never_pushes(free_run):
 
 
 def test_locked_means_zero_rate(locked_run):
-    _, log = locked_run
+    """A locked drum is a servo at v = 0 of stiffness K_s (netsim.components.winch): under a line
+    tension T it gives way by T / K_s and no more (2 T/K_s for a suddenly applied load)."""
+    run, log = locked_run
     t = log.tether
     after = log.t >= 2.0 + 0.011
-    length = t["tether_length_m"][after]
-    assert np.ptp(length) == 0.0, f"locked winch length varied by {np.ptp(length):.3g} m"
+    length = t["tether_length_m"][after]  # the drum's position: the paid-out length
+    compliance = 2.0 * t["winch_tension_N"][after].max() / load_config(CONFIGS / "deploy_5m.yaml").winch.servo_stiffness
+    assert np.ptp(length) <= compliance, (
+        f"locked winch length varied by {np.ptp(length):.3g} m > 2 T_max / K_s = {compliance:.3g} m")
     assert t["tether_max_tension_N"][after].max() > 0, "the locked tether holds the net back"
 
 
@@ -122,3 +126,44 @@ def test_cantilever_bending_B3_10N():
 def test_cantilever_B3_all_variants(segments):
     r = cable_B3(segments)
     assert r.passed, "; ".join(c.line() for c in r.checks)
+
+
+ENERGY_RISE_TOL = 1e-3  # of E0: what bead releases may add to the books (chaser + drum + tether + net - motor work)
+
+
+@pytest.mark.parametrize("case", ["free_run", "rate_run", "reel_in_run"])
+def test_energy_books_close(case, request):
+    """Work-energy balance of the whole system (the drum's kinetic energy included) and no energy
+    gained at bead releases and stows beyond ENERGY_RISE_TOL E0; the motor's work is counted."""
+    run, _ = request.getfixturevalue(case)
+    m = run.metrics
+    assert m["energy_balance_rel_error"] <= 1e-5, f"{case}: work-energy balance off by {m['energy_balance_rel_error']:.3g}"
+    assert m["mechanical_energy_max_rise_rel"] <= ENERGY_RISE_TOL, (
+        f"{case}: mechanical energy (less motor work) rose by {m['mechanical_energy_max_rise_rel']:.3g} E0")
+
+
+def test_released_bead_leaves_at_reel_speed():
+    """A winch paying out at 2 m/s pushes cable out: a released bead leaves the port with the port's
+    velocity plus the drum's surface speed along the line, and the chaser takes the recoil (the
+    bodies' momentum is unchanged by the release)."""
+    from netsim.sim.simulate import make_engine
+
+    cfg = load_config(CONFIGS / "deploy_5m.yaml", [
+        "tether.enabled=true", "sim.timestep=1e-3", "tether.segment_length=0.5", "tether.max_length=20",
+        "winch.control=D6"])
+    _, engine, _ = make_engine(cfg)
+    engine.advance(300)
+    tether, winch, chaser = engine.component("tether"), engine.component("winch"), engine.component("chaser")
+    k, speed = tether.released, winch.speed
+    assert speed > 1.9, f"the drum is not paying out at the commanded 2 m/s (speed {speed:.3f} m/s)"
+    p_before = engine.system_momentum()
+    port, v_port = chaser.port_state()
+    engine.data.qpos[winch.qadr] = float(tether.held[k + 1]) + 1e-6  # the drum at the next bead's release
+    tether.before_step(engine)
+    assert tether.released == k + 1
+    prev = tether.bead_positions()[-2] if k else tether.node_position()
+    e = (prev - port) / np.linalg.norm(prev - port)
+    v_rel = tether._bead_velocity(k) - v_port
+    assert np.allclose(v_rel, speed * e, rtol=0, atol=1e-12), f"bead left at {v_rel} m/s, drum {speed:.4f} m/s along {e}"
+    dp = float(np.linalg.norm(engine.system_momentum() - p_before))
+    assert dp <= 1e-12 * max(1.0, float(np.linalg.norm(p_before))), f"the release changed the momentum by {dp:.3g} N s"

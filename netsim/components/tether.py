@@ -145,6 +145,7 @@ class TetherComponent(Component):
         self.released = 0
         self.bending_energy = 0.0
         self.releases = self.stows = 0
+        self.event_energy = 0.0  # J, kinetic-energy change made by releases and stows since t = 0
         # rotational spring EI / l at each bead, l the mean of its two segments (joint k-1 sits at bead k)
         n = design.n_beads
         self.k_b = (tp.joint_bending_stiffness(design.EI, 0.5 * (self.rest[:-1] + self.rest[1:]))
@@ -237,7 +238,8 @@ class TetherComponent(Component):
         m.body_mass[self.chaser.body] = self.chaser.dry_mass + d.n_beads * d.bead_mass
         self.winch.set_stored_cable_mass(d.n_beads * d.bead_mass)
         self._set_reel_range(0)
-        self.before_step(engine)
+        self.before_step(engine)  # beads already paid out at t = 0 leave now: part of the initial state
+        self.event_energy = 0.0
 
     # ------------------------------------------------------------------ geometry
     def _bead_position(self, i: int) -> np.ndarray:
@@ -340,6 +342,15 @@ class TetherComponent(Component):
             self._qvel[ch.dadr: ch.dadr + 3] = v_c_new
         self._qvel[a: a + 3] = v_bead
 
+    def _event_energy(self, engine, change) -> None:
+        """Run ``change`` (a release or a stow) and book the system's kinetic-energy change it makes:
+        an instantaneous mass transfer between drum and bead, energy-neutral to first order (the
+        bead's share of the drum's spin energy becomes its own), measured here exactly."""
+        before = engine.system_kinetic_energy() if engine is not None else 0.0
+        change()
+        if engine is not None:
+            self.event_energy += engine.system_kinetic_energy() - before
+
     def _release(self) -> None:
         """Release the next bead from the drum where its segment is exactly at rest length.
 
@@ -387,11 +398,11 @@ class TetherComponent(Component):
         w = self.winch
         L = float(self._qpos[w.qadr])
         while self.released < d.n_beads and L - self.held[self.released + 1] > 1e-12 * d.segment_length:
-            self._release()
+            self._event_energy(engine, self._release)
         if self.released and L < self.held[self.released]:
             gap = float(np.linalg.norm(self._bead_position(self.released - 1) - self.chaser.port_position()))
             if gap <= STOW_CAPTURE_FRACTION * d.segment_length:
-                self._stow()
+                self._event_energy(engine, self._stow)
         ch = self.chaser
         port, v_port = ch.port_state()
         k = self.released
@@ -459,7 +470,8 @@ class TetherComponent(Component):
     def sample(self, engine) -> dict:
         scalars = {"tether_span_m": self.deployed_length(), "winch_tension_N": self.winch_tension(),
                    "tether_max_tension_N": self.max_tension(), "released_beads": float(self.released),
-                   "bending_energy_J": self.bending_energy, "tether_strain_energy_J": self.strain_energy()}
+                   "bending_energy_J": self.bending_energy, "tether_strain_energy_J": self.strain_energy(),
+                   "release_energy_J": self.event_energy}
         return {"tether_scalars": scalars, "tether_shape": self.shape()}
 
     def problems(self, engine) -> str | None:

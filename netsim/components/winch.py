@@ -25,7 +25,10 @@ The motor. Modes of the schedule (config ``winch``):
   command, L_ref(t + h) = L_ref(t) + h v_cmd (MuJoCo's intvelocity semantics), through a joint
   equality L_t = L_ref: a constraint row, so the solver integrates it implicitly and it is stiff at
   1 ms without tuning a gain. ``locked`` is v_cmd = 0, ``rate`` the phase's rate, ``pd`` writes
-  v_cmd = K_P e + K_D de/dt (locked while a tether tension exceeds ``tension_limit``). When the servo
+  v_cmd = K_P e + K_D de/dt (locked while a tether tension exceeds ``tension_limit``). The row is a
+  spring-damper of stiffness ``servo_stiffness``, critically damped on the drum's inertia, mapped by
+  the tendon-limit law's backward-Euler derivation (netsim.laws.tendon_limit): a static load F offsets
+  the drum by F / K_s, a ramp lags by C v / K_s, and the rate is tracked exactly. When the servo
   force exceeds ``motor_force_limit`` the motor slips: the equality lets go and the motor pushes its
   limit force (an actuator) until the line tension drops below the limit, when it takes hold again
   where the drum is.
@@ -42,6 +45,7 @@ from netsim.components.base import Component, SceneParts
 from netsim.components.chaser import CHASER
 from netsim.config import WinchConfig
 from netsim.jit import njit
+from netsim.laws.tendon_limit import thread_solver_parameters
 
 SPOOL, DRUM_JOINT, DRUM_SITE, SERVO, MOTOR = "winch/spool", "winch/drum", "winch/drum", "winch/servo", "winch/motor"
 SPOOL_MASS_KG = 1e-6  # the slider body: negligible (the drum's inertia is the joint's armature)
@@ -105,11 +109,10 @@ class WinchComponent(Component):
         body.add_site(name=DRUM_SITE)
         # the motor at its force limit while slipping (ctrl = force on the drum [N], > 0 pays out)
         spec.add_actuator(name=MOTOR, trntype=mujoco.mjtTrn.mjTRN_JOINT, target=DRUM_JOINT)
-        # the servo: L_t = L_ref (eq_data[0]); critically damped with time constant 2 h, and the largest
-        # impedance MuJoCo allows (a hard servo: a static load offsets it by ~1e-4 of the load's
-        # acceleration scale instead of 5 % with the default impedance)
+        # the servo: L_t = L_ref (eq_data[0]), a spring-damper (servo_stiffness, critically damped on the
+        # drum's inertia) realised by the tendon-limit law's backward-Euler row (set at bind)
         spec.add_equality(name=SERVO, type=mujoco.mjtEq.mjEQ_JOINT, name1=DRUM_JOINT, active=False,
-                          data=np.zeros(12), solref=[2 * self.h, 1.0], solimp=[0.9999, 0.9999, 0.001, 0.5, 2.0])
+                          data=np.zeros(12))
 
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         self.model, self.data = model, data
@@ -147,7 +150,14 @@ class WinchComponent(Component):
         self.model.dof_armature[self.dadr] = inertia
         # the solver sizes the servo's and the drum limit's softness from invweight0 (compile-time):
         # keep it the drum's actual inverse inertia
-        self.model.dof_invweight0[self.dadr] = 1.0 / (inertia + SPOOL_MASS_KG)
+        w = 1.0 / (inertia + SPOOL_MASS_KG)
+        self.model.dof_invweight0[self.dadr] = w
+        # the servo row: stiffness K_s, critical damping on the drum's inertia, backward Euler over a step
+        K = self.cfg.servo_stiffness
+        C = 2.0 * np.sqrt(K * inertia)
+        solref, solimp = thread_solver_parameters("implicit", np.array([K]), np.array([C]), np.array([w]), self.h)
+        self.model.eq_solref[self.eq] = solref[0]
+        self.model.eq_solimp[self.eq] = solimp[0]
 
     # ------------------------------------------------------------------ per step
     def phase(self, t: float):

@@ -66,6 +66,7 @@ TETHER_SCALAR_FIELDS = (
     "motor_force_N",
     "motor_work_J",
     "winch_slipping",
+    "release_energy_J",
 )
 
 

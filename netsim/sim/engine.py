@@ -64,6 +64,7 @@ class MujocoEngine:
         self.thread_work = 0.0  # J, work of all constraint forces since t = 0 (threads, tether, winch servo, brake)
         self.external_work = 0.0  # J, work of the smooth forces (gravity, bending, motor at its limit) since t = 0
         self.steps = 0
+        self._probe = mujoco.MjData(m)  # diagnostics at the current state, without touching ``data``
         for c in self.parts:
             c.bind(m, d)
         for c in self.parts:
@@ -71,7 +72,6 @@ class MujocoEngine:
         self._before = self.parts.with_hook("before_step")
         self._after = self.parts.with_hook("after_step")
         self._qvel_prev = np.empty(m.nv)
-        self._probe = mujoco.MjData(m)  # diagnostics at the current state, without touching ``data``
         mujoco.mj_forward(m, d)
 
     @property

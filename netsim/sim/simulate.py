@@ -201,12 +201,15 @@ def tether_metrics(log: RunLog) -> dict:
     # the motor's work is energy put in from outside: what the books must not gain is mech - W_motor
     mech = (ke + log.scalars["strain_energy_J"] + t["tether_strain_energy_J"] + t["bending_energy_J"]
             - t["motor_work_J"])
-    work = log.scalars["thread_work_J"] + log.scalars["external_work_J"]
+    # kinetic energy changes by the work of the forces, and at bead releases/stows by what those
+    # instantaneous mass transfers do (booked by the tether component, reported separately)
+    work = log.scalars["thread_work_J"] + log.scalars["external_work_J"] + t["release_energy_J"]
     out = {
         "momentum_drift_rel": float(np.linalg.norm(p - p[0], axis=1).max() / scale),
         "energy_balance_rel_error": float(np.abs(ke - ke[0] - work).max() / ke[0]),
         "mechanical_energy_max_rise_rel": float((mech - np.minimum.accumulate(mech)).max() / mech[0]),
         "motor_work_J": float(t["motor_work_J"][-1]),
+        "release_energy_rel": float(np.abs(t["release_energy_J"]).max() / ke[0]),
         "max_tether_tension_N": float(t["tether_max_tension_N"].max()),
         "min_winch_tension_N": float(t["winch_tension_N"].min()),
         "tether_length_final_m": float(t["tether_length_m"][-1]),

@@ -4,7 +4,7 @@ from __future__ import annotations
 from typing import Callable
 
 from netsim.verify.checks import CaseResult, Check
-from netsim.verify.cable import cable_B1, cable_B2, cable_B3, winch_B4
+from netsim.verify.cable import cable_B1, cable_B2, cable_B3, winch_B4, winch_drum
 from netsim.verify.crossverify import crossverify_S1c
 from netsim.verify.friction import friction_F1, friction_F1_johnson, friction_F2, friction_F2_johnson
 from netsim.verify.threads import hanging_mass, thread_pair
@@ -16,6 +16,7 @@ CASES: dict[str, Callable[[], CaseResult]] = {
     "cable_B2": cable_B2,
     "cable_B3": cable_B3,
     "winch_B4": winch_B4,
+    "winch_drum": winch_drum,
     "friction_F1": friction_F1,
     "friction_F2": friction_F2,
     "friction_F1_johnson": friction_F1_johnson,

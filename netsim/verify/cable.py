@@ -162,3 +162,52 @@ def winch_B4(rate: float = -0.1) -> CaseResult:
         checks=[Check("length_rate_error_rel", abs(achieved - rate) / abs(rate), None, abs_tol=0.02)],
         extra={"length_rate_achieved_m_s": achieved, "length_rate_commanded_m_s": rate,
                "length_start_m": float(length[0]), "length_end_m": float(length[-1])})
+
+
+class _ConstantPull:
+    """Hook plug-in: a constant world force on the load node (the line's far end)."""
+
+    def __init__(self, force):
+        self.force = np.asarray(force, float)
+
+    def before_step(self, engine) -> None:
+        engine.data.xfrc_applied[engine.model.body("node_1").id, :3] = self.force
+
+    def after_step(self, engine) -> None:
+        pass
+
+
+def winch_drum(pull: float = 10.0, load_mass: float = 0.2, drum_mass: float = 2.0, drum_radius: float = 0.1,
+               brake: float = 2.0, hold_at: float = 0.5) -> CaseResult:
+    """A drum of inertia I = m_w r^2 / 2 on a fixed stand, free spooling against a dry brake B, is
+    unwound by a load of mass m pulled away with a constant force F (no gravity, massless cord): the
+    line pays out at the constant acceleration a = (F - B) / (I / r^2 + m), with line tension
+    T = F - m a, i.e. the drum's own equation I/r^2 a = T - B. At ``hold_at`` the winch locks and
+    the drum holds: it pays out no more (the servo's elastic offset F / K_s aside)."""
+    I_over_r2 = 0.5 * drum_mass  # I / r^2 of a solid cylinder: independent of r
+    a = (pull - brake) / (I_over_r2 + load_mass)
+    T = pull - load_mass * a
+    # a massless cord (no beads); the drum's capacity, L(0) + one segment length, is not reached
+    tether = TetherConfig(enabled=True, radius=1e-3, young_modulus=1e10, max_length=0.0, segment_length=2.0,
+                          bending=False, attach_node=1)
+    winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="free"), WinchPhase(start=hold_at, mode="locked")),
+                        brake_force=brake, mass=drum_mass, radius=drum_radius)
+    net = _tip([0.0, 0.0, -0.5], load_mass)
+    engine, sink, _ = _run(net, tether, winch, 1e-3, hold_at + 0.75, gravity=(0.0, 0.0, 0.0),
+                           extra_controllers=[_ConstantPull([0.0, 0.0, -pull])])
+    t = np.array([s.t for s in sink.samples])
+    L = np.array([s.extra["tether_scalars"]["tether_length_m"] for s in sink.samples])
+    tension = np.array([s.extra["tether_scalars"]["winch_tension_N"] for s in sink.samples])
+    free = (t > 0.05) & (t < hold_at - 0.02)
+    a_meas = float(np.polyfit(t[free], L[free], 2)[0] * 2.0)
+    # the lock stops the drum at once; the load bounces on the cord (slack, then a snap at ~0.1 s) and
+    # settles: from 0.25 s after the lock the drum must sit still within its servo compliance
+    held = t > hold_at + 0.25
+    excursion = float(np.ptp(L[held]))
+    compliance = 2.0 * pull / winch.servo_stiffness  # a suddenly applied load F moves a servo K_s by <= 2 F/K_s
+    return CaseResult(
+        description=f"winch drum: I/r^2 = {I_over_r2:g} kg, brake {brake:g} N, {load_mass:g} kg load pulled by {pull:g} N",
+        checks=[Check("payout_acceleration_m_s2", a_meas, a, rel_tol=1e-3, unit="m/s^2"),
+                Check("line_tension_N", float(np.mean(tension[free])), T, rel_tol=1e-3, unit="N"),
+                Check("held_length_excursion_m", excursion, None, abs_tol=compliance, unit="m")],
+        extra={"drum_inertia_over_r2_kg": I_over_r2})
