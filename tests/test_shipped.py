@@ -44,6 +44,12 @@ def test_verify_json():
 
 # packages that must not depend on the physics engine, and the one-way import order
 FORBIDDEN = {
+    "netsim/laws": {"mujoco", "netsim.scene", "netsim.sim", "netsim.reference", "netsim.components", "netsim.log"},
+    # the engine loop and the runner are generic: they call the hooks of whatever components a scene has
+    "netsim/sim/engine.py": {"netsim.components", "netsim.tether", "netsim.contact"},
+    "netsim/sim/runner.py": {"netsim.components", "netsim.tether", "netsim.contact"},
+    "netsim/scene/builder.py": {"netsim.components.net", "netsim.components.tether", "netsim.components.winch",
+                                "netsim.components.chaser", "netsim.components.target"},
     "netsim/net": {"mujoco", "netsim.scene", "netsim.sim", "netsim.log"},
     "netsim/metrics": {"mujoco", "netsim.scene", "netsim.sim"},
     "netsim/log": {"mujoco", "netsim.sim", "netsim.scene"},
@@ -64,7 +70,77 @@ def _imports(path: Path) -> set[str]:
 
 @pytest.mark.parametrize("package", sorted(FORBIDDEN))
 def test_import_direction(package):
-    for path in sorted((ROOT / package).rglob("*.py")):
+    root = ROOT / package
+    for path in sorted(root.rglob("*.py") if root.is_dir() else [root]):
         for name in _imports(path):
             for bad in FORBIDDEN[package]:
                 assert not (name == bad or name.startswith(bad + ".")), f"{path.relative_to(ROOT)} imports {name}"
+
+
+def _module_name(path: Path) -> str:
+    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _import_graph() -> dict[str, set[str]]:
+    """netsim module -> the netsim modules it imports (at module level or inside functions: a lazy
+    import is still a dependency). ``from pkg import name`` counts as importing pkg.name when that is
+    a module. The package ``netsim`` itself (its __init__ re-exports) is left out."""
+    modules = {_module_name(p): p for p in (ROOT / "netsim").rglob("*.py")}
+    graph: dict[str, set[str]] = {}
+    for mod, path in modules.items():
+        deps = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            targets = []
+            if isinstance(node, ast.Import):
+                targets = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+                targets = [f"{node.module}.{a.name}" if f"{node.module}.{a.name}" in modules else node.module
+                           for a in node.names]
+            for t in targets:
+                while t and t not in modules:
+                    t = t.rpartition(".")[0]
+                if t and t != "netsim" and t != mod:
+                    deps.add(t)
+        graph[mod] = deps
+    return graph
+
+
+def test_no_import_cycle():
+    """No module reaches itself through imports (Tarjan's strongly connected components)."""
+    graph = _import_graph()
+    index, low, stack, on_stack, cycles = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in graph.get(v, ()):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                cycles.append(sorted(comp))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    assert not cycles, f"import cycles: {cycles}"
+
+
+def test_the_engine_imports_no_component():
+    """The engine loop calls the hooks components implement; it never names one (not even lazily)."""
+    graph = _import_graph()
+    for mod in ("netsim.sim.engine", "netsim.sim.runner"):
+        bad = {d for d in graph[mod] if d.startswith(("netsim.components", "netsim.tether", "netsim.contact"))}
+        assert not bad, f"{mod} imports components: {sorted(bad)}"

@@ -6,6 +6,7 @@ from scipy.integrate import solve_ivp
 
 from netsim.log.sinks import MemorySink, RunHeader
 from netsim.net.model import LumpedNet
+from netsim.components.net import NetComponent
 from netsim.scene.builder import SceneSettings, build_scene
 from netsim.sim.engine import MujocoEngine
 from netsim.sim.runner import Runner
@@ -33,7 +34,8 @@ def hanging_mass(thread_law: str = "implicit", timestep: float = 1e-3) -> CaseRe
     c = 2.0 * np.sqrt(k * m)
     net = _two_nodes([[0, 0, 0], [0, 0, -L0]], np.zeros((2, 3)), [1.0, m], [True, False], k, c, L0)
     engine = MujocoEngine(build_scene(net, SceneSettings(timestep=timestep, thread_law=thread_law,
-                                                         gravity=(0.0, 0.0, -G))))
+                                                         gravity=(0.0, 0.0, -G)),
+                                      [NetComponent(net, thread_law, timestep)]))
     sink = MemorySink()
     Runner(engine, net, duration=10.0, output_period=0.1, sinks=[sink]).run(_header())
     last = sink.samples[-1]
@@ -98,7 +100,8 @@ def thread_pair(thread_law: str = "implicit", timestep: float = 1e-4) -> CaseRes
     m1, m2, k, c, L0, gap, v0, t_end = 1.0, 2.0, 100.0, 2.0, 1.0, 0.1, 1.0, 1.5
     net = _two_nodes([[0, 0, 0], [L0 - gap, 0, 0]], [[0, 0, 0], [v0, 0, 0]], [m1, m2], [False, False],
                      k, c, L0)
-    engine = MujocoEngine(build_scene(net, SceneSettings(timestep=timestep, thread_law=thread_law)))
+    engine = MujocoEngine(build_scene(net, SceneSettings(timestep=timestep, thread_law=thread_law),
+                                      [NetComponent(net, thread_law, timestep)]))
     monitor = _TensionLawMonitor(k, c, L0, evaluate_at_end=(thread_law in ("implicit", "predictive")))
     sink = MemorySink()
     Runner(engine, net, duration=t_end, output_period=timestep, sinks=[sink], controllers=[monitor]).run(_header())
