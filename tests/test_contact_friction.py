@@ -2,12 +2,12 @@
 import numpy as np
 import pytest
 
-from netsim.reference.contact import (NORMAL_FORCE_MODELS, ContactParams, damping_ratio_for_restitution,
-                                      effective_modulus, effective_shear_modulus, equivalent_radius,
-                                      hertz_max_penetration, hertz_stiffness, hysteresis_factor, intended_restitution,
-                                      normal_force, restitution_of_lambda, simulate_impact, zhang_sharf_z)
-from netsim.reference.friction import (BristleParams, bristle_initial_state, bristle_law, coulomb_sliding_force,
-                                       johnson_tangential_stiffness)
+from netsim.laws.contact import (NORMAL_FORCE_MODELS, ContactParams, damping_ratio_for_restitution,
+                                 effective_modulus, effective_shear_modulus, equivalent_radius,
+                                 hertz_max_penetration, hertz_stiffness, hysteresis_factor, intended_restitution,
+                                 normal_force, restitution_of_lambda, simulate_impact, zhang_sharf_z)
+from netsim.laws.friction import (BristleParams, bristle_initial_state, bristle_law, coulomb_sliding_force,
+                                  johnson_tangential_stiffness)
 from netsim.verify.friction import coulomb_slope_analytic, coulomb_slope_ode, friction_F1, friction_F2
 
 AL_E, AL_NU, AL_G = 69e9, 0.33, 25e9

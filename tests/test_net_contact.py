@@ -13,7 +13,7 @@ from netsim.contact.geometry import BOTTOM, LATERAL, RIM, TOP, Cylinder
 from netsim.contact.pairs import node_pairs, target_pairs
 from netsim.net.model import LumpedNet
 from netsim.reference import ReferenceEngine
-from netsim.reference.contact import restitution_of_lambda, zhang_sharf_z
+from netsim.laws.contact import restitution_of_lambda, zhang_sharf_z
 from netsim.reference.contacts import NetContacts
 
 MODELS = ("kelvin_voigt", "hunt_crossley", "herbert_mcwhannell", "lee_wang", "lankarani_nikravesh", "zhang_sharf")
@@ -56,7 +56,7 @@ def _engine(net, model, friction="none", node_node=False, gravity=(0, 0, 0), h=1
 def test_impact_on_top_face_restitution(model):
     """Two separate spheres drop head-on onto the top face at v0: each rebounds with the restitution its
     law predicts (Zhang-Sharf exactly e = 1 - alpha_c v0; the Hunt-Crossley family the exact e of its
-    constant lambda, netsim.reference.contact.restitution_of_lambda; the linear model e of its damping
+    constant lambda, netsim.laws.contact.restitution_of_lambda; the linear model e of its damping
     ratio at the reference speed), and the net (here: two free nodes) loses exactly the contact work."""
     v0, m, r = 1.5, 0.02, 0.015
     net = _pair_net([[0.3, 0.0, -1.0 + r + 0.01], [-0.3, 0.2, -1.0 + r + 0.01]], [[0, 0, -v0], [0, 0, -v0]], m, r)

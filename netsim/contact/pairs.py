@@ -23,9 +23,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from netsim.reference.contact import (damping_ratio_for_restitution, effective_modulus,
-                                      effective_shear_modulus, equivalent_radius, hertz_max_penetration,
-                                      hertz_stiffness)
+from netsim.laws.contact import (damping_ratio_for_restitution, effective_modulus,
+                                 effective_shear_modulus, equivalent_radius, hertz_max_penetration,
+                                 hertz_stiffness)
 
 
 @dataclass(frozen=True)

@@ -47,7 +47,7 @@ import numpy as np
 
 from netsim.contact.geometry import Cylinder
 from netsim.contact.pairs import PairSet
-from netsim.reference.contact import hysteresis_factor
+from netsim.laws.contact import hysteresis_factor
 
 #: friction models of ``contact.friction``
 FRICTION_MODELS = ("none", "bristle", "bristle_undamped", "johnson")
@@ -93,7 +93,7 @@ class NetContacts:
         cylinder: the fixed target.
         target_pairs: every node against the target (netsim.contact.pairs.target_pairs).
         node_pairs: node-node pairs, or None.
-        normal_model: a name of netsim.reference.contact.NORMAL_FORCE_MODELS.
+        normal_model: a name of netsim.laws.contact.NORMAL_FORCE_MODELS.
         friction: one of FRICTION_MODELS.
         bristle_stiffness, bristle_damping: k_br [N/m], c_br [N s/m] (c_br is 0 for the undamped bristle
             and Johnson).

@@ -3,8 +3,8 @@
 A point mass on a plane with one friction contact, integrated in the plane (2-D tangential motion,
 constant normal force) by an event-driven adaptive integrator: the friction law is frozen in a mode
 (sticking/sliding, mu regime) during each solve_ivp segment, the switching functions of
-:func:`netsim.reference.friction.bristle_switching` end a segment, and
-:func:`netsim.reference.friction.bristle_decide` applies the physical law at the switching instant.
+:func:`netsim.laws.friction.bristle_switching` end a segment, and
+:func:`netsim.laws.friction.bristle_decide` applies the physical law at the switching instant.
 
 Friction models (``model``):
 
@@ -23,9 +23,9 @@ from dataclasses import replace
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from netsim.reference.contact import effective_modulus, effective_shear_modulus, hertz_penetration, hertz_stiffness
-from netsim.reference.friction import (BristleParams, bristle_decide, bristle_initial_state, bristle_mode_force,
-                                       bristle_switching, bristle_switching_directions, johnson_params)
+from netsim.laws.contact import effective_modulus, effective_shear_modulus, hertz_penetration, hertz_stiffness
+from netsim.laws.friction import (BristleParams, bristle_decide, bristle_initial_state, bristle_mode_force,
+                                  bristle_switching, bristle_switching_directions, johnson_params)
 from netsim.verify.checks import CaseResult, Check
 
 G = 9.81

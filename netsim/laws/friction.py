@@ -117,7 +117,7 @@ def coulomb_sliding_force(v_t, F_n, mu_k):
 def johnson_tangential_stiffness(R_eq, delta, G_star):
     """Mindlin/Johnson tangential stiffness k_t = 8 sqrt(R_eq delta) G* [N/m] of a Hertz contact with
     equivalent radius R_eq [m], normal penetration delta [m] (>= 0) and effective shear modulus
-    G* [Pa] (netsim.reference.contact.effective_shear_modulus)."""
+    G* [Pa] (netsim.laws.contact.effective_shear_modulus)."""
     return 8.0 * np.sqrt(np.asarray(R_eq, float) * np.maximum(np.asarray(delta, float), 0.0)) * np.asarray(G_star, float)
 
 
