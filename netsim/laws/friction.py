@@ -4,6 +4,9 @@ SI units throughout: forces [N], velocities [m/s], bristle deflection ``s`` [m],
 damping [N s/m], moduli [Pa], lengths [m]. Tangent vectors have their components on the last axis
 (2 for a plane, 3 for a contact tangent plane embedded in 3-D); leading axes index contacts and
 broadcast against ``F_n`` (shape ``s.shape[:-1]``) and against array-valued parameters.
+``F_n`` is the normal force as the caller's normal law gives it, used as given (not clipped at 0):
+a law that pulls (the linear Kelvin-Voigt one near separation, F_n < 0) gives a negative stick
+limit and a sliding force along +v_t; netsim.reference.contacts passes that force on as it is.
 
 ``v_t`` is the tangential velocity of the body (node) relative to the surface it touches; the
 friction force returned acts on that body (the surface gets the opposite).
@@ -50,6 +53,14 @@ Two interfaces, both pure functions of (state, inputs):
    acceleration, so the integrator does it (netsim.verify.friction.simulate_planar_contact).
    With interface 1 and c_br = 0 the same tie makes a sliding contact alternate between the two
    branches step by step; the force stays mu F_n in magnitude, its direction lags one step.
+
+Both integrators of the law use this module: netsim.verify.friction (cases F1, F2 and their Johnson
+variants) drives interface 2 as it stands, and netsim.reference.contacts.NetContacts (S4, the net on
+a target) takes :func:`bristle_initial_state`, :func:`bristle_mode_force` (with its own slip
+direction), :func:`bristle_stick_margin` as the stick-limit switching function, and the stick test,
+trial force and sliding deflection (:func:`bristle_sticks`, :func:`bristle_trial_force`,
+:func:`bristle_slide_deflection`) in its own mode decisions, which add a slip-stop function, slow
+"creep" starts and a chatter regularisation to the switching of this module (see that module).
 """
 from __future__ import annotations
 
@@ -84,13 +95,19 @@ class BristleOutput(NamedTuple):
 # ----------------------------------------------------------------------------- Coulomb
 
 
+def regime_coefficient(fast, mu_s, mu_k):
+    """mu [-] of a mu regime: mu_k where ``fast`` (|v_t| > v_d), else mu_s."""
+    return np.where(np.asarray(fast, bool), mu_k, mu_s)
+
+
 def friction_coefficient(speed, mu_s, mu_k, v_d):
     """mu [-]: mu_k where the tangential slip speed |v_t| [m/s] exceeds v_d [m/s], else mu_s."""
-    return np.where(np.asarray(speed, float) > v_d, mu_k, mu_s)
+    return regime_coefficient(np.asarray(speed, float) > v_d, mu_s, mu_k)
 
 
 def _norm(a):
-    return np.sqrt(np.sum(np.asarray(a, float) ** 2, axis=-1))
+    a = np.asarray(a, float)
+    return np.sqrt(np.add.reduce(a * a, axis=-1))  # = np.linalg.norm(a, axis=-1), bit for bit
 
 
 def _unit(a, fallback=None):
@@ -106,8 +123,16 @@ def _unit(a, fallback=None):
     return u
 
 
+def _per_contact(a):
+    """A parameter against [..., d] tangent vectors: an array gets a trailing axis, a scalar stays."""
+    return np.asarray(a, float)[..., None] if np.ndim(a) else a
+
+
 def coulomb_sliding_force(v_t, F_n, mu_k):
-    """Ideal Coulomb sliding friction -mu_k F_n v_hat_t [N] (zero where v_t = 0)."""
+    """Ideal Coulomb sliding friction -mu_k F_n v_hat_t [N] (zero where v_t = 0).
+
+    A second, independent form of the bristle's sliding branch, kept as a test oracle
+    (tests/test_contact_friction.py checks :func:`bristle_law` against it); no engine uses it."""
     return -(np.asarray(mu_k, float) * np.asarray(F_n, float))[..., None] * _unit(v_t)
 
 
@@ -129,6 +154,37 @@ def johnson_params(R_eq, delta, G_star, mu_s, mu_k, v_d, c_t=0.0) -> BristlePara
                          mu_s=mu_s, mu_k=mu_k, v_d=v_d)
 
 
+# ----------------------------------------------------------------------------- bristle: the law's pieces
+
+
+def bristle_trial_force(s, v_t, p: BristleParams):
+    """[..., d] trial (sticking) force F* = -k_br s - c_br v_t [N]."""
+    return -_per_contact(p.k_br) * np.asarray(s, float) - _per_contact(p.c_br) * np.asarray(v_t, float)
+
+
+def _bristle_load(s, v_t, p: BristleParams):
+    """[...] |k_br s + c_br v_t| = |F*| [N]."""
+    return _norm(_per_contact(p.k_br) * np.asarray(s, float) + _per_contact(p.c_br) * np.asarray(v_t, float))
+
+
+def bristle_sticks(s, v_t, F_n, mu, p: BristleParams):
+    """[...] bool, the stick test |k_br s + c_br v_t| <= mu F_n."""
+    return _bristle_load(s, v_t, p) <= mu * np.asarray(F_n, float)
+
+
+def bristle_stick_margin(s, v_t, F_n, mu, p: BristleParams):
+    """[...] mu F_n - |k_br s + c_br v_t| [N]: the stick limit's switching function (a sticking mode
+    ends when it falls through 0)."""
+    return mu * np.asarray(F_n, float) - _bristle_load(s, v_t, p)
+
+
+def bristle_slide_deflection(mu, F_n, k_br, direction):
+    """[..., d] deflection s = (mu F_n / k_br) d [m] of a bristle sliding along the unit slip
+    direction d (so that -k_br s is the sliding force -mu F_n d)."""
+    limit = np.asarray(mu, float) * np.asarray(F_n, float)
+    return _per_contact(limit) / _per_contact(k_br) * np.asarray(direction, float)
+
+
 # ----------------------------------------------------------------------------- bristle: physical law
 
 
@@ -141,38 +197,37 @@ def bristle_law(s, v_t, F_n, p: BristleParams) -> BristleOutput:
     """The bristle friction law with the corrected sticking/sliding switch (module docstring).
 
     s: [..., d] bristle deflection state [m]; v_t: [..., d] tangential slip velocity [m/s];
-    F_n: [...] normal force [N] (>= 0; 0 gives zero friction and a relaxed bristle).
+    F_n: [...] normal force [N] (0 gives zero friction and a relaxed bristle).
     Returns BristleOutput(force [N], s_dot [m/s], consistent s [m], sticking [bool]).
     """
     s = np.asarray(s, float)
     v_t = np.asarray(v_t, float)
-    F_n = np.maximum(np.asarray(F_n, float), 0.0)
-    speed = _norm(v_t)
-    mu = friction_coefficient(speed, p.mu_s, p.mu_k, p.v_d)
-    k = np.asarray(p.k_br, float)[..., None] if np.ndim(p.k_br) else p.k_br
-    c = np.asarray(p.c_br, float)[..., None] if np.ndim(p.c_br) else p.c_br
-    trial = -k * s - c * v_t
-    limit = mu * F_n
-    sticking = _norm(trial) <= limit
+    F_n = np.asarray(F_n, float)
+    mu = friction_coefficient(_norm(v_t), p.mu_s, p.mu_k, p.v_d)
+    trial = bristle_trial_force(s, v_t, p)
+    sticking = bristle_sticks(s, v_t, F_n, mu, p)
     st = sticking[..., None]
     direction = _slip_direction(v_t, s)
-    s_slide = (limit[..., None] / k) * direction
-    force = np.where(st, trial, -limit[..., None] * direction)
+    force = np.where(st, trial, -(mu * F_n)[..., None] * direction)
     s_dot = np.where(st, v_t, 0.0)
-    return BristleOutput(force, s_dot, np.where(st, s, s_slide), sticking)
+    return BristleOutput(force, s_dot, np.where(st, s, bristle_slide_deflection(mu, F_n, p.k_br, direction)), sticking)
 
 
-def bristle_initial_state(v_t, F_n, p: BristleParams):
-    """(s0 [m], s_dot0 [m/s], sticking) at contact start (model.md §9), the regime decided by the
-    velocity threshold: sliding where |v_t| > v_d, with s0 = mu_k F_n / k_br v_hat_t, s_dot0 = 0
-    (the friction force is the Coulomb one, -mu_k F_n v_hat_t, from the first instant); sticking
-    otherwise, with s0 = 0, s_dot0 = v_t (an unloaded bristle; force -c_br v_t)."""
+def bristle_initial_state(v_t, F_n, p: BristleParams, direction=None):
+    """(s0 [m], s_dot0 [m/s], sticking) at contact start (model.md §9): sliding where |v_t| > v_d or
+    where the trial force of an unloaded bristle, c_br |v_t|, exceeds the static limit mu_s F_n, with
+    s0 = (mu F_n / k_br) d (mu = mu_k if |v_t| > v_d, else mu_s), s_dot0 = 0 (the friction force is the
+    Coulomb one from the first instant); sticking otherwise, with s0 = 0, s_dot0 = v_t (an unloaded
+    bristle; force -c_br v_t). d: the slip direction, ``direction`` [..., d] if given (a unit vector,
+    for the caller's choice where v_t = 0), else v_hat_t."""
     v_t = np.asarray(v_t, float)
-    F_n = np.maximum(np.asarray(F_n, float), 0.0)
-    sliding = _norm(v_t) > p.v_d
-    k = np.asarray(p.k_br, float)[..., None] if np.ndim(p.k_br) else p.k_br
-    mu_k = np.asarray(p.mu_k, float)[..., None] if np.ndim(p.mu_k) else p.mu_k
-    s0 = np.where(sliding[..., None], mu_k * F_n[..., None] / k * _unit(v_t), 0.0)
+    F_n = np.asarray(F_n, float)
+    speed = _norm(v_t)
+    fast = speed > p.v_d
+    sliding = fast | (p.c_br * speed > p.mu_s * F_n)
+    d = _unit(v_t) if direction is None else direction
+    mu = regime_coefficient(fast, p.mu_s, p.mu_k)
+    s0 = np.where(sliding[..., None], bristle_slide_deflection(mu, F_n, p.k_br, d), 0.0)
     s_dot0 = np.where(sliding[..., None], 0.0, v_t)
     return s0, s_dot0, ~sliding
 
@@ -180,40 +235,40 @@ def bristle_initial_state(v_t, F_n, p: BristleParams):
 # ----------------------------------------------------------------------------- bristle: frozen modes
 
 
-def bristle_mode_force(s, v_t, F_n, sticking, fast, p: BristleParams):
+def bristle_mode_force(s, v_t, F_n, sticking, fast, p: BristleParams, direction=None):
     """(force [N], s_dot [m/s]) in a frozen mode: smooth in (s, v_t, F_n) while the mode holds.
 
     sticking: [...] bool; fast: [...] bool (selects mu_k, else mu_s, for the sliding force).
-    Sliding: -mu F_n v_hat_t, s_dot = 0 (s is kept at its value from the last mode decision).
+    Sticking: the trial force -k_br s - c_br v_t, s_dot = v_t. Sliding: -mu F_n d, s_dot = 0 (s is
+    kept at its value from the last mode decision); d is ``direction`` [..., d] (unit vectors, the
+    integrator's choice) if given, else v_hat_t (the direction of s where v_t = 0).
     """
     s = np.asarray(s, float)
     v_t = np.asarray(v_t, float)
-    F_n = np.maximum(np.asarray(F_n, float), 0.0)
+    F_n = np.asarray(F_n, float)
     st = np.asarray(sticking, bool)[..., None]
-    mu = np.where(np.asarray(fast, bool), p.mu_k, p.mu_s)
-    k = np.asarray(p.k_br, float)[..., None] if np.ndim(p.k_br) else p.k_br
-    c = np.asarray(p.c_br, float)[..., None] if np.ndim(p.c_br) else p.c_br
-    stick_force = -k * s - c * v_t
-    slide_force = -(mu * F_n)[..., None] * _slip_direction(v_t, s)
-    return np.where(st, stick_force, slide_force), np.where(st, v_t, 0.0)
+    mu = regime_coefficient(fast, p.mu_s, p.mu_k)
+    if direction is None:
+        direction = _slip_direction(v_t, s)
+    slide_force = -(mu * F_n)[..., None] * direction
+    return np.where(st, bristle_trial_force(s, v_t, p), slide_force), np.where(st, v_t, 0.0)
 
 
 def bristle_switching(s, v_t, F_n, sticking, fast, p: BristleParams):
     """[..., 2] switching functions of a frozen mode (continuous along a trajectory in that mode):
 
     0: |v_t| - v_d  (the mu regime; it ends the mode when it changes sign against ``fast``);
-    1: sticking: mu F_n - |k_br s + c_br v_t| (the stick limit; the mode ends when it turns negative);
+    1: sticking: mu F_n - |k_br s + c_br v_t| (the stick limit, :func:`bristle_stick_margin`; the
+       mode ends when it turns negative);
        sliding: v_t . s (the slip velocity turns more than 90 deg away from the bristle direction,
        e.g. a reversal; the mode is then re-decided, which re-aligns s or re-sticks).
     """
     s = np.asarray(s, float)
     v_t = np.asarray(v_t, float)
-    F_n = np.maximum(np.asarray(F_n, float), 0.0)
+    F_n = np.asarray(F_n, float)
     speed = _norm(v_t)
-    mu = np.where(np.asarray(fast, bool), p.mu_k, p.mu_s)
-    k = np.asarray(p.k_br, float)[..., None] if np.ndim(p.k_br) else p.k_br
-    c = np.asarray(p.c_br, float)[..., None] if np.ndim(p.c_br) else p.c_br
-    g_stick = mu * F_n - _norm(k * s + c * v_t)
+    mu = regime_coefficient(fast, p.mu_s, p.mu_k)
+    g_stick = bristle_stick_margin(s, v_t, F_n, mu, p)
     g_slide = np.sum(v_t * s, axis=-1)
     return np.stack([speed - p.v_d, np.where(np.asarray(sticking, bool), g_stick, g_slide)], axis=-1)
 
@@ -236,16 +291,15 @@ def bristle_decide(s, v_t, F_n, p: BristleParams, sticking_before=None, fast_bef
     """
     s = np.asarray(s, float)
     v_t = np.asarray(v_t, float)
-    F_n = np.maximum(np.asarray(F_n, float), 0.0)
-    k = np.asarray(p.k_br, float)[..., None] if np.ndim(p.k_br) else p.k_br
-    c = np.asarray(p.c_br, float)[..., None] if np.ndim(p.c_br) else p.c_br
+    F_n = np.asarray(F_n, float)
     direction = _slip_direction(v_t, s)
     if sticking_before is not None:
-        mu_before = np.where(np.asarray(fast_before if fast_before is not None else _norm(v_t) > p.v_d, bool),
-                             p.mu_k, p.mu_s)
-        s = np.where(np.asarray(sticking_before, bool)[..., None], s, (mu_before * F_n)[..., None] / k * direction)
+        mu_before = regime_coefficient(fast_before if fast_before is not None else _norm(v_t) > p.v_d,
+                                       p.mu_s, p.mu_k)
+        s = np.where(np.asarray(sticking_before, bool)[..., None], s,
+                     bristle_slide_deflection(mu_before, F_n, p.k_br, direction))
     fast = _norm(v_t) > p.v_d if fast is None else np.asarray(fast, bool)
-    mu = np.where(fast, p.mu_k, p.mu_s)
-    sticking = _norm(k * s + c * v_t) <= mu * F_n
-    s_new = np.where(sticking[..., None], s, (mu * F_n)[..., None] / k * direction)
+    mu = regime_coefficient(fast, p.mu_s, p.mu_k)
+    sticking = bristle_sticks(s, v_t, F_n, mu, p)
+    s_new = np.where(sticking[..., None], s, bristle_slide_deflection(mu, F_n, p.k_br, direction))
     return s_new, sticking, fast

@@ -36,6 +36,10 @@ in the tangent plane (the bristle state s, 3 ODE states per node, is projected o
 it only integrates while sticking). Node-node: n = unit(x_j - x_i), delta = r_i + r_j - |x_j - x_i|.
 
 Johnson micro-slip is the undamped bristle with k_br = k_t(delta) = 8 sqrt(R_eq delta) G*.
+The friction law itself (the onset state, the force in a frozen mode, the stick test and limit, the
+sliding deflection, Johnson's k_t) is netsim.laws.friction's, the code the friction verify cases
+(netsim.verify.friction, F1/F2) integrate; this module adds the mode decisions above (slip stop,
+creep, the re-stick just inside the limit, the chatter regularisation) and the 3-D tangent plane.
 Extra ODE states: [W_contact, s (3 per node)] — the work of all contact forces on the nodes, so the
 work-energy balance closes to the solver tolerance with contacts too.
 """
@@ -48,6 +52,9 @@ import numpy as np
 from netsim.contact.geometry import Cylinder
 from netsim.contact.pairs import PairSet
 from netsim.laws.contact import hysteresis_factor
+from netsim.laws.friction import (BristleParams, bristle_initial_state, bristle_mode_force, bristle_slide_deflection,
+                                  bristle_stick_margin, bristle_sticks, bristle_trial_force,
+                                  johnson_tangential_stiffness, regime_coefficient)
 
 #: friction models of ``contact.friction``
 FRICTION_MODELS = ("none", "bristle", "bristle_undamped", "johnson")
@@ -160,24 +167,27 @@ class NetContacts:
 
     def _bristle_k(self, delta):
         if self.johnson:
-            return 8.0 * np.sqrt(self.tp.R_eq * np.maximum(delta, 0.0)) * self.tp.G_star
+            return johnson_tangential_stiffness(self.tp.R_eq, delta, self.tp.G_star)
         return np.full(np.shape(delta), self.k_br)
 
+    def _bristle(self, k) -> BristleParams:
+        """The friction law's parameters of the target pairs, bristle stiffness k [N/m] ([..., N])."""
+        return BristleParams(k_br=k, c_br=self.c_br, mu_s=self.tp.mu_s, mu_k=self.tp.mu_k, v_d=self.v_d)
+
     def _mu(self, fast):
-        return np.where(fast, self.tp.mu_k, self.tp.mu_s)
+        return regime_coefficient(fast, self.tp.mu_s, self.tp.mu_k)
 
     def _friction(self, s, v_t, n, F_n, delta, mode: ContactMode):
         """(friction force on the nodes [..., N, 3], s_dot [..., N, 3]) in a frozen mode."""
-        k = self._bristle_k(delta)[..., None]
-        stick = (mode.stick & mode.t_in)[:, None]
-        slide = (~mode.stick & mode.t_in)[:, None]
-        f_stick = -k * s - self.c_br * v_t
         direction = np.where(mode.creep[:, None], mode.slip_dir, _unit(v_t, mode.slip_dir))
-        f_slide = -(self._mu(mode.fast) * F_n)[..., None] * direction
-        f_slide = np.where(mode.ramp[:, None], -(self.tp.mu_s * F_n / self.v_d)[..., None] * v_t, f_slide)
-        f = np.where(stick, f_stick, np.where(slide, f_slide, 0.0))
+        stick = mode.stick & mode.t_in
+        f, s_dot = bristle_mode_force(s, v_t, F_n, stick, mode.fast, self._bristle(self._bristle_k(delta)),
+                                      direction=direction)
+        # a chattering contact's regularised slow slip replaces the sliding force
+        f = np.where((mode.ramp & ~stick)[:, None], -(self.tp.mu_s * F_n / self.v_d)[..., None] * v_t, f)
+        f = np.where(mode.t_in[:, None], f, 0.0)
         f = f - np.einsum("...j,...j->...", f, n)[..., None] * n  # in the tangent plane
-        return f, np.where(stick, v_t, 0.0)
+        return f, s_dot
 
     # ------------------------------------------------------------------ right-hand side
     def add_rhs(self, y: np.ndarray, mode: ContactMode, out: np.ndarray) -> None:
@@ -226,8 +236,7 @@ class NetContacts:
             s = y[..., self.s_slice].reshape(*y.shape[:-1], -1, 3)
             speed = np.linalg.norm(v_t, axis=-1)
             g_reg = np.where(mode.t_in, speed - np.where(mode.creep, 2.0 * _STOP_FRACTION * self.v_d, self.v_d), one)
-            k = self._bristle_k(delta)[..., None]
-            g_stick = self._mu(mode.fast) * F_n - np.linalg.norm(k * s + self.c_br * v_t, axis=-1)
+            g_stick = bristle_stick_margin(s, v_t, F_n, self._mu(mode.fast), self._bristle(self._bristle_k(delta)))
             # the slide ends when the slip reverses or (nearly) stops: Coulomb friction brings |v_t| to 0 in
             # finite time, where the sliding force's direction is singular, so stop just before
             along = np.einsum("...j,...j->...", v_t, mode.slip_dir)
@@ -292,14 +301,12 @@ class NetContacts:
             k = np.maximum(self._bristle_k(delta), _TINY)
             speed = np.linalg.norm(v_t, axis=-1)
             vhat = _unit(v_t, mode.slip_dir)
-            mu_s, mu_k = self.tp.mu_s, self.tp.mu_k
+            mu_k = self.tp.mu_k
             # onset: sliding if fast, or if the trial force exceeds the stick limit
-            fast0 = speed > self.v_d
-            slide0 = fast0 | (self.c_br * speed > mu_s * F_n)
-            mu0 = np.where(fast0, mu_k, mu_s)
-            s[onset] = np.where(slide0[onset, None], (mu0 * F_n / k)[onset, None] * vhat[onset], 0.0)
-            new.stick[onset] = ~slide0[onset]
-            new.fast[onset] = fast0[onset]
+            s0, _, stick0 = bristle_initial_state(v_t, F_n, self._bristle(k), direction=vhat)
+            s[onset] = s0[onset]
+            new.stick[onset] = stick0[onset]
+            new.fast[onset] = (speed > self.v_d)[onset]
             new.slip_dir[onset] = vhat[onset]
             s[off] = 0.0
             new.stick[off] = False
@@ -317,7 +324,7 @@ class NetContacts:
                 for i in ch:  # few at a time; scalar logic reads plainly
                     if mode.ramp[i]:  # leaves the regularised slip only by speeding up past v_d
                         new.ramp[i], new.fast[i], new.stick[i], new.flips[i] = False, True, False, 0
-                        s[i] = mu_k[i] * F_n[i] / k[i] * vhat[i]
+                        s[i] = bristle_slide_deflection(mu_k[i], F_n[i], k[i], vhat[i])
                         new.slip_dir[i] = vhat[i]
                         continue
                     self._decide_friction(i, s, v_t[i], speed[i], vhat[i], F_n[i], k[i], mode, new,
@@ -348,12 +355,13 @@ class NetContacts:
 
     def _decide_friction(self, i, s, v_t, speed, vhat, F_n, k, mode, new, reg_x, lim_x):
         mu_s, mu_k = self.tp.mu_s[i], self.tp.mu_k[i]
+        p = BristleParams(k_br=k, c_br=self.c_br, mu_s=mu_s, mu_k=mu_k, v_d=self.v_d)
         stick_old, fast_old, creep_old = bool(mode.stick[i]), bool(mode.fast[i]), bool(mode.creep[i])
         v_stop = _STOP_FRACTION * self.v_d
         if creep_old:
             new.creep[i] = False
             if reg_x:  # the slip has picked up speed along the load: an ordinary slow slide
-                s[i] = mu_s * F_n / k * vhat
+                s[i] = bristle_slide_deflection(mu_s, F_n, k, vhat)
                 new.slip_dir[i] = vhat
             else:      # the node moves back against the load: it sticks
                 s[i] = (_STICK_MARGIN * mu_s * F_n * mode.slip_dir[i] - self.c_br * v_t) / k
@@ -362,14 +370,14 @@ class NetContacts:
         fast = (not fast_old) if reg_x else fast_old
         mu = mu_k if fast else mu_s
         if stick_old:
-            trial = -k * s[i] - self.c_br * v_t
-            if lim_x or np.linalg.norm(trial) > mu * F_n:
+            trial = bristle_trial_force(s[i], v_t, p)
+            if lim_x or bristle_stick_margin(s[i], v_t, F_n, mu, p) < 0.0:
                 # the stick limit is exceeded: slide along the slip; from (nearly) rest the slip starts
                 # along the load (opposite the trial friction force), and the friction keeps that
                 # direction until the slip speed exceeds 2 v_stop ("creep")
                 creep = speed <= 2.0 * v_stop
                 d = _unit(-trial, mode.slip_dir[i]) if creep else vhat
-                s[i] = mu * F_n / k * d
+                s[i] = bristle_slide_deflection(mu, F_n, k, d)
                 new.stick[i] = False
                 new.slip_dir[i] = d
                 new.creep[i] = creep
@@ -381,12 +389,12 @@ class NetContacts:
                 s[i] = (_STICK_MARGIN * mu * F_n * vhat - self.c_br * v_t) / k
                 new.stick[i] = True
             else:
-                s_al = mu_old * F_n / k * vhat
-                if np.linalg.norm(k * s_al + self.c_br * v_t) <= mu * F_n and not fast:
+                s_al = bristle_slide_deflection(mu_old, F_n, k, vhat)
+                if bristle_sticks(s_al, v_t, F_n, mu, p) and not fast:
                     s[i] = s_al  # slowed below v_d with mu_k F_n < mu_s F_n: sticks
                     new.stick[i] = True
                 else:
-                    s[i] = mu * F_n / k * vhat
+                    s[i] = bristle_slide_deflection(mu, F_n, k, vhat)
                     new.stick[i] = False
                     new.slip_dir[i] = vhat
         new.fast[i] = fast

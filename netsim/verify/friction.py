@@ -25,7 +25,8 @@ from scipy.integrate import solve_ivp
 
 from netsim.laws.contact import effective_modulus, effective_shear_modulus, hertz_penetration, hertz_stiffness
 from netsim.laws.friction import (BristleParams, bristle_decide, bristle_initial_state, bristle_mode_force,
-                                  bristle_switching, bristle_switching_directions, johnson_params)
+                                  bristle_slide_deflection, bristle_switching, bristle_switching_directions,
+                                  bristle_trial_force, johnson_params, regime_coefficient)
 from netsim.verify.checks import CaseResult, Check
 
 G = 9.81
@@ -112,7 +113,8 @@ def simulate_planar_contact(m, F_n, p: BristleParams, x0, v0, t_end, g_t=(0.0, 0
             st_new = not tie
             if not st_new:
                 d = v if np.linalg.norm(v) > 0 else s_new
-                s_new = (p.mu_k if fa_new else p.mu_s) * F_n / p.k_br * d / np.linalg.norm(d)
+                s_new = bristle_slide_deflection(regime_coefficient(fa_new, p.mu_s, p.mu_k), F_n, p.k_br,
+                                                 d / np.linalg.norm(d))
         y[4:6] = s_new
         t, sticking, fast = t_new, st_new, bool(fa_new)
         events.append((t, kind, sticking, fast))
@@ -124,7 +126,7 @@ def _stick_limit_tie(t, xv, s, F_n, p: BristleParams, fast, m, g_t, f_ext, rel=1
     (| |F*| - mu F_n | <= rel mu F_n); then True if |F*| is growing in the sticking mode (so sticking
     would end at once: the contact slides), False if not (it sticks)."""
     v = xv[2:4]
-    F = -p.k_br * s - p.c_br * v
+    F = bristle_trial_force(s, v, p)
     mu = p.mu_k if fast else p.mu_s
     nF = np.linalg.norm(F)
     if abs(nF - mu * F_n) > rel * mu * F_n or nF == 0.0:
