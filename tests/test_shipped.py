@@ -51,6 +51,7 @@ FORBIDDEN = {
     "netsim/scene/builder.py": {"netsim.components.net", "netsim.components.tether", "netsim.components.winch",
                                 "netsim.components.chaser", "netsim.components.target"},
     "netsim/net": {"mujoco", "netsim.scene", "netsim.sim", "netsim.log"},
+    "netsim/contact": {"mujoco", "netsim.scene", "netsim.sim", "netsim.reference", "netsim.components"},
     "netsim/metrics": {"mujoco", "netsim.scene", "netsim.sim"},
     "netsim/log": {"mujoco", "netsim.sim", "netsim.scene"},
     "netsim/reference": {"mujoco", "netsim.scene"},

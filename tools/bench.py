@@ -1,9 +1,14 @@
 """Benchmark: the whole `netsim run` against a bare `mj_step` loop on the same model and timestep.
 
-The bare loop steps the compiled model as it is: with the implicit law that is the run's physics, so
-the ratio is the runner's overhead (hooks, work/peak bookkeeping, log, metrics). The predictive law
-and the tether also do per-step work outside mj_step (activation, bending, winch): for those rows the
-ratio is that physics' cost on top of the bare implicit loop.
+The bare loop is built exactly so: the config's scene is built and compiled (`netsim.sim.simulate.build`)
+and a `MujocoEngine` is made from it, which binds and initialises every component (initial velocities,
+the cable's mass on the drum, the beads already paid out); then `mj_step` is called on that model and
+data for the run's number of steps, with no hook, no bookkeeping and no log. With the implicit law
+and no tether that is the run's physics, so the ratio is the runner's overhead (hooks, work/peak
+bookkeeping, log, metrics). The predictive law and the tether also do per-step physics outside
+mj_step (activation, bending, bead release, the reel row and the winch servo): for those rows the
+ratio includes that physics, and the bare loop's own trajectory differs (no bead ever leaves the drum,
+no thread is predicted), so its constraint count differs too.
 
     python tools/bench.py                 # S1, S1c at their config timesteps and at 1e-3 s, 21x21 net
     python tools/bench.py --quick         # fewer cases (a smoke test)
@@ -34,7 +39,9 @@ CASES = [
     ("S1c, predictive @1e-3", "configs/deploy_5m_fine.yaml", ["sim.timestep=1e-3"]),
     ("S1c, implicit @1e-3", "configs/deploy_5m_fine.yaml", ["sim.timestep=1e-3", "sim.thread_law=implicit"]),
     ("21x21 net @1e-3", "configs/deploy_5m.yaml", ["net.nodes_per_side=21", "sim.timestep=1e-3", "name=net21"]),
-    ("S3 D1, first 5 s", "configs/deploy_tether_22m.yaml", ["sim.duration=5"]),
+    ("S3 D1 (default), 30 s", "configs/deploy_tether_22m.yaml", []),
+    ("S3 D6 (default), 30 s", "configs/deploy_tether_22m.yaml", ["winch.control=D6"]),
+    ("S3 D1 @2e-4, first 5 s", "configs/deploy_tether_22m.yaml", ["sim.duration=5", "sim.timestep=2e-4"]),
 ]
 QUICK = {"S1c, predictive @1e-3", "S1c, implicit @1e-3"}
 
