@@ -31,7 +31,9 @@ sim:
   timestep: 2.0e-4
   thread_law: predictive
   integrator: euler
-  solver: cg
+  solver: cg                   # the setting of the README's S1/S1b results (docs/solver_study.md: newton is as
+  solver_tolerance: 1.0e-12    # accurate and ~10 % cheaper at 2e-4 s)
+  solver_iterations: 200
   gravity: [0.0, 0.0, 0.0]     # space: no gravity
 output:
   period: 0.01                 # [s]

@@ -31,7 +31,9 @@ sim:
   timestep: 2.0e-5
   thread_law: predictive
   integrator: euler
-  solver: cg
+  solver: cg                   # at 2e-5 s cg needs ~7 warm-started iterations: the cheapest (docs/solver_study.md)
+  solver_tolerance: 1.0e-12
+  solver_iterations: 200
   gravity: [0.0, 0.0, 0.0]     # space: no gravity
 output:
   period: 0.01                 # [s]

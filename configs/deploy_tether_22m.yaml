@@ -46,11 +46,15 @@ tether:
   attach_node: null            # the central knot (node 265)
 sim:
   duration: 30.0               # t_f [s]
-  # netsim's choice: predictive threads at 2e-4 s keep the system's mechanical energy from rising at
-  # bead releases (1e-3 s shows release snaps, see README); the source used 1e-3 s.
-  timestep: 2.0e-4
+  # the source's step. The winch drum has inertia and beads leave at the reel's speed, so releases
+  # are not pick-up snaps any more (README, S3); compare with --set sim.timestep=2e-4.
+  timestep: 1.0e-3
   thread_law: predictive
   integrator: euler
-  solver: cg
+  # the cheapest converged solver for this 533-node net at 1 ms (docs/solver_study.md, BENCHMARKS.md):
+  # pgs at 1e-8 closes the work-energy balance to 1e-14; newton costs 1.3 ms a step here, pgs 0.8 ms
+  solver: pgs
+  solver_tolerance: 1.0e-8
+  solver_iterations: 200
 output:
   period: 0.02                 # [s]

@@ -86,9 +86,11 @@ class SimConfig(_Model):
         "stable at large h), 'predictive' (implicit, and threads going taut within a step act in that step) "
         "or 'explicit' (exact force law, needs omega*h < ~0.6); see netsim/laws/tendon_limit.py")
     integrator: Literal["euler", "implicitfast"] = Field("euler", description="MuJoCo integrator")
-    solver: Literal["cg", "newton", "pgs"] = Field("cg", description="MuJoCo constraint solver")
-    solver_iterations: int = Field(200, ge=1, description="maximum constraint-solver iterations [-]")
-    solver_tolerance: float = Field(1e-12, gt=0, description="constraint-solver tolerance [-]")
+    solver: Literal["cg", "newton", "pgs"] = Field(
+        "newton", description="MuJoCo constraint solver (defaults from docs/solver_study.md: newton converges in "
+        "~2 iterations at 1e-3 s; see the configs for cg at 2e-5 s and pgs on the 533-node net)")
+    solver_iterations: int = Field(20, ge=1, description="maximum constraint-solver iterations [-]")
+    solver_tolerance: float = Field(1e-10, gt=0, description="constraint-solver tolerance [-]")
     gravity: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="gravity vector [m/s^2]")
     seed: int = Field(0, ge=0, description="random seed recorded with the run (stochastic inputs draw from it)")
     divergence: DivergenceConfig = Field(default_factory=DivergenceConfig)

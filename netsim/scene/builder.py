@@ -24,9 +24,9 @@ class SceneSettings:
     timestep: float
     thread_law: str = "implicit"
     integrator: str = "euler"
-    solver: str = "cg"
-    solver_iterations: int = 200
-    solver_tolerance: float = 1e-12
+    solver: str = "newton"
+    solver_iterations: int = 20
+    solver_tolerance: float = 1e-10
     gravity: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
     @classmethod

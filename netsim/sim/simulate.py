@@ -191,6 +191,15 @@ def metrics_from_log(log: RunLog) -> dict:
     return m
 
 
+def _rise_at_events(energy: np.ndarray, released: np.ndarray) -> float:
+    """Largest rise of ``energy`` [T] over the sample intervals in which the released-bead count
+    changed, relative to energy[0] (0 if no bead moved)."""
+    changed = np.flatnonzero(np.diff(released) != 0)
+    if changed.size == 0:
+        return 0.0
+    return float(max(0.0, float(np.max(energy[changed + 1] - energy[changed]))) / energy[0])
+
+
 def tether_metrics(log: RunLog) -> dict:
     """Metrics of a run with chaser and tether: the whole system's momentum and energy (the net's
     own momentum is not conserved when the tether pulls it), tensions, winch tracking."""
@@ -210,6 +219,8 @@ def tether_metrics(log: RunLog) -> dict:
         "mechanical_energy_max_rise_rel": float((mech - np.minimum.accumulate(mech)).max() / mech[0]),
         "motor_work_J": float(t["motor_work_J"][-1]),
         "release_energy_rel": float(np.abs(t["release_energy_J"]).max() / ke[0]),
+        # the largest gain of the books over a sample interval in which beads left or returned to the drum
+        "mechanical_energy_rise_at_releases_rel": _rise_at_events(mech, t["released_beads"]),
         "max_tether_tension_N": float(t["tether_max_tension_N"].max()),
         "min_winch_tension_N": float(t["winch_tension_N"].min()),
         "tether_length_final_m": float(t["tether_length_m"][-1]),
