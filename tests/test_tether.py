@@ -128,6 +128,7 @@ def test_cantilever_B3_all_variants(segments):
     assert r.passed, "; ".join(c.line() for c in r.checks)
 
 
+RELEASE_ENERGY_TOL = 1e-6  # of E0: the kinetic energy all releases and stows of a run add together
 ENERGY_RISE_TOL = 1e-3  # of E0: what bead releases may add to the books (chaser + drum + tether + net - motor work)
 
 
@@ -140,6 +141,10 @@ def test_energy_books_close(case, request):
     assert m["energy_balance_rel_error"] <= 1e-5, f"{case}: work-energy balance off by {m['energy_balance_rel_error']:.3g}"
     assert m["mechanical_energy_max_rise_rel"] <= ENERGY_RISE_TOL, (
         f"{case}: mechanical energy (less motor work) rose by {m['mechanical_energy_max_rise_rel']:.3g} E0")
+    # a release moves a bead's mass from the drum to the bead: energy-neutral to first order; a stow
+    # catches a bead at the port and can only lose energy
+    assert m["release_energy_gained_rel"] <= RELEASE_ENERGY_TOL, (
+        f"{case}: bead releases/stows added {m['release_energy_gained_rel']:.3g} E0 of kinetic energy")
 
 
 def test_released_bead_leaves_at_reel_speed():

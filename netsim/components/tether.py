@@ -146,6 +146,9 @@ class TetherComponent(Component):
         self.bending_energy = 0.0
         self.releases = self.stows = 0
         self.event_energy = 0.0  # J, kinetic-energy change made by releases and stows since t = 0
+        # J, the gains among them: a release is energy-neutral to first order; a stow can only lose
+        # (a bead that reaches the port faster than the drum winds is caught inelastically)
+        self.event_energy_gained = 0.0
         # rotational spring EI / l at each bead, l the mean of its two segments (joint k-1 sits at bead k)
         n = design.n_beads
         self.k_b = (tp.joint_bending_stiffness(design.EI, 0.5 * (self.rest[:-1] + self.rest[1:]))
@@ -239,7 +242,7 @@ class TetherComponent(Component):
         self.winch.set_stored_cable_mass(d.n_beads * d.bead_mass)
         self._set_reel_range(0)
         self.before_step(engine)  # beads already paid out at t = 0 leave now: part of the initial state
-        self.event_energy = 0.0
+        self.event_energy = self.event_energy_gained = 0.0
 
     # ------------------------------------------------------------------ geometry
     def _bead_position(self, i: int) -> np.ndarray:
@@ -349,7 +352,9 @@ class TetherComponent(Component):
         before = engine.system_kinetic_energy() if engine is not None else 0.0
         change()
         if engine is not None:
-            self.event_energy += engine.system_kinetic_energy() - before
+            delta = engine.system_kinetic_energy() - before
+            self.event_energy += delta
+            self.event_energy_gained += max(delta, 0.0)
 
     def _release(self) -> None:
         """Release the next bead from the drum where its segment is exactly at rest length.
@@ -471,7 +476,7 @@ class TetherComponent(Component):
         scalars = {"tether_span_m": self.deployed_length(), "winch_tension_N": self.winch_tension(),
                    "tether_max_tension_N": self.max_tension(), "released_beads": float(self.released),
                    "bending_energy_J": self.bending_energy, "tether_strain_energy_J": self.strain_energy(),
-                   "release_energy_J": self.event_energy}
+                   "release_energy_J": self.event_energy, "release_energy_gained_J": self.event_energy_gained}
         return {"tether_scalars": scalars, "tether_shape": self.shape()}
 
     def problems(self, engine) -> str | None:

@@ -67,6 +67,7 @@ TETHER_SCALAR_FIELDS = (
     "motor_work_J",
     "winch_slipping",
     "release_energy_J",
+    "release_energy_gained_J",
 )
 
 

@@ -218,7 +218,8 @@ def tether_metrics(log: RunLog) -> dict:
         "energy_balance_rel_error": float(np.abs(ke - ke[0] - work).max() / ke[0]),
         "mechanical_energy_max_rise_rel": float((mech - np.minimum.accumulate(mech)).max() / mech[0]),
         "motor_work_J": float(t["motor_work_J"][-1]),
-        "release_energy_rel": float(np.abs(t["release_energy_J"]).max() / ke[0]),
+        "release_energy_rel": float(t["release_energy_J"][-1] / ke[0]),
+        "release_energy_gained_rel": float(t["release_energy_gained_J"][-1] / ke[0]),
         # the largest gain of the books over a sample interval in which beads left or returned to the drum
         "mechanical_energy_rise_at_releases_rel": _rise_at_events(mech, t["released_beads"]),
         "max_tether_tension_N": float(t["tether_max_tension_N"].max()),
