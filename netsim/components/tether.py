@@ -415,7 +415,7 @@ class TetherComponent(Component):
         piece, piece_rate = self._reel_piece(port, v_port)
         tid = self.reel_ids[k]
         # the reel tendon's length is (D - L_t) + piece: its rate subtracts the drum speed
-        reel_row(tid, self._reel_upper, max(reel_rest, 0.0), w.drum_offset - L + piece,
+        self._reel_stiffness = reel_row(tid, self._reel_upper, max(reel_rest, 0.0), w.drum_offset - L + piece,
                  piece_rate - float(self._qvel[w.dadr]), MIN_REEL_FRACTION * d.segment_length, d.EA,
                  self.relaxation_time, float(self.reel_invweight[k]), self.h, self._predictor is not None,
                  self._tendon_range, self._solref, self._solimp)
@@ -434,6 +434,7 @@ class TetherComponent(Component):
             self._bending_dirty = k > 0
 
     _bending_dirty = False
+    _reel_stiffness = 0.0
 
     def _chaser_origin(self) -> np.ndarray:
         ch = self.chaser
@@ -465,7 +466,7 @@ class TetherComponent(Component):
         stretch = np.maximum(length[:k] - self.rest[:k], 0.0)
         energy = 0.5 * float(np.sum(self.design.EA / self.rest[:k] * stretch**2))
         rest = max(self.reel_rest, 0.0)
-        K = self.design.EA / max(rest, MIN_REEL_FRACTION * self.design.segment_length)
+        K = self._reel_stiffness  # what the row has (EA / l, capped where the step cannot hold it)
         if k == 0 and len(self.rings):
             piece = self.reel_length()
         else:

@@ -140,10 +140,14 @@ def reel_row(tid, upper, reel_rest, length, rate, stiffness_length_floor, EA, re
     length ``reel_rest`` (stiffness EA / max(reel_rest, floor), damping relaxation_time x stiffness:
     the same material as the segments), implicit law; with ``predictive``, a slack reel whose
     length [m] and rate [m/s] carry it past ``upper`` within the step acts in this step. Returns
-    the stiffness used [N/m]."""
+    the stiffness the row has [N/m]: EA / l, or less where the row is capped (implicit_row)."""
     K = EA / max(reel_rest, stiffness_length_floor)
     C = relaxation_time * K
     d = implicit_row(K, C, invweight, h, tendon_solref[tid], tendon_solimp[tid])
+    if d >= 1e-4:  # the implicit row: solref[0] = -K d R with R = w (1 - d) / d
+        K_row = -tendon_solref[tid, 0] / (invweight * (1.0 - d))
+    else:
+        K_row = K
     tendon_range[tid, 1] = upper
     if predictive and d >= 1e-4:
         x = length - upper
@@ -152,4 +156,4 @@ def reel_row(tid, upper, reel_rest, length, rate, stiffness_length_floor, EA, re
             tendon_range[tid, 1] = length * (1.0 - 1e-13)
             tendon_solref[tid, 0] = 0.0
             tendon_solref[tid, 1] = -b * d
-    return K
+    return K_row
