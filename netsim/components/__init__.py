@@ -56,8 +56,9 @@ def tethered_system(chaser_cfg, winch_cfg, tether_cfg, net: LumpedNet, law: str,
     d = dataclasses.replace(design(tether_cfg, net), rings=tuple(map(tuple, rings)), clamped=clamped)
     chaser = ChaserComponent(chaser_cfg, chaser_centre(chaser_cfg, net), extra_mass=winch_cfg.mass)
     L0 = initial_line_length(d, chaser.port_position0, net.positions[d.attach_node])
+    # reel-in stops with the attach node half a segment from the port (or where it started, if closer)
     winch = WinchComponent(winch_cfg, capacity=max(d.capacity, L0 + d.segment_length), initial_length=L0,
-                           timestep=timestep)
+                           timestep=timestep, min_length=min(L0, 0.5 * d.segment_length))
     return [chaser, winch, TetherComponent(d, law, timestep)]
 
 

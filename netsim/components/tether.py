@@ -465,13 +465,13 @@ class TetherComponent(Component):
         k = self.released
         stretch = np.maximum(length[:k] - self.rest[:k], 0.0)
         energy = 0.5 * float(np.sum(self.design.EA / self.rest[:k] * stretch**2))
-        rest = max(self.reel_rest, 0.0)
         K = self._reel_stiffness  # what the row has (EA / l, capped where the step cannot hold it)
         if k == 0 and len(self.rings):
             piece = self.reel_length()
         else:
             piece = float(length[k])
-        return energy + 0.5 * K * max(piece - rest, 0.0) ** 2
+        # the row's own stretch: piece - (L_t - held), with the rest length unclamped
+        return energy + 0.5 * K * max(piece - self.reel_rest, 0.0) ** 2
 
     def sample(self, engine) -> dict:
         scalars = {"tether_span_m": self.deployed_length(), "winch_tension_N": self.winch_tension(),

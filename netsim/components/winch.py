@@ -70,16 +70,21 @@ def drum_inertia(cfg: WinchConfig) -> float:
 
 class WinchComponent(Component):
     """Args: cfg: the winch section; capacity: the largest paid-out length the drum allows [m];
-    initial_length: L_t at t = 0 [m] (the line from the port to the stowed net); timestep h [s]."""
+    initial_length: L_t at t = 0 [m] (the line from the port to the stowed net); timestep h [s];
+    min_length: the end stop of reel-in [m]. The line's end must not reach the port: a spatial tendon
+    through coincident sites has no direction (its length has a kink at zero), and a net node winched
+    onto the port chatters about it (measured on S3 D3: spurious strain energy of 4 E0)."""
 
     kind = "winch"
     channels = ("tether_scalars",)
 
-    def __init__(self, cfg: WinchConfig, capacity: float, initial_length: float, timestep: float):
+    def __init__(self, cfg: WinchConfig, capacity: float, initial_length: float, timestep: float,
+                 min_length: float = 0.0):
         self.cfg = cfg
         self.phases = cfg.phases()
         self.capacity = float(max(capacity, initial_length))
         self.initial_length = float(initial_length)
+        self.min_length = float(min(min_length, initial_length))
         self.drum_offset = self.capacity + DRUM_MARGIN_M  # D: slider site -> port distance at L_t = 0
         self.h = timestep
         self.stored_cable_mass = 0.0  # kg, set by the tether component
@@ -100,7 +105,7 @@ class WinchComponent(Component):
         chaser = parts.require("chaser", "the winch")
         body = spec.body(CHASER).add_body(name=SPOOL, pos=chaser.port_local + np.array([0.0, 0.0, self.drum_offset]))
         body.add_joint(name=DRUM_JOINT, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, -1.0],
-                       range=[0.0, self.capacity], limited=mujoco.mjtLimited.mjLIMITED_TRUE)
+                       range=[self.min_length, self.capacity], limited=mujoco.mjtLimited.mjLIMITED_TRUE)
         # compiled with the drum's inertia as the slider's mass, so that the compiler's invweight0 of
         # the dof and of the reel tendons are those of the drum; at bind the inertia moves to the
         # armature and the body keeps a negligible mass
@@ -212,7 +217,7 @@ class WinchComponent(Component):
                 self._ref = float(d.qpos[self.qadr])
                 return
         self._ref += rate * self.h  # the end-of-step reference: the row is set up for it
-        self._ref = min(max(self._ref, 0.0), self.capacity)
+        self._ref = min(max(self._ref, self.min_length), self.capacity)
         self.model.eq_data[self.eq, 0] = self._ref
 
     def after_step(self, engine) -> None:
