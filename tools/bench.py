@@ -14,7 +14,10 @@ no thread is predicted), so its constraint count differs too.
     python tools/bench.py --quick         # fewer cases (a smoke test)
 
 Each case is measured side by side in one process: bare loop, then the full run (scene build, stepping
-with work/peak bookkeeping, MCAP log, metrics), repeated; the best of the repeats is reported.
+with work/peak bookkeeping, MCAP log, metrics), repeated; the best of the repeats is reported. The full
+run also times its own mj_step calls ("mj_step inside the run"): the same model stepped through the
+run's own states, so "run / its mj_step" is what netsim costs on top of MuJoCo even where the bare
+loop's trajectory differs from the run's.
 Prints a Markdown table (paste it into BENCHMARKS.md).
 """
 from __future__ import annotations
@@ -60,11 +63,28 @@ def bare_loop_seconds(cfg) -> float:
     return time.perf_counter() - t0
 
 
-def full_run_seconds(cfg) -> float:
-    with tempfile.TemporaryDirectory() as tmp:
-        t0 = time.perf_counter()
-        simulate(cfg, tmp, progress=False)
-        return time.perf_counter() - t0
+def full_run_seconds(cfg) -> tuple[float, float]:
+    """(wall time of the whole run, the part of it spent inside mj_step) [s]. The run's own mj_step
+    calls are timed: they are a bare loop over the same compiled model along the run's own states, so
+    wall / inside is netsim's whole cost (hooks, bookkeeping, sampling, log, metrics) on top of MuJoCo."""
+    import netsim.sim.engine as engine_module
+
+    inside = [0.0]
+    real_step = mujoco.mj_step
+
+    def timed_step(m, d):
+        t = time.perf_counter()
+        real_step(m, d)
+        inside[0] += time.perf_counter() - t
+
+    engine_module.mujoco.mj_step = timed_step
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            t0 = time.perf_counter()
+            simulate(cfg, tmp, progress=False)
+            return time.perf_counter() - t0, inside[0]
+    finally:
+        engine_module.mujoco.mj_step = real_step
 
 
 def cpu_name() -> str:
@@ -81,20 +101,22 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--only", nargs="*", default=None, help="case labels to run (default: all)")
     args = ap.parse_args()
     print(f"machine: {cpu_name()}, {os.cpu_count()} cores; mujoco {mujoco.__version__}\n")
-    print("| case | thread law | nodes | threads | timestep [s] | simulated [s] | bare mj_step [s] | netsim run [s] "
-          "| real-time factor | run / bare |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| case | thread law | solver | nodes | threads | timestep [s] | simulated [s] | bare mj_step [s] | netsim run [s] "
+          "| real-time factor | run / bare | mj_step inside the run [s] | run / its mj_step |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for label, path, overrides in CASES:
-        if args.quick and label not in QUICK:
+        if (args.quick and label not in QUICK) or (args.only and label not in args.only):
             continue
         cfg = load_config(path, overrides + ["output.progress=false"])
         bare = min(bare_loop_seconds(cfg) for _ in range(args.repeats))
-        full = min(full_run_seconds(cfg) for _ in range(args.repeats))
+        full, inside = min(full_run_seconds(cfg) for _ in range(args.repeats))
         ns = cfg.net.nodes_per_side
-        print(f"| {label} | {cfg.sim.thread_law} | {ns * ns + 4} | {2 * ns * (ns - 1) + 4} | {cfg.sim.timestep:g} | {cfg.sim.duration:g} "
-              f"| {bare:.2f} | {full:.2f} | {cfg.sim.duration / full:.2f} | {full / bare:.2f} |", flush=True)
+        print(f"| {label} | {cfg.sim.thread_law} | {cfg.sim.solver} | {ns * ns + 4} | {2 * ns * (ns - 1) + 4} | {cfg.sim.timestep:g} "
+              f"| {cfg.sim.duration:g} | {bare:.2f} | {full:.2f} | {cfg.sim.duration / full:.2f} | {full / bare:.2f} "
+              f"| {inside:.2f} | {full / inside:.2f} |", flush=True)
 
 
 if __name__ == "__main__":

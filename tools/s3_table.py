@@ -17,6 +17,7 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 from netsim import load_config, read_log, simulate
+from netsim.sim.simulate import metrics_from_log
 
 CONTROLS = [("no tether", ["tether.enabled=false"])] + [(f"D{k}", [f"winch.control=D{k}"]) for k in range(1, 7)]
 
@@ -46,12 +47,14 @@ def main() -> None:
             list(pool.map(_run, [(o, out) for _, o, out in jobs]))
     rows = {}
     print("| control | A_max/L^2 | effective period [s] | distance travelled [m] | max tether tension [N] "
-          "| max after t_w [N] | tether paid out [m] | momentum drift | energy rise / E0 | motor work [J] "
-          "| wall [s] | status |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| max after t_w [N] | tether paid out [m] | momentum drift | energy rise / E0 | rise at releases / E0 "
+          "| motor work [J] | wall [s] | status |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for name, overrides, out in jobs:
         cfg = load_config("configs/deploy_tether_22m.yaml", overrides)
         m = json.loads((out / "metrics.json").read_text())
+        if args.from_logs:  # the metrics as netsim defines them now, from the logged states
+            m.update(metrics_from_log(read_log(out / "run.mcap")))
         rows[name] = m
         tt = f"{m['max_tether_tension_N']:.1f}" if "max_tether_tension_N" in m else "—"
         after = "—"
@@ -62,10 +65,11 @@ def main() -> None:
             m["max_tether_tension_after_switch_N"] = float(after) if after != "—" else None
         paid = f"{m['tether_length_final_m']:.1f}" if "tether_length_final_m" in m else "—"
         rise = m.get("mechanical_energy_max_rise_rel", float("nan"))
+        at_rel = f"{m['mechanical_energy_rise_at_releases_rel']:.1e}" if "mechanical_energy_rise_at_releases_rel" in m else "—"
         motor = f"{m['motor_work_J']:.2f}" if "motor_work_J" in m else "—"
         print(f"| {name} | {m.get('mouth_area_max_ratio', float('nan')):.3f} | {m.get('effective_period_s', float('nan')):.2f} "
               f"| {m.get('distance_travelled_m', float('nan')):.2f} | {tt} | {after} | {paid} | {m.get('momentum_drift_rel', float('nan')):.1e} "
-              f"| {rise:.1e} | {motor} | {m['wall_time_s']:.0f} | {m['status']} |", flush=True)
+              f"| {rise:.1e} | {at_rel} | {motor} | {m['wall_time_s']:.0f} | {m['status']} |", flush=True)
     Path(args.out).mkdir(parents=True, exist_ok=True)
     (Path(args.out) / "summary.json").write_text(json.dumps(rows, indent=2))
 
