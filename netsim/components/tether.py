@@ -44,7 +44,7 @@ from netsim.components.net import peak_limit_force
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
 from netsim.scene import names
 from netsim.tether import properties as tp
-from netsim.tether.kernels import reel_row, tether_bending
+from netsim.tether.kernels import line_piece, reel_row, tether_bending
 
 UNREACHABLE_M = 1e6  # a tendon range no length reaches: the limit row never appears
 TETHER_RGBA = (0.3, 0.8, 1.0, 1.0)
@@ -409,10 +409,18 @@ class TetherComponent(Component):
             if gap <= STOW_CAPTURE_FRACTION * d.segment_length:
                 self._event_energy(engine, self._stow)
         ch = self.chaser
-        port, v_port = ch.port_state()
         k = self.released
         reel_rest = L - float(self.held[k])
-        piece, piece_rate = self._reel_piece(port, v_port)
+        port, v_port = ch._p, ch._v  # written by line_piece (no per-step allocation)
+        if k == 0 and len(self.rings):  # the massless cord through rings (test stands): not per-step critical
+            port[:], v_port[:] = ch.port_state()
+            piece, piece_rate = self._reel_piece(port, v_port)
+        else:
+            end = k - 1
+            qa, da, p0 = ((self.bead_qadr[end], self.bead_dadr[end], self.bead_pos0[end]) if k
+                          else (self.node_qadr, self.node_dadr, self.node_pos0))
+            piece, piece_rate = line_piece(self._qpos, self._qvel, ch.qadr, ch.dadr, ch.centre, ch.port_local, ch._R,
+                                           port, v_port, qa, da, p0)
         tid = self.reel_ids[k]
         # the reel tendon's length is (D - L_t) + piece: its rate subtracts the drum speed
         self._reel_stiffness = reel_row(tid, self._reel_upper, max(reel_rest, 0.0), w.drum_offset - L + piece,
@@ -428,17 +436,12 @@ class TetherComponent(Component):
             k_clamp = tp.joint_bending_stiffness(d.EI, 0.5 * max(reel_rest, 0.5 * l_s)) if d.clamped else 0.0
             self.bending_energy = tether_bending(
                 self._qpos, self._qfrc, self.node_qadr, self.node_dadr, self.node_pos0, self.bead_qadr,
-                self.bead_dadr, self.bead_pos0, k,
-                d.n_beads, port, ch._R, ch.dadr, self._chaser_origin(), self.k_b, k_reel, self.rest, l_s,
-                d.clamped, k_clamp, self._pts)
+                self.bead_dadr, self.bead_pos0, k, d.n_beads, port, ch._R, ch.qadr, ch.dadr, ch.centre, self.k_b,
+                k_reel, self.rest, l_s, d.clamped, k_clamp, self._pts)
             self._bending_dirty = k > 0
 
     _bending_dirty = False
     _reel_stiffness = 0.0
-
-    def _chaser_origin(self) -> np.ndarray:
-        ch = self.chaser
-        return ch.centre if ch.fixed else self._qpos[ch.qadr: ch.qadr + 3]
 
     # ------------------------------------------------------------------ readout
     def winch_tension(self) -> float:

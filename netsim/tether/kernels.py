@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from netsim.components.chaser import chaser_point_state
 from netsim.jit import njit
 from netsim.laws.tendon_limit import implicit_row
 
@@ -77,7 +78,7 @@ def _deposit(qfrc, p, f, k, node_dadr, bead_dadr, port_force):
 
 @njit(cache=True)
 def tether_bending(qpos, qfrc, node_qadr, node_dadr, node_pos0, bead_qadr, bead_dadr, bead_pos0, n_released, n_clear, port, R,
-                   chaser_dadr, chaser_centre, k_b, k_reel, rest, segment_length, clamped, k_clamp, pts):
+                   chaser_qadr, chaser_dadr, chaser_fixed_centre, k_b, k_reel, rest, segment_length, clamped, k_clamp, pts):
     """Bending forces of the released chain (attach node, beads 1..k, port) for the coming step,
     written to ``qfrc`` (qfrc_applied); clears the forces of beads k+1..n_clear and returns the
     bending energy [J]. Fade references: half the rest length for the segments (only a slack chain
@@ -99,6 +100,7 @@ def tether_bending(qpos, qfrc, node_qadr, node_dadr, node_pos0, bead_qadr, bead_
             qfrc[chaser_dadr + a] = 0.0
     if k < 1:
         return 0.0
+    chaser_centre = qpos[chaser_qadr: chaser_qadr + 3] if chaser_qadr >= 0 else chaser_fixed_centre
     # chain points
     for a in range(3):
         pts[0, a] = node_pos0[a] + (qpos[node_qadr + a] if node_qadr >= 0 else 0.0)
@@ -131,6 +133,24 @@ def tether_bending(qpos, qfrc, node_qadr, node_dadr, node_pos0, bead_qadr, bead_
     if chaser_dadr >= 0:
         _add_chaser_force(qfrc, chaser_dadr, R, chaser_centre, port, port_force)
     return energy
+
+
+@njit(cache=True)
+def line_piece(qpos, qvel, chaser_qadr, chaser_dadr, chaser_fixed_centre, port_local, R, port, v_port, end_qadr,
+               end_dadr, end_pos0):
+    """Port state (written into R [3, 3], port [3], v_port [3]) and the straight paid-out piece from the
+    port to the line's last released point (a 3-slide body: end_qadr/end_dadr, end_pos0): returns its
+    (length [m], lengthening rate [m/s])."""
+    chaser_point_state(qpos, qvel, chaser_qadr, chaser_dadr, chaser_fixed_centre, port_local, R, port, v_port)
+    ux = end_pos0[0] + (qpos[end_qadr] if end_qadr >= 0 else 0.0) - port[0]
+    uy = end_pos0[1] + (qpos[end_qadr + 1] if end_qadr >= 0 else 0.0) - port[1]
+    uz = end_pos0[2] + (qpos[end_qadr + 2] if end_qadr >= 0 else 0.0) - port[2]
+    vx = (qvel[end_dadr] if end_dadr >= 0 else 0.0) - v_port[0]
+    vy = (qvel[end_dadr + 1] if end_dadr >= 0 else 0.0) - v_port[1]
+    vz = (qvel[end_dadr + 2] if end_dadr >= 0 else 0.0) - v_port[2]
+    piece = np.sqrt(ux * ux + uy * uy + uz * uz)
+    rate = (vx * ux + vy * uy + vz * uz) / piece if piece > 0.0 else 0.0
+    return piece, rate
 
 
 @njit(cache=True)
