@@ -113,7 +113,10 @@ def hanging_cable(linear_density: float, segments: int = 10, EA: float = 100.0, 
     engine, sink, _ = _run(net, tether, winch, h, 12.0)
     tether = engine.component("tether")
     last = sink.samples[-1]
-    elongation = float(np.linalg.norm(last.positions[0] - engine.component("chaser").port_position()) - L0)
+    # the cable's own elongation: tip distance from the port less the paid-out length (the locked drum
+    # is a servo that gives way by T / K_s, which is the winch's compliance, not the cable's)
+    paid_out = engine.component("winch").length
+    elongation = float(np.linalg.norm(last.positions[0] - engine.component("chaser").port_position()) - paid_out)
     return elongation, tether.winch_tension(), tether.max_tension()
 
 
