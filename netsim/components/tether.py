@@ -54,16 +54,16 @@ STOWED_BEAD_MASS_KG = 1e-9  # a bead on the drum: its real mass is in the chaser
 _LIMIT_TENDON = int(mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
 
 
-def bead(i: int) -> str:
-    return f"tether/bead_{i}"
+def bead(i: int, prefix: str = "") -> str:
+    return f"{prefix}tether/bead_{i}"
 
 
-def segment(i: int) -> str:
-    return f"tether/segment_{i}"
+def segment(i: int, prefix: str = "") -> str:
+    return f"{prefix}tether/segment_{i}"
 
 
-def reel(i: int) -> str:
-    return f"tether/reel_{i}"
+def reel(i: int, prefix: str = "") -> str:
+    return f"{prefix}tether/reel_{i}"
 
 
 @dataclass(frozen=True)
@@ -137,7 +137,8 @@ class TetherComponent(Component):
     kind = "tether"
     channels = ("tether_scalars", "tether_shape")
 
-    def __init__(self, design: TetherDesign, law: str, timestep: float):
+    def __init__(self, design: TetherDesign, law: str, timestep: float, prefix: str = ""):
+        self.prefix = prefix  # MJCF names "<prefix>tether/...", and the winch with the same prefix reels it
         self.design, self.law, self.h = design, law, timestep
         self.row_law = "implicit" if law == "predictive" else law
         self.rest = design.rest_lengths
@@ -159,41 +160,44 @@ class TetherComponent(Component):
     # ------------------------------------------------------------------ build
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
         self.parts = parts
-        chaser, winch = parts.require("chaser", "the tether"), parts.require("winch", "the tether")
+        chaser = parts.require("chaser", "the tether")
+        winch = parts.get("winch", self.prefix)
+        if winch is None:
+            raise ValueError(f"the tether {self.prefix!r} needs a winch with the same prefix")
         d = self.design
         port0 = chaser.port_position0
         for i in range(1, d.n_beads + 1):
-            b = spec.worldbody.add_body(name=bead(i), pos=port0)
+            b = spec.worldbody.add_body(name=bead(i, self.prefix), pos=port0)
             for axis, vec in (("x", (1.0, 0, 0)), ("y", (0, 1.0, 0)), ("z", (0, 0, 1.0))):
-                b.add_joint(name=f"{bead(i)}_{axis}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=vec)
+                b.add_joint(name=f"{bead(i, self.prefix)}_{axis}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=vec)
             # compiled with the real mass (the rows' invweight0 are those of a released bead); a
             # stowed bead's mass is set negligible at run time
             b.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.01, 0, 0], mass=d.bead_mass,
                        contype=0, conaffinity=0, rgba=TETHER_RGBA)
-            b.add_site(name=bead(i))
-        ends = [names.node_site(d.attach_node)] + [bead(i) for i in range(1, d.n_beads + 1)]
+            b.add_site(name=bead(i, self.prefix))
+        ends = [names.node_site(d.attach_node)] + [bead(i, self.prefix) for i in range(1, d.n_beads + 1)]
         for i in range(1, d.n_beads + 1):
-            t = spec.add_tendon(name=segment(i), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+            t = spec.add_tendon(name=segment(i, self.prefix), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
                                 range=[0.0, UNREACHABLE_M], width=0.003, rgba=TETHER_RGBA)
             t.wrap_site(ends[i - 1])
             t.wrap_site(ends[i])
         for k, ring in enumerate(d.rings):
-            spec.worldbody.add_site(name=f"tether/ring_{k + 1}", pos=np.asarray(ring, float))
+            spec.worldbody.add_site(name=f"{self.prefix}tether/ring_{k + 1}", pos=np.asarray(ring, float))
         for i in range(0, d.n_beads + 1):
-            t = spec.add_tendon(name=reel(i), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+            t = spec.add_tendon(name=reel(i, self.prefix), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
                                 range=[0.0, UNREACHABLE_M], width=0.003, rgba=TETHER_RGBA)
-            t.wrap_site(DRUM_SITE)
+            t.wrap_site(winch.name(DRUM_SITE))
             t.wrap_site(PORT)
             if i == 0:  # a frictionless cord through rings: its length is the sum of the pieces
                 for k in range(len(d.rings)):
-                    t.wrap_site(f"tether/ring_{k + 1}")
+                    t.wrap_site(f"{self.prefix}tether/ring_{k + 1}")
             t.wrap_site(ends[i])
 
     def after_compile(self, model: mujoco.MjModel) -> None:
         d = self.design
         if not d.n_beads:
             return
-        seg = np.array([model.tendon(segment(i)).id for i in range(1, d.n_beads + 1)], dtype=np.int64)
+        seg = np.array([model.tendon(segment(i, self.prefix)).id for i in range(1, d.n_beads + 1)], dtype=np.int64)
         solref, solimp = thread_solver_parameters(self.row_law, d.EA / self.rest, np.full(seg.size, d.segment_damping),
                                                   model.tendon_invweight0[seg], self.h)
         model.tendon_solref_lim[seg] = solref
@@ -203,15 +207,15 @@ class TetherComponent(Component):
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         self.model, self.data = model, data
         d = self.design
-        self.chaser, self.winch = self.parts.get("chaser"), self.parts.get("winch")
+        self.chaser, self.winch = self.parts.get("chaser"), self.parts.get("winch", self.prefix)
         net = self.parts.require("net", "the tether")
         n = d.n_beads
-        self.bead_body = np.array([model.body(bead(i)).id for i in range(1, n + 1)], dtype=np.int64)
+        self.bead_body = np.array([model.body(bead(i, self.prefix)).id for i in range(1, n + 1)], dtype=np.int64)
         self.bead_qadr = np.ascontiguousarray(model.jnt_qposadr[model.body_jntadr[self.bead_body]], dtype=np.int64)
         self.bead_dadr = np.ascontiguousarray(model.jnt_dofadr[model.body_jntadr[self.bead_body]], dtype=np.int64)
         self.bead_pos0 = np.ascontiguousarray(model.body_pos[self.bead_body], dtype=float)
-        self.segment_ids = np.array([model.tendon(segment(i)).id for i in range(1, n + 1)], dtype=np.int64)
-        self.reel_ids = np.array([model.tendon(reel(i)).id for i in range(0, n + 1)], dtype=np.int64)
+        self.segment_ids = np.array([model.tendon(segment(i, self.prefix)).id for i in range(1, n + 1)], dtype=np.int64)
+        self.reel_ids = np.array([model.tendon(reel(i, self.prefix)).id for i in range(0, n + 1)], dtype=np.int64)
         self.node_qadr, self.node_dadr, self.node_pos0 = net.node_point(d.attach_node)
         self.rings = np.asarray(d.rings, float).reshape(-1, 3)
         self._pts = np.zeros((n + 2, 3))
@@ -238,7 +242,7 @@ class TetherComponent(Component):
         v_port = self.chaser.port_state()[1]
         for i in range(d.n_beads):
             self._qvel[self.bead_dadr[i]: self.bead_dadr[i] + 3] = v_port
-        m.body_mass[self.chaser.body] = self.chaser.dry_mass + d.n_beads * d.bead_mass
+        m.body_mass[self.chaser.body] += d.n_beads * d.bead_mass  # (each tether on the chaser adds its own)
         self.winch.set_stored_cable_mass(d.n_beads * d.bead_mass)
         self._set_reel_range(0)
         self.before_step(engine)  # beads already paid out at t = 0 leave now: part of the initial state
@@ -429,18 +433,18 @@ class TetherComponent(Component):
                  self._tendon_range, self._solref, self._solimp)
         if self._predictor is not None and k:
             self._predictor.before_step(self._qpos, self._qvel)
-        if d.bending and (k or self._bending_dirty):
+        if d.bending and k:
             l_s = d.segment_length
             k_reel = (tp.joint_bending_stiffness(d.EI, 0.5 * (self.rest[k - 1] + max(reel_rest, 0.5 * l_s)))
                       if k else 0.0)
             k_clamp = tp.joint_bending_stiffness(d.EI, 0.5 * max(reel_rest, 0.5 * l_s)) if d.clamped else 0.0
             self.bending_energy = tether_bending(
                 self._qpos, self._qfrc, self.node_qadr, self.node_dadr, self.node_pos0, self.bead_qadr,
-                self.bead_dadr, self.bead_pos0, k, d.n_beads, port, ch._R, ch.qadr, ch.dadr, ch.centre, self.k_b,
+                self.bead_dadr, self.bead_pos0, k, port, ch._R, ch.qadr, ch.dadr, ch.centre, self.k_b,
                 k_reel, self.rest, l_s, d.clamped, k_clamp, self._pts)
-            self._bending_dirty = k > 0
+        else:
+            self.bending_energy = 0.0
 
-    _bending_dirty = False
     _reel_stiffness = 0.0
 
     # ------------------------------------------------------------------ readout

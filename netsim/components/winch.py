@@ -79,7 +79,8 @@ class WinchComponent(Component):
     channels = ("tether_scalars",)
 
     def __init__(self, cfg: WinchConfig, capacity: float, initial_length: float, timestep: float,
-                 min_length: float = 0.0):
+                 min_length: float = 0.0, prefix: str = ""):
+        self.prefix = prefix  # MJCF names: "<prefix>winch/drum" etc., so that a scene can hold several
         self.cfg = cfg
         self.phases = cfg.phases()
         self.capacity = float(max(capacity, initial_length))
@@ -99,37 +100,42 @@ class WinchComponent(Component):
         self._err_prev: float | None = None
         self._v_before = 0.0
 
+    def name(self, element: str) -> str:
+        """The MJCF name of one of this winch's elements (SPOOL, DRUM_JOINT, DRUM_SITE, SERVO, MOTOR)."""
+        return f"{self.prefix}{element}"
+
     # ------------------------------------------------------------------ build
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
         self.parts = parts
         chaser = parts.require("chaser", "the winch")
-        body = spec.body(CHASER).add_body(name=SPOOL, pos=chaser.port_local + np.array([0.0, 0.0, self.drum_offset]))
-        body.add_joint(name=DRUM_JOINT, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, -1.0],
+        body = spec.body(CHASER).add_body(name=self.name(SPOOL),
+                                          pos=chaser.port_local + np.array([0.0, 0.0, self.drum_offset]))
+        body.add_joint(name=self.name(DRUM_JOINT), type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, -1.0],
                        range=[self.min_length, self.capacity], limited=mujoco.mjtLimited.mjLIMITED_TRUE)
         # compiled with the drum's inertia as the slider's mass, so that the compiler's invweight0 of
         # the dof and of the reel tendons are those of the drum; at bind the inertia moves to the
         # armature and the body keeps a negligible mass
         body.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.01, 0, 0], mass=drum_inertia(self.cfg),
                       contype=0, conaffinity=0, group=3)
-        body.add_site(name=DRUM_SITE)
+        body.add_site(name=self.name(DRUM_SITE))
         # the motor at its force limit while slipping (ctrl = force on the drum [N], > 0 pays out)
-        spec.add_actuator(name=MOTOR, trntype=mujoco.mjtTrn.mjTRN_JOINT, target=DRUM_JOINT)
+        spec.add_actuator(name=self.name(MOTOR), trntype=mujoco.mjtTrn.mjTRN_JOINT, target=self.name(DRUM_JOINT))
         # the servo: L_t = L_ref (eq_data[0]), a spring-damper (servo_stiffness, critically damped on the
         # drum's inertia) realised by the tendon-limit law's backward-Euler row (set at bind)
-        spec.add_equality(name=SERVO, type=mujoco.mjtEq.mjEQ_JOINT, name1=DRUM_JOINT, active=False,
+        spec.add_equality(name=self.name(SERVO), type=mujoco.mjtEq.mjEQ_JOINT, name1=self.name(DRUM_JOINT), active=False,
                           data=np.zeros(12))
 
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         self.model, self.data = model, data
-        j = model.joint(DRUM_JOINT).id
+        j = model.joint(self.name(DRUM_JOINT)).id
         self.qadr, self.dadr = int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j])
-        self.eq = model.equality(SERVO).id
-        self.actuator = model.actuator(MOTOR).id
-        self.spool_body = model.body(SPOOL).id
+        self.eq = model.equality(self.name(SERVO)).id
+        self.actuator = model.actuator(self.name(MOTOR)).id
+        self.spool_body = model.body(self.name(SPOOL)).id
         self._drum_armature = drum_inertia(self.cfg)
         model.body_mass[self.spool_body] = SPOOL_MASS_KG
         self.set_stored_cable_mass(0.0)
-        self.tether = self.parts.get("tether")
+        self.tether = self.parts.get("tether", self.prefix)
         self.net = self.parts.get("net")
 
     def initialize(self, engine) -> None:

@@ -97,7 +97,11 @@ class MujocoEngine:
         before = self._before + [c.before_step for c in controllers]
         after = self._after + [c.after_step for c in controllers]
         w_c = w_e = 0.0
+        applied = d.qfrc_applied
         for _ in range(n_steps):
+            # qfrc_applied is rebuilt every step: each component adds its forces (several may act on one
+            # body, e.g. two tethers on the chaser); user forces go through xfrc_applied
+            applied[:] = 0.0
             for hook in before:
                 hook(self)
             copyto(prev, qvel)

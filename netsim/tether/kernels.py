@@ -77,27 +77,15 @@ def _deposit(qfrc, p, f, k, node_dadr, bead_dadr, port_force):
 
 
 @njit(cache=True)
-def tether_bending(qpos, qfrc, node_qadr, node_dadr, node_pos0, bead_qadr, bead_dadr, bead_pos0, n_released, n_clear, port, R,
+def tether_bending(qpos, qfrc, node_qadr, node_dadr, node_pos0, bead_qadr, bead_dadr, bead_pos0, n_released, port, R,
                    chaser_qadr, chaser_dadr, chaser_fixed_centre, k_b, k_reel, rest, segment_length, clamped, k_clamp, pts):
     """Bending forces of the released chain (attach node, beads 1..k, port) for the coming step,
-    written to ``qfrc`` (qfrc_applied); clears the forces of beads k+1..n_clear and returns the
-    bending energy [J]. Fade references: half the rest length for the segments (only a slack chain
+    added to ``qfrc`` (qfrc_applied, which the engine clears before every step's hooks, so that
+    several components can act on a shared body); returns the bending energy [J]. Fade references: half the rest length for the segments (only a slack chain
     piling up reaches them), a quarter segment for the reel piece (it grows from zero after a
     release, so its joint starts at zero energy). ``clamped``: the line leaves the port along the
     chaser's -z with a bending moment (a cantilever root, k_clamp), the B3 test stand."""
     k = n_released
-    for i in range(n_clear):
-        a = bead_dadr[i]
-        qfrc[a] = 0.0
-        qfrc[a + 1] = 0.0
-        qfrc[a + 2] = 0.0
-    if node_dadr >= 0:
-        qfrc[node_dadr] = 0.0
-        qfrc[node_dadr + 1] = 0.0
-        qfrc[node_dadr + 2] = 0.0
-    if chaser_dadr >= 0:
-        for a in range(6):
-            qfrc[chaser_dadr + a] = 0.0
     if k < 1:
         return 0.0
     chaser_centre = qpos[chaser_qadr: chaser_qadr + 3] if chaser_qadr >= 0 else chaser_fixed_centre
