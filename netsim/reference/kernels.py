@@ -17,18 +17,10 @@ so that the engine builds the exact dense output and locates the switch (netsim.
 """
 from __future__ import annotations
 
-import os
-
 import numpy as np
 from scipy.integrate._ivp import dop853_coefficients as _dc
 
-if os.environ.get("NETSIM_NO_JIT"):
-    def njit(*args, **kwargs):
-        if args and callable(args[0]):
-            return args[0]
-        return lambda f: f
-else:
-    from numba import njit
+from netsim.jit import njit  # numba, or plain Python with NETSIM_NO_JIT set
 
 N_STAGES = _dc.N_STAGES
 A = np.ascontiguousarray(_dc.A[:N_STAGES, :N_STAGES])
