@@ -172,3 +172,54 @@ def test_released_bead_leaves_at_reel_speed():
     assert np.allclose(v_rel, speed * e, rtol=0, atol=1e-12), f"bead left at {v_rel} m/s, drum {speed:.4f} m/s along {e}"
     dp = float(np.linalg.norm(engine.system_momentum() - p_before))
     assert dp <= 1e-12 * max(1.0, float(np.linalg.norm(p_before))), f"the release changed the momentum by {dp:.3g} N s"
+
+
+def _stand_run(pull, motor_force_limit, schedule, duration=1.0):
+    """The winch on the fixed stand (netsim.verify.cable) with a massless cord to a 0.2 kg load pulled
+    away by a constant force (no gravity)."""
+    from netsim.config import TetherConfig, WinchConfig
+    from netsim.verify.cable import _ConstantPull, _run, _tip
+
+    tether = TetherConfig(enabled=True, radius=1e-3, young_modulus=1e10, max_length=0.0, segment_length=2.0,
+                          bending=False, attach_node=1)
+    winch = WinchConfig(schedule=schedule, motor_force_limit=motor_force_limit, mass=2.0, radius=0.1)
+    # the load 1.5 m out: above the reel-in end stop (min(L0, l_s / 2) = 1 m)
+    engine, sink, _ = _run(_tip([0.0, 0.0, -1.5], 0.2), tether, winch, 1e-3, duration, gravity=(0.0, 0.0, 0.0),
+                           extra_controllers=[_ConstantPull([0.0, 0.0, -pull])])
+    t = np.array([s.t for s in sink.samples])
+    L = np.array([s.extra["tether_scalars"]["tether_length_m"] for s in sink.samples])
+    slip = np.array([s.extra["tether_scalars"]["winch_slipping"] for s in sink.samples])
+    return t, L, slip
+
+
+def test_motor_force_limit_slips():
+    """Reeling in at 0.1 m/s: against a 10 N pull a 200 N motor holds the rate; against 50 N a 20 N
+    motor slips, pushes its limit and the drum pays out at a = (F - F_max)/(I/r^2 + m) = 25 m/s^2."""
+    from netsim.config import WinchPhase
+
+    schedule = (WinchPhase(start=0.0, mode="rate", rate=-0.1),)
+    t, L, slip = _stand_run(10.0, 200.0, schedule)
+    rate = np.polyfit(t[t > 0.2], L[t > 0.2], 1)[0]
+    assert abs(rate + 0.1) <= 0.002 and not slip[t > 0.2].any(), f"a 200 N motor against 10 N: rate {rate:.4f} m/s"
+    t, L, slip = _stand_run(50.0, 20.0, schedule, duration=0.3)
+    assert slip[t > 0.05].all(), "against 50 N a 20 N motor must slip"
+    a = 2.0 * np.polyfit(t[t > 0.05], L[t > 0.05], 2)[0]
+    assert abs(a - 25.0) / 25.0 <= 1e-2, f"slipping drum accelerates at {a:.3f} m/s^2, expected (50 - 20)/(1 + 0.2) = 25"
+
+
+@pytest.fixture(scope="module")
+def s3_d6_run(tmp_path_factory):
+    cfg = load_config(CONFIGS / "deploy_tether_22m.yaml", ["winch.control=D6", "sim.duration=3"])
+    out = tmp_path_factory.mktemp("s3_d6")
+    run = simulate(cfg, out, progress=False)
+    assert run.result.status == "completed", run.result.message
+    return run
+
+
+def test_s3_d6_books(s3_d6_run):
+    m = s3_d6_run.metrics
+    assert m["momentum_drift_rel"] <= MOMENTUM_TOL, f"S3 D6: momentum drifted by {m['momentum_drift_rel']:.3g}"
+    assert m["tether_length_final_m"] >= 0.1 + 2.0 * 3.0 - 0.05, f"paid out {m['tether_length_final_m']:.3f} m in 3 s"
+    assert m["mechanical_energy_rise_at_releases_rel"] <= ENERGY_RISE_TOL, (
+        f"S3 D6: releases raised the books by {m['mechanical_energy_rise_at_releases_rel']:.3g} E0")
+    assert m["mujoco_warnings"] == 0

@@ -30,8 +30,9 @@ The motor. Modes of the schedule (config ``winch``):
   the tendon-limit law's backward-Euler derivation (netsim.laws.tendon_limit): a static load F offsets
   the drum by F / K_s, a ramp lags by C v / K_s, and the rate is tracked exactly. When the servo
   force exceeds ``motor_force_limit`` the motor slips: the equality lets go and the motor pushes its
-  limit force (an actuator) until the line tension drops below the limit, when it takes hold again
-  where the drum is.
+  limit force (an actuator) towards the commanded speed; once the drum's speed reaches the command
+  it takes hold again where the drum is. Against a load above the limit it never does: the drum
+  pays out (or reels in) at the acceleration the net force gives it.
 
 The motor's work, h f (v + v+)/2 per step, is logged (``motor_work_J``), so the energy books close:
 the drum's kinetic energy is part of the system's (the armature is in the mass matrix).
@@ -93,6 +94,7 @@ class WinchComponent(Component):
         self.motor_work = 0.0  # J since t = 0
         self.motor_force = 0.0  # N on the drum in the last step (> 0 pays out)
         self.slipping = False
+        self._slip_sign = 0.0  # direction of the motor's limit force while slipping
         self.locked_by_tension = False
         self._phase_index = 0
         self._servo_on = False
@@ -213,13 +215,16 @@ class WinchComponent(Component):
             d.eq_active[self.eq] = 1
             self._servo_on = True
         if self.slipping:
-            tension = self.tether.winch_tension() if self.tether is not None else 0.0
-            if tension < cfg.motor_force_limit:  # the motor can hold again
+            # the motor pushes its limit force towards the commanded speed; it takes hold again
+            # where the drum is once the drum's speed reaches the command (the error changes sign)
+            error = rate - float(d.qvel[self.dadr])
+            if error == 0.0 or np.sign(error) != self._slip_sign:
                 self.slipping = False
                 self._ref = float(d.qpos[self.qadr])
                 d.ctrl[self.actuator] = 0.0
                 d.eq_active[self.eq] = 1
             else:
+                d.ctrl[self.actuator] = self._slip_sign * cfg.motor_force_limit
                 self._ref = float(d.qpos[self.qadr])
                 return
         self._ref += rate * self.h  # the end-of-step reference: the row is set up for it
@@ -233,8 +238,9 @@ class WinchComponent(Component):
             f = row_force(d.efc_force, d.efc_type, d.efc_id, _EQUALITY, self.eq) if d.nefc else 0.0
             if abs(f) > self.cfg.motor_force_limit:
                 self.slipping = True
+                self._slip_sign = float(np.sign(f))
                 d.eq_active[self.eq] = 0
-                d.ctrl[self.actuator] = float(np.clip(f, -self.cfg.motor_force_limit, self.cfg.motor_force_limit))
+                d.ctrl[self.actuator] = self._slip_sign * self.cfg.motor_force_limit
         else:
             f = float(d.ctrl[self.actuator]) if self.slipping else 0.0
         self.motor_force = f
