@@ -223,3 +223,36 @@ def test_s3_d6_books(s3_d6_run):
     assert m["mechanical_energy_rise_at_releases_rel"] <= ENERGY_RISE_TOL, (
         f"S3 D6: releases raised the books by {m['mechanical_energy_rise_at_releases_rel']:.3g} E0")
     assert m["mujoco_warnings"] == 0
+
+
+def test_pd_on_tension_settles_at_the_analytic_rate():
+    """PD on the line tension, dL/dt = K_P (T - T_set), with a load pulled away by a constant F: the
+    steady state has no acceleration, so T = F and the drum pays out at K_P (F - T_set). With a
+    tension limit below F the winch locks while the tension exceeds it (model.md §8) and pays out only
+    in the dips of the load's bounce on the stiff cord: far less."""
+    from netsim.config import WinchPhase
+
+    schedule = (WinchPhase(start=0.0, mode="pd"),)
+    kp, F, T_set = 0.05, 10.0, 5.0
+
+    def run(limit):
+        from netsim.config import TetherConfig, WinchConfig
+        from netsim.verify.cable import _ConstantPull, _run, _tip
+
+        tether = TetherConfig(enabled=True, radius=1e-3, young_modulus=1e10, max_length=0.0, segment_length=2.0,
+                              bending=False, attach_node=1)
+        winch = WinchConfig(schedule=schedule, mass=2.0, radius=0.1, pd_quantity="tether_tension",
+                            pd_setpoint=T_set, pd_kp=kp, tension_limit=limit)
+        _, sink, _ = _run(_tip([0.0, 0.0, -1.5], 0.2), tether, winch, 1e-3, 2.0, gravity=(0.0, 0.0, 0.0),
+                          extra_controllers=[_ConstantPull([0.0, 0.0, -F])])
+        t = np.array([s.t for s in sink.samples])
+        L = np.array([s.extra["tether_scalars"]["tether_length_m"] for s in sink.samples])
+        return t, L
+
+    t, L = run(None)
+    rate = np.polyfit(t[t > 1.0], L[t > 1.0], 1)[0]
+    assert abs(rate - kp * (F - T_set)) <= 1e-3 * kp * (F - T_set), (
+        f"PD pay-out {rate:.5f} m/s, expected K_P (F - T_set) = {kp * (F - T_set):.5f} m/s")
+    t, L = run(8.0)
+    locked_rate = np.polyfit(t[t > 1.0], L[t > 1.0], 1)[0]
+    assert locked_rate <= 0.25 * rate, f"with the tension lock the drum still paid out {locked_rate:.4f} m/s"
