@@ -37,7 +37,7 @@ import mujoco
 import numpy as np
 
 from netsim.components.base import Component, SceneParts
-from netsim.components.chaser import PORT, chaser_point_state
+from netsim.components.chaser import PORT
 from netsim.components.winch import DRUM_SITE
 from netsim.config import ChaserConfig, TetherConfig
 from netsim.components.net import peak_limit_force

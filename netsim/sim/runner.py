@@ -4,7 +4,6 @@ against divergence, and hands one :class:`~netsim.log.sinks.Sample` per output p
 """
 from __future__ import annotations
 
-import math
 import sys
 import time
 from dataclasses import dataclass, field

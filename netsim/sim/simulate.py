@@ -1,7 +1,6 @@
 """One scenario end to end: config -> lumped net -> scene -> engine -> runner -> log -> metrics."""
 from __future__ import annotations
 
-import dataclasses
 import json
 import platform
 import signal
