@@ -84,6 +84,7 @@ class ChaserComponent(Component):
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         self.model, self.data = model, data
         self.body = model.body(CHASER).id
+        self._children = np.flatnonzero(model.body_parentid == self.body)  # the winches' sliders
         j = model.body_jntadr[self.body]
         self.qadr, self.dadr = (int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j])) if j >= 0 else (-1, -1)
         self._R = np.eye(3)
@@ -99,6 +100,11 @@ class ChaserComponent(Component):
     def mass(self) -> float:
         """Current body mass [kg] (dry mass plus the cable on the drum)."""
         return float(self.model.body_mass[self.body])
+
+    def carried_mass(self) -> float:
+        """Mass of the bodies the chaser carries on joints of their own (the winch sliders) [kg]: a
+        change of the chaser's velocity changes theirs too."""
+        return float(self.model.body_mass[self._children].sum())
 
     def port_state(self) -> tuple[np.ndarray, np.ndarray]:
         """(world position [3] m, velocity [3] m/s) of the port now (new arrays)."""

@@ -145,7 +145,6 @@ class TetherComponent(Component):
         self.held = design.held_lengths
         self.released = 0
         self.bending_energy = 0.0
-        self.releases = self.stows = 0
         self.event_energy = 0.0  # J, kinetic-energy change made by releases and stows since t = 0
         # J, the gains among them: a release is energy-neutral to first order; a stow can only lose
         # (a bead that reaches the port faster than the drum winds is caught inelastically)
@@ -233,7 +232,6 @@ class TetherComponent(Component):
                                                    np.full(n, d.segment_damping), self.h)
             self._predictor.eligible[:] = False
             self._predictor.normal_range[:] = UNREACHABLE_M
-        self._k_clamp = tp.joint_bending_stiffness(d.EI, 0.25 * d.segment_length) if d.clamped else 0.0
 
     def initialize(self, engine) -> None:
         """Every bead on the drum: its mass goes to the chaser and the drum's inertia."""
@@ -324,8 +322,7 @@ class TetherComponent(Component):
         mb, eps = d.bead_mass, STOWED_BEAD_MASS_KG
         a = self.bead_dadr[bead_index]
         v_old = self._qvel[a: a + 3].copy()
-        spool = self.winch.spool_body
-        m_spool = float(m.body_mass[spool])
+        m_spool = ch.carried_mass()  # every slider in the chaser (several winches) moves with its velocity change
         if ch.fixed:
             v_c = np.zeros(3)
         else:
@@ -353,12 +350,11 @@ class TetherComponent(Component):
         """Run ``change`` (a release or a stow) and book the system's kinetic-energy change it makes:
         an instantaneous mass transfer between drum and bead, energy-neutral to first order (the
         bead's share of the drum's spin energy becomes its own), measured here exactly."""
-        before = engine.system_kinetic_energy() if engine is not None else 0.0
+        before = engine.system_kinetic_energy()
         change()
-        if engine is not None:
-            delta = engine.system_kinetic_energy() - before
-            self.event_energy += delta
-            self.event_energy_gained += max(delta, 0.0)
+        delta = engine.system_kinetic_energy() - before
+        self.event_energy += delta
+        self.event_energy_gained += max(delta, 0.0)
 
     def _release(self) -> None:
         """Release the next bead from the drum where its segment is exactly at rest length.
@@ -384,7 +380,6 @@ class TetherComponent(Component):
             self._predictor.eligible[i] = True
             self._predictor.normal_range[i] = rest
         self.released += 1
-        self.releases += 1
         self._set_reel_range(self.released)
 
     def _stow(self) -> None:
@@ -398,7 +393,6 @@ class TetherComponent(Component):
         a = self.bead_qadr[i]
         self._qpos[a: a + 3] = self.chaser.port_position() - self.bead_pos0[i]
         self.released -= 1
-        self.stows += 1
         self._set_reel_range(self.released)
 
     # ------------------------------------------------------------------ per step

@@ -51,9 +51,6 @@ class Scene:
         self.spec.compiler.savecompiled = False
         return self.spec.to_xml()
 
-    def component(self, kind: str):
-        return self.parts.get(kind)
-
 
 def new_spec(settings: SceneSettings, model_name: str = "netsim") -> mujoco.MjSpec:
     spec = mujoco.MjSpec()

@@ -130,16 +130,20 @@ class MujocoEngine:
     def system_momentum(self) -> np.ndarray:
         """[3] linear momentum of every body in the model now [N s]: sum of m v_com over the bodies,
         with the run-time masses (cable on the drum belongs to the chaser)."""
+        return self._momentum(self._probe_state())
+
+    def system_kinetic_energy(self) -> float:
+        """Kinetic energy of every body and the drum's armature, qvel^T M qvel / 2 [J], at the current state."""
+        return self._kinetic_energy(self._probe_state())
+
+    def _momentum(self, p: mujoco.MjData) -> np.ndarray:
         m = self.model
-        p = self._probe_state()
         root = p.subtree_com[m.body_rootid]
         v = p.cvel[:, 3:] + np.cross(p.cvel[:, :3], p.xipos - root)
         return m.body_mass @ v
 
-    def system_kinetic_energy(self) -> float:
-        """Kinetic energy of every body and the drum's armature, qvel^T M qvel / 2 [J], at the current state."""
+    def _kinetic_energy(self, p: mujoco.MjData) -> float:
         m = self.model
-        p = self._probe_state()
         mujoco.mj_crb(m, p)
         out = np.empty(m.nv)
         mujoco.mj_mulM(m, p, out, p.qvel)
@@ -156,9 +160,10 @@ class MujocoEngine:
                 else:
                     extra[key] = value
         if "tether_scalars" in extra:
-            p = self.system_momentum()
+            probe = self._probe_state()  # once for both books
+            p = self._momentum(probe)
             scal = extra["tether_scalars"]
-            scal.update({"system_kinetic_energy_J": self.system_kinetic_energy(), "system_momentum_x_Ns": float(p[0]),
+            scal.update({"system_kinetic_energy_J": self._kinetic_energy(probe), "system_momentum_x_Ns": float(p[0]),
                          "system_momentum_y_Ns": float(p[1]), "system_momentum_z_Ns": float(p[2])})
             if "chaser_twist" in extra:
                 v = extra["chaser_twist"]
