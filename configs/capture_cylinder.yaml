@@ -49,6 +49,9 @@ contact:
   bristle_damping: 206.0       # c_br [N s/m]
   stick_velocity: 1.0e-3       # v_d [m/s]
   linear_reference_speed: 2.0  # netsim's choice: the net's axial speed v_z0 sizes the linear model
+  # MuJoCo engine: k_c as a backward-Euler row, the published S4 comparison (README); 'resolved' keeps
+  # the restitution at large steps (netsim/contact/pairs.py)
+  mujoco_law: implicit
 sim:
   duration: 8.0                # t_f [s]
   # MuJoCo engine (--engine mujoco): netsim's choice, as S1

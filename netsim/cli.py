@@ -21,14 +21,16 @@ def fail(message: str, code: int = EXIT_USAGE) -> None:
     raise typer.Exit(code)
 
 
-def _load(config: Path, overrides: list[str] | None):
+def _load(config: Path, overrides: list[str] | None, variants: list[str] | None = None):
     try:
-        return load_config(config, overrides or [])
+        return load_config(config, overrides or [], variants or [])
     except ConfigError as exc:
         fail(str(exc))
 
 
 SetOption = typer.Option(None, "--set", help="override a config key: a.b.c=value (repeatable)")
+VariantOption = typer.Option(None, "--variant", "-V", help="apply a named variant of the config's `variants:` "
+                             "(repeatable, in order, before --set)")
 
 METRICS_SHOWN = [
     ("mouth_area_max_ratio", "A_max / L^2", "{:.4f}"),
@@ -42,7 +44,15 @@ METRICS_SHOWN = [
     ("first_contact_s", "first contact with the target [s]", "{:.3f}"),
     ("closure_s", "closure [s]", "{:.3f}"),
     ("reopening_s", "re-opening [s]", "{:.3f}"),
+    ("envelopment_s", "envelopment from [s]", "{:.3f}"),
+    ("envelopment_duration_s", "longest envelopment [s]", "{:.2f}"),
+    ("sufficient_for_closure", "envelopment long enough for closure", "{}"),
+    ("slip_off_s", "slip-off [s]", "{:.3f}"),
+    ("fly_away", "fly-away", "{}"),
+    ("capture_outcome", "capture outcome", "{}"),
+    ("beyond_distal_total_s", "corner masses beyond the distal plane [s]", "{:.2f}"),
     ("max_target_contacts", "most simultaneous target contacts", "{:d}"),
+    ("min_chaser_target_clearance_m", "chaser-target clearance, min [m]", "{:.2f}"),
     ("momentum_drift_rel", "momentum drift (rel)", "{:.2e}"),
     ("energy_balance_rel_error", "work-energy balance error (rel)", "{:.2e}"),
     ("mechanical_energy_max_rise_rel", "mechanical energy rise (rel)", "{:.2e}"),
@@ -62,14 +72,15 @@ def print_metrics(metrics: dict) -> None:
 @app.command()
 def run(config: Path = typer.Argument(..., help="scenario YAML"),
         set_: Optional[List[str]] = SetOption,
-        out: Optional[Path] = typer.Option(None, "--out", help="output folder (default runs/<name>)"),
+        variant: Optional[List[str]] = VariantOption,
+        out: Optional[Path] = typer.Option(None, "--out", help="output folder (default runs/<name>[-<variant>])"),
         engine: Optional[str] = typer.Option(None, "--engine", help="mujoco or reference (same as --set engine=...)")):
     """Run a scenario: writes run.mcap, metrics.json, config.yaml and scene.xml."""
-    cfg = _load(config, (set_ or []) + ([f"engine={engine}"] if engine else []))
+    cfg = _load(config, (set_ or []) + ([f"engine={engine}"] if engine else []), variant)
     from netsim.laws.tendon_limit import ThreadMappingError
     from netsim.sim.simulate import simulate
 
-    out_dir = out if out is not None else Path("runs") / cfg.name
+    out_dir = out if out is not None else Path("runs") / (cfg.name + (f"-{cfg.variant}" if cfg.variant else ""))
     try:
         result = simulate(cfg, out_dir)
     except (ThreadMappingError, ConfigError, ValueError) as exc:
@@ -87,9 +98,10 @@ def run(config: Path = typer.Argument(..., help="scenario YAML"),
 @app.command()
 def scene(config: Path = typer.Argument(..., help="scenario YAML"),
           set_: Optional[List[str]] = SetOption,
+          variant: Optional[List[str]] = VariantOption,
           output: Path = typer.Option(..., "-o", "--output", help="MJCF file to write")):
     """Write the generated MuJoCo scene (MJCF) of a scenario."""
-    cfg = _load(config, set_)
+    cfg = _load(config, set_, variant)
     from netsim.sim.simulate import build
 
     _, sc = build(cfg)
@@ -153,6 +165,31 @@ def compare(run_a: Path = typer.Argument(..., help="first run.mcap (or its folde
         typer.echo(f"  A_max/L^2: {result['mouth_area_max_ratio_a']:.4f} vs {result['mouth_area_max_ratio_b']:.4f}; "
                    f"largest difference in A/L^2 {result['max_mouth_area_ratio_difference']:.4f}, "
                    f"in net height {1000 * result['max_net_height_difference_m']:.1f} mm")
+
+
+@app.command()
+def decompose(assets: Optional[List[str]] = typer.Argument(None, help="asset names or folders (default: every shipped asset)"),
+              force: bool = typer.Option(False, "--force", help="recompute even when the shipped hulls match")):
+    """Convex-decompose target assets with CoACD into their hulls/ folders (manifest with coverage)."""
+    import dataclasses
+    import time
+
+    from netsim.targets.assets import SHIPPED, AssetError, load_asset
+    from netsim.targets.decompose import asset_hulls
+
+    for name in assets or list(SHIPPED):
+        try:
+            asset = load_asset(name)
+        except AssetError as exc:
+            fail(str(exc))
+        if force and asset.folder is not None and (asset.folder / "hulls" / "manifest.json").is_file():
+            (asset.folder / "hulls" / "manifest.json").unlink()
+        t0 = time.perf_counter()
+        hs = asset_hulls(dataclasses.replace(asset), write_shipped=True)
+        cov = hs.manifest["coverage"]
+        typer.echo(f"{asset.name}: {len(hs.hulls)} hulls, hull/mesh volume {cov['volume_ratio']:.3f}, surface covered "
+                   f"{100 * cov['surface_covered_fraction']:.2f} % (largest gap {cov['largest_gap_m']:.3f} m), "
+                   f"{time.perf_counter() - t0:.1f} s -> {hs.folder}")
 
 
 @app.command()

@@ -118,8 +118,9 @@ class WinchConfig(_Model):
     """The winch on the chaser (model.md §8): a slider whose position is the paid-out length L_t, with
     the drum's inertia, a brake and a force-limited velocity servo (netsim/components/winch.py)."""
 
-    control: Literal["custom", "D1", "D2", "D3", "D4", "D5", "D6"] = Field(
-        "custom", description="a named deployment control of model.md §8 (sets the schedule), or 'custom'")
+    control: Literal["custom", "D1", "D2", "D3", "D4", "D5", "D6", "C1", "C2", "C3", "C4", "C5", "C6"] = Field(
+        "custom", description="a named deployment (D1-D6) or capture (C1-C6) control of model.md §8 (sets the "
+        "schedule), or 'custom'")
     switch_time: float = Field(17.0, ge=0, description="t_w, when the named controls D2-D5 leave free spooling [s]")
     schedule: tuple[WinchPhase, ...] = Field(
         (WinchPhase(start=0.0, mode="free"),), description="phases in time order (used when control is 'custom')")
@@ -155,6 +156,7 @@ class WinchConfig(_Model):
     def phases(self) -> tuple[WinchPhase, ...]:
         """The schedule in force: the named control's (model.md §8) or the custom one."""
         tw = self.switch_time
+        free = WinchPhase(start=0.0, mode="free")
         named = {
             "D1": (WinchPhase(start=0.0, mode="free"),),
             "D2": (WinchPhase(start=0.0, mode="free"), WinchPhase(start=tw, mode="locked")),
@@ -162,6 +164,14 @@ class WinchConfig(_Model):
             "D4": (WinchPhase(start=0.0, mode="free"), WinchPhase(start=tw, mode="rate", rate=2.0)),
             "D5": (WinchPhase(start=0.0, mode="free"), WinchPhase(start=tw, mode="rate", rate=4.0)),
             "D6": (WinchPhase(start=0.0, mode="rate", rate=2.0),),
+            # capture controls: free except in a window (model.md §8; absolute times, not t_w)
+            "C1": (WinchPhase(start=0.0, mode="free"),),
+            "C2": (free, WinchPhase(start=18.0, mode="rate", rate=-2.0), WinchPhase(start=19.0, mode="free")),
+            "C3": (free, WinchPhase(start=29.0, mode="rate", rate=-2.0), WinchPhase(start=31.0, mode="free")),
+            "C4": (free, WinchPhase(start=24.0, mode="rate", rate=-1.0), WinchPhase(start=32.0, mode="free")),
+            "C5": (free, WinchPhase(start=17.0, mode="rate", rate=0.5), WinchPhase(start=30.0, mode="free")),
+            "C6": (free, WinchPhase(start=18.0, mode="rate", rate=-2.0), WinchPhase(start=19.0, mode="rate", rate=0.5),
+                   WinchPhase(start=30.0, mode="free")),
         }
         return named.get(self.control, self.schedule)
 
@@ -181,18 +191,91 @@ class TetherConfig(_Model):
     attach_node: int | None = Field(None, ge=1, description="thesis number of the net node it is tied to; default the central knot")
 
 
-class TargetConfig(_Model):
-    """The capture target (model.md §11). ``cylinder``: a fixed, infinitely massive cylinder with its
-    axis along z (scenario S4); its top, lateral and bottom faces (and rims) are contact surfaces."""
+class DecompositionConfig(_Model):
+    """CoACD parameters of a mesh target's convex decomposition (netsim/targets/decompose.py). Unset
+    fields take the asset's values (its target.yaml), then CoACD's defaults."""
 
-    kind: Literal["none", "cylinder"] = Field("none", description="target type: 'none' or 'cylinder'")
-    radius: float = Field(1.0, gt=0, description="R, cylinder radius [m]")
-    height: float = Field(2.0, gt=0, description="H, cylinder height [m]")
+    threshold: float | None = Field(None, gt=0, le=1, description="concavity threshold: smaller gives more, tighter hulls [-]")
+    max_convex_hull: int | None = Field(None, description="largest number of hulls (-1: no limit) [-]")
+    preprocess_mode: Literal["auto", "on", "off"] | None = Field(None, description="manifold pre-processing")
+    preprocess_resolution: int | None = Field(None, ge=10, description="pre-processing voxel resolution [-]")
+    resolution: int | None = Field(None, ge=100, description="sampling resolution of the concavity metric [-]")
+    mcts_nodes: int | None = Field(None, ge=1, description="tree-search nodes [-]")
+    mcts_iterations: int | None = Field(None, ge=1, description="tree-search iterations [-]")
+    mcts_max_depth: int | None = Field(None, ge=1, description="tree-search depth [-]")
+    decimate: bool | None = Field(None, description="decimate each hull to max_ch_vertex vertices")
+    max_ch_vertex: int | None = Field(None, ge=4, le=1000, description="largest vertex count of one hull (also "
+                                      "MuJoCo's maxhullvert): bounds the narrow-phase cost [-]")
+    seed: int | None = Field(None, ge=0, description="CoACD's random seed (the result is deterministic for a seed) [-]")
+
+
+class TargetConfig(_Model):
+    """The capture target (model.md §11).
+
+    ``cylinder``: a fixed, infinitely massive cylinder with its axis along z (scenario S4); its top,
+    lateral and bottom faces (and rims) are contact surfaces; both engines.
+    ``rigid``: a rigid body from a mesh, free (tumbling) or fixed, colliding through the convex hulls of
+    its CoACD decomposition (MuJoCo engine): a shipped asset (``asset``, a folder of scenes/) or the
+    user's mesh (``mesh``). Mass properties: the asset's published values, or ``mass``/``inertia``/
+    ``centre_of_mass`` given here, or the true mesh and ``density``. Pose and velocities are those of
+    the centre of mass, in the net frame (stowed net centred at the origin in z = 0, ejected to -z)."""
+
+    kind: Literal["none", "cylinder", "rigid"] = Field("none", description="target type: 'none', 'cylinder' or 'rigid'")
+    radius: float = Field(1.0, gt=0, description="R, cylinder radius [m] (cylinder)")
+    height: float = Field(2.0, gt=0, description="H, cylinder height [m] (cylinder)")
     centre: tuple[float, float, float] = Field(
         (0.0, 0.0, -2.0), description="centre of the cylinder in the net frame (stowed net centred at the "
-        "origin in z = 0, ejected towards -z) [m]")
-    young_modulus: float = Field(69e9, gt=0, description="E_T, target material Young's modulus [Pa] (aluminium)")
-    poisson_ratio: float = Field(0.33, ge=0, lt=0.5, description="nu_T, target Poisson ratio [-]")
+        "origin in z = 0, ejected towards -z) [m] (cylinder)")
+    asset: str | None = Field(None, description="rigid: a shipped target (a folder of scenes/: zenit2, apollo_stage, "
+                              "envisat, asteroid_bennu_like) or the path of a folder holding a target.yaml")
+    mesh: str | None = Field(None, description="rigid: the user's mesh (OBJ, STL or PLY, metres, body frame), "
+                             "instead of an asset; relative paths are relative to the config file")
+    mass: float | None = Field(None, gt=0, description="rigid: mass [kg]; default the asset's, else density x mesh volume")
+    centre_of_mass: tuple[float, float, float] | None = Field(
+        None, description="rigid: centre of mass in the body (mesh) frame [m]; default the asset's, else the mesh's")
+    inertia: tuple[float, float, float, float, float, float] | None = Field(
+        None, description="rigid: inertia about the centre of mass in body axes (Ixx, Iyy, Izz, Ixy, Ixz, Iyz) "
+        "[kg m^2]; default the asset's, else the mesh's at the given mass")
+    density: float | None = Field(None, gt=0, description="rigid: density of a mesh without published mass "
+                                  "properties [kg/m^3]")
+    material: Literal["aluminium", "rock"] | None = Field(
+        None, description="target material: E, nu, and the friction and restitution of its pairs "
+        "(netsim/contact/materials.py); default the asset's, else aluminium")
+    position: tuple[float, float, float] = Field(
+        (0.0, 0.0, -10.0), description="rigid: centre of mass in the net frame at t = 0 [m]")
+    orientation_deg: tuple[float, float, float] = Field(
+        (0.0, 0.0, 0.0), description="rigid: body attitude at t = 0 as Euler angles, rotations about the body's "
+        "x, then new y, then new z (MuJoCo's 'xyz') [deg]")
+    velocity: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="rigid: centre-of-mass velocity [m/s]")
+    angular_velocity_deg_s: tuple[float, float, float] = Field(
+        (0.0, 0.0, 0.0), description="rigid: angular velocity at t = 0, net (world) frame [deg/s]")
+    fixed: bool = Field(False, description="rigid: fix the body in space (validation cases)")
+    decomposition: DecompositionConfig = Field(default_factory=DecompositionConfig)
+    young_modulus: float | None = Field(
+        None, gt=0, description="E_T, target Young's modulus [Pa]; default the material's (aluminium 69 GPa)")
+    poisson_ratio: float | None = Field(None, ge=0, lt=0.5, description="nu_T, target Poisson ratio [-]; default the material's")
+
+    @model_validator(mode="after")
+    def _rigid_has_a_shape(self) -> "TargetConfig":
+        if self.kind == "rigid":
+            if (self.asset is None) == (self.mesh is None):
+                raise ValueError("a rigid target needs exactly one of target.asset or target.mesh")
+            if self.mesh is not None and self.mass is None and self.density is None:
+                raise ValueError("target.mesh needs target.mass (with inertia) or target.density")
+        return self
+
+
+class CaptureConfig(_Model):
+    """Thresholds of the capture assessment (metrics.md "Capture"; netsim/metrics/capture.py)."""
+
+    closure_time_required: float = Field(
+        10.0, gt=0, description="an envelopment at least this long is 'sufficient for closure' [s]")
+    contact_loss_time: float = Field(
+        1.0, gt=0, description="slip-off: after envelopment, no net-target contact and the target outside the net "
+        "for at least this long [s]")
+    fly_away_distance: float = Field(
+        2.0, gt=0, description="fly-away: after slip-off, the net's centre of mass recedes from the target's by "
+        "more than this, and is still receding at the end [m]")
 
 
 class ContactConfig(_Model):
@@ -216,12 +299,28 @@ class ContactConfig(_Model):
     restitution_slope_al_net: float = Field(
         0.05, ge=0, description="alpha_c of net knot-target and knot-corner contacts [s/m]")
     restitution_slope_net_net: float = Field(0.05, ge=0, description="alpha_c of knot-knot contacts [s/m]")
-    static_friction_al_al: float = Field(0.42, ge=0, description="mu_s, corner mass on the target [-]")
-    static_friction_al_net: float = Field(0.19, ge=0, description="mu_s, net knot on the target [-]")
+    static_friction_al_al: float = Field(0.42, ge=0, description="mu_s, corner mass on an aluminium target [-]")
+    static_friction_al_net: float = Field(0.19, ge=0, description="mu_s, net knot on an aluminium target [-]")
+    static_friction_rock: float = Field(0.2, ge=0, description="mu_s of a rock target against knots and corner masses "
+                                        "(model.md §11: rock-net = rock-Al = 0.2) [-]")
+    restitution_slope_rock_net: float = Field(
+        0.05, ge=0, description="alpha_c of knot-rock contacts; netsim's choice (the spec gives none): the knot's "
+        "value against aluminium [s/m]")
+    restitution_slope_rock_al: float = Field(
+        0.25, ge=0, description="alpha_c of corner mass-rock contacts; netsim's choice: the Al-Al value [s/m]")
     static_to_kinetic: float = Field(1.25, ge=1, description="mu_s / mu_k [-]")
     bristle_stiffness: float = Field(1.05e8, gt=0, description="k_br [N/m]")
     bristle_damping: float = Field(206.0, ge=0, description="c_br of the damped bristle [N s/m]")
     stick_velocity: float = Field(1e-3, gt=0, description="v_d, stick/slip velocity threshold [m/s]")
+    mujoco_law: Literal["resolved", "implicit"] = Field(
+        "resolved", description="how the MuJoCo engine realises the linear contact law at its step "
+        "(netsim/contact/pairs.py, pair_solver_parameters): 'resolved' caps the stiffness so an impact spans "
+        "several steps and keeps the restitution (right at any step; penetration ~ v0 h / resolved_omega_h), "
+        "'implicit' keeps k_c as a backward-Euler row (exact as h -> 0, close to inelastic when "
+        "sqrt(k_c/m) h >> 1)")
+    resolved_omega_h: float = Field(
+        0.3, gt=0, le=0.6, description="'resolved' law: largest sqrt(k/m) h of a contact [-] (0.3: an impact "
+        "lasts >= 10 steps)")
     linear_reference_speed: float = Field(
         2.0, gt=0, description="impact speed v_ref that sizes the linear model: delta_max of an undamped Hertz "
         "impact at v_ref, and xi giving e = 1 - alpha_c v_ref [m/s]")
@@ -263,8 +362,13 @@ class Config(_Model):
     winch: WinchConfig = Field(default_factory=WinchConfig)
     target: TargetConfig = Field(default_factory=TargetConfig)
     contact: ContactConfig = Field(default_factory=ContactConfig)
+    capture: CaptureConfig = Field(default_factory=CaptureConfig)
     reference: ReferenceConfig = Field(default_factory=ReferenceConfig)
     output: OutputConfig = Field(default_factory=OutputConfig)
+    variants: dict[str, dict[str, Any]] = Field(
+        default_factory=dict, description="named sets of overrides {dotted.key: value} that --variant NAME applies "
+        "(scenario cases, controls, robustness perturbations)")
+    variant: str = Field("", description="the variants applied to this config, '+'-joined (set by --variant)")
 
     @model_validator(mode="after")
     def _output_period_is_whole_steps(self) -> "Config":
@@ -370,8 +474,40 @@ def apply_overrides(data: dict, overrides: list[str]) -> tuple[dict, set[str]]:
     return data, touched
 
 
-def load_config(path: str | Path | None, overrides: list[str] | None = None) -> Config:
-    """Read, override and validate a scenario. Raises :class:`ConfigError` with a one-line message."""
+def apply_variants(data: dict, names: list[str], source: str) -> set[str]:
+    """Apply the named entries of ``data['variants']`` (dotted key -> value), in order; returns the keys set."""
+    table = data.get("variants") or {}
+    if not isinstance(table, dict):
+        raise ConfigError(f"{source}: variants: expected a mapping of names to overrides")
+    touched: set[str] = set()
+    for name in names:
+        if name not in table:
+            known = ", ".join(table) or "none"
+            raise ConfigError(f"--variant {name}: no such variant in {source} (known: {known})")
+        entry = table[name] or {}
+        if not isinstance(entry, dict):
+            raise ConfigError(f"{source}: variants.{name}: expected a mapping of dotted keys to values")
+        for key, value in entry.items():
+            path = str(key).split(".")
+            node = data
+            for part in path[:-1]:
+                child = node.get(part)
+                if child is None:
+                    child = node[part] = {}
+                if not isinstance(child, dict):
+                    raise ConfigError(f"{source}: variants.{name}: {key}: {part} is not a section")
+                node = child
+            node[path[-1]] = value
+            touched.add(str(key))
+    if names:
+        data["variant"] = "+".join(names)
+    return touched
+
+
+def load_config(path: str | Path | None, overrides: list[str] | None = None,
+                variants: list[str] | None = None) -> Config:
+    """Read, apply the named ``variants`` and the ``--set`` overrides, and validate a scenario. Raises
+    :class:`ConfigError` with a one-line message."""
     overrides = overrides or []
     root = None
     source = "<defaults>"
@@ -394,11 +530,24 @@ def load_config(path: str | Path | None, overrides: list[str] | None = None) -> 
             data = {}
         if not isinstance(data, dict):
             raise ConfigError(f"{source}:1: <root>: expected a mapping of sections, got {type(data).__name__}")
+    from_variants = apply_variants(data, list(variants or []), source)
     data, touched = apply_overrides(data, overrides)
+    touched |= from_variants
+    _resolve_mesh_path(data, Path(path).parent if path is not None else None)
     try:
         return Config.model_validate(data)
     except ValidationError as err:
         raise ConfigError(_format_validation_error(err, source, root, touched)) from None
+
+
+def _resolve_mesh_path(data: dict, base: Path | None) -> None:
+    """A relative ``target.mesh`` names a file next to the config (or in the working directory)."""
+    target = data.get("target")
+    if not isinstance(target, dict) or not isinstance(target.get("mesh"), str) or base is None:
+        return
+    mesh = Path(target["mesh"])
+    if not mesh.is_absolute() and not mesh.is_file() and (base / mesh).is_file():
+        target["mesh"] = str((base / mesh).resolve())
 
 
 def dump_config(cfg: Config) -> str:

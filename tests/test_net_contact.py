@@ -10,6 +10,7 @@ import pytest
 
 from netsim.config import ContactConfig, TargetConfig, load_config
 from netsim.contact.geometry import BOTTOM, LATERAL, RIM, TOP, Cylinder
+from netsim.contact.materials import target_surface
 from netsim.contact.pairs import node_pairs, target_pairs
 from netsim.net.model import LumpedNet
 from netsim.reference import ReferenceEngine
@@ -46,7 +47,7 @@ def _pair_net(positions, velocities, mass, radius, slack=10.0) -> LumpedNet:
 
 def _engine(net, model, friction="none", node_node=False, gravity=(0, 0, 0), h=1e-4, **contact):
     c = ContactConfig(normal_model=model, friction=friction, node_node=node_node, **contact)
-    con = NetContacts(CYL, target_pairs(net, c, TargetConfig(kind="cylinder"), E_NET),
+    con = NetContacts(CYL, target_pairs(net, c, target_surface(c, TargetConfig(kind="cylinder")), E_NET),
                       node_pairs(net, c, E_NET) if node_node else None, model, friction,
                       c.bristle_stiffness, c.bristle_damping, c.stick_velocity)
     return ReferenceEngine(net, timestep=h, rtol=1e-10, atol=1e-13, gravity=gravity, contacts=con), con
@@ -132,7 +133,7 @@ def test_friction_on_top_face_stops_a_sliding_node(friction):
     g, v0, m, r = 9.81, 0.3, 0.5, 0.035
     c = ContactConfig(normal_model="hunt_crossley", friction="bristle")
     probe = _pair_net([[0.0, 0.0, 0.0], [0.5, 0.5, 0.0]], np.zeros((2, 3)), m, r)
-    k_bar = target_pairs(probe, c, TargetConfig(kind="cylinder"), E_NET).k_bar[0]
+    k_bar = target_pairs(probe, c, target_surface(c, TargetConfig(kind="cylinder")), E_NET).k_bar[0]
     delta = (m * g / k_bar) ** (1 / 1.5)
     z = -1.0 + r - delta
     net = _pair_net([[0.0, -0.4, z], [0.0, 0.4, z]], [[v0, 0, 0], [v0, 0, 0]], m, r)

@@ -25,16 +25,32 @@ def _target(cfg: Config, net: LumpedNet) -> list[Component]:
         return []
     import dataclasses
 
-    from netsim.components.target import CylinderTarget
-    from netsim.contact.geometry import Cylinder
+    from netsim.contact.materials import target_surface
     from netsim.contact.pairs import target_pairs, twin_pairs
 
-    cyl = Cylinder(tuple(cfg.target.centre), cfg.target.radius, cfg.target.height)
-    pairs = target_pairs(net, cfg.contact, cfg.target, cfg.net.young_modulus)
+    asset = None
+    material = "aluminium"
+    if cfg.target.kind == "rigid":
+        from netsim.targets.assets import resolve_target
+
+        asset = resolve_target(cfg.target)
+        material = asset.material
+    surface = target_surface(cfg.contact, cfg.target, default_material=material)
+    pairs = target_pairs(net, cfg.contact, surface, cfg.net.young_modulus)
     if cfg.contact.friction == "none":
         pairs = dataclasses.replace(pairs, mu_s=0.0 * pairs.mu_s, mu_k=0.0 * pairs.mu_k)
     twins = twin_pairs(net, cfg.contact, cfg.net.young_modulus) if cfg.contact.node_node else None
-    return [CylinderTarget(cyl, pairs, twins, cfg.sim.timestep)]
+    if asset is not None:
+        from netsim.components.rigid_target import RigidTarget
+        from netsim.targets.decompose import asset_hulls
+
+        return [RigidTarget(asset, asset_hulls(asset), cfg.target, pairs, twins, cfg.sim.timestep,
+                            cfg.contact.mujoco_law, cfg.contact.resolved_omega_h)]
+    from netsim.components.target import CylinderTarget
+    from netsim.contact.geometry import Cylinder
+
+    cyl = Cylinder(tuple(cfg.target.centre), cfg.target.radius, cfg.target.height)
+    return [CylinderTarget(cyl, pairs, twins, cfg.sim.timestep, cfg.contact.mujoco_law, cfg.contact.resolved_omega_h)]
 
 
 def _tethered(cfg: Config, net: LumpedNet) -> list[Component]:

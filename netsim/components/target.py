@@ -5,8 +5,8 @@ is an explicit ``<pair>`` (so its stiffness, damping and friction are exactly th
 of two geoms' values) with condim 3, an elliptic friction cone and mu = mu_k (MuJoCo has one
 Coulomb coefficient; the nodes slide for most of a capture). The normal row is a linear
 spring-damper F = k_c delta + c_c d delta/dt with the pair's k_c, c_c (netsim.contact.pairs), mapped to
-solver parameters by the same backward-Euler derivation as the threads (netsim.laws.tendon_limit,
-'implicit' law, with w = the node body's invweight0): stable at the thread timesteps. Two
+solver parameters by netsim.contact.pairs.pair_solver_parameters (``contact.mujoco_law``; w = the node
+body's invweight0). Two
 differences from the reference engine's linear model follow from MuJoCo's constraint formulation:
 the normal force cannot pull (f >= 0), and a contact exists from the step after it starts.
 
@@ -20,7 +20,7 @@ import mujoco
 import numpy as np
 
 from netsim.components.base import Component, SceneParts
-from netsim.laws.tendon_limit import thread_solver_parameters
+from netsim.contact.pairs import pair_solver_parameters
 from netsim.scene import names
 
 TARGET_GEOM = "target"
@@ -53,10 +53,12 @@ def _node_geom(i: int) -> str:
     return f"node_{i + 1}"
 
 
-def set_contact_parameters(model: mujoco.MjModel, pairs, twin_pairs, node_body_ids: np.ndarray, timestep: float) -> None:
-    """Write the pair solref/solimp/friction from the physical k_c, c_c, mu_k (after compiling)."""
+def set_contact_parameters(model: mujoco.MjModel, pairs, twin_pairs, node_body_ids: np.ndarray, timestep: float,
+                           law: str = "implicit", omega_h: float = 0.3) -> None:
+    """Write the pair solref/solimp/friction from the physical k_c, c_c, mu_k (after compiling), by
+    netsim.contact.pairs.pair_solver_parameters."""
     w = model.body_invweight0[node_body_ids, 0]
-    solref, solimp = thread_solver_parameters("implicit", pairs.k_lin, pairs.c_lin, w, timestep)
+    solref, solimp, _, _ = pair_solver_parameters(pairs, w, timestep, law, omega_h)
     ids = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_PAIR, pair_name(i)) for i in range(pairs.size)])
     model.pair_solref[ids] = solref
     model.pair_solreffriction[ids] = 0.0  # friction rows use solref
@@ -69,9 +71,45 @@ def set_contact_parameters(model: mujoco.MjModel, pairs, twin_pairs, node_body_i
         # the w of two equal nodes is 2/m); MuJoCo mixes the two geoms' solrefs
         geom_ids = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, _node_geom(i))
                              for i in range(node_body_ids.size)])
-        sr, si = thread_solver_parameters("implicit", twin_pairs.k_lin, twin_pairs.c_lin, 2.0 * w, timestep)
+        sr, si, _, _ = pair_solver_parameters(twin_pairs, 2.0 * w, timestep, law, omega_h)
         model.geom_solref[geom_ids] = sr
         model.geom_solimp[geom_ids] = si
+
+
+def node_geom_table(model: mujoco.MjModel, n_nodes: int) -> np.ndarray:
+    """[ngeom] the 0-based node of each node sphere (either of a node's two spheres), -1 elsewhere."""
+    table = np.full(model.ngeom, -1, dtype=np.int64)
+    for i in range(n_nodes):
+        for name in (names.node_body(i), names.node_node_geom(i)):
+            gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
+            if gid >= 0:
+                table[gid] = i
+    return table
+
+
+def contact_readout(model: mujoco.MjModel, data: mujoco.MjData, is_target: np.ndarray, geom_to_node: np.ndarray,
+                    n_nodes: int, f6: np.ndarray) -> dict:
+    """The contacts of the last step: node-target contacts pressing (f_n > 0) and node-node ones, and
+    per node the normal force and the friction magnitude against the target [N] (summed over its
+    contact points)."""
+    F_n, F_t = np.zeros(n_nodes), np.zeros(n_nodes)
+    n_target = n_node = 0
+    for k in range(data.ncon):
+        c = data.contact[k]
+        if c.efc_address < 0:
+            continue
+        g1, g2 = c.geom
+        mujoco.mj_contactForce(model, data, k, f6)
+        if is_target[g1] or is_target[g2]:
+            if f6[0] > 0.0:
+                i = geom_to_node[g2 if is_target[g1] else g1]
+                if i >= 0:
+                    n_target += 1
+                    F_n[i] += f6[0]
+                    F_t[i] += float(np.hypot(f6[1], f6[2]))
+        elif geom_to_node[g1] >= 0 and geom_to_node[g2] >= 0:
+            n_node += int(f6[0] > 0.0)
+    return {"target_contacts": n_target, "node_contacts": n_node, "normal_force_N": F_n, "friction_force_N": F_t}
 
 
 class CylinderTarget(Component):
@@ -83,8 +121,9 @@ class CylinderTarget(Component):
     kind = "target"
     channels = ("contact",)
 
-    def __init__(self, cylinder, pairs, twin_pairs, timestep: float):
+    def __init__(self, cylinder, pairs, twin_pairs, timestep: float, law: str = "implicit", omega_h: float = 0.3):
         self.cylinder, self.pairs, self.twin_pairs, self.h = cylinder, pairs, twin_pairs, timestep
+        self.law, self.omega_h = law, omega_h
 
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
         self.net = parts.require("net", "the target").net
@@ -93,42 +132,19 @@ class CylinderTarget(Component):
 
     def after_compile(self, model: mujoco.MjModel) -> None:
         body_ids = np.array([model.body(names.node_body(i)).id for i in range(self.net.n_nodes)])
-        set_contact_parameters(model, self.pairs, self.twin_pairs, body_ids, self.h)
+        set_contact_parameters(model, self.pairs, self.twin_pairs, body_ids, self.h, self.law, self.omega_h)
 
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         self.model, self.data = model, data
-        self._geom = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, TARGET_GEOM)
-        self._geom_to_node = np.full(model.ngeom, -1, dtype=np.int64)
-        for i in range(self.net.n_nodes):
-            gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, names.node_body(i))
-            if gid >= 0:
-                self._geom_to_node[gid] = i
+        self._is_target = np.zeros(model.ngeom, bool)
+        self._is_target[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, TARGET_GEOM)] = True
+        self._geom_to_node = node_geom_table(model, self.net.n_nodes)
         self._f6 = np.zeros(6)
 
     def sample(self, engine) -> dict:
-        """Contacts of the last step: node-target and node-node counts, per-node normal force and
-        friction magnitude against the target [N]."""
-        m, d = self.model, self.data
-        n = self.net.n_nodes
-        F_n, F_t = np.zeros(n), np.zeros(n)
-        n_target = n_node = 0
-        f6 = self._f6
-        for k in range(d.ncon):
-            c = d.contact[k]
-            if c.efc_address < 0:
-                continue
-            g1, g2 = c.geom
-            mujoco.mj_contactForce(m, d, k, f6)
-            if self._geom in (g1, g2):
-                if f6[0] > 0.0:
-                    i = self._geom_to_node[g2 if g1 == self._geom else g1]
-                    n_target += 1
-                    F_n[i] += f6[0]
-                    F_t[i] += float(np.hypot(f6[1], f6[2]))
-            else:
-                n_node += int(f6[0] > 0.0)
-        return {"contact": {"target_contacts": n_target, "node_contacts": n_node, "normal_force_N": F_n,
-                            "friction_force_N": F_t}}
+        """Contacts of the last step (netsim.components.target.contact_readout)."""
+        return {"contact": contact_readout(self.model, self.data, self._is_target, self._geom_to_node,
+                                           self.net.n_nodes, self._f6)}
 
     def topology(self) -> dict:
         c = self.cylinder

@@ -65,6 +65,7 @@ class McapSink:
         self._tensions_cls = schemas.message_class("netsim.ThreadTensions")
         self._tether_cls = schemas.message_class("netsim.TetherScalars")
         self._contact_cls = schemas.message_class("netsim.ContactState")
+        self._target_cls = schemas.message_class("netsim.TargetState")
         self._channels: dict[str, int] = {}
         self._open = False
 
@@ -91,6 +92,8 @@ class McapSink:
             self._register(schemas.CHASER_POSE_TOPIC, PoseInFrame.DESCRIPTOR)
         if header.topology.get("target"):
             self._register(schemas.CONTACT_TOPIC, self._contact_cls.DESCRIPTOR)
+            if header.topology["target"].get("kind") == "rigid":
+                self._register(schemas.TARGET_STATE_TOPIC, self._target_cls.DESCRIPTOR)
         self._file.flush()
         self._open = True
 
@@ -112,6 +115,9 @@ class McapSink:
             msg.normal_force_N.extend(np.asarray(c["normal_force_N"], float).tolist())
             msg.friction_force_N.extend(np.asarray(c["friction_force_N"], float).tolist())
             w.add_message(self._channels[schemas.CONTACT_TOPIC], ns, msg.SerializeToString(), ns)
+        if "target_state" in extra and schemas.TARGET_STATE_TOPIC in self._channels:
+            msg = self._target_cls(**schemas.target_state_message(sample.t, extra["target_state"]))
+            w.add_message(self._channels[schemas.TARGET_STATE_TOPIC], ns, msg.SerializeToString(), ns)
         if "tether_scalars" in extra and schemas.TETHER_SCALARS_TOPIC in self._channels:
             w.add_message(self._channels[schemas.TETHER_SHAPE_TOPIC], ns,
                           encode_points(sample.t, extra["tether_shape"], ("x", "y", "z")), ns)

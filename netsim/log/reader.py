@@ -41,6 +41,7 @@ class RunLog:
     metadata: dict[str, str] = field(default_factory=dict)
     status: dict[str, str] = field(default_factory=dict)
     truncated: bool = False
+    target: dict = field(default_factory=dict)  # rigid target: TargetState fields [T] by name, "pose" [T, 7]
     contact: dict = field(default_factory=dict)  # t, target_contacts, node_contacts [T]; normal_force_N, friction_force_N [T, N]
     tether: dict = field(default_factory=dict)  # scalars [T] by name, "shape": list of [P, 3], "chaser_pose": [T, 7]
 
@@ -89,6 +90,8 @@ def read_log(path: str | Path) -> RunLog:
     tether_scal: dict[int, object] = {}
     contact_cls = schemas.message_class("netsim.ContactState")
     contacts: dict[int, object] = {}
+    target_cls = schemas.message_class("netsim.TargetState")
+    target_states: dict[int, object] = {}
     shapes: dict[int, np.ndarray] = {}
     poses: dict[int, np.ndarray] = {}
     attachments: dict[str, bytes] = {}
@@ -115,6 +118,10 @@ def read_log(path: str | Path) -> RunLog:
                         msg = contact_cls()
                         msg.ParseFromString(rec.data)
                         contacts[rec.log_time] = msg
+                    elif topic == schemas.TARGET_STATE_TOPIC:
+                        msg = target_cls()
+                        msg.ParseFromString(rec.data)
+                        target_states[rec.log_time] = msg
                     elif topic == schemas.TETHER_SHAPE_TOPIC:
                         pc = PointCloud()
                         pc.ParseFromString(rec.data)
@@ -161,12 +168,18 @@ def read_log(path: str | Path) -> RunLog:
                    "node_contacts": np.array([contacts[ns].node_contacts for ns in ct]),
                    "normal_force_N": np.array([contacts[ns].normal_force_N for ns in ct]).reshape(len(ct), n),
                    "friction_force_N": np.array([contacts[ns].friction_force_N for ns in ct]).reshape(len(ct), n)}
+    target: dict = {}
+    if (topology.get("target") or {}).get("kind") == "rigid":
+        tt = [ns for ns in times if ns in target_states]
+        target = {name: np.array([getattr(target_states[ns], name) for ns in tt]) for name in schemas.TARGET_STATE_FIELDS}
+        target["pose"] = np.stack([target[k] for k in ("x_m", "y_m", "z_m", "qw", "qx", "qy", "qz")], axis=1) \
+            if tt else np.zeros((0, 7))
     return RunLog(
         t=t, pos=states[..., :3].copy(), vel=states[..., 3:].copy(),
         tension=np.array([tens[ns] for ns in times]).reshape(len(times), k), scalars=scalars,
         topology=topology, config_yaml=attachments.get("config.yaml", b"").decode(),
         scene_xml=attachments.get("scene.xml", b"").decode(), metadata=metadata.get("netsim", {}),
-        status=metadata.get("status", {}), truncated=truncated, tether=tether, contact=contact)
+        status=metadata.get("status", {}), truncated=truncated, tether=tether, contact=contact, target=target)
 
 
 def export_npz(log: RunLog, out: str | Path) -> None:

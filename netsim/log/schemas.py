@@ -7,6 +7,8 @@ Topics:
 - ``/net/tensions``: ``netsim.ThreadTensions``, the tension of every thread in thesis order.
 - with a target: ``/contact/state`` (``netsim.ContactState``: contact counts, and per node the normal
   force and the friction force magnitude against the target).
+- with a rigid target: ``/target/state`` (``netsim.TargetState``: centre of mass, attitude quaternion,
+  velocity, world angular velocity and angular momentum).
 - with a tether: ``/tether/shape`` (``foxglove.PointCloud``, float64 x y z: attach node, released
   beads, port), ``/tether/scalars`` (``netsim.TetherScalars``), ``/chaser/pose``
   (``foxglove.PoseInFrame``).
@@ -24,6 +26,7 @@ TETHER_SHAPE_TOPIC = "/tether/shape"
 TETHER_SCALARS_TOPIC = "/tether/scalars"
 CHASER_POSE_TOPIC = "/chaser/pose"
 CONTACT_TOPIC = "/contact/state"
+TARGET_STATE_TOPIC = "/target/state"
 FRAME_ID = "world"
 NODE_FIELDS = ("x", "y", "z", "vx", "vy", "vz")
 
@@ -71,6 +74,18 @@ TETHER_SCALAR_FIELDS = (
 )
 
 
+#: Rigid-target state fields, SI units in the names (netsim.components.rigid_target.RigidTarget.state).
+TARGET_STATE_FIELDS = ("t_s", "x_m", "y_m", "z_m", "qw", "qx", "qy", "qz", "vx_m_s", "vy_m_s", "vz_m_s",
+                       "wx_rad_s", "wy_rad_s", "wz_rad_s", "Lx_Nms", "Ly_Nms", "Lz_Nms")
+
+
+def target_state_message(t: float, state: dict) -> dict:
+    """The TargetState fields of a RigidTarget.state() at time t."""
+    vals = [t, *state["position_m"], *state["quat"], *state["velocity_m_s"], *state["angular_velocity_rad_s"],
+            *state["angular_momentum_Nms"]]
+    return {name: float(v) for name, v in zip(TARGET_STATE_FIELDS, vals)}
+
+
 @lru_cache(maxsize=None)
 def _netsim_pool() -> descriptor_pool.DescriptorPool:
     f = descriptor_pb2.FieldDescriptorProto
@@ -87,6 +102,9 @@ def _netsim_pool() -> descriptor_pool.DescriptorPool:
     con.field.add(name="node_contacts", number=3, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
     con.field.add(name="normal_force_N", number=4, type=f.TYPE_DOUBLE, label=f.LABEL_REPEATED)
     con.field.add(name="friction_force_N", number=5, type=f.TYPE_DOUBLE, label=f.LABEL_REPEATED)
+    tgt = fdp.message_type.add(name="TargetState")
+    for number, name in enumerate(TARGET_STATE_FIELDS, start=1):
+        tgt.field.add(name=name, number=number, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
     ten = fdp.message_type.add(name="ThreadTensions")
     ten.field.add(name="t_s", number=1, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
     ten.field.add(name="tension_N", number=2, type=f.TYPE_DOUBLE, label=f.LABEL_REPEATED)

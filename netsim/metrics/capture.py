@@ -1,24 +1,40 @@
-"""Capture metrics of a run with a target (metrics.md "Capture"; model.md §12), from its log.
+"""Capture assessment of a run with a target (metrics.md "Capture"; model.md §12), from its log.
 
-Event times are sample times (resolution: ``output.period``):
-- ``first_contact_s``: the first sample with a node touching the target;
-- ``closure_s``: the first sample with all four corner masses within R/2 of the cylinder's axis and
-  beyond its distal face (the face the net reaches last);
-- ``reopening_s``: after closure, the first sample with all four corner masses farther than R from
-  the axis;
-- ``beyond_distal_s``: the intervals [start, end] with all four corner masses beyond the distal plane.
-None where the event does not happen. Also: the largest number of simultaneous node-target and
-node-node contacts, and the peak normal and friction forces on the chosen nodes (thesis numbers;
-model.md S4: node 15 on the top face, node 9 on the lateral one).
+Works for the fixed analytic cylinder (S4) and any rigid target (its pose over time is logged). Event
+times are sample times (resolution: ``output.period``); None where the event does not happen.
+
+- ``first_contact_s``: the first sample with a node pressing on the target.
+- Envelopment (per sample): the target's centre of mass lies inside the convex hull of all net nodes
+  (corner masses included) while the net is in contact with the target: it touched it within the last
+  ``capture.contact_loss_time`` (knots bounce: a wrapped net's contacts come and go from step to step). ``envelopment_s``: its first sample;
+  ``envelopment_intervals_s``; ``envelopment_duration_s``: the longest interval;
+  ``sufficient_for_closure``: that interval lasts at least ``capture.closure_time_required``.
+- ``slip_off_s``: after envelopment began, the start of the first window of at least
+  ``capture.contact_loss_time`` with no contact and no envelopment (the net let go with its mouth open).
+- ``fly_away``: after slip-off, the distance between the net's and the target's centres of mass grew by
+  more than ``capture.fly_away_distance`` and is still growing over the last second.
+- ``beyond_distal_s``: the intervals [start, end] with all four corner masses beyond the target's
+  distal plane: the plane normal to the ejection direction through the target's farthest point along
+  it (its support plane; for the S4 cylinder, the far face), recomputed each sample for a tumbling body.
+- Closure / re-opening, where the target is a cylinder (S4, or a rigid target with a bounding cylinder
+  whose axis is within ``AXIS_ALIGNMENT_DEG`` of the ejection direction): ``closure_s`` the first sample
+  with all four corner masses beyond the cylinder's distal face and within R/2 of its axis;
+  ``reopening_s`` after closure, the first with all four farther than R from the axis.
+- Contact counts (peak simultaneous node-target and node-node contacts, samples in contact), peak
+  normal and friction forces on the chosen nodes (S4: node 15 on the top face, node 9 on the side),
+  and with a tether the chaser's smallest clearance to the target's hulls (a lower bound from the hull
+  planes, measured from the chaser's centre).
 """
 from __future__ import annotations
 
 import numpy as np
+import yaml
 
-from netsim.contact.geometry import Cylinder
 from netsim.log.reader import RunLog
 
 REPORTED_NODES = (15, 9)  # thesis numbers (S4)
+AXIS_ALIGNMENT_DEG = 10.0  # closure is defined for a cylinder whose axis is this close to the ejection direction
+DEFAULT_THRESHOLDS = {"closure_time_required": 10.0, "contact_loss_time": 1.0, "fly_away_distance": 2.0}
 
 
 def _first(t: np.ndarray, mask: np.ndarray):
@@ -27,7 +43,7 @@ def _first(t: np.ndarray, mask: np.ndarray):
 
 
 def _intervals(t: np.ndarray, mask: np.ndarray) -> list[list[float]]:
-    out, start = [], None
+    out, start, prev = [], None, None
     for ti, m in zip(t, mask):
         if m and start is None:
             start = float(ti)
@@ -40,32 +56,179 @@ def _intervals(t: np.ndarray, mask: np.ndarray) -> list[list[float]]:
     return out
 
 
+def _quat_to_mats(q: np.ndarray) -> np.ndarray:
+    """[T, 3, 3] rotation matrices of unit quaternions [T, 4] (w, x, y, z)."""
+    q = q / np.linalg.norm(q, axis=1, keepdims=True)
+    w, x, y, z = q.T
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], axis=1),
+        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], axis=1),
+        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], axis=1)], axis=1)
+
+
+class TargetTrack:
+    """The target's pose at every sample: centre of mass c [T, 3] and rotation R [T, 3, 3] (body to
+    world), with its body-frame shape (support points, hull planes, bounding cylinder)."""
+
+    def __init__(self, log: RunLog):
+        tg = log.topology["target"]
+        T = len(log.t)
+        if tg["kind"] == "cylinder":
+            self.c = np.tile(np.asarray(tg["centre_m"], float), (T, 1))
+            self.R = np.tile(np.eye(3), (T, 1, 1))
+            r, h = float(tg["radius_m"]), float(tg["height_m"])
+            ang = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+            ring = np.stack([r * np.cos(ang), r * np.sin(ang), np.zeros_like(ang)], axis=1)
+            self.support = np.concatenate([ring + [0, 0, 0.5 * h], ring - [0, 0, 0.5 * h]])
+            self.cylinder = {"axis": [0.0, 0.0, 1.0], "centre_m": [0.0, 0.0, 0.0], "radius_m": r, "length_m": h}
+            self.hull_planes = None
+        else:
+            tr = log.target
+            n = min(T, len(tr["t_s"]))
+            self.c = tr["pose"][:n, :3]
+            self.R = _quat_to_mats(tr["pose"][:n, 3:])
+            self.support = np.concatenate([np.asarray(v, float) for v in tg["hull_vertices_m"]])
+            self.cylinder = tg.get("cylinder")
+            from scipy.spatial import ConvexHull
+
+            self.hull_planes = [ConvexHull(np.asarray(v, float)).equations for v in tg["hull_vertices_m"]]
+        self.n = len(self.c)
+
+    def support_distance(self, d: np.ndarray) -> np.ndarray:
+        """[T] the largest d . x over the target's points (the distal plane's offset along d) [m]."""
+        world = np.einsum("tij,vj->tvi", self.R, self.support) + self.c[:, None, :]
+        return (world @ d).max(axis=1)
+
+    def clearance(self, points: np.ndarray) -> np.ndarray:
+        """[T] a lower bound of the distance from points [T, 3] to the target's hulls [m] (largest signed
+        facet distance, minimised over the hulls; negative inside)."""
+        if self.hull_planes is None:
+            return np.full(len(points), np.nan)
+        local = np.einsum("tji,tj->ti", self.R, points - self.c)  # R^T (p - c)
+        best = np.full(len(points), np.inf)
+        for eq in self.hull_planes:
+            best = np.minimum(best, (local @ eq[:, :3].T + eq[:, 3]).max(axis=1))
+        return best
+
+
+def _inside_hull(points: np.ndarray, query: np.ndarray) -> bool:
+    from scipy.spatial import ConvexHull, QhullError
+
+    try:
+        eq = ConvexHull(points).equations
+    except (QhullError, ValueError):  # a flat (stowed) net has no volume
+        return False
+    return bool(np.all(eq[:, :3] @ query + eq[:, 3] <= 1e-9))
+
+
+def _thresholds(log: RunLog) -> dict:
+    cfg = yaml.safe_load(log.config_yaml) if log.config_yaml else {}
+    return {**DEFAULT_THRESHOLDS, **((cfg or {}).get("capture") or {})}
+
+
+def _net_centre_of_mass(log: RunLog) -> np.ndarray:
+    m = log.masses
+    return np.einsum("n,tni->ti", m, log.pos) / m.sum()
+
+
 def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
-    tg = log.topology["target"]
-    cyl = Cylinder(tuple(tg["centre_m"]), float(tg["radius_m"]), float(tg["height_m"]))
-    c = log.contact
-    t = log.t
+    d = np.asarray(ejection_direction, float)
+    d = d / np.linalg.norm(d)
+    track = TargetTrack(log)
+    T = min(track.n, len(log.t), len(log.contact["t"]))
+    t = log.t[:T]
+    c = {k: v[:T] for k, v in log.contact.items()}
+    pos = log.pos[:T]
+    th = _thresholds(log)
     corners = np.flatnonzero(np.asarray(log.topology["is_corner_mass"], bool))
-    pc = log.pos[:, corners]
-    rho = cyl.axial_radius(pc)                                     # [T, 4]
-    beyond = cyl.beyond_distal_face(pc, ejection_direction).all(axis=1)
-    closed = beyond & (rho < 0.5 * cyl.radius).all(axis=1)
-    closure = _first(t, closed)
-    reopening = None
-    if closure is not None:
-        reopening = _first(t, (t > closure) & (rho > cyl.radius).all(axis=1))
-    n = c["normal_force_N"].shape[1]
+    pc = pos[:, corners]                                           # [T, 4, 3]
+    in_contact = c["target_contacts"] > 0
+    # "in contact": touched within the last contact_loss_time (a running window over the samples)
+    last_touch = np.where(in_contact, t, -np.inf)
+    last_touch = np.maximum.accumulate(last_touch)
+    held = t - last_touch < th["contact_loss_time"] - 1e-9
+
+    # beyond the distal plane
+    distal = track.support_distance(d)[:T]
+    beyond = (pc @ d > distal[:, None]).all(axis=1)
+
+    # envelopment: the centre of mass inside the nodes' convex hull, with the net in contact
+    enveloped = np.zeros(T, bool)
+    for k in np.flatnonzero(held):
+        enveloped[k] = _inside_hull(pos[k], track.c[k])
+    env_iv = _intervals(t, enveloped)
+    longest = max((b - a for a, b in env_iv), default=0.0)
+    envelopment = _first(t, enveloped)
+
+    # slip-off: after envelopment began, a window >= contact_loss_time without contact or envelopment
+    slip_off = None
+    if envelopment is not None:
+        free = ~in_contact & ~enveloped & (t > envelopment)  # windows of no contact at all, net not around
+        for a, b in _intervals(t, free):
+            if b - a >= th["contact_loss_time"] - 1e-9:
+                slip_off = a
+                break
+    fly_away = False
+    dist = np.linalg.norm(_net_centre_of_mass(log)[:T] - track.c[:T], axis=1)
+    if slip_off is not None:
+        k0 = int(np.searchsorted(t, slip_off))
+        k_last = int(np.searchsorted(t, t[-1] - 1.0))
+        fly_away = bool(dist[-1] - dist[k0] > th["fly_away_distance"] and dist[-1] > dist[min(k_last, T - 1)])
+
     out = {
-        "first_contact_s": _first(c["t"], c["target_contacts"] > 0),
-        "closure_s": closure,
-        "reopening_s": reopening,
+        "first_contact_s": _first(t, in_contact),
+        "envelopment_s": envelopment,
+        "envelopment_duration_s": float(longest),
+        "envelopment_intervals_s": env_iv,
+        "sufficient_for_closure": bool(longest >= th["closure_time_required"] - 1e-9),
+        "slip_off": slip_off is not None,
+        "slip_off_s": slip_off,
+        "fly_away": fly_away,
         "beyond_distal_s": _intervals(t, beyond),
+        "beyond_distal_total_s": float(sum(b - a for a, b in _intervals(t, beyond))),
+        "final_net_target_distance_m": float(dist[-1]) if T else None,
         "max_target_contacts": int(c["target_contacts"].max(initial=0)),
         "max_node_contacts": int(c["node_contacts"].max(initial=0)),
-        "contact_samples": int(np.count_nonzero(c["target_contacts"] > 0)),
+        "contact_samples": int(np.count_nonzero(in_contact)),
     }
+    out["capture_outcome"] = ("fly_away" if fly_away else "slip_off" if slip_off is not None
+                              else "enveloped_sufficient" if out["sufficient_for_closure"]
+                              else "enveloped" if envelopment is not None
+                              else "contact" if out["first_contact_s"] is not None else "no_contact")
+    out.update(_closure(track, pc, t, d))
+    n = c["normal_force_N"].shape[1]
     for node in REPORTED_NODES:
         if node <= n:
             out[f"node_{node}_max_normal_force_N"] = float(c["normal_force_N"][:, node - 1].max(initial=0.0))
             out[f"node_{node}_max_friction_force_N"] = float(c["friction_force_N"][:, node - 1].max(initial=0.0))
+    if log.tether and track.hull_planes is not None:
+        chaser = log.tether["chaser_pose"][:T, :3]
+        clearance = track.clearance(chaser)
+        out["min_chaser_target_clearance_m"] = float(clearance.min())
+        out["min_chaser_target_clearance_at_s"] = float(t[int(clearance.argmin())])
     return out
+
+
+def _closure(track: TargetTrack, pc: np.ndarray, t: np.ndarray, d: np.ndarray) -> dict:
+    """Closure and re-opening about a cylinder-like target's axis (None where it does not apply)."""
+    cyl = track.cylinder
+    if cyl is None:
+        return {"closure_s": None, "reopening_s": None, "closure_applicable": False}
+    T = len(t)
+    axis = np.einsum("tij,j->ti", track.R[:T], np.asarray(cyl["axis"], float))
+    axis /= np.linalg.norm(axis, axis=1, keepdims=True)
+    centre = np.einsum("tij,j->ti", track.R[:T], np.asarray(cyl["centre_m"], float)) + track.c[:T]
+    along = axis @ d
+    aligned = np.abs(along) >= np.cos(np.deg2rad(AXIS_ALIGNMENT_DEG))
+    axis = axis * np.where(along < 0, -1.0, 1.0)[:, None]         # pointing along the ejection direction
+    rel = pc - centre[:, None, :]                                  # [T, 4, 3]
+    h = np.einsum("tci,ti->tc", rel, axis)
+    rho = np.linalg.norm(rel - h[..., None] * axis[:, None, :], axis=2)
+    R = float(cyl["radius_m"])
+    beyond_face = (h > 0.5 * float(cyl["length_m"])).all(axis=1)
+    closed = aligned & beyond_face & (rho < 0.5 * R).all(axis=1)
+    closure = _first(t, closed)
+    reopening = None
+    if closure is not None:
+        reopening = _first(t, (t > closure) & aligned & (rho > R).all(axis=1))
+    return {"closure_s": closure, "reopening_s": reopening, "closure_applicable": bool(aligned.all())}

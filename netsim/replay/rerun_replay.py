@@ -391,14 +391,21 @@ class TetherLayer(Layer):
 
 
 class TargetLayer(Layer):
-    """The capture target (a fixed cylinder, drawn once) and the contact count over time.
+    """The capture target and its contacts.
+
+    - a fixed cylinder (S4): drawn once;
+    - a rigid target: its visual mesh, static in the entity's own frame, moved by a per-frame
+      Transform3D (the logged centre of mass and attitude); its convex hulls under ``target/hulls``
+      (hidden by default: toggle the entity in the viewer);
+    - the nodes pressing on the target, per frame, as red points;
+    - the contact counts over time.
 
     Applies to logs with a target (``topology["target"]``)."""
 
     name = "target"
 
-    def __init__(self, root: str = "world"):
-        self.root = root
+    def __init__(self, root: str = "world", show_hulls: bool = False):
+        self.root, self.show_hulls = root, show_hulls
 
     def applies(self, ctx):
         return bool(ctx.log.topology.get("target")) and bool(ctx.log.contact)
@@ -407,10 +414,35 @@ class TargetLayer(Layer):
         import rerun as rr
 
         tg = ctx.log.topology["target"]
-        ctx.log_static(f"{self.root}/target", rr.Cylinders3D(
-            lengths=[tg["height_m"]], radii=[tg["radius_m"]], centers=[tg["centre_m"]],
-            colors=[(140, 150, 175, 160)], fill_mode=rr.components.FillMode.Solid))
+        entity = f"{self.root}/target"
+        if tg["kind"] == "cylinder":
+            ctx.log_static(entity, rr.Cylinders3D(
+                lengths=[tg["height_m"]], radii=[tg["radius_m"]], centers=[tg["centre_m"]],
+                colors=[(140, 150, 175, 160)], fill_mode=rr.components.FillMode.Solid))
+        else:
+            ctx.log_static(f"{entity}/mesh", rr.Mesh3D(
+                vertex_positions=np.asarray(tg["mesh_vertices_m"], np.float32),
+                triangle_indices=np.asarray(tg["mesh_faces"], np.uint32), albedo_factor=(160, 168, 188, 255)))
+            from scipy.spatial import ConvexHull
+
+            for k, v in enumerate(tg["hull_vertices_m"]):
+                v = np.asarray(v, np.float32)
+                ctx.log_static(f"{entity}/hulls/{k}", rr.Mesh3D(
+                    vertex_positions=v, triangle_indices=ConvexHull(v).simplices.astype(np.uint32),
+                    albedo_factor=(80, 180, 230, 90)))
+            pose = np.asarray(ctx.log.target["pose"], np.float64)
+            xyzw = pose[:, [4, 5, 6, 3]].astype(np.float32)  # log: qw qx qy qz; Rerun: x y z w
+            times = ctx.log.target["t_s"]
+            ctx.send_batched(entity, lambda sl: rr.Transform3D.columns(translation=pose[sl, :3].astype(np.float32),
+                                                                         quaternion=xyzw[sl]), times=times)
         c = ctx.log.contact
+        pos = ctx.log.pos[: len(c["t"])]
+        pressing = c["normal_force_N"] > 0
+        counts = pressing.sum(axis=1)
+        pts = pos[pressing].astype(np.float32)  # frame after frame, only the pressing nodes
+        ctx.log_static(f"{self.root}/contacts", rr.Points3D.from_fields(colors=(220, 30, 30), radii=-4.0))
+        ctx.send_batched(f"{self.root}/contacts", lambda sl: rr.Points3D.columns(
+            positions=pts[counts[: sl.start].sum(): counts[: sl.stop].sum()]).partition(counts[sl]), times=c["t"])
         ctx.send_scalar("plots/contacts/target", c["target_contacts"], name="node-target contacts",
                         color=(31, 119, 180), times=c["t"])
         ctx.send_scalar("plots/contacts/nodes", c["node_contacts"], name="node-node contacts",
@@ -418,6 +450,10 @@ class TargetLayer(Layer):
 
     def views(self, ctx):
         return [(Slot.PLOTS, time_series_view("plots/contacts", "contacts [-]"))]
+
+    def hidden(self) -> list[str]:
+        """Entities the blueprint hides at start (the hull layer unless asked for)."""
+        return [] if self.show_hulls else [f"{self.root}/target/hulls/**"]
 
 
 class ConfigLayer(Layer):
@@ -463,7 +499,9 @@ def make_blueprint(ctx: ReplayContext, layers: Sequence[Layer]):
         for slot, view in layer.views(ctx):
             slots[Slot(slot)].append(view)
     eye = ctx.options.get("eye")
-    main3d = rrb.Spatial3DView(origin="world", name="net", eye_controls=eye)
+    hidden = [h for layer in layers for h in getattr(layer, "hidden", lambda: [])()]
+    main3d = rrb.Spatial3DView(origin="world", name="net", eye_controls=eye,
+                               contents=["+ $origin/**", *(f"- /{h}" for h in hidden)])
     ctx.options["spatial_view_id"] = str(main3d.id)
     spatial = [main3d] + slots[Slot.SPATIAL]
     left_parts = [rrb.Tabs(*spatial) if len(spatial) > 1 else spatial[0]]

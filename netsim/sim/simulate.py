@@ -82,6 +82,9 @@ def make_engine(cfg: Config):
 
         if cfg.tether.enabled:
             raise ConfigError("engine: the reference engine has no tether model yet; use engine: mujoco")
+        if cfg.target.kind == "rigid":
+            raise ConfigError("engine: the reference engine knows only the analytic cylinder target; a rigid "
+                              "(mesh) target needs engine: mujoco")
         net = build_square_net(cfg)
         r = cfg.reference
         contacts = reference_contacts(cfg, net)
@@ -108,11 +111,12 @@ def reference_contacts(cfg: Config, net: LumpedNet):
     cyl = target_geometry(cfg)
     if cyl is None:
         return None
+    from netsim.contact.materials import target_surface
     from netsim.contact.pairs import node_pairs, target_pairs
     from netsim.reference.contacts import NetContacts
 
     c = cfg.contact
-    return NetContacts(cyl, target_pairs(net, c, cfg.target, cfg.net.young_modulus),
+    return NetContacts(cyl, target_pairs(net, c, target_surface(c, cfg.target), cfg.net.young_modulus),
                        node_pairs(net, c, cfg.net.young_modulus) if c.node_node else None,
                        c.normal_model, c.friction, c.bristle_stiffness, c.bristle_damping, c.stick_velocity)
 
@@ -183,11 +187,38 @@ def metrics_from_log(log: RunLog) -> dict:
         from netsim.metrics.capture import capture_metrics
 
         m.update(capture_metrics(log))
-        # a fixed target takes momentum out of the net: the free-flight momentum checks do not apply
-        m["momentum_drift_rel"] = None
+        # a target takes momentum out of the net: the net's own free-flight checks do not apply
         m["centroid_bound_violation_m_s"] = None
+        m["momentum_drift_rel"] = None
+        if log.target and not log.tether and not log.topology["target"].get("fixed", True):
+            m.update(free_target_books(log))  # net + free target: a closed system again
+        elif not log.tether:
+            m.pop("energy_balance_rel_error", None)  # a fixed target's reaction does work on nothing we log
     m["log_truncated"] = log.truncated
     return m
+
+
+def free_target_books(log: RunLog) -> dict:
+    """Momentum and work-energy books of the net with a free target and no tether (a closed system):
+    p = sum m v of the nodes + m_T v_T; KE of the nodes + the target's (m v^2 + w . L)/2 against the
+    initial KE plus the work of all constraint forces (threads and contacts). Relative to the net's
+    initial momentum scale and kinetic energy (the target's own would dilute the error)."""
+    tr = log.target
+    n = min(len(log.t), len(tr["t_s"]))
+    m_T = float(log.topology["target"]["mass_kg"])
+    v_T = np.stack([tr["vx_m_s"], tr["vy_m_s"], tr["vz_m_s"]], axis=1)[:n]
+    w_T = np.stack([tr["wx_rad_s"], tr["wy_rad_s"], tr["wz_rad_s"]], axis=1)[:n]
+    L_T = np.stack([tr["Lx_Nms"], tr["Ly_Nms"], tr["Lz_Nms"]], axis=1)[:n]
+    masses = log.masses
+    p = np.einsum("n,tni->ti", masses, log.vel[:n]) + m_T * v_T
+    ke_net = 0.5 * np.einsum("n,tn->t", masses, np.sum(log.vel[:n] ** 2, axis=2))
+    ke = ke_net + 0.5 * m_T * np.sum(v_T**2, axis=1) + 0.5 * np.sum(w_T * L_T, axis=1)
+    work = (log.scalars["thread_work_J"] + log.scalars["external_work_J"])[:n]
+    p_scale = float(np.sum(masses * np.linalg.norm(log.vel[0], axis=1)))
+    return {"momentum_drift_rel": float(np.linalg.norm(p - p[0], axis=1).max() / p_scale),
+            "energy_balance_rel_error": float(np.abs(ke - ke[0] - work).max() / ke_net[0]),
+            "target_angular_momentum_drift_rel": float(np.linalg.norm(L_T - L_T[0], axis=1).max()
+                                                       / max(np.linalg.norm(L_T[0]), 1e-300))}
 
 
 def _rise_at_events(energy: np.ndarray, released: np.ndarray) -> float:

@@ -1,0 +1,200 @@
+"""A rigid target from a mesh (model.md §11): a free (tumbling) or fixed body whose collision geometry
+is the convex decomposition of its mesh (netsim.targets.decompose), with the published mass
+properties (netsim.targets.assets), and the contact of every net node with every hull.
+
+- Body frame = the centre-of-mass frame with the mesh's axes: the free joint's translation is the
+  centre of mass and the mass matrix is block-diagonal (m, I_body), which the exact torque-free
+  rotation (netsim.laws.rigid_body) relies on. Mesh vertices are shifted by -com.
+- Mass, centre of mass and full inertia are explicit; the visual mesh and the hulls carry no mass.
+- Contact: geom classes, not pairs (netsim.scene.collision). Each node sphere carries the parameters
+  of its pair with this target, from the materials (netsim.contact.pairs.target_pairs: the linear
+  spring-damper k_c, c_c and mu_k), mapped to solver parameters by
+  netsim.contact.pairs.pair_solver_parameters (``contact.mujoco_law``) with w = the node's and the
+  target's invweight0; the node sphere's priority makes MuJoCo use them. Node-node contacts (``contact.node_node``) go through a second sphere per node with
+  the knot-knot parameters (netsim.contact.pairs.twin_pairs).
+"""
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from netsim.components.base import Component, SceneParts
+from netsim.components.target import contact_readout, node_geom_table
+from netsim.laws.rigid_body import torque_free_step
+from netsim.contact.pairs import pair_solver_parameters
+from netsim.scene import collision, names
+
+VISUAL_RGBA = (0.62, 0.66, 0.74, 1.0)
+HULL_RGBA = (0.3, 0.7, 0.9, 0.35)
+VISUAL_GROUP, HULL_GROUP = 1, 3
+ROTATION_SUBSTEPS = 2
+
+
+def euler_to_quat(euler_deg) -> np.ndarray:
+    """Attitude quaternion (w, x, y, z) of intrinsic x-y-z Euler angles [deg] (MuJoCo's 'xyz')."""
+    q = np.empty(4)
+    mujoco.mju_euler2Quat(q, np.deg2rad(np.asarray(euler_deg, float)), "xyz")
+    return q
+
+
+def quat_to_mat(q) -> np.ndarray:
+    R = np.empty(9)
+    mujoco.mju_quat2Mat(R, np.asarray(q, float))
+    return R.reshape(3, 3)
+
+
+class RigidTarget(Component):
+    """A rigid target body with convex-hull collision.
+
+    Args: asset: netsim.targets.assets.TargetAsset; hulls: netsim.targets.decompose.HullSet;
+    target_cfg: the config's ``target`` section (pose, velocities, fixed); pairs: node-target PairSet;
+    twin_pairs: per-node node-node parameters or None; timestep h [s]."""
+
+    kind = "target"
+    channels = ("contact", "target_state")
+
+    def __init__(self, asset, hulls, target_cfg, pairs, twin_pairs, timestep: float, law: str = "resolved",
+                 omega_h: float = 0.3):
+        self.asset, self.hulls, self.cfg = asset, hulls, target_cfg
+        self.pairs, self.twin_pairs, self.h = pairs, twin_pairs, timestep
+        self.law, self.omega_h = law, omega_h
+        self.fixed = bool(target_cfg.fixed)
+        self.quat0 = euler_to_quat(target_cfg.orientation_deg)
+        self.max_hull_vertices = int(asset.decomposition.get("max_ch_vertex", 48))
+
+    # ------------------------------------------------------------------ build
+    def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
+        self.net = net = parts.require("net", "the target").net
+        spec.option.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+        spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+        a = self.asset
+        body = spec.worldbody.add_body(name=names.TARGET_BODY, pos=np.asarray(self.cfg.position, float), quat=self.quat0)
+        if not self.fixed:
+            body.add_freejoint(name=names.TARGET_JOINT)
+        I = a.inertia
+        body.explicitinertial = True
+        body.mass = float(a.mass)
+        body.ipos = np.zeros(3)
+        body.fullinertia = [I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2]]
+        mesh = a.load_mesh()
+        spec.add_mesh(name=names.TARGET_VISUAL, uservert=(np.asarray(mesh.vertices) - a.com).ravel().tolist(),
+                      userface=np.asarray(mesh.faces).ravel().tolist())
+        body.add_geom(name=names.TARGET_VISUAL, type=mujoco.mjtGeom.mjGEOM_MESH, meshname=names.TARGET_VISUAL,
+                      contype=0, conaffinity=0, group=VISUAL_GROUP, rgba=VISUAL_RGBA, mass=0.0)
+        for k, (v, f) in enumerate(self.hulls.hulls):
+            spec.add_mesh(name=names.target_hull(k), uservert=(v - a.com).ravel().tolist(),
+                          userface=np.asarray(f).ravel().tolist(), maxhullvert=self.max_hull_vertices,
+                          inertia=mujoco.mjtMeshInertia.mjMESH_INERTIA_CONVEX)
+            body.add_geom(name=names.target_hull(k), type=mujoco.mjtGeom.mjGEOM_MESH, meshname=names.target_hull(k),
+                          contype=collision.TARGET, conaffinity=collision.NET, condim=3,
+                          priority=collision.TARGET_PRIORITY, group=HULL_GROUP, rgba=HULL_RGBA, mass=0.0)
+        frictional = bool(np.any(self.pairs.mu_k > 0))
+        for g in spec.geoms:
+            if g.name.startswith("node_"):
+                g.contype, g.conaffinity = collision.NET, collision.TARGET
+                g.condim = 3 if frictional else 1
+                g.priority = collision.NODE_PRIORITY
+        if self.twin_pairs is not None:
+            for i in range(net.n_nodes):
+                nb = spec.body(names.node_body(i))
+                nb.add_geom(name=names.node_node_geom(i), type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                            size=[float(net.radii[i]), 0, 0], mass=0.0, contype=collision.NODE_NODE,
+                            conaffinity=collision.NODE_NODE, condim=1, group=4)
+
+    def after_compile(self, model: mujoco.MjModel) -> None:
+        n = self.net.n_nodes
+        node_bodies = np.array([model.body(names.node_body(i)).id for i in range(n)])
+        target_body = model.body(names.TARGET_BODY).id
+        w = model.body_invweight0[node_bodies, 0] + model.body_invweight0[target_body, 0]
+        solref, solimp, self.k_eff, self.c_eff = pair_solver_parameters(self.pairs, w, self.h, self.law, self.omega_h)
+        gids = np.array([model.geom(names.node_body(i)).id for i in range(n)])
+        model.geom_solref[gids] = solref
+        model.geom_solimp[gids] = solimp
+        model.geom_friction[gids, 0] = self.pairs.mu_k
+        model.geom_friction[gids, 1:] = 0.0
+        if self.twin_pairs is not None:
+            nn = np.array([model.geom(names.node_node_geom(i)).id for i in range(n)])
+            sr, si, _, _ = pair_solver_parameters(self.twin_pairs, 2.0 * model.body_invweight0[node_bodies, 0],
+                                                  self.h, self.law, self.omega_h)
+            model.geom_solref[nn] = sr
+            model.geom_solimp[nn] = si
+            model.geom_friction[nn] = 0.0
+
+    # ------------------------------------------------------------------ run
+    def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        self.model, self.data = model, data
+        self.body_id = model.body(names.TARGET_BODY).id
+        self._is_target = np.zeros(model.ngeom, bool)
+        self._is_target[np.flatnonzero(model.geom_bodyid == self.body_id)] = True
+        self._geom_to_node = node_geom_table(model, self.net.n_nodes)
+        self._f6 = np.zeros(6)
+        R = quat_to_mat(model.body_iquat[self.body_id])
+        self.inertia_body = R @ np.diag(model.body_inertia[self.body_id]) @ R.T  # [kg m^2], the compiled one
+        self._I_inv = np.linalg.inv(self.inertia_body)
+        if not self.fixed:
+            j = model.joint(names.TARGET_JOINT).id
+            self._qadr, self._vadr = int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j])
+            self._q0 = np.empty(4)
+            self._w0 = np.empty(3)
+
+    def initialize(self, engine) -> None:
+        if self.fixed:
+            return
+        d = self.data
+        d.qvel[self._vadr:self._vadr + 3] = np.asarray(self.cfg.velocity, float)
+        w_world = np.deg2rad(np.asarray(self.cfg.angular_velocity_deg_s, float))
+        d.qvel[self._vadr + 3:self._vadr + 6] = quat_to_mat(d.qpos[self._qadr + 3:self._qadr + 7]).T @ w_world
+
+    def before_step(self, engine) -> None:
+        if not self.fixed:
+            d = self.data
+            self._q0[:] = d.qpos[self._qadr + 3:self._qadr + 7]
+            self._w0[:] = d.qvel[self._vadr + 3:self._vadr + 6]
+
+    def after_step(self, engine) -> None:
+        if not self.fixed:
+            d = self.data
+            q, w = torque_free_step(self._q0, self._w0, d.qvel[self._vadr + 3:self._vadr + 6].copy(),
+                                    self.inertia_body, self._I_inv, self.h, ROTATION_SUBSTEPS)
+            d.qpos[self._qadr + 3:self._qadr + 7] = q
+            d.qvel[self._vadr + 3:self._vadr + 6] = w
+
+    # ------------------------------------------------------------------ readout
+    def state(self) -> dict:
+        """Centre of mass [m], attitude quaternion, velocity [m/s], world angular velocity [rad/s] and
+        world angular momentum [N m s] now."""
+        d = self.data
+        if self.fixed:
+            pos, quat = np.asarray(self.cfg.position, float), self.quat0.copy()
+            vel, w_body = np.zeros(3), np.zeros(3)
+        else:
+            pos = d.qpos[self._qadr:self._qadr + 3].copy()
+            quat = d.qpos[self._qadr + 3:self._qadr + 7].copy()
+            vel = d.qvel[self._vadr:self._vadr + 3].copy()
+            w_body = d.qvel[self._vadr + 3:self._vadr + 6].copy()
+        R = quat_to_mat(quat)
+        return {"position_m": pos, "quat": quat / np.linalg.norm(quat), "velocity_m_s": vel,
+                "angular_velocity_rad_s": R @ w_body, "angular_momentum_Nms": R @ (self.inertia_body @ w_body)}
+
+    def sample(self, engine) -> dict:
+        return {"contact": contact_readout(self.model, self.data, self._is_target, self._geom_to_node,
+                                           self.net.n_nodes, self._f6),
+                "target_state": self.state()}
+
+    def topology(self) -> dict:
+        """What the log keeps of the target: mass properties, the visual mesh and the hulls' vertices in
+        the centre-of-mass frame (replay, capture metrics), and the bounding cylinder if any."""
+        a = self.asset
+        mesh = a.load_mesh()
+        out = {"kind": "rigid", "name": a.name, "material": a.material, "fixed": self.fixed,
+               "mass_kg": a.mass, "com_body_m": a.com.tolist(), "inertia_kg_m2": a.inertia.tolist(),
+               "mesh_vertices_m": np.round(np.asarray(mesh.vertices) - a.com, 6).tolist(),
+               "mesh_faces": np.asarray(mesh.faces).tolist(),
+               "hull_vertices_m": [np.round(v - a.com, 6).tolist() for v, _ in self.hulls.hulls],
+               "hull_count": len(self.hulls.hulls)}
+        if a.cylinder:
+            c = a.cylinder
+            out["cylinder"] = {"axis": list(map(float, c["axis"])),
+                               "centre_m": (np.asarray(c["centre_m"], float) - a.com).tolist(),
+                               "radius_m": float(c["radius_m"]), "length_m": float(c["length_m"])}
+        return out

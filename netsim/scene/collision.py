@@ -1,0 +1,14 @@
+"""Collision filtering bits (MuJoCo ``contype``/``conaffinity``), owned here for every component.
+
+MuJoCo tests two geoms when ``contype1 & conaffinity2`` or ``contype2 & conaffinity1`` is non-zero, so
+a net node meets a target hull through NET/TARGET without one explicit pair per node and hull (a
+445-node net against 40 hulls would need 17 800 pairs). Node-node contacts use a second sphere per node
+in their own class, so that each class carries its own contact parameters (MuJoCo takes a contact's
+parameters from the geom of higher ``priority``: the node's sphere, for node-target contacts).
+"""
+NET = 1          # net nodes' spheres: meet targets
+TARGET = 2       # target hulls: meet net nodes
+NODE_NODE = 4    # the nodes' second spheres: meet each other
+
+NODE_PRIORITY = 1    # node-target contacts take the node sphere's solref, solimp, friction
+TARGET_PRIORITY = 0

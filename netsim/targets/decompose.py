@@ -1,0 +1,153 @@
+"""Convex decomposition of a target mesh with CoACD, cached on disk.
+
+MuJoCo collides a mesh geom as its convex hull, so a concave target (an open tube, a nozzle, a
+spacecraft with booms) is split into convex pieces, each its own mesh geom on the target's body.
+
+Cache: the key is the SHA-256 of the mesh's vertex and face arrays, the canonical JSON of the CoACD
+parameters and the CoACD version. A shipped asset keeps its hulls in ``scenes/<name>/hulls/``
+(``manifest.json`` + one STL per hull); any other mesh, or an asset with other parameters, is cached
+under ``$NETSIM_CACHE_DIR/hulls/<key>/`` (default ``~/.cache/netsim``). A hit costs milliseconds;
+a miss runs CoACD (seconds to minutes).
+
+Coverage check, recorded in the manifest: the hulls' total volume over the mesh's (hulls overstate
+the body: mass properties never come from them), and the fraction of points sampled on the mesh
+surface (area-weighted) that lie inside the union of the hulls within ``COVERAGE_TOLERANCE_M``.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+COVERAGE_TOLERANCE_M = 0.01  # default: a surface point is covered if at most this far outside every hull
+COVERAGE_SAMPLES = 20000
+COVERAGE_SEED = 7
+
+
+@dataclass(frozen=True)
+class HullSet:
+    """The convex pieces of a mesh: ``hulls`` as (vertices [V, 3] [m], faces [F, 3]) in the mesh frame,
+    and the manifest (key, parameters, versions, coverage)."""
+
+    hulls: list
+    manifest: dict
+    folder: Path
+
+
+def coacd_version() -> str:
+    from importlib.metadata import version
+
+    return version("coacd")
+
+
+def cache_key(vertices: np.ndarray, faces: np.ndarray, params: dict) -> str:
+    h = hashlib.sha256()
+    h.update(np.ascontiguousarray(vertices, dtype="<f8").tobytes())
+    h.update(np.ascontiguousarray(faces, dtype="<i8").tobytes())
+    h.update(json.dumps(params, sort_keys=True).encode())
+    h.update(coacd_version().encode())
+    return h.hexdigest()
+
+
+def cache_dir() -> Path:
+    return Path(os.environ.get("NETSIM_CACHE_DIR", Path.home() / ".cache" / "netsim")) / "hulls"
+
+
+def _read(folder: Path, key: str) -> HullSet | None:
+    import trimesh
+
+    mf = folder / "manifest.json"
+    if not mf.is_file():
+        return None
+    manifest = json.loads(mf.read_text())
+    if manifest.get("key") != key:
+        return None
+    hulls = []
+    for name in manifest["hulls"]:
+        m = trimesh.load(str(folder / name), force="mesh", process=True)  # merge the STL's per-face vertices
+        hulls.append((np.asarray(m.vertices, float), np.asarray(m.faces, np.int64)))
+    return HullSet(hulls, manifest, folder)
+
+
+def hull_halfspaces(vertices: np.ndarray) -> np.ndarray:
+    """[F, 4] outward facet planes (n, d) of the convex hull of ``vertices``: inside where n.x + d <= 0."""
+    from scipy.spatial import ConvexHull
+
+    return ConvexHull(vertices).equations
+
+
+def coverage(mesh, hulls: list, tolerance: float = COVERAGE_TOLERANCE_M) -> dict:
+    """Volume ratio and surface coverage of ``hulls`` over ``mesh`` (see the module docstring)."""
+    import trimesh
+
+    pts, _ = trimesh.sample.sample_surface(mesh, COVERAGE_SAMPLES, seed=COVERAGE_SEED)  # area-weighted
+    outside = np.full(len(pts), np.inf)
+    hull_volume = 0.0
+    for v, _f in hulls:
+        eq = hull_halfspaces(v)
+        outside = np.minimum(outside, (pts @ eq[:, :3].T + eq[:, 3]).max(axis=1))
+        hull_volume += float(trimesh.convex.convex_hull(v).volume)
+    covered = outside <= tolerance
+    return {"mesh_volume_m3": float(mesh.volume), "hull_volume_m3": hull_volume,
+            "volume_ratio": hull_volume / float(mesh.volume) if mesh.volume > 0 else None,
+            "surface_samples": int(len(pts)), "surface_covered_fraction": float(covered.mean()),
+            "largest_gap_m": float(max(outside.max(), 0.0)), "tolerance_m": float(tolerance)}
+
+
+def run_coacd(mesh, params: dict) -> list:
+    import coacd
+
+    coacd.set_log_level("error")
+    cm = coacd.Mesh(np.asarray(mesh.vertices, float), np.asarray(mesh.faces, np.int64))
+    parts = coacd.run_coacd(cm, **params)
+    return [(np.asarray(v, float), np.asarray(f, np.int64)) for v, f in parts]
+
+
+def decompose(mesh, params: dict, shipped_folder: Path | None = None, write_to: Path | None = None,
+              tolerance: float = COVERAGE_TOLERANCE_M) -> HullSet:
+    """The hulls of ``mesh`` for CoACD ``params``: from ``shipped_folder`` if its manifest matches, else
+    from the cache, else computed; stored in ``write_to`` (default the cache) when not already there.
+    ``tolerance``: the coverage check's [m]."""
+    import trimesh
+
+    key = cache_key(mesh.vertices, mesh.faces, params)
+    hulls, seconds = None, None
+    for folder in ([shipped_folder] if shipped_folder is not None else []) + [cache_dir() / key]:
+        hit = _read(folder, key)
+        if hit is not None:
+            if write_to is None or folder == write_to:
+                return hit
+            hulls, seconds = hit.hulls, hit.manifest.get("coacd_seconds")
+            break
+    if hulls is None:
+        t0 = time.perf_counter()
+        hulls = run_coacd(mesh, params)
+        seconds = round(time.perf_counter() - t0, 2)
+    out = write_to if write_to is not None else cache_dir() / key
+    out.mkdir(parents=True, exist_ok=True)
+    for old in out.glob("hull_*.stl"):
+        old.unlink()
+    names = []
+    for k, (v, f) in enumerate(hulls):
+        name = f"hull_{k:03d}.stl"
+        trimesh.Trimesh(v, f, process=False).export(str(out / name))
+        names.append(name)
+    manifest = {"key": key, "coacd_version": coacd_version(), "parameters": params, "hulls": names,
+                "hull_vertices": [int(len(v)) for v, _ in hulls], "coacd_seconds": seconds,
+                "coverage": coverage(mesh, hulls, tolerance)}
+    (out / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
+    return HullSet(hulls, manifest, out)
+
+
+def asset_hulls(asset, write_shipped: bool = False) -> HullSet:
+    """The hulls of a :class:`~netsim.targets.assets.TargetAsset` (``write_shipped``: store a fresh
+    decomposition in the asset's own ``hulls/`` folder, as ``netsim decompose`` does)."""
+    mesh = asset.load_mesh()
+    shipped = asset.folder / "hulls" if asset.folder is not None else None
+    return decompose(mesh, dict(asset.decomposition), shipped_folder=shipped,
+                     write_to=shipped if write_shipped else None, tolerance=asset.coverage_tolerance)

@@ -1,0 +1,318 @@
+"""Rigid targets from meshes (model.md §11): the shipped assets' mass properties and hulls, collision
+from every side, the restitution of a node on a hull, the exact torque-free rotation of a tumbling
+target, and the capture classification."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from netsim.config import ConfigError, load_config
+from netsim.sim.engine import MujocoEngine
+from netsim.sim.simulate import build
+from netsim.targets.assets import SHIPPED, AssetError, load_asset, resolve_target
+from netsim.targets.decompose import cache_key, coverage, decompose
+
+ROOT = Path(__file__).resolve().parents[1]
+
+#: model.md §11, copied here so the test does not trust the assets' own target.yaml
+PUBLISHED = {
+    "apollo_stage": (11900.0, (-0.604, -0.115, -0.339),
+                     [[63371.5, 108.328, 464.155], [108.328, 63384.9, -825.275], [464.155, -825.275, 16523.1]]),
+    "zenit2": (9000.0, (0.0, 0.0, -1.183), [[94880.0, 0, 0], [0, 94880.0, 0], [0, 0, 46295.5]]),
+    "envisat": (8000.0, (-1.220, 3.509, -1.464),
+                [[96977.9, 680.194, 205.104], [680.194, 14015.2, -7999.64], [205.104, -7999.64, 94688.4]]),
+    "asteroid_bennu_like": (5.45e7, (0.0, 0.0, 0.0), [[8.71e9, 0, 0], [0, 11.16e9, 0], [0, 0, 11.16e9]]),
+}
+MASS_PROPERTY_RTOL = 1e-6
+#: the hulls' volume over the true mesh's: not below this (decimated hulls cut the chords of curved
+#: surfaces: -1.5 % for the stage and the asteroid), and at most this much above (a hull bridges the
+#: concavity behind a thin wall: Zenit's 3 cm walls and 2 cm nozzle, scenes/zenit2/README.md)
+HULL_VOLUME_RATIO_MIN = 0.98
+HULL_VOLUME_RATIO_MAX = {"apollo_stage": 1.1, "zenit2": 3.8, "envisat": 1.05, "asteroid_bennu_like": 1.05}
+#: the fraction of the visual surface within the asset's stated coverage_tolerance_m of a hull
+SURFACE_COVERED_MIN = 0.995
+RESTITUTION_TOL = 0.01   # the 'resolved' contact law's restitution against the material's (pairs.py)
+ANGULAR_MOMENTUM_RTOL = 1e-9
+
+
+def _target_scene(overrides: list[str]):
+    """A scene with the target and a small (2 x 2) net at rest: the net never reaches the target."""
+    cfg = load_config(None, ["net.nodes_per_side=2", "ejection.corner_speed=0", "target.kind=rigid",
+                             "output.period=1e-3", "sim.timestep=1e-3", *overrides])
+    return build(cfg)
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_asset_mass_properties_are_the_published_ones(name):
+    mass, com, inertia = PUBLISHED[name]
+    net, scene = _target_scene([f"target.asset={name}", "target.position=[0,0,-100]"])
+    m = scene.model
+    b = m.body("target").id
+    assert abs(m.body_mass[b] - mass) <= MASS_PROPERTY_RTOL * mass, f"{name}: mass {m.body_mass[b]} vs {mass}"
+    # the body frame is the centre-of-mass frame: the mesh's CoM offset went into the geometry
+    assert np.abs(m.body_ipos[b]).max() < 1e-12, f"{name}: body_ipos {m.body_ipos[b]}"
+    asset = load_asset(name)
+    assert np.allclose(asset.com, com, rtol=0, atol=1e-12), f"{name}: asset CoM {asset.com} vs published {com}"
+    R = np.empty(9)
+    mujoco.mju_quat2Mat(R, m.body_iquat[b])
+    R = R.reshape(3, 3)
+    I = R @ np.diag(m.body_inertia[b]) @ R.T
+    err = np.abs(I - np.asarray(inertia)).max() / np.abs(np.asarray(inertia)).max()
+    assert err <= MASS_PROPERTY_RTOL, f"{name}: compiled inertia off by {err:.2e} relative\n{I}"
+    # the hulls and the visual mesh carry no mass
+    assert np.all(m.geom_type[m.geom_bodyid == b] == mujoco.mjtGeom.mjGEOM_MESH)
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_hulls_are_current_and_cover_the_mesh(name):
+    asset = load_asset(name)
+    manifest = json.loads((asset.folder / "hulls" / "manifest.json").read_text())
+    mesh = asset.load_mesh()
+    assert manifest["key"] == cache_key(mesh.vertices, mesh.faces, dict(asset.decomposition)), \
+        f"{name}: the shipped hulls are stale (run `netsim decompose {name}`)"
+    hs = decompose(mesh, dict(asset.decomposition), shipped_folder=asset.folder / "hulls")
+    cov = coverage(mesh, hs.hulls, asset.coverage_tolerance)  # recomputed, not read from the manifest
+    assert HULL_VOLUME_RATIO_MIN <= cov["volume_ratio"] <= HULL_VOLUME_RATIO_MAX[name], \
+        f"{name}: hull/mesh volume {cov['volume_ratio']:.3f} outside [{HULL_VOLUME_RATIO_MIN}, {HULL_VOLUME_RATIO_MAX[name]}]"
+    assert cov["surface_covered_fraction"] >= SURFACE_COVERED_MIN, \
+        f"{name}: only {100 * cov['surface_covered_fraction']:.2f} % of the surface inside the hulls (gap {cov['largest_gap_m']:.3f} m)"
+    assert all(n <= asset.decomposition["max_ch_vertex"] for n in manifest["hull_vertices"]), manifest["hull_vertices"]
+
+
+def _ray_hits(vertices, faces, origins, direction):
+    """(distance, face) of the first triangle each ray from ``origins`` along ``direction`` hits
+    (inf, -1 for a miss), by Moller-Trumbore over all faces."""
+    v0, v1, v2 = (vertices[faces[:, k]] for k in range(3))
+    e1, e2 = v1 - v0, v2 - v0
+    p = np.cross(direction, e2)
+    det = np.einsum("fi,fi->f", e1, p)
+    ok = np.abs(det) > 1e-12
+    inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
+    dist, face = np.full(len(origins), np.inf), np.full(len(origins), -1)
+    for k, o in enumerate(origins):
+        s = o - v0
+        u = np.einsum("fi,fi->f", s, p) * inv
+        q = np.cross(s, e1)
+        v = (q @ direction) * inv
+        t = np.einsum("fi,fi->f", e2, q) * inv
+        hit = ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 0)
+        if hit.any():
+            j = np.flatnonzero(hit)[np.argmin(t[hit])]
+            dist[k], face[k] = t[j], j
+    return dist, face
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_sphere_dropped_on_every_face_collides(name):
+    """From each of the six sides, rays on a 5 x 5 grid over the body's silhouette find the surface
+    the net would meet first; a sphere of a knot's size (1 cm) is dropped head-on onto each of those
+    faces at 2 m/s, along the face normal, from 5 cm off it. Every one touches a hull, turns back,
+    and never gets farther behind the face it was dropped on than the asset's stated coverage
+    tolerance (how far inside the visual surface its hulls may lie) plus 1 cm of soft contact."""
+    from netsim.scene import collision
+    from netsim.targets.decompose import asset_hulls
+
+    asset = load_asset(name)
+    PASS_DEPTH = asset.coverage_tolerance + 0.01  # [m]
+    mesh = asset.load_mesh()
+    V, F = np.asarray(mesh.vertices), np.asarray(mesh.faces)
+    normals = np.asarray(mesh.face_normals)
+    lo, hi = V.min(axis=0), V.max(axis=0)
+    radius, speed, gap = 0.01, 2.0, 0.05
+    drops = []  # (start, direction)
+    for axis in range(3):
+        others = [a for a in range(3) if a != axis]
+        for sign in (-1.0, 1.0):
+            d = np.zeros(3)
+            d[axis] = -sign
+            for a in np.linspace(0.1, 0.9, 5):
+                for b in np.linspace(0.1, 0.9, 5):
+                    o = np.empty(3)
+                    o[axis] = (hi if sign > 0 else lo)[axis] + sign * 0.5
+                    o[others[0]] = lo[others[0]] + a * (hi - lo)[others[0]]
+                    o[others[1]] = lo[others[1]] + b * (hi - lo)[others[1]]
+                    t, f = _ray_hits(V, F, [o], d)
+                    if f[0] >= 0:
+                        n = normals[f[0]]
+                        drops.append((o + t[0] * d + (gap + radius) * n, -n))
+    assert len(drops) >= 30, f"{name}: only {len(drops)} rays hit the mesh"
+    # a face inside a concavity the hulls fill (a nozzle's inside) is met at the hull, not at the face:
+    # such drops start inside a hull and are left out (at most a few)
+    from netsim.targets.decompose import hull_halfspaces
+
+    hulls = asset_hulls(asset).hulls
+    planes = [hull_halfspaces(v) for v, _ in hulls]
+    filled = [any(np.all(eq[:, :3] @ o + eq[:, 3] < radius) for eq in planes) for o, _ in drops]
+    assert sum(filled) <= 0.1 * len(drops), f"{name}: {sum(filled)} of {len(drops)} faces lie inside filled concavities"
+    drops = [d for d, f in zip(drops, filled) if not f]
+    spec = mujoco.MjSpec()
+    spec.option.timestep = 1e-3
+    spec.option.gravity = [0, 0, 0]
+    for k, (v, f) in enumerate(hulls):
+        spec.add_mesh(name=f"h{k}", uservert=v.ravel().tolist(), userface=f.ravel().tolist())
+        spec.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_MESH, meshname=f"h{k}", contype=collision.TARGET,
+                                conaffinity=collision.NET)
+    for o, d in drops:
+        body = spec.worldbody.add_body(pos=o)
+        body.add_freejoint()
+        body.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[radius, 0, 0], mass=0.01, contype=collision.NET,
+                      conaffinity=collision.TARGET, solref=[0.004, 1.0], friction=[0, 0, 0])
+    m = spec.compile()
+    data = mujoco.MjData(m)
+    start = np.array([o for o, _ in drops])
+    direction = np.array([d for _, d in drops])
+    data.qvel.reshape(-1, 6)[:, :3] = speed * direction
+    travel = np.zeros(len(drops))
+    touched = np.zeros(len(drops), bool)
+    for _ in range(int(4 * gap / speed / m.opt.timestep)):
+        mujoco.mj_step(m, data)
+        for c in range(data.ncon):
+            touched[m.geom_bodyid[data.contact[c].geom].max() - 1] = True
+        pos = data.qpos.reshape(-1, 7)[:, :3]
+        travel = np.maximum(travel, np.einsum("ki,ki->k", pos - start, direction))
+    back = np.einsum("ki,ki->k", data.qvel.reshape(-1, 6)[:, :3], direction) < 0
+    depth = travel - gap  # how far the sphere's front got behind the face
+    bad = np.flatnonzero(~touched | ~back | (depth > PASS_DEPTH))
+    assert bad.size == 0, (f"{name}: {bad.size} of {len(drops)} spheres passed or missed, e.g. dropped from "
+                           f"{start[bad[0]].round(3)} along {direction[bad[0]].round(3)}: touched {touched[bad[0]]}, "
+                           f"turned back {back[bad[0]]}, {depth[bad[0]]:.3f} m behind the face")
+
+
+def _box_mesh(tmp_path, size=(3.0, 3.0, 1.0)) -> Path:
+    import trimesh
+
+    path = tmp_path / "box.stl"
+    trimesh.creation.box(size).export(str(path))
+    return path
+
+
+@pytest.mark.parametrize("timestep", [1e-3, 2e-3])
+def test_knot_rebounds_from_a_hull_face_with_the_material_restitution(tmp_path, timestep):
+    """A knot dropped at v0 = v_ref on a box hull rebounds with e = 1 - alpha_c v0 (Al-net 0.05 s/m:
+    0.9) to RESTITUTION_TOL under the 'resolved' law, and the normal force never pulls. Under the
+    'implicit' law at these steps the impact ends within a step and its restitution is off by more
+    than 0.3 (0.10 at 1 ms, 0.55 at 2 ms: netsim.contact.pairs.pair_solver_parameters)."""
+    box = _box_mesh(tmp_path)
+    v0 = 2.0
+    results = {}
+    for law in ("resolved", "implicit"):
+        net, scene = _target_scene([f"target.mesh={box}", "target.density=100", "target.fixed=true",
+                                    "target.position=[0,0,-0.56]", f"sim.timestep={timestep}",
+                                    f"output.period={timestep}", f"contact.mujoco_law={law}",
+                                    f"contact.linear_reference_speed={v0}"])
+        e = MujocoEngine(scene)
+        m, d = e.model, e.data
+        dof = m.body_dofadr[m.body("node_1").id]
+        d.qvel[dof + 2] = -v0
+        f6 = np.zeros(6)
+        f_min = 0.0
+        for _ in range(int(0.3 / timestep)):
+            mujoco.mj_step(m, d)
+            for c in range(d.ncon):
+                mujoco.mj_contactForce(m, d, c, f6)
+                f_min = min(f_min, f6[0])
+        results[law] = d.qvel[dof + 2] / v0
+        assert f_min >= 0.0, f"{law}: the normal force pulled ({f_min} N)"
+    e_material = 1 - 0.05 * v0
+    assert abs(results["resolved"] - e_material) <= RESTITUTION_TOL, \
+        f"h = {timestep}: restitution {results['resolved']:.4f} vs the material's {e_material} (tol {RESTITUTION_TOL})"
+    assert abs(results["implicit"] - e_material) > 0.3, \
+        f"implicit law at h = {timestep}: e = {results['implicit']:.3f}, documented as far from {e_material}"
+
+
+def test_tumbling_target_keeps_its_angular_momentum_and_energy():
+    """A free Apollo-like stage tumbling about a general axis, no contact, 20 s at 1 ms: the world
+    angular momentum and the rotational energy stay constant to ANGULAR_MOMENTUM_RTOL (MuJoCo's own
+    Euler step drifts by ~1e-5 here: netsim.laws.rigid_body)."""
+    net, scene = _target_scene(["target.asset=apollo_stage", "target.position=[0,0,-1000]",
+                                "target.angular_velocity_deg_s=[3,-2,4]", "target.velocity=[0.1,0,0]"])
+    e = MujocoEngine(scene)
+    tgt = scene.parts.get("target")
+    s0 = tgt.state()
+    E0 = 0.5 * s0["angular_velocity_rad_s"] @ s0["angular_momentum_Nms"]
+    e.advance(20000)
+    s1 = tgt.state()
+    E1 = 0.5 * s1["angular_velocity_rad_s"] @ s1["angular_momentum_Nms"]
+    dL = np.linalg.norm(s1["angular_momentum_Nms"] - s0["angular_momentum_Nms"]) / np.linalg.norm(s0["angular_momentum_Nms"])
+    assert dL <= ANGULAR_MOMENTUM_RTOL, f"angular momentum drifted {dL:.2e} relative in 20 s"
+    assert abs(E1 - E0) / E0 <= ANGULAR_MOMENTUM_RTOL, f"rotational energy drifted {(E1 - E0) / E0:.2e}"
+    assert np.allclose(s1["position_m"], [2.0, 0.0, -1000.0], atol=1e-9), s1["position_m"]
+    # and the body really turned: 20 s at |w| = 5.4 deg/s
+    assert abs(s1["quat"] @ s0["quat"]) < 0.9
+
+
+def test_user_mesh_with_a_density_gets_the_mesh_mass_properties(tmp_path):
+    box = _box_mesh(tmp_path, (2.0, 1.0, 0.5))
+    cfg = load_config(None, ["target.kind=rigid", f"target.mesh={box}", "target.density=2700"])
+    a = resolve_target(cfg.target)
+    m = 2700 * 2.0 * 1.0 * 0.5
+    expect = m / 12 * np.diag([1.0**2 + 0.5**2, 2.0**2 + 0.5**2, 2.0**2 + 1.0**2])
+    assert abs(a.mass - m) < 1e-9 * m and np.allclose(a.inertia, expect, rtol=1e-9, atol=1e-9), (a.mass, a.inertia)
+    # explicit values win
+    cfg = load_config(None, ["target.kind=rigid", f"target.mesh={box}", "target.mass=10",
+                             "target.inertia=[1,2,2.5,0,0,0]", "target.centre_of_mass=[0.1,0,0]"])
+    a = resolve_target(cfg.target)
+    assert a.mass == 10 and a.inertia[2, 2] == 2.5 and a.com[0] == 0.1
+
+
+def test_target_input_errors_are_one_line(tmp_path):
+    with pytest.raises(ConfigError, match="exactly one of target.asset or target.mesh"):
+        load_config(None, ["target.kind=rigid"])
+    with pytest.raises(ConfigError, match="target.mesh needs target.mass"):
+        load_config(None, ["target.kind=rigid", "target.mesh=x.stl"])
+    with pytest.raises(AssetError, match="target.asset: no asset 'nope'"):
+        resolve_target(load_config(None, ["target.kind=rigid", "target.asset=nope"]).target)
+    with pytest.raises(AssetError, match="target.mesh: no such file"):
+        resolve_target(load_config(None, ["target.kind=rigid", "target.mesh=/no/such.stl", "target.density=1"]).target)
+    with pytest.raises(AssetError, match="triangle inequality"):
+        resolve_target(load_config(None, ["target.kind=rigid", "target.asset=zenit2",
+                                          "target.inertia=[1,1,5,0,0,0]"]).target)
+    import trimesh
+
+    open_mesh = trimesh.creation.box((1, 1, 1))
+    open_mesh.update_faces(np.arange(len(open_mesh.faces) - 2))
+    open_mesh.export(str(tmp_path / "open.stl"))
+    with pytest.raises(AssetError, match="not watertight"):
+        resolve_target(load_config(None, ["target.kind=rigid", f"target.mesh={tmp_path / 'open.stl'}",
+                                          "target.density=1"]).target)
+    with pytest.raises(ConfigError, match="reference engine knows only the analytic cylinder"):
+        from netsim.sim.simulate import make_engine
+
+        make_engine(load_config(None, ["engine=reference", "target.kind=rigid", "target.asset=zenit2"]))
+
+
+def test_decomposition_cache_hits_and_keys(tmp_path, monkeypatch):
+    import time
+
+    monkeypatch.setenv("NETSIM_CACHE_DIR", str(tmp_path / "cache"))
+    import trimesh
+
+    mesh = trimesh.creation.box((1.0, 2.0, 3.0))
+    params = {"threshold": 0.1, "max_convex_hull": -1, "preprocess_mode": "off", "resolution": 500,
+              "decimate": True, "max_ch_vertex": 16, "seed": 0}
+    first = decompose(mesh, params)
+    t0 = time.perf_counter()
+    again = decompose(mesh, params)
+    hit_s = time.perf_counter() - t0
+    assert again.folder == first.folder and len(again.hulls) == len(first.hulls)
+    assert hit_s < 0.5, f"a cache hit took {hit_s:.2f} s"
+    assert cache_key(mesh.vertices, mesh.faces, {**params, "seed": 1}) != first.manifest["key"]
+    assert first.manifest["coverage"]["surface_covered_fraction"] >= SURFACE_COVERED_MIN
+
+
+def test_shipped_capture_configs_and_every_variant_load():
+    for path in ("configs/apollo_tumbling.yaml", "configs/zenit_tether_controls.yaml"):
+        cfg = load_config(ROOT / path)
+        assert cfg.target.kind == "rigid"
+        for name in cfg.variants:
+            v = load_config(ROOT / path, [], ["scenario2", name] if "scenario2" in cfg.variants and name.startswith("s2") else [name])
+            assert v.variant
+    for control in ("C1", "C2", "C3", "C4", "C5", "C6"):
+        phases = load_config(ROOT / "configs/zenit_tether_controls.yaml", [f"winch.control={control}"]).winch.phases()
+        assert phases[0].mode == "free" and phases[-1].mode == "free", (control, phases)
+    with pytest.raises(ConfigError, match="--variant nope: no such variant"):
+        load_config(ROOT / "configs/apollo_tumbling.yaml", [], ["nope"])
