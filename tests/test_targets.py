@@ -316,3 +316,38 @@ def test_shipped_capture_configs_and_every_variant_load():
         assert phases[0].mode == "free" and phases[-1].mode == "free", (control, phases)
     with pytest.raises(ConfigError, match="--variant nope: no such variant"):
         load_config(ROOT / "configs/apollo_tumbling.yaml", [], ["nope"])
+
+
+MOMENTUM_RTOL = 1e-12
+ENERGY_BALANCE_RTOL = 1e-5
+
+
+def test_net_on_a_free_tumbling_box_closed_system_books_and_replay(tmp_path):
+    """The S1 net thrown at a free 3 x 3 x 1 m box (user mesh, density 100) spinning at 5 deg/s: nodes
+    plus target keep their momentum to MOMENTUM_RTOL and the work-energy balance (the target's
+    kinetic energy included) closes to ENERGY_BALANCE_RTOL of the net's E0; the capture metrics and
+    the replay (target mesh, hulls, contacts) come out of the log."""
+    from netsim import simulate
+    from netsim.log.reader import read_log
+    from netsim.replay.rerun_replay import build_recording
+
+    box = _box_mesh(tmp_path)
+    cfg = load_config(None, [f"target.kind=rigid", f"target.mesh={box}", "target.density=100",
+                             "target.position=[0,0,-2.5]", "target.angular_velocity_deg_s=[0,0,5]",
+                             "sim.duration=3", "sim.timestep=1e-3", "output.period=0.01", "output.progress=false"])
+    out = simulate(cfg, tmp_path / "run", progress=False)
+    m = out.metrics
+    assert m["status"] == "completed", m["message"]
+    assert m["momentum_drift_rel"] <= MOMENTUM_RTOL, f"momentum drift {m['momentum_drift_rel']:.2e}"
+    assert m["energy_balance_rel_error"] <= ENERGY_BALANCE_RTOL, f"energy balance {m['energy_balance_rel_error']:.2e}"
+    assert m["first_contact_s"] is not None and m["max_target_contacts"] > 0, m
+    assert m["capture_outcome"] in ("enveloped", "enveloped_sufficient", "contact"), m["capture_outcome"]
+    log = read_log(tmp_path / "run" / "run.mcap")
+    assert log.target["pose"].shape == (len(log.t), 7)
+    # the box turned about z at 5 deg/s until the net touched it
+    k = int(np.searchsorted(log.t, 1.0))
+    angle = 2 * np.degrees(np.arccos(np.clip(abs(log.target["pose"][k, 3]), -1, 1)))
+    assert abs(angle - 5.0 * log.t[k]) < 1e-6, angle
+    rep = build_recording(tmp_path / "run" / "run.mcap", save=tmp_path / "run.rrd", spawn=False)
+    assert any(layer.name == "target" for layer in rep.layers)
+    assert (tmp_path / "run.rrd").stat().st_size > 0

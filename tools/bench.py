@@ -45,6 +45,9 @@ CASES = [
     ("S3 D1 (default), 30 s", "configs/deploy_tether_22m.yaml", []),
     ("S3 D6 (default), 30 s", "configs/deploy_tether_22m.yaml", ["winch.control=D6"]),
     ("S3 D1 @2e-4, first 5 s", "configs/deploy_tether_22m.yaml", ["sim.duration=5", "sim.timestep=2e-4"]),
+    ("S5 scenario 1 (default), 120 s", "configs/apollo_tumbling.yaml", []),
+    ("S5 scenario 1, no target, 120 s", "configs/apollo_tumbling.yaml", ["target.kind=none", "name=s5_none"]),
+    ("S6 C1 (default), 60 s", "configs/zenit_tether_controls.yaml", []),
 ]
 QUICK = {"S1c, predictive @1e-3", "S1c, implicit @1e-3"}
 

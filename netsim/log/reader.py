@@ -198,4 +198,8 @@ def export_npz(log: RunLog, out: str | Path) -> None:
         for k, s in enumerate(log.tether["shape"]):
             shape[k, : len(s)] = s
         arrays["tether_shape"] = shape  # [T, P, 3], NaN-padded (attach node, beads, port)
+    if log.target:  # a rigid target: its centre of mass and attitude, velocities, angular momentum
+        arrays["target_pose"] = log.target["pose"]  # [T, 7]: x y z qw qx qy qz
+        for name in schemas.TARGET_STATE_FIELDS[8:]:
+            arrays[f"target_{name}"] = log.target[name]
     np.savez_compressed(out, **arrays)
