@@ -72,9 +72,11 @@ def test_shipped_hulls_are_current_and_cover_the_mesh(name):
     asset = load_asset(name)
     manifest = json.loads((asset.folder / "hulls" / "manifest.json").read_text())
     mesh = asset.load_mesh()
-    assert manifest["key"] == cache_key(mesh.vertices, mesh.faces, dict(asset.decomposition)), \
+    source = asset.mesh_path.read_bytes()
+    assert manifest["key"] == cache_key(source, dict(asset.decomposition)), \
         f"{name}: the shipped hulls are stale (run `netsim decompose {name}`)"
-    hs = decompose(mesh, dict(asset.decomposition), shipped_folder=asset.folder / "hulls")
+    hs = decompose(mesh, dict(asset.decomposition), shipped_folder=asset.folder / "hulls", source=source)
+    assert hs.folder == asset.folder / "hulls", f"{name}: the shipped hulls were not used ({hs.folder})"
     cov = coverage(mesh, hs.hulls, asset.coverage_tolerance)  # recomputed, not read from the manifest
     assert HULL_VOLUME_RATIO_MIN <= cov["volume_ratio"] <= HULL_VOLUME_RATIO_MAX[name], \
         f"{name}: hull/mesh volume {cov['volume_ratio']:.3f} outside [{HULL_VOLUME_RATIO_MIN}, {HULL_VOLUME_RATIO_MAX[name]}]"
@@ -300,7 +302,9 @@ def test_decomposition_cache_hits_and_keys(tmp_path, monkeypatch):
     hit_s = time.perf_counter() - t0
     assert again.folder == first.folder and len(again.hulls) == len(first.hulls)
     assert hit_s < 0.5, f"a cache hit took {hit_s:.2f} s"
-    assert cache_key(mesh.vertices, mesh.faces, {**params, "seed": 1}) != first.manifest["key"]
+    from netsim.targets.decompose import mesh_bytes
+
+    assert cache_key(mesh_bytes(mesh), {**params, "seed": 1}) != first.manifest["key"]
     assert first.manifest["coverage"]["surface_covered_fraction"] >= SURFACE_COVERED_MIN
 
 

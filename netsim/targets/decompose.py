@@ -3,8 +3,9 @@
 MuJoCo collides a mesh geom as its convex hull, so a concave target (an open tube, a nozzle, a
 spacecraft with booms) is split into convex pieces, each its own mesh geom on the target's body.
 
-Cache: the key is the SHA-256 of the mesh's vertex and face arrays, the canonical JSON of the CoACD
-parameters and the CoACD version. A shipped asset keeps its hulls in ``scenes/<name>/hulls/``
+Cache: the key is the SHA-256 of the mesh file's bytes (or, for a mesh made in memory, of its vertex and
+face arrays), the canonical JSON of the CoACD parameters and the CoACD version. The file's bytes, not
+the arrays a mesh loader makes of them, so the key does not change with the loader's version. A shipped asset keeps its hulls in ``scenes/<name>/hulls/``
 (``manifest.json`` + one STL per hull); any other mesh, or an asset with other parameters, is cached
 under ``$NETSIM_CACHE_DIR/hulls/<key>/`` (default ``~/.cache/netsim``). A hit costs milliseconds;
 a miss runs CoACD (seconds to minutes).
@@ -45,10 +46,17 @@ def coacd_version() -> str:
     return version("coacd")
 
 
-def cache_key(vertices: np.ndarray, faces: np.ndarray, params: dict) -> str:
+def mesh_bytes(mesh) -> bytes:
+    """The bytes that identify a mesh made in memory: its vertex and face arrays."""
+    return (np.ascontiguousarray(mesh.vertices, dtype="<f8").tobytes()
+            + np.ascontiguousarray(mesh.faces, dtype="<i8").tobytes())
+
+
+def cache_key(source: bytes, params: dict) -> str:
+    """SHA-256 of the mesh's identifying bytes (its file, or :func:`mesh_bytes`), the parameters and
+    the CoACD version."""
     h = hashlib.sha256()
-    h.update(np.ascontiguousarray(vertices, dtype="<f8").tobytes())
-    h.update(np.ascontiguousarray(faces, dtype="<i8").tobytes())
+    h.update(source)
     h.update(json.dumps(params, sort_keys=True).encode())
     h.update(coacd_version().encode())
     return h.hexdigest()
@@ -109,13 +117,14 @@ def run_coacd(mesh, params: dict) -> list:
 
 
 def decompose(mesh, params: dict, shipped_folder: Path | None = None, write_to: Path | None = None,
-              tolerance: float = COVERAGE_TOLERANCE_M) -> HullSet:
+              tolerance: float = COVERAGE_TOLERANCE_M, source: bytes | None = None) -> HullSet:
     """The hulls of ``mesh`` for CoACD ``params``: from ``shipped_folder`` if its manifest matches, else
     from the cache, else computed; stored in ``write_to`` (default the cache) when not already there.
-    ``tolerance``: the coverage check's [m]."""
+    ``tolerance``: the coverage check's [m]; ``source``: the bytes of the file the mesh was read from
+    (the cache key; default the mesh's arrays)."""
     import trimesh
 
-    key = cache_key(mesh.vertices, mesh.faces, params)
+    key = cache_key(source if source is not None else mesh_bytes(mesh), params)
     hulls, seconds = None, None
     for folder in ([shipped_folder] if shipped_folder is not None else []) + [cache_dir() / key]:
         hit = _read(folder, key)
@@ -150,4 +159,5 @@ def asset_hulls(asset, write_shipped: bool = False) -> HullSet:
     mesh = asset.load_mesh()
     shipped = asset.folder / "hulls" if asset.folder is not None else None
     return decompose(mesh, dict(asset.decomposition), shipped_folder=shipped,
-                     write_to=shipped if write_shipped else None, tolerance=asset.coverage_tolerance)
+                     write_to=shipped if write_shipped else None, tolerance=asset.coverage_tolerance,
+                     source=Path(asset.mesh_path).read_bytes())
