@@ -21,7 +21,7 @@ sys.path.insert(0, str(ROOT))
 def snapshot(log_path: Path, out: Path, times: list[str] | None = None, elev: float = 25.0,
              azim: float = -60.0, dpi: int = 120) -> Path:
     from matplotlib.figure import Figure
-    from mpl_toolkits.mplot3d.art3d import Line3DCollection
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
     import netsim
     from netsim.replay.derived import Derived
@@ -43,6 +43,17 @@ def snapshot(log_path: Path, out: Path, times: list[str] | None = None, elev: fl
         centre = p.mean(axis=0)
         for mask, color, lw in ((~corner_thread, "0.35", 0.9), (corner_thread, "tab:orange", 1.2)):
             ax.add_collection3d(Line3DCollection(p[links[mask]], colors=color, linewidths=lw))
+        tg = log.topology.get("target") or {}
+        if tg.get("kind") == "rigid" and log.target:
+            # the target's visual mesh in its logged pose (every 4th face is enough for a picture)
+            pose = log.target["pose"][min(i, len(log.target["pose"]) - 1)]
+            w, x, y, z = pose[3:] / np.linalg.norm(pose[3:])
+            R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                          [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                          [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+            V = np.asarray(tg["mesh_vertices_m"]) @ R.T + pose[:3]
+            F = np.asarray(tg["mesh_faces"])
+            ax.add_collection3d(Poly3DCollection(V[F], facecolors=(0.6, 0.64, 0.72, 0.35), edgecolors="none"))
         ax.scatter(*p[~cm].T, s=6, c="tab:blue", depthshade=False, label="knots")
         ax.scatter(*p[cm].T, s=28, c="tab:red", depthshade=False, label="corner masses")
         for k, c in enumerate(centre):

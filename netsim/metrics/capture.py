@@ -14,8 +14,10 @@ times are sample times (resolution: ``output.period``); None where the event doe
 - ``fly_away``: after slip-off, the distance between the net's and the target's centres of mass grew by
   more than ``capture.fly_away_distance`` and is still growing over the last second.
 - ``beyond_distal_s``: the intervals [start, end] with all four corner masses beyond the target's
-  distal plane: the plane normal to the ejection direction through the target's farthest point along
-  it (its support plane; for the S4 cylinder, the far face), recomputed each sample for a tumbling body.
+  distal plane (``distal_plane`` says which): for a cylinder (S4) or a cylinder-like stage whose axis
+  is along the shot, the plane through its far face, as the source defines it (an engine bell beyond
+  the face does not count); otherwise the plane normal to the shot through the target's farthest
+  point (its support plane), recomputed each sample for a tumbling body.
 - Closure / re-opening, where the target is a cylinder (S4, or a rigid target with a bounding cylinder
   whose axis is within ``AXIS_ALIGNMENT_DEG`` of the ejection direction): ``closure_s`` the first sample
   with all four corner masses beyond the cylinder's distal face and within R/2 of its axis;
@@ -148,8 +150,14 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
     last_touch = np.maximum.accumulate(last_touch)
     held = t - last_touch < th["contact_loss_time"] - 1e-9
 
-    # beyond the distal plane
+    # beyond the distal plane: a cylinder-like stage's far face where its axis is along the shot (the
+    # source's "distal face"; an engine bell beyond it does not count), else the support plane
     distal = track.support_distance(d)[:T]
+    distal_plane = "support plane"
+    face = _cylinder_face_distance(track, t, d)
+    if face is not None:
+        distal = np.where(np.isfinite(face), face, distal)
+        distal_plane = "cylinder face" if np.isfinite(face).all() else "cylinder face where aligned, else support plane"
     beyond = (pc @ d > distal[:, None]).all(axis=1)
 
     # envelopment: the centre of mass inside the nodes' convex hull, with the net in contact
@@ -186,6 +194,7 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
         "fly_away": fly_away,
         "beyond_distal_s": _intervals(t, beyond),
         "beyond_distal_total_s": float(sum(b - a for a, b in _intervals(t, beyond))),
+        "distal_plane": distal_plane,
         "final_net_target_distance_m": float(dist[-1]) if T else None,
         "max_target_contacts": int(c["target_contacts"].max(initial=0)),
         "max_node_contacts": int(c["node_contacts"].max(initial=0)),
@@ -209,18 +218,36 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
     return out
 
 
+def _cylinder_axes(track: TargetTrack, T: int, d: np.ndarray):
+    """(unit axis pointing along the shot [T, 3], centre [T, 3], aligned [T]) of the bounding cylinder."""
+    cyl = track.cylinder
+    axis = np.einsum("tij,j->ti", track.R[:T], np.asarray(cyl["axis"], float))
+    axis /= np.linalg.norm(axis, axis=1, keepdims=True)
+    centre = np.einsum("tij,j->ti", track.R[:T], np.asarray(cyl["centre_m"], float)) + track.c[:T]
+    along = axis @ d
+    aligned = np.abs(along) >= np.cos(np.deg2rad(AXIS_ALIGNMENT_DEG))
+    return axis * np.where(along < 0, -1.0, 1.0)[:, None], centre, aligned
+
+
+def _cylinder_face_distance(track: TargetTrack, t: np.ndarray, d: np.ndarray):
+    """[T] the offset along d of the cylinder's far face (its farthest rim point), NaN where the axis is
+    not along the shot; None without a cylinder."""
+    if track.cylinder is None:
+        return None
+    T = len(t)
+    axis, centre, aligned = _cylinder_axes(track, T, d)
+    cos = np.clip(axis @ d, -1.0, 1.0)
+    far = centre @ d + 0.5 * float(track.cylinder["length_m"]) * cos + float(track.cylinder["radius_m"]) * np.sqrt(1 - cos**2)
+    return np.where(aligned, far, np.nan)
+
+
 def _closure(track: TargetTrack, pc: np.ndarray, t: np.ndarray, d: np.ndarray) -> dict:
     """Closure and re-opening about a cylinder-like target's axis (None where it does not apply)."""
     cyl = track.cylinder
     if cyl is None:
         return {"closure_s": None, "reopening_s": None, "closure_applicable": False}
     T = len(t)
-    axis = np.einsum("tij,j->ti", track.R[:T], np.asarray(cyl["axis"], float))
-    axis /= np.linalg.norm(axis, axis=1, keepdims=True)
-    centre = np.einsum("tij,j->ti", track.R[:T], np.asarray(cyl["centre_m"], float)) + track.c[:T]
-    along = axis @ d
-    aligned = np.abs(along) >= np.cos(np.deg2rad(AXIS_ALIGNMENT_DEG))
-    axis = axis * np.where(along < 0, -1.0, 1.0)[:, None]         # pointing along the ejection direction
+    axis, centre, aligned = _cylinder_axes(track, T, d)
     rel = pc - centre[:, None, :]                                  # [T, 4, 3]
     h = np.einsum("tci,ti->tc", rel, axis)
     rho = np.linalg.norm(rel - h[..., None] * axis[:, None, :], axis=2)

@@ -187,13 +187,13 @@ def metrics_from_log(log: RunLog) -> dict:
         from netsim.metrics.capture import capture_metrics
 
         m.update(capture_metrics(log))
-        # a target takes momentum out of the net: the net's own free-flight checks do not apply
+        # a target takes momentum out of the net: the net's own free-flight checks do not apply (with a
+        # tether, tether_metrics already booked the whole system: every body, the target's included)
         m["centroid_bound_violation_m_s"] = None
-        m["momentum_drift_rel"] = None
+        if not log.tether:
+            m["momentum_drift_rel"] = None
         if log.target and not log.tether and not log.topology["target"].get("fixed", True):
             m.update(free_target_books(log))  # net + free target: a closed system again
-        elif not log.tether:
-            m.pop("energy_balance_rel_error", None)  # a fixed target's reaction does work on nothing we log
     m["log_truncated"] = log.truncated
     return m
 

@@ -134,6 +134,10 @@ def decompose(mesh, params: dict, shipped_folder: Path | None = None, write_to: 
             hulls, seconds = hit.hulls, hit.manifest.get("coacd_seconds")
             break
     if hulls is None:
+        import sys
+
+        print(f"netsim: convex-decomposing the target mesh with CoACD (once; cached under {write_to or cache_dir()})",
+              file=sys.stderr, flush=True)
         t0 = time.perf_counter()
         hulls = run_coacd(mesh, params)
         seconds = round(time.perf_counter() - t0, 2)
