@@ -6,7 +6,10 @@ target, side by side in one process on one core.
 
 For each case: the run from t = 0 to the window's start, then the window timed (the net is in contact
 with the stage then: first contact at ~10 s). Reported: hulls, their vertices, the mean number of
-node-hull contacts in the window, wall seconds of the window, ms per step and the real-time factor.
+node-hull contacts in the window, wall seconds of the window, ms per step, the collision stage alone
+(`mj_collision`, broad and narrow phase, at the window's last state) and the real-time factor. The
+net's state differs between cases (a different hull set moves it differently), so the whole step's
+cost mixes contact and the number of taut threads; the collision stage is the contact cost itself.
 """
 from __future__ import annotations
 
@@ -37,11 +40,20 @@ def measure(overrides: list[str], window: tuple[float, float]) -> dict:
         wall += time.perf_counter() - t0
         if target is not None:
             contacts.append(target.sample(engine)["contact"]["target_contacts"])
+    # the collision stage alone (broad and narrow phase) at the window's last state
+    import mujoco
+
+    m, d = engine.model, engine.data
+    reps = 200
+    t0 = time.perf_counter()
+    for _ in range(reps):
+        mujoco.mj_collision(m, d)
+    collision_ms = 1e3 * (time.perf_counter() - t0) / reps
     hulls = len(target.hulls.hulls) if target is not None else 0
     verts = int(np.mean([len(v) for v, _ in target.hulls.hulls])) if hulls else 0
     steps = chunk * (n_steps // chunk)
     return {"hulls": hulls, "mean_hull_vertices": verts, "mean_contacts": float(np.mean(contacts)) if contacts else 0.0,
-            "wall_s": wall, "ms_per_step": 1e3 * wall / steps, "real_time_factor": steps * h / wall}
+            "wall_s": wall, "ms_per_step": 1e3 * wall / steps, "collision_ms": collision_ms, "real_time_factor": steps * h / wall}
 
 
 def main() -> None:
@@ -50,15 +62,15 @@ def main() -> None:
     ap.add_argument("--window", nargs=2, type=float, default=[15.0, 25.0])
     args = ap.parse_args()
     print(f"machine: {platform.processor() or platform.machine()}, {platform.python_version()}, one process")
-    print("| target | hulls | vertices per hull (mean) | mean contacts | window [s] | wall [s] | ms / step | × real time |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| target | hulls | vertices per hull (mean) | mean contacts | window [s] | wall [s] | ms / step | collision stage [ms] | × real time |")
+    print("|---|---|---|---|---|---|---|---|---|")
     cases = [("none", ["target.kind=none"])] + [
         (f"Apollo-like stage, CoACD threshold {t}", [f"target.decomposition.threshold={t}"]) for t in args.thresholds]
     for label, overrides in cases:
         r = measure(overrides, tuple(args.window))
         print(f"| {label} | {r['hulls']} | {r['mean_hull_vertices']} | {r['mean_contacts']:.1f} | "
               f"{args.window[0]:g}–{args.window[1]:g} | {r['wall_s']:.2f} | {r['ms_per_step']:.3f} | "
-              f"{r['real_time_factor']:.2f} |", flush=True)
+              f"{r['collision_ms']:.3f} | {r['real_time_factor']:.2f} |", flush=True)
 
 
 if __name__ == "__main__":
