@@ -1,0 +1,125 @@
+"""A cord through rings (model.md §10), a component: a tension-only elastic line through an ordered list
+of ring points on bodies, ending on a winch's drum site or a fixed point.
+
+Design. A MuJoCo spatial tendon routed through sites is exactly a frictionless cord through eyelets:
+it has one length, the sum of its segments, and one tension; at each intermediate site it pulls the
+site's body along both adjacent segments, so a ring feels the resultant T (u_prev + u_next) and the
+cord slides through it freely (netsim.verify.cords.cord_ring checks all three). The cord is
+tension-only through the tendon's upper length limit: the row acts when the length exceeds the rest
+length and follows the same tendon-limit law as the threads (netsim.laws.tendon_limit), with the
+stiffness EA / L_rest of the whole cord and its damping.
+
+The length the winch sets: a cord whose route starts at a winch's drum site (a site on the winch's
+slider, the slide axis through the winch's port) has the segment drum -> port of length D - L_w, so
+the limit l <= D + L_rest - L_w(0) holds the rest of the cord to L_rest + (L_w - L_w(0)): reeling
+the drum in shortens the cord by the same length. Without a winch, :meth:`CordComponent.set_rest_length`
+moves the limit directly (a programmed reel, for stands and tests).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from netsim.components.base import Component, SceneParts
+from netsim.laws.tendon_limit import thread_solver_parameters
+
+_LIMIT_TENDON = int(mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
+
+
+@dataclass(frozen=True)
+class CordDesign:
+    """A cord: ``route`` the site names in order (start, rings..., end); ``rest_length`` [m] the cord's
+    unstretched length between its ends (plus ``length_offset`` [m], the drum segment's length
+    allowance when the route starts on a winch's drum site); ``axial_stiffness`` EA [N];
+    ``damping_ratio`` of the cord's axial mode on the ring masses [-]."""
+
+    route: tuple[str, ...]
+    rest_length: float
+    axial_stiffness: float
+    damping_ratio: float = 0.5
+    length_offset: float = 0.0
+    width: float = 0.003  # drawing width [m]
+
+
+class CordComponent(Component):
+    """A cord through rings. Args: design: :class:`CordDesign`; law: the thread law ('implicit',
+    'predictive' or 'explicit'; a cord is never predicted: 'predictive' maps like 'implicit');
+    timestep h [s]; prefix: MJCF namespace (``<prefix>cord``)."""
+
+    kind = "cord"
+    channels = ("cords",)
+
+    def __init__(self, design: CordDesign, law: str, timestep: float, prefix: str = ""):
+        if len(design.route) < 2:
+            raise ValueError("a cord needs at least two route points")
+        self.design, self.law, self.h, self.prefix = design, law, timestep, prefix
+        self.rest_length = float(design.rest_length)
+        self.peak_tension = 0.0  # N since the last sample
+
+    @property
+    def tendon_name(self) -> str:
+        return f"{self.prefix}cord"
+
+    # ------------------------------------------------------------------ build
+    def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
+        d = self.design
+        t = spec.add_tendon(name=self.tendon_name, limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+                            range=[0.0, d.rest_length + d.length_offset], width=d.width, rgba=(0.85, 0.2, 0.2, 1.0))
+        for site in d.route:
+            t.wrap_site(site)
+
+    def after_compile(self, model: mujoco.MjModel) -> None:
+        self._map(model)
+
+    def _map(self, model: mujoco.MjModel) -> None:
+        k = model.tendon(self.tendon_name).id
+        w = model.tendon_invweight0[k]
+        K = self.design.axial_stiffness / self.rest_length
+        C = 2.0 * self.design.damping_ratio * np.sqrt(K / w)  # critical-damping scale on the cord's own inertia 1/w
+        law = "implicit" if self.law == "predictive" else self.law
+        solref, solimp = thread_solver_parameters(law, np.array([K]), np.array([C]), np.array([w]), self.h)
+        model.tendon_solref_lim[k] = solref[0]
+        model.tendon_solimp_lim[k] = solimp[0]
+
+    def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        self.model, self.data = model, data
+        self.tendon = model.tendon(self.tendon_name).id
+        self.site_ids = np.array([model.site(s).id for s in self.design.route])
+
+    # ------------------------------------------------------------------ state
+    def length(self) -> float:
+        """The cord's length now, the sum of its segments [m] (MuJoCo's tendon length, at the last
+        mj_forward or step)."""
+        return float(self.data.ten_length[self.tendon]) - self.design.length_offset
+
+    def segment_lengths(self) -> np.ndarray:
+        """[S] the lengths of the route's segments [m], from the sites' current positions."""
+        p = self.data.site_xpos[self.site_ids]
+        return np.linalg.norm(np.diff(p, axis=0), axis=1)
+
+    def tension(self) -> float:
+        """The cord's tension in the last step [N] (0 when slack)."""
+        d = self.data
+        rows = np.flatnonzero((d.efc_type[: d.nefc] == _LIMIT_TENDON) & (d.efc_id[: d.nefc] == self.tendon))
+        return float(d.efc_force[rows].sum()) if rows.size else 0.0
+
+    def set_rest_length(self, rest_length: float) -> None:
+        """Reel the cord to ``rest_length`` [m] directly (a programmed reel; a winch does it through its
+        drum instead). The stiffness EA / L follows."""
+        self.rest_length = float(rest_length)
+        self.model.tendon_range[self.tendon, 1] = self.rest_length + self.design.length_offset
+        self._map(self.model)
+
+    def after_step(self, engine) -> None:
+        self.peak_tension = max(self.peak_tension, self.tension())
+
+    def sample(self, engine) -> dict:
+        peak, self.peak_tension = self.peak_tension, 0.0
+        return {"cords": {self.prefix or "cord": {"length_m": self.length(), "rest_length_m": self.rest_length,
+                                                   "tension_N": self.tension(), "peak_tension_N": peak}}}
+
+    def topology(self) -> dict:
+        return {"route": list(self.design.route), "rest_length_m": self.design.rest_length,
+                "axial_stiffness_N": self.design.axial_stiffness}
