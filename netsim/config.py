@@ -137,8 +137,9 @@ class WinchConfig(_Model):
     height: float = Field(0.02, gt=0, description="h_w, drum height [m] (recorded)")
     mass: float = Field(0.1, gt=0, description="m_w, drum mass [kg] (carried by the chaser; its spin inertia is the "
                         "winch slider's armature)")
-    pd_quantity: Literal["tether_tension", "net_distance"] = Field(
-        "tether_tension", description="measured quantity of mode 'pd': winch tension [N] or chaser-net distance [m]")
+    pd_quantity: Literal["tether_tension", "net_distance", "cord_perimeter"] = Field(
+        "tether_tension", description="measured quantity of mode 'pd': winch tension [N], chaser-net distance [m], "
+        "or the closing cords' mean length along the mouth [m] (tether-actuated closure, model.md §10)")
     pd_setpoint: float = Field(0.0, description="set point of mode 'pd' [N or m]")
     pd_kp: float = Field(0.0, description="rate per unit error of mode 'pd' [m/s per N or 1/s]")
     pd_kd: float = Field(0.0, description="rate per unit error rate of mode 'pd' [m per N or -]")
@@ -265,6 +266,36 @@ class TargetConfig(_Model):
         return self
 
 
+class ClosingConfig(_Model):
+    """Closing mechanism (model.md §10; netsim/components/closing.py). Cords are tension-only elastic
+    lines through frictionless rings on net nodes (spatial tendons through sites).
+
+    - ``corner``: a cord from each corner mass to the next, reeled by a winch in the corner mass;
+    - ``perimeter``: the same cords interlaced with the perimeter through two attachment nodes per
+      side (positions floor((Ns-1)/3) and Ns - floor((Ns-1)/3) along the side), or every side node
+      (``rings: every_node``);
+    - ``tether``: cords on the chaser's winch (the main tether's), each from the port through a ring at
+      the net's central knot, a ring at a net corner and a ring at the side's middle knot (``rings:
+      published``) or every side knot (``every_node``), fixed at the next net corner."""
+
+    kind: Literal["none", "corner", "perimeter", "tether"] = Field("none", description="closing mechanism")
+    rings: Literal["published", "every_node"] = Field(
+        "published", description="ring layout along each side: the published one, or a ring at every side node")
+    activation: Literal["time", "contact"] = Field(
+        "time", description="start reeling at activation_time, or at the first net-target contact plus activation_delay")
+    activation_time: float = Field(15.0, ge=0, description="reel-in start (activation 'time') [s]")
+    activation_delay: float = Field(0.0, ge=0, description="delay after first contact (activation 'contact') [s]")
+    reel_rate: float = Field(0.5, gt=0, description="standard closures: the corner winches' reel-in speed [m/s]")
+    tension_limit: float = Field(
+        50.0, gt=0, description="standard closures: the corner winches' motor force limit (they slip above it) [N]")
+    cord_radius: float = Field(1.0e-3, gt=0, description="closing cord radius [m] (EA = E pi r^2)")
+    cord_young_modulus: float = Field(70e9, gt=0, description="closing cord Young's modulus [Pa]")
+    cord_damping_ratio: float = Field(0.5, ge=0, description="damping ratio of a cord's axial mode [-]")
+    slack: float = Field(1.0, ge=1.0, description="cord rest length over its path in the flat deployed net [-]")
+    winch_mass: float = Field(0.1, gt=0, description="standard closures: drum mass of a corner winch [kg]")
+    winch_radius: float = Field(0.02, gt=0, description="standard closures: drum radius of a corner winch [m]")
+
+
 class CaptureConfig(_Model):
     """Thresholds of the capture assessment (metrics.md "Capture"; netsim/metrics/capture.py)."""
 
@@ -362,6 +393,7 @@ class Config(_Model):
     winch: WinchConfig = Field(default_factory=WinchConfig)
     target: TargetConfig = Field(default_factory=TargetConfig)
     contact: ContactConfig = Field(default_factory=ContactConfig)
+    closing: ClosingConfig = Field(default_factory=ClosingConfig)
     capture: CaptureConfig = Field(default_factory=CaptureConfig)
     reference: ReferenceConfig = Field(default_factory=ReferenceConfig)
     output: OutputConfig = Field(default_factory=OutputConfig)

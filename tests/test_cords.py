@@ -4,9 +4,14 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from pathlib import Path
+
 from netsim.components.base import SceneParts
+from netsim.config import load_config
 from netsim.components.cord import CordComponent, CordDesign
 from netsim.verify.cords import cord_ring
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_cord_ring_case():
@@ -51,3 +56,33 @@ def test_cord_through_many_rings_is_one_length_and_one_tension():
     assert abs(T - 20.0) < 1e-6 * 20, f"tension {T} N against the 20 N pull"
     assert abs(cord.length() - cord.segment_lengths().sum()) < 1e-12
     assert abs(cord.length() - rest * (1 + 20.0 / 1e5)) < 1e-6, (cord.length(), rest)
+
+
+def test_closing_winch_case():
+    """A corner-mass winch reels in at its commanded rate within 1 %, its reaction on the corner mass."""
+    from netsim.verify.cords import closing_winch
+
+    r = closing_winch()
+    assert r.passed, "\n".join(c.line() for c in r.checks if not c.passed)
+
+
+def test_standard_closures_close_the_mouth(tmp_path):
+    """The S1 net with each standard closure, reeled in at 0.5 m/s from 2 s: the corner masses gather
+    (their distance to their centroid falls at least as fast as a square's half-diagonal whose sides
+    shorten at the reel rate, 0.5 / sqrt(2) m/s, less a 20 % margin for the net's own pull), the log
+    carries the cords and winches, and the run is clean."""
+    from netsim import simulate
+    from netsim.log.reader import read_log
+
+    for kind in ("corner", "perimeter"):
+        cfg = load_config(ROOT / "configs/deploy_5m.yaml", [f"closing.kind={kind}", "closing.activation_time=2.0",
+                                                           "sim.duration=4.5", "sim.timestep=1e-3", "output.progress=false"])
+        out = simulate(cfg, tmp_path / kind, progress=False)
+        assert out.result.status == "completed", out.result.message
+        log = read_log(tmp_path / kind / "run.mcap")
+        assert log.cords["tension_N"].shape[1] == 4 and len(log.winches["names"]) == 4
+        r = np.linalg.norm(log.pos[:, -4:] - log.pos[:, -4:].mean(axis=1, keepdims=True), axis=2).mean(axis=1)
+        k3, k45 = np.searchsorted(log.t, 3.0), len(log.t) - 1
+        closing_speed = (r[k3] - r[k45]) / (log.t[k45] - log.t[k3])
+        assert closing_speed >= 0.8 * 0.5 / np.sqrt(2), f"{kind}: corners gather at {closing_speed:.3f} m/s"
+        assert np.all(log.winches["rate_cmd_m_s"][log.t[: len(log.winches['rate_cmd_m_s'])] > 2.01] == -0.5)

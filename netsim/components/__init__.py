@@ -55,8 +55,23 @@ def _target(cfg: Config, net: LumpedNet) -> list[Component]:
 
 def _tethered(cfg: Config, net: LumpedNet) -> list[Component]:
     if not cfg.tether.enabled:
+        if cfg.closing.kind == "tether":
+            raise ValueError("closing.kind: 'tether' needs the main tether (tether.enabled: true)")
         return []
-    return tethered_system(cfg.chaser, cfg.winch, cfg.tether, net, cfg.sim.thread_law, cfg.sim.timestep)
+    parts = tethered_system(cfg.chaser, cfg.winch, cfg.tether, net, cfg.sim.thread_law, cfg.sim.timestep)
+    if cfg.closing.kind == "tether":  # the closing cords run on the main tether's winch
+        from netsim.components.closing import closing_system
+
+        parts += closing_system(cfg, net, cfg.sim.thread_law, cfg.sim.timestep, chaser_winch=parts[1])
+    return parts
+
+
+def _closing(cfg: Config, net: LumpedNet) -> list[Component]:
+    if cfg.closing.kind not in ("corner", "perimeter"):
+        return []
+    from netsim.components.closing import closing_system
+
+    return closing_system(cfg, net, cfg.sim.thread_law, cfg.sim.timestep)
 
 
 def tethered_system(chaser_cfg, winch_cfg, tether_cfg, net: LumpedNet, law: str, timestep: float,
@@ -83,7 +98,8 @@ def tethered_system(chaser_cfg, winch_cfg, tether_cfg, net: LumpedNet, law: str,
 REGISTRY: list[tuple[str, Callable[[Config, LumpedNet], list[Component]]]] = [
     ("net", _net),
     ("target", _target),
-    ("chaser, winch, tether", _tethered),
+    ("chaser, winch, tether (and a tether-actuated closure)", _tethered),
+    ("closing (standard: corner-mass winches and cords)", _closing),
 ]
 
 

@@ -75,8 +75,10 @@ class SceneParts:
         self.components = list(components)
         kinds = [c.kind for c in self.components]
         for k in set(kinds):
-            if kinds.count(k) > 1 and any(not c.prefix for c in self.components if c.kind == k):
-                raise ValueError(f"{kinds.count(k)} components of kind {k!r}: each needs its own prefix")
+            prefixes = [c.prefix for c in self.components if c.kind == k]
+            if len(set(prefixes)) < len(prefixes):
+                raise ValueError(f"{len(prefixes)} components of kind {k!r}: each needs its own prefix "
+                                 "(one may have none)")
 
     def get(self, kind: str, prefix: str | None = None) -> Component | None:
         """The component of this kind (and prefix), or None."""

@@ -41,6 +41,7 @@ class CordDesign:
     damping_ratio: float = 0.5
     length_offset: float = 0.0
     width: float = 0.003  # drawing width [m]
+    perimeter_from: int = 0  # route index where the part along the mouth begins (the PD law's d)
 
 
 class CordComponent(Component):
@@ -51,12 +52,29 @@ class CordComponent(Component):
     kind = "cord"
     channels = ("cords",)
 
-    def __init__(self, design: CordDesign, law: str, timestep: float, prefix: str = ""):
-        if len(design.route) < 2:
-            raise ValueError("a cord needs at least two route points")
+    def __init__(self, design: CordDesign, law: str, timestep: float, prefix: str = "", winch=None):
         self.design, self.law, self.h, self.prefix = design, law, timestep, prefix
+        self.winch = winch  # a WinchComponent whose drum reels this cord, or None (fixed ends)
+        if len(design.route) < (1 if winch is not None else 2):
+            raise ValueError("a cord needs two ends: a winch or a fixed point, and its end point")
         self.rest_length = float(design.rest_length)
         self.peak_tension = 0.0  # N since the last sample
+
+    @property
+    def route(self) -> tuple[str, ...]:
+        """Every site of the tendon: on a winch, its drum site and its exit site first."""
+        if self.winch is None:
+            return self.design.route
+        from netsim.components.winch import DRUM_SITE
+
+        return (self.winch.name(DRUM_SITE), self.winch.exit_site, *self.design.route)
+
+    @property
+    def _offset(self) -> float:
+        """Tendon length minus the cord's own length, at L_w(0): the drum segment D - L_w(0)."""
+        if self.winch is None:
+            return self.design.length_offset
+        return self.winch.drum_offset - self.winch.initial_length
 
     @property
     def tendon_name(self) -> str:
@@ -66,17 +84,17 @@ class CordComponent(Component):
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
         d = self.design
         t = spec.add_tendon(name=self.tendon_name, limited=mujoco.mjtLimited.mjLIMITED_TRUE,
-                            range=[0.0, d.rest_length + d.length_offset], width=d.width, rgba=(0.85, 0.2, 0.2, 1.0))
-        for site in d.route:
+                            range=[0.0, d.rest_length + self._offset], width=d.width, rgba=(0.85, 0.2, 0.2, 1.0))
+        for site in self.route:
             t.wrap_site(site)
 
     def after_compile(self, model: mujoco.MjModel) -> None:
         self._map(model)
 
-    def _map(self, model: mujoco.MjModel) -> None:
+    def _map(self, model: mujoco.MjModel, rest_length: float | None = None) -> None:
         k = model.tendon(self.tendon_name).id
         w = model.tendon_invweight0[k]
-        K = self.design.axial_stiffness / self.rest_length
+        K = self.design.axial_stiffness / (rest_length or self.rest_length)
         C = 2.0 * self.design.damping_ratio * np.sqrt(K / w)  # critical-damping scale on the cord's own inertia 1/w
         law = "implicit" if self.law == "predictive" else self.law
         solref, solimp = thread_solver_parameters(law, np.array([K]), np.array([C]), np.array([w]), self.h)
@@ -86,13 +104,26 @@ class CordComponent(Component):
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         self.model, self.data = model, data
         self.tendon = model.tendon(self.tendon_name).id
-        self.site_ids = np.array([model.site(s).id for s in self.design.route])
+        # the cord's own points: from its exit (a winch's exit site) to its end
+        own = self.route[1:] if self.winch is not None else self.route
+        self.site_ids = np.array([model.site(s).id for s in own])
 
     # ------------------------------------------------------------------ state
     def length(self) -> float:
-        """The cord's length now, the sum of its segments [m] (MuJoCo's tendon length, at the last
-        mj_forward or step)."""
-        return float(self.data.ten_length[self.tendon]) - self.design.length_offset
+        """The cord's length now from its exit to its end, the sum of its segments [m] (MuJoCo's
+        tendon length at the last mj_forward or step, less the drum segment)."""
+        drum = self.winch.drum_offset - self.winch.length if self.winch is not None else self.design.length_offset
+        return float(self.data.ten_length[self.tendon]) - drum
+
+    def current_rest_length(self) -> float:
+        """The rest length the winch (or a programmed reel) sets now [m]."""
+        if self.winch is None:
+            return self.rest_length
+        return self.design.rest_length + (self.winch.length - self.winch.initial_length)
+
+    def perimeter_length(self) -> float:
+        """The cord's length along the mouth, from route point ``perimeter_from`` to its end [m]."""
+        return float(self.segment_lengths()[self.design.perimeter_from:].sum())
 
     def segment_lengths(self) -> np.ndarray:
         """[S] the lengths of the route's segments [m], from the sites' current positions."""
@@ -117,9 +148,14 @@ class CordComponent(Component):
 
     def sample(self, engine) -> dict:
         peak, self.peak_tension = self.peak_tension, 0.0
-        return {"cords": {self.prefix or "cord": {"length_m": self.length(), "rest_length_m": self.rest_length,
-                                                   "tension_N": self.tension(), "peak_tension_N": peak}}}
+        rest = self.current_rest_length()
+        if self.winch is not None:  # the cord's stiffness EA / L follows the reeled length (once a sample)
+            self._map(self.model, rest)
+        return {"cords": {self.prefix or "cord": {"length_m": self.length(), "rest_length_m": rest,
+                                                   "tension_N": self.tension(), "peak_tension_N": peak,
+                                                   "points": self.data.site_xpos[self.site_ids].copy()}}}
 
     def topology(self) -> dict:
         return {"route": list(self.design.route), "rest_length_m": self.design.rest_length,
-                "axial_stiffness_N": self.design.axial_stiffness}
+                "axial_stiffness_N": self.design.axial_stiffness,
+                "winch": self.winch.prefix if self.winch is not None else None}

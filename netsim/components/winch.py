@@ -77,11 +77,14 @@ class WinchComponent(Component):
     onto the port chatters about it (measured on S3 D3: spurious strain energy of 4 E0)."""
 
     kind = "winch"
-    channels = ("tether_scalars",)
+    channels = ("tether_scalars", "winches")
 
     def __init__(self, cfg: WinchConfig, capacity: float, initial_length: float, timestep: float,
-                 min_length: float = 0.0, prefix: str = ""):
+                 min_length: float = 0.0, prefix: str = "", host_node: int | None = None):
         self.prefix = prefix  # MJCF names: "<prefix>winch/drum" etc., so that a scene can hold several
+        # where the winch sits: the chaser (its port is the line's exit), or a net node's body (a corner
+        # mass: the node's site is the exit); the slider runs along the host's -z through the exit
+        self.host_node = host_node
         self.cfg = cfg
         self.phases = cfg.phases()
         self.capacity = float(max(capacity, initial_length))
@@ -107,11 +110,24 @@ class WinchComponent(Component):
         return f"{self.prefix}{element}"
 
     # ------------------------------------------------------------------ build
+    @property
+    def exit_site(self) -> str:
+        """The site where the line leaves the winch (the chaser's port, or the host node's site)."""
+        from netsim.components.chaser import PORT
+        from netsim.scene import names
+
+        return PORT if self.host_node is None else names.node_site(self.host_node)
+
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
         self.parts = parts
-        chaser = parts.require("chaser", "the winch")
-        body = spec.body(CHASER).add_body(name=self.name(SPOOL),
-                                          pos=chaser.port_local + np.array([0.0, 0.0, self.drum_offset]))
+        if self.host_node is None:
+            chaser = parts.require("chaser", "the winch")
+            host, exit_local = spec.body(CHASER), chaser.port_local
+        else:
+            from netsim.scene import names
+
+            host, exit_local = spec.body(names.node_body(self.host_node)), np.zeros(3)
+        body = host.add_body(name=self.name(SPOOL), pos=exit_local + np.array([0.0, 0.0, self.drum_offset]))
         body.add_joint(name=self.name(DRUM_JOINT), type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, -1.0],
                        range=[self.min_length, self.capacity], limited=mujoco.mjtLimited.mjLIMITED_TRUE)
         # compiled with the drum's inertia as the slider's mass, so that the compiler's invweight0 of
@@ -137,8 +153,10 @@ class WinchComponent(Component):
         self._drum_armature = drum_inertia(self.cfg)
         model.body_mass[self.spool_body] = SPOOL_MASS_KG
         self.set_stored_cable_mass(0.0)
-        self.tether = self.parts.get("tether", self.prefix)
+        self.tether = self.parts.get("tether", self.prefix) if self.host_node is None else None
         self.net = self.parts.get("net")
+        # the lines this winch reels (cords on its drum): their tensions feed the tension lock
+        self.lines = [c for c in self.parts.components if c.kind == "cord" and getattr(c, "winch", None) is self]
 
     def initialize(self, engine) -> None:
         self.data.qpos[self.qadr] = self.initial_length
@@ -204,8 +222,7 @@ class WinchComponent(Component):
             derr = 0.0 if self._err_prev is None else (err - self._err_prev) / self.h
             self._err_prev = err
             rate = float(np.clip(cfg.pd_kp * err + cfg.pd_kd * derr, -cfg.max_rate, cfg.max_rate))
-            self.locked_by_tension = (cfg.tension_limit is not None and self.tether is not None
-                                      and self.tether.max_tension() > cfg.tension_limit)
+            self.locked_by_tension = cfg.tension_limit is not None and self.max_line_tension() > cfg.tension_limit
             if self.locked_by_tension:
                 rate = 0.0
         self.commanded_rate = rate
@@ -246,15 +263,28 @@ class WinchComponent(Component):
         self.motor_force = f
         self.motor_work += 0.5 * self.h * f * (self._v_before + float(d.qvel[self.dadr]))
 
+    def max_line_tension(self) -> float:
+        """The largest tension of the lines on this drum (the tether's, the cords') [N]."""
+        out = self.tether.max_tension() if self.tether is not None else 0.0
+        for c in self.lines:
+            out = max(out, c.tension())
+        return out
+
     def _measure(self) -> float:
         if self.cfg.pd_quantity == "tether_tension":
             return self.tether.winch_tension() if self.tether is not None else 0.0
+        if self.cfg.pd_quantity == "cord_perimeter":  # model.md §10: the cords' length along the mouth
+            return float(np.mean([c.perimeter_length() for c in self.lines])) if self.lines else 0.0
         chaser = self.parts.get("chaser")
         pos = self.net.positions()
         n = self.net.net.topology.n_net_nodes if self.net.net.topology is not None else pos.shape[0]
         return float(np.linalg.norm(pos[:n].mean(axis=0) - chaser.state()[0]))
 
     def sample(self, engine) -> dict:
+        if self.host_node is not None:  # a closing winch: its own entry
+            return {"winches": {self.prefix: {
+                "length_m": self.length, "speed_m_s": self.speed, "rate_cmd_m_s": self.commanded_rate,
+                "motor_force_N": self.motor_force, "motor_work_J": self.motor_work, "slipping": float(self.slipping)}}}
         return {"tether_scalars": {
             "winch_speed_m_s": self.speed, "motor_force_N": self.motor_force, "motor_work_J": self.motor_work,
             "winch_slipping": float(self.slipping), "tether_length_m": self.length,

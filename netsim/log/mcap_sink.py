@@ -66,6 +66,8 @@ class McapSink:
         self._tether_cls = schemas.message_class("netsim.TetherScalars")
         self._contact_cls = schemas.message_class("netsim.ContactState")
         self._target_cls = schemas.message_class("netsim.TargetState")
+        self._cords_cls = schemas.message_class("netsim.CordsState")
+        self._winches_cls = schemas.message_class("netsim.WinchesState")
         self._channels: dict[str, int] = {}
         self._open = False
 
@@ -94,6 +96,13 @@ class McapSink:
             self._register(schemas.CONTACT_TOPIC, self._contact_cls.DESCRIPTOR)
             if header.topology["target"].get("kind") == "rigid":
                 self._register(schemas.TARGET_STATE_TOPIC, self._target_cls.DESCRIPTOR)
+        self._cord_names = [c["name"] for c in header.topology.get("cords", [])]
+        self._winch_names = list(header.topology.get("closing_winches", []))
+        if self._cord_names:
+            self._register(schemas.CORDS_TOPIC, self._cords_cls.DESCRIPTOR)
+            self._register(schemas.CORD_POINTS_TOPIC, PointCloud.DESCRIPTOR)
+        if self._winch_names:
+            self._register(schemas.WINCHES_TOPIC, self._winches_cls.DESCRIPTOR)
         self._file.flush()
         self._open = True
 
@@ -118,6 +127,21 @@ class McapSink:
         if "target_state" in extra and schemas.TARGET_STATE_TOPIC in self._channels:
             msg = self._target_cls(**schemas.target_state_message(sample.t, extra["target_state"]))
             w.add_message(self._channels[schemas.TARGET_STATE_TOPIC], ns, msg.SerializeToString(), ns)
+        if "cords" in extra and schemas.CORDS_TOPIC in self._channels:
+            cords = extra["cords"]
+            msg = self._cords_cls(t_s=sample.t)
+            for name in schemas.CORD_FIELDS:
+                getattr(msg, name).extend([float(cords[c][name]) for c in self._cord_names])
+            w.add_message(self._channels[schemas.CORDS_TOPIC], ns, msg.SerializeToString(), ns)
+            pts = np.concatenate([np.asarray(cords[c]["points"], float) for c in self._cord_names])
+            w.add_message(self._channels[schemas.CORD_POINTS_TOPIC], ns, encode_points(sample.t, pts, ("x", "y", "z")), ns)
+        if "winches" in extra and schemas.WINCHES_TOPIC in self._channels:
+            ws = extra["winches"]
+            msg = self._winches_cls(t_s=sample.t)
+            for name in schemas.WINCH_FIELDS:
+                getattr(msg, name).extend([float(ws[c][name]) if ws[c][name] == ws[c][name] else float("nan")
+                                           for c in self._winch_names])
+            w.add_message(self._channels[schemas.WINCHES_TOPIC], ns, msg.SerializeToString(), ns)
         if "tether_scalars" in extra and schemas.TETHER_SCALARS_TOPIC in self._channels:
             w.add_message(self._channels[schemas.TETHER_SHAPE_TOPIC], ns,
                           encode_points(sample.t, extra["tether_shape"], ("x", "y", "z")), ns)

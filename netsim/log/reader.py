@@ -41,6 +41,8 @@ class RunLog:
     metadata: dict[str, str] = field(default_factory=dict)
     status: dict[str, str] = field(default_factory=dict)
     truncated: bool = False
+    cords: dict = field(default_factory=dict)  # closing cords: "names", CORD_FIELDS [T, C], "points" list of [P, 3]
+    winches: dict = field(default_factory=dict)  # closing winches: "names", WINCH_FIELDS [T, W]
     target: dict = field(default_factory=dict)  # rigid target: TargetState fields [T] by name, "pose" [T, 7]
     contact: dict = field(default_factory=dict)  # t, target_contacts, node_contacts [T]; normal_force_N, friction_force_N [T, N]
     tether: dict = field(default_factory=dict)  # scalars [T] by name, "shape": list of [P, 3], "chaser_pose": [T, 7]
@@ -92,6 +94,11 @@ def read_log(path: str | Path) -> RunLog:
     contacts: dict[int, object] = {}
     target_cls = schemas.message_class("netsim.TargetState")
     target_states: dict[int, object] = {}
+    cords_cls = schemas.message_class("netsim.CordsState")
+    winches_cls = schemas.message_class("netsim.WinchesState")
+    cord_states: dict[int, object] = {}
+    cord_points: dict[int, np.ndarray] = {}
+    winch_states: dict[int, object] = {}
     shapes: dict[int, np.ndarray] = {}
     poses: dict[int, np.ndarray] = {}
     attachments: dict[str, bytes] = {}
@@ -118,6 +125,18 @@ def read_log(path: str | Path) -> RunLog:
                         msg = contact_cls()
                         msg.ParseFromString(rec.data)
                         contacts[rec.log_time] = msg
+                    elif topic == schemas.CORDS_TOPIC:
+                        msg = cords_cls()
+                        msg.ParseFromString(rec.data)
+                        cord_states[rec.log_time] = msg
+                    elif topic == schemas.CORD_POINTS_TOPIC:
+                        pc = PointCloud()
+                        pc.ParseFromString(rec.data)
+                        cord_points[rec.log_time] = np.frombuffer(pc.data, dtype="<f8").reshape(-1, 3)
+                    elif topic == schemas.WINCHES_TOPIC:
+                        msg = winches_cls()
+                        msg.ParseFromString(rec.data)
+                        winch_states[rec.log_time] = msg
                     elif topic == schemas.TARGET_STATE_TOPIC:
                         msg = target_cls()
                         msg.ParseFromString(rec.data)
@@ -168,6 +187,21 @@ def read_log(path: str | Path) -> RunLog:
                    "node_contacts": np.array([contacts[ns].node_contacts for ns in ct]),
                    "normal_force_N": np.array([contacts[ns].normal_force_N for ns in ct]).reshape(len(ct), n),
                    "friction_force_N": np.array([contacts[ns].friction_force_N for ns in ct]).reshape(len(ct), n)}
+    cords: dict = {}
+    if topology.get("cords"):
+        ct = [ns for ns in times if ns in cord_states and ns in cord_points]
+        nc = len(topology["cords"])
+        cords = {"names": [c["name"] for c in topology["cords"]], "t": np.array([cord_states[ns].t_s for ns in ct]),
+                 "points": [cord_points[ns] for ns in ct]}
+        for name in schemas.CORD_FIELDS:
+            cords[name] = np.array([list(getattr(cord_states[ns], name)) for ns in ct]).reshape(len(ct), nc)
+    winches: dict = {}
+    if topology.get("closing_winches"):
+        wt = [ns for ns in times if ns in winch_states]
+        nw = len(topology["closing_winches"])
+        winches = {"names": list(topology["closing_winches"])}
+        for name in schemas.WINCH_FIELDS:
+            winches[name] = np.array([list(getattr(winch_states[ns], name)) for ns in wt]).reshape(len(wt), nw)
     target: dict = {}
     if (topology.get("target") or {}).get("kind") == "rigid":
         tt = [ns for ns in times if ns in target_states]
@@ -179,7 +213,8 @@ def read_log(path: str | Path) -> RunLog:
         tension=np.array([tens[ns] for ns in times]).reshape(len(times), k), scalars=scalars,
         topology=topology, config_yaml=attachments.get("config.yaml", b"").decode(),
         scene_xml=attachments.get("scene.xml", b"").decode(), metadata=metadata.get("netsim", {}),
-        status=metadata.get("status", {}), truncated=truncated, tether=tether, contact=contact, target=target)
+        status=metadata.get("status", {}), truncated=truncated, tether=tether, contact=contact, target=target,
+        cords=cords, winches=winches)
 
 
 def export_npz(log: RunLog, out: str | Path) -> None:

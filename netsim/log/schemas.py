@@ -9,6 +9,10 @@ Topics:
   force and the friction force magnitude against the target).
 - with a rigid target: ``/target/state`` (``netsim.TargetState``: centre of mass, attitude quaternion,
   velocity, world angular velocity and angular momentum).
+- with closing cords: ``/cords/state`` (``netsim.CordsState``: per cord length, rest length, tension,
+  peak tension since the last sample), ``/cords/points`` (``foxglove.PointCloud``, float64 x y z: every
+  cord's points, in route order, cord after cord), and for the corner-mass winches ``/winches/state``
+  (``netsim.WinchesState``).
 - with a tether: ``/tether/shape`` (``foxglove.PointCloud``, float64 x y z: attach node, released
   beads, port), ``/tether/scalars`` (``netsim.TetherScalars``), ``/chaser/pose``
   (``foxglove.PoseInFrame``).
@@ -27,6 +31,12 @@ TETHER_SCALARS_TOPIC = "/tether/scalars"
 CHASER_POSE_TOPIC = "/chaser/pose"
 CONTACT_TOPIC = "/contact/state"
 TARGET_STATE_TOPIC = "/target/state"
+CORDS_TOPIC = "/cords/state"
+CORD_POINTS_TOPIC = "/cords/points"
+WINCHES_TOPIC = "/winches/state"
+#: per-cord fields (repeated, one value per cord in topology["cords"] order) and per closing winch
+CORD_FIELDS = ("length_m", "rest_length_m", "tension_N", "peak_tension_N")
+WINCH_FIELDS = ("length_m", "speed_m_s", "rate_cmd_m_s", "motor_force_N", "motor_work_J", "slipping")
 FRAME_ID = "world"
 NODE_FIELDS = ("x", "y", "z", "vx", "vy", "vz")
 
@@ -105,6 +115,11 @@ def _netsim_pool() -> descriptor_pool.DescriptorPool:
     tgt = fdp.message_type.add(name="TargetState")
     for number, name in enumerate(TARGET_STATE_FIELDS, start=1):
         tgt.field.add(name=name, number=number, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
+    for msg_name, fields in (("CordsState", CORD_FIELDS), ("WinchesState", WINCH_FIELDS)):
+        m = fdp.message_type.add(name=msg_name)
+        m.field.add(name="t_s", number=1, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
+        for number, name in enumerate(fields, start=2):
+            m.field.add(name=name, number=number, type=f.TYPE_DOUBLE, label=f.LABEL_REPEATED)
     ten = fdp.message_type.add(name="ThreadTensions")
     ten.field.add(name="t_s", number=1, type=f.TYPE_DOUBLE, label=f.LABEL_OPTIONAL)
     ten.field.add(name="tension_N", number=2, type=f.TYPE_DOUBLE, label=f.LABEL_REPEATED)

@@ -146,7 +146,13 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
                 topology[kind] = c.topology()
         if parts.get("tether") is not None:
             for kind in ("chaser", "winch"):
-                topology["tether"].update(parts.get(kind).topology())
+                topology["tether"].update(parts.get(kind, "").topology())
+        cords = [c for c in parts if c.kind == "cord"]
+        if cords:
+            topology["cords"] = [{"name": c.prefix or "cord", **c.topology()} for c in cords]
+            topology["closing_winches"] = [w.prefix for w in parts if w.kind == "winch" and w.host_node is not None]
+        if parts.get("closing") is not None:
+            topology["closing"] = parts.get("closing").topology()
     elif cfg.target.kind != "none":
         topology["target"] = {"kind": cfg.target.kind, "centre_m": list(cfg.target.centre),
                               "radius_m": cfg.target.radius, "height_m": cfg.target.height}

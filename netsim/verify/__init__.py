@@ -5,7 +5,7 @@ from typing import Callable
 
 from netsim.verify.checks import CaseResult, Check
 from netsim.verify.cable import cable_B1, cable_B2, cable_B3, winch_B4, winch_drum
-from netsim.verify.cords import cord_ring
+from netsim.verify.cords import closing_winch, cord_ring
 from netsim.verify.crossverify import crossverify_S1c
 from netsim.verify.friction import friction_F1, friction_F1_johnson, friction_F2, friction_F2_johnson
 from netsim.verify.threads import hanging_mass, thread_pair
@@ -19,6 +19,7 @@ CASES: dict[str, Callable[[], CaseResult]] = {
     "winch_B4": winch_B4,
     "winch_drum": winch_drum,
     "cord_ring": cord_ring,
+    "closing_winch": closing_winch,
     "friction_F1": friction_F1,
     "friction_F2": friction_F2,
     "friction_F1_johnson": friction_F1_johnson,

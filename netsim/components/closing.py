@@ -1,0 +1,164 @@
+"""Closing mechanisms (model.md §10): cords through rings on net nodes, reeled by winches.
+
+:func:`closing_system` builds, from the config's ``closing`` section, the cords (netsim.components.cord)
+and, for the standard closures, one winch per corner mass (netsim.components.winch, hosted in the
+corner mass's body), plus a :class:`ClosingActivation` that starts the reel-in at a time or at the
+first net-target contact plus a delay.
+
+Geometry (netsim.net.topology): the mouth's perimeter runs bottom-left, bottom-right, top-right,
+top-left; side k joins perimeter corner k to k+1; corner masses sit beyond the net corners. Each
+cord's rest length is its route's length in the flat, fully deployed net (times ``closing.slack``),
+so the cords are slack while the net is stowed and opening.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from netsim.components.base import Component
+from netsim.components.cord import CordComponent, CordDesign
+from netsim.config import WinchConfig, WinchPhase
+from netsim.scene import names
+
+#: corner-mass order (topology.corner_mass_nodes) of the perimeter's corners, in perimeter order
+PERIMETER_CORNERS = (0, 1, 3, 2)
+
+
+def side_nodes(topology) -> list[np.ndarray]:
+    """The four sides of the mouth: [Ns] 0-based knots each, from perimeter corner k to corner k+1."""
+    ns = topology.nodes_per_side
+    per = topology.perimeter
+    sides = []
+    for k in range(4):
+        idx = [(k * (ns - 1) + j) % len(per) for j in range(ns)]
+        sides.append(per[idx])
+    return sides
+
+
+def attachment_positions(ns: int, rings: str) -> list[int]:
+    """0-based positions along a side (0 and ns-1 are the corners) of the rings between the corners:
+    model.md §10's two attachment nodes i = floor((Ns-1)/3), j = Ns - i (1-based), or every node."""
+    if rings == "every_node":
+        return list(range(1, ns - 1))
+    i = (ns - 1) // 3
+    j = ns - i
+    return sorted({i - 1, j - 1} - {0, ns - 1})
+
+
+def deployed_positions(net) -> np.ndarray:
+    """[N, 3] the nodes in the flat, fully deployed net (knots on the l0 grid centred at the origin,
+    corner masses l_CT0 out along the diagonals), z = 0."""
+    topo = net.topology
+    ns = topo.nodes_per_side
+    l0 = float(net.rest_length[0])
+    cr = topo.grid_col_row.astype(float)
+    pos = np.zeros((topo.n_nodes, 3))
+    pos[: topo.n_net_nodes, :2] = (cr - 0.5 * (ns - 1)) * l0
+    l_ct = float(net.rest_length[-1])
+    for corner_knot, cm in zip(topo.corner_net_nodes, topo.corner_mass_nodes):
+        d = pos[corner_knot, :2] / np.linalg.norm(pos[corner_knot, :2])
+        pos[cm, :2] = pos[corner_knot, :2] + l_ct * d
+    return pos
+
+
+def _path_length(points: np.ndarray) -> float:
+    return float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
+
+
+class ClosingActivation(Component):
+    """Starts the closing winches' reel-in at ``closing.activation_time``, or at the first contact
+    (any MuJoCo contact: node-target) plus ``closing.activation_delay``. Until then the winches hold
+    (standard closures) or follow their own schedule (tether-actuated: the config's winch schedule)."""
+
+    kind = "closing"
+    channels = ("closing",)
+
+    def __init__(self, cfg, winches: list, cords: list, reel_phases):
+        self.cfg, self.winches, self.cords = cfg, winches, cords
+        self.reel_phases = reel_phases  # callable start_time -> the winch phases from then on
+        self.activated_at: float | None = None
+        self.first_contact: float | None = None
+
+    def bind(self, model, data) -> None:
+        self.data = data
+
+    def before_step(self, engine) -> None:
+        if self.activated_at is not None:
+            return
+        t = engine.time
+        if self.cfg.activation == "contact":
+            if self.first_contact is None and self.data.ncon > 0:
+                self.first_contact = t
+            if self.first_contact is None or t + 1e-12 < self.first_contact + self.cfg.activation_delay:
+                return
+        elif t + 1e-12 < self.cfg.activation_time:
+            return
+        self.activated_at = t
+        for w in self.winches:
+            w.phases = self.reel_phases(t)
+            w._phase_index = 0
+
+    def sample(self, engine) -> dict:
+        return {"closing": {"activated_s": self.activated_at}}
+
+    def topology(self) -> dict:
+        return {"kind": self.cfg.kind, "rings": self.cfg.rings, "activation": self.cfg.activation}
+
+
+def closing_system(cfg, net, law: str, timestep: float, chaser_winch=None) -> list[Component]:
+    """The closing mechanism of config ``cfg`` (the whole Config) for ``net``: winches, cords, activation.
+    ``chaser_winch``: the main tether's winch (the tether-actuated closure reels its cords)."""
+    from netsim.components.winch import WinchComponent
+
+    c = cfg.closing
+    if c.kind == "none":
+        return []
+    topo = net.topology
+    if topo is None:
+        raise ValueError("closing: a closing mechanism needs the square net's topology")
+    ns = topo.nodes_per_side
+    EA = c.cord_young_modulus * np.pi * c.cord_radius**2
+    flat = deployed_positions(net)
+    sides = side_nodes(topo)
+    rings = attachment_positions(ns, c.rings)
+    out: list[Component] = []
+    if c.kind in ("corner", "perimeter"):
+        winches, cords = [], []
+        for k in range(4):
+            cm_from = int(topo.corner_mass_nodes[PERIMETER_CORNERS[k]])
+            cm_to = int(topo.corner_mass_nodes[PERIMETER_CORNERS[(k + 1) % 4]])
+            via = [int(sides[k][p]) for p in rings] if c.kind == "perimeter" else []
+            route_nodes = [cm_from, *via, cm_to]
+            rest = c.slack * _path_length(flat[route_nodes])
+            wcfg = WinchConfig(schedule=(WinchPhase(start=0.0, mode="locked"),), mass=c.winch_mass,
+                               radius=c.winch_radius, motor_force_limit=c.tension_limit, max_rate=max(c.reel_rate, 0.1))
+            w = WinchComponent(wcfg, capacity=rest, initial_length=rest, timestep=timestep,
+                               min_length=0.05 * rest, prefix=f"closing_{k + 1}/", host_node=cm_from)
+            cord = CordComponent(CordDesign(route=tuple(names.node_site(i) for i in route_nodes[1:]), rest_length=rest,
+                                            axial_stiffness=EA, damping_ratio=c.cord_damping_ratio),
+                                 law, timestep, prefix=f"closing_{k + 1}/", winch=w)
+            # the winch's exit is the host corner mass's site: the cord's own route starts after it
+            winches.append(w)
+            cords.append(cord)
+        out += winches + cords
+
+        def reel(t0):
+            return (WinchPhase(start=0.0, mode="locked"), WinchPhase(start=t0, mode="rate", rate=-c.reel_rate))
+
+        out.append(ClosingActivation(c, winches, cords, reel))
+        return out
+    # tether-actuated: cords on the chaser's winch, through the central knot, a net corner, the side's
+    # rings, fixed at the next net corner
+    if chaser_winch is None:
+        raise ValueError("closing.kind: 'tether' needs the main tether (tether.enabled: true)")
+    centre = topo.central_node
+    cords = []
+    mid = [(ns - 1) // 2] if c.rings == "published" else list(range(1, ns - 1))
+    L_w0 = chaser_winch.initial_length
+    for k in range(4):
+        side = sides[k]
+        route_nodes = [centre, int(side[0]), *[int(side[p]) for p in mid], int(side[-1])]
+        rest = L_w0 + c.slack * _path_length(flat[route_nodes])
+        cords.append(CordComponent(CordDesign(route=tuple(names.node_site(i) for i in route_nodes), rest_length=rest,
+                                              axial_stiffness=EA, damping_ratio=c.cord_damping_ratio, perimeter_from=1),
+                                   law, timestep, prefix=f"closing_{k + 1}/", winch=chaser_winch))
+    return out + cords
