@@ -307,6 +307,9 @@ class CaptureConfig(_Model):
     fly_away_distance: float = Field(
         2.0, gt=0, description="fly-away: after slip-off, the net's centre of mass recedes from the target's by "
         "more than this, and is still receding at the end [m]")
+    closed_mouth_radius: float = Field(
+        1.0, gt=0, description="the mouth counts as closed when the RMS distance of the perimeter knots from their "
+        "centroid is below this multiple of the target's bounding radius (its farthest point from its CoM) [-]")
 
 
 class ContactConfig(_Model):

@@ -99,3 +99,34 @@ def test_closure_about_an_axis_aligned_cylinder():
     lying = np.tile([0, 0, 0, np.cos(np.pi / 4), np.sin(np.pi / 4), 0, 0], (T, 1))
     m = capture_metrics(_log(pos, np.ones(T), lying, cylinder=cyl))
     assert m["closure_s"] is None and not m["closure_applicable"]
+
+
+def test_closed_mouth_and_capture():
+    """A 3 x 3 net (8 perimeter knots) around the unit cube: enveloped and in contact throughout; its
+    perimeter drawn in from 3 m to 0.5 m around the centroid at 2 s (closure: below the cube's bounding
+    radius sqrt(3)), opened again at 4 s for good: closure at 2 s, enclosed 2 s, not captured; held
+    closed to the end: captured."""
+    T = 61
+    t = np.arange(T) * DT
+    ns = 3
+    base = np.array([[x, y, 2.0] for y in (-1, 0, 1) for x in (-1, 0, 1)], float)  # knots, row by row
+    corners = np.array([[-2, -2, -2], [2, -2, -2], [-2, 2, -2], [2, 2, -2]], float)
+
+    def frames(close_until):
+        pos = np.empty((T, 13, 3))
+        for k, tk in enumerate(t):
+            knots = base.copy()
+            scale = 0.5 if 2.0 - 1e-9 <= tk < close_until else 3.0
+            knots[:, :2] *= scale
+            pos[k] = np.vstack([knots, corners])
+        return pos
+
+    for close_until, captured in ((4.0, False), (99.0, True)):
+        log = _log(frames(close_until), np.full(T, 3))
+        log.topology["nodes_per_side"] = ns
+        log.topology["rest_length_m"] = [1.0]
+        m = capture_metrics(log)
+        assert abs(m["closure_time_s"] - 2.0) < 1e-9, m["closure_time_s"]
+        assert m["captured"] is captured, m
+        if not captured:
+            assert abs(m["enclosed_duration_s"] - 2.0) < 1e-9 and abs(m["escape_s"] - 4.0) < 1e-9, m

@@ -54,6 +54,14 @@ def snapshot(log_path: Path, out: Path, times: list[str] | None = None, elev: fl
             V = np.asarray(tg["mesh_vertices_m"]) @ R.T + pose[:3]
             F = np.asarray(tg["mesh_faces"])
             ax.add_collection3d(Poly3DCollection(V[F], facecolors=(0.6, 0.64, 0.72, 0.35), edgecolors="none"))
+        if log.cords:  # closing cords through their rings
+            pts = log.cords["points"][min(i, len(log.cords["points"]) - 1)]
+            counts = [len(c["route"]) + (1 if c.get("winch") else 0) for c in log.topology["cords"]]
+            start = 0
+            for n_pts in counts:
+                seg = pts[start:start + n_pts]
+                ax.plot(*seg.T, color="tab:red", lw=1.6)
+                start += n_pts
         ax.scatter(*p[~cm].T, s=6, c="tab:blue", depthshade=False, label="knots")
         ax.scatter(*p[cm].T, s=28, c="tab:red", depthshade=False, label="corner masses")
         for k, c in enumerate(centre):

@@ -22,6 +22,14 @@ times are sample times (resolution: ``output.period``); None where the event doe
   whose axis is within ``AXIS_ALIGNMENT_DEG`` of the ejection direction): ``closure_s`` the first sample
   with all four corner masses beyond the cylinder's distal face and within R/2 of its axis;
   ``reopening_s`` after closure, the first with all four farther than R from the axis.
+- With a closing mechanism (or any run): the mouth is *closed* while the RMS distance of the
+  perimeter knots from their centroid is below ``capture.closed_mouth_radius`` times the target's
+  bounding radius (its farthest point from its centre of mass): the mouth is drawn in around the
+  target, not just folded (a folded loop's area can vanish while it is wide open); the target is
+  *enclosed* while it is enveloped and the mouth is closed. ``closure_time_s``: the first enclosed sample; ``enclosed_duration_s``: from then until
+  the target stops being enclosed for ``contact_loss_time`` (or the end); ``captured``: enclosed from
+  closure to the end of the run. Peak cord tensions, and the chaser's attitude excursion (largest
+  rotation from its initial attitude) for safety.
 - Contact counts (peak simultaneous node-target and node-node contacts, samples in contact), peak
   normal and friction forces on the chosen nodes (S4: node 15 on the top face, node 9 on the side),
   and with a tether the chaser's smallest clearance to the target's hulls (a lower bound from the hull
@@ -36,7 +44,8 @@ from netsim.log.reader import RunLog
 
 REPORTED_NODES = (15, 9)  # thesis numbers (S4)
 AXIS_ALIGNMENT_DEG = 10.0  # closure is defined for a cylinder whose axis is this close to the ejection direction
-DEFAULT_THRESHOLDS = {"closure_time_required": 10.0, "contact_loss_time": 1.0, "fly_away_distance": 2.0}
+DEFAULT_THRESHOLDS = {"closure_time_required": 10.0, "contact_loss_time": 1.0, "fly_away_distance": 2.0,
+                      "closed_mouth_radius": 1.0}
 
 
 def _first(t: np.ndarray, mask: np.ndarray):
@@ -205,6 +214,9 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
                               else "enveloped" if envelopment is not None
                               else "contact" if out["first_contact_s"] is not None else "no_contact")
     out.update(_closure(track, pc, t, d))
+    out.update(_enclosure(log, t, enveloped, th, float(np.linalg.norm(track.support, axis=1).max())))
+    if track.hull_planes is not None and log.topology.get("links"):
+        out.update(thread_crossings(log, track, T))
     n = c["normal_force_N"].shape[1]
     for node in REPORTED_NODES:
         if node <= n:
@@ -215,6 +227,100 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
         clearance = track.clearance(chaser)
         out["min_chaser_target_clearance_m"] = float(clearance.min())
         out["min_chaser_target_clearance_at_s"] = float(t[int(clearance.argmin())])
+    return out
+
+
+THREAD_CHECK_PERIOD_S = 0.1  # the thread-through-target check runs on samples this far apart
+
+
+def thread_crossings(log: RunLog, track: TargetTrack, T: int) -> dict:
+    """Threads that pass through the target between two knots outside it (the lumped net's threads do
+    not collide, model.md §9): per checked sample, the threads whose segment crosses a hull with both
+    ends outside it (Cyrus-Beck clipping against the hull's planes), and how deep the deepest one
+    cuts (the depth of its clipped part's midpoint below the hull's surface)."""
+    links = log.links
+    t = log.t[:T]
+    step = max(1, int(round(THREAD_CHECK_PERIOD_S / max(float(np.median(np.diff(t))) if T > 1 else 1.0, 1e-12))))
+    hulls = []
+    for eq, v in zip(track.hull_planes, log.topology["target"]["hull_vertices_m"]):
+        v = np.asarray(v, float)
+        c = v.mean(axis=0)
+        hulls.append((eq, c, float(np.linalg.norm(v - c, axis=1).max())))
+    counts, depth_max, worst_t = [], 0.0, None
+    for k in range(0, T, step):
+        local = (log.pos[k] - track.c[k]) @ track.R[k]  # R^T (p - c) for every node
+        a, b = local[links[:, 0]], local[links[:, 1]]
+        crossing = np.zeros(len(links), bool)
+        for eq, centre, radius in hulls:
+            # prefilter: the segment's distance to the hull's bounding sphere
+            ab = b - a
+            s = np.clip(np.einsum("ki,ki->k", centre - a, ab) / np.maximum(np.einsum("ki,ki->k", ab, ab), 1e-300), 0, 1)
+            near = np.linalg.norm(a + s[:, None] * ab - centre, axis=1) <= radius
+            if not near.any():
+                continue
+            an, bn = a[near], b[near]
+            da = an @ eq[:, :3].T + eq[:, 3]   # [k, F] > 0 outside a plane
+            db = bn @ eq[:, :3].T + eq[:, 3]
+            outside_a, outside_b = (da > 0).any(axis=1), (db > 0).any(axis=1)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                tc = np.where(da != db, da / (da - db), 0.0)
+            enter = (da > 0) & (db <= 0)
+            leave = (da <= 0) & (db > 0)
+            t_lo = np.where(enter, tc, 0.0).max(axis=1)
+            t_hi = np.where(leave, tc, 1.0).min(axis=1)
+            miss = ((da > 0) & (db > 0)).any(axis=1)
+            hit = outside_a & outside_b & ~miss & (t_lo < t_hi)
+            if hit.any():
+                mid = an[hit] + (0.5 * (t_lo[hit] + t_hi[hit]))[:, None] * (bn[hit] - an[hit])
+                depth = -(mid @ eq[:, :3].T + eq[:, 3]).max(axis=1)
+                if depth.max() > depth_max:
+                    depth_max, worst_t = float(depth.max()), float(t[k])
+                idx = np.flatnonzero(near)[hit]
+                crossing[idx] = True
+        counts.append(int(crossing.sum()))
+    counts = np.array(counts)
+    return {"threads_through_target_max": int(counts.max(initial=0)),
+            "threads_through_target_fraction": float(np.mean(counts > 0)) if counts.size else 0.0,
+            "thread_penetration_max_m": depth_max, "thread_penetration_max_at_s": worst_t}
+
+
+def mouth_radius(pos: np.ndarray, perimeter: np.ndarray) -> np.ndarray:
+    """[T] the RMS distance of the perimeter knots from their centroid [m]."""
+    p = pos[:, perimeter]
+    return np.sqrt(np.mean(np.sum((p - p.mean(axis=1, keepdims=True)) ** 2, axis=2), axis=1))
+
+
+def _enclosure(log: RunLog, t: np.ndarray, enveloped: np.ndarray, th: dict, bounding_radius: float) -> dict:
+    from netsim.net.topology import SquareNetTopology
+
+    out: dict = {}
+    ns = log.nodes_per_side
+    if ns:
+        topo = SquareNetTopology(ns)
+        ratio = mouth_radius(log.pos[: len(t)], topo.perimeter) / bounding_radius
+        closed = ratio < th["closed_mouth_radius"]
+        enclosed = enveloped & closed
+        closure = _first(t, enclosed)
+        duration, captured, escape = 0.0, False, None
+        if closure is not None:
+            after = (t >= closure) & ~enclosed
+            escape = None
+            for a, b in _intervals(t, after):
+                if b - a >= th["contact_loss_time"] - 1e-9 or b >= t[-1]:
+                    escape = a
+                    break
+            captured = escape is None
+            duration = float((escape if escape is not None else t[-1]) - closure)
+        out.update({"closure_time_s": closure, "enclosed_duration_s": duration, "captured": bool(captured),
+                    "escape_s": escape, "min_mouth_radius_ratio": float(ratio.min())})
+    if log.cords:
+        out["max_cord_tension_N"] = float(np.max(log.cords["peak_tension_N"], initial=0.0))
+        out["max_cord_tension_per_cord_N"] = [float(x) for x in np.max(log.cords["peak_tension_N"], axis=0)]
+    if log.tether:
+        q = log.tether["chaser_pose"][:, 3:]
+        q = q / np.linalg.norm(q, axis=1, keepdims=True)
+        dot = np.clip(np.abs(q @ q[0]), 0.0, 1.0)
+        out["chaser_attitude_excursion_deg"] = float(np.degrees(2 * np.arccos(dot)).max())
     return out
 
 

@@ -456,6 +456,42 @@ class TargetLayer(Layer):
         return [] if self.show_hulls else [f"{self.root}/target/hulls/**"]
 
 
+class CordLayer(Layer):
+    """Closing cords (one line strip per cord through its rings, per frame), the rings (the cords'
+    intermediate points) and the cord tensions over time. Applies to logs with cords."""
+
+    name = "cords"
+
+    def __init__(self, root: str = "world"):
+        self.root = root
+
+    def applies(self, ctx):
+        return bool(ctx.log.cords)
+
+    def log(self, ctx):
+        import rerun as rr
+
+        cords, topo = ctx.log.cords, ctx.log.topology["cords"]
+        counts = [len(c["route"]) + (1 if c.get("winch") else 0) for c in topo]
+        bounds = np.concatenate([[0], np.cumsum(counts)])
+        t = cords["t"]
+        for k, c in enumerate(topo):
+            shapes = [p[bounds[k]:bounds[k + 1]] for p in cords["points"]]
+            entity = f"{self.root}/cords/{c['name'].strip('/')}"
+            ctx.log_static(entity, rr.LineStrips3D.from_fields(radii=THREAD_RADIUS_UI, colors=(220, 40, 40)))
+            ctx.send_batched(entity, lambda sl, shapes=shapes: _polyline_column(shapes[sl]), times=t)
+            rings = np.array([s[1:-1] for s in shapes], np.float32)
+            if rings.shape[1]:
+                ctx.log_static(f"{entity}/rings", rr.Points3D.from_fields(colors=(250, 200, 40), radii=-5.0))
+                ctx.send_batched(f"{entity}/rings", lambda sl, rings=rings: rr.Points3D.columns(
+                    positions=rings[sl].reshape(-1, 3)).partition(np.full(sl.stop - sl.start, rings.shape[1])), times=t)
+            ctx.send_scalar(f"plots/cord_tension/{c['name'].strip('/')}", cords["tension_N"][:, k],
+                            name=f"{c['name'].strip('/')} [N]", times=t)
+
+    def views(self, ctx):
+        return [(Slot.PLOTS, time_series_view("plots/cord_tension", "cord tension [N]"))]
+
+
 class ConfigLayer(Layer):
     """The resolved config (YAML) and the run metadata as a text document."""
 
@@ -485,6 +521,7 @@ def default_layers() -> list[Layer]:
         energy_layer(),
         TetherLayer(),
         TargetLayer(),
+        CordLayer(),
         ConfigLayer(),
     ]
 

@@ -259,6 +259,7 @@ def tether_metrics(log: RunLog) -> dict:
         # the largest gain of the books over a sample interval in which beads left or returned to the drum
         "mechanical_energy_rise_at_releases_rel": _rise_at_events(mech, t["released_beads"]),
         "max_tether_tension_N": float(t["tether_max_tension_N"].max()),
+        "max_reel_in_speed_m_s": float(max(0.0, -float(np.min(t["winch_speed_m_s"])))),
         "min_winch_tension_N": float(t["winch_tension_N"].min()),
         "tether_length_final_m": float(t["tether_length_m"][-1]),
     }

@@ -1,0 +1,98 @@
+# S7 — the headline mission: the tethered 22 m net captures a Zenit-2 stage 2 and the tether-actuated
+# closing mechanism cinches it shut (shared/spec/scenarios.md S7; model.md §10; scenes/zenit2/).
+#   netsim run configs/zenit.yaml                      (the README quick start)
+#   netsim run configs/zenit.yaml -V many_rings        (a ring at every side knot instead of the published 3)
+#   python tools/closing_table.py                      (S7-S10 outcomes, timestep sensitivity)
+# Every value is the published input unless a comment says it is netsim's choice.
+name: zenit
+description: "S7: 22 m net, 1600 kg chaser, tether-actuated closure (4 cords through rings) on a Zenit-2 stage 2, 120 s"
+net:
+  nodes_per_side: 23           # L_net 22 m / l0 1 m + 1 -> 533 nodes, 1016 threads
+  mesh_length: 1.0             # l0 [m]
+  thread_radius: 0.5e-3        # r_net [m]
+  corner_thread_length: 1.4142 # l_CT0 [m]
+  corner_thread_radius: 0.7e-3 # r_CT [m]
+  corner_mass: 0.5             # m_CM [kg]
+  knot_length: 0.0
+  density: 1390.0              # rho_net [kg/m^3]
+  young_modulus: 70.0e+9       # E_net [Pa]
+  axial_damping_ratio: 0.106   # xi_a [-]
+  damping_frequency: null      # computed (model.md §3)
+  corner_mass_density: 2700.0
+ejection:
+  stowing_ratio: 0.05          # alpha_net: stowed in a 1.1 m square (22 m x 0.05)
+  corner_speed: 2.5            # v_e [m/s]
+  shooting_angle_deg: 36.87    # theta [deg] (see configs/deploy_5m.yaml on the v_x0 = 1 parenthetical)
+  net_speed: 0.0               # corner masses only
+chaser:
+  side: 1.5                    # L_ch [m]
+  mass: 1600.0                 # m_ch [kg]
+  standoff: 0.1                # d_ch [m], net stowed this far below the chaser's bottom face
+  velocity: [0.0, 0.0, 0.0]
+winch:
+  control: custom               # free during deployment, then the closing law from 15 s (model.md §10)
+  schedule:
+    - {start: 0.0, mode: free}
+    - {start: 15.0, mode: pd}
+  # model.md §10: dL_t/dt = -(K_P d + K_D dd/dt), reeling in, d = the cords' length along the mouth;
+  # K_P = 0.1 1/s, K_D = -0.01 in the source's reel-in convention (here pd_kp = -K_P, pd_kd = -K_D)
+  pd_quantity: cord_perimeter
+  pd_setpoint: 0.0
+  pd_kp: -0.1
+  pd_kd: 0.01
+  tension_limit: 1.0           # lock the winch whenever a closing cord's tension exceeds 1 N
+  max_rate: 2.0                # [m/s] the reel rate stays under 2 m/s
+  switch_time: 17.0            # t_w [s]
+  brake_force: 0.0             # [N] free spooling without friction
+  radius: 0.05                 # r_w [m]
+  height: 0.02                 # h_w [m]
+  mass: 0.1                    # m_w [kg]
+tether:
+  enabled: true
+  radius: 2.0e-3               # r_t [m]
+  density: 1390.0              # rho_t [kg/m^3]
+  young_modulus: 70.0e+9       # E_t [Pa]
+  # netsim's choices (the source gives only xi_b): segment damping ratio, segment length, drum capacity
+  axial_damping_ratio: 0.5
+  bending: true                # EI = E pi r^4 / 4 (solid rod; model.md §6 gives the braid limits)
+  segment_length: 1.0          # [m]; stiffness is EA/L for any segment count (tests/test_tether.py)
+  max_length: 80.0             # [m] on the drum: D5 pays out 4 m/s for 13 s
+  attach_node: null            # the central knot (node 265)
+target:
+  kind: rigid
+  asset: zenit2
+  # axis parallel to the x-y plane (body z -> world -y), the CoM at the source's (0.55, 1.733, -15) in
+  # its frame (origin at the stowed net's first node): (0, 1.183, -15) here, the tube centred under the net
+  position: [0.0, 1.183, -15.0]
+  orientation_deg: [90.0, 0.0, 0.0]
+  angular_velocity_deg_s: [0.0, 0.0, 0.0]
+  material: aluminium
+contact:
+  static_friction_al_al: 0.42
+  static_friction_al_net: 0.19
+  linear_reference_speed: 2.5  # netsim's choice: the corner masses' ejection speed sizes the linear model
+closing:
+  kind: tether                 # 4 cords on the chaser's winch: port -> central knot -> net corner -> side rings -> next corner
+  rings: published             # the source's 3 rings per cord (centre, corner, side middle); -V many_rings
+  cord_radius: 1.0e-3          # netsim's choice (the source gives none): a 1 mm Technora-like cord
+  cord_young_modulus: 70.0e+9
+  slack: 1.0                   # rest length = the route in the flat deployed net
+# d_ch 0.1 m (the realistic stand-off): the source's 7.25 m was a limitation of its engine
+sim:
+  duration: 120.0              # t_f [s] (S7)
+  # the source's step. The winch drum has inertia and beads leave at the reel's speed, so releases
+  # are not pick-up snaps any more (README, S3); compare with --set sim.timestep=2e-4.
+  timestep: 1.0e-3
+  thread_law: predictive
+  integrator: euler
+  # the cheapest converged solver for this 533-node net at 1 ms (docs/solver_study.md, BENCHMARKS.md):
+  # pgs at 1e-8 closes the work-energy balance to 1e-14; newton costs 1.3 ms a step here, pgs 0.8 ms
+  solver: pgs
+  solver_tolerance: 1.0e-8
+  solver_iterations: 200
+output:
+  period: 0.02                 # [s]
+variants:
+  many_rings: {closing.rings: every_node}
+  step_5e-4: {sim.timestep: 5.0e-4}
+  step_2e-3: {sim.timestep: 2.0e-3, output.period: 0.02}
