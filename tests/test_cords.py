@@ -86,3 +86,30 @@ def test_standard_closures_close_the_mouth(tmp_path):
         closing_speed = (r[k3] - r[k45]) / (log.t[k45] - log.t[k3])
         assert closing_speed >= 0.8 * 0.5 / np.sqrt(2), f"{kind}: corners gather at {closing_speed:.3f} m/s"
         assert np.all(log.winches["rate_cmd_m_s"][log.t[: len(log.winches['rate_cmd_m_s'])] > 2.01] == -0.5)
+
+
+def test_closure_activates_on_first_contact_plus_delay(tmp_path):
+    """activation: contact starts the corner winches' reel-in at the first net-target contact plus the
+    delay, to the step."""
+    import trimesh
+
+    from netsim.sim.simulate import make_engine
+
+    box = tmp_path / "box.stl"
+    trimesh.creation.box((3.0, 3.0, 1.0)).export(str(box))
+    cfg = load_config(ROOT / "configs/deploy_5m.yaml", [
+        "closing.kind=corner", "closing.activation=contact", "closing.activation_delay=0.2", "target.kind=rigid",
+        f"target.mesh={box}", "target.density=100", "target.fixed=true", "target.position=[0,0,-2.5]",
+        "sim.timestep=1e-3", "output.progress=false"])
+    _, engine, _ = make_engine(cfg)
+    act = engine.parts.get("closing")
+    first = None
+    for _ in range(3000):
+        engine.advance(1)
+        if first is None and engine.data.ncon > 0:
+            first = engine.time - engine.timestep  # contacts found at the start of the step just taken
+        if act.activated_at is not None:
+            break
+    assert first is not None and act.activated_at is not None
+    assert abs(act.activated_at - (first + 0.2)) <= 1.5e-3, (first, act.activated_at)
+    assert all(w.phases[-1].mode == "rate" and w.phases[-1].rate == -cfg.closing.reel_rate for w in act.winches)

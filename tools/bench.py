@@ -48,6 +48,7 @@ CASES = [
     ("S5 scenario 1 (default), 120 s", "configs/apollo_tumbling.yaml", []),
     ("S5 scenario 1, no target, 120 s", "configs/apollo_tumbling.yaml", ["target.kind=none", "name=s5_none"]),
     ("S6 C1 (default), 60 s", "configs/zenit_tether_controls.yaml", []),
+    ("S7 zenit.yaml (headline), 120 s", "configs/zenit.yaml", []),
 ]
 QUICK = {"S1c, predictive @1e-3", "S1c, implicit @1e-3"}
 
