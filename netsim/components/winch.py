@@ -264,11 +264,11 @@ class WinchComponent(Component):
         self.motor_work += 0.5 * self.h * f * (self._v_before + float(d.qvel[self.dadr]))
 
     def max_line_tension(self) -> float:
-        """The largest tension of the lines on this drum (the tether's, the cords') [N]."""
-        out = self.tether.max_tension() if self.tether is not None else 0.0
-        for c in self.lines:
-            out = max(out, c.tension())
-        return out
+        """The tension the lock watches [N]: the largest closing cord's on this drum if it reels any
+        (model.md §10: "whenever any cord tension exceeds" the limit), else the tether's."""
+        if self.lines:
+            return max(c.tension() for c in self.lines)
+        return self.tether.max_tension() if self.tether is not None else 0.0
 
     def _measure(self) -> float:
         if self.cfg.pd_quantity == "tether_tension":
