@@ -30,10 +30,7 @@ chaser:
   standoff: 0.1                # d_ch [m], net stowed this far below the chaser's bottom face
   velocity: [0.0, 0.0, 0.0]
 winch:
-  control: custom               # free during deployment, then the closing law from 15 s (model.md §10)
-  schedule:
-    - {start: 0.0, mode: free}
-    - {start: 15.0, mode: pd}
+  control: C1                  # free; the closing activation switches it to the PD law below (closing:)
   # model.md §10: dL_t/dt = -(K_P d + K_D dd/dt), reeling in, d = the cords' length along the mouth;
   # K_P = 0.1 1/s, K_D = -0.01 in the source's reel-in convention (here pd_kp = -K_P, pd_kd = -K_D)
   pd_quantity: cord_perimeter
@@ -77,6 +74,11 @@ closing:
   cord_radius: 1.0e-3          # netsim's choice (the source gives none): a 1 mm Technora-like cord
   cord_young_modulus: 70.0e+9
   slack: 1.0                   # rest length = the route in the flat deployed net
+  tether_line: cords           # the cords are the line from the winch (the tether runs through the central ring)
+  # the source reels in from 15 s; netsim's net reaches the stage later (its drum has inertia: A_max
+  # 0.5 L^2 as in S3), so the reel-in starts 5 s after the first net-stage contact (~20 s)
+  activation: contact
+  activation_delay: 5.0
 # d_ch 0.1 m (the realistic stand-off): the source's 7.25 m was a limitation of its engine
 sim:
   duration: 120.0              # t_f [s] (S7)

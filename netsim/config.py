@@ -283,7 +283,8 @@ class ClosingConfig(_Model):
         "published", description="ring layout along each side: the published one, or a ring at every side node")
     activation: Literal["time", "contact"] = Field(
         "time", description="start reeling at activation_time, or at the first net-target contact plus activation_delay")
-    activation_time: float = Field(15.0, ge=0, description="reel-in start (activation 'time') [s]")
+    activation_time: float = Field(15.0, ge=0, description="reel-in start (activation 'time') [s]; the "
+                                   "tether-actuated closure switches the chaser's winch to its PD law then")
     activation_delay: float = Field(0.0, ge=0, description="delay after first contact (activation 'contact') [s]")
     reel_rate: float = Field(0.5, gt=0, description="standard closures: the corner winches' reel-in speed [m/s]")
     tension_limit: float = Field(
@@ -292,6 +293,13 @@ class ClosingConfig(_Model):
     cord_young_modulus: float = Field(70e9, gt=0, description="closing cord Young's modulus [Pa]")
     cord_damping_ratio: float = Field(0.5, ge=0, description="damping ratio of a cord's axial mode [-]")
     slack: float = Field(1.0, ge=1.0, description="cord rest length over its path in the flat deployed net [-]")
+    tether_line: Literal["cords", "beads"] = Field(
+        "cords", description="tether-actuated closure: 'cords' - the closing cords are the line from the winch (the "
+        "source's design: the tether runs through the central ring), no bead tether; 'beads' - the bead tether to the "
+        "central knot as well, tether_slack longer than the cords over the port-centre stretch")
+    tether_slack: float = Field(
+        0.5, ge=0, description="tether_line 'beads': how much longer the bead tether is than the cords' stretch from "
+        "the port to the central knot [m] (at most the port-centre distance at t = 0)")
     winch_mass: float = Field(0.1, gt=0, description="standard closures: drum mass of a corner winch [kg]")
     winch_radius: float = Field(0.02, gt=0, description="standard closures: drum radius of a corner winch [m]")
 

@@ -58,7 +58,9 @@ def _tethered(cfg: Config, net: LumpedNet) -> list[Component]:
         if cfg.closing.kind == "tether":
             raise ValueError("closing.kind: 'tether' needs the main tether (tether.enabled: true)")
         return []
-    parts = tethered_system(cfg.chaser, cfg.winch, cfg.tether, net, cfg.sim.thread_law, cfg.sim.timestep)
+    cords_are_the_line = cfg.closing.kind == "tether" and cfg.closing.tether_line == "cords"
+    parts = tethered_system(cfg.chaser, cfg.winch, cfg.tether, net, cfg.sim.thread_law, cfg.sim.timestep,
+                            with_tether=not cords_are_the_line)
     if cfg.closing.kind == "tether":  # the closing cords run on the main tether's winch
         from netsim.components.closing import closing_system
 
@@ -75,9 +77,10 @@ def _closing(cfg: Config, net: LumpedNet) -> list[Component]:
 
 
 def tethered_system(chaser_cfg, winch_cfg, tether_cfg, net: LumpedNet, law: str, timestep: float,
-                    rings=(), clamped: bool = False) -> list[Component]:
+                    rings=(), clamped: bool = False, with_tether: bool = True) -> list[Component]:
     """Chaser, winch and tether (model.md §8), in build order. ``rings``: world points the massless
-    reel cord passes through while no bead is out; ``clamped``: a cantilever root at the port."""
+    reel cord passes through while no bead is out; ``clamped``: a cantilever root at the port;
+    ``with_tether``: False leaves the bead tether out (the closing cords are the line)."""
     import dataclasses
 
     from netsim.components.chaser import ChaserComponent
@@ -90,7 +93,7 @@ def tethered_system(chaser_cfg, winch_cfg, tether_cfg, net: LumpedNet, law: str,
     # reel-in stops with the attach node half a segment from the port (or where it started, if closer)
     winch = WinchComponent(winch_cfg, capacity=max(d.capacity, L0 + d.segment_length), initial_length=L0,
                            timestep=timestep, min_length=min(L0, 0.5 * d.segment_length))
-    return [chaser, winch, TetherComponent(d, law, timestep)]
+    return [chaser, winch, TetherComponent(d, law, timestep)] if with_tether else [chaser, winch]
 
 
 #: config section(s) -> the components they stand for, in build order (the net first: its threads are

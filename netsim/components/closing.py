@@ -147,7 +147,9 @@ def closing_system(cfg, net, law: str, timestep: float, chaser_winch=None) -> li
         out.append(ClosingActivation(c, winches, cords, reel))
         return out
     # tether-actuated: cords on the chaser's winch, through the central knot, a net corner, the side's
-    # rings, fixed at the next net corner
+    # rings, fixed at the next net corner. The cords are closing.tether_slack shorter than the bead
+    # tether from the port to the central knot: reeling in pulls on the cords (through the central
+    # ring, so the mouth cinches), not on the tether (which would pull the net off the target)
     if chaser_winch is None:
         raise ValueError("closing.kind: 'tether' needs the main tether (tether.enabled: true)")
     centre = topo.central_node
@@ -157,8 +159,56 @@ def closing_system(cfg, net, law: str, timestep: float, chaser_winch=None) -> li
     for k in range(4):
         side = sides[k]
         route_nodes = [centre, int(side[0]), *[int(side[p]) for p in mid], int(side[-1])]
-        rest = L_w0 + c.slack * _path_length(flat[route_nodes])
+        slack = min(c.tether_slack, L_w0) if c.tether_line == "beads" else 0.0
+        rest = L_w0 - slack + c.slack * _path_length(flat[route_nodes])
         cords.append(CordComponent(CordDesign(route=tuple(names.node_site(i) for i in route_nodes), rest_length=rest,
                                               axial_stiffness=EA, damping_ratio=c.cord_damping_ratio, perimeter_from=1),
                                    law, timestep, prefix=f"closing_{k + 1}/", winch=chaser_winch))
-    return out + cords
+    # the reel-in starts by the closing activation: the chaser's winch switches to its PD law (the
+    # config's winch.pd_* fields) at activation_time or at first contact + activation_delay
+    def reel_pd(t0):
+        return (WinchPhase(start=0.0, mode="free"), WinchPhase(start=t0, mode="pd"))
+
+    out += cords + [ClosingActivation(c, [chaser_winch], cords, reel_pd)]
+    if c.tether_line == "cords":
+        out.append(CordLine(cords, centre, EA))
+    return out
+
+
+class CordLine(Component):
+    """The line from the chaser's winch when the closing cords are it (no bead tether): it reports as
+    the tether does (the tether channels of the log: span port -> central knot, tensions, shape), so
+    the whole-system books, the chaser's pose and the tether metrics come out as for a bead tether."""
+
+    kind = "tether"
+    channels = ("tether_scalars", "tether_shape")
+
+    def __init__(self, cords: list, centre_node: int, EA: float):
+        self.cords, self.centre, self.EA = cords, centre_node, EA
+
+    def bind(self, model, data) -> None:
+        self.data = data
+        self._port = model.site(self.cords[0].winch.exit_site).id
+        self._centre = model.site(names.node_site(self.centre)).id
+
+    def max_tension(self) -> float:
+        return max(c.tension() for c in self.cords)
+
+    def winch_tension(self) -> float:
+        """The line's pull on the drum: the cords' tensions summed [N]."""
+        return float(sum(c.tension() for c in self.cords))
+
+    def shape(self) -> np.ndarray:
+        return np.stack([self.data.site_xpos[self._centre], self.data.site_xpos[self._port]])
+
+    def sample(self, engine) -> dict:
+        p = self.shape()
+        return {"tether_scalars": {"tether_span_m": float(np.linalg.norm(p[1] - p[0])),
+                                   "winch_tension_N": self.winch_tension(), "tether_max_tension_N": self.max_tension(),
+                                   "released_beads": 0.0, "bending_energy_J": 0.0, "tether_strain_energy_J": 0.0,
+                                   "release_energy_J": 0.0, "release_energy_gained_J": 0.0},
+                "tether_shape": p}
+
+    def topology(self) -> dict:
+        return {"n_beads": 0, "segment_length_m": 0.0, "bead_mass_kg": 0.0, "EA_N": self.EA, "EI_Nm2": 0.0,
+                "attach_node": self.centre, "line": "closing cords"}
