@@ -59,8 +59,13 @@ def _tethered(cfg: Config, net: LumpedNet) -> list[Component]:
             raise ValueError("closing.kind: 'tether' needs the main tether (tether.enabled: true)")
         return []
     cords_are_the_line = cfg.closing.kind == "tether" and cfg.closing.tether_line == "cords"
+    extra = 0.0
+    if cords_are_the_line:
+        from netsim.components.closing import tether_cord_perimeter
+
+        extra = tether_cord_perimeter(cfg, net)
     parts = tethered_system(cfg.chaser, cfg.winch, cfg.tether, net, cfg.sim.thread_law, cfg.sim.timestep,
-                            with_tether=not cords_are_the_line)
+                            with_tether=not cords_are_the_line, extra_line=extra)
     if cfg.closing.kind == "tether":  # the closing cords run on the main tether's winch
         from netsim.components.closing import closing_system
 
@@ -77,10 +82,12 @@ def _closing(cfg: Config, net: LumpedNet) -> list[Component]:
 
 
 def tethered_system(chaser_cfg, winch_cfg, tether_cfg, net: LumpedNet, law: str, timestep: float,
-                    rings=(), clamped: bool = False, with_tether: bool = True) -> list[Component]:
+                    rings=(), clamped: bool = False, with_tether: bool = True,
+                    extra_line: float = 0.0) -> list[Component]:
     """Chaser, winch and tether (model.md §8), in build order. ``rings``: world points the massless
     reel cord passes through while no bead is out; ``clamped``: a cantilever root at the port;
-    ``with_tether``: False leaves the bead tether out (the closing cords are the line)."""
+    ``with_tether``: False leaves the bead tether out (the closing cords are the line);
+    ``extra_line``: line paid out at t = 0 beyond the port-net stretch (the cords folded in the net) [m]."""
     import dataclasses
 
     from netsim.components.chaser import ChaserComponent
@@ -91,8 +98,8 @@ def tethered_system(chaser_cfg, winch_cfg, tether_cfg, net: LumpedNet, law: str,
     chaser = ChaserComponent(chaser_cfg, chaser_centre(chaser_cfg, net), extra_mass=winch_cfg.mass)
     L0 = initial_line_length(d, chaser.port_position0, net.positions[d.attach_node])
     # reel-in stops with the attach node half a segment from the port (or where it started, if closer)
-    winch = WinchComponent(winch_cfg, capacity=max(d.capacity, L0 + d.segment_length), initial_length=L0,
-                           timestep=timestep, min_length=min(L0, 0.5 * d.segment_length))
+    winch = WinchComponent(winch_cfg, capacity=max(d.capacity, L0 + d.segment_length) + extra_line,
+                           initial_length=L0 + extra_line, timestep=timestep, min_length=min(L0, 0.5 * d.segment_length))
     return [chaser, winch, TetherComponent(d, law, timestep)] if with_tether else [chaser, winch]
 
 

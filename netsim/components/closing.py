@@ -64,6 +64,22 @@ def _path_length(points: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
 
 
+def tether_cord_routes(cfg, net) -> list[list[int]]:
+    """The node routes of the tether-actuated closure's cords: central knot, net corner, the side's
+    rings, the next net corner."""
+    topo = net.topology
+    ns = topo.nodes_per_side
+    mid = [(ns - 1) // 2] if cfg.closing.rings == "published" else list(range(1, ns - 1))
+    return [[topo.central_node, int(side[0]), *[int(side[p]) for p in mid], int(side[-1])] for side in side_nodes(topo)]
+
+
+def tether_cord_perimeter(cfg, net) -> float:
+    """The longest rest length of the tether-actuated cords beyond the central knot [m]: what the
+    winch holds paid out, beyond the port-centre stretch, at t = 0 when the cords are the line."""
+    flat = deployed_positions(net)
+    return max(cfg.closing.slack * _path_length(flat[route]) for route in tether_cord_routes(cfg, net))
+
+
 class ClosingActivation(Component):
     """Starts the closing winches' reel-in at ``closing.activation_time``, or at the first contact
     (any MuJoCo contact: node-target) plus ``closing.activation_delay``. Until then the winches hold
@@ -154,13 +170,13 @@ def closing_system(cfg, net, law: str, timestep: float, chaser_winch=None) -> li
         raise ValueError("closing.kind: 'tether' needs the main tether (tether.enabled: true)")
     centre = topo.central_node
     cords = []
-    mid = [(ns - 1) // 2] if c.rings == "published" else list(range(1, ns - 1))
     L_w0 = chaser_winch.initial_length
-    for k in range(4):
-        side = sides[k]
-        route_nodes = [centre, int(side[0]), *[int(side[p]) for p in mid], int(side[-1])]
+    # with the cords as the line, the drum holds their stretch beyond the central knot paid out at
+    # t = 0 (it lies folded in the stowed net), so reeling in can take it all: L_w0 = L_port-centre + P
+    P = tether_cord_perimeter(cfg, net) if c.tether_line == "cords" else 0.0
+    for k, route_nodes in enumerate(tether_cord_routes(cfg, net)):
         slack = min(c.tether_slack, L_w0) if c.tether_line == "beads" else 0.0
-        rest = L_w0 - slack + c.slack * _path_length(flat[route_nodes])
+        rest = L_w0 - P - slack + c.slack * _path_length(flat[route_nodes])
         cords.append(CordComponent(CordDesign(route=tuple(names.node_site(i) for i in route_nodes), rest_length=rest,
                                               axial_stiffness=EA, damping_ratio=c.cord_damping_ratio, perimeter_from=1),
                                    law, timestep, prefix=f"closing_{k + 1}/", winch=chaser_winch))
