@@ -82,9 +82,10 @@ closing:
 # d_ch 0.1 m (the realistic stand-off): the source's 7.25 m was a limitation of its engine
 sim:
   duration: 120.0              # t_f [s] (S7)
-  # the source's step. The winch drum has inertia and beads leave at the reel's speed, so releases
-  # are not pick-up snaps any more (README, S3); compare with --set sim.timestep=2e-4.
-  timestep: 1.0e-3
+  # netsim's choice: 2 ms (the source's step was 1 ms). The capture does not depend on it: closure at
+  # 19.54 / 19.44 / 19.46 s and enclosed to the end at 2e-3 / 1e-3 / 5e-4 s (README, S7), and 2 ms
+  # keeps the 120 s run within the quick start's two minutes; -V step_1e-3, -V step_5e-4
+  timestep: 2.0e-3
   thread_law: predictive
   integrator: euler
   # the cheapest converged solver for this 533-node net at 1 ms (docs/solver_study.md, BENCHMARKS.md):
@@ -93,8 +94,8 @@ sim:
   solver_tolerance: 1.0e-8
   solver_iterations: 200
 output:
-  period: 0.02                 # [s]
+  period: 0.04                 # [s]
 variants:
   many_rings: {closing.rings: every_node}
+  step_1e-3: {sim.timestep: 1.0e-3}
   step_5e-4: {sim.timestep: 5.0e-4}
-  step_2e-3: {sim.timestep: 2.0e-3, output.period: 0.02}

@@ -16,10 +16,10 @@ from netsim import load_config, read_log, simulate
 from netsim.sim.simulate import metrics_from_log
 
 JOBS = [
-    ("S7", "configs/zenit.yaml", []),
-    ("S7 many rings", "configs/zenit.yaml", ["many_rings"]),
+    ("S7 (shipped: 2e-3 s)", "configs/zenit.yaml", []),
+    ("S7 at 1e-3 s", "configs/zenit.yaml", ["step_1e-3"]),
     ("S7 at 5e-4 s", "configs/zenit.yaml", ["step_5e-4"]),
-    ("S7 at 2e-3 s", "configs/zenit.yaml", ["step_2e-3"]),
+    ("S7 many rings at 1e-3 s", "configs/zenit.yaml", ["many_rings", "step_1e-3"]),
     ("S8 perimeter", "configs/zenit_standard_closure.yaml", []),
     ("S8 corner only", "configs/zenit_standard_closure.yaml", ["corner_only"]),
     ("S8 safety 1 (300 s)", "configs/zenit_standard_closure.yaml", ["safety_1"]),
@@ -35,7 +35,7 @@ def _run(job):
 
 
 def _name(label: str) -> str:
-    return label.replace(" ", "_").replace("(", "").replace(")", "").replace("-", "m")
+    return label.replace(" ", "_").replace("(", "").replace(")", "").replace(":", "").replace("-", "m")
 
 
 def main() -> None:
@@ -54,9 +54,10 @@ def main() -> None:
             list(pool.map(_run, [(cfg, v, out) for _, cfg, v, out in order]))
     fmt = lambda x, f="{:.2f}": "—" if x is None else f.format(x)  # noqa: E731
     print("| run | captured | closure [s] | enclosed [s] | escape [s] | first contact [s] | outcome | max cord T [N] "
-          "| max tether T [N] | max thread T [N] | max reel-in [m/s] | threads through target | min chaser clearance [m] "
+          "| max tether T [N] | max thread T [N] | max reel-in [m/s] | threads through target | deepest thread cut [m] "
+          "| min chaser clearance [m] "
           "| chaser attitude [deg] | wall [s] | status |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     rows = {}
     for label, _, _, out in jobs:
         m = json.loads((out / "metrics.json").read_text())
@@ -68,6 +69,7 @@ def main() -> None:
               f"| {m.get('capture_outcome')} | {fmt(m.get('max_cord_tension_N'), '{:.1f}')} "
               f"| {fmt(m.get('max_tether_tension_N'), '{:.1f}')} | {fmt(m.get('max_tension_N'), '{:.1f}')} "
               f"| {fmt(m.get('max_reel_in_speed_m_s'))} | {m.get('threads_through_target_max', '—')} "
+              f"| {fmt(m.get('thread_penetration_max_m'))} "
               f"| {fmt(m.get('min_chaser_target_clearance_m'))} | {fmt(m.get('chaser_attitude_excursion_deg'), '{:.1f}')} "
               f"| {fmt(m.get('wall_time_s'), '{:.0f}')} | {m['status']} |", flush=True)
     Path(args.out).mkdir(parents=True, exist_ok=True)

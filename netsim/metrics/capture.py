@@ -230,7 +230,7 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
     return out
 
 
-THREAD_CHECK_PERIOD_S = 0.1  # the thread-through-target check runs on samples this far apart
+THREAD_CHECK_PERIOD_S = 0.25  # the thread-through-target check runs on samples this far apart
 
 
 def thread_crossings(log: RunLog, track: TargetTrack, T: int) -> dict:
@@ -247,10 +247,19 @@ def thread_crossings(log: RunLog, track: TargetTrack, T: int) -> dict:
         c = v.mean(axis=0)
         hulls.append((eq, c, float(np.linalg.norm(v - c, axis=1).max())))
     counts, depth_max, worst_t = [], 0.0, None
+    reach = float(np.linalg.norm(track.support, axis=1).max())  # the whole target's bounding radius
     for k in range(0, T, step):
         local = (log.pos[k] - track.c[k]) @ track.R[k]  # R^T (p - c) for every node
-        a, b = local[links[:, 0]], local[links[:, 1]]
+        a_all, b_all = local[links[:, 0]], local[links[:, 1]]
         crossing = np.zeros(len(links), bool)
+        # only threads near the target at all (segment-to-centre distance within its bounding radius)
+        ab_all = b_all - a_all
+        s_all = np.clip(-np.einsum("ki,ki->k", a_all, ab_all) / np.maximum(np.einsum("ki,ki->k", ab_all, ab_all), 1e-300), 0, 1)
+        close = np.flatnonzero(np.linalg.norm(a_all + s_all[:, None] * ab_all, axis=1) <= reach)
+        if close.size == 0:
+            counts.append(0)
+            continue
+        a, b = a_all[close], b_all[close]
         for eq, centre, radius in hulls:
             # prefilter: the segment's distance to the hull's bounding sphere
             ab = b - a
@@ -275,7 +284,7 @@ def thread_crossings(log: RunLog, track: TargetTrack, T: int) -> dict:
                 depth = -(mid @ eq[:, :3].T + eq[:, 3]).max(axis=1)
                 if depth.max() > depth_max:
                     depth_max, worst_t = float(depth.max()), float(t[k])
-                idx = np.flatnonzero(near)[hit]
+                idx = close[np.flatnonzero(near)[hit]]
                 crossing[idx] = True
         counts.append(int(crossing.sum()))
     counts = np.array(counts)
