@@ -9,6 +9,7 @@ from typing import List, Optional
 import typer
 
 from netsim.config import ConfigError, config_reference, load_config
+from netsim.sim.runner import progress_wanted
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="netsim: tether-net deployment and capture simulation on MuJoCo.")
@@ -171,6 +172,32 @@ def compare(run_a: Path = typer.Argument(..., help="first run.mcap (or its folde
         typer.echo(f"  A_max/L^2: {result['mouth_area_max_ratio_a']:.4f} vs {result['mouth_area_max_ratio_b']:.4f}; "
                    f"largest difference in A/L^2 {result['max_mouth_area_ratio_difference']:.4f}, "
                    f"in net height {1000 * result['max_net_height_difference_m']:.1f} mm")
+
+
+@app.command()
+def sweep(sweep_file: Path = typer.Argument(..., help="sweep YAML (configs/sweeps/)"),
+          out: Path = typer.Option(..., "--out", help="output folder (points/, results.parquet, results.csv)"),
+          workers: int = typer.Option(1, "--workers", help="parallel runs"),
+          executor: str = typer.Option("process", "--executor", help="process (a local pool) or dask"),
+          address: Optional[str] = typer.Option(None, "--address", help="a Dask scheduler's address (default: a local cluster)"),
+          keep_logs: bool = typer.Option(False, "--keep-logs", help="keep every point's run.mcap"),
+          dry_run: bool = typer.Option(False, "--dry-run", help="list the points and exit")):
+    """Run a parameter sweep or Monte-Carlo study; resumable (finished points are skipped)."""
+    from netsim.sweep.expand import load_sweep
+    from netsim.sweep.run import plan, run_sweep
+
+    try:
+        sw = load_sweep(sweep_file)
+        if dry_run:
+            for p, key, resolved in plan(sw):
+                typer.echo(f"{p.index:4d} {key} {'invalid ' if resolved is None else ''}{p.params}")
+            return
+        counts = run_sweep(sw, out, workers=workers, executor=executor, address=address, keep_logs=keep_logs,
+                           progress=progress_wanted("auto"))
+    except ConfigError as exc:
+        fail(str(exc))
+    typer.echo(f"{sw.name}: {counts['points']} points, {counts['run']} run now ({counts['failed_now']} failed), "
+               f"{counts['skipped']} already done -> {out}/results.parquet, results.csv")
 
 
 @app.command()

@@ -1,0 +1,218 @@
+"""Sweep files and their expansion into run points: a pure function, no physics.
+
+A sweep file (``configs/sweeps/*.yaml``)::
+
+    name: deploy_ve_theta
+    base: ../deploy_5m_fine.yaml         # the base config, relative to the sweep file
+    set: [sim.duration=6]                # --set overrides applied to every point
+    variants: []                         # the base config's variants applied to every point
+    seed: 0                              # seeds the Monte-Carlo draws (and is each point's sim.seed base)
+    samples: 0                           # Monte-Carlo draws (needed when an axis has a distribution)
+    axes:                                # crossed with each other (a grid)
+      - {path: ejection.corner_speed, values: [0.5, 1.0, 2.5]}
+      - {path: ejection.shooting_angle_deg, range: {start: 10, stop: 70, num: 7}}
+      - zip:                             # zipped: one axis whose points pair the lists
+          - {path: net.corner_mass, values: [0.1, 0.5]}
+          - {path: name, values: [light, heavy]}
+      - {path: ejection.corner_speed, distribution: {kind: normal, mean: 2.5, std: 0.0025}}
+    metrics: [mouth_area_max_ratio, effective_period_s]   # columns of the results (default: all)
+
+Axis paths are dotted config keys, or a derived parameter: ``derived.corner_mass_ratio`` (M_c / M,
+the corner masses' share of the net's total mass) sets ``net.corner_mass`` from the base net's mass.
+"""
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from netsim.config import ConfigError
+
+DERIVED = ("derived.corner_mass_ratio",)
+
+
+@dataclass(frozen=True)
+class Point:
+    """One run of a sweep: ``params`` {axis path: value} (what the results table shows), the
+    ``overrides`` that make its config, and its Monte-Carlo ``sample`` index (None on a grid)."""
+
+    index: int
+    params: dict
+    overrides: tuple[str, ...]
+    sample: int | None = None
+
+
+@dataclass(frozen=True)
+class Sweep:
+    name: str
+    base: Path
+    overrides: tuple[str, ...]
+    variants: tuple[str, ...]
+    seed: int
+    samples: int
+    axes: list
+    metrics: tuple[str, ...] | None
+    source: str = "<sweep>"
+    extra: dict = field(default_factory=dict)
+
+
+def _err(source: str, where: str, msg: str) -> ConfigError:
+    return ConfigError(f"{source}: {where}: {msg}")
+
+
+def load_sweep(path: str | Path) -> Sweep:
+    """Read and check a sweep file (one-line ConfigError on a problem)."""
+    path = Path(path)
+    src = str(path)
+    if not path.is_file():
+        raise ConfigError(f"{src}: no such sweep file")
+    try:
+        data = yaml.safe_load(path.read_text()) or {}
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{src}: invalid YAML: {getattr(exc, 'problem', exc)}") from None
+    known = {"name", "description", "base", "set", "variants", "seed", "samples", "axes", "metrics"}
+    for key in data:
+        if key not in known:
+            raise _err(src, str(key), "unknown key")
+    if "base" not in data:
+        raise _err(src, "base", "a sweep needs a base config")
+    base = (path.parent / data["base"]).resolve()
+    if not base.is_file():
+        raise _err(src, "base", f"no such config {data['base']}")
+    axes = data.get("axes") or []
+    if not isinstance(axes, list):
+        raise _err(src, "axes", "expected a list of axes")
+    for k, ax in enumerate(axes):
+        _check_axis(ax, src, f"axes[{k}]")
+    samples = int(data.get("samples", 0))
+    has_dist = any("distribution" in a for ax in axes for a in (ax.get("zip") or [ax]))
+    if has_dist and samples < 1:
+        raise _err(src, "samples", "axes with a distribution need samples >= 1")
+    return Sweep(name=str(data.get("name", path.stem)), base=base, overrides=tuple(data.get("set") or ()),
+                 variants=tuple(data.get("variants") or ()), seed=int(data.get("seed", 0)), samples=samples,
+                 axes=axes, metrics=tuple(data["metrics"]) if data.get("metrics") else None, source=src)
+
+
+def _check_axis(ax: Any, src: str, where: str) -> None:
+    if not isinstance(ax, dict):
+        raise _err(src, where, "expected a mapping")
+    if "zip" in ax:
+        parts = ax["zip"]
+        if not isinstance(parts, list) or not parts:
+            raise _err(src, where + ".zip", "expected a list of axes")
+        for k, p in enumerate(parts):
+            _check_axis(p, src, f"{where}.zip[{k}]")
+        lengths = {len(_values(p, np.random.default_rng(0), 1)) for p in parts if "distribution" not in p}
+        if len(lengths) > 1:
+            raise _err(src, where + ".zip", f"zipped axes have different lengths {sorted(lengths)}")
+        return
+    if "path" not in ax:
+        raise _err(src, where, "an axis needs a path")
+    kinds = [k for k in ("values", "range", "distribution") if k in ax]
+    if len(kinds) != 1:
+        raise _err(src, where, "an axis needs exactly one of values, range or distribution")
+    if "range" in ax:
+        r = ax["range"]
+        if not isinstance(r, dict) or not {"start", "stop", "num"} <= set(r) or int(r["num"]) < 1:
+            raise _err(src, where + ".range", "expected {start, stop, num >= 1}")
+    if "distribution" in ax:
+        d = ax["distribution"]
+        kind = d.get("kind") if isinstance(d, dict) else None
+        need = {"uniform": {"low", "high"}, "normal": {"mean", "std"}, "choice": {"values"}}.get(kind)
+        if need is None or not need <= set(d):
+            raise _err(src, where + ".distribution", "expected kind uniform {low, high}, normal {mean, std} or "
+                       "choice {values}")
+
+
+def _values(ax: dict, rng: np.random.Generator, n: int) -> list:
+    """The values of a plain axis; a distribution draws ``n`` (one per Monte-Carlo sample)."""
+    if "values" in ax:
+        return list(ax["values"])
+    if "range" in ax:
+        r = ax["range"]
+        return [float(v) for v in np.linspace(float(r["start"]), float(r["stop"]), int(r["num"]))]
+    d = ax["distribution"]
+    if d["kind"] == "uniform":
+        return [float(v) for v in rng.uniform(float(d["low"]), float(d["high"]), n)]
+    if d["kind"] == "normal":
+        return [float(v) for v in rng.normal(float(d["mean"]), float(d["std"]), n)]
+    vals = list(d["values"])
+    return [vals[int(i)] for i in rng.integers(0, len(vals), n)]
+
+
+def expand(sweep: Sweep, corner_mass_for_ratio=None) -> list[Point]:
+    """Every point of the sweep, in a fixed order: the grid axes crossed (a zip group is one axis),
+    then, with ``samples``, every grid point repeated per Monte-Carlo sample with the distribution
+    axes drawn from one seeded generator (the same file always gives the same points).
+    ``corner_mass_for_ratio(ratio) -> m_CM`` resolves ``derived.corner_mass_ratio``."""
+    rng = np.random.default_rng(sweep.seed)
+    grid_axes, dist_axes = [], []
+    for ax in sweep.axes:
+        parts = ax.get("zip") or [ax]
+        if any("distribution" in p for p in parts):
+            dist_axes.append(parts)
+        else:
+            grid_axes.append(parts)
+    grid_choices = []
+    for parts in grid_axes:
+        columns = [_values(p, rng, 0) for p in parts]
+        grid_choices.append([dict(zip([p["path"] for p in parts], combo)) for combo in zip(*columns)])
+    n_samples = sweep.samples if dist_axes else 0
+    draws = []
+    for parts in dist_axes:
+        columns = [_values(p, rng, n_samples) for p in parts]
+        draws.append([dict(zip([p["path"] for p in parts], combo)) for combo in zip(*columns)])
+    points = []
+    for combo in itertools.product(*grid_choices) if grid_choices else [()]:
+        base_params = {k: v for d in combo for k, v in d.items()}
+        for s in range(n_samples) if n_samples else [None]:
+            params = dict(base_params)
+            if s is not None:
+                for d in draws:
+                    params.update(d[s])
+            points.append(Point(index=len(points), params=params,
+                                overrides=tuple(_overrides(params, sweep, corner_mass_for_ratio)), sample=s))
+    return points
+
+
+def _overrides(params: dict, sweep: Sweep, corner_mass_for_ratio) -> list[str]:
+    out = list(sweep.overrides)
+    for path, value in params.items():
+        if path == "derived.corner_mass_ratio":
+            if corner_mass_for_ratio is None:
+                raise ConfigError(f"{sweep.source}: {path}: needs the base net to resolve")
+            out.append(f"net.corner_mass={corner_mass_for_ratio(float(value))!r}")
+        elif path.startswith("derived."):
+            raise ConfigError(f"{sweep.source}: {path}: unknown derived parameter (known: {', '.join(DERIVED)})")
+        else:
+            out.append(f"{path}={json.dumps(value)}")
+    return out
+
+
+def corner_mass_for_ratio_of(base_cfg):
+    """m_CM [kg] for a corner-mass share M_c / M = r of the base config's net: the net proper's mass
+    M_net stays; M_c = 4 m_CM (the corner threads' mass is part of the net proper's), so
+    m_CM = r M_net / (4 (1 - r))."""
+    from netsim.net.model import build_square_net
+
+    probe = base_cfg.model_copy(update={"net": base_cfg.net.model_copy(update={"corner_mass": 0.0})})
+    net = build_square_net(probe)
+    m_net = float(net.masses.sum())
+
+    def f(r: float) -> float:
+        if not 0.0 < r < 1.0:
+            raise ConfigError(f"derived.corner_mass_ratio: {r} is not in (0, 1)")
+        return r * m_net / (4.0 * (1.0 - r))
+
+    return f
+
+
+def point_key(resolved_config: dict) -> str:
+    """The identity of a run: SHA-256 of its resolved config as canonical JSON (the seed is in it)."""
+    return hashlib.sha256(json.dumps(resolved_config, sort_keys=True, separators=(",", ":")).encode()).hexdigest()[:16]

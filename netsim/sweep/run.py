@@ -1,0 +1,151 @@
+"""Running a sweep: every point on a ``concurrent.futures.Executor`` (a local process pool by default,
+a Dask cluster's executor with ``--executor dask``: the same code path), one folder per point, a
+results table assembled from the points' own files.
+
+- **Resumable.** A point's folder is named by the hash of its resolved config
+  (netsim.sweep.expand.point_key); a folder with a ``result.json`` is done and is not run again.
+  Workers write their own folders; the driver only reads them, so a killed sweep loses at most the
+  points in flight.
+- **Failure-isolated.** A point whose config is invalid, or whose run diverges or raises, becomes a
+  row with its status and message; the sweep goes on.
+- **Results.** ``DIR/results.parquet`` and ``DIR/results.csv``: one row per point, the swept
+  parameters as columns under their dotted paths, then status, message, wall time, seed, key, and
+  the metrics (``metrics.json`` names; the sweep's ``metrics`` list, or all scalar metrics).
+"""
+from __future__ import annotations
+
+import json
+import time
+import traceback
+from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+from netsim.config import ConfigError, dump_config, load_config
+from netsim.sweep.expand import Point, Sweep, corner_mass_for_ratio_of, expand, point_key
+
+
+def run_point(base: str, variants: tuple, overrides: tuple, folder: str, keep_log: bool) -> dict:
+    """Run one point into ``folder`` (a worker's job): writes config.yaml and result.json there and
+    returns the result row's fields (never raises)."""
+    from netsim.sim.simulate import simulate
+
+    out = Path(folder)
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    try:
+        cfg = load_config(base, list(overrides) + ["output.progress=false"], list(variants))
+        (out / "config.yaml").write_text(dump_config(cfg))
+        run = simulate(cfg, out, progress=False)
+        result = {"status": run.result.status, "message": run.result.message, "seed": cfg.sim.seed,
+                  "metrics": {k: v for k, v in run.metrics.items() if k not in ("status", "message")}}
+        if not keep_log:
+            (out / "run.mcap").unlink(missing_ok=True)
+    except ConfigError as exc:
+        result = {"status": "invalid", "message": str(exc), "seed": None, "metrics": {}}
+    except Exception as exc:  # a failed point is a row, not a crashed sweep
+        result = {"status": "error", "message": f"{exc.__class__.__name__}: {exc}",
+                  "traceback": traceback.format_exc(limit=5), "seed": None, "metrics": {}}
+    result["wall_time_s"] = time.perf_counter() - t0
+    tmp = out / "result.json.tmp"
+    tmp.write_text(json.dumps(result, indent=1, default=float))
+    tmp.replace(out / "result.json")  # atomic: a half-written result never counts as done
+    return result
+
+
+def plan(sweep: Sweep) -> list[tuple[Point, str, dict | None]]:
+    """(point, key, resolved config or None when invalid) for every point."""
+    base_cfg = load_config(sweep.base, list(sweep.overrides), list(sweep.variants))
+    points = expand(sweep, corner_mass_for_ratio_of(base_cfg))
+    out = []
+    for p in points:
+        try:
+            cfg = load_config(sweep.base, list(p.overrides), list(sweep.variants))
+            resolved = cfg.model_dump(mode="json")
+            out.append((p, point_key(resolved), resolved))
+        except ConfigError as exc:
+            out.append((p, point_key({"invalid": list(p.overrides), "error": str(exc)}), None))
+    return out
+
+
+def make_executor(kind: str, workers: int, address: str | None) -> Executor:
+    if kind == "process":
+        import multiprocessing as mp
+
+        return ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"))
+    if kind == "dask":
+        try:
+            from distributed import Client, LocalCluster
+        except ImportError:
+            raise ConfigError("--executor dask: install dask[distributed] (pip install 'netsim[cluster]')") from None
+        client = Client(address) if address else Client(LocalCluster(n_workers=workers, threads_per_worker=1,
+                                                                     processes=True))
+        ex = client.get_executor()
+        ex._netsim_client = client  # closed with the executor
+        return ex
+    raise ConfigError(f"--executor: unknown executor {kind!r} (process or dask)")
+
+
+def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int = 1, executor: str = "process",
+              address: str | None = None, keep_logs: bool = False, progress: bool = False) -> dict:
+    """Run every point not done yet; write the results table. Returns counts."""
+    out = Path(out_dir)
+    (out / "points").mkdir(parents=True, exist_ok=True)
+    planned = plan(sweep)
+    todo = [(p, k) for p, k, _ in planned if not (out / "points" / k / "result.json").is_file()]
+    done_before = len(planned) - len(todo)
+    failures = 0
+    bar = None
+    if progress and todo:
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+        bar = Progress(TextColumn("sweep"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[failed]} failed"),
+                       TimeRemainingColumn(), transient=True)
+        bar.start()
+        task = bar.add_task("sweep", total=len(todo), failed=0)
+    if todo:
+        ex = make_executor(executor, workers, address)
+        try:
+            futures = {ex.submit(run_point, str(sweep.base), tuple(sweep.variants), p.overrides,
+                                 str(out / "points" / k), keep_logs): p for p, k in todo}
+            for f in as_completed(futures):
+                status = f.result().get("status")
+                failures += status != "completed"
+                if bar:
+                    bar.update(task, advance=1, failed=failures)
+        finally:
+            ex.shutdown(wait=True)
+            client = getattr(ex, "_netsim_client", None)
+            if client is not None:
+                client.close()
+            if bar:
+                bar.stop()
+    rows = write_results(sweep, planned, out)
+    return {"points": len(planned), "run": len(todo), "skipped": done_before, "failed_now": failures,
+            "rows": rows}
+
+
+def write_results(sweep: Sweep, planned, out: Path) -> int:
+    """Assemble ``results.parquet`` and ``results.csv`` from the points' folders (the points not run,
+    e.g. after a kill, get status 'pending')."""
+    import pyarrow as pa
+    import pyarrow.csv as pacsv
+    import pyarrow.parquet as pq
+
+    rows = []
+    for p, key, _ in planned:
+        f = out / "points" / key / "result.json"
+        res = json.loads(f.read_text()) if f.is_file() else {"status": "pending", "message": "", "metrics": {}}
+        row = {**{path: p.params[path] for path in p.params}, "sample": p.sample, "status": res["status"],
+               "message": res.get("message", ""), "wall_time_s": res.get("wall_time_s"), "seed": res.get("seed"),
+               "key": key}
+        metrics = res.get("metrics", {})
+        names = sweep.metrics or [k for k, v in metrics.items() if isinstance(v, (int, float, bool)) or v is None]
+        for name in names:
+            v = metrics.get(name)
+            row[name] = v if isinstance(v, (int, float, bool)) or v is None else json.dumps(v)
+        rows.append(row)
+    columns = list(dict.fromkeys(k for r in rows for k in r))
+    table = pa.Table.from_pylist([{c: r.get(c) for c in columns} for r in rows])
+    pq.write_table(table, out / "results.parquet")
+    pacsv.write_csv(table, out / "results.csv")
+    return len(rows)
