@@ -200,6 +200,20 @@ def sweep(sweep_file: Path = typer.Argument(..., help="sweep YAML (configs/sweep
                f"{counts['skipped']} already done -> {out}/results.parquet, results.csv")
 
 
+@app.command("sweep-plot")
+def sweep_plot(folder: Path = typer.Argument(..., help="a sweep's output folder (with results.parquet)"),
+               metric: Optional[List[str]] = typer.Option(None, "--metric", help="metrics to plot (default: all numeric)"),
+               x: Optional[str] = typer.Option(None, "--x", help="swept path on the x axis"),
+               y: Optional[str] = typer.Option(None, "--y", help="swept path on the y axis")):
+    """Heatmaps, line plots or Monte-Carlo histograms of a sweep's metrics (PNG, DIR/plots/)."""
+    from netsim.sweep.plots import sweep_plots
+
+    if not (folder / "results.parquet").is_file():
+        fail(f"{folder}: no results.parquet (run netsim sweep first)")
+    for f in sweep_plots(folder, metric, x, y):
+        typer.echo(str(f))
+
+
 @app.command()
 def decompose(assets: Optional[List[str]] = typer.Argument(None, help="asset names or folders (default: every shipped asset)"),
               force: bool = typer.Option(False, "--force", help="recompute even when the shipped hulls match")):

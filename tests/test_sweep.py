@@ -107,3 +107,20 @@ axes:
     assert stamps == {p: (p / "result.json").stat().st_mtime_ns for p in (out / "points").iterdir()}
     assert pq.read_table(out / "results.parquet").to_pylist() == t
     assert (out / "results.csv").read_text().count("\n") == 5
+
+
+def test_sweep_plot_heatmap_from_a_results_table(tmp_path):
+    """A 2 x 2 grid's results become one heatmap per metric."""
+    from netsim.sweep.plots import sweep_plots
+    from netsim.sweep.run import run_sweep
+
+    sw = load_sweep(_write(tmp_path, """set: [sim.duration=0.2, sim.timestep=1.0e-3, output.period=0.02]
+axes:
+  - {path: ejection.corner_speed, values: [1.0, 2.0]}
+  - {path: ejection.shooting_angle_deg, values: [30.0, 45.0]}
+metrics: [mouth_area_max_ratio, distance_travelled_m]
+"""))
+    run_sweep(sw, tmp_path / "out", workers=1)
+    files = sweep_plots(tmp_path / "out")
+    assert sorted(f.name for f in files) == ["distance_travelled_m.png", "mouth_area_max_ratio.png"]
+    assert all(f.stat().st_size > 1000 for f in files)
