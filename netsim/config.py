@@ -499,20 +499,26 @@ def parse_override(text: str) -> tuple[list[str], Any]:
     return path, value
 
 
+def set_dotted(data: dict, path: list[str], value: Any, where: str) -> None:
+    """Set ``data[p0][p1]...[pn] = value``, creating missing sections; ``where`` prefixes the error
+    when a part of the path is not a section."""
+    node = data
+    for part in path[:-1]:
+        child = node.get(part)
+        if child is None:
+            child = node[part] = {}
+        if not isinstance(child, dict):
+            raise ConfigError(f"{where}: {part} is not a section")
+        node = child
+    node[path[-1]] = value
+
+
 def apply_overrides(data: dict, overrides: list[str]) -> tuple[dict, set[str]]:
     """Apply dotted ``--set`` overrides to a raw config mapping; returns (data, dotted keys set)."""
     touched: set[str] = set()
     for text in overrides:
         path, value = parse_override(text)
-        node = data
-        for part in path[:-1]:
-            child = node.get(part)
-            if child is None:
-                child = node[part] = {}
-            if not isinstance(child, dict):
-                raise ConfigError(f"--set {text}: {part} is not a section")
-            node = child
-        node[path[-1]] = value
+        set_dotted(data, path, value, f"--set {text}")
         touched.add(".".join(path))
     return data, touched
 
@@ -531,16 +537,7 @@ def apply_variants(data: dict, names: list[str], source: str) -> set[str]:
         if not isinstance(entry, dict):
             raise ConfigError(f"{source}: variants.{name}: expected a mapping of dotted keys to values")
         for key, value in entry.items():
-            path = str(key).split(".")
-            node = data
-            for part in path[:-1]:
-                child = node.get(part)
-                if child is None:
-                    child = node[part] = {}
-                if not isinstance(child, dict):
-                    raise ConfigError(f"{source}: variants.{name}: {key}: {part} is not a section")
-                node = child
-            node[path[-1]] = value
+            set_dotted(data, str(key).split("."), value, f"{source}: variants.{name}: {key}")
             touched.add(str(key))
     if names:
         data["variant"] = "+".join(names)

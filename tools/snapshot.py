@@ -46,11 +46,10 @@ def snapshot(log_path: Path, out: Path, times: list[str] | None = None, elev: fl
         tg = log.topology.get("target") or {}
         if tg.get("kind") == "rigid" and log.target:
             # the target's visual mesh in its logged pose (every 4th face is enough for a picture)
+            from netsim.metrics.capture import quat_to_matrices
+
             pose = log.target["pose"][min(i, len(log.target["pose"]) - 1)]
-            w, x, y, z = pose[3:] / np.linalg.norm(pose[3:])
-            R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                          [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                          [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+            R = quat_to_matrices(pose[None, 3:])[0]
             V = np.asarray(tg["mesh_vertices_m"]) @ R.T + pose[:3]
             F = np.asarray(tg["mesh_faces"])
             ax.add_collection3d(Poly3DCollection(V[F], facecolors=(0.6, 0.64, 0.72, 0.35), edgecolors="none"))

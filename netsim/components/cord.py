@@ -23,6 +23,7 @@ import mujoco
 import numpy as np
 
 from netsim.components.base import Component, SceneParts
+from netsim.components.net import peak_limit_force
 from netsim.laws.tendon_limit import thread_solver_parameters
 
 _LIMIT_TENDON = int(mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
@@ -144,7 +145,9 @@ class CordComponent(Component):
         self._map(self.model)
 
     def after_step(self, engine) -> None:
-        self.peak_tension = max(self.peak_tension, self.tension())
+        d = self.data  # one limit row per cord: its force is the tension (the net's compiled peak kernel)
+        self.peak_tension = peak_limit_force(d.efc_force, d.efc_type, d.efc_id, _LIMIT_TENDON, self.tendon,
+                                             self.tendon + 1, self.peak_tension)
 
     def sample(self, engine) -> dict:
         peak, self.peak_tension = self.peak_tension, 0.0

@@ -67,7 +67,7 @@ def _intervals(t: np.ndarray, mask: np.ndarray) -> list[list[float]]:
     return out
 
 
-def _quat_to_mats(q: np.ndarray) -> np.ndarray:
+def quat_to_matrices(q: np.ndarray) -> np.ndarray:
     """[T, 3, 3] rotation matrices of unit quaternions [T, 4] (w, x, y, z)."""
     q = q / np.linalg.norm(q, axis=1, keepdims=True)
     w, x, y, z = q.T
@@ -97,7 +97,7 @@ class TargetTrack:
             tr = log.target
             n = min(T, len(tr["t_s"]))
             self.c = tr["pose"][:n, :3]
-            self.R = _quat_to_mats(tr["pose"][:n, 3:])
+            self.R = quat_to_matrices(tr["pose"][:n, 3:])
             self.support = np.concatenate([np.asarray(v, float) for v in tg["hull_vertices_m"]])
             self.cylinder = tg.get("cylinder")
             from scipy.spatial import ConvexHull

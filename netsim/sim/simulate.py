@@ -19,6 +19,7 @@ from netsim.log.mcap_sink import McapSink, topology_record
 from netsim.log.reader import RunLog, read_log
 from netsim.log.sinks import RunHeader, Sink
 from netsim.metrics.deployment import deployment_metrics
+from netsim.metrics.energy import kinetic_energy, linear_momentum
 from netsim.net.model import LumpedNet, build_square_net
 from netsim.net.topology import SquareNetTopology
 from netsim.components import components_for
@@ -216,8 +217,8 @@ def free_target_books(log: RunLog) -> dict:
     w_T = np.stack([tr["wx_rad_s"], tr["wy_rad_s"], tr["wz_rad_s"]], axis=1)[:n]
     L_T = np.stack([tr["Lx_Nms"], tr["Ly_Nms"], tr["Lz_Nms"]], axis=1)[:n]
     masses = log.masses
-    p = np.einsum("n,tni->ti", masses, log.vel[:n]) + m_T * v_T
-    ke_net = 0.5 * np.einsum("n,tn->t", masses, np.sum(log.vel[:n] ** 2, axis=2))
+    p = linear_momentum(masses, log.vel[:n]) + m_T * v_T
+    ke_net = kinetic_energy(masses, log.vel[:n])
     ke = ke_net + 0.5 * m_T * np.sum(v_T**2, axis=1) + 0.5 * np.sum(w_T * L_T, axis=1)
     work = (log.scalars["thread_work_J"] + log.scalars["external_work_J"])[:n]
     p_scale = float(np.sum(masses * np.linalg.norm(log.vel[0], axis=1)))
