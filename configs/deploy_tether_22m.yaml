@@ -27,6 +27,7 @@ chaser:
   standoff: 0.1                # d_ch [m], net stowed this far below the chaser's bottom face
   velocity: [0.0, 0.0, 0.0]
 winch:
+  spool: static                # the source's: a non-rotating store; the line picks the cable up (rho_l v^2). -V drum_spool: wound on the turning drum
   control: D1                  # D1 free throughout (model.md §8); D2-D5 switch at t_w; D6 pays out 2 m/s from 0
   switch_time: 17.0            # t_w [s]
   brake_force: 0.0             # [N] free spooling without friction
@@ -58,3 +59,5 @@ sim:
   solver_iterations: 200
 output:
   period: 0.02                 # [s]
+variants:
+  drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum

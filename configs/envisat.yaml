@@ -28,9 +28,9 @@ chaser:
   standoff: 0.1                # d_ch [m], net stowed this far below the chaser's bottom face
   velocity: [0.0, 0.0, 0.0]
 winch:
+  spool: static                # the source's: a non-rotating store; the line picks the cable up (rho_l v^2). -V drum_spool: wound on the turning drum
   control: D2                  # free, then locked at t_w
   switch_time: 15.0
-  switch_time: 17.0            # t_w [s]
   brake_force: 0.0             # [N] free spooling without friction
   radius: 0.05                 # r_w [m]
   height: 0.02                 # h_w [m]
@@ -78,3 +78,5 @@ sim:
   solver_iterations: 200
 output:
   period: 0.02                 # [s]
+variants:
+  drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum

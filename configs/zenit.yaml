@@ -30,6 +30,7 @@ chaser:
   standoff: 0.1                # d_ch [m], net stowed this far below the chaser's bottom face
   velocity: [0.0, 0.0, 0.0]
 winch:
+  spool: static                # the source's: a non-rotating store; the line picks the cable up (rho_l v^2). -V drum_spool: wound on the turning drum
   control: C1                  # free; the closing activation switches it to the PD law below (closing:)
   # model.md §10: dL_t/dt = -(K_P d + K_D dd/dt), reeling in, d = the cords' length along the mouth;
   # K_P = 0.1 1/s, K_D = -0.01 in the source's reel-in convention (here pd_kp = -K_P, pd_kd = -K_D)
@@ -96,6 +97,7 @@ sim:
 output:
   period: 0.04                 # [s]
 variants:
+  drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum
   many_rings: {closing.rings: every_node}
   step_1e-3: {sim.timestep: 1.0e-3}
   step_5e-4: {sim.timestep: 5.0e-4}

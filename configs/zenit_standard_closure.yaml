@@ -31,9 +31,9 @@ chaser:
   standoff: 0.1                # d_ch [m], net stowed this far below the chaser's bottom face
   velocity: [0.0, 0.0, 0.0]
 winch:
+  spool: static                # the source's: a non-rotating store; the line picks the cable up (rho_l v^2). -V drum_spool: wound on the turning drum
   control: D2                  # free, then locked at t_w
   switch_time: 15.0            # [s] (S8)
-  switch_time: 17.0            # t_w [s]
   brake_force: 0.0             # [N] free spooling without friction
   radius: 0.05                 # r_w [m]
   height: 0.02                 # h_w [m]
@@ -86,6 +86,7 @@ sim:
 output:
   period: 0.02                 # [s]
 variants:
+  drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum
   corner_only: {closing.kind: corner}
   # the safety comparison (perimeter-interlaced, uncontrolled free-floating chaser)
   safety_1: {target.position: [0.0, 0.0, -21.183], target.orientation_deg: [0.0, 0.0, 0.0],

@@ -142,9 +142,18 @@ class WinchConfig(_Model):
     servo_stiffness: float = Field(
         1e6, gt=0, description="stiffness of the winch's velocity servo (locked, rate, pd) about its integrated "
         "reference; critically damped on the drum's inertia [N/m]")
-    radius: float = Field(0.05, gt=0, description="r_w, drum radius [m]; the drum's inertia seen by the line is "
-                          "I_w / r_w^2 = m_w / 2 (solid cylinder) plus the cable on it")
-    height: float = Field(0.02, gt=0, description="h_w, drum height [m] (recorded)")
+    spool: Literal["static", "drum"] = Field(
+        "static", description="where the stored cable is (netsim/tether/spool.py): 'static', the source's model, a "
+        "non-rotating spool (the line sees the drum's own inertia m_w / 2 and picks the cable up, a force rho_l v^2 "
+        "against pay-out with half its power lost), or 'drum', the cable wound on the turning drum (its inertia "
+        "and radius grow with the layers)")
+    radius: float = Field(0.05, gt=0, description="r_w, drum (core) radius [m]; the drum's own inertia seen by the "
+                          "line is I_w / r_w^2 = m_w / 2 (solid cylinder)")
+    height: float = Field(0.02, gt=0, description="h_w, drum height [m]: with spool 'drum', the width of the "
+                          "windings")
+    cable_packing: float = Field(
+        0.785398, gt=0, le=1, description="spool 'drum': fraction of the winding volume the cable fills (pi/4: "
+        "round cable in square layers) [-]")
     mass: float = Field(0.1, gt=0, description="m_w, drum mass [kg] (carried by the chaser; its spin inertia is the "
                         "winch slider's armature)")
     pd_quantity: Literal["tether_tension", "net_distance", "cord_perimeter"] = Field(
@@ -289,6 +298,20 @@ class ClosingConfig(_Model):
       published``) or every side knot (``every_node``), fixed at the next net corner."""
 
     kind: Literal["none", "corner", "perimeter", "tether"] = Field("none", description="closing mechanism")
+    model: Literal["cords", "source"] = Field(
+        "cords", description="standard closures (corner, perimeter): 'cords', reeled cords through rings (netsim's "
+        "model of the hardware), or 'source', the source's model: from activation a constant force source_force "
+        "pulls each pair of adjacent nodes along the closing path together, and a pair that comes within "
+        "source_latch_distance is latched (it never separates again)")
+    source_force: float = Field(
+        1.0, gt=0, description="closing.model 'source': the constant pull between adjacent closing-path nodes [N]; "
+        "the source does not publish it. 1 N draws a 0.5 kg corner mass with its share of the 22 m net "
+        "(about 1 kg) the 11 m to the mouth's centre in about 5 s, the time the cords' 0.5 m/s reel needs for "
+        "a few metres: a pull of the cords' order, well below their 50 N limit; docs/validation.md shows "
+        "0.3, 1 and 3 N")
+    source_latch_distance: float = Field(
+        1.0, gt=0, description="closing.model 'source': adjacent closing-path nodes this close are latched: a "
+        "distance constraint holds them at most as far apart as they have come since [m]")
     rings: Literal["published", "every_node"] = Field(
         "published", description="ring layout along each side: the published one, or a ring at every side node")
     activation: Literal["time", "contact"] = Field(
@@ -328,6 +351,14 @@ class CaptureConfig(_Model):
     closed_mouth_radius: float = Field(
         1.0, gt=0, description="the mouth counts as closed when the RMS distance of the perimeter knots from their "
         "centroid is below this multiple of the target's bounding radius (its farthest point from its CoM) [-]")
+    envelopment: Literal["com_in_hull", "quality_index"] = Field(
+        "com_in_hull", description="envelopment criterion (with the net in contact): 'quality_index', the share "
+        "of the target's surface inside the nodes' convex hull and on the bag's side of the mouth is at least "
+        "envelopment_threshold (the source's 'the net goes around the whole debris'); 'com_in_hull', the target's "
+        "centre of mass inside the nodes' convex hull (netsim's earlier criterion, metrics.md's example)")
+    envelopment_threshold: float = Field(
+        0.9, gt=0, le=1, description="'quality_index' envelopment: the smallest share of the target's surface "
+        "(area-weighted) inside the net [-]; provisional (docs/validation.md: the S5 study is not done yet)")
 
 
 class ContactConfig(_Model):
@@ -456,6 +487,26 @@ class Config(_Model):
 # loading, overrides, error formatting
 
 
+def duplicate_key(node: yaml.Node | None, prefix: str = "") -> tuple[int, str, int] | None:
+    """(line, dotted key, line of its first setting) of the first key set twice in one mapping, or None."""
+    if isinstance(node, yaml.MappingNode):
+        seen: dict[str, int] = {}
+        for key_node, value_node in node.value:
+            key = f"{prefix}{key_node.value}"
+            if key in seen:
+                return key_node.start_mark.line + 1, key, seen[key]
+            seen[key] = key_node.start_mark.line + 1
+            found = duplicate_key(value_node, f"{key}.")
+            if found is not None:
+                return found
+    elif isinstance(node, yaml.SequenceNode):
+        for k, item in enumerate(node.value):
+            found = duplicate_key(item, f"{prefix.rstrip('.')}[{k}].")
+            if found is not None:
+                return found
+    return None
+
+
 def _yaml_line(root: yaml.Node | None, path: tuple[Any, ...]) -> int | None:
     """1-based line of the YAML node at ``path`` (or of its deepest existing parent)."""
     node, line = root, (root.start_mark.line + 1 if root is not None else None)
@@ -576,6 +627,11 @@ def load_config(path: str | Path | None, overrides: list[str] | None = None,
             line = f":{mark.line + 1}" if mark is not None else ""
             problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
             raise ConfigError(f"{source}{line}: invalid YAML: {problem}") from None
+        duplicate = duplicate_key(root)
+        if duplicate is not None:
+            line, key, first = duplicate
+            raise ConfigError(f"{source}:{line}: {key}: duplicate key (first set on line {first}; YAML would "
+                              "silently keep the last)")
         if data is None:
             data = {}
         if not isinstance(data, dict):

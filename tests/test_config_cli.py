@@ -27,6 +27,10 @@ BAD = [
     ("negative timestep", "sim:\n  timestep: -1e-3\n", "bad.yaml:2: sim.timestep: Input should be greater than 0"),
     ("invalid yaml", "sim:\n  duration: [1, 2\n", "bad.yaml:3: invalid YAML"),
     ("not a mapping", "- a\n- b\n", "bad.yaml:1: <root>: expected a mapping"),
+    # YAML keeps the last of two equal keys without a word: three shipped configs once locked their
+    # winch at 17 s instead of the 15 s / 22 s their first line said
+    ("duplicate key", "winch:\n  switch_time: 22.0\n  switch_time: 17.0\n",
+     "bad.yaml:3: winch.switch_time: duplicate key (first set on line 2"),
     ("period not whole steps", "sim:\n  timestep: 3e-3\noutput:\n  period: 0.01\n",
      "output.period (0.01 s) must be a whole multiple of sim.timestep"),
 ]

@@ -137,6 +137,14 @@ def closing_system(cfg, net, law: str, timestep: float, chaser_winch=None) -> li
     sides = side_nodes(topo)
     rings = attachment_positions(ns, c.rings)
     out: list[Component] = []
+    if c.kind in ("corner", "perimeter") and c.model == "source":
+        loop = []
+        for k in range(4):
+            loop.append(int(topo.corner_mass_nodes[PERIMETER_CORNERS[k]]))
+            if c.kind == "perimeter":
+                loop += [int(sides[k][p]) for p in rings]
+        pairs = [(loop[i], loop[(i + 1) % len(loop)]) for i in range(len(loop))]
+        return [SourceClosure(c, pairs, EA, timestep)]
     if c.kind in ("corner", "perimeter"):
         winches, cords = [], []
         for k in range(4):
@@ -228,3 +236,101 @@ class CordLine(Component):
     def topology(self) -> dict:
         return {"n_beads": 0, "segment_length_m": 0.0, "bead_mass_kg": 0.0, "EA_N": self.EA, "EI_Nm2": 0.0,
                 "attach_node": self.centre, "line": "closing cords"}
+
+
+class SourceClosure(ClosingActivation):
+    """The source's standard closure (``closing.model: source``, model.md §10): from activation a constant
+    force F pulls each pair of adjacent nodes along the closing path (the corner masses, and for the
+    perimeter closure the attachment knots between them) towards each other, equal and opposite, so
+    momentum is untouched; its work is booked (``closing_pull_work_J``). A pair that comes within the
+    latch distance is latched for the rest of the run: the source's distance joints, "defined with a
+    maximum distance of zero and disabled", enabled at 1 m. netsim reads that as a joint that lets the
+    pair come closer but never separate: a tension-only tendon limit between the two nodes whose
+    maximum length ratchets down to the pair's distance each step (a maximum of zero at once would
+    snap the pair shut in one step). The latch rows are stiff cords: EA of ``closing.cord_radius`` over
+    the latch distance, with the cords' damping ratio."""
+
+    def __init__(self, cfg, pairs: list[tuple[int, int]], EA: float, timestep: float):
+        super().__init__(cfg, [], [], None)
+        self.pairs = pairs
+        self.EA, self.h = EA, timestep
+        self.pull_work = 0.0  # J since t = 0
+        self.latched = np.zeros(len(pairs), bool)
+        self._force = np.zeros((len(pairs), 3))
+
+    @staticmethod
+    def latch_name(k: int) -> str:
+        return f"closing/latch_{k + 1}"
+
+    def add_to_spec(self, spec, parts) -> None:
+        self.parts = parts
+        for k, (a, b) in enumerate(self.pairs):
+            t = spec.add_tendon(name=self.latch_name(k), limited=1, range=[0.0, 1e6], width=0.004,
+                                rgba=(1.0, 0.6, 0.1, 1.0))
+            t.wrap_site(names.node_site(a))
+            t.wrap_site(names.node_site(b))
+
+    def after_compile(self, model) -> None:
+        from netsim.laws.tendon_limit import thread_solver_parameters
+
+        ids = np.array([model.tendon(self.latch_name(k)).id for k in range(len(self.pairs))])
+        w = model.tendon_invweight0[ids]
+        K = np.full(len(ids), self.EA / self.cfg.source_latch_distance)
+        # the pair's axial mode: reduced mass 1 / w (w = 1/m_a + 1/m_b), damped at the cords' ratio
+        C = 2.0 * self.cfg.cord_damping_ratio * np.sqrt(K / w)
+        solref, solimp = thread_solver_parameters("implicit", K, C, w, self.h)
+        model.tendon_solref_lim[ids] = solref
+        model.tendon_solimp_lim[ids] = solimp
+
+    def bind(self, model, data) -> None:
+        super().bind(model, data)
+        self.model = model
+        self.ids = np.array([model.tendon(self.latch_name(k)).id for k in range(len(self.pairs))])
+        net = self.parts.require("net", "the source closure")
+        self._dadr = np.array([[net.node_point(a)[1], net.node_point(b)[1]] for a, b in self.pairs])
+        self._v_before = np.zeros((len(self.pairs), 2, 3))
+
+    def _pair_vectors(self) -> tuple[np.ndarray, np.ndarray]:
+        p = self.parts.get("net").positions()  # from qpos: the state the step starts from
+        d = p[[j for _, j in self.pairs]] - p[[i for i, _ in self.pairs]]
+        return d, np.linalg.norm(d, axis=1)
+
+    def before_step(self, engine) -> None:
+        super().before_step(engine)
+        self._force[:] = 0.0
+        if self.activated_at is None:
+            return
+        d, dist = self._pair_vectors()
+        # latch: pairs within the latch distance; a latched pair's maximum length ratchets down
+        newly = ~self.latched & (dist <= self.cfg.source_latch_distance)
+        self.latched |= newly
+        rng = self.model.tendon_range
+        for k in np.flatnonzero(self.latched):
+            rng[self.ids[k], 1] = min(rng[self.ids[k], 1], float(dist[k])) if not newly[k] else float(dist[k])
+        u = d / np.maximum(dist, 1e-12)[:, None]
+        self._force = self.cfg.source_force * u  # on the pair's first node, towards the second
+        qfrc, qvel = self.data.qfrc_applied, self.data.qvel
+        for k, (da, db) in enumerate(self._dadr):
+            qfrc[da: da + 3] += self._force[k]
+            qfrc[db: db + 3] -= self._force[k]
+            self._v_before[k, 0] = qvel[da: da + 3]
+            self._v_before[k, 1] = qvel[db: db + 3]
+
+    def after_step(self, engine) -> None:
+        if self.activated_at is None:
+            return
+        qvel = self.data.qvel
+        w = 0.0
+        for k, (da, db) in enumerate(self._dadr):
+            f = self._force[k]
+            w += f @ (self._v_before[k, 0] + qvel[da: da + 3]) - f @ (self._v_before[k, 1] + qvel[db: db + 3])
+        self.pull_work += 0.5 * self.h * w
+
+    def sample(self, engine) -> dict:
+        return {"tether_scalars": {"closing_pull_work_J": self.pull_work,
+                                   "closing_latched_pairs": float(self.latched.sum())}}
+
+    def topology(self) -> dict:
+        return {"kind": self.cfg.kind, "rings": self.cfg.rings, "activation": self.cfg.activation,
+                "model": "source", "source_force_N": self.cfg.source_force,
+                "pairs": [[int(a), int(b)] for a, b in self.pairs]}

@@ -43,6 +43,7 @@ from netsim.config import ChaserConfig, TetherConfig
 from netsim.components.net import peak_limit_force
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
 from netsim.scene import names
+from netsim.scene.inertia import make_inertia_editable
 from netsim.tether import properties as tp
 from netsim.tether.kernels import line_piece, reel_row, tether_bending
 
@@ -80,6 +81,7 @@ class TetherDesign:
     bending: bool
     clamped: bool = False  # the line leaves the port along -z of the chaser with a bending moment (cantilever)
     rings: tuple = ()  # world points the massless reel cord passes through while no bead is out
+    area: float = 0.0  # m^2, the cable's cross-section (its windings' volume on a drum)
 
     @property
     def rest_lengths(self) -> np.ndarray:
@@ -112,7 +114,7 @@ def design(tether: TetherConfig, net) -> TetherDesign:
         n_beads=int(np.ceil(tether.max_length / l_s - 1e-9)), segment_length=l_s, bead_mass=m_bead, EA=EA,
         EI=tp.bending_rigidity(tether.young_modulus, tether.radius),
         segment_damping=tp.segment_axial_damping(EA, l_s, m_bead, tether.axial_damping_ratio),
-        attach_node=int(attach), bending=tether.bending)
+        attach_node=int(attach), bending=tether.bending, area=float(np.pi * tether.radius**2))
 
 
 def chaser_centre(chaser: ChaserConfig, net) -> np.ndarray:
@@ -210,6 +212,7 @@ class TetherComponent(Component):
         net = self.parts.require("net", "the tether")
         n = d.n_beads
         self.bead_body = np.array([model.body(bead(i, self.prefix)).id for i in range(1, n + 1)], dtype=np.int64)
+        make_inertia_editable(model, self.bead_body)  # a bead's mass moves between the store and the bead
         self.bead_qadr = np.ascontiguousarray(model.jnt_qposadr[model.body_jntadr[self.bead_body]], dtype=np.int64)
         self.bead_dadr = np.ascontiguousarray(model.jnt_dofadr[model.body_jntadr[self.bead_body]], dtype=np.int64)
         self.bead_pos0 = np.ascontiguousarray(model.body_pos[self.bead_body], dtype=float)
@@ -241,7 +244,7 @@ class TetherComponent(Component):
         for i in range(d.n_beads):
             self._qvel[self.bead_dadr[i]: self.bead_dadr[i] + 3] = v_port
         m.body_mass[self.chaser.body] += d.n_beads * d.bead_mass  # (each tether on the chaser adds its own)
-        self.winch.set_stored_cable_mass(d.n_beads * d.bead_mass)
+        self.winch.set_cable(d.bead_mass / d.segment_length, d.area, d.n_beads * d.bead_mass)
         self._set_reel_range(0)
         self.before_step(engine)  # beads already paid out at t = 0 leave now: part of the initial state
         self.event_energy = self.event_energy_gained = 0.0
@@ -333,18 +336,30 @@ class TetherComponent(Component):
             p_before = (M_c + m_spool) * v_c + eps * v_old
             v_c_new = (p_before - mb * v_bead) / (M_new + m_spool)
             m.body_mass[self.bead_body[bead_index]] = mb
-            self.winch.set_stored_cable_mass(self.winch.stored_cable_mass - mb)
+            winch_event = lambda: self.winch.unwind(mb)  # noqa: E731 (after the chaser's velocity is set)
         else:  # the bead's momentum goes into the chaser; the bead parks at the chaser's velocity
+            u = self._outward_speed(bead_index, v_old, v_c)
+            winch_event = lambda: self.winch.wind(mb, u)  # noqa: E731
             M_new = M_c + mb
             p_before = (M_c + m_spool) * v_c + mb * v_old
             v_c_new = p_before / (M_new + m_spool + eps)
             v_bead = v_c_new
             m.body_mass[self.bead_body[bead_index]] = eps
-            self.winch.set_stored_cable_mass(self.winch.stored_cable_mass + mb)
         m.body_mass[ch.body] = M_new
         if not ch.fixed:
             self._qvel[ch.dadr: ch.dadr + 3] = v_c_new
         self._qvel[a: a + 3] = v_bead
+        winch_event()  # the store's own change (a drum's spin), momentum-neutral by itself
+
+    def _outward_speed(self, bead_index: int, v_bead: np.ndarray, v_chaser: np.ndarray) -> float:
+        """Speed [m/s] of a bead at the port along the line, away from the port, relative to the chaser
+        (the line's direction: port -> the next point towards the net)."""
+        port = self.chaser.port_position()
+        nxt = self._bead_position(bead_index - 1) if bead_index else self.node_position()
+        span = nxt - port
+        dist = float(np.linalg.norm(span))
+        e = span / dist if dist > 0 else -self.chaser.up()
+        return float((v_bead - v_chaser) @ e)
 
     def _event_energy(self, engine, change) -> None:
         """Run ``change`` (a release or a stow) and book the system's kinetic-energy change it makes:
@@ -362,7 +377,7 @@ class TetherComponent(Component):
         Releases happen at step boundaries, when the paid-out piece has grown past the rest length by
         up to v h; placing the bead at the port would stretch its segment by that much at once (a
         spurious K (v h)^2 / 2), so it is placed on the line at the rest length from the previous bead.
-        It leaves with the port's velocity plus the drum's surface speed along the line."""
+        It leaves with the port's velocity plus the line's speed (the winch's ``exit_speed``) along the line."""
         i = self.released
         rest = float(self.rest[i])
         port, v_port = self.chaser.port_state()
@@ -373,7 +388,7 @@ class TetherComponent(Component):
         at = prev - span * (rest / dist) if dist > rest else port
         a = self.bead_qadr[i]
         self._qpos[a: a + 3] = at - self.bead_pos0[i]
-        self._move_mass(i, True, v_port + max(self.winch.speed, 0.0) * e)
+        self._move_mass(i, True, v_port + self.winch.exit_speed(self.design.bead_mass) * e)
         self._tendon_range[self.segment_ids[i], 1] = rest
         self._tendon_range[self.reel_ids[i], 1] = UNREACHABLE_M
         if self._predictor is not None:

@@ -1,15 +1,23 @@
 """The winch as a slider actuator with a drum (model.md §8), a component.
 
 Design. The paid-out length L_t is a MuJoCo degree of freedom: a slide joint ``winch/drum`` in the
-chaser, along the chaser's -z axis through the port. Its inertia is the drum's,
+chaser, along the chaser's -z axis through the port. Its inertia, put on the joint as *armature*
+(rotor inertia reflected through the drum radius, which carries no linear momentum: the drum spins,
+it does not translate relative to the chaser; its reaction torque on the chaser is neglected, as for
+any armature), depends on where the stored cable is (``spool``, formulas in netsim.tether.spool):
 
-    m_drum = I_w / r_w^2 + m_cable_on_drum,      I_w = m_w r_w^2 / 2 (a solid cylinder),
+- ``static`` (the source's model): the cable lies still in the chaser; the armature is the drum's own
+  I_w / r_w^2 = m_w / 2, and while paying out the line picks the cable up: a force -rho_l v^2 on the
+  drum's dof (``qfrc_applied``, an internal force between the chaser and the slider, so momentum is
+  untouched), whose work is booked (``pickup_work_J``). A bead then leaves at the line's speed and
+  the chaser takes its recoil: over one segment the line has paid the bead's momentum.
+- ``drum``: the cable is wound on the turning drum; the armature is I(r) / r^2 of the drum with its
+  windings, the radius r growing with the stored volume. The tether component moves a bead's mass
+  between the drum and the bead when it leaves or returns (:meth:`WinchComponent.unwind`,
+  :meth:`WinchComponent.wind`), keeping the drum's angular momentum.
 
-put on the joint as *armature*: rotor inertia reflected through the drum radius, which carries no
-linear momentum (the drum spins; it does not translate relative to the chaser) and whose reaction
-torque on the chaser is neglected, as for any armature. The cable still on the drum is part of it:
-the tether component moves a bead's mass between the drum (armature and chaser mass) and the bead
-when the bead leaves or returns. The slider's body (``winch/spool``) carries a negligible mass.
+The slider's body (``winch/spool``) carries a negligible mass. The stored cable's mass is part of
+the chaser's body mass in both models.
 
 The tether's *reel* tendon runs from a site on the slider, along the axis to the chaser's port, and
 on to the last released bead (netsim.components.tether): its length is (D - L_t) + the paid-out
@@ -47,6 +55,8 @@ from netsim.components.chaser import CHASER
 from netsim.config import WinchConfig
 from netsim.jit import njit
 from netsim.laws.tendon_limit import thread_solver_parameters
+from netsim.scene.inertia import make_inertia_editable
+from netsim.tether import spool as spool_law
 
 SPOOL, DRUM_JOINT, DRUM_SITE, SERVO, MOTOR = "winch/spool", "winch/drum", "winch/drum", "winch/servo", "winch/motor"
 SPOOL_MASS_KG = 1e-6  # the slider body: negligible (the drum's inertia is the joint's armature)
@@ -65,8 +75,8 @@ def row_force(efc_force, efc_type, efc_id, row_type, row_id):
 
 
 def drum_inertia(cfg: WinchConfig) -> float:
-    """I_w / r_w^2 [kg] of a solid cylindrical drum (I_w = m_w r_w^2 / 2): its inertia seen by the line."""
-    return 0.5 * cfg.mass
+    """I_w / r_w^2 [kg] of a solid cylindrical drum (I_w = m_w r_w^2 / 2): its own inertia seen by the line."""
+    return spool_law.static_spool_inertia(cfg.mass)
 
 
 class WinchComponent(Component):
@@ -93,6 +103,11 @@ class WinchComponent(Component):
         self.drum_offset = self.capacity + DRUM_MARGIN_M  # D: slider site -> port distance at L_t = 0
         self.h = timestep
         self.stored_cable_mass = 0.0  # kg, set by the tether component
+        self.cable_linear_density = 0.0  # kg/m of the stored cable (set by the tether component)
+        self.cable_area = 0.0  # m^2, its cross-section (the drum's windings)
+        self.drum_radius = cfg.radius  # m, the radius the line leaves the drum at (spool 'drum')
+        self.pickup_work = 0.0  # J since t = 0: the static spool's pick-up force on the line (<= 0)
+        self._pickup_force = 0.0
         self.commanded_rate = float("nan")  # m/s (NaN while free spooling)
         self.motor_work = 0.0  # J since t = 0
         self.motor_force = 0.0  # N on the drum in the last step (> 0 pays out)
@@ -151,6 +166,7 @@ class WinchComponent(Component):
         self.actuator = model.actuator(self.name(MOTOR)).id
         self.spool_body = model.body(self.name(SPOOL)).id
         self._drum_armature = drum_inertia(self.cfg)
+        make_inertia_editable(model, [self.spool_body])  # the armature changes with the stored cable
         model.body_mass[self.spool_body] = SPOOL_MASS_KG
         self.set_stored_cable_mass(0.0)
         self.tether = self.parts.get("tether", self.prefix) if self.host_node is None else None
@@ -174,10 +190,71 @@ class WinchComponent(Component):
         """dL_t/dt [m/s] (> 0 pays out)."""
         return float(self.data.qvel[self.dadr])
 
+    def set_cable(self, linear_density: float, area: float, stored_mass: float) -> None:
+        """The cable this winch stores: rho_l [kg/m], cross-section [m^2], and the mass stored at t = 0 [kg]."""
+        self.cable_linear_density, self.cable_area = float(linear_density), float(area)
+        self.set_stored_cable_mass(stored_mass)
+
+    def _drum_state(self, stored_mass: float) -> tuple[float, float]:
+        """(radius [m], inertia seen by the line I / r^2 [kg]) with ``stored_mass`` of cable stored."""
+        cfg = self.cfg
+        if cfg.spool == "static" or self.cable_linear_density <= 0.0:
+            return cfg.radius, self._drum_armature
+        volume = stored_mass / self.cable_linear_density * self.cable_area
+        r = spool_law.drum_radius(cfg.radius, cfg.height, cfg.cable_packing, volume)
+        return r, spool_law.drum_moment_of_inertia(cfg.mass, cfg.radius, stored_mass, r) / r**2
+
+    def exit_speed(self, mass: float) -> float:
+        """Speed [m/s] along the line, relative to the chaser, at which the next piece of ``mass`` [kg]
+        leaves the store while paying out: the line's speed (static spool), or on a drum w r_m with
+        r_m^2 = (r^2 + r'^2) / 2 the piece's own radius of gyration in the outer layer (r' the radius
+        without it), so that a release moves exactly its share of the drum's spin energy."""
+        v = max(self.speed, 0.0)
+        if self.cfg.spool != "drum" or self.cable_linear_density <= 0.0:
+            return v
+        r_after, _ = self._drum_state(self.stored_cable_mass - mass)
+        return v * float(np.sqrt(0.5 * (self.drum_radius**2 + r_after**2))) / self.drum_radius
+
+    def unwind(self, mass: float) -> None:
+        """A piece of cable of ``mass`` [kg] has left the store (its bead now carries it). On a turning
+        drum the rest keeps its angular velocity: the line speed omega r falls with the radius."""
+        r_old = self.drum_radius
+        self.set_stored_cable_mass(self.stored_cable_mass - mass)
+        if self.cfg.spool == "drum":
+            self._set_drum_speed(float(self.data.qvel[self.dadr]) * self.drum_radius / r_old)
+
+    def _set_drum_speed(self, v: float) -> None:
+        """Set dL_t/dt [m/s] at an event. The slider's body has a (negligible) mass of its own: the chaser
+        takes the change of its momentum, so the system's linear momentum stays exact."""
+        d = self.data
+        dv = v - float(d.qvel[self.dadr])
+        d.qvel[self.dadr] = v
+        chaser = self.parts.get("chaser") if self.host_node is None else None
+        if chaser is None or chaser.fixed or dv == 0.0:
+            return
+        axis = -chaser.up()  # the slider runs along the chaser's -z
+        total = chaser.mass + chaser.carried_mass()
+        d.qvel[chaser.dadr: chaser.dadr + 3] -= self.model.body_mass[self.spool_body] * dv * axis / total
+
+    def wind(self, mass: float, outward_speed: float) -> None:
+        """A piece of ``mass`` [kg] at the port, moving along the line at ``outward_speed`` [m/s] relative to
+        the chaser (< 0 while reeling in), is stored. Static: the store stops it (its momentum goes to the
+        chaser, done by the tether). Drum: it is caught on the rim; the drum's angular momentum
+        I w + m r u is kept (an inelastic catch)."""
+        if self.cfg.spool != "drum":
+            self.set_stored_cable_mass(self.stored_cable_mass + mass)
+            return
+        L_before = self._inertia * self.drum_radius * float(self.data.qvel[self.dadr])  # (I / r^2) r v = I w
+        self.set_stored_cable_mass(self.stored_cable_mass + mass)
+        r = self.drum_radius
+        # the caught piece's angular momentum about the drum's axis, in the pay-out sense: m r u
+        self._set_drum_speed((L_before + mass * r * outward_speed) / (self._inertia * r))
+
     def set_stored_cable_mass(self, mass: float) -> None:
-        """The cable on the drum [kg] spins with it: it adds to the drum's inertia seen by the line."""
-        self.stored_cable_mass = mass
-        inertia = self._drum_armature + mass
+        """The cable stored [kg]: on a turning drum it adds to the inertia seen by the line and grows the radius."""
+        self.stored_cable_mass = max(mass, 0.0)
+        self.drum_radius, inertia = self._drum_state(self.stored_cable_mass)
+        self._inertia = inertia
         self.model.dof_armature[self.dadr] = inertia
         # the solver sizes the servo's and the drum limit's softness from invweight0 (compile-time):
         # keep it the drum's actual inverse inertia
@@ -207,6 +284,11 @@ class WinchComponent(Component):
         phase = self.phase(engine.time)
         d, cfg = self.data, self.cfg
         self._v_before = float(d.qvel[self.dadr])
+        # the static spool's pick-up: the line brings the cable it takes from the store to its speed
+        self._pickup_force = (spool_law.pickup_force(self.cable_linear_density, self._v_before)
+                              if cfg.spool == "static" and self.stored_cable_mass > 0.0 else 0.0)
+        if self._pickup_force:
+            d.qfrc_applied[self.dadr] += self._pickup_force
         if phase.mode == "free":
             if self._servo_on or self.slipping:
                 self.slipping = False
@@ -261,7 +343,9 @@ class WinchComponent(Component):
         else:
             f = float(d.ctrl[self.actuator]) if self.slipping else 0.0
         self.motor_force = f
-        self.motor_work += 0.5 * self.h * f * (self._v_before + float(d.qvel[self.dadr]))
+        v_sum = self._v_before + float(d.qvel[self.dadr])
+        self.motor_work += 0.5 * self.h * f * v_sum
+        self.pickup_work += 0.5 * self.h * self._pickup_force * v_sum
 
     def max_line_tension(self) -> float:
         """The tension the lock watches [N]: the largest closing cord's on this drum if it reels any
@@ -288,7 +372,9 @@ class WinchComponent(Component):
         return {"tether_scalars": {
             "winch_speed_m_s": self.speed, "motor_force_N": self.motor_force, "motor_work_J": self.motor_work,
             "winch_slipping": float(self.slipping), "tether_length_m": self.length,
-            "winch_rate_cmd_m_s": self.commanded_rate}}
+            "winch_rate_cmd_m_s": self.commanded_rate, "pickup_work_J": self.pickup_work,
+            "drum_radius_m": self.drum_radius}}
 
     def topology(self) -> dict:
-        return {"winch_drum_inertia_kg": drum_inertia(self.cfg), "winch_capacity_m": self.capacity}
+        return {"winch_drum_inertia_kg": drum_inertia(self.cfg), "winch_capacity_m": self.capacity,
+                "winch_spool": self.cfg.spool}

@@ -81,6 +81,10 @@ TETHER_SCALAR_FIELDS = (
     "winch_slipping",
     "release_energy_J",
     "release_energy_gained_J",
+    "pickup_work_J",
+    "drum_radius_m",
+    "closing_pull_work_J",
+    "closing_latched_pairs",
 )
 
 

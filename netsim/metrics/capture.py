@@ -4,9 +4,15 @@ Works for the fixed analytic cylinder (S4) and any rigid target (its pose over t
 times are sample times (resolution: ``output.period``); None where the event does not happen.
 
 - ``first_contact_s``: the first sample with a node pressing on the target.
-- Envelopment (per sample): the target's centre of mass lies inside the convex hull of all net nodes
-  (corner masses included) while the net is in contact with the target: it touched it within the last
-  ``capture.contact_loss_time`` (knots bounce: a wrapped net's contacts come and go from step to step). ``envelopment_s``: its first sample;
+- Envelopment (per sample), while the net is in contact with the target (it touched it within the last
+  ``capture.contact_loss_time``: knots bounce, a wrapped net's contacts come and go from step to step),
+  by ``capture.envelopment``: 'quality_index', the capture-quality index is at least
+  ``capture.envelopment_threshold``; the index is the area-weighted share of the target's surface
+  samples (its hulls' facets) inside the convex hull of all nodes *and* on the bag's side of the mouth
+  (the plane through the perimeter knots, oriented towards the central knot), so a target beside the
+  bag does not count; 'com_in_hull' (default), the target's centre of mass inside the nodes' convex
+  hull (fires at first contact when the corner masses lead the net by metres; so does the index on
+  S8, measured: 1.0 at first contact, see docs/validation.md). Both verdicts are reported. ``envelopment_s``: its first sample;
   ``envelopment_intervals_s``; ``envelopment_duration_s``: the longest interval;
   ``sufficient_for_closure``: that interval lasts at least ``capture.closure_time_required``.
 - ``slip_off_s``: after envelopment began, the start of the first window of at least
@@ -45,7 +51,8 @@ from netsim.log.reader import RunLog
 REPORTED_NODES = (15, 9)  # thesis numbers (S4)
 AXIS_ALIGNMENT_DEG = 10.0  # closure is defined for a cylinder whose axis is this close to the ejection direction
 DEFAULT_THRESHOLDS = {"closure_time_required": 10.0, "contact_loss_time": 1.0, "fly_away_distance": 2.0,
-                      "closed_mouth_radius": 1.0}
+                      "closed_mouth_radius": 1.0, "envelopment": "com_in_hull", "envelopment_threshold": 0.9}
+CYLINDER_SURFACE_RINGS = 9  # a fixed cylinder's surface samples: rings of 64 points along its height, plus caps
 
 
 def _first(t: np.ndarray, mask: np.ndarray):
@@ -93,6 +100,8 @@ class TargetTrack:
             self.support = np.concatenate([ring + [0, 0, 0.5 * h], ring - [0, 0, 0.5 * h]])
             self.cylinder = {"axis": [0.0, 0.0, 1.0], "centre_m": [0.0, 0.0, 0.0], "radius_m": r, "length_m": h}
             self.hull_planes = None
+            rings = np.concatenate([ring + [0, 0, z] for z in np.linspace(-0.5 * h, 0.5 * h, CYLINDER_SURFACE_RINGS)])
+            hulls = [rings]
         else:
             tr = log.target
             n = min(T, len(tr["t_s"]))
@@ -103,7 +112,13 @@ class TargetTrack:
             from scipy.spatial import ConvexHull
 
             self.hull_planes = [ConvexHull(np.asarray(v, float)).equations for v in tg["hull_vertices_m"]]
+            hulls = [np.asarray(v, float) for v in tg["hull_vertices_m"]]
         self.n = len(self.c)
+        self.surface_points, self.surface_weights = surface_samples(hulls)
+
+    def world(self, k: int, points: np.ndarray) -> np.ndarray:
+        """[S, 3] body-frame points in the world at sample k [m]."""
+        return points @ self.R[k].T + self.c[k]
 
     def support_distance(self, d: np.ndarray) -> np.ndarray:
         """[T] the largest d . x over the target's points (the distal plane's offset along d) [m]."""
@@ -122,14 +137,65 @@ class TargetTrack:
         return best
 
 
-def _inside_hull(points: np.ndarray, query: np.ndarray) -> bool:
+def surface_samples(hulls: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Area-weighted samples of a target's surface [S, 3] (body frame) and their weights [S] (summing
+    to 1): the centroid of every facet triangle of each convex hull, weighted by its area, plus the
+    hull's vertices sharing a tenth of its weight (so a thin part's edges count too)."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    pts, wts = [], []
+    for v in hulls:
+        try:
+            hull = ConvexHull(v)
+        except (QhullError, ValueError):
+            continue
+        tri = v[hull.simplices]                                           # [F, 3, 3]
+        area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+        total = float(area.sum())
+        verts = v[hull.vertices]
+        pts += [tri.mean(axis=1), verts]
+        wts += [0.9 * area, np.full(len(verts), 0.1 * total / len(verts))]
+    points, weights = np.concatenate(pts), np.concatenate(wts)
+    return points, weights / weights.sum()
+
+
+def _hull_equations(points: np.ndarray) -> np.ndarray | None:
+    """The facet planes [F, 4] (outward normal, offset) of the points' convex hull, None if it is flat."""
     from scipy.spatial import ConvexHull, QhullError
 
     try:
-        eq = ConvexHull(points).equations
+        return ConvexHull(points).equations
     except (QhullError, ValueError):  # a flat (stowed) net has no volume
-        return False
-    return bool(np.all(eq[:, :3] @ query + eq[:, 3] <= 1e-9))
+        return None
+
+
+def _inside(eq: np.ndarray | None, query: np.ndarray) -> np.ndarray:
+    """[Q] whether each query point [Q, 3] lies inside the hull with planes ``eq``."""
+    if eq is None:
+        return np.zeros(len(query), bool)
+    return np.all(query @ eq[:, :3].T + eq[:, 3] <= 1e-9, axis=1)
+
+
+def mouth_side(pos: np.ndarray, perimeter: np.ndarray, bottom: int, points: np.ndarray) -> np.ndarray:
+    """[Q] whether each point lies on the bag's side of the mouth: the plane fitted (least squares)
+    through the perimeter knots, oriented towards the net's central knot (the bag's bottom)."""
+    rim = pos[perimeter]
+    centre = rim.mean(axis=0)
+    normal = np.linalg.svd(rim - centre, full_matrices=False)[2][-1]
+    if normal @ (pos[bottom] - centre) < 0:
+        normal = -normal
+    return (points - centre) @ normal >= 0.0
+
+
+def capture_quality(pos: np.ndarray, eq: np.ndarray | None, surface_world: np.ndarray, weights: np.ndarray,
+                    perimeter: np.ndarray | None, bottom: int | None) -> float:
+    """The capture-quality index at one sample: the area-weighted share of the target's surface samples
+    inside the nodes' convex hull and on the bag's side of the mouth (metrics.md's "capture quality
+    index built from the target volume inside the net's convex hull") [-]."""
+    inside = _inside(eq, surface_world)
+    if perimeter is not None and inside.any():
+        inside &= mouth_side(pos, perimeter, bottom, surface_world)
+    return float(weights[inside].sum())
 
 
 def _thresholds(log: RunLog) -> dict:
@@ -140,6 +206,25 @@ def _thresholds(log: RunLog) -> dict:
 def _net_centre_of_mass(log: RunLog) -> np.ndarray:
     m = log.masses
     return np.einsum("n,tni->ti", m, log.pos) / m.sum()
+
+
+def envelopment_series(log: RunLog, track: TargetTrack, pos: np.ndarray, at: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """([T] capture-quality index, [T] target CoM inside the nodes' hull) at the samples where ``at``
+    [T] is true (0 and False elsewhere); one convex hull of the nodes per sample serves both."""
+    perimeter, bottom = None, None
+    if log.nodes_per_side:
+        from netsim.net.topology import SquareNetTopology
+
+        topo = SquareNetTopology(log.nodes_per_side)
+        perimeter, bottom = topo.perimeter, topo.central_node
+    quality = np.zeros(len(at))
+    com_inside = np.zeros(len(at), bool)
+    for k in np.flatnonzero(at):
+        eq = _hull_equations(pos[k])
+        com_inside[k] = bool(_inside(eq, track.c[k][None])[0])
+        quality[k] = capture_quality(pos[k], eq, track.world(k, track.surface_points), track.surface_weights,
+                                     perimeter, bottom)
+    return quality, com_inside
 
 
 def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
@@ -169,10 +254,12 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
         distal_plane = "cylinder face" if np.isfinite(face).all() else "cylinder face where aligned, else support plane"
     beyond = (pc @ d > distal[:, None]).all(axis=1)
 
-    # envelopment: the centre of mass inside the nodes' convex hull, with the net in contact
-    enveloped = np.zeros(T, bool)
-    for k in np.flatnonzero(held):
-        enveloped[k] = _inside_hull(pos[k], track.c[k])
+    # envelopment, with the net in contact: the capture-quality index at or above the threshold (the
+    # source's "the net goes around the whole debris"), or the target's centre of mass inside the nodes'
+    # convex hull ('com_in_hull'); both are computed (one hull per sample), the config picks the verdict
+    quality, com_inside = envelopment_series(log, track, pos, held)
+    quality_enveloped = held & (quality >= th["envelopment_threshold"] - 1e-12)
+    enveloped = com_inside if th["envelopment"] == "com_in_hull" else quality_enveloped
     env_iv = _intervals(t, enveloped)
     longest = max((b - a for a, b in env_iv), default=0.0)
     envelopment = _first(t, enveloped)
@@ -195,6 +282,12 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
     out = {
         "first_contact_s": _first(t, in_contact),
         "envelopment_s": envelopment,
+        "envelopment_criterion": th["envelopment"],
+        "max_capture_quality": float(quality.max(initial=0.0)),
+        "capture_quality_at_first_contact": float(quality[int(np.argmax(in_contact))]) if in_contact.any() else None,
+        # the other criterion's verdict beside the chosen one, so one run shows both
+        "envelopment_s_com_in_hull": _first(t, com_inside),
+        "envelopment_s_quality_index": _first(t, quality_enveloped),
         "envelopment_duration_s": float(longest),
         "envelopment_intervals_s": env_iv,
         "sufficient_for_closure": bool(longest >= th["closure_time_required"] - 1e-9),

@@ -247,8 +247,14 @@ def tether_metrics(log: RunLog) -> dict:
     ke = t["system_kinetic_energy_J"]
     scale = max(float(np.linalg.norm(p[0])), float(np.sqrt(2 * ke[0] * log.topology["tether"]["chaser_mass_kg"])))
     # the motor's work is energy put in from outside: what the books must not gain is mech - W_motor
-    mech = (ke + log.scalars["strain_energy_J"] + t["tether_strain_energy_J"] + t["bending_energy_J"]
-            - t["motor_work_J"])
+    raw = (ke + log.scalars["strain_energy_J"] + t["tether_strain_energy_J"] + t["bending_energy_J"]
+           - t["motor_work_J"])
+    # the static spool's pick-up (netsim.tether.spool): the line's work against rho_l v^2 (<= 0) and the
+    # kinetic energy each released bead then carries are booked; together they are the pick-up loss
+    pickup = t["pickup_work_J"] if "pickup_work_J" in t else np.zeros_like(ke)
+    pickup_loss = -(pickup + t["release_energy_J"])
+    # the source closure's constant pull is work put in from outside, like the motor's
+    mech = raw + pickup_loss - t.get("closing_pull_work_J", np.zeros_like(ke))
     # kinetic energy changes by the work of the forces, and at bead releases/stows by what those
     # instantaneous mass transfers do (booked by the tether component, reported separately)
     work = log.scalars["thread_work_J"] + log.scalars["external_work_J"] + t["release_energy_J"]
@@ -259,7 +265,10 @@ def tether_metrics(log: RunLog) -> dict:
         "motor_work_J": float(t["motor_work_J"][-1]),
         "release_energy_rel": float(t["release_energy_J"][-1] / ke[0]),
         "release_energy_gained_rel": float(t["release_energy_gained_J"][-1] / ke[0]),
-        # the largest gain of the books over a sample interval in which beads left or returned to the drum
+        "pickup_work_J": float(pickup[-1]),
+        "pickup_loss_rel": float(pickup_loss[-1] / ke[0]),
+        # the largest gain of the books (the pick-up loss added back) over a sample interval in which
+        # beads left or returned to the store
         "mechanical_energy_rise_at_releases_rel": _rise_at_events(mech, t["released_beads"]),
         "max_tether_tension_N": float(t["tether_max_tension_N"].max()),
         "max_reel_in_speed_m_s": float(max(0.0, -float(np.min(t["winch_speed_m_s"])))),

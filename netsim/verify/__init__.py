@@ -4,7 +4,7 @@ from __future__ import annotations
 from typing import Callable
 
 from netsim.verify.checks import CaseResult, Check
-from netsim.verify.cable import cable_B1, cable_B2, cable_B3, winch_B4, winch_drum
+from netsim.verify.cable import cable_B1, cable_B2, cable_B3, spool_pickup, winch_B4, winch_drum
 from netsim.verify.cords import closing_winch, cord_ring
 from netsim.verify.crossverify import crossverify_S1c
 from netsim.verify.friction import friction_F1, friction_F1_johnson, friction_F2, friction_F2_johnson
@@ -18,6 +18,7 @@ CASES: dict[str, Callable[[], CaseResult]] = {
     "cable_B3": cable_B3,
     "winch_B4": winch_B4,
     "winch_drum": winch_drum,
+    "spool_pickup": spool_pickup,
     "cord_ring": cord_ring,
     "closing_winch": closing_winch,
     "friction_F1": friction_F1,

@@ -12,6 +12,7 @@ from netsim.net.model import LumpedNet
 from netsim.scene.builder import SceneSettings, build_scene
 from netsim.sim.engine import MujocoEngine
 from netsim.sim.runner import Runner
+from netsim.tether import spool as spool_law
 from netsim.verify.checks import CaseResult, Check
 
 G = 9.81
@@ -214,3 +215,93 @@ def winch_drum(pull: float = 10.0, load_mass: float = 0.2, drum_mass: float = 2.
                 Check("line_tension_N", float(np.mean(tension[free])), T, rel_tol=1e-3, unit="N"),
                 Check("held_length_excursion_m", excursion, None, abs_tol=compliance, unit="m")],
         extra={"drum_inertia_over_r2_kg": I_over_r2})
+
+
+def spool_payout_ode(pull: float, load_mass: float, winch: WinchConfig, linear_density: float, area: float,
+                     stored_length: float, L0: float, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(L [m], v [m/s]) at ``times`` of a load of mass m pulled by a constant force F from rest at L0,
+    paying a cable out of the winch (quadrature, DOP853).
+
+    static spool: (m + m_d + rho_l L) dv/dt = F - rho_l v^2, m_d = m_w / 2.
+    drum: the rim speed v = w r; the drum obeys I dw/dt = T r (a leaving piece takes its own angular
+    momentum), the line (m + rho_l L) dv/dt = F - T, so (m_e + m + rho_l L) dv/dt = F + m_e v^2 r'(L) / r
+    with m_e = I / r^2 and r'(L) = -A / (2 pi h_w p r) as the windings shrink (netsim.tether.spool)."""
+    from scipy.integrate import solve_ivp
+
+    m_d = spool_law.static_spool_inertia(winch.mass)
+
+    def rhs(_t, y):
+        L, v = y
+        line = load_mass + linear_density * L
+        if winch.spool == "static":
+            return [v, (pull - linear_density * v * v) / (line + m_d)]
+        stored = max(stored_length - (L - L0), 0.0)
+        r = spool_law.drum_radius(winch.radius, winch.height, winch.cable_packing, stored * area)
+        m_e = spool_law.drum_moment_of_inertia(winch.mass, winch.radius, linear_density * stored, r) / r**2
+        dr_dL = -area / (2.0 * np.pi * winch.height * winch.cable_packing * r) if stored > 0 else 0.0
+        return [v, (pull + m_e * v * v * dr_dL / r) / (m_e + line)]
+
+    sol = solve_ivp(rhs, (0.0, float(times[-1])), [L0, 0.0], method="DOP853", t_eval=times, rtol=1e-11, atol=1e-12)
+    return sol.y[0], sol.y[1]
+
+
+def _pulled_off_spool(spool: str, pull: float, load_mass: float, linear_density: float, segment_length: float,
+                      duration: float):
+    """The fixed-stand run of :func:`spool_pickup` with one spool model: (t, L, v, booked pick-up loss,
+    the ODE's L and v at the samples, the winch config, area, stored length)."""
+    radius = 1e-3
+    area = np.pi * radius**2
+    L0, max_length = 0.5, 20.0
+    EA = 1e4  # stiff against the 10 N pull (strain 1e-3); the implicit law holds it at any step
+    tether = TetherConfig(enabled=True, radius=radius, density=linear_density / area, young_modulus=EA / area,
+                          axial_damping_ratio=0.5, bending=False, segment_length=segment_length,
+                          max_length=max_length, attach_node=1)
+    winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="free"),), spool=spool)
+    engine, sink, d = _run(_tip([0.0, 0.0, -L0], load_mass), tether, winch, 2e-4, duration, gravity=(0.0, 0.0, 0.0),
+                           extra_controllers=[_ConstantPull([0.0, 0.0, -pull])])
+    t = np.array([s.t for s in sink.samples])
+    scal = [s.extra["tether_scalars"] for s in sink.samples]
+    L = np.array([s["tether_length_m"] for s in scal])
+    v = np.array([s["winch_speed_m_s"] for s in scal])
+    loss = -np.array([s["pickup_work_J"] + s["release_energy_J"] for s in scal])
+    # the store holds every bead at first; those within L0 leave at t = 0 (the ODE's rho_l L0 out)
+    stored0 = d.n_beads * d.segment_length - L0
+    L_exp, v_exp = spool_payout_ode(pull, load_mass, winch, linear_density, area, stored0, L0, t)
+    return t, L, v, loss, L_exp, v_exp, winch, area, stored0
+
+
+def spool_pickup(pull: float = 10.0, load_mass: float = 1.0, linear_density: float = 0.1, segment_length: float = 0.1,
+                 duration: float = 2.0) -> CaseResult:
+    """A load of mass m pulled away by a constant force F pays a cable of linear density rho_l out of
+    the winch on a fixed stand (no gravity, free winch without brake), with either spool model
+    (netsim.tether.spool). Static: (m + m_d + rho_l L) dv/dt = F - rho_l v^2, and the booked pick-up
+    loss is rho_l/2 * integral of v^3 dt. Drum: the cable wound on the turning drum, its radius and
+    inertia shrinking as it unwinds, and no loss. The bead chain must follow each quadrature within 1 %."""
+    t, L, v, loss, L_exp, v_exp, winch, _, _ = _pulled_off_spool("static", pull, load_mass, linear_density,
+                                                                  segment_length, duration)
+    t_fine = np.linspace(0.0, duration, 20001)
+    _, v_fine = spool_payout_ode(pull, load_mass, winch, linear_density, 0.0, 0.0, 0.5, t_fine)
+    loss_exp = float(np.trapezoid(0.5 * linear_density * v_fine**3, t_fine))
+    td, Ld, vd, lossd, Ld_exp, vd_exp, _, _, _ = _pulled_off_spool("drum", pull, load_mass, linear_density,
+                                                                    segment_length, duration)
+    return CaseResult(
+        description=(f"spools: {load_mass:g} kg pulled by {pull:g} N, rho_l = {linear_density:g} kg/m, "
+                     f"{segment_length:g} m segments, {duration:g} s"),
+        checks=[Check("static_paid_out_length_m", float(L[-1]), float(L_exp[-1]), rel_tol=0.01, unit="m"),
+                Check("static_payout_speed_m_s", float(v[-1]), float(v_exp[-1]), rel_tol=0.01, unit="m/s"),
+                Check("static_pickup_loss_J", float(loss[-1]), loss_exp, rel_tol=0.01, unit="J"),
+                Check("drum_paid_out_length_m", float(Ld[-1]), float(Ld_exp[-1]), rel_tol=0.01, unit="m"),
+                Check("drum_payout_speed_m_s", float(vd[-1]), float(vd_exp[-1]), rel_tol=0.01, unit="m/s"),
+                Check("drum_release_energy_abs_J", float(abs(lossd[-1])), None, abs_tol=0.01 * loss_exp, unit="J")],
+        extra={"terminal_speed_m_s": float(np.sqrt(pull / linear_density)),
+               "static_paid_out_length_ode_without_pickup_force_m": float(_no_pickup_length(
+                   pull, load_mass, spool_law.static_spool_inertia(winch.mass), linear_density, 0.5, duration))})
+
+
+def _no_pickup_length(pull, load_mass, drum_inertia, linear_density, L0, duration) -> float:
+    """L(duration) [m] if the cable were picked up with no force (rho_l v^2 dropped): what the check resolves."""
+    from scipy.integrate import solve_ivp
+
+    sol = solve_ivp(lambda _t, y: [y[1], pull / (load_mass + drum_inertia + linear_density * y[0])],
+                    (0.0, duration), [L0, 0.0], method="DOP853", rtol=1e-11, atol=1e-12)
+    return float(sol.y[0, -1])
