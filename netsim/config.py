@@ -487,6 +487,15 @@ class Config(_Model):
 # loading, overrides, error formatting
 
 
+def refuse_duplicate_keys(root: yaml.Node | None, source: str) -> None:
+    """ConfigError naming the first key set twice in one mapping (YAML would silently keep the last)."""
+    found = duplicate_key(root)
+    if found is not None:
+        line, key, first = found
+        raise ConfigError(f"{source}:{line}: {key}: duplicate key (first set on line {first}; YAML would "
+                          "silently keep the last)")
+
+
 def duplicate_key(node: yaml.Node | None, prefix: str = "") -> tuple[int, str, int] | None:
     """(line, dotted key, line of its first setting) of the first key set twice in one mapping, or None."""
     if isinstance(node, yaml.MappingNode):
@@ -627,11 +636,7 @@ def load_config(path: str | Path | None, overrides: list[str] | None = None,
             line = f":{mark.line + 1}" if mark is not None else ""
             problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
             raise ConfigError(f"{source}{line}: invalid YAML: {problem}") from None
-        duplicate = duplicate_key(root)
-        if duplicate is not None:
-            line, key, first = duplicate
-            raise ConfigError(f"{source}:{line}: {key}: duplicate key (first set on line {first}; YAML would "
-                              "silently keep the last)")
+        refuse_duplicate_keys(root, source)
         if data is None:
             data = {}
         if not isinstance(data, dict):

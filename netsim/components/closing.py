@@ -273,7 +273,7 @@ class SourceClosure(ClosingActivation):
     def after_compile(self, model) -> None:
         from netsim.laws.tendon_limit import thread_solver_parameters
 
-        ids = np.array([model.tendon(self.latch_name(k)).id for k in range(len(self.pairs))])
+        self.ids = ids = np.array([model.tendon(self.latch_name(k)).id for k in range(len(self.pairs))])
         w = model.tendon_invweight0[ids]
         K = np.full(len(ids), self.EA / self.cfg.source_latch_distance)
         # the pair's axial mode: reduced mass 1 / w (w = 1/m_a + 1/m_b), damped at the cords' ratio
@@ -285,7 +285,6 @@ class SourceClosure(ClosingActivation):
     def bind(self, model, data) -> None:
         super().bind(model, data)
         self.model = model
-        self.ids = np.array([model.tendon(self.latch_name(k)).id for k in range(len(self.pairs))])
         net = self.parts.require("net", "the source closure")
         self._dadr = np.array([[net.node_point(a)[1], net.node_point(b)[1]] for a, b in self.pairs])
         self._v_before = np.zeros((len(self.pairs), 2, 3))
@@ -301,12 +300,12 @@ class SourceClosure(ClosingActivation):
         if self.activated_at is None:
             return
         d, dist = self._pair_vectors()
-        # latch: pairs within the latch distance; a latched pair's maximum length ratchets down
-        newly = ~self.latched & (dist <= self.cfg.source_latch_distance)
-        self.latched |= newly
-        rng = self.model.tendon_range
-        for k in np.flatnonzero(self.latched):
-            rng[self.ids[k], 1] = min(rng[self.ids[k], 1], float(dist[k])) if not newly[k] else float(dist[k])
+        # latch: pairs within the latch distance; a latched pair's maximum length ratchets down (an
+        # unlatched row's maximum is unreachable, so the first ratchet sets it to the pair's distance)
+        self.latched |= dist <= self.cfg.source_latch_distance
+        upper = self.model.tendon_range[:, 1]
+        k = self.ids[self.latched]
+        upper[k] = np.minimum(upper[k], dist[self.latched])
         u = d / np.maximum(dist, 1e-12)[:, None]
         self._force = self.cfg.source_force * u  # on the pair's first node, towards the second
         qfrc, qvel = self.data.qfrc_applied, self.data.qvel

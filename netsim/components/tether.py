@@ -351,15 +351,17 @@ class TetherComponent(Component):
         self._qvel[a: a + 3] = v_bead
         winch_event()  # the store's own change (a drum's spin), momentum-neutral by itself
 
-    def _outward_speed(self, bead_index: int, v_bead: np.ndarray, v_chaser: np.ndarray) -> float:
-        """Speed [m/s] of a bead at the port along the line, away from the port, relative to the chaser
-        (the line's direction: port -> the next point towards the net)."""
-        port = self.chaser.port_position()
+    def _line_out(self, bead_index: int, port: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
+        """The line beyond bead ``bead_index`` at the port: (the next point towards the net [3], the span
+        port -> it [3], its length [m], the unit direction out of the port [3]; -z of the chaser if zero)."""
         nxt = self._bead_position(bead_index - 1) if bead_index else self.node_position()
         span = nxt - port
         dist = float(np.linalg.norm(span))
-        e = span / dist if dist > 0 else -self.chaser.up()
-        return float((v_bead - v_chaser) @ e)
+        return nxt, span, dist, (span / dist if dist > 0 else -self.chaser.up())
+
+    def _outward_speed(self, bead_index: int, v_bead: np.ndarray, v_chaser: np.ndarray) -> float:
+        """Speed [m/s] of a bead at the port along the line, away from the port, relative to the chaser."""
+        return float((v_bead - v_chaser) @ self._line_out(bead_index, self.chaser.port_position())[3])
 
     def _event_energy(self, engine, change) -> None:
         """Run ``change`` (a release or a stow) and book the system's kinetic-energy change it makes:
@@ -381,10 +383,7 @@ class TetherComponent(Component):
         i = self.released
         rest = float(self.rest[i])
         port, v_port = self.chaser.port_state()
-        prev = self._bead_position(i - 1) if i else self.node_position()
-        span = prev - port
-        dist = float(np.linalg.norm(span))
-        e = span / dist if dist > 0 else -self.chaser.up()
+        prev, span, dist, e = self._line_out(i, port)
         at = prev - span * (rest / dist) if dist > rest else port
         a = self.bead_qadr[i]
         self._qpos[a: a + 3] = at - self.bead_pos0[i]

@@ -195,10 +195,16 @@ class WinchComponent(Component):
         self.cable_linear_density, self.cable_area = float(linear_density), float(area)
         self.set_stored_cable_mass(stored_mass)
 
+    @property
+    def _turning_drum(self) -> bool:
+        """Cable wound on a turning drum (spool 'drum' holding a cable with mass), whose radius and
+        inertia change as it winds; otherwise the line sees the drum's own, constant inertia."""
+        return self.cfg.spool == "drum" and self.cable_linear_density > 0.0
+
     def _drum_state(self, stored_mass: float) -> tuple[float, float]:
         """(radius [m], inertia seen by the line I / r^2 [kg]) with ``stored_mass`` of cable stored."""
         cfg = self.cfg
-        if cfg.spool == "static" or self.cable_linear_density <= 0.0:
+        if not self._turning_drum:
             return cfg.radius, self._drum_armature
         volume = stored_mass / self.cable_linear_density * self.cable_area
         r = spool_law.drum_radius(cfg.radius, cfg.height, cfg.cable_packing, volume)
@@ -210,7 +216,7 @@ class WinchComponent(Component):
         r_m^2 = (r^2 + r'^2) / 2 the piece's own radius of gyration in the outer layer (r' the radius
         without it), so that a release moves exactly its share of the drum's spin energy."""
         v = max(self.speed, 0.0)
-        if self.cfg.spool != "drum" or self.cable_linear_density <= 0.0:
+        if not self._turning_drum:
             return v
         r_after, _ = self._drum_state(self.stored_cable_mass - mass)
         return v * float(np.sqrt(0.5 * (self.drum_radius**2 + r_after**2))) / self.drum_radius
@@ -220,7 +226,7 @@ class WinchComponent(Component):
         drum the rest keeps its angular velocity: the line speed omega r falls with the radius."""
         r_old = self.drum_radius
         self.set_stored_cable_mass(self.stored_cable_mass - mass)
-        if self.cfg.spool == "drum":
+        if self._turning_drum:
             self._set_drum_speed(float(self.data.qvel[self.dadr]) * self.drum_radius / r_old)
 
     def _set_drum_speed(self, v: float) -> None:
@@ -241,7 +247,7 @@ class WinchComponent(Component):
         the chaser (< 0 while reeling in), is stored. Static: the store stops it (its momentum goes to the
         chaser, done by the tether). Drum: it is caught on the rim; the drum's angular momentum
         I w + m r u is kept (an inelastic catch)."""
-        if self.cfg.spool != "drum":
+        if not self._turning_drum:
             self.set_stored_cable_mass(self.stored_cable_mass + mass)
             return
         L_before = self._inertia * self.drum_radius * float(self.data.qvel[self.dadr])  # (I / r^2) r v = I w

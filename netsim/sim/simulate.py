@@ -251,10 +251,10 @@ def tether_metrics(log: RunLog) -> dict:
            - t["motor_work_J"])
     # the static spool's pick-up (netsim.tether.spool): the line's work against rho_l v^2 (<= 0) and the
     # kinetic energy each released bead then carries are booked; together they are the pick-up loss
-    pickup = t["pickup_work_J"] if "pickup_work_J" in t else np.zeros_like(ke)
+    pickup = t["pickup_work_J"]
     pickup_loss = -(pickup + t["release_energy_J"])
     # the source closure's constant pull is work put in from outside, like the motor's
-    mech = raw + pickup_loss - t.get("closing_pull_work_J", np.zeros_like(ke))
+    mech = raw + pickup_loss - t["closing_pull_work_J"]
     # kinetic energy changes by the work of the forces, and at bead releases/stows by what those
     # instantaneous mass transfers do (booked by the tether component, reported separately)
     work = log.scalars["thread_work_J"] + log.scalars["external_work_J"] + t["release_energy_J"]

@@ -41,7 +41,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from netsim.config import ConfigError, duplicate_key
+from netsim.config import ConfigError, refuse_duplicate_keys
 
 DERIVED = ("derived.corner_mass_ratio",)
 _INDEXED = re.compile(r"^(?P<path>[A-Za-z_][\w.]*)\[(?P<index>\d+)\]$")
@@ -85,13 +85,11 @@ def load_sweep(path: str | Path) -> Sweep:
         raise ConfigError(f"{src}: no such sweep file")
     try:
         text = path.read_text()
-        duplicate = duplicate_key(yaml.compose(text))
+        root = yaml.compose(text)
         data = yaml.safe_load(text) or {}
     except yaml.YAMLError as exc:
         raise ConfigError(f"{src}: invalid YAML: {getattr(exc, 'problem', exc)}") from None
-    if duplicate is not None:
-        line, key, first = duplicate
-        raise ConfigError(f"{src}:{line}: {key}: duplicate key (first set on line {first})")
+    refuse_duplicate_keys(root, src)
     known = {"name", "description", "base", "set", "variants", "seed", "samples", "axes", "metrics"}
     for key in data:
         if key not in known:

@@ -218,7 +218,8 @@ def winch_drum(pull: float = 10.0, load_mass: float = 0.2, drum_mass: float = 2.
 
 
 def spool_payout_ode(pull: float, load_mass: float, winch: WinchConfig, linear_density: float, area: float,
-                     stored_length: float, L0: float, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+                     stored_length: float, L0: float, times: np.ndarray,
+                     pickup_force: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """(L [m], v [m/s]) at ``times`` of a load of mass m pulled by a constant force F from rest at L0,
     paying a cable out of the winch (quadrature, DOP853).
 
@@ -234,7 +235,8 @@ def spool_payout_ode(pull: float, load_mass: float, winch: WinchConfig, linear_d
         L, v = y
         line = load_mass + linear_density * L
         if winch.spool == "static":
-            return [v, (pull - linear_density * v * v) / (line + m_d)]
+            pickup = linear_density * v * v if pickup_force else 0.0  # False: what the check must resolve
+            return [v, (pull - pickup) / (line + m_d)]
         stored = max(stored_length - (L - L0), 0.0)
         r = spool_law.drum_radius(winch.radius, winch.height, winch.cable_packing, stored * area)
         m_e = spool_law.drum_moment_of_inertia(winch.mass, winch.radius, linear_density * stored, r) / r**2
@@ -248,7 +250,7 @@ def spool_payout_ode(pull: float, load_mass: float, winch: WinchConfig, linear_d
 def _pulled_off_spool(spool: str, pull: float, load_mass: float, linear_density: float, segment_length: float,
                       duration: float):
     """The fixed-stand run of :func:`spool_pickup` with one spool model: (t, L, v, booked pick-up loss,
-    the ODE's L and v at the samples, the winch config, area, stored length)."""
+    the ODE's L and v at the samples, the winch config)."""
     radius = 1e-3
     area = np.pi * radius**2
     L0, max_length = 0.5, 20.0
@@ -267,7 +269,7 @@ def _pulled_off_spool(spool: str, pull: float, load_mass: float, linear_density:
     # the store holds every bead at first; those within L0 leave at t = 0 (the ODE's rho_l L0 out)
     stored0 = d.n_beads * d.segment_length - L0
     L_exp, v_exp = spool_payout_ode(pull, load_mass, winch, linear_density, area, stored0, L0, t)
-    return t, L, v, loss, L_exp, v_exp, winch, area, stored0
+    return t, L, v, loss, L_exp, v_exp, winch
 
 
 def spool_pickup(pull: float = 10.0, load_mass: float = 1.0, linear_density: float = 0.1, segment_length: float = 0.1,
@@ -277,13 +279,13 @@ def spool_pickup(pull: float = 10.0, load_mass: float = 1.0, linear_density: flo
     (netsim.tether.spool). Static: (m + m_d + rho_l L) dv/dt = F - rho_l v^2, and the booked pick-up
     loss is rho_l/2 * integral of v^3 dt. Drum: the cable wound on the turning drum, its radius and
     inertia shrinking as it unwinds, and no loss. The bead chain must follow each quadrature within 1 %."""
-    t, L, v, loss, L_exp, v_exp, winch, _, _ = _pulled_off_spool("static", pull, load_mass, linear_density,
-                                                                  segment_length, duration)
+    t, L, v, loss, L_exp, v_exp, winch = _pulled_off_spool("static", pull, load_mass, linear_density,
+                                                           segment_length, duration)
     t_fine = np.linspace(0.0, duration, 20001)
     _, v_fine = spool_payout_ode(pull, load_mass, winch, linear_density, 0.0, 0.0, 0.5, t_fine)
     loss_exp = float(np.trapezoid(0.5 * linear_density * v_fine**3, t_fine))
-    td, Ld, vd, lossd, Ld_exp, vd_exp, _, _, _ = _pulled_off_spool("drum", pull, load_mass, linear_density,
-                                                                    segment_length, duration)
+    _, Ld, vd, lossd, Ld_exp, vd_exp, _ = _pulled_off_spool("drum", pull, load_mass, linear_density,
+                                                            segment_length, duration)
     return CaseResult(
         description=(f"spools: {load_mass:g} kg pulled by {pull:g} N, rho_l = {linear_density:g} kg/m, "
                      f"{segment_length:g} m segments, {duration:g} s"),
@@ -294,14 +296,6 @@ def spool_pickup(pull: float = 10.0, load_mass: float = 1.0, linear_density: flo
                 Check("drum_payout_speed_m_s", float(vd[-1]), float(vd_exp[-1]), rel_tol=0.01, unit="m/s"),
                 Check("drum_release_energy_abs_J", float(abs(lossd[-1])), None, abs_tol=0.01 * loss_exp, unit="J")],
         extra={"terminal_speed_m_s": float(np.sqrt(pull / linear_density)),
-               "static_paid_out_length_ode_without_pickup_force_m": float(_no_pickup_length(
-                   pull, load_mass, spool_law.static_spool_inertia(winch.mass), linear_density, 0.5, duration))})
+               "static_paid_out_length_ode_without_pickup_force_m": float(spool_payout_ode(
+                   pull, load_mass, winch, linear_density, 0.0, 0.0, 0.5, t, pickup_force=False)[0][-1])})
 
-
-def _no_pickup_length(pull, load_mass, drum_inertia, linear_density, L0, duration) -> float:
-    """L(duration) [m] if the cable were picked up with no force (rho_l v^2 dropped): what the check resolves."""
-    from scipy.integrate import solve_ivp
-
-    sol = solve_ivp(lambda _t, y: [y[1], pull / (load_mass + drum_inertia + linear_density * y[0])],
-                    (0.0, duration), [L0, 0.0], method="DOP853", rtol=1e-11, atol=1e-12)
-    return float(sol.y[0, -1])
