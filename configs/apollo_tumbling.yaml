@@ -4,7 +4,7 @@
 #   scenario 1 (nominal):   netsim run configs/apollo_tumbling.yaml
 #   scenario 2:             netsim run configs/apollo_tumbling.yaml -V scenario2
 #   a perturbation:         netsim run configs/apollo_tumbling.yaml -V scenario2 -V x_offset_4m
-#   the robustness table:   python tools/s5_table.py     (every variant below, both scenarios)
+#   the robustness table:   netsim sweep configs/sweeps/robustness.yaml --out runs/sweeps/robustness --workers 2
 # Bending stiffness of the threads (the source's second case) is not modelled yet (model.md §6).
 name: apollo_tumbling
 description: "S5: 20 m net thrown at an Apollo-like stage 10 m away spinning 5 deg/s, 120 s, no closing"

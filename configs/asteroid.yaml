@@ -75,3 +75,6 @@ output:
   period: 0.02                 # [s]
 variants:
   drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum
+  # the source's closure: a constant pull between adjacent closing-path nodes from activation, latched
+  # within 1 m (netsim/components/closing.py); the default (cords) reels cords through rings
+  source_closure: {closing.model: source}

@@ -1,7 +1,7 @@
 # S4 — simplified capture of a fixed cylinder, the contact-model study (shared/spec/scenarios.md, S4;
 # physics in model.md §9). Every value below is the published input unless the comment says it is
 # netsim's choice. Run every normal-force model with and without friction:
-#   python tools/capture_study.py            (both engines, writes the README table)
+#   netsim sweep configs/sweeps/capture_contact_models.yaml --out runs/sweeps/s4_models --workers 2
 name: capture_cylinder
 description: "S4: 5 m net (S1 with rho_net 1440, alpha_net 0.5) thrown onto a fixed R 1 m, H 2 m cylinder, 8 s"
 engine: reference              # all six normal-force models and the bristle friction; --engine mujoco runs

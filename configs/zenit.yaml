@@ -2,7 +2,7 @@
 # closing mechanism cinches it shut (shared/spec/scenarios.md S7; model.md §10; scenes/zenit2/).
 #   netsim run configs/zenit.yaml                      (the README quick start)
 #   netsim run configs/zenit.yaml -V many_rings        (a ring at every side knot instead of the published 3)
-#   python tools/closing_table.py                      (S7-S10 outcomes, timestep sensitivity)
+#   netsim sweep configs/sweeps/s7_s9.yaml --out runs/sweeps/s7_s9   (S7 steps, S9; S8/S10: closures.yaml)
 # Every value is the published input unless a comment says it is netsim's choice.
 name: zenit
 description: "S7: 22 m net, 1600 kg chaser, tether-actuated closure (4 cords through rings) on a Zenit-2 stage 2, 120 s"

@@ -87,6 +87,9 @@ output:
   period: 0.02                 # [s]
 variants:
   drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum
+  # the source's closure: a constant pull between adjacent closing-path nodes from activation, latched
+  # within 1 m (netsim/components/closing.py); the default (cords) reels cords through rings
+  source_closure: {closing.model: source}
   corner_only: {closing.kind: corner}
   # the safety comparison (perimeter-interlaced, uncontrolled free-floating chaser)
   safety_1: {target.position: [0.0, 0.0, -21.183], target.orientation_deg: [0.0, 0.0, 0.0],

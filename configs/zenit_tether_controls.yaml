@@ -1,7 +1,7 @@
 # S6 — Zenit-2 stage 2 capture with the tether controls C1-C6, non-rotating (shared/spec/scenarios.md
 # S6; model.md §8 controls, §11 target; scenes/zenit2/). System as S3 (configs/deploy_tether_22m.yaml).
 #   netsim run configs/zenit_tether_controls.yaml --set winch.control=C3
-#   python tools/s6_table.py          (C1-C6: first contact, beyond-distal windows, closure, re-opening,
+#   netsim sweep configs/sweeps/s6_spools.yaml --out runs/sweeps/s6_spools          (C1-C6: first contact, beyond-distal windows, closure, re-opening,
 #                                      peak tether tension)
 name: zenit_tether_controls
 description: "S6: 22 m tethered net against a non-rotating Zenit-2 stage 2, capture controls C1-C6, 60 s"

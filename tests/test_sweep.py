@@ -349,3 +349,102 @@ def test_shipped_studies_resolve_and_share_their_draws():
     for p, _, r in ref[:3]:
         assert r["engine"] == "reference"
         assert {c: p.params[c] for c in drawn} == {c: mc[p.sample][0].params[c] for c in drawn}
+
+
+@pytest.mark.parametrize("table, expected", [
+    ("table: {columns: [{label: a, value: sample}]}", "table.title: a table needs a title"),
+    ("table: {title: t, columns: [{label: a}]}", r"table.columns\[0\]: expected \{label, value, format\}"),
+    ("table: {title: t, columns: [{label: a, value: nowhere}]}", "'nowhere' is not a results column"),
+    ("table: {title: t, columns: [{label: a, value: sample, format: '{:.2q}'}]}", "neither a Python format"),
+    ("table: {title: t, columns: [{label: a, value: sample}], figure: {kind: pie}}", "table.figure.kind"),
+    ("table: {title: t, columns: [{label: a, value: sample}], figure: {kind: probabilities}}", "needs table.probabilities"),
+])
+def test_bad_table_sections_are_one_line_errors(tmp_path, table, expected):
+    text = "axes:\n  - {path: ejection.corner_speed, values: [1.0]}\nmetrics: [mouth_area_max_ratio]\n" + table + "\n"
+    with pytest.raises(ConfigError, match=expected) as err:
+        load_sweep(_write(tmp_path, text))
+    assert "\n" not in str(err.value)
+
+
+def test_wilson_interval_and_outcome_probabilities():
+    """The Wilson score interval against its closed form at k = 0, 7 and n of 20; each group counts
+    every outcome seen in any group (zeros included); a failed draw is an outcome, not dropped."""
+    from netsim.sweep.table import outcome_probabilities, wilson
+
+    z = 1.959964
+    lo, hi = wilson(0, 20)
+    assert lo == 0.0 and abs(hi - z * z / (20 + z * z)) < 1e-12, hi  # k = 0: centre and half-width coincide
+    lo, hi = wilson(7, 20)
+    p, n = 0.35, 20
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    assert abs(lo - (centre - half)) < 1e-12 and abs(hi - (centre + half)) < 1e-12
+    rows = ([{"label.c": "a", "captured": True, "status": "completed"}] * 3
+            + [{"label.c": "a", "captured": False, "status": "completed"}]
+            + [{"label.c": "b", "captured": True, "status": "completed"},
+               {"label.c": "b", "captured": None, "status": "diverged"}])
+    a, b = outcome_probabilities(rows, ["label.c"], "captured")
+    assert a["draws"] == 4 and a["outcomes"]["yes"][:2] == (3, 0.75) and a["outcomes"]["no"][0] == 1
+    assert b["outcomes"]["no"][0] == 0 and b["outcomes"]["run diverged"][0] == 1
+
+
+def test_declared_table_renders_every_point_and_a_figure(tmp_path):
+    """A sweep with a table: section: sweep-plot writes <name>.md with one row per point (an invalid
+    point too, with its message) in the declared formats, and the declared bar figure."""
+    from netsim.sweep.plots import sweep_plots
+    from netsim.sweep.run import run_sweep
+
+    sw = load_sweep(_write(tmp_path, """name: tiny
+set: [sim.duration=0.2, sim.timestep=1.0e-3, output.period=0.02]
+axes:
+  - zip:
+      - {path: label.case, values: [slow, fast, bad]}
+      - {path: ejection.corner_speed, values: [1.0, 2.0, -1.0]}
+metrics: [mouth_area_max_ratio, distance_travelled_m]
+table:
+  title: "tiny: two speeds"
+  columns:
+    - {label: case, value: label.case}
+    - {label: "v [m/s]", value: ejection.corner_speed, format: "{:.1f}"}
+    - {label: A_max/L², value: mouth_area_max_ratio, format: "{:.4f}"}
+    - {label: status, value: status}
+  figure: {kind: bars, group: label.case, values: [mouth_area_max_ratio]}
+"""))
+    run_sweep(sw, tmp_path / "out", workers=1)
+    files = {f.name: f for f in sweep_plots(tmp_path / "out")}
+    assert {"tiny.md", "tiny.png"} <= set(files), files
+    md = files["tiny.md"].read_text().splitlines()
+    rows = [line for line in md if line.startswith("| ") and not line.startswith("| case")]
+    assert len(rows) == 3, md
+    import pyarrow.parquet as pq
+
+    res = pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()
+    assert rows[0] == f"| slow | 1.0 | {res[0]['mouth_area_max_ratio']:.4f} | completed |", rows[0]
+    assert rows[2].startswith("| bad | -1.0 | — | invalid: "), rows[2]
+
+
+def test_a_base_axis_spans_configs_with_their_own_variants():
+    """closures.yaml runs S8 and S10 from their own configs: each point resolves from its base, with
+    that config's variants (source_closure exists in both), and the source pull is swept."""
+    from netsim.sweep.run import plan
+
+    pts = plan(load_sweep(ROOT / "configs/sweeps/closures.yaml"))
+    assert len(pts) == 16 and all(r is not None for _, _, r in pts)
+    by = {(p.params["label.scenario"], p.params["label.closure"], p.params["closing.source_force"]): r for p, _, r in pts}
+    assert by[("S10 asteroid", "source", 3.0)]["target"]["asset"] == "asteroid_bennu_like"
+    assert by[("S10 asteroid", "source", 3.0)]["closing"] == {**by[("S10 asteroid", "cords", 1.0)]["closing"],
+                                                              "model": "source", "source_force": 3.0}
+    assert by[("S8 corner only", "cords", 1.0)]["closing"]["kind"] == "corner"
+    assert by[("S8 safety 1 (300 s)", "source", 1.0)]["sim"]["duration"] == 300.0
+
+
+def test_every_shipped_sweep_file_plans():
+    """Every sweep under configs/sweeps/ loads (its table section checked) and every point is a valid
+    config of its base."""
+    from netsim.sweep.run import plan
+
+    files = sorted((ROOT / "configs/sweeps").glob("*.yaml"))
+    assert len(files) >= 10
+    for f in files:
+        bad = [p.params for p, _, r in plan(load_sweep(f)) if r is None]
+        assert not bad, (f.name, bad[:2])

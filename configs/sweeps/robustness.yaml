@@ -67,4 +67,26 @@ axes:
           - [offset_2m_rotated_20deg]
           - [scenario2, s2_offset_2m_rotated_20deg]
 metrics: [first_contact_s, envelopment_s, envelopment_duration_s, sufficient_for_closure, slip_off, slip_off_s,
-          fly_away, capture_outcome, max_target_contacts, momentum_drift_rel, wall_time_s]
+          fly_away, capture_outcome, envelopment_s_quality_index, envelopment_duration_s_quality_index,
+          slip_off_s_quality_index, capture_outcome_quality_index, capture_outcome_com_in_hull,
+          max_capture_quality, capture_quality_at_first_contact, max_target_contacts, momentum_drift_rel, wall_time_s]
+table:
+  title: "S5: robustness of the 20 m net against the tumbling Apollo-like stage, both envelopment criteria"
+  columns:
+    - {label: scenario, value: label.scenario}
+    - {label: case, value: label.case}
+    - {label: "first contact [s]", value: first_contact_s, format: "{:.2f}"}
+    - {label: "CoM in hull: envelopment [s]", value: envelopment_s, format: "{:.2f}"}
+    - {label: "longest [s]", value: envelopment_duration_s, format: "{:.1f}"}
+    - {label: "slip-off [s]", value: slip_off_s, format: "{:.2f}"}
+    - {label: outcome, value: capture_outcome_com_in_hull}
+    - {label: "quality index: envelopment [s]", value: envelopment_s_quality_index, format: "{:.2f}"}
+    - {label: "longest [s]", value: envelopment_duration_s_quality_index, format: "{:.1f}"}
+    - {label: "slip-off [s]", value: slip_off_s_quality_index, format: "{:.2f}"}
+    - {label: outcome, value: capture_outcome_quality_index}
+    - {label: index at first contact, value: capture_quality_at_first_contact, format: "{:.2f}"}
+    - {label: max index, value: max_capture_quality, format: "{:.2f}"}
+    - {label: max contacts, value: max_target_contacts}
+    - {label: momentum drift, value: momentum_drift_rel, format: "{:.0e}"}
+    - {label: "wall [s]", value: wall_time_s, format: "{:.0f}"}
+    - {label: status, value: status}

@@ -383,4 +383,6 @@ class WinchComponent(Component):
 
     def topology(self) -> dict:
         return {"winch_drum_inertia_kg": drum_inertia(self.cfg), "winch_capacity_m": self.capacity,
-                "winch_spool": self.cfg.spool}
+                "winch_spool": self.cfg.spool,
+                # when the schedule first leaves its opening phase (t_w of D2-D5) [s]; None for one phase
+                "winch_first_switch_s": self.phases[1].start if len(self.phases) > 1 else None}

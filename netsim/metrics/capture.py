@@ -258,42 +258,25 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
     # source's "the net goes around the whole debris"), or the target's centre of mass inside the nodes'
     # convex hull ('com_in_hull'); both are computed (one hull per sample), the config picks the verdict
     quality, com_inside = envelopment_series(log, track, pos, held)
-    quality_enveloped = held & (quality >= th["envelopment_threshold"] - 1e-12)
-    enveloped = com_inside if th["envelopment"] == "com_in_hull" else quality_enveloped
-    env_iv = _intervals(t, enveloped)
-    longest = max((b - a for a, b in env_iv), default=0.0)
-    envelopment = _first(t, enveloped)
-
-    # slip-off: after envelopment began, a window >= contact_loss_time without contact or envelopment
-    slip_off = None
-    if envelopment is not None:
-        free = ~in_contact & ~enveloped & (t > envelopment)  # windows of no contact at all, net not around
-        for a, b in _intervals(t, free):
-            if b - a >= th["contact_loss_time"] - 1e-9:
-                slip_off = a
-                break
-    fly_away = False
     dist = np.linalg.norm(_net_centre_of_mass(log)[:T] - track.c[:T], axis=1)
-    if slip_off is not None:
-        k0 = int(np.searchsorted(t, slip_off))
-        k_last = int(np.searchsorted(t, t[-1] - 1.0))
-        fly_away = bool(dist[-1] - dist[k0] > th["fly_away_distance"] and dist[-1] > dist[min(k_last, T - 1)])
-
-    out = {
-        "first_contact_s": _first(t, in_contact),
-        "envelopment_s": envelopment,
+    verdicts = {"com_in_hull": com_inside, "quality_index": held & (quality >= th["envelopment_threshold"] - 1e-12)}
+    first_contact = _first(t, in_contact)
+    bounding_radius = float(np.linalg.norm(track.support, axis=1).max())
+    closed = _mouth_closed(log, t, th, bounding_radius)
+    out: dict = {}
+    # the chosen criterion's verdicts unsuffixed; both criteria's, suffixed, so one run shows both
+    for name, enveloped in verdicts.items():
+        v = _classification(t, enveloped, in_contact, dist, th, first_contact)
+        if closed is not None:
+            v.update(_enclosure_verdict(t, enveloped & closed, th))
+        out.update({f"{k}_{name}": x for k, x in v.items() if k in SUFFIXED})
+        if name == th["envelopment"]:
+            out.update(v)
+    out.update({
+        "first_contact_s": first_contact,
         "envelopment_criterion": th["envelopment"],
         "max_capture_quality": float(quality.max(initial=0.0)),
         "capture_quality_at_first_contact": float(quality[int(np.argmax(in_contact))]) if in_contact.any() else None,
-        # the other criterion's verdict beside the chosen one, so one run shows both
-        "envelopment_s_com_in_hull": _first(t, com_inside),
-        "envelopment_s_quality_index": _first(t, quality_enveloped),
-        "envelopment_duration_s": float(longest),
-        "envelopment_intervals_s": env_iv,
-        "sufficient_for_closure": bool(longest >= th["closure_time_required"] - 1e-9),
-        "slip_off": slip_off is not None,
-        "slip_off_s": slip_off,
-        "fly_away": fly_away,
         "beyond_distal_s": _intervals(t, beyond),
         "beyond_distal_total_s": float(sum(b - a for a, b in _intervals(t, beyond))),
         "distal_plane": distal_plane,
@@ -301,13 +284,9 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
         "max_target_contacts": int(c["target_contacts"].max(initial=0)),
         "max_node_contacts": int(c["node_contacts"].max(initial=0)),
         "contact_samples": int(np.count_nonzero(in_contact)),
-    }
-    out["capture_outcome"] = ("fly_away" if fly_away else "slip_off" if slip_off is not None
-                              else "enveloped_sufficient" if out["sufficient_for_closure"]
-                              else "enveloped" if envelopment is not None
-                              else "contact" if out["first_contact_s"] is not None else "no_contact")
+    })
     out.update(_closure(track, pc, t, d))
-    out.update(_enclosure(log, t, enveloped, th, float(np.linalg.norm(track.support, axis=1).max())))
+    out.update(_closing_loads(log, t, th, bounding_radius))
     if track.hull_planes is not None and log.topology.get("links"):
         out.update(thread_crossings(log, track, T))
     n = c["normal_force_N"].shape[1]
@@ -392,29 +371,75 @@ def mouth_radius(pos: np.ndarray, perimeter: np.ndarray) -> np.ndarray:
     return np.sqrt(np.mean(np.sum((p - p.mean(axis=1, keepdims=True)) ** 2, axis=2), axis=1))
 
 
-def _enclosure(log: RunLog, t: np.ndarray, enveloped: np.ndarray, th: dict, bounding_radius: float) -> dict:
+#: the verdicts reported for both envelopment criteria (suffixed _com_in_hull and _quality_index)
+SUFFIXED = ("envelopment_s", "envelopment_duration_s", "sufficient_for_closure", "slip_off_s", "fly_away",
+            "capture_outcome", "closure_time_s", "enclosed_duration_s", "captured", "escape_s")
+
+
+def _classification(t: np.ndarray, enveloped: np.ndarray, in_contact: np.ndarray, dist: np.ndarray, th: dict,
+                    first_contact) -> dict:
+    """scenarios.md S5's classification of one envelopment verdict series: envelopment, its longest
+    interval and whether it suffices for closure, slip-off, fly-away and the outcome."""
+    env_iv = _intervals(t, enveloped)
+    longest = max((b - a for a, b in env_iv), default=0.0)
+    envelopment = _first(t, enveloped)
+    # slip-off: after envelopment began, a window >= contact_loss_time without contact or envelopment
+    slip_off = None
+    if envelopment is not None:
+        free = ~in_contact & ~enveloped & (t > envelopment)  # windows of no contact at all, net not around
+        for a, b in _intervals(t, free):
+            if b - a >= th["contact_loss_time"] - 1e-9:
+                slip_off = a
+                break
+    fly_away = False
+    if slip_off is not None:
+        k0 = int(np.searchsorted(t, slip_off))
+        k_last = int(np.searchsorted(t, t[-1] - 1.0))
+        fly_away = bool(dist[-1] - dist[k0] > th["fly_away_distance"] and dist[-1] > dist[min(k_last, len(t) - 1)])
+    sufficient = bool(longest >= th["closure_time_required"] - 1e-9)
+    outcome = ("fly_away" if fly_away else "slip_off" if slip_off is not None
+               else "enveloped_sufficient" if sufficient else "enveloped" if envelopment is not None
+               else "contact" if first_contact is not None else "no_contact")
+    return {"envelopment_s": envelopment, "envelopment_duration_s": float(longest), "envelopment_intervals_s": env_iv,
+            "sufficient_for_closure": sufficient, "slip_off": slip_off is not None, "slip_off_s": slip_off,
+            "fly_away": fly_away, "capture_outcome": outcome}
+
+
+def _mouth_closed(log: RunLog, t: np.ndarray, th: dict, bounding_radius: float) -> np.ndarray | None:
+    """[T] the mouth drawn in around the target: the perimeter knots' RMS radius below
+    ``closed_mouth_radius`` times the target's bounding radius (None for a net without a perimeter)."""
+    from netsim.net.topology import SquareNetTopology
+
+    if not log.nodes_per_side:
+        return None
+    ratio = mouth_radius(log.pos[: len(t)], SquareNetTopology(log.nodes_per_side).perimeter) / bounding_radius
+    return ratio < th["closed_mouth_radius"]
+
+
+def _enclosure_verdict(t: np.ndarray, enclosed: np.ndarray, th: dict) -> dict:
+    """Closure (the first enclosed sample), how long the target stays enclosed, and whether it is
+    captured (enclosed from closure to the end, gaps shorter than contact_loss_time forgiven)."""
+    closure = _first(t, enclosed)
+    duration, captured, escape = 0.0, False, None
+    if closure is not None:
+        after = (t >= closure) & ~enclosed
+        for a, b in _intervals(t, after):
+            if b - a >= th["contact_loss_time"] - 1e-9 or b >= t[-1]:
+                escape = a
+                break
+        captured = escape is None
+        duration = float((escape if escape is not None else t[-1]) - closure)
+    return {"closure_time_s": closure, "enclosed_duration_s": duration, "captured": bool(captured), "escape_s": escape}
+
+
+def _closing_loads(log: RunLog, t: np.ndarray, th: dict, bounding_radius: float) -> dict:
+    """The mouth's smallest radius, the cords' peak tensions and the chaser's attitude excursion."""
     from netsim.net.topology import SquareNetTopology
 
     out: dict = {}
-    ns = log.nodes_per_side
-    if ns:
-        topo = SquareNetTopology(ns)
-        ratio = mouth_radius(log.pos[: len(t)], topo.perimeter) / bounding_radius
-        closed = ratio < th["closed_mouth_radius"]
-        enclosed = enveloped & closed
-        closure = _first(t, enclosed)
-        duration, captured, escape = 0.0, False, None
-        if closure is not None:
-            after = (t >= closure) & ~enclosed
-            escape = None
-            for a, b in _intervals(t, after):
-                if b - a >= th["contact_loss_time"] - 1e-9 or b >= t[-1]:
-                    escape = a
-                    break
-            captured = escape is None
-            duration = float((escape if escape is not None else t[-1]) - closure)
-        out.update({"closure_time_s": closure, "enclosed_duration_s": duration, "captured": bool(captured),
-                    "escape_s": escape, "min_mouth_radius_ratio": float(ratio.min())})
+    if log.nodes_per_side:
+        ratio = mouth_radius(log.pos[: len(t)], SquareNetTopology(log.nodes_per_side).perimeter) / bounding_radius
+        out["min_mouth_radius_ratio"] = float(ratio.min())
     if log.cords:
         out["max_cord_tension_N"] = float(np.max(log.cords["peak_tension_N"], initial=0.0))
         out["max_cord_tension_per_cord_N"] = [float(x) for x in np.max(log.cords["peak_tension_N"], axis=0)]

@@ -275,6 +275,11 @@ def tether_metrics(log: RunLog) -> dict:
         "min_winch_tension_N": float(t["winch_tension_N"].min()),
         "tether_length_final_m": float(t["tether_length_m"][-1]),
     }
+    # what a control changes comes after its first switch (D1-D5 share the free-spooling phase before t_w)
+    switch = log.topology["tether"].get("winch_first_switch_s")
+    tension = t["tether_max_tension_N"]
+    late = log.t[: len(tension)] >= switch if switch is not None else np.zeros(len(tension), bool)
+    out["max_tether_tension_after_switch_N"] = float(tension[late].max()) if late.any() else None
     # achieved pay-out rate while a constant rate is commanded, after a 0.5 s transient
     cmd = t["winch_rate_cmd_m_s"]
     tt = log.t[: len(cmd)]

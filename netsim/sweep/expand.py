@@ -16,12 +16,15 @@ A sweep file (``configs/sweeps/*.yaml``)::
           - {path: name, values: [light, heavy]}
       - {path: ejection.corner_speed, distribution: {kind: normal, mean: 2.5, std: 0.0025}}
     metrics: [mouth_area_max_ratio, effective_period_s]   # columns of the results (default: all)
+    table: {title: ..., columns: [...]}  # the published table's form (netsim.sweep.table), for sweep-plot
 
 Axis paths are
 
 - dotted config keys (``ejection.corner_speed``);
 - one element of a list-valued key, ``ejection.perturbation.corner_speed_factors[2]`` (the other
   elements keep the base config's values; several indices of one list may be swept together);
+- ``base``: a config file (relative to the sweep file) in place of the sweep's ``base``, so one table
+  can span scenarios (config x variants: the S7-S10 closures); the sweep's ``base`` is then optional;
 - ``variants``: a base-config variant name, or a list of names, applied after the sweep's own
   ``variants`` (the S5 robustness cases are the base config's variants);
 - ``label.<name>``: a results column only, no config change (names a case in a zip group);
@@ -57,6 +60,7 @@ class Point:
     overrides: tuple[str, ...]
     sample: int | None = None
     variants: tuple[str, ...] = ()
+    base: Path | None = None  # this point's config, when a ``base`` axis sets it (else the sweep's)
 
 
 @dataclass(frozen=True)
@@ -70,6 +74,7 @@ class Sweep:
     axes: list
     metrics: tuple[str, ...] | None
     source: str = "<sweep>"
+    table: dict | None = None  # the declarative results table (netsim.sweep.table)
     extra: dict = field(default_factory=dict)
 
 
@@ -90,27 +95,42 @@ def load_sweep(path: str | Path) -> Sweep:
     except yaml.YAMLError as exc:
         raise ConfigError(f"{src}: invalid YAML: {getattr(exc, 'problem', exc)}") from None
     refuse_duplicate_keys(root, src)
-    known = {"name", "description", "base", "set", "variants", "seed", "samples", "axes", "metrics"}
+    known = {"name", "description", "base", "set", "variants", "seed", "samples", "axes", "metrics", "table"}
     for key in data:
         if key not in known:
             raise _err(src, str(key), "unknown key")
-    if "base" not in data:
-        raise _err(src, "base", "a sweep needs a base config")
-    base = (path.parent / data["base"]).resolve()
-    if not base.is_file():
-        raise _err(src, "base", f"no such config {data['base']}")
     axes = data.get("axes") or []
     if not isinstance(axes, list):
         raise _err(src, "axes", "expected a list of axes")
     for k, ax in enumerate(axes):
         _check_axis(ax, src, f"axes[{k}]")
+    base_axis = [p for ax in axes for p in (ax.get("zip") or [ax]) if p["path"] == "base"]
+    for p in base_axis:
+        if "values" not in p:
+            raise _err(src, "base", "a base axis lists its configs under values")
+        for v in p["values"]:
+            if not (path.parent / str(v)).is_file():
+                raise _err(src, "base", f"no such config {v}")
+    if "base" not in data and not base_axis:
+        raise _err(src, "base", "a sweep needs a base config (or a base axis)")
+    base_name = data["base"] if "base" in data else base_axis[0]["values"][0]
+    base = (path.parent / base_name).resolve()
+    if not base.is_file():
+        raise _err(src, "base", f"no such config {base_name}")
     samples = int(data.get("samples", 0))
     has_dist = any("distribution" in a for ax in axes for a in (ax.get("zip") or [ax]))
     if has_dist and samples < 1:
         raise _err(src, "samples", "axes with a distribution need samples >= 1")
+    metrics = tuple(data["metrics"]) if data.get("metrics") else None
+    table = None
+    if data.get("table") is not None:
+        from netsim.sweep.table import check_table
+
+        swept = {str(p["path"]) for ax in axes for p in (ax.get("zip") or [ax])}
+        table = check_table(data["table"], src, swept | set(metrics) if metrics else None)
     return Sweep(name=str(data.get("name", path.stem)), base=base, overrides=tuple(data.get("set") or ()),
                  variants=tuple(data.get("variants") or ()), seed=int(data.get("seed", 0)), samples=samples,
-                 axes=axes, metrics=tuple(data["metrics"]) if data.get("metrics") else None, source=src)
+                 axes=axes, metrics=metrics, source=src, table=table)
 
 
 def _check_axis(ax: Any, src: str, where: str) -> None:
@@ -199,7 +219,8 @@ def expand(sweep: Sweep, corner_mass_for_ratio=None, base_values: dict | None = 
                 params.update(draws[s])
             variants = params.get("variants", ())
             variants = (variants,) if isinstance(variants, str) else tuple(variants)
-            points.append(Point(index=len(points), params=params, sample=s, variants=variants,
+            point_base = (Path(sweep.source).parent / params["base"]).resolve() if "base" in params else None
+            points.append(Point(index=len(points), params=params, sample=s, variants=variants, base=point_base,
                                 overrides=tuple(_overrides(params, sweep, corner_mass_for_ratio, base_values))))
     return points
 
@@ -229,8 +250,8 @@ def _overrides(params: dict, sweep: Sweep, corner_mass_for_ratio, base_values: d
             if k >= len(base):
                 raise ConfigError(f"{sweep.source}: {path}: index {k} is beyond the list's {len(base)} elements")
             base[k] = value
-        elif path == "variants" or path.startswith("label."):
-            continue  # applied as variants / a results column only
+        elif path in ("variants", "base") or path.startswith("label."):
+            continue  # applied as variants / the point's config / a results column only
         elif path == "derived.corner_mass_ratio":
             if corner_mass_for_ratio is None:
                 raise ConfigError(f"{sweep.source}: {path}: needs the base net to resolve")

@@ -21,6 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
+from netsim.sweep.table import render_figure, render_markdown, wilson
+
 _FIXED = {"sample", "status", "message", "wall_time_s", "seed", "key"}
 #: the capture classification's columns (netsim.metrics.capture), in the published table's order
 CLASSIFICATION = (("envelopment", "envelopment_s"), (">= 10 s", "sufficient_for_closure"),
@@ -96,16 +98,6 @@ def _mean_interval(v: np.ndarray) -> tuple[float, float]:
     return float(v.std(ddof=1)), half
 
 
-def _wilson(k: int, n: int) -> tuple[float, float]:
-    """95 % Wilson score interval of a proportion k / n (how often an event happens)."""
-    if n == 0:
-        return float("nan"), float("nan")
-    z, p = 1.959964, k / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return centre - half, centre + half
-
-
 def monte_carlo_summary(rows: list[dict], grid: list[str], metric: str) -> list[dict]:
     """Per grid group: n runs, n with the event, mean, std, 95 % CI half-width of the mean, 2.5/97.5 %."""
     groups: dict[str, list] = {}
@@ -117,7 +109,7 @@ def monte_carlo_summary(rows: list[dict], grid: list[str], metric: str) -> list[
         std, half = _mean_interval(v)
         lo, hi = np.percentile(v, [2.5, 97.5]) if v.size else (np.nan, np.nan)
         out.append({"group": name, "runs": len(vals), "events": int(v.size),
-                    "event_fraction_ci95": _wilson(int(v.size), len(vals)),
+                    "event_fraction_ci95": wilson(int(v.size), len(vals)),
                     "mean": float(v.mean()) if v.size else float("nan"), "std": std, "ci95_half": half,
                     "p2_5": float(lo), "p97_5": float(hi), "values": v})
     return out
@@ -152,19 +144,22 @@ def sweep_plots(folder: str | Path, metrics: list[str] | None = None, x: str | N
     folder = Path(folder)
     all_rows, meta = load_results(folder)
     rows = [r for r in all_rows if r["status"] == "completed"]
+    out_dir = folder / "plots"
+    out_dir.mkdir(exist_ok=True)
+    spec = table_spec(meta)
+    files = []
+    if spec is not None:  # the sweep's declared table: every point is a row, failed and pending ones too
+        files += declared_table(spec, all_rows, meta, folder, out_dir)
     if not rows:
-        return []
+        return files
     grid = [c for c in meta["grid_columns"] if c in rows[0] or c == "variants"]
     drawn = list(meta.get("distribution_columns") or [])
     skip = set(swept_columns(rows)) | set(grid) | set(drawn) | _FIXED
     metrics = metrics or [c for c in rows[0] if c not in skip and any(  # an event may be null in some runs
         _is_value(r.get(c)) for r in rows)]
-    out_dir = folder / "plots"
-    out_dir.mkdir(exist_ok=True)
     if drawn:
-        return _monte_carlo(rows, grid, metrics, out_dir)
-    files = []
-    if "capture_outcome" in rows[0]:
+        return files + _monte_carlo(rows, grid, metrics, out_dir)
+    if "capture_outcome" in rows[0] and spec is None:
         files += _robustness(all_rows, grid, out_dir)
     numeric = [c for c in grid if all(isinstance(r.get(c), (int, float)) for r in rows)]
     x = x or (numeric[0] if numeric else None)
@@ -172,6 +167,31 @@ def sweep_plots(folder: str | Path, metrics: list[str] | None = None, x: str | N
     if x is None:
         return files
     return files + _grid(rows, metrics, x, y, out_dir)
+
+
+def table_spec(meta: dict) -> dict | None:
+    """The sweep's ``table:`` section: from its sweep file as it is now (a table edited after the run
+    renders without re-running), else as recorded in sweep.json when the sweep ran."""
+    from netsim.sweep.expand import load_sweep
+
+    source = meta.get("source")
+    if source and Path(source).is_file():
+        return load_sweep(source).table
+    return meta.get("table")
+
+
+def declared_table(spec: dict, rows: list[dict], meta: dict, folder: Path, out_dir: Path) -> list[Path]:
+    """``plots/<name>.md`` (and ``.png`` with a figure) from the sweep's ``table:`` section."""
+    done = sum(r["status"] == "completed" for r in rows)
+    wall = sum(r.get("wall_time_s") or 0.0 for r in rows)
+    header = [f"`netsim sweep {meta.get('source', '<sweep file>')} --out {folder}` then `netsim sweep-plot {folder}`: "
+              f"{len(rows)} points, {done} completed, {wall / 60:.0f} min of run wall time in all."]
+    name = meta.get("name") or folder.name
+    md = out_dir / f"{name}.md"
+    md.write_text(render_markdown(spec, rows, header))
+    png = render_figure(spec, [r for r in rows if r["status"] == "completed"] if spec.get("figure", {}).get(
+        "kind") == "bars" else rows, out_dir / f"{name}.png")
+    return [md] + ([png] if png else [])
 
 
 def _monte_carlo(rows, grid, metrics, out_dir: Path) -> list[Path]:

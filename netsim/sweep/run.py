@@ -64,7 +64,7 @@ def plan(sweep: Sweep) -> list[tuple[Point, str, dict | None]]:
     out = []
     for p in points:
         try:
-            cfg = load_config(sweep.base, list(p.overrides), [*sweep.variants, *p.variants])
+            cfg = load_config(p.base or sweep.base, list(p.overrides), [*sweep.variants, *p.variants])
             resolved = cfg.model_dump(mode="json")
             out.append((p, point_key(resolved), resolved))
         except ConfigError as exc:
@@ -150,8 +150,12 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int = 1, executor: str
     planned = plan(sweep)
     grid, drawn = axis_paths(sweep)  # what the table's columns are, for sweep-plot
     (out / "sweep.json").write_text(json.dumps({"name": sweep.name, "source": sweep.source, "grid_columns": grid,
-                                                "distribution_columns": drawn, "samples": sweep.samples}, indent=1))
+                                                "distribution_columns": drawn, "samples": sweep.samples,
+                                                "table": sweep.table}, indent=1))
     todo = [(p, k) for p, k, _ in planned if not (out / "points" / k / "result.json").is_file()]
+    # draw by draw across the groups: a Monte-Carlo study stopped early has the same draws in every
+    # group (its paired comparisons stay paired), not all of one group and none of the next
+    todo.sort(key=lambda pk: (pk[0].sample if pk[0].sample is not None else -1, pk[0].index))
     done_before = len(planned) - len(todo)
     failures = 0
     bar = None
@@ -169,7 +173,7 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int = 1, executor: str
         with sigterm_as_interrupt():
             ex = make_executor(executor, workers, address)
             try:
-                futures = {ex.submit(run_point, str(sweep.base), (*sweep.variants, *p.variants), p.overrides,
+                futures = {ex.submit(run_point, str(p.base or sweep.base), (*sweep.variants, *p.variants), p.overrides,
                                      str(out / "points" / k), keep_logs): p for p, k in todo}
                 last_table = time.monotonic()
                 for f in as_completed(futures):

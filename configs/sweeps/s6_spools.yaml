@@ -1,0 +1,39 @@
+# S6 (scenarios.md S6): the tethered 22 m net against the non-rotating Zenit-2 stage under the capture
+# controls C1-C6 (model.md §8), with each spool model (static, the source's; drum: -V drum_spool).
+#   netsim sweep configs/sweeps/s6_spools.yaml --out runs/sweeps/s6_spools --workers 2
+#   netsim sweep-plot runs/sweeps/s6_spools          # -> plots/s6_spools.md and .png
+name: s6_spools
+description: "S6: capture controls C1-C6 against the non-rotating Zenit-2, both spool models"
+base: ../zenit_tether_controls.yaml
+axes:
+  - zip:
+      - {path: label.spool, values: [static, drum]}
+      - {path: variants, values: [[], [drum_spool]]}
+  - {path: winch.control, values: [C1, C2, C3, C4, C5, C6]}
+metrics: [first_contact_s, beyond_distal_s, beyond_distal_total_s, closure_s, reopening_s, envelopment_s,
+          envelopment_s_quality_index, envelopment_duration_s, capture_outcome, max_tether_tension_N,
+          min_chaser_target_clearance_m, momentum_drift_rel, energy_balance_rel_error, mechanical_energy_max_rise_rel,
+          pickup_loss_rel, wall_time_s]
+table:
+  title: "S6: capture controls against the non-rotating Zenit-2, both spool models"
+  columns:
+    - {label: spool, value: label.spool}
+    - {label: control, value: winch.control}
+    - {label: "first contact [s]", value: first_contact_s, format: "{:.2f}"}
+    - {label: "corner masses beyond the distal plane [s]", value: beyond_distal_s, format: intervals}
+    - {label: "total beyond [s]", value: beyond_distal_total_s, format: "{:.1f}"}
+    - {label: "closure [s]", value: closure_s, format: "{:.2f}"}
+    - {label: "re-opening [s]", value: reopening_s, format: "{:.2f}"}
+    - {label: "envelopment, CoM in hull [s]", value: envelopment_s, format: "{:.2f}"}
+    - {label: "envelopment, quality index [s]", value: envelopment_s_quality_index, format: "{:.2f}"}
+    - {label: "longest envelopment [s]", value: envelopment_duration_s, format: "{:.1f}"}
+    - {label: outcome, value: capture_outcome}
+    - {label: "max tether T [N]", value: max_tether_tension_N, format: "{:.1f}"}
+    - {label: "min chaser clearance [m]", value: min_chaser_target_clearance_m, format: "{:.2f}"}
+    - {label: momentum drift, value: momentum_drift_rel, format: "{:.0e}"}
+    - {label: "energy rise / E0", value: mechanical_energy_max_rise_rel, format: "{:.1e}"}
+    - {label: "pick-up loss / E0", value: pickup_loss_rel, format: "{:.2f}"}
+    - {label: "wall [s]", value: wall_time_s, format: "{:.0f}"}
+    - {label: status, value: status}
+  figure: {kind: bars, group: winch.control, series: [label.spool],
+           values: [beyond_distal_total_s, max_tether_tension_N, min_chaser_target_clearance_m]}
