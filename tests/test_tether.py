@@ -170,14 +170,15 @@ def test_energy_books_close(case, spool, request):
 
 
 @pytest.mark.parametrize("spool", ["static", "drum"])
-@pytest.mark.parametrize("case", ["free_run", "rate_run",
-                                  pytest.param("reel_in_run", marks=pytest.mark.xfail(strict=True, reason=(
-                                      "known: reeling in at 1 m/s the line snaps taut between stows and the reel "
-                                      "piece's strain readout at one sample exceeds what the row's work put in "
-                                      "(1.1e-3 E0 static, 1.9e-3 E0 drum); the exact balance closes to 3e-6")))])
+@pytest.mark.parametrize("case", ["free_run", "rate_run", "reel_in_run"])
 def test_mechanical_energy_never_rises(case, spool, request):
     """The books (kinetic + strain energy, less the motor's work, plus the booked pick-up loss) never
     rise by more than ENERGY_RISE_TOL E0 over their running minimum: damping only takes energy out."""
+    if case == "reel_in_run" and spool == "static":
+        request.applymarker(pytest.mark.xfail(strict=True, reason=(
+            "known: reeling in at 1 m/s the line snaps taut between stows and a released segment's strain "
+            "readout (EA/l delta^2/2) at one sample exceeds what its row delivered (1.1e-3 E0); the drum case "
+            "passes since the reel piece reads F delta/2; the exact balance closes to 3e-6")))
     m = _books(case, spool, request)
     assert m["mechanical_energy_max_rise_rel"] <= ENERGY_RISE_TOL, (
         f"{case}/{spool}: mechanical energy (less motor work, plus booked losses) rose by "

@@ -480,13 +480,17 @@ class TetherComponent(Component):
         k = self.released
         stretch = np.maximum(length[:k] - self.rest[:k], 0.0)
         energy = 0.5 * float(np.sum(self.design.EA / self.rest[:k] * stretch**2))
-        K = self._reel_stiffness  # what the row has (EA / l, capped where the step cannot hold it)
         if k == 0 and len(self.rings):
             piece = self.reel_length()
         else:
             piece = float(length[k])
-        # the row's own stretch: piece - (L_t - held), with the rest length unclamped
-        return energy + 0.5 * K * max(piece - self.reel_rest, 0.0) ** 2
+        # the row's own stretch: piece - (L_t - held), with the rest length unclamped. Its energy is that
+        # of the spring the row was in the last step, F delta / 2: where the piece is a few mm long (a bead
+        # about to be stowed or just released) EA / l is tens of MN/m, more than the step's solve
+        # delivers, and K delta^2 / 2 read a spike of 137 J at a row force of 102 N (S3 D3, drum)
+        stretch = max(piece - self.reel_rest, 0.0)
+        force = min(self._reel_stiffness * stretch, self.winch_tension())
+        return energy + 0.5 * force * stretch
 
     def sample(self, engine) -> dict:
         scalars = {"tether_span_m": self.deployed_length(), "winch_tension_N": self.winch_tension(),
