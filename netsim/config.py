@@ -359,6 +359,10 @@ class CaptureConfig(_Model):
     envelopment_threshold: float = Field(
         0.9, gt=0, le=1, description="'quality_index' envelopment: the smallest share of the target's surface "
         "(area-weighted) inside the net [-]; provisional (docs/validation.md: the S5 study is not done yet)")
+    quality_period: float = Field(
+        0.1, gt=0, description="the capture-quality index is computed this often, and held between (its event "
+        "times resolve to this) [s]: it tests every target surface sample against every facet of the net's hull, "
+        "the capture metrics' largest cost (BENCHMARKS.md); the CoM criterion is evaluated at every sample")
 
 
 class ContactConfig(_Model):

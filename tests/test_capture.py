@@ -130,3 +130,24 @@ def test_closed_mouth_and_capture():
         assert m["captured"] is captured, m
         if not captured:
             assert abs(m["enclosed_duration_s"] - 2.0) < 1e-9 and abs(m["escape_s"] - 4.0) < 1e-9, m
+
+
+def test_quality_index_is_held_between_its_period_and_restarts_with_contact():
+    """capture.quality_period: the index is computed every period and held between, and afresh where
+    a run of in-contact samples starts; at period 0 it is computed at every sample. A net around the
+    unit cube (index 1) that jumps 10 m away mid-period reads 1 until the next computation."""
+    from netsim.metrics.capture import TargetTrack, envelopment_series
+
+    T = 12
+    pos = np.array([_around(2.0)] * 6 + [_around(2.0) + [10.0, 0, 0]] * 6)
+    log = _log(pos, np.ones(T, int))
+    track = TargetTrack(log)
+    at = np.ones(T, bool)
+    every, _ = envelopment_series(log, track, pos, at, 0.0)
+    held, _ = envelopment_series(log, track, pos, at, 0.4)  # every 4th sample at DT = 0.1 s
+    assert np.allclose(every, [1.0] * 6 + [0.0] * 6), every
+    # computed at 0, 0.4, 0.8 s (samples 0, 4, 8): sample 6 and 7 still hold sample 4's value
+    assert np.allclose(held, [1.0] * 8 + [0.0] * 4), held
+    at[7] = False  # a gap in contact: the index is computed again where contact resumes
+    gap, _ = envelopment_series(log, track, pos, at, 0.4)
+    assert np.allclose(gap, [1.0] * 7 + [0.0] * 5), gap

@@ -51,7 +51,8 @@ from netsim.log.reader import RunLog
 REPORTED_NODES = (15, 9)  # thesis numbers (S4)
 AXIS_ALIGNMENT_DEG = 10.0  # closure is defined for a cylinder whose axis is this close to the ejection direction
 DEFAULT_THRESHOLDS = {"closure_time_required": 10.0, "contact_loss_time": 1.0, "fly_away_distance": 2.0,
-                      "closed_mouth_radius": 1.0, "envelopment": "com_in_hull", "envelopment_threshold": 0.9}
+                      "closed_mouth_radius": 1.0, "envelopment": "com_in_hull", "envelopment_threshold": 0.9,
+                      "quality_period": 0.1}
 CYLINDER_SURFACE_RINGS = 9  # a fixed cylinder's surface samples: rings of 64 points along its height, plus caps
 
 
@@ -208,9 +209,12 @@ def _net_centre_of_mass(log: RunLog) -> np.ndarray:
     return np.einsum("n,tni->ti", m, log.pos) / m.sum()
 
 
-def envelopment_series(log: RunLog, track: TargetTrack, pos: np.ndarray, at: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def envelopment_series(log: RunLog, track: TargetTrack, pos: np.ndarray, at: np.ndarray,
+                       quality_period: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """([T] capture-quality index, [T] target CoM inside the nodes' hull) at the samples where ``at``
-    [T] is true (0 and False elsewhere); one convex hull of the nodes per sample serves both."""
+    [T] is true (0 and False elsewhere); one convex hull of the nodes per sample serves both. The
+    index is computed every ``quality_period`` seconds (and at the start of every run of ``at``
+    samples) and held between: 0 computes it at every sample."""
     perimeter, bottom = None, None
     if log.nodes_per_side:
         from netsim.net.topology import SquareNetTopology
@@ -219,11 +223,17 @@ def envelopment_series(log: RunLog, track: TargetTrack, pos: np.ndarray, at: np.
         perimeter, bottom = topo.perimeter, topo.central_node
     quality = np.zeros(len(at))
     com_inside = np.zeros(len(at), bool)
+    t = log.t[: len(at)]
+    due = -np.inf  # the next time the index is computed
     for k in np.flatnonzero(at):
         eq = _hull_equations(pos[k])
         com_inside[k] = bool(_inside(eq, track.c[k][None])[0])
-        quality[k] = capture_quality(pos[k], eq, track.world(k, track.surface_points), track.surface_weights,
-                                     perimeter, bottom)
+        if t[k] >= due - 1e-9 or k == 0 or not at[k - 1]:
+            quality[k] = capture_quality(pos[k], eq, track.world(k, track.surface_points), track.surface_weights,
+                                         perimeter, bottom)
+            due = t[k] + quality_period
+        else:
+            quality[k] = quality[k - 1]
     return quality, com_inside
 
 
@@ -257,7 +267,7 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
     # envelopment, with the net in contact: the capture-quality index at or above the threshold (the
     # source's "the net goes around the whole debris"), or the target's centre of mass inside the nodes'
     # convex hull ('com_in_hull'); both are computed (one hull per sample), the config picks the verdict
-    quality, com_inside = envelopment_series(log, track, pos, held)
+    quality, com_inside = envelopment_series(log, track, pos, held, th["quality_period"])
     dist = np.linalg.norm(_net_centre_of_mass(log)[:T] - track.c[:T], axis=1)
     verdicts = {"com_in_hull": com_inside, "quality_index": held & (quality >= th["envelopment_threshold"] - 1e-12)}
     first_contact = _first(t, in_contact)
