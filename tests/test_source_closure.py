@@ -2,6 +2,8 @@
 from pathlib import Path
 
 import numpy as np
+
+from netsim.components.closing import SourceClosure
 import pytest
 
 from netsim import load_config, read_log, simulate
@@ -36,7 +38,7 @@ def test_source_closure_books_close(source_closure_run):
 
 def test_source_closure_draws_the_corners_in_and_latches(source_closure_run):
     """The corner masses are drawn together after activation, and an adjacent pair that came within the
-    latch distance never separates again."""
+    latch distance never separates again (beyond the latch's floor, the pull's fade distance)."""
     _, log, cfg = source_closure_run
     corners = np.flatnonzero(np.asarray(log.topology["is_corner_mass"], bool))
     pc = log.pos[:, corners]
@@ -52,7 +54,9 @@ def test_source_closure_draws_the_corners_in_and_latches(source_closure_run):
             continue
         latched_any = True
         k0 = int(np.flatnonzero(after)[0])
-        opening = float(np.max(d[k0:] - np.minimum.accumulate(d[k0:])))
+        # the latch holds the pair at its closest so far, but never below the pull's fade distance
+        floor = SourceClosure.PULL_FADE_FRACTION * cfg.closing.source_latch_distance
+        opening = float(np.max(d[k0:] - np.maximum(np.minimum.accumulate(d[k0:]), floor)))
         assert opening <= LATCH_SLACK_M, f"latched pair ({a}, {b}) opened by {opening:.4g} m"
     assert latched_any, "no pair came within the latch distance"
 

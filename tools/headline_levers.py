@@ -10,7 +10,10 @@
    time and its CPU time (user + system seconds: on a machine busy with other jobs the CPU time is
    what the run itself cost; MuJoCo runs one thread), and the outcome (captured, closure, enclosed),
    so that a faster lever that changes the physics is seen to.
-3. The capture metrics alone on the baseline's log, with the capture-quality index computed at
+3. The solver in the contact-dominated phase: the headline stepped to ``--solver-at`` seconds (80 s:
+   ~150 node-hull contacts), then 0.5 s windows with each solver in turn, the shipped one first and
+   last (the cost drifts as the contacts change): CPU per step and the solver's iterations.
+4. The capture metrics alone on the baseline's log, with the capture-quality index computed at
    every sample and every ``capture.quality_period`` (0.1 s, the default).
 Prints Markdown tables.
 """
@@ -67,6 +70,34 @@ def cone_check(v0: float = 0.5, settle_s: float = 1.5, slide_s: float = 1.5) -> 
     return out
 
 
+def solver_phases(at_s: float, window_s: float = 0.5) -> list[tuple]:
+    """(solver, ms of CPU per step, mean solver iterations, mean contacts) per window."""
+    import mujoco
+    import numpy as np
+
+    from netsim.config import load_config
+    from netsim.sim.simulate import make_engine
+
+    cfg = load_config("configs/zenit.yaml", ["output.progress=false"])
+    _, engine, _ = make_engine(cfg)
+    m, d = engine.model, engine.data
+    engine.advance(int(round(at_s / engine.timestep)))
+    n = int(round(window_s / engine.timestep))
+    out = []
+    for name, solver, iterations, tol in (("pgs 1e-8 / 200 (shipped)", "PGS", 200, 1e-8), ("cg 1e-8 / 200", "CG", 200, 1e-8),
+                                          ("newton 1e-8 / 50", "NEWTON", 50, 1e-8), ("pgs 1e-8 / 200 again", "PGS", 200, 1e-8)):
+        m.opt.solver = getattr(mujoco.mjtSolver, f"mjSOL_{solver}")
+        m.opt.iterations, m.opt.tolerance = iterations, tol
+        iters, cons = [], []
+        t0 = time.process_time()
+        for _ in range(n // 10):
+            engine.advance(10)
+            iters.append(int(d.solver_niter[0]))
+            cons.append(int(d.ncon))
+        out.append((name, 1e3 * (time.process_time() - t0) / n, float(np.mean(iters)), float(np.mean(cons))))
+    return out
+
+
 def _child_cpu() -> float:
     r = resource.getrusage(resource.RUSAGE_CHILDREN)
     return r.ru_utime + r.ru_stime
@@ -86,6 +117,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=Path("runs/levers"))
     ap.add_argument("--only", nargs="*", default=None)
+    ap.add_argument("--solver-at", type=float, default=80.0, help="time of the solver windows [s]; 0 skips them")
     a = ap.parse_args()
     print("| friction cone | slide | distance [m] | speed after 1.5 s [m/s] |")
     print("|---|---|---|---|")
@@ -116,6 +148,12 @@ def main() -> None:
               f"| {m.get('max_target_contacts')} | {f(m.get('momentum_drift_rel'), '{:.0e}')} |")
 
 
+    if a.solver_at > 0:
+        print()
+        print(f"| solver from t = {a.solver_at:g} s, 0.5 s each | CPU per step [ms] | solver iterations | contacts |")
+        print("|---|---|---|---|")
+        for name, ms, it, nc in solver_phases(a.solver_at):
+            print(f"| {name} | {ms:.2f} | {it:.1f} | {nc:.0f} |", flush=True)
     if rows:
         log_file = a.out / rows[0][0] / "run.mcap"
         print()

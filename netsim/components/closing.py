@@ -248,7 +248,16 @@ class SourceClosure(ClosingActivation):
     pair come closer but never separate: a tension-only tendon limit between the two nodes whose
     maximum length ratchets down to the pair's distance each step (a maximum of zero at once would
     snap the pair shut in one step). The latch rows are stiff cords: EA of ``closing.cord_radius`` over
-    the latch distance, with the cords' damping ratio."""
+    the latch distance, with the cords' damping ratio.
+
+    Near contact the pull fades: within PULL_FADE_FRACTION of the latch distance it is F |d| / d_fade
+    (a soft spring, F / d_fade = 10 N/m at the defaults), and a latch never ratchets below d_fade. A
+    constant pull whose direction flips as a pair crosses zero separation pumps energy under time
+    stepping: without the fade the S8 perimeter closure's latched knots reached 81 m/s by 20 s and the
+    run diverged at 58 s (1 N) and 67 s (0.3 N). Two nodes the source's joint holds "together" are, in
+    a lumped net, two knots of finite size: 0.1 m apart is together."""
+
+    PULL_FADE_FRACTION = 0.1  # of closing.source_latch_distance: the pull's fade and the latch's floor
 
     def __init__(self, cfg, pairs: list[tuple[int, int]], EA: float, timestep: float):
         super().__init__(cfg, [], [], None)
@@ -302,12 +311,13 @@ class SourceClosure(ClosingActivation):
         d, dist = self._pair_vectors()
         # latch: pairs within the latch distance; a latched pair's maximum length ratchets down (an
         # unlatched row's maximum is unreachable, so the first ratchet sets it to the pair's distance)
+        fade = self.PULL_FADE_FRACTION * self.cfg.source_latch_distance
         self.latched |= dist <= self.cfg.source_latch_distance
         upper = self.model.tendon_range[:, 1]
         k = self.ids[self.latched]
-        upper[k] = np.minimum(upper[k], dist[self.latched])
-        u = d / np.maximum(dist, 1e-12)[:, None]
-        self._force = self.cfg.source_force * u  # on the pair's first node, towards the second
+        upper[k] = np.minimum(upper[k], np.maximum(dist[self.latched], fade))
+        # on the pair's first node, towards the second: F along d, fading to 0 at d = 0 (a spring F/fade)
+        self._force = self.cfg.source_force * d / np.maximum(dist, fade)[:, None]
         qfrc, qvel = self.data.qfrc_applied, self.data.qvel
         for k, (da, db) in enumerate(self._dadr):
             qfrc[da: da + 3] += self._force[k]

@@ -275,6 +275,9 @@ def tether_metrics(log: RunLog) -> dict:
         "min_winch_tension_N": float(t["winch_tension_N"].min()),
         "tether_length_final_m": float(t["tether_length_m"][-1]),
     }
+    if (log.topology.get("closing") or {}).get("model") == "source":  # the source closure's books (netsim.components.closing.SourceClosure)
+        out["closing_pull_work_J"] = float(t["closing_pull_work_J"][-1])
+        out["closing_latched_pairs"] = int(t["closing_latched_pairs"][-1])
     # what a control changes comes after its first switch (D1-D5 share the free-spooling phase before t_w)
     switch = log.topology["tether"].get("winch_first_switch_s")
     tension = t["tether_max_tension_N"]
