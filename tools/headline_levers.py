@@ -105,10 +105,10 @@ def _child_cpu() -> float:
 
 def metrics_time(log_file: Path, period: float) -> float:
     """CPU seconds to compute the capture metrics of a log (in a fresh process, imports excluded), the
-    index computed every ``period`` seconds (the shipped configs do not set capture.quality_period, so
-    the default applies)."""
+    index computed every ``period`` seconds (in place of the logged config's capture.quality_period)."""
     code = ("import time, sys; from netsim import read_log; from netsim.metrics import capture; "
-            f"log = read_log({str(log_file)!r}); capture.DEFAULT_THRESHOLDS['quality_period'] = {period!r}; "
+            f"log = read_log({str(log_file)!r}); th = capture._thresholds; "
+            f"capture._thresholds = lambda log: {{**th(log), 'quality_period': {period!r}}}; "
             "t = time.process_time(); capture.capture_metrics(log); sys.stdout.write(str(time.process_time() - t))")
     return float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout)
 
@@ -116,7 +116,8 @@ def metrics_time(log_file: Path, period: float) -> float:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=Path("runs/levers"))
-    ap.add_argument("--only", nargs="*", default=None)
+    ap.add_argument("--only", nargs="*", default=None, help="levers to run (none: only the cone check and solvers)")
+    ap.add_argument("--metrics-of", type=Path, default=None, help="time the capture metrics of this log instead")
     ap.add_argument("--solver-at", type=float, default=80.0, help="time of the solver windows [s]; 0 skips them")
     a = ap.parse_args()
     print("| friction cone | slide | distance [m] | speed after 1.5 s [m/s] |")
@@ -154,8 +155,8 @@ def main() -> None:
         print("|---|---|---|---|")
         for name, ms, it, nc in solver_phases(a.solver_at):
             print(f"| {name} | {ms:.2f} | {it:.1f} | {nc:.0f} |", flush=True)
-    if rows:
-        log_file = a.out / rows[0][0] / "run.mcap"
+    log_file = a.metrics_of or (a.out / rows[0][0] / "run.mcap" if rows else None)
+    if log_file is not None:
         print()
         print("| capture metrics on the baseline log | CPU [s] |")
         print("|---|---|")
