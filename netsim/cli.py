@@ -207,14 +207,25 @@ def sweep(sweep_file: Path = typer.Argument(..., help="sweep YAML (configs/sweep
 def sweep_plot(folder: Path = typer.Argument(..., help="a sweep's output folder (with results.parquet)"),
                metric: Optional[List[str]] = typer.Option(None, "--metric", help="metrics to plot (default: all numeric)"),
                x: Optional[str] = typer.Option(None, "--x", help="swept path on the x axis"),
-               y: Optional[str] = typer.Option(None, "--y", help="swept path on the y axis")):
-    """Heatmaps, line plots or Monte-Carlo histograms of a sweep's metrics (PNG, DIR/plots/)."""
-    from netsim.sweep.plots import sweep_plots
+               y: Optional[str] = typer.Option(None, "--y", help="swept path on the y axis"),
+               into: Optional[Path] = typer.Option(None, "--into", help="a Markdown page whose block "
+                                                   "<!-- sweep-table: NAME --> ... <!-- /sweep-table --> gets the "
+                                                   "sweep's declared table")):
+    """The sweep's declared table (DIR/plots/<name>.md, .png), and heatmaps, line plots or Monte-Carlo
+    histograms of its metrics (PNG, DIR/plots/)."""
+    from netsim.sweep.plots import embed_table, sweep_plots
 
     if not (folder / "results.parquet").is_file():
         fail(f"{folder}: no results.parquet (run netsim sweep first)")
-    for f in sweep_plots(folder, metric, x, y):
+    files = sweep_plots(folder, metric, x, y)
+    for f in files:
         typer.echo(str(f))
+    if into is not None:
+        try:
+            embed_table(folder, into)
+        except ValueError as exc:
+            fail(str(exc))
+        typer.echo(f"{into}: table updated")
 
 
 @app.command()

@@ -421,6 +421,18 @@ table:
     res = pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()
     assert rows[0] == f"| slow | 1.0 | {res[0]['mouth_area_max_ratio']:.4f} | completed |", rows[0]
     assert rows[2].startswith("| bad | -1.0 | — | invalid: "), rows[2]
+    # a page quotes the table inside its marked block, and keeps the rest as it was
+    from netsim.sweep.plots import embed_table
+
+    page = tmp_path / "page.md"
+    page.write_text("intro\n<!-- sweep-table: tiny -->\nold table\n<!-- /sweep-table -->\nafter\n")
+    embed_table(tmp_path / "out", page)
+    text = page.read_text()
+    assert text.startswith("intro\n<!-- sweep-table: tiny -->\n### tiny: two speeds") and text.endswith(
+        "<!-- /sweep-table -->\nafter\n") and "old table" not in text, text
+    with pytest.raises(ValueError, match="no block <!-- sweep-table: tiny -->"):
+        page.write_text("no block here\n")
+        embed_table(tmp_path / "out", page)
 
 
 def test_a_base_axis_spans_configs_with_their_own_variants():

@@ -194,6 +194,24 @@ def declared_table(spec: dict, rows: list[dict], meta: dict, folder: Path, out_d
     return [md] + ([png] if png else [])
 
 
+def embed_table(folder: Path, page: Path) -> None:
+    """Replace the block ``<!-- sweep-table: NAME -->`` ... ``<!-- /sweep-table -->`` of a Markdown page
+    with the sweep's rendered table (``plots/NAME.md``): a page quotes a table where it is generated,
+    never by hand. ValueError (one line) when the page has no such block or the table is missing."""
+    import re
+
+    meta = json.loads((folder / "sweep.json").read_text())
+    name = meta.get("name") or folder.name
+    table = folder / "plots" / f"{name}.md"
+    if not table.is_file():
+        raise ValueError(f"{folder}: no declared table {table.name} (the sweep file has no table: section)")
+    text = page.read_text()
+    pattern = re.compile(rf"(<!-- sweep-table: {re.escape(name)} -->\n).*?(<!-- /sweep-table -->)", re.S)
+    if not pattern.search(text):
+        raise ValueError(f"{page}: no block <!-- sweep-table: {name} --> ... <!-- /sweep-table -->")
+    page.write_text(pattern.sub(lambda m: m.group(1) + table.read_text() + m.group(2), text, count=1))
+
+
 def _monte_carlo(rows, grid, metrics, out_dir: Path) -> list[Path]:
     from matplotlib.figure import Figure
 
