@@ -352,13 +352,15 @@ class CaptureConfig(_Model):
         1.0, gt=0, description="the mouth counts as closed when the RMS distance of the perimeter knots from their "
         "centroid is below this multiple of the target's bounding radius (its farthest point from its CoM) [-]")
     envelopment: Literal["com_in_hull", "quality_index"] = Field(
-        "com_in_hull", description="envelopment criterion (with the net in contact): 'quality_index', the share "
+        "quality_index", description="envelopment criterion (with the net in contact): 'quality_index', the share "
         "of the target's surface inside the nodes' convex hull and on the bag's side of the mouth is at least "
         "envelopment_threshold (the source's 'the net goes around the whole debris'); 'com_in_hull', the target's "
         "centre of mass inside the nodes' convex hull (netsim's earlier criterion, metrics.md's example)")
     envelopment_threshold: float = Field(
-        0.9, gt=0, le=1, description="'quality_index' envelopment: the smallest share of the target's surface "
-        "(area-weighted) inside the net [-]; provisional (docs/validation.md: the S5 study is not done yet)")
+        0.75, gt=0, le=1, description="'quality_index' envelopment: the smallest share of the target's surface "
+        "(area-weighted) inside the net [-]. From the S5 logs (docs/validation.md, tools/envelopment_threshold.py): "
+        "0.5 classifies all 26 cases as the CoM criterion does; 0.7 and 0.8 change the same 5 (a plateau); above "
+        "0.9 no case stays enveloped 10 s. 0.75 is the plateau's middle")
     quality_period: float = Field(
         0.1, gt=0, description="the capture-quality index is computed this often, and held between (its event "
         "times resolve to this) [s]: it tests every target surface sample against every facet of the net's hull, "

@@ -125,6 +125,9 @@ def test_closed_mouth_and_capture():
         log = _log(frames(close_until), np.full(T, 3))
         log.topology["nodes_per_side"] = ns
         log.topology["rest_length_m"] = [1.0]
+        # the enclosure logic under the CoM criterion: this flat test net has no bag side (its central
+        # knot lies in the perimeter's plane), so the quality index's mouth test is undefined here
+        log.config_yaml = "capture: {envelopment: com_in_hull}\n"
         m = capture_metrics(log)
         assert abs(m["closure_time_s"] - 2.0) < 1e-9, m["closure_time_s"]
         assert m["captured"] is captured, m

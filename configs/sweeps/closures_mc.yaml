@@ -21,11 +21,12 @@ axes:
   - {path: "ejection.perturbation.corner_speed_factors[1]", distribution: {kind: normal, mean: 1.0, std: 0.001}}
   - {path: "ejection.perturbation.corner_speed_factors[2]", distribution: {kind: normal, mean: 1.0, std: 0.001}}
   - {path: "ejection.perturbation.corner_speed_factors[3]", distribution: {kind: normal, mean: 1.0, std: 0.001}}
-metrics: [captured, captured_quality_index, capture_outcome, closure_time_s, enclosed_duration_s, escape_s,
+metrics: [captured_com_in_hull, captured_quality_index, capture_outcome_quality_index, capture_outcome_com_in_hull,
+          closure_time_s, enclosed_duration_s, escape_s,
           final_net_target_distance_m, max_target_contacts, momentum_drift_rel, wall_time_s]
 table:
   title: "S8 and S10: capture over 20 draws of a 0.1 % corner-speed jitter, both closure models"
   probabilities:
     group_by: [label.scenario, label.closure]
-    outcome: [captured, captured_quality_index]
+    outcome: [captured_quality_index, captured_com_in_hull]
   figure: {kind: probabilities}

@@ -66,19 +66,20 @@ axes:
           - [scenario2, x_offset_4m_partial]
           - [offset_2m_rotated_20deg]
           - [scenario2, s2_offset_2m_rotated_20deg]
-metrics: [first_contact_s, envelopment_s, envelopment_duration_s, sufficient_for_closure, slip_off, slip_off_s,
-          fly_away, capture_outcome, envelopment_s_quality_index, envelopment_duration_s_quality_index,
-          slip_off_s_quality_index, capture_outcome_quality_index, capture_outcome_com_in_hull,
-          max_capture_quality, capture_quality_at_first_contact, max_target_contacts, momentum_drift_rel, wall_time_s]
+metrics: [first_contact_s, envelopment_s_com_in_hull, envelopment_duration_s_com_in_hull, slip_off_s_com_in_hull,
+          capture_outcome_com_in_hull, envelopment_s_quality_index, envelopment_duration_s_quality_index,
+          slip_off_s_quality_index, capture_outcome_quality_index, sufficient_for_closure, slip_off, fly_away,
+          capture_outcome, max_capture_quality, capture_quality_at_first_contact, max_target_contacts,
+          momentum_drift_rel, wall_time_s]
 table:
   title: "S5: robustness of the 20 m net against the tumbling Apollo-like stage, both envelopment criteria"
   columns:
     - {label: scenario, value: label.scenario}
     - {label: case, value: label.case}
     - {label: "first contact [s]", value: first_contact_s, format: "{:.2f}"}
-    - {label: "CoM in hull: envelopment [s]", value: envelopment_s, format: "{:.2f}"}
-    - {label: "longest [s]", value: envelopment_duration_s, format: "{:.1f}"}
-    - {label: "slip-off [s]", value: slip_off_s, format: "{:.2f}"}
+    - {label: "CoM in hull: envelopment [s]", value: envelopment_s_com_in_hull, format: "{:.2f}"}
+    - {label: "longest [s]", value: envelopment_duration_s_com_in_hull, format: "{:.1f}"}
+    - {label: "slip-off [s]", value: slip_off_s_com_in_hull, format: "{:.2f}"}
     - {label: outcome, value: capture_outcome_com_in_hull}
     - {label: "quality index: envelopment [s]", value: envelopment_s_quality_index, format: "{:.2f}"}
     - {label: "longest [s]", value: envelopment_duration_s_quality_index, format: "{:.1f}"}

@@ -10,8 +10,9 @@ axes:
       - {path: label.spool, values: [static, drum]}
       - {path: variants, values: [[], [drum_spool]]}
   - {path: winch.control, values: [C1, C2, C3, C4, C5, C6]}
-metrics: [first_contact_s, beyond_distal_s, beyond_distal_total_s, closure_s, reopening_s, envelopment_s,
-          envelopment_s_quality_index, envelopment_duration_s, capture_outcome, max_tether_tension_N,
+metrics: [first_contact_s, beyond_distal_s, beyond_distal_total_s, closure_s, reopening_s, envelopment_s_com_in_hull,
+          envelopment_s_quality_index, envelopment_duration_s_quality_index, capture_outcome_quality_index,
+          capture_outcome_com_in_hull, max_tether_tension_N,
           min_chaser_target_clearance_m, momentum_drift_rel, energy_balance_rel_error, mechanical_energy_max_rise_rel,
           pickup_loss_rel, wall_time_s]
 table:
@@ -24,10 +25,11 @@ table:
     - {label: "total beyond [s]", value: beyond_distal_total_s, format: "{:.1f}"}
     - {label: "closure [s]", value: closure_s, format: "{:.2f}"}
     - {label: "re-opening [s]", value: reopening_s, format: "{:.2f}"}
-    - {label: "envelopment, CoM in hull [s]", value: envelopment_s, format: "{:.2f}"}
-    - {label: "envelopment, quality index [s]", value: envelopment_s_quality_index, format: "{:.2f}"}
-    - {label: "longest envelopment [s]", value: envelopment_duration_s, format: "{:.1f}"}
-    - {label: outcome, value: capture_outcome}
+    - {label: "envelopment, index ≥ 0.75 [s]", value: envelopment_s_quality_index, format: "{:.2f}"}
+    - {label: "longest [s]", value: envelopment_duration_s_quality_index, format: "{:.1f}"}
+    - {label: outcome, value: capture_outcome_quality_index}
+    - {label: "envelopment, CoM in hull [s]", value: envelopment_s_com_in_hull, format: "{:.2f}"}
+    - {label: "outcome, CoM", value: capture_outcome_com_in_hull}
     - {label: "max tether T [N]", value: max_tether_tension_N, format: "{:.1f}"}
     - {label: "min chaser clearance [m]", value: min_chaser_target_clearance_m, format: "{:.2f}"}
     - {label: momentum drift, value: momentum_drift_rel, format: "{:.0e}"}

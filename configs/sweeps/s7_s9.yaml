@@ -9,16 +9,16 @@ axes:
       - {path: label.run, values: ["S7 (shipped: 2e-3 s)", S7 at 1e-3 s, S7 at 5e-4 s, S7 many rings at 1e-3 s, S9 Envisat]}
       - {path: base, values: [../zenit.yaml, ../zenit.yaml, ../zenit.yaml, ../zenit.yaml, ../envisat.yaml]}
       - {path: variants, values: [[], [step_1e-3], [step_5e-4], [many_rings, step_1e-3], []]}
-metrics: [captured, closure_time_s, enclosed_duration_s, escape_s, first_contact_s, capture_outcome,
-          captured_quality_index, max_cord_tension_N, max_tether_tension_N, max_tension_N, max_reel_in_speed_m_s,
+metrics: [captured_com_in_hull, closure_time_s, enclosed_duration_s, escape_s, first_contact_s, capture_outcome,
+          captured_quality_index, enclosed_duration_s_com_in_hull, max_cord_tension_N, max_tether_tension_N, max_tension_N, max_reel_in_speed_m_s,
           threads_through_target_max, thread_penetration_max_m, min_chaser_target_clearance_m,
           chaser_attitude_excursion_deg, momentum_drift_rel, energy_balance_rel_error, wall_time_s]
 table:
   title: "S7 and S9: closing mechanisms on Zenit-2 and Envisat"
   columns:
     - {label: run, value: label.run}
-    - {label: "captured (CoM in hull)", value: captured, format: yesno}
-    - {label: "captured (quality index)", value: captured_quality_index, format: yesno}
+    - {label: "captured (index ≥ 0.75)", value: captured_quality_index, format: yesno}
+    - {label: "captured (CoM in hull)", value: captured_com_in_hull, format: yesno}
     - {label: "closure [s]", value: closure_time_s, format: "{:.2f}"}
     - {label: "enclosed [s]", value: enclosed_duration_s, format: "{:.1f}"}
     - {label: "escape [s]", value: escape_s, format: "{:.2f}"}

@@ -6,13 +6,13 @@ times are sample times (resolution: ``output.period``); None where the event doe
 - ``first_contact_s``: the first sample with a node pressing on the target.
 - Envelopment (per sample), while the net is in contact with the target (it touched it within the last
   ``capture.contact_loss_time``: knots bounce, a wrapped net's contacts come and go from step to step),
-  by ``capture.envelopment``: 'quality_index', the capture-quality index is at least
-  ``capture.envelopment_threshold``; the index is the area-weighted share of the target's surface
-  samples (its hulls' facets) inside the convex hull of all nodes *and* on the bag's side of the mouth
-  (the plane through the perimeter knots, oriented towards the central knot), so a target beside the
-  bag does not count; 'com_in_hull' (default), the target's centre of mass inside the nodes' convex
-  hull (fires at first contact when the corner masses lead the net by metres; so does the index on
-  S8, measured: 1.0 at first contact, see docs/validation.md). Both verdicts are reported. ``envelopment_s``: its first sample;
+  by ``capture.envelopment``: 'quality_index' (default), the capture-quality index is at least
+  ``capture.envelopment_threshold`` (0.75, from the S5 study in docs/validation.md); the index is the
+  area-weighted share of the target's surface samples (its hulls' facets) inside the convex hull of all
+  nodes *and* on the bag's side of the mouth (the plane through the perimeter knots, oriented towards
+  the central knot), so a target beside the bag does not count; 'com_in_hull', the target's centre of
+  mass inside the nodes' convex hull (fires at first contact when the corner masses lead the net by
+  metres: every S5 case). Both verdicts are reported. ``envelopment_s``: its first sample;
   ``envelopment_intervals_s``; ``envelopment_duration_s``: the longest interval;
   ``sufficient_for_closure``: that interval lasts at least ``capture.closure_time_required``.
 - ``slip_off_s``: after envelopment began, the start of the first window of at least
@@ -51,7 +51,7 @@ from netsim.log.reader import RunLog
 REPORTED_NODES = (15, 9)  # thesis numbers (S4)
 AXIS_ALIGNMENT_DEG = 10.0  # closure is defined for a cylinder whose axis is this close to the ejection direction
 DEFAULT_THRESHOLDS = {"closure_time_required": 10.0, "contact_loss_time": 1.0, "fly_away_distance": 2.0,
-                      "closed_mouth_radius": 1.0, "envelopment": "com_in_hull", "envelopment_threshold": 0.9,
+                      "closed_mouth_radius": 1.0, "envelopment": "quality_index", "envelopment_threshold": 0.75,
                       "quality_period": 0.1}
 CYLINDER_SURFACE_RINGS = 9  # a fixed cylinder's surface samples: rings of 64 points along its height, plus caps
 
