@@ -181,13 +181,20 @@ def sweep(sweep_file: Path = typer.Argument(..., help="sweep YAML (configs/sweep
           executor: str = typer.Option("process", "--executor", help="process (a local pool) or dask"),
           address: Optional[str] = typer.Option(None, "--address", help="a Dask scheduler's address (default: a local cluster)"),
           keep_logs: bool = typer.Option(False, "--keep-logs", help="keep every point's run.mcap"),
-          dry_run: bool = typer.Option(False, "--dry-run", help="list the points and exit")):
+          dry_run: bool = typer.Option(False, "--dry-run", help="list the points and exit"),
+          remeasure: bool = typer.Option(False, "--remeasure", help="recompute the finished points' metrics "
+                                         "from their kept logs with the current code (runs nothing)")):
     """Run a parameter sweep or Monte-Carlo study; resumable (finished points are skipped)."""
     from netsim.sweep.expand import load_sweep
-    from netsim.sweep.run import SweepInterrupted, plan, run_sweep
+    from netsim.sweep.run import SweepInterrupted, plan, remeasure as remeasure_points, run_sweep
 
     try:
         sw = load_sweep(sweep_file)
+        if remeasure:
+            c = remeasure_points(sw, out, workers)
+            typer.echo(f"{sw.name}: {c['remeasured']} of {c['points']} points remeasured from their logs, "
+                       f"{c['without_log']} finished without a kept log -> {out}/results.parquet")
+            return
         if dry_run:
             for p, key, resolved in plan(sw):
                 typer.echo(f"{p.index:4d} {key} {'invalid ' if resolved is None else ''}{p.params}")

@@ -154,3 +154,27 @@ def test_quality_index_is_held_between_its_period_and_restarts_with_contact():
     at[7] = False  # a gap in contact: the index is computed again where contact resumes
     gap, _ = envelopment_series(log, track, pos, at, 0.4)
     assert np.allclose(gap, [1.0] * 7 + [0.0] * 5), gap
+
+
+def test_a_closed_mouth_has_no_open_side():
+    """Once the mouth is drawn in (RMS radius below closed_mouth_radius times the target's bounding
+    radius) its rim is a bunch, not a plane: the index counts the hull alone. A vertical ring of 8
+    perimeter knots (radius 0.3 m) above the unit cube, the central knot below it and four corner masses
+    around: the cube is wholly inside the hull (index 1), while the ring's plane would cut it in half."""
+    from netsim.metrics.capture import TargetTrack, envelopment_series
+    from netsim.net.topology import SquareNetTopology
+
+    topo = SquareNetTopology(3)
+    knots = np.zeros((9, 3))
+    angles = np.linspace(0, 2 * np.pi, 8, endpoint=False)
+    knots[topo.perimeter] = np.stack([0.3 * np.cos(angles), np.zeros(8), 3.0 + 0.3 * np.sin(angles)], axis=1)
+    knots[topo.central_node] = [0.0, 0.0, -3.0]
+    corners = np.array([[-3, -3, 0], [3, -3, 0], [-3, 3, 0], [3, 3, 0]], float)
+    pos = np.array([np.vstack([knots, corners])] * 3)
+    log = _log(pos, np.ones(3, int))
+    log.topology["nodes_per_side"] = 3
+    track = TargetTrack(log)
+    closed, _ = envelopment_series(log, track, pos, np.ones(3, bool), 0.0, closed_mouth_radius=1.0)
+    planar, _ = envelopment_series(log, track, pos, np.ones(3, bool), 0.0, closed_mouth_radius=None)
+    assert np.allclose(closed, 1.0), closed
+    assert np.allclose(planar, 0.5, atol=0.05), planar  # the side test, had the rim been an open mouth

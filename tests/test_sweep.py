@@ -460,3 +460,26 @@ def test_every_shipped_sweep_file_plans():
     for f in files:
         bad = [p.params for p, _, r in plan(load_sweep(f)) if r is None]
         assert not bad, (f.name, bad[:2])
+
+
+def test_remeasure_recomputes_metrics_from_kept_logs(tmp_path):
+    """--remeasure on an unchanged code base gives the table it had (every metric is a function of the
+    log), keeps what only the run knew (wall time), and counts a point that kept no log."""
+    import pyarrow.parquet as pq
+
+    from netsim.sweep.run import remeasure, run_sweep
+
+    sw = load_sweep(_write(tmp_path, """set: [sim.duration=0.2, sim.timestep=1.0e-3, output.period=0.02]
+axes:
+  - {path: ejection.corner_speed, values: [1.0, 2.0]}
+metrics: [mouth_area_max_ratio, distance_travelled_m]
+"""))
+    out = tmp_path / "out"
+    run_sweep(sw, out, workers=1, keep_logs=True)
+    before = pq.read_table(out / "results.parquet").to_pylist()
+    first = next((out / "points").iterdir())
+    (first / "run.mcap").unlink()
+    counts = remeasure(sw, out, workers=1)
+    assert counts == {"points": 2, "remeasured": 1, "without_log": 1}, counts
+    after = pq.read_table(out / "results.parquet").to_pylist()
+    assert after == before, (before, after)

@@ -30,7 +30,7 @@ def study(log, thresholds: list[float]) -> dict:
     last_touch = np.maximum.accumulate(np.where(in_contact, t, -np.inf))
     th = cap._thresholds(log)
     held = t - last_touch < th["contact_loss_time"] - 1e-9
-    quality, com_inside = cap.envelopment_series(log, track, log.pos[:T], held, th["quality_period"])
+    quality, com_inside = cap.envelopment_series(log, track, log.pos[:T], held, th["quality_period"], th["closed_mouth_radius"])
     dist = np.linalg.norm(cap._net_centre_of_mass(log)[:T] - track.c[:T], axis=1)
     first = cap._first(t, in_contact)
     out = {"first_contact_s": first,

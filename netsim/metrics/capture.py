@@ -210,11 +210,16 @@ def _net_centre_of_mass(log: RunLog) -> np.ndarray:
 
 
 def envelopment_series(log: RunLog, track: TargetTrack, pos: np.ndarray, at: np.ndarray,
-                       quality_period: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+                       quality_period: float = 0.0, closed_mouth_radius: float | None = None
+                       ) -> tuple[np.ndarray, np.ndarray]:
     """([T] capture-quality index, [T] target CoM inside the nodes' hull) at the samples where ``at``
     [T] is true (0 and False elsewhere); one convex hull of the nodes per sample serves both. The
     index is computed every ``quality_period`` seconds (and at the start of every run of ``at``
-    samples) and held between: 0 computes it at every sample."""
+    samples) and held between: 0 computes it at every sample. Where the mouth is closed (its RMS radius
+    below ``closed_mouth_radius`` times the target's bounding radius) the bag has no open side, and the
+    index is the share inside the hull alone: a cinched rim is a 3D bunch (S7 after closure: singular
+    values 17, 15 and 11 m^2 of its spread), whose least-squares plane is arbitrary and cut the stage
+    in half (0.5 of its surface "beyond the mouth" while 0.7 lay inside the hull)."""
     perimeter, bottom = None, None
     if log.nodes_per_side:
         from netsim.net.topology import SquareNetTopology
@@ -225,12 +230,15 @@ def envelopment_series(log: RunLog, track: TargetTrack, pos: np.ndarray, at: np.
     com_inside = np.zeros(len(at), bool)
     t = log.t[: len(at)]
     due = -np.inf  # the next time the index is computed
+    closed_radius = (0.0 if closed_mouth_radius is None or perimeter is None
+                     else closed_mouth_radius * float(np.linalg.norm(track.support, axis=1).max()))
     for k in np.flatnonzero(at):
         eq = _hull_equations(pos[k])
         com_inside[k] = bool(_inside(eq, track.c[k][None])[0])
         if t[k] >= due - 1e-9 or k == 0 or not at[k - 1]:
+            open_mouth = perimeter is not None and mouth_radius(pos[k][None], perimeter)[0] >= closed_radius
             quality[k] = capture_quality(pos[k], eq, track.world(k, track.surface_points), track.surface_weights,
-                                         perimeter, bottom)
+                                         perimeter if open_mouth else None, bottom)
             due = t[k] + quality_period
         else:
             quality[k] = quality[k - 1]
@@ -267,7 +275,7 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
     # envelopment, with the net in contact: the capture-quality index at or above the threshold (the
     # source's "the net goes around the whole debris"), or the target's centre of mass inside the nodes'
     # convex hull ('com_in_hull'); both are computed (one hull per sample), the config picks the verdict
-    quality, com_inside = envelopment_series(log, track, pos, held, th["quality_period"])
+    quality, com_inside = envelopment_series(log, track, pos, held, th["quality_period"], th["closed_mouth_radius"])
     dist = np.linalg.norm(_net_centre_of_mass(log)[:T] - track.c[:T], axis=1)
     verdicts = {"com_in_hull": com_inside, "quality_index": held & (quality >= th["envelopment_threshold"] - 1e-12)}
     first_contact = _first(t, in_contact)

@@ -199,6 +199,40 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int = 1, executor: str
             "rows": rows}
 
 
+def _remeasure_point(folder: str) -> bool:
+    """Recompute one finished point's metrics from its kept log (a worker's job); False without a log."""
+    from netsim.log.reader import read_log
+    from netsim.sim.simulate import metrics_from_log
+
+    folder = Path(folder)
+    log = folder / "run.mcap"
+    if not log.is_file():
+        return False
+    res = json.loads((folder / "result.json").read_text())
+    fresh = {k: v for k, v in metrics_from_log(read_log(log)).items() if k not in ("status", "message")}
+    # what only the run knew (wall time, MuJoCo warnings) stays; everything measured from the log is new
+    res["metrics"] = {**{k: v for k, v in res.get("metrics", {}).items() if k not in fresh}, **fresh}
+    res["remeasured"] = True
+    tmp = folder / "result.json.tmp"
+    tmp.write_text(json.dumps(res, indent=1, default=float))
+    tmp.replace(folder / "result.json")
+    return True
+
+
+def remeasure(sweep: Sweep, out_dir: str | Path, workers: int = 1) -> dict:
+    """Recompute the metrics of every finished point from its kept ``run.mcap`` with the metrics code as
+    it is now (each log's own recorded config sets its thresholds), and rewrite the results table: a
+    metric improved after a sweep ran does not need the runs again. Points run without --keep-logs
+    are counted and left as they are."""
+    out = Path(out_dir)
+    planned = plan(sweep)
+    done = [str(out / "points" / k) for _, k, _ in planned if (out / "points" / k / "result.json").is_file()]
+    with ProcessPoolExecutor(max_workers=max(1, workers)) as pool:
+        measured = list(pool.map(_remeasure_point, done))
+    write_results(sweep, planned, out)
+    return {"points": len(planned), "remeasured": sum(measured), "without_log": len(measured) - sum(measured)}
+
+
 def axis_paths(sweep: Sweep) -> tuple[list[str], list[str]]:
     """(grid columns, Monte-Carlo distribution columns) of the results table, in axis order."""
     grid, drawn = [], []
