@@ -170,11 +170,12 @@ def _hull_equations(points: np.ndarray) -> np.ndarray | None:
         return None
 
 
-def _inside(eq: np.ndarray | None, query: np.ndarray) -> np.ndarray:
-    """[Q] whether each query point [Q, 3] lies inside the hull with planes ``eq``."""
+def _inside(eq: np.ndarray | None, query: np.ndarray, margin: float = 0.0) -> np.ndarray:
+    """[Q] whether each query point [Q, 3] lies inside the hull with planes ``eq`` (or within ``margin``
+    [m] outside every plane)."""
     if eq is None:
         return np.zeros(len(query), bool)
-    return np.all(query @ eq[:, :3].T + eq[:, 3] <= 1e-9, axis=1)
+    return np.all(query @ eq[:, :3].T + eq[:, 3] <= margin + 1e-9, axis=1)
 
 
 def mouth_side(pos: np.ndarray, perimeter: np.ndarray, bottom: int, points: np.ndarray) -> np.ndarray:
@@ -188,12 +189,23 @@ def mouth_side(pos: np.ndarray, perimeter: np.ndarray, bottom: int, points: np.n
     return (points - centre) @ normal >= 0.0
 
 
+def hull_margin(mesh_length: float) -> float:
+    """How far outside the knots' convex hull a target surface sample still counts as inside [m]: the
+    sagitta of one mesh cell bent to a radius of one mesh length, l0^2 / (8 l0) = l0 / 8. A lumped net
+    wrapped tight has its knots on the surface, and the surface between them bulges out of their hull
+    by l0^2 / (8 R) on a radius R (6.4 cm for S7's 1 m mesh on the 1.95 m stage): without the margin
+    about half of a tightly wrapped surface counted as outside (S7's middle hulls: 0.5-0.7 inside).
+    A net cannot conform to finer curvature than its mesh, so l0 / 8 bounds every wrap it can make."""
+    return mesh_length / 8.0
+
+
 def capture_quality(pos: np.ndarray, eq: np.ndarray | None, surface_world: np.ndarray, weights: np.ndarray,
-                    perimeter: np.ndarray | None, bottom: int | None) -> float:
+                    perimeter: np.ndarray | None, bottom: int | None, margin: float = 0.0) -> float:
     """The capture-quality index at one sample: the area-weighted share of the target's surface samples
-    inside the nodes' convex hull and on the bag's side of the mouth (metrics.md's "capture quality
-    index built from the target volume inside the net's convex hull") [-]."""
-    inside = _inside(eq, surface_world)
+    inside the nodes' convex hull (within ``margin`` [m] of it, netsim.metrics.capture.hull_margin) and
+    on the bag's side of the mouth (metrics.md's "capture quality index built from the target volume
+    inside the net's convex hull") [-]."""
+    inside = _inside(eq, surface_world, margin)
     if perimeter is not None and inside.any():
         inside &= mouth_side(pos, perimeter, bottom, surface_world)
     return float(weights[inside].sum())
@@ -230,6 +242,7 @@ def envelopment_series(log: RunLog, track: TargetTrack, pos: np.ndarray, at: np.
     com_inside = np.zeros(len(at), bool)
     t = log.t[: len(at)]
     due = -np.inf  # the next time the index is computed
+    margin = hull_margin(float(log.rest_length[0])) if log.topology.get("rest_length_m") else 0.0
     closed_radius = (0.0 if closed_mouth_radius is None or perimeter is None
                      else closed_mouth_radius * float(np.linalg.norm(track.support, axis=1).max()))
     for k in np.flatnonzero(at):
@@ -238,7 +251,7 @@ def envelopment_series(log: RunLog, track: TargetTrack, pos: np.ndarray, at: np.
         if t[k] >= due - 1e-9 or k == 0 or not at[k - 1]:
             open_mouth = perimeter is not None and mouth_radius(pos[k][None], perimeter)[0] >= closed_radius
             quality[k] = capture_quality(pos[k], eq, track.world(k, track.surface_points), track.surface_weights,
-                                         perimeter if open_mouth else None, bottom)
+                                         perimeter if open_mouth else None, bottom, margin)
             due = t[k] + quality_period
         else:
             quality[k] = quality[k - 1]
