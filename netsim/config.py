@@ -357,10 +357,10 @@ class CaptureConfig(_Model):
         "envelopment_threshold (the source's 'the net goes around the whole debris'); 'com_in_hull', the target's "
         "centre of mass inside the nodes' convex hull (netsim's earlier criterion, metrics.md's example)")
     envelopment_threshold: float = Field(
-        0.75, gt=0, le=1, description="'quality_index' envelopment: the smallest share of the target's surface "
-        "(area-weighted) inside the net [-]. From the S5 logs (docs/validation.md, tools/envelopment_threshold.py): "
-        "0.5 classifies all 26 cases as the CoM criterion does; 0.7 and 0.8 change the same 5 (a plateau); above "
-        "0.9 no case stays enveloped 10 s. 0.75 is the plateau's middle")
+        0.8, gt=0, le=1, description="'quality_index' envelopment: the smallest share of the target's surface "
+        "(area-weighted) inside the net [-]. From the 26 S5 logs (docs/validation.md, tools/envelopment_threshold.py): "
+        "0.5 classifies every case as the CoM criterion does; 0.75, 0.8 and 0.9 change the same 5 (a plateau: the "
+        "net holds too little of the stage in them); 0.95 changes 9. 0.8 lies inside the plateau")
     quality_period: float = Field(
         0.1, gt=0, description="the capture-quality index is computed this often, and held between (its event "
         "times resolve to this) [s]: it tests every target surface sample against every facet of the net's hull, "

@@ -38,7 +38,7 @@ table:
     - {label: scenario, value: label.scenario}
     - {label: closure, value: label.closure}
     - {label: "pull [N]", value: closing.source_force, format: "{:.1f}"}
-    - {label: "captured (index ≥ 0.75)", value: captured_quality_index, format: yesno}
+    - {label: "captured (index ≥ 0.8)", value: captured_quality_index, format: yesno}
     - {label: "closure [s]", value: closure_time_s_quality_index, format: "{:.2f}"}
     - {label: "enclosed [s]", value: enclosed_duration_s_quality_index, format: "{:.1f}"}
     - {label: "escape [s]", value: escape_s_quality_index, format: "{:.2f}"}

@@ -25,7 +25,7 @@ table:
     - {label: "total beyond [s]", value: beyond_distal_total_s, format: "{:.1f}"}
     - {label: "closure [s]", value: closure_s, format: "{:.2f}"}
     - {label: "re-opening [s]", value: reopening_s, format: "{:.2f}"}
-    - {label: "envelopment, index ≥ 0.75 [s]", value: envelopment_s_quality_index, format: "{:.2f}"}
+    - {label: "envelopment, index ≥ 0.8 [s]", value: envelopment_s_quality_index, format: "{:.2f}"}
     - {label: "longest [s]", value: envelopment_duration_s_quality_index, format: "{:.1f}"}
     - {label: outcome, value: capture_outcome_quality_index}
     - {label: "envelopment, CoM in hull [s]", value: envelopment_s_com_in_hull, format: "{:.2f}"}

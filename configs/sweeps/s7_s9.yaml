@@ -17,7 +17,7 @@ table:
   title: "S7 and S9: closing mechanisms on Zenit-2 and Envisat"
   columns:
     - {label: run, value: label.run}
-    - {label: "captured (index ≥ 0.75)", value: captured_quality_index, format: yesno}
+    - {label: "captured (index ≥ 0.8)", value: captured_quality_index, format: yesno}
     - {label: "captured (CoM in hull)", value: captured_com_in_hull, format: yesno}
     - {label: "closure [s]", value: closure_time_s, format: "{:.2f}"}
     - {label: "enclosed [s]", value: enclosed_duration_s, format: "{:.1f}"}

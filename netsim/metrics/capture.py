@@ -7,7 +7,7 @@ times are sample times (resolution: ``output.period``); None where the event doe
 - Envelopment (per sample), while the net is in contact with the target (it touched it within the last
   ``capture.contact_loss_time``: knots bounce, a wrapped net's contacts come and go from step to step),
   by ``capture.envelopment``: 'quality_index' (default), the capture-quality index is at least
-  ``capture.envelopment_threshold`` (0.75, from the S5 study in docs/validation.md); the index is the
+  ``capture.envelopment_threshold`` (0.8, from the S5 study in docs/validation.md); the index is the
   area-weighted share of the target's surface samples (its hulls' facets) inside the convex hull of all
   nodes *and* on the bag's side of the mouth (the plane through the perimeter knots, oriented towards
   the central knot), so a target beside the bag does not count; 'com_in_hull', the target's centre of
@@ -51,7 +51,7 @@ from netsim.log.reader import RunLog
 REPORTED_NODES = (15, 9)  # thesis numbers (S4)
 AXIS_ALIGNMENT_DEG = 10.0  # closure is defined for a cylinder whose axis is this close to the ejection direction
 DEFAULT_THRESHOLDS = {"closure_time_required": 10.0, "contact_loss_time": 1.0, "fly_away_distance": 2.0,
-                      "closed_mouth_radius": 1.0, "envelopment": "quality_index", "envelopment_threshold": 0.75,
+                      "closed_mouth_radius": 1.0, "envelopment": "quality_index", "envelopment_threshold": 0.8,
                       "quality_period": 0.1}
 CYLINDER_SURFACE_RINGS = 9  # a fixed cylinder's surface samples: rings of 64 points along its height, plus caps
 
