@@ -25,7 +25,7 @@ table:
     - {label: "total beyond [s]", value: beyond_distal_total_s, format: "{:.1f}"}
     - {label: "closure [s]", value: closure_s, format: "{:.2f}"}
     - {label: "re-opening [s]", value: reopening_s, format: "{:.2f}"}
-    - {label: "envelopment, index ≥ 0.8 [s]", value: envelopment_s_quality_index, format: "{:.2f}"}
+    - {label: "envelopment, quality index [s]", value: envelopment_s_quality_index, format: "{:.2f}"}
     - {label: "longest [s]", value: envelopment_duration_s_quality_index, format: "{:.1f}"}
     - {label: outcome, value: capture_outcome_quality_index}
     - {label: "envelopment, CoM in hull [s]", value: envelopment_s_com_in_hull, format: "{:.2f}"}
@@ -37,5 +37,6 @@ table:
     - {label: "pick-up loss / E0", value: pickup_loss_rel, format: "{:.2f}"}
     - {label: "wall [s]", value: wall_time_s, format: "{:.0f}"}
     - {label: status, value: status}
+  notes: "The quality-index columns use the envelopment threshold each run recorded (capture.envelopment_threshold in its config.yaml)."
   figure: {kind: bars, group: winch.control, series: [label.spool],
            values: [beyond_distal_total_s, max_tether_tension_N, min_chaser_target_clearance_m]}
