@@ -483,3 +483,12 @@ metrics: [mouth_area_max_ratio, distance_travelled_m]
     assert counts == {"points": 2, "remeasured": 1, "without_log": 1}, counts
     after = pq.read_table(out / "results.parquet").to_pylist()
     assert after == before, (before, after)
+    # a folder whose name (its resolved config's hash) no longer matches, as after a changed default:
+    # the table and --remeasure still find it by the point it records (point.json)
+    moved = first.parent / "0000000000000000"
+    first.rename(moved)
+    again = remeasure(sw, out, workers=1)
+    assert again == {"points": 2, "remeasured": 1, "without_log": 1}, again
+    rows = pq.read_table(out / "results.parquet").to_pylist()
+    assert [r["status"] for r in rows] == ["completed", "completed"], rows
+    assert moved.name in {r["key"] for r in rows}

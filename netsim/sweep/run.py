@@ -31,6 +31,9 @@ def run_point(base: str, variants: tuple, overrides: tuple, folder: str, keep_lo
 
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
+    # what the point is, in the sweep's own terms: the table and --remeasure find the folder by it
+    # when a changed default has changed the resolved config's hash (the folder's name)
+    (out / "point.json").write_text(json.dumps(point_identity(base, variants, overrides)))
     t0 = time.perf_counter()
     try:
         cfg = load_config(base, list(overrides) + ["output.progress=false"], list(variants))
@@ -55,6 +58,28 @@ def run_point(base: str, variants: tuple, overrides: tuple, folder: str, keep_lo
     tmp.write_text(json.dumps(result, indent=1, default=float))
     tmp.replace(out / "result.json")  # atomic: a half-written result never counts as done
     return result
+
+
+def point_identity(base, variants, overrides) -> dict:
+    """A point as the sweep file defines it: its config file, variants and overrides."""
+    return {"base": str(Path(base).resolve()), "variants": list(variants), "overrides": list(overrides)}
+
+
+def point_folders(sweep: Sweep, planned, out: Path) -> list[Path]:
+    """Each planned point's folder: the one named by its key, or, where that has no result, a finished
+    folder whose point.json is the same point (run before a default changed the key)."""
+    by_identity = {}
+    for f in (out / "points").glob("*/point.json"):
+        if (f.parent / "result.json").is_file():
+            by_identity.setdefault(f.read_text(), f.parent)
+    folders = []
+    for p, key, _ in planned:
+        folder = out / "points" / key
+        if not (folder / "result.json").is_file():
+            ident = json.dumps(point_identity(p.base or sweep.base, (*sweep.variants, *p.variants), p.overrides))
+            folder = by_identity.get(ident, folder)
+        folders.append(folder)
+    return folders
 
 
 def plan(sweep: Sweep) -> list[tuple[Point, str, dict | None]]:
@@ -226,7 +251,7 @@ def remeasure(sweep: Sweep, out_dir: str | Path, workers: int = 1) -> dict:
     are counted and left as they are."""
     out = Path(out_dir)
     planned = plan(sweep)
-    done = [str(out / "points" / k) for _, k, _ in planned if (out / "points" / k / "result.json").is_file()]
+    done = [str(f) for f in point_folders(sweep, planned, out) if (f / "result.json").is_file()]
     with ProcessPoolExecutor(max_workers=max(1, workers)) as pool:
         measured = list(pool.map(_remeasure_point, done))
     write_results(sweep, planned, out)
@@ -260,12 +285,12 @@ def write_results(sweep: Sweep, planned, out: Path) -> int:
     import pyarrow.parquet as pq
 
     rows = []
-    for p, key, _ in planned:
-        f = out / "points" / key / "result.json"
+    for (p, key, _), folder in zip(planned, point_folders(sweep, planned, out)):
+        f = folder / "result.json"
         res = json.loads(f.read_text()) if f.is_file() else {"status": "pending", "message": "", "metrics": {}}
         row = {**{path: _cell(p.params[path]) for path in p.params}, "sample": p.sample, "status": res["status"],
                "message": res.get("message", ""), "wall_time_s": res.get("wall_time_s"), "seed": res.get("seed"),
-               "key": key}
+               "key": folder.name}
         metrics = res.get("metrics", {})
         for name in sweep.metrics or [k for k, v in metrics.items() if _is_cell(v)]:
             v = metrics.get(name)
