@@ -19,8 +19,9 @@ table:
     - {label: run, value: label.run}
     - {label: "captured (index ≥ 0.8)", value: captured_quality_index, format: yesno}
     - {label: "captured (CoM in hull)", value: captured_com_in_hull, format: yesno}
+    - {label: "enclosed, CoM [s]", value: enclosed_duration_s_com_in_hull, format: "{:.1f}"}
     - {label: "closure [s]", value: closure_time_s, format: "{:.2f}"}
-    - {label: "enclosed [s]", value: enclosed_duration_s, format: "{:.1f}"}
+    - {label: "enclosed, index [s]", value: enclosed_duration_s, format: "{:.1f}"}
     - {label: "escape [s]", value: escape_s, format: "{:.2f}"}
     - {label: "first contact [s]", value: first_contact_s, format: "{:.2f}"}
     - {label: outcome, value: capture_outcome}
