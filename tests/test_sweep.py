@@ -382,10 +382,12 @@ def test_wilson_interval_and_outcome_probabilities():
     rows = ([{"label.c": "a", "captured": True, "status": "completed"}] * 3
             + [{"label.c": "a", "captured": False, "status": "completed"}]
             + [{"label.c": "b", "captured": True, "status": "completed"},
-               {"label.c": "b", "captured": None, "status": "diverged"}])
+               {"label.c": "b", "captured": None, "status": "diverged"},
+               {"label.c": "b", "captured": None, "status": "pending"}])
     a, b = outcome_probabilities(rows, ["label.c"], "captured")
     assert a["draws"] == 4 and a["outcomes"]["yes"][:2] == (3, 0.75) and a["outcomes"]["no"][0] == 1
     assert b["outcomes"]["no"][0] == 0 and b["outcomes"]["run diverged"][0] == 1
+    assert b["draws"] == 2 and b["pending"] == 1 and "run pending" not in b["outcomes"], b  # not run: apart
 
 
 def test_declared_table_renders_every_point_and_a_figure(tmp_path):

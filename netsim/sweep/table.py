@@ -151,18 +151,25 @@ def _outcome(row: dict, column: str):
 
 
 def outcome_probabilities(rows: list[dict], group_by: list[str], outcome: str, order=None) -> list[dict]:
-    """Per group: the draws, and for each outcome its count, fraction and 95 % Wilson interval."""
+    """Per group: the draws run, and for each outcome its count, fraction and 95 % Wilson interval; the
+    draws not run yet (a study stopped early) are counted apart (``pending``), not as an outcome."""
     groups: dict[tuple, list] = {}
+    pending: dict[tuple, int] = {}
     for r in rows:
-        groups.setdefault(tuple(cell(r.get(c)) for c in group_by), []).append(_outcome(r, outcome))
+        key = tuple(cell(r.get(c)) for c in group_by)
+        groups.setdefault(key, [])
+        if r.get("status") == "pending":
+            pending[key] = pending.get(key, 0) + 1
+        else:
+            groups[key].append(_outcome(r, outcome))
     seen = list(dict.fromkeys(o for outs in groups.values() for o in outs))
     names = [o for o in (order or []) if o in seen] + [o for o in seen if o not in (order or [])]
     out = []
     for key, outs in groups.items():
         n = len(outs)
         counts = {o: outs.count(o) for o in names}
-        out.append({"group": key, "draws": n,
-                    "outcomes": {o: (c, c / n, *wilson(c, n)) for o, c in counts.items()}})
+        out.append({"group": key, "draws": n, "pending": pending.get(key, 0),
+                    "outcomes": {o: (c, c / n if n else float("nan"), *wilson(c, n)) for o, c in counts.items()}})
     return out
 
 
@@ -189,14 +196,15 @@ def render_markdown(spec: dict, rows: list[dict], header: list[str]) -> str:
         names = list(dict.fromkeys(o for g in table for o in g["outcomes"]))
         lines.append(f"How often each `{outcome}` happens: count (fraction, its 95 % Wilson interval) of the draws.")
         lines.append("")
-        lines.append("| " + " | ".join([*(g.removeprefix("label.") for g in group_by), "draws", *names]) + " |")
-        lines.append("|" + "---|" * (len(group_by) + 1 + len(names)))
+        lines.append("| " + " | ".join([*(g.removeprefix("label.") for g in group_by), "draws run", *names,
+                                        "not run yet"]) + " |")
+        lines.append("|" + "---|" * (len(group_by) + 2 + len(names)))
         for g in table:
             cells = [*g["group"], str(g["draws"])]
             for o in names:
                 c, p, lo, hi = g["outcomes"][o]
-                cells.append(f"{c} ({100 * p:.0f} %, {100 * lo:.0f}–{100 * hi:.0f} %)")
-            lines.append("| " + " | ".join(cells) + " |")
+                cells.append(f"{c} ({100 * p:.0f} %, {100 * lo:.0f}–{100 * hi:.0f} %)" if g["draws"] else "—")
+            lines.append("| " + " | ".join(cells + [str(g["pending"])]) + " |")
         lines.append("")
     if spec.get("notes"):
         lines += [spec["notes"].strip(), ""]
