@@ -161,7 +161,7 @@ def test_a_closed_mouth_has_no_open_side():
     radius) its rim is a bunch, not a plane: the index counts the hull alone. A vertical ring of 8
     perimeter knots (radius 0.3 m) above the unit cube, the central knot below it and four corner masses
     around: the cube is wholly inside the hull (index 1), while the ring's plane would cut it in half."""
-    from netsim.metrics.capture import TargetTrack, envelopment_series
+    from netsim.metrics.capture import TargetTrack, envelopment_series, mouth_radius_ratio
     from netsim.net.topology import SquareNetTopology
 
     topo = SquareNetTopology(3)
@@ -174,7 +174,9 @@ def test_a_closed_mouth_has_no_open_side():
     log = _log(pos, np.ones(3, int))
     log.topology["nodes_per_side"] = 3
     track = TargetTrack(log)
-    closed, _ = envelopment_series(log, track, pos, np.ones(3, bool), 0.0, closed_mouth_radius=1.0)
-    planar, _ = envelopment_series(log, track, pos, np.ones(3, bool), 0.0, closed_mouth_radius=None)
+    ratio = mouth_radius_ratio(log, track, 3)
+    assert np.all(ratio < 1.0), ratio  # the rim (0.3 m) is inside the cube's bounding radius (0.87 m)
+    closed, _ = envelopment_series(log, track, pos, np.ones(3, bool), 0.0, mouth_closed=ratio < 1.0)
+    planar, _ = envelopment_series(log, track, pos, np.ones(3, bool), 0.0, mouth_closed=None)
     assert np.allclose(closed, 1.0), closed
     assert np.allclose(planar, 0.5, atol=0.05), planar  # the side test, had the rim been an open mouth

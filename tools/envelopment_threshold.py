@@ -27,10 +27,11 @@ def study(log, thresholds: list[float]) -> dict:
     T = min(track.n, len(log.t), len(log.contact["t"]))
     t = log.t[:T]
     in_contact = log.contact["target_contacts"][:T] > 0
-    last_touch = np.maximum.accumulate(np.where(in_contact, t, -np.inf))
     th = cap._thresholds(log)
-    held = t - last_touch < th["contact_loss_time"] - 1e-9
-    quality, com_inside = cap.envelopment_series(log, track, log.pos[:T], held, th["quality_period"], th["closed_mouth_radius"])
+    held = cap.in_contact_window(t, in_contact, th["contact_loss_time"])
+    ratio = cap.mouth_radius_ratio(log, track, T)
+    closed = ratio < th["closed_mouth_radius"] if ratio is not None else None
+    quality, com_inside = cap.envelopment_series(log, track, log.pos[:T], held, th["quality_period"], closed)
     dist = np.linalg.norm(cap._net_centre_of_mass(log)[:T] - track.c[:T], axis=1)
     first = cap._first(t, in_contact)
     out = {"first_contact_s": first,

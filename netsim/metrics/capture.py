@@ -222,13 +222,13 @@ def _net_centre_of_mass(log: RunLog) -> np.ndarray:
 
 
 def envelopment_series(log: RunLog, track: TargetTrack, pos: np.ndarray, at: np.ndarray,
-                       quality_period: float = 0.0, closed_mouth_radius: float | None = None
+                       quality_period: float = 0.0, mouth_closed: np.ndarray | None = None
                        ) -> tuple[np.ndarray, np.ndarray]:
     """([T] capture-quality index, [T] target CoM inside the nodes' hull) at the samples where ``at``
     [T] is true (0 and False elsewhere); one convex hull of the nodes per sample serves both. The
     index is computed every ``quality_period`` seconds (and at the start of every run of ``at``
-    samples) and held between: 0 computes it at every sample. Where the mouth is closed (its RMS radius
-    below ``closed_mouth_radius`` times the target's bounding radius) the bag has no open side, and the
+    samples) and held between: 0 computes it at every sample. Where the mouth is closed (``mouth_closed``
+    [T], from mouth_closed(); None: never) the bag has no open side, and the
     index is the share inside the hull alone: a cinched rim is a 3D bunch (S7 after closure: singular
     values 17, 15 and 11 m^2 of its spread), whose least-squares plane is arbitrary and cut the stage
     in half (0.5 of its surface "beyond the mouth" while 0.7 lay inside the hull)."""
@@ -243,13 +243,11 @@ def envelopment_series(log: RunLog, track: TargetTrack, pos: np.ndarray, at: np.
     t = log.t[: len(at)]
     due = -np.inf  # the next time the index is computed
     margin = hull_margin(float(log.rest_length[0])) if log.topology.get("rest_length_m") else 0.0
-    closed_radius = (0.0 if closed_mouth_radius is None or perimeter is None
-                     else closed_mouth_radius * float(np.linalg.norm(track.support, axis=1).max()))
     for k in np.flatnonzero(at):
         eq = _hull_equations(pos[k])
         com_inside[k] = bool(_inside(eq, track.c[k][None])[0])
         if t[k] >= due - 1e-9 or k == 0 or not at[k - 1]:
-            open_mouth = perimeter is not None and mouth_radius(pos[k][None], perimeter)[0] >= closed_radius
+            open_mouth = perimeter is not None and not (mouth_closed is not None and mouth_closed[k])
             quality[k] = capture_quality(pos[k], eq, track.world(k, track.surface_points), track.surface_weights,
                                          perimeter if open_mouth else None, bottom, margin)
             due = t[k] + quality_period
@@ -271,9 +269,7 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
     pc = pos[:, corners]                                           # [T, 4, 3]
     in_contact = c["target_contacts"] > 0
     # "in contact": touched within the last contact_loss_time (a running window over the samples)
-    last_touch = np.where(in_contact, t, -np.inf)
-    last_touch = np.maximum.accumulate(last_touch)
-    held = t - last_touch < th["contact_loss_time"] - 1e-9
+    held = in_contact_window(t, in_contact, th["contact_loss_time"])
 
     # beyond the distal plane: a cylinder-like stage's far face where its axis is along the shot (the
     # source's "distal face"; an engine bell beyond it does not count), else the support plane
@@ -288,12 +284,12 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
     # envelopment, with the net in contact: the capture-quality index at or above the threshold (the
     # source's "the net goes around the whole debris"), or the target's centre of mass inside the nodes'
     # convex hull ('com_in_hull'); both are computed (one hull per sample), the config picks the verdict
-    quality, com_inside = envelopment_series(log, track, pos, held, th["quality_period"], th["closed_mouth_radius"])
+    ratio = mouth_radius_ratio(log, track, T)
+    closed = ratio < th["closed_mouth_radius"] if ratio is not None else None
+    quality, com_inside = envelopment_series(log, track, pos, held, th["quality_period"], closed)
     dist = np.linalg.norm(_net_centre_of_mass(log)[:T] - track.c[:T], axis=1)
     verdicts = {"com_in_hull": com_inside, "quality_index": held & (quality >= th["envelopment_threshold"] - 1e-12)}
     first_contact = _first(t, in_contact)
-    bounding_radius = float(np.linalg.norm(track.support, axis=1).max())
-    closed = _mouth_closed(log, t, th, bounding_radius)
     out: dict = {}
     # the chosen criterion's verdicts unsuffixed; both criteria's, suffixed, so one run shows both
     for name, enveloped in verdicts.items():
@@ -317,7 +313,7 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
         "contact_samples": int(np.count_nonzero(in_contact)),
     })
     out.update(_closure(track, pc, t, d))
-    out.update(_closing_loads(log, t, th, bounding_radius))
+    out.update(_closing_loads(log, ratio))
     if track.hull_planes is not None and log.topology.get("links"):
         out.update(thread_crossings(log, track, T))
     n = c["normal_force_N"].shape[1]
@@ -436,15 +432,23 @@ def _classification(t: np.ndarray, enveloped: np.ndarray, in_contact: np.ndarray
             "fly_away": fly_away, "capture_outcome": outcome}
 
 
-def _mouth_closed(log: RunLog, t: np.ndarray, th: dict, bounding_radius: float) -> np.ndarray | None:
-    """[T] the mouth drawn in around the target: the perimeter knots' RMS radius below
-    ``closed_mouth_radius`` times the target's bounding radius (None for a net without a perimeter)."""
+def in_contact_window(t: np.ndarray, in_contact: np.ndarray, loss_time: float) -> np.ndarray:
+    """[T] "in contact": the net touched the target within the last ``loss_time`` seconds (a running
+    window over the samples: knots bounce, a wrapped net's contacts come and go from step to step)."""
+    last_touch = np.maximum.accumulate(np.where(in_contact, t, -np.inf))
+    return t - last_touch < loss_time - 1e-9
+
+
+def mouth_radius_ratio(log: RunLog, track: TargetTrack, T: int) -> np.ndarray | None:
+    """[T] the perimeter knots' RMS radius over the target's bounding radius (its farthest point from
+    its centre of mass); the mouth is closed below ``capture.closed_mouth_radius``. None for a net
+    without a perimeter."""
     from netsim.net.topology import SquareNetTopology
 
     if not log.nodes_per_side:
         return None
-    ratio = mouth_radius(log.pos[: len(t)], SquareNetTopology(log.nodes_per_side).perimeter) / bounding_radius
-    return ratio < th["closed_mouth_radius"]
+    bounding_radius = float(np.linalg.norm(track.support, axis=1).max())
+    return mouth_radius(log.pos[:T], SquareNetTopology(log.nodes_per_side).perimeter) / bounding_radius
 
 
 def _enclosure_verdict(t: np.ndarray, enclosed: np.ndarray, th: dict) -> dict:
@@ -463,13 +467,11 @@ def _enclosure_verdict(t: np.ndarray, enclosed: np.ndarray, th: dict) -> dict:
     return {"closure_time_s": closure, "enclosed_duration_s": duration, "captured": bool(captured), "escape_s": escape}
 
 
-def _closing_loads(log: RunLog, t: np.ndarray, th: dict, bounding_radius: float) -> dict:
-    """The mouth's smallest radius, the cords' peak tensions and the chaser's attitude excursion."""
-    from netsim.net.topology import SquareNetTopology
-
+def _closing_loads(log: RunLog, ratio: np.ndarray | None) -> dict:
+    """The mouth's smallest radius (``ratio``: mouth_radius_ratio), the cords' peak tensions and the
+    chaser's attitude excursion."""
     out: dict = {}
-    if log.nodes_per_side:
-        ratio = mouth_radius(log.pos[: len(t)], SquareNetTopology(log.nodes_per_side).perimeter) / bounding_radius
+    if ratio is not None:
         out["min_mouth_radius_ratio"] = float(ratio.min())
     if log.cords:
         out["max_cord_tension_N"] = float(np.max(log.cords["peak_tension_N"], initial=0.0))

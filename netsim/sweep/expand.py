@@ -78,6 +78,11 @@ class Sweep:
     extra: dict = field(default_factory=dict)
 
 
+def axis_parts(axes: list) -> list[dict]:
+    """Every plain axis of a sweep, a zip group's members in place of the group, in axis order."""
+    return [part for ax in axes for part in (ax.get("zip") or [ax])]
+
+
 def _err(source: str, where: str, msg: str) -> ConfigError:
     return ConfigError(f"{source}: {where}: {msg}")
 
@@ -104,7 +109,7 @@ def load_sweep(path: str | Path) -> Sweep:
         raise _err(src, "axes", "expected a list of axes")
     for k, ax in enumerate(axes):
         _check_axis(ax, src, f"axes[{k}]")
-    base_axis = [p for ax in axes for p in (ax.get("zip") or [ax]) if p["path"] == "base"]
+    base_axis = [p for p in axis_parts(axes) if p["path"] == "base"]
     for p in base_axis:
         if "values" not in p:
             raise _err(src, "base", "a base axis lists its configs under values")
@@ -118,7 +123,7 @@ def load_sweep(path: str | Path) -> Sweep:
     if not base.is_file():
         raise _err(src, "base", f"no such config {base_name}")
     samples = int(data.get("samples", 0))
-    has_dist = any("distribution" in a for ax in axes for a in (ax.get("zip") or [ax]))
+    has_dist = any("distribution" in a for a in axis_parts(axes))
     if has_dist and samples < 1:
         raise _err(src, "samples", "axes with a distribution need samples >= 1")
     metrics = tuple(data["metrics"]) if data.get("metrics") else None
@@ -126,7 +131,7 @@ def load_sweep(path: str | Path) -> Sweep:
     if data.get("table") is not None:
         from netsim.sweep.table import check_table
 
-        swept = {str(p["path"]) for ax in axes for p in (ax.get("zip") or [ax])}
+        swept = {str(p["path"]) for p in axis_parts(axes)}
         table = check_table(data["table"], src, swept | set(metrics) if metrics else None)
     return Sweep(name=str(data.get("name", path.stem)), base=base, overrides=tuple(data.get("set") or ()),
                  variants=tuple(data.get("variants") or ()), seed=int(data.get("seed", 0)), samples=samples,

@@ -21,7 +21,7 @@ from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 from netsim.config import ConfigError, dump_config, load_config
-from netsim.sweep.expand import Point, Sweep, corner_mass_for_ratio_of, expand, point_key
+from netsim.sweep.expand import Point, Sweep, axis_parts, corner_mass_for_ratio_of, expand, point_key
 
 
 def run_point(base: str, variants: tuple, overrides: tuple, folder: str, keep_log: bool) -> dict:
@@ -261,9 +261,8 @@ def remeasure(sweep: Sweep, out_dir: str | Path, workers: int = 1) -> dict:
 def axis_paths(sweep: Sweep) -> tuple[list[str], list[str]]:
     """(grid columns, Monte-Carlo distribution columns) of the results table, in axis order."""
     grid, drawn = [], []
-    for ax in sweep.axes:
-        for part in ax.get("zip") or [ax]:
-            (drawn if "distribution" in part else grid).append(str(part["path"]))
+    for part in axis_parts(sweep.axes):
+        (drawn if "distribution" in part else grid).append(str(part["path"]))
     return grid, drawn
 
 
