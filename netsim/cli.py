@@ -134,7 +134,7 @@ def export(log: Path = typer.Argument(..., help="run.mcap"), output: Path = type
 def metrics(log: Path = typer.Argument(..., help="run.mcap")):
     """Recompute the metrics of a logged run and print them as JSON."""
     from netsim.log.reader import LogError, read_log
-    from netsim.sim.simulate import metrics_from_log
+    from netsim.metrics.summary import metrics_from_log
 
     try:
         typer.echo(json.dumps(metrics_from_log(read_log(log)), indent=2))

@@ -17,15 +17,16 @@ def _log(pos: np.ndarray, contacts: np.ndarray, pose: np.ndarray | None = None, 
     t = np.arange(T) * DT
     if pose is None:
         pose = np.tile([0, 0, 0, 1.0, 0, 0, 0], (T, 1))
-    target = {"t_s": t, "pose": pose}
-    topo = {"n_nodes": N, "n_threads": 0, "mass_kg": [1.0] * N, "is_corner_mass": [False] * (N - 4) + [True] * 4,
-            "target": {"kind": "rigid", "fixed": False, "mass_kg": 1.0, "hull_vertices_m": [CUBE]}}
+    net = {"kind": "net", "n_nodes": N, "n_threads": 0, "mass_kg": [1.0] * N,
+           "is_corner_mass": [False] * (N - 4) + [True] * 4, "observables": []}
+    target = {"kind": "rigid", "fixed": False, "mass_kg": 1.0, "hull_vertices_m": [CUBE], "observables": []}
     if cylinder:
-        topo["target"]["cylinder"] = cylinder
-    contact = {"t": t, "target_contacts": contacts.astype(float), "node_contacts": np.zeros(T),
-               "normal_force_N": np.zeros((T, N)), "friction_force_N": np.zeros((T, N))}
-    return RunLog(t=t, pos=pos, vel=np.zeros_like(pos), tension=np.zeros((T, 0)), scalars={}, topology=topo,
-                  contact=contact, target=target)
+        target["cylinder"] = cylinder
+    channels = {"net": {"t_s": t},
+                "target": {"t_s": t, "pose": pose, "target_contacts": contacts.astype(float), "node_contacts": np.zeros(T),
+                           "normal_force_N": np.zeros((T, N)), "friction_force_N": np.zeros((T, N))}}
+    return RunLog(t=t, pos=pos, vel=np.zeros_like(pos), tension=np.zeros((T, 0)),
+                  parts={"net": net, "target": target}, channels=channels)
 
 
 def _around(scale: float) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""The component lifecycle: hooks that do nothing are skipped, channels are declared, several
+"""The component lifecycle: hooks that do nothing are skipped, outputs are declared observables, several
 instances of a part live in one scene under prefixes."""
 
 import numpy as np
@@ -32,14 +32,48 @@ def test_passive_components_are_not_called_per_step():
     assert per_step == {"net"}
 
 
-def test_tethered_scene_hooks_and_declared_channels():
+def test_tethered_scene_hooks_and_declared_observables(tmp_path):
+    """Every component's outputs are its declared observables: the log holds one topic per declared
+    state message, point cloud and pose and nothing else, each declared observable comes back with one
+    value per sample, and the energies carry their roles."""
+    from mcap.reader import make_reader
+
+    from netsim.log.reader import read_log
+    from netsim.sim.simulate import simulate
+
     engine = _engine("deploy_tether_22m.yaml", ["net.nodes_per_side=7", "tether.max_length=10"])
     assert {h.__self__.kind for h in engine._before} == {"net", "winch", "tether"}
     assert "chaser" not in {h.__self__.kind for h in engine._before + engine._after}
-    engine.advance(10)
-    for c in engine.parts:
-        keys = set(c.sample(engine))
-        assert keys <= set(c.channels), f"{c.kind} logs {sorted(keys - set(c.channels))} without declaring them"
+
+    cfg = load_config(CONFIGS / "deploy_tether_22m.yaml", ["net.nodes_per_side=7", "tether.max_length=10",
+                                                           "sim.duration=0.05", "output.period=0.01"])
+    simulate(cfg, tmp_path, progress=False)
+    log = read_log(tmp_path / "run.mcap")
+    declared = set()
+    for key, record in log.parts.items():
+        declared.add(f"/{key}/state")
+        declared.update(f"/{key}/{d['name']}" for d in record["observables"] if d["encoding"] != "value")
+        for d in record["observables"]:
+            values = log.channel(key)[d["name"]]
+            assert len(values) == len(log.t) == 6, f"{key}.{d['name']}: {len(values)} values for {len(log.t)} samples"
+    with open(tmp_path / "run.mcap", "rb") as f:
+        topics = {c.topic for c in make_reader(f).get_summary().channels.values()}
+    assert topics == declared, f"undeclared topics {sorted(topics - declared)}, missing {sorted(declared - topics)}"
+    assert set(log.parts) == {"net", "chaser", "winch", "tether", "system"}
+    roles = {(k, n) for k, n in log.declared("potential_energy")}
+    assert roles == {("net", "strain_energy_J"), ("tether", "strain_energy_J"), ("tether", "bending_energy_J"),
+                     ("system", "gravity_potential_J")}, roles
+    assert log.declared("supplied_work") == [("winch", "motor_work_J")]
+    assert log.declared("loss_work") == [("winch", "pickup_work_J")]
+
+
+def test_an_energy_is_a_scalar_in_joules():
+    from netsim.observe import Observable, Role
+
+    with pytest.raises(ValueError, match="scalar in J"):
+        Observable("stored_N", "N", lambda e: 0.0, role=Role.POTENTIAL_ENERGY)
+    with pytest.raises(ValueError, match="encoding"):
+        Observable("x", "m", lambda e: 0.0, encoding="table")
 
 
 def test_same_kind_twice_needs_prefixes():

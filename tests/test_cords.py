@@ -80,12 +80,16 @@ def test_standard_closures_close_the_mouth(tmp_path):
         out = simulate(cfg, tmp_path / kind, progress=False)
         assert out.result.status == "completed", out.result.message
         log = read_log(tmp_path / kind / "run.mcap")
-        assert log.cords["tension_N"].shape[1] == 4 and len(log.winches["names"]) == 4
+        cords = log.instances("cord")
+        winches = [k for k in log.instances("winch") if k != "winch"]
+        assert len(cords) == 4 and len(winches) == 4, (cords, winches)
         r = np.linalg.norm(log.pos[:, -4:] - log.pos[:, -4:].mean(axis=1, keepdims=True), axis=2).mean(axis=1)
         k3, k45 = np.searchsorted(log.t, 3.0), len(log.t) - 1
         closing_speed = (r[k3] - r[k45]) / (log.t[k45] - log.t[k3])
         assert closing_speed >= 0.8 * 0.5 / np.sqrt(2), f"{kind}: corners gather at {closing_speed:.3f} m/s"
-        assert np.all(log.winches["rate_cmd_m_s"][log.t[: len(log.winches['rate_cmd_m_s'])] > 2.01] == -0.5)
+        for k in winches:
+            cmd = log.channel(k)["rate_cmd_m_s"]
+            assert np.all(cmd[log.t[: len(cmd)] > 2.01] == -0.5), f"{k}: {cmd[log.t[: len(cmd)] > 2.01][:5]}"
 
 
 def test_closure_activates_on_first_contact_plus_delay(tmp_path):

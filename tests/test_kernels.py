@@ -3,8 +3,8 @@ import numpy as np
 
 from netsim.laws.tendon_limit import (MJ_MAXIMP, activate_point_tendons, implicit_row, predictive_damping_gain,
                                       thread_solver_parameters)
-from netsim.tether.bending import bending_forces
-from netsim.tether.kernels import bending_joint
+from netsim.slender.chain_bending import bending_forces
+from netsim.slender.chain_bending import bending_joint
 
 KERNEL_REL_TOL = 1e-12  # same formulas in another order: round-off only
 
@@ -94,3 +94,27 @@ def test_implicit_row_caps_a_spring_too_stiff_for_the_step():
     R = w * (1 - d) / d
     K_eff = 1.0 / (h * R) / h
     np.testing.assert_allclose(solref, [-K_eff * d * R, -d / h], rtol=KERNEL_REL_TOL)
+
+
+def test_quaternion_helpers_match_mujoco():
+    """netsim.laws.quaternion (the one helper) against MuJoCo's own conversions."""
+    import mujoco
+
+    from netsim.laws.quaternion import euler_xyz_to_quat, quat_mul, quat_to_matrix
+
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        euler = rng.uniform(-180, 180, 3)
+        q_ref = np.empty(4)
+        mujoco.mju_euler2Quat(q_ref, np.deg2rad(euler), "xyz")
+        q = euler_xyz_to_quat(euler)
+        # the Euler conversion is bit-identical (a target's initial attitude comes from it)
+        assert np.array_equal(q, q_ref), (euler, q, q_ref)
+        R_ref = np.empty(9)
+        mujoco.mju_quat2Mat(R_ref, q_ref)
+        assert np.allclose(quat_to_matrix(q), R_ref.reshape(3, 3), rtol=0, atol=1e-15)
+        b = rng.normal(size=4)
+        b /= np.linalg.norm(b)
+        ab_ref = np.empty(4)
+        mujoco.mju_mulQuat(ab_ref, q_ref, b)
+        assert np.allclose(quat_mul(q_ref, b), ab_ref, atol=1e-14)

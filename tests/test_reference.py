@@ -163,18 +163,19 @@ def test_work_energy_balance_closes(s1_run):
     net, _, sink, _ = s1_run
     a = sink.arrays()
     ke = a["kinetic_energy_J"]
-    err = float(np.abs(ke - ke[0] - a["thread_work_J"]).max() / ke[0])
+    work = a["system_constraint_work_J"]
+    err = float(np.abs(ke - ke[0] - work).max() / ke[0])
     tol = 1e3 * RTOL
     assert err <= tol, f"max |KE - KE0 - W_thread| / KE0 = {err:.3g} > {tol:g}"
-    assert a["thread_work_J"][-1] < -1e-3 * ke[0], "the threads did no (dissipative) work; no snap was simulated"
+    assert work[-1] < -1e-3 * ke[0], "the threads did no (dissipative) work; no snap was simulated"
 
 
 def test_mechanical_energy_never_increases(s1_run):
     net, _, sink, _ = s1_run
     a = sink.arrays()
-    e = a["mechanical_energy_J"]
+    e = a["system_kinetic_energy_J"] + a["strain_energy_J"]
     e_check = a["kinetic_energy_J"] + strain_energy(a["pos"], net.links, net.rest_length, net.stiffness)
-    assert np.allclose(e, e_check, rtol=1e-12), "runner's mechanical energy differs from metrics.energy"
+    assert np.allclose(e, e_check, rtol=1e-12), "the published books differ from metrics.energy on the node states"
     tol = 1e3 * RTOL * e[0]
     rise = float(np.max(e - np.minimum.accumulate(e)))
     assert rise <= tol, f"mechanical energy rose by {rise:.3g} J above its running minimum (tol {tol:.3g} J)"

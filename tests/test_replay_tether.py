@@ -38,8 +38,9 @@ def run_dir(tmp_path_factory) -> Path:
 @pytest.fixture(scope="module")
 def log(run_dir):
     log = netsim.read_log(run_dir / "run.mcap")
-    assert log.tether and len(log.tether["shape"]) == len(log.tether["t_s"]) > 10
-    counts = {len(s) for s in log.tether["shape"]}
+    tether = log.channel("tether")
+    assert tether and len(tether["shape"]) == len(tether["t_s"]) > 10
+    counts = {len(s) for s in tether["shape"]}
     assert len(counts) > 1, f"the test wants a varying tether point count, got {counts}"
     return log
 
@@ -83,9 +84,10 @@ def test_tethered_rrd_verifies(rrd):
 
 def test_tether_strips_read_back_equal_the_log_shape(rrd, log):
     times, rows = _column_rows(rrd, "/world/tether", "LineStrips3D:strips")
-    assert len(rows) == len(log.tether["shape"])
-    np.testing.assert_allclose(times, np.asarray(log.tether["t_s"]) * 1e9, rtol=0, atol=1.0)  # ns, truncated
-    for row, shape in zip(rows, log.tether["shape"]):
+    tether = log.channel("tether")
+    assert len(rows) == len(tether["shape"])
+    np.testing.assert_allclose(times, np.asarray(tether["t_s"]) * 1e9, rtol=0, atol=1.0)  # ns, truncated
+    for row, shape in zip(rows, tether["shape"]):
         assert len(row) == 1  # one strip per frame
         got = np.asarray(row[0], dtype=np.float32)
         np.testing.assert_array_equal(got, np.asarray(shape).astype(np.float32))
@@ -96,7 +98,7 @@ def test_chaser_box_follows_the_pose(rrd, log):
 
     _, centers = _column_rows(rrd, "/world/chaser", "Boxes3D:centers")
     _, quats = _column_rows(rrd, "/world/chaser", "Boxes3D:quaternions")
-    pose = log.tether["chaser_pose"]
+    pose = log.channel("chaser")["pose"]
     np.testing.assert_array_equal(np.array([c[0] for c in centers], dtype=np.float32), pose[:, :3].astype(np.float32))
     np.testing.assert_array_equal(np.array([q[0] for q in quats], dtype=np.float32),
                                   pose[:, [4, 5, 6, 3]].astype(np.float32))
@@ -117,9 +119,9 @@ def test_winch_series(rrd, log):
     from netsim.replay.derived import Derived
 
     d = Derived(log)
-    t, L = d.tether_t, log.tether["tether_length_m"]
+    t, L = d.tether_t, log.channel("winch")["length_m"]
     np.testing.assert_allclose(d.winch_rate_achieved[1:-1], (L[2:] - L[:-2]) / (t[2:] - t[:-2]), rtol=0, atol=1e-9)
-    cmd = log.tether["winch_rate_cmd_m_s"]
+    cmd = log.channel("winch")["rate_cmd_m_s"]
     ok = np.isfinite(cmd)
     # the drum is a servo with inertia (netsim.components.winch): each bead release moves mass off the
     # drum and the servo restores the rate within a few steps, so single samples deviate (<= 1 %),
@@ -152,7 +154,7 @@ def test_no_tether_log_skips_the_tether_layer_and_panels(tmp_path):
     cfg = netsim.load_config(CONFIG, ["sim.duration=0.1", "net.nodes_per_side=5", "tether.enabled=false"])
     netsim.simulate(cfg, tmp_path / "run")
     log = netsim.read_log(tmp_path / "run" / "run.mcap")
-    assert not log.tether
+    assert log.part("tether") is None and log.part("winch") is None
     replay = build_recording(log)
     assert "tether" not in {layer.name for layer in replay.layers}
     names = {p.stem for p in make_plots(log, tmp_path / "plots")}

@@ -45,7 +45,7 @@ def test_source_closure_draws_the_corners_in_and_latches(source_closure_run):
     spread = np.linalg.norm(pc - pc.mean(axis=1, keepdims=True), axis=2).mean(axis=1)
     k_act = int(np.searchsorted(log.t, 1.5))
     assert spread[-1] < 0.5 * spread[k_act], f"corner spread {spread[k_act]:.3f} m -> {spread[-1]:.3f} m"
-    pairs = log.topology["closing"]["pairs"]
+    pairs = log.part("closing")["pairs"]
     latched_any = False
     for a, b in pairs:
         d = np.linalg.norm(log.pos[:, a] - log.pos[:, b], axis=1)

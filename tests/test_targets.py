@@ -347,10 +347,11 @@ def test_net_on_a_free_tumbling_box_closed_system_books_and_replay(tmp_path):
     assert m["first_contact_s"] is not None and m["max_target_contacts"] > 0, m
     assert m["capture_outcome"] in ("enveloped", "enveloped_sufficient", "contact"), m["capture_outcome"]
     log = read_log(tmp_path / "run" / "run.mcap")
-    assert log.target["pose"].shape == (len(log.t), 7)
+    pose = log.channel("target")["pose"]
+    assert pose.shape == (len(log.t), 7)
     # the box turned about z at 5 deg/s until the net touched it
     k = int(np.searchsorted(log.t, 1.0))
-    angle = 2 * np.degrees(np.arccos(np.clip(abs(log.target["pose"][k, 3]), -1, 1)))
+    angle = 2 * np.degrees(np.arccos(np.clip(abs(pose[k, 3]), -1, 1)))
     assert abs(angle - 5.0 * log.t[k]) < 1e-6, angle
     rep = build_recording(tmp_path / "run" / "run.mcap", save=tmp_path / "run.rrd", spawn=False)
     assert any(layer.name == "target" for layer in rep.layers)

@@ -66,7 +66,7 @@ MOMENTUM_TOL = 1e-9
 
 def test_reel_in_stows_beads(reel_in_run):
     _, log = reel_in_run
-    beads = log.tether["released_beads"]
+    beads = log.channel("tether")["released_beads"]
     assert beads[log.t >= 4.99][-1] < beads[log.t <= 3.0].max(), f"no bead was stowed: {beads[::50]}"
 
 
@@ -80,32 +80,32 @@ def test_system_momentum_conserved(case, request):
 
 def test_free_payout_never_pushes(free_run):
     run, log = free_run
-    t = log.tether
+    t, w = log.channel("tether"), log.channel("winch")
     assert t["winch_tension_N"].min() >= 0.0, "a free winch pulled negative (pushed the net)"
     assert t["released_beads"][-1] > 3, "the tether paid out"
-    assert np.all(np.diff(t["tether_length_m"]) >= 0), "a free winch never reels in"
+    assert np.all(np.diff(w["length_m"]) >= 0), "a free winch never reels in"
 
 
 def test_locked_means_zero_rate(locked_run):
     """A locked drum is a servo at v = 0 of stiffness K_s (netsim.components.winch): under a line
     tension T it gives way by T / K_s and no more (2 T/K_s for a suddenly applied load)."""
     run, log = locked_run
-    t = log.tether
+    t = log.channel("tether")
     after = log.t >= 2.0 + 0.011
-    length = t["tether_length_m"][after]  # the drum's position: the paid-out length
+    length = log.channel("winch")["length_m"][after]  # the drum's position: the paid-out length
     compliance = 2.0 * t["winch_tension_N"][after].max() / load_config(CONFIGS / "deploy_5m.yaml").winch.servo_stiffness
     assert np.ptp(length) <= compliance, (
         f"locked winch length varied by {np.ptp(length):.3g} m > 2 T_max / K_s = {compliance:.3g} m")
-    assert t["tether_max_tension_N"][after].max() > 0, "the locked tether holds the net back"
+    assert t["max_tension_N"][after].max() > 0, "the locked tether holds the net back"
 
 
 def test_commanded_rate_is_followed(rate_run):
     run, log = rate_run
     m = run.metrics
     after = log.t > 3.0
-    gap = np.abs(log.tether["tether_span_m"][after] - log.tether["tether_length_m"][after]).max()
+    gap = np.abs(log.channel("tether")["span_m"][after] - log.channel("winch")["length_m"][after]).max()
     assert gap < 0.01, f"the line must stay (nearly) straight for this check: span differs by {gap:.3g} m"
-    assert log.tether["winch_tension_N"][after].max() > 0
+    assert log.channel("tether")["winch_tension_N"][after].max() > 0
     assert m["winch_rate_error_rel"] <= 0.02, (
         f"achieved {m['winch_rate_achieved_m_s']:.4f} m/s for a {m['winch_rate_commanded_m_s']} m/s command")
 
@@ -238,8 +238,8 @@ def _stand_run(pull, motor_force_limit, schedule, duration=1.0):
     engine, sink, _ = _run(_tip([0.0, 0.0, -1.5], 0.2), tether, winch, 1e-3, duration, gravity=(0.0, 0.0, 0.0),
                            extra_controllers=[_ConstantPull([0.0, 0.0, -pull])])
     t = np.array([s.t for s in sink.samples])
-    L = np.array([s.extra["tether_scalars"]["tether_length_m"] for s in sink.samples])
-    slip = np.array([s.extra["tether_scalars"]["winch_slipping"] for s in sink.samples])
+    L = sink.series("winch", "length_m")
+    slip = sink.series("winch", "slipping")
     return t, L, slip
 
 
@@ -297,7 +297,7 @@ def test_pd_on_tension_settles_at_the_analytic_rate():
         _, sink, _ = _run(_tip([0.0, 0.0, -1.5], 0.2), tether, winch, 1e-3, 2.0, gravity=(0.0, 0.0, 0.0),
                           extra_controllers=[_ConstantPull([0.0, 0.0, -F])])
         t = np.array([s.t for s in sink.samples])
-        L = np.array([s.extra["tether_scalars"]["tether_length_m"] for s in sink.samples])
+        L = sink.series("winch", "length_m")
         return t, L
 
     t, L = run(None)

@@ -31,6 +31,7 @@ def measure(overrides: list[str], window: tuple[float, float]) -> dict:
     h = cfg.sim.timestep
     engine.advance(int(round(window[0] / h)))
     target = engine.parts.get("target")
+    count = next(o for o in target.observables() if o.name == "target_contacts") if target is not None else None
     n_steps = int(round((window[1] - window[0]) / h))
     chunk = int(round(0.1 / h))
     contacts, wall = [], 0.0
@@ -39,7 +40,7 @@ def measure(overrides: list[str], window: tuple[float, float]) -> dict:
         engine.advance(chunk)
         wall += time.perf_counter() - t0
         if target is not None:
-            contacts.append(target.sample(engine)["contact"]["target_contacts"])
+            contacts.append(count.read(engine))
     # the collision stage alone (broad and narrow phase) at the window's last state
     import mujoco
 

@@ -24,9 +24,10 @@ from netsim.metrics import capture as cap
 
 def study(log, thresholds: list[float]) -> dict:
     track = cap.TargetTrack(log)
-    T = min(track.n, len(log.t), len(log.contact["t"]))
+    contact = log.channel("target")
+    T = min(track.n, len(log.t), len(contact["t_s"]))
     t = log.t[:T]
-    in_contact = log.contact["target_contacts"][:T] > 0
+    in_contact = contact["target_contacts"][:T] > 0
     th = cap._thresholds(log)
     held = cap.in_contact_window(t, in_contact, th["contact_loss_time"])
     ratio = cap.mouth_radius_ratio(log, track, T)

@@ -77,8 +77,9 @@ def scene_points(log, d, i: int):
     pts = [log.pos[i]]
     if d.has_tether:
         j = int(np.argmin(np.abs(d.tether_t - log.t[i])))
-        pts.append(np.asarray(log.tether["shape"][j]).reshape(-1, 3))
-        c = log.tether["chaser_pose"][j, :3]
+        line = log.channel("tether") or log.channel("cord_line")
+        pts.append(np.asarray(line["shape"][j]).reshape(-1, 3))
+        c = log.channel("chaser")["pose"][j, :3]
         r = 0.5 * np.sqrt(3.0) * d.chaser_side
         pts.append(c + r * np.array([[1, 1, 1], [-1, -1, -1]], dtype=float))
     return np.concatenate(pts)

@@ -43,24 +43,21 @@ def snapshot(log_path: Path, out: Path, times: list[str] | None = None, elev: fl
         centre = p.mean(axis=0)
         for mask, color, lw in ((~corner_thread, "0.35", 0.9), (corner_thread, "tab:orange", 1.2)):
             ax.add_collection3d(Line3DCollection(p[links[mask]], colors=color, linewidths=lw))
-        tg = log.topology.get("target") or {}
-        if tg.get("kind") == "rigid" and log.target:
+        tg = log.part("target") or {}
+        if tg.get("kind") == "rigid":
             # the target's visual mesh in its logged pose (every 4th face is enough for a picture)
-            from netsim.metrics.capture import quat_to_matrices
+            from netsim.laws.quaternion import quat_to_matrices
 
-            pose = log.target["pose"][min(i, len(log.target["pose"]) - 1)]
+            poses = log.channel("target")["pose"]
+            pose = poses[min(i, len(poses) - 1)]
             R = quat_to_matrices(pose[None, 3:])[0]
             V = np.asarray(tg["mesh_vertices_m"]) @ R.T + pose[:3]
             F = np.asarray(tg["mesh_faces"])
             ax.add_collection3d(Poly3DCollection(V[F], facecolors=(0.6, 0.64, 0.72, 0.35), edgecolors="none"))
-        if log.cords:  # closing cords through their rings
-            pts = log.cords["points"][min(i, len(log.cords["points"]) - 1)]
-            counts = [len(c["route"]) + (1 if c.get("winch") else 0) for c in log.topology["cords"]]
-            start = 0
-            for n_pts in counts:
-                seg = pts[start:start + n_pts]
-                ax.plot(*seg.T, color="tab:red", lw=1.6)
-                start += n_pts
+        for key in log.instances("cord"):  # closing cords through their rings
+            points = log.channel(key)["points"]
+            seg = points[min(i, len(points) - 1)]
+            ax.plot(*seg.T, color="tab:red", lw=1.6)
         ax.scatter(*p[~cm].T, s=6, c="tab:blue", depthshade=False, label="knots")
         ax.scatter(*p[cm].T, s=28, c="tab:red", depthshade=False, label="corner masses")
         for k, c in enumerate(centre):

@@ -13,8 +13,9 @@ Lifecycle, in the order the scene builder and the engine call it:
 5. ``before_step(engine)`` / ``after_step(engine)``: per-step physics that lives outside ``mj_step``.
    They are the runner's hook points; a component that does not override one is never called there
    (dm_control's rule: hooks that do nothing are skipped), so a passive part costs nothing per step.
-6. ``sample(engine)``: the component's channels for the log, once per output period (``channels``
-   names them), and ``problems(engine)``: a reason to stop the run, or None.
+6. ``observables()``: the component's typed outputs (netsim.observe), read once per
+   output period; everything that writes, reads or books the log iterates over these declarations.
+   ``problems(engine)``: a reason to stop the run, or None.
 
 Components find each other through the :class:`SceneParts` they are built into (``parts.get(kind)``),
 never by importing each other's modules' internals; the engine imports no component at all.
@@ -23,16 +24,20 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any, ClassVar
 
+from netsim.observe.observables import Publisher
+
 if TYPE_CHECKING:  # pragma: no cover
     import mujoco
 
 
-class Component:
-    """Base class: every hook is optional. ``kind`` names the component's role (one registry entry);
+class Component(Publisher):
+    """Base class: every hook is optional (the observables' hooks come from Publisher). ``kind`` names the component's role (one registry entry);
     ``prefix`` namespaces its MJCF names when there can be several instances."""
 
     kind: ClassVar[str] = "component"
-    channels: ClassVar[tuple[str, ...]] = ()  # keys this component adds to a log sample
+    #: True if a hook adds forces to ``qfrc_applied`` (or the body's own smooth forces do work): the
+    #: engine then books the smooth forces' work (netsim.sim.engine.step_work)
+    applies_forces: ClassVar[bool] = False
     prefix: str = ""
 
     def add_to_spec(self, spec: "mujoco.MjSpec", parts: "SceneParts") -> None:
@@ -53,19 +58,8 @@ class Component:
     def after_step(self, engine: Any) -> None:
         pass
 
-    def sample(self, engine: Any) -> dict:
-        return {}
-
     def problems(self, engine: Any) -> str | None:
         return None
-
-    def topology(self) -> dict:
-        """What the log's topology attachment records of this component (shapes, masses, names)."""
-        return {}
-
-    def overrides(self, hook: str) -> bool:
-        """True if this component's class implements ``hook`` (a hook left as the base's no-op is skipped)."""
-        return getattr(type(self), hook) is not getattr(Component, hook)
 
 
 class SceneParts:

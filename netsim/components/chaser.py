@@ -13,23 +13,9 @@ import numpy as np
 from netsim.components.base import Component, SceneParts
 from netsim.config import ChaserConfig
 from netsim.jit import njit
+from netsim.laws.quaternion import quat_to_mat_into
 
 CHASER, PORT = "chaser", "chaser/port"
-
-
-@njit(cache=True)
-def quat_to_mat(q, out):
-    """Rotation matrix [3, 3] of a unit quaternion (w, x, y, z), written into ``out``."""
-    w, x, y, z = q[0], q[1], q[2], q[3]
-    out[0, 0] = 1 - 2 * (y * y + z * z)
-    out[0, 1] = 2 * (x * y - w * z)
-    out[0, 2] = 2 * (x * z + w * y)
-    out[1, 0] = 2 * (x * y + w * z)
-    out[1, 1] = 1 - 2 * (x * x + z * z)
-    out[1, 2] = 2 * (y * z - w * x)
-    out[2, 0] = 2 * (x * z - w * y)
-    out[2, 1] = 2 * (y * z + w * x)
-    out[2, 2] = 1 - 2 * (x * x + y * y)
 
 
 @njit(cache=True)
@@ -43,7 +29,7 @@ def chaser_point_state(qpos, qvel, qadr, dadr, fixed_pos, local, R, out_p, out_v
             for b in range(3):
                 R[a, b] = 1.0 if a == b else 0.0
         return
-    quat_to_mat(qpos[qadr + 3: qadr + 7], R)
+    quat_to_mat_into(qpos[qadr + 3: qadr + 7], R)
     # free joint: linear velocity in the world frame, angular velocity in the body frame
     wx, wy, wz = qvel[dadr + 3], qvel[dadr + 4], qvel[dadr + 5]
     cx = wy * local[2] - wz * local[1]
@@ -59,7 +45,6 @@ class ChaserComponent(Component):
     extra_mass: mass carried rigidly by the chaser besides m_ch (the winch drum m_w) [kg]."""
 
     kind = "chaser"
-    channels = ("chaser_pose", "chaser_twist")
 
     def __init__(self, cfg: ChaserConfig, centre, extra_mass: float = 0.0):
         self.cfg = cfg
@@ -127,9 +112,19 @@ class ChaserComponent(Component):
         q, v = self.data.qpos[self.qadr: self.qadr + 7], self.data.qvel[self.dadr: self.dadr + 6]
         return q[:3].copy(), q[3:].copy(), v[:3].copy(), v[3:].copy()
 
-    def sample(self, engine) -> dict:
-        pos, quat, vel, omega = self.state()
-        return {"chaser_pose": np.concatenate([pos, quat]), "chaser_twist": np.concatenate([vel, omega])}
+    @property
+    def anchored(self) -> bool:
+        """A chaser fixed in space exchanges momentum with the world."""
+        return bool(self.fixed)
+
+    def observables(self) -> list:
+        from netsim.observe import Observable, PerSample
+
+        now = PerSample(lambda engine: self.state())
+        return [Observable("pose", "m, 1", lambda e: np.concatenate(now(e)[:2]), shape=(7,), encoding="pose",
+                           doc="centre of mass and attitude [x y z qw qx qy qz]"),
+                Observable("velocity_m_s", "m/s", lambda e: now(e)[2], shape=(3,)),
+                Observable("angular_velocity_rad_s", "rad/s", lambda e: now(e)[3], shape=(3,), doc="world frame")]
 
     def topology(self) -> dict:
         return {"chaser_mass_kg": self.dry_mass, "chaser_side_m": self.cfg.side}

@@ -86,7 +86,6 @@ class ClosingActivation(Component):
     (standard closures) or follow their own schedule (tether-actuated: the config's winch schedule)."""
 
     kind = "closing"
-    channels = ("closing",)
 
     def __init__(self, cfg, winches: list, cords: list, reel_phases):
         self.cfg, self.winches, self.cords = cfg, winches, cords
@@ -113,8 +112,11 @@ class ClosingActivation(Component):
             w.phases = self.reel_phases(t)
             w._phase_index = 0
 
-    def sample(self, engine) -> dict:
-        return {"closing": {"activated_s": self.activated_at}}
+    def observables(self) -> list:
+        from netsim.observe import scalar
+
+        return [scalar("activated_s", "s", lambda e: float("nan") if self.activated_at is None else self.activated_at,
+                       doc="when the closure was activated (NaN: not yet)")]
 
     def topology(self) -> dict:
         return {"kind": self.cfg.kind, "rings": self.cfg.rings, "activation": self.cfg.activation}
@@ -200,12 +202,12 @@ def closing_system(cfg, net, law: str, timestep: float, chaser_winch=None) -> li
 
 
 class CordLine(Component):
-    """The line from the chaser's winch when the closing cords are it (no bead tether): it reports as
-    the tether does (the tether channels of the log: span port -> central knot, tensions, shape), so
-    the whole-system books, the chaser's pose and the tether metrics come out as for a bead tether."""
+    """The line from the chaser's winch when the closing cords are it (no bead tether): the winch reels
+    and watches it as it would a tether (winch_tension, max_tension), and it declares the observables
+    every line has (netsim.observe.line_observables: span port -> central knot,
+    tensions, shape)."""
 
-    kind = "tether"
-    channels = ("tether_scalars", "tether_shape")
+    kind = "cord_line"
 
     def __init__(self, cords: list, centre_node: int, EA: float):
         self.cords, self.centre, self.EA = cords, centre_node, EA
@@ -225,13 +227,14 @@ class CordLine(Component):
     def shape(self) -> np.ndarray:
         return np.stack([self.data.site_xpos[self._centre], self.data.site_xpos[self._port]])
 
-    def sample(self, engine) -> dict:
+    def deployed_length(self) -> float:
         p = self.shape()
-        return {"tether_scalars": {"tether_span_m": float(np.linalg.norm(p[1] - p[0])),
-                                   "winch_tension_N": self.winch_tension(), "tether_max_tension_N": self.max_tension(),
-                                   "released_beads": 0.0, "bending_energy_J": 0.0, "tether_strain_energy_J": 0.0,
-                                   "release_energy_J": 0.0, "release_energy_gained_J": 0.0},
-                "tether_shape": p}
+        return float(np.linalg.norm(p[1] - p[0]))
+
+    def observables(self) -> list:
+        from netsim.components.lines import line_observables
+
+        return line_observables(self)
 
     def topology(self) -> dict:
         return {"n_beads": 0, "segment_length_m": 0.0, "bead_mass_kg": 0.0, "EA_N": self.EA, "EI_Nm2": 0.0,
@@ -256,6 +259,8 @@ class SourceClosure(ClosingActivation):
     stepping: without the fade the S8 perimeter closure's latched knots reached 81 m/s by 20 s and the
     run diverged at 58 s (1 N) and 67 s (0.3 N). Two nodes the source's joint holds "together" are, in
     a lumped net, two knots of finite size: 0.1 m apart is together."""
+
+    applies_forces = True  # the constant pull, through qfrc_applied
 
     PULL_FADE_FRACTION = 0.1  # of closing.source_latch_distance: the pull's fade and the latch's floor
 
@@ -335,9 +340,13 @@ class SourceClosure(ClosingActivation):
             w += f @ (self._v_before[k, 0] + qvel[da: da + 3]) - f @ (self._v_before[k, 1] + qvel[db: db + 3])
         self.pull_work += 0.5 * self.h * w
 
-    def sample(self, engine) -> dict:
-        return {"tether_scalars": {"closing_pull_work_J": self.pull_work,
-                                   "closing_latched_pairs": float(self.latched.sum())}}
+    def observables(self) -> list:
+        from netsim.observe import Role, scalar
+
+        return super().observables() + [
+            scalar("pull_work_J", "J", lambda e: self.pull_work, Role.SUPPLIED_WORK,
+                   "the constant pull's work since t = 0"),
+            scalar("latched_pairs", "1", lambda e: float(self.latched.sum()))]
 
     def topology(self) -> dict:
         return {"kind": self.cfg.kind, "rings": self.cfg.rings, "activation": self.cfg.activation,

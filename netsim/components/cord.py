@@ -51,7 +51,6 @@ class CordComponent(Component):
     timestep h [s]; prefix: MJCF namespace (``<prefix>cord``)."""
 
     kind = "cord"
-    channels = ("cords",)
 
     def __init__(self, design: CordDesign, law: str, timestep: float, prefix: str = "", winch=None):
         self.design, self.law, self.h, self.prefix = design, law, timestep, prefix
@@ -149,14 +148,30 @@ class CordComponent(Component):
         self.peak_tension = peak_limit_force(d.efc_force, d.efc_type, d.efc_id, _LIMIT_TENDON, self.tendon,
                                              self.tendon + 1, self.peak_tension)
 
-    def sample(self, engine) -> dict:
-        peak, self.peak_tension = self.peak_tension, 0.0
-        rest = self.current_rest_length()
+    def before_sample(self, engine) -> None:
         if self.winch is not None:  # the cord's stiffness EA / L follows the reeled length (once a sample)
-            self._map(self.model, rest)
-        return {"cords": {self.prefix or "cord": {"length_m": self.length(), "rest_length_m": rest,
-                                                   "tension_N": self.tension(), "peak_tension_N": peak,
-                                                   "points": self.data.site_xpos[self.site_ids].copy()}}}
+            self._map(self.model, self.current_rest_length())
+
+    def strain_energy(self) -> float:
+        """The cord's elastic energy EA / L0 max(0, L - L0)^2 / 2 [J], with L0 the current rest length."""
+        rest = self.current_rest_length()
+        stretch = max(self.length() - rest, 0.0)
+        return 0.5 * self.design.axial_stiffness / rest * stretch**2
+
+    def take_peak_tension(self) -> float:
+        peak, self.peak_tension = self.peak_tension, 0.0
+        return peak
+
+    def observables(self) -> list:
+        from netsim.observe import Observable, Role, scalar
+
+        return [scalar("length_m", "m", lambda e: self.length(), doc="from its exit to its end"),
+                scalar("rest_length_m", "m", lambda e: self.current_rest_length()),
+                scalar("tension_N", "N", lambda e: self.tension()),
+                scalar("peak_tension_N", "N", lambda e: self.take_peak_tension(), doc="largest since the last sample"),
+                scalar("strain_energy_J", "J", lambda e: self.strain_energy(), Role.POTENTIAL_ENERGY),
+                Observable("points", "m", lambda e: self.data.site_xpos[self.site_ids].copy(), shape=("points", 3),
+                           encoding="points", doc="the cord's route points, exit to end")]
 
     def topology(self) -> dict:
         return {"route": list(self.design.route), "rest_length_m": self.design.rest_length,

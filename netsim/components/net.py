@@ -10,13 +10,14 @@ import mujoco
 import numpy as np
 
 from netsim.components.base import Component, SceneParts
+from netsim.components.net_observables import NetReadout
 from netsim.jit import njit
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
 from netsim.net.model import LumpedNet
-from netsim.scene import names
+from netsim.scene import collision, names
+from netsim.slender.point_body import add_point_body
 
 _LIMIT_TENDON = int(mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
-_AXES = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
 NET_RGBA = (0.9, 0.75, 0.2, 1.0)
 CORNER_RGBA = (0.7, 0.7, 0.75, 1.0)
 
@@ -30,7 +31,7 @@ def peak_limit_force(efc_force, efc_type, efc_id, limit_type, first_id, end_id, 
     return peak
 
 
-class NetComponent(Component):
+class NetComponent(NetReadout, Component):
     """The lumped net (netsim.net.model.LumpedNet) in the scene.
 
     Args: net: the lumped net; thread_law: 'implicit', 'predictive' or 'explicit'; timestep: h [s]."""
@@ -45,13 +46,12 @@ class NetComponent(Component):
     # ------------------------------------------------------------------ build
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
         net = self.net
+        node = collision.node_class(spec)
         for i in range(net.n_nodes):
-            body = spec.worldbody.add_body(name=names.node_body(i), pos=net.positions[i])
-            if not net.fixed[i]:
-                for axis, vec in _AXES.items():
-                    body.add_joint(name=names.node_joint(i, axis), type=mujoco.mjtJoint.mjJNT_SLIDE, axis=vec)
+            body = add_point_body(spec.worldbody, names.node_body(i), net.positions[i],
+                                  lambda axis, i=i: names.node_joint(i, axis), fixed=bool(net.fixed[i]))
             body.add_geom(name=names.node_body(i), type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[net.radii[i], 0, 0],
-                          mass=float(net.masses[i]), contype=0, conaffinity=0,
+                          mass=float(net.masses[i]), contype=0, conaffinity=0, default=node,
                           rgba=CORNER_RGBA if net.is_corner_mass[i] else NET_RGBA)
             body.add_site(name=names.node_site(i))
         for k, (i, j) in enumerate(net.links):

@@ -20,6 +20,7 @@ import numpy as np
 
 from netsim.components.base import Component, SceneParts
 from netsim.components.target import contact_readout, node_geom_table
+from netsim.laws.quaternion import euler_xyz_to_quat
 from netsim.laws.rigid_body import torque_free_step
 from netsim.contact.pairs import pair_solver_parameters
 from netsim.scene import collision, names
@@ -30,14 +31,9 @@ VISUAL_GROUP, HULL_GROUP = 1, 3
 ROTATION_SUBSTEPS = 2
 
 
-def euler_to_quat(euler_deg) -> np.ndarray:
-    """Attitude quaternion (w, x, y, z) of intrinsic x-y-z Euler angles [deg] (MuJoCo's 'xyz')."""
-    q = np.empty(4)
-    mujoco.mju_euler2Quat(q, np.deg2rad(np.asarray(euler_deg, float)), "xyz")
-    return q
-
-
-def quat_to_mat(q) -> np.ndarray:
+def _mj_quat_to_mat(q) -> np.ndarray:
+    """MuJoCo's own rotation matrix of q: the state written into MjData must be the engine's to the
+    bit (netsim.laws.quaternion.quat_to_matrix explains why)."""
     R = np.empty(9)
     mujoco.mju_quat2Mat(R, np.asarray(q, float))
     return R.reshape(3, 3)
@@ -51,7 +47,6 @@ class RigidTarget(Component):
     twin_pairs: per-node node-node parameters or None; timestep h [s]."""
 
     kind = "target"
-    channels = ("contact", "target_state")
 
     def __init__(self, asset, hulls, target_cfg, pairs, twin_pairs, timestep: float, law: str = "resolved",
                  omega_h: float = 0.3):
@@ -59,7 +54,7 @@ class RigidTarget(Component):
         self.pairs, self.twin_pairs, self.h = pairs, twin_pairs, timestep
         self.law, self.omega_h = law, omega_h
         self.fixed = bool(target_cfg.fixed)
-        self.quat0 = euler_to_quat(target_cfg.orientation_deg)
+        self.quat0 = euler_xyz_to_quat(target_cfg.orientation_deg)
         self.max_hull_vertices = int(asset.decomposition.get("max_ch_vertex", 48))
 
     # ------------------------------------------------------------------ build
@@ -89,11 +84,10 @@ class RigidTarget(Component):
                           contype=collision.TARGET, conaffinity=collision.NET, condim=3,
                           priority=collision.TARGET_PRIORITY, group=HULL_GROUP, rgba=HULL_RGBA, mass=0.0)
         frictional = bool(np.any(self.pairs.mu_k > 0))
-        for g in spec.geoms:
-            if g.name.startswith("node_"):
-                g.contype, g.conaffinity = collision.NET, collision.TARGET
-                g.condim = 3 if frictional else 1
-                g.priority = collision.NODE_PRIORITY
+        for g in collision.node_geoms(spec):
+            g.contype, g.conaffinity = collision.NET, collision.TARGET
+            g.condim = 3 if frictional else 1
+            g.priority = collision.NODE_PRIORITY
         if self.twin_pairs is not None:
             for i in range(net.n_nodes):
                 nb = spec.body(names.node_body(i))
@@ -128,7 +122,7 @@ class RigidTarget(Component):
         self._is_target[np.flatnonzero(model.geom_bodyid == self.body_id)] = True
         self._geom_to_node = node_geom_table(model, self.net.n_nodes)
         self._f6 = np.zeros(6)
-        R = quat_to_mat(model.body_iquat[self.body_id])
+        R = _mj_quat_to_mat(model.body_iquat[self.body_id])
         self.inertia_body = R @ np.diag(model.body_inertia[self.body_id]) @ R.T  # [kg m^2], the compiled one
         self._I_inv = np.linalg.inv(self.inertia_body)
         if not self.fixed:
@@ -143,7 +137,7 @@ class RigidTarget(Component):
         d = self.data
         d.qvel[self._vadr:self._vadr + 3] = np.asarray(self.cfg.velocity, float)
         w_world = np.deg2rad(np.asarray(self.cfg.angular_velocity_deg_s, float))
-        d.qvel[self._vadr + 3:self._vadr + 6] = quat_to_mat(d.qpos[self._qadr + 3:self._qadr + 7]).T @ w_world
+        d.qvel[self._vadr + 3:self._vadr + 6] = _mj_quat_to_mat(d.qpos[self._qadr + 3:self._qadr + 7]).T @ w_world
 
     def before_step(self, engine) -> None:
         if not self.fixed:
@@ -191,14 +185,29 @@ class RigidTarget(Component):
             quat = d.qpos[self._qadr + 3:self._qadr + 7].copy()
             vel = d.qvel[self._vadr:self._vadr + 3].copy()
             w_body = d.qvel[self._vadr + 3:self._vadr + 6].copy()
-        R = quat_to_mat(quat)
+        R = _mj_quat_to_mat(quat)
         return {"position_m": pos, "quat": quat / np.linalg.norm(quat), "velocity_m_s": vel,
                 "angular_velocity_rad_s": R @ w_body, "angular_momentum_Nms": R @ (self.inertia_body @ w_body)}
 
-    def sample(self, engine) -> dict:
-        return {"contact": contact_readout(self.model, self.data, self._is_target, self._geom_to_node,
-                                           self.net.n_nodes, self._f6),
-                "target_state": self.state()}
+    @property
+    def anchored(self) -> bool:
+        return self.fixed
+
+    def observables(self) -> list:
+        from netsim.observe import Observable, PerSample
+        from netsim.components.target import contact_observables
+
+        now = PerSample(lambda engine: self.state())
+        return contact_observables(self) + [
+            Observable("pose", "m, 1", lambda e: np.concatenate([now(e)["position_m"], now(e)["quat"]]), shape=(7,),
+                       encoding="pose", doc="centre of mass and attitude [x y z qw qx qy qz]"),
+            Observable("position_m", "m", lambda e: now(e)["position_m"], shape=(3,), doc="centre of mass"),
+            Observable("quat", "1", lambda e: now(e)["quat"], shape=(4,), doc="attitude, qw qx qy qz"),
+            Observable("velocity_m_s", "m/s", lambda e: now(e)["velocity_m_s"], shape=(3,)),
+            Observable("angular_velocity_rad_s", "rad/s", lambda e: now(e)["angular_velocity_rad_s"], shape=(3,),
+                       doc="world frame"),
+            Observable("angular_momentum_Nms", "N m s", lambda e: now(e)["angular_momentum_Nms"], shape=(3,),
+                       doc="about the centre of mass, world frame")]
 
     def topology(self) -> dict:
         """What the log keeps of the target: mass properties, the visual mesh and the hulls' vertices in

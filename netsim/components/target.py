@@ -21,7 +21,7 @@ import numpy as np
 
 from netsim.components.base import Component, SceneParts
 from netsim.contact.pairs import pair_solver_parameters
-from netsim.scene import names
+from netsim.scene import collision, names
 
 TARGET_GEOM = "target"
 TARGET_RGBA = (0.55, 0.6, 0.7, 1.0)
@@ -39,12 +39,11 @@ def add_target(spec: mujoco.MjSpec, cylinder, net, node_node: bool, frictional: 
     spec.worldbody.add_geom(name=TARGET_GEOM, type=mujoco.mjtGeom.mjGEOM_CYLINDER,
                             size=[cylinder.radius, 0.5 * cylinder.height, 0], pos=np.asarray(cylinder.centre, float),
                             contype=0, conaffinity=0, rgba=TARGET_RGBA)
-    for g in spec.geoms:
-        if g.name.startswith("node_"):
-            g.contype = 1 if node_node else 0
-            g.conaffinity = 1 if node_node else 0
-            g.condim = 1
-            g.friction = [0.0, 0.0, 0.0]
+    for g in collision.node_geoms(spec):
+        g.contype = 1 if node_node else 0
+        g.conaffinity = 1 if node_node else 0
+        g.condim = 1
+        g.friction = [0.0, 0.0, 0.0]
     for i in range(net.n_nodes):
         spec.add_pair(name=pair_name(i), geomname1=TARGET_GEOM, geomname2=_node_geom(i), condim=3 if frictional else 1)
 
@@ -112,6 +111,20 @@ def contact_readout(model: mujoco.MjModel, data: mujoco.MjData, is_target: np.nd
     return {"target_contacts": n_target, "node_contacts": n_node, "normal_force_N": F_n, "friction_force_N": F_t}
 
 
+def contact_observables(target) -> list:
+    """The contact observables of a target (netsim.components.target.contact_readout, once a sample)."""
+    from netsim.observe import Observable, PerSample, scalar
+
+    now = PerSample(lambda engine: contact_readout(target.model, target.data, target._is_target, target._geom_to_node,
+                                                   target.net.n_nodes, target._f6))
+    return [scalar("target_contacts", "1", lambda e: float(now(e)["target_contacts"]), doc="node-target contacts pressing"),
+            scalar("node_contacts", "1", lambda e: float(now(e)["node_contacts"]), doc="node-node contacts pressing"),
+            Observable("normal_force_N", "N", lambda e: now(e)["normal_force_N"], shape=("n_nodes",),
+                       doc="per node, the target's normal force on it"),
+            Observable("friction_force_N", "N", lambda e: now(e)["friction_force_N"], shape=("n_nodes",),
+                       doc="per node, the magnitude of the target's friction force on it")]
+
+
 class CylinderTarget(Component):
     """A fixed cylinder (scenario S4) with per-node contact pairs.
 
@@ -119,7 +132,6 @@ class CylinderTarget(Component):
     node-node parameters or None (no node-node contacts); timestep h [s]."""
 
     kind = "target"
-    channels = ("contact",)
 
     def __init__(self, cylinder, pairs, twin_pairs, timestep: float, law: str = "implicit", omega_h: float = 0.3):
         self.cylinder, self.pairs, self.twin_pairs, self.h = cylinder, pairs, twin_pairs, timestep
@@ -141,10 +153,10 @@ class CylinderTarget(Component):
         self._geom_to_node = node_geom_table(model, self.net.n_nodes)
         self._f6 = np.zeros(6)
 
-    def sample(self, engine) -> dict:
-        """Contacts of the last step (netsim.components.target.contact_readout)."""
-        return {"contact": contact_readout(self.model, self.data, self._is_target, self._geom_to_node,
-                                           self.net.n_nodes, self._f6)}
+    anchored = True  # the cylinder is fixed in the world
+
+    def observables(self) -> list:
+        return contact_observables(self)
 
     def topology(self) -> dict:
         c = self.cylinder

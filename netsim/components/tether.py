@@ -6,7 +6,7 @@ tether is therefore a chain of beads (point masses on three slide joints, like t
 joined by tension-only segments that use the same tendon-limit law as the threads
 (netsim.laws.tendon_limit): each segment is a spring EA/l_s, so the chain's axial stiffness is EA/L
 for any segment count (springs in series). Bending is a rotational spring EI/l between consecutive
-segments (netsim.tether.bending; compiled in netsim.tether.kernels).
+segments (netsim.slender.chain_bending; compiled in netsim.tether.kernels).
 
 Pay-out. The winch (netsim.components.winch) is a slider whose position is the paid-out length
 L_t. Between the port and the last released bead runs the *reel* segment: a tendon from the
@@ -44,7 +44,8 @@ from netsim.components.net import peak_limit_force
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
 from netsim.scene import names
 from netsim.scene.inertia import make_inertia_editable
-from netsim.tether import properties as tp
+from netsim.slender import section as tp
+from netsim.slender.point_body import add_point_body
 from netsim.tether.kernels import line_piece, reel_row, tether_bending
 
 UNREACHABLE_M = 1e6  # a tendon range no length reaches: the limit row never appears
@@ -137,7 +138,7 @@ class TetherComponent(Component):
     segments and the reel); timestep h [s]."""
 
     kind = "tether"
-    channels = ("tether_scalars", "tether_shape")
+    applies_forces = True  # bending and the pick-up, through qfrc_applied
 
     def __init__(self, design: TetherDesign, law: str, timestep: float, prefix: str = ""):
         self.prefix = prefix  # MJCF names "<prefix>tether/...", and the winch with the same prefix reels it
@@ -168,9 +169,8 @@ class TetherComponent(Component):
         d = self.design
         port0 = chaser.port_position0
         for i in range(1, d.n_beads + 1):
-            b = spec.worldbody.add_body(name=bead(i, self.prefix), pos=port0)
-            for axis, vec in (("x", (1.0, 0, 0)), ("y", (0, 1.0, 0)), ("z", (0, 0, 1.0))):
-                b.add_joint(name=f"{bead(i, self.prefix)}_{axis}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=vec)
+            b = add_point_body(spec.worldbody, bead(i, self.prefix), port0,
+                               lambda axis, i=i: f"{bead(i, self.prefix)}_{axis}")
             # compiled with the real mass (the rows' invweight0 are those of a released bead); a
             # stowed bead's mass is set negligible at run time
             b.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.01, 0, 0], mass=d.bead_mass,
@@ -492,12 +492,20 @@ class TetherComponent(Component):
         force = min(self._reel_stiffness * stretch, self.winch_tension())
         return energy + 0.5 * force * stretch
 
-    def sample(self, engine) -> dict:
-        scalars = {"tether_span_m": self.deployed_length(), "winch_tension_N": self.winch_tension(),
-                   "tether_max_tension_N": self.max_tension(), "released_beads": float(self.released),
-                   "bending_energy_J": self.bending_energy, "tether_strain_energy_J": self.strain_energy(),
-                   "release_energy_J": self.event_energy, "release_energy_gained_J": self.event_energy_gained}
-        return {"tether_scalars": scalars, "tether_shape": self.shape()}
+    def observables(self) -> list:
+        from netsim.components.lines import line_observables
+        from netsim.observe import Role, scalar
+
+        return line_observables(self) + [
+            scalar("released_beads", "1", lambda e: float(self.released)),
+            scalar("bending_energy_J", "J", lambda e: self.bending_energy, Role.POTENTIAL_ENERGY),
+            scalar("strain_energy_J", "J", lambda e: self.strain_energy(), Role.POTENTIAL_ENERGY,
+                   "the released segments' and the reel piece's elastic energy"),
+            scalar("release_energy_J", "J", lambda e: self.event_energy, Role.TRANSFER_ENERGY,
+                   "kinetic energy the bead releases and stows made since t = 0"),
+            scalar("release_energy_gained_J", "J", lambda e: self.event_energy_gained,
+                   doc="the gains alone among release_energy_J"),
+        ]
 
     def problems(self, engine) -> str | None:
         if self.released and not np.all(np.isfinite(self.bead_positions())):

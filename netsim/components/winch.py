@@ -87,7 +87,7 @@ class WinchComponent(Component):
     onto the port chatters about it (measured on S3 D3: spurious strain energy of 4 E0)."""
 
     kind = "winch"
-    channels = ("tether_scalars", "winches")
+    applies_forces = True  # the pick-up force and the motor
 
     def __init__(self, cfg: WinchConfig, capacity: float, initial_length: float, timestep: float,
                  min_length: float = 0.0, prefix: str = "", host_node: int | None = None):
@@ -169,7 +169,9 @@ class WinchComponent(Component):
         make_inertia_editable(model, [self.spool_body])  # the armature changes with the stored cable
         model.body_mass[self.spool_body] = SPOOL_MASS_KG
         self.set_stored_cable_mass(0.0)
-        self.tether = self.parts.get("tether", self.prefix) if self.host_node is None else None
+        # the line it reels and watches: the bead tether, or the closing cords standing in for it
+        self.tether = (self.parts.get("tether", self.prefix) or self.parts.get("cord_line", self.prefix)) \
+            if self.host_node is None else None
         self.net = self.parts.get("net")
         # the lines this winch reels (cords on its drum): their tensions feed the tension lock
         self.lines = [c for c in self.parts.components if c.kind == "cord" and getattr(c, "winch", None) is self]
@@ -370,16 +372,20 @@ class WinchComponent(Component):
         n = self.net.net.topology.n_net_nodes if self.net.net.topology is not None else pos.shape[0]
         return float(np.linalg.norm(pos[:n].mean(axis=0) - chaser.state()[0]))
 
-    def sample(self, engine) -> dict:
-        if self.host_node is not None:  # a closing winch: its own entry
-            return {"winches": {self.prefix: {
-                "length_m": self.length, "speed_m_s": self.speed, "rate_cmd_m_s": self.commanded_rate,
-                "motor_force_N": self.motor_force, "motor_work_J": self.motor_work, "slipping": float(self.slipping)}}}
-        return {"tether_scalars": {
-            "winch_speed_m_s": self.speed, "motor_force_N": self.motor_force, "motor_work_J": self.motor_work,
-            "winch_slipping": float(self.slipping), "tether_length_m": self.length,
-            "winch_rate_cmd_m_s": self.commanded_rate, "pickup_work_J": self.pickup_work,
-            "drum_radius_m": self.drum_radius}}
+    def observables(self) -> list:
+        from netsim.observe import Role, scalar
+
+        return [
+            scalar("length_m", "m", lambda e: self.length, doc="line paid out"),
+            scalar("speed_m_s", "m/s", lambda e: self.speed, doc="pay-out speed (< 0: reeling in)"),
+            scalar("rate_cmd_m_s", "m/s", lambda e: self.commanded_rate, doc="commanded rate (NaN: free or braked)"),
+            scalar("motor_force_N", "N", lambda e: self.motor_force),
+            scalar("motor_work_J", "J", lambda e: self.motor_work, Role.SUPPLIED_WORK, "the motor's work since t = 0"),
+            scalar("slipping", "1", lambda e: float(self.slipping), doc="1 while the slip lock is open"),
+            scalar("pickup_work_J", "J", lambda e: self.pickup_work, Role.LOSS_WORK,
+                   "the static spool's pick-up force's work on the line since t = 0 (<= 0)"),
+            scalar("drum_radius_m", "m", lambda e: self.drum_radius, doc="where the line leaves the drum"),
+        ]
 
     def topology(self) -> dict:
         return {"winch_drum_inertia_kg": drum_inertia(self.cfg), "winch_capacity_m": self.capacity,

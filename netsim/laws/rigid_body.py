@@ -18,21 +18,14 @@ from __future__ import annotations
 import numpy as np
 
 from netsim.jit import njit
-
-
-@njit(cache=True)
-def _quat_mul(a, b):
-    return np.array([a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-                     a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-                     a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-                     a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]])
+from netsim.laws.quaternion import quat_mul
 
 
 @njit(cache=True)
 def _rates(q, Pi, I_inv):
     """d/dt of (attitude quaternion, body-frame angular momentum) of a torque-free body."""
     w = I_inv @ Pi
-    dq = 0.5 * _quat_mul(q, np.array([0.0, w[0], w[1], w[2]]))
+    dq = 0.5 * quat_mul(q, np.array([0.0, w[0], w[1], w[2]]))
     dPi = np.array([Pi[1] * w[2] - Pi[2] * w[1], Pi[2] * w[0] - Pi[0] * w[2], Pi[0] * w[1] - Pi[1] * w[0]])
     return dq, dPi
 

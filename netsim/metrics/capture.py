@@ -46,6 +46,7 @@ from __future__ import annotations
 import numpy as np
 import yaml
 
+from netsim.laws.quaternion import quat_to_matrices
 from netsim.log.reader import RunLog
 
 REPORTED_NODES = (15, 9)  # thesis numbers (S4)
@@ -75,22 +76,12 @@ def _intervals(t: np.ndarray, mask: np.ndarray) -> list[list[float]]:
     return out
 
 
-def quat_to_matrices(q: np.ndarray) -> np.ndarray:
-    """[T, 3, 3] rotation matrices of unit quaternions [T, 4] (w, x, y, z)."""
-    q = q / np.linalg.norm(q, axis=1, keepdims=True)
-    w, x, y, z = q.T
-    return np.stack([
-        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], axis=1),
-        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], axis=1),
-        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], axis=1)], axis=1)
-
-
 class TargetTrack:
     """The target's pose at every sample: centre of mass c [T, 3] and rotation R [T, 3, 3] (body to
     world), with its body-frame shape (support points, hull planes, bounding cylinder)."""
 
     def __init__(self, log: RunLog):
-        tg = log.topology["target"]
+        tg = log.part("target")
         T = len(log.t)
         if tg["kind"] == "cylinder":
             self.c = np.tile(np.asarray(tg["centre_m"], float), (T, 1))
@@ -104,7 +95,7 @@ class TargetTrack:
             rings = np.concatenate([ring + [0, 0, z] for z in np.linspace(-0.5 * h, 0.5 * h, CYLINDER_SURFACE_RINGS)])
             hulls = [rings]
         else:
-            tr = log.target
+            tr = log.channel("target")
             n = min(T, len(tr["t_s"]))
             self.c = tr["pose"][:n, :3]
             self.R = quat_to_matrices(tr["pose"][:n, 3:])
@@ -260,9 +251,10 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
     d = np.asarray(ejection_direction, float)
     d = d / np.linalg.norm(d)
     track = TargetTrack(log)
-    T = min(track.n, len(log.t), len(log.contact["t"]))
+    contact = log.channel("target")
+    T = min(track.n, len(log.t), len(contact["t_s"]))
     t = log.t[:T]
-    c = {k: v[:T] for k, v in log.contact.items()}
+    c = {k: contact[k][:T] for k in ("target_contacts", "node_contacts", "normal_force_N", "friction_force_N")}
     pos = log.pos[:T]
     th = _thresholds(log)
     corners = np.flatnonzero(np.asarray(log.topology["is_corner_mass"], bool))
@@ -321,8 +313,8 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
         if node <= n:
             out[f"node_{node}_max_normal_force_N"] = float(c["normal_force_N"][:, node - 1].max(initial=0.0))
             out[f"node_{node}_max_friction_force_N"] = float(c["friction_force_N"][:, node - 1].max(initial=0.0))
-    if log.tether and track.hull_planes is not None:
-        chaser = log.tether["chaser_pose"][:T, :3]
+    if log.part("chaser") is not None and track.hull_planes is not None:
+        chaser = log.channel("chaser")["pose"][:T, :3]
         clearance = track.clearance(chaser)
         out["min_chaser_target_clearance_m"] = float(clearance.min())
         out["min_chaser_target_clearance_at_s"] = float(t[int(clearance.argmin())])
@@ -341,7 +333,7 @@ def thread_crossings(log: RunLog, track: TargetTrack, T: int) -> dict:
     t = log.t[:T]
     step = max(1, int(round(THREAD_CHECK_PERIOD_S / max(float(np.median(np.diff(t))) if T > 1 else 1.0, 1e-12))))
     hulls = []
-    for eq, v in zip(track.hull_planes, log.topology["target"]["hull_vertices_m"]):
+    for eq, v in zip(track.hull_planes, log.part("target")["hull_vertices_m"]):
         v = np.asarray(v, float)
         c = v.mean(axis=0)
         hulls.append((eq, c, float(np.linalg.norm(v - c, axis=1).max())))
@@ -473,11 +465,13 @@ def _closing_loads(log: RunLog, ratio: np.ndarray | None) -> dict:
     out: dict = {}
     if ratio is not None:
         out["min_mouth_radius_ratio"] = float(ratio.min())
-    if log.cords:
-        out["max_cord_tension_N"] = float(np.max(log.cords["peak_tension_N"], initial=0.0))
-        out["max_cord_tension_per_cord_N"] = [float(x) for x in np.max(log.cords["peak_tension_N"], axis=0)]
-    if log.tether:
-        q = log.tether["chaser_pose"][:, 3:]
+    cords = log.instances("cord")
+    if cords:
+        peaks = [float(np.max(log.channel(k)["peak_tension_N"], initial=0.0)) for k in cords]
+        out["max_cord_tension_N"] = max(peaks)
+        out["max_cord_tension_per_cord_N"] = peaks
+    if log.part("chaser") is not None:
+        q = log.channel("chaser")["pose"][:, 3:]
         q = q / np.linalg.norm(q, axis=1, keepdims=True)
         dot = np.clip(np.abs(q @ q[0]), 0.0, 1.0)
         out["chaser_attitude_excursion_deg"] = float(np.degrees(2 * np.arccos(dot)).max())

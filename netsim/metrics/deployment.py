@@ -93,18 +93,14 @@ def mirror_asymmetry(pos: np.ndarray, topo: SquareNetTopology) -> float:
 
 
 def deployment_metrics(t: np.ndarray, pos: np.ndarray, vel: np.ndarray, masses: np.ndarray,
-                       topo: SquareNetTopology, mesh_length: float, scalars: dict[str, np.ndarray],
-                       gravity_free: bool = True) -> dict:
-    """All deployment, conservation and bound metrics of a run (JSON-able floats)."""
+                       topo: SquareNetTopology, mesh_length: float) -> dict:
+    """The deployment geometry and the net's free-flight bounds of a run (JSON-able floats). The
+    energy and momentum books are the whole system's (netsim.metrics.books)."""
     L = (topo.nodes_per_side - 1) * mesh_length
     area = mouth_area(pos, topo)
     imax = int(np.argmax(area))
     net = np.arange(topo.n_net_nodes)
     r_net = np.einsum("n,tnk->tk", masses[net], pos[:, net]) / masses[net].sum()
-    p = linear_momentum(masses, vel)
-    p_scale = max(float(np.linalg.norm(p[0])), float(np.sum(masses * np.linalg.norm(vel[0], axis=1))))
-    ke = kinetic_energy(masses, vel)
-    E0 = float(ke[0])
     out = {
         "mouth_area_max_ratio": float(area[imax] / L**2),
         "time_of_max_area_s": float(t[imax]),
@@ -112,17 +108,9 @@ def deployment_metrics(t: np.ndarray, pos: np.ndarray, vel: np.ndarray, masses: 
         "effective_period_s": time_above(t, area, EFFECTIVE_AREA_FRACTION * L**2),
         "net_height_at_max_area_m": float(net_height(pos[imax], topo)),
         "mouth_diagonal_max_m": float(mouth_diagonal(pos, topo).max()),
-        "momentum_drift_rel": float(np.linalg.norm(p - p[0], axis=1).max() / p_scale) if p_scale > 0 else 0.0,
         "sim_duration_s": float(t[-1] - t[0]),
         "net_side_m": L,
     }
-    if gravity_free and E0 > 0 and "thread_work_J" in scalars:
-        work = scalars["thread_work_J"] + scalars.get("external_work_J", 0.0)
-        out["energy_balance_rel_error"] = float(np.abs(ke - E0 - work).max() / E0)
-        mech = scalars["mechanical_energy_J"]
-        rise = mech - np.minimum.accumulate(mech)
-        out["mechanical_energy_max_rise_rel"] = float(rise.max() / E0)
-        out["energy_dissipated_rel"] = float((E0 - mech[-1]) / E0)
     b = centroid_bounds(vel[0], masses, topo)
     vc, vn = centroid_velocities(vel, masses, topo)
     lo_c, hi_c = b["v_corner_bounds_m_s"]

@@ -8,6 +8,8 @@ import numpy as np
 import scipy.linalg
 from threadpoolctl import threadpool_limits
 
+from netsim.slender.section import axial_rigidity
+
 
 def thread_mass(density: float, radius: np.ndarray, rest_length: np.ndarray) -> np.ndarray:
     """m_k = rho pi r_k^2 l_k0 [kg] of each thread (density [kg/m^3], radius [m], rest_length [m])."""
@@ -15,8 +17,8 @@ def thread_mass(density: float, radius: np.ndarray, rest_length: np.ndarray) -> 
 
 
 def axial_stiffness(young_modulus: float, radius: np.ndarray, rest_length: np.ndarray) -> np.ndarray:
-    """k_k = E pi r_k^2 / l_k0 [N/m]: EA/L of each thread."""
-    return young_modulus * np.pi * np.asarray(radius) ** 2 / np.asarray(rest_length)
+    """k_k = E pi r_k^2 / l_k0 [N/m]: EA/L of each thread (EA: netsim.slender.section)."""
+    return axial_rigidity(young_modulus, radius) / np.asarray(rest_length)
 
 
 def axial_damping(stiffness: np.ndarray, damping_ratio: float, omega_n1: float) -> np.ndarray:

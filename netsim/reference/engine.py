@@ -66,6 +66,9 @@ from typing import Sequence
 import numpy as np
 from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
 
+from netsim.components.base import Component
+from netsim.components.net_observables import NetReadout
+from netsim.metrics.energy import kinetic_energy, linear_momentum
 from netsim.net.model import LumpedNet
 from netsim.reference import kernels
 from netsim.reference.dynamics import NetDynamics
@@ -76,8 +79,41 @@ _HERMITE_THETA = np.array([0.25, 0.5, 0.75])
 _DENSE_THETA = np.linspace(0.0, 1.0, 9)[1:-1]
 
 
+class ReferenceNet(NetReadout, Component):
+    """The reference engine's net, as a publisher of the net's observables (netsim.components.net.NetReadout)."""
+
+    def __init__(self, engine: "ReferenceEngine"):
+        self.engine, self.net = engine, engine.net
+        self.positions, self.velocities = engine.positions, engine.velocities
+        self.tensions, self.take_peak_tension = engine.tensions, engine.take_peak_tension
+
+
+class ReferenceContacts(Component):
+    """The reference engine's cylinder contacts, published as a target's are (netsim.components.target)."""
+
+    kind = "target"
+    anchored = True  # the cylinder is fixed
+
+    def __init__(self, engine: "ReferenceEngine"):
+        self.engine = engine
+
+    def observables(self) -> list:
+        from netsim.observe import Observable, PerSample, scalar
+
+        now = PerSample(lambda e: self.engine.contact_state())
+        return [scalar("target_contacts", "1", lambda e: float(now(e)["target_contacts"])),
+                scalar("node_contacts", "1", lambda e: float(now(e)["node_contacts"])),
+                Observable("normal_force_N", "N", lambda e: np.asarray(now(e)["normal_force_N"], float), shape=("n_nodes",)),
+                Observable("friction_force_N", "N", lambda e: np.asarray(now(e)["friction_force_N"], float),
+                           shape=("n_nodes",))]
+
+    def topology(self) -> dict:
+        c = self.engine.contacts.cyl
+        return {"kind": "cylinder", "centre_m": list(c.centre), "radius_m": c.radius, "height_m": c.height}
+
+
 class ReferenceEngine:
-    """Adaptive-step reference integrator with the MujocoEngine interface used by the Runner.
+    """Adaptive-step reference integrator implementing netsim.sim.protocol.Engine.
 
     Args:
         net: the lumped net (initial state included).
@@ -107,6 +143,7 @@ class ReferenceEngine:
         if contacts is not None and method in ("Radau", "BDF", "LSODA"):
             raise ValueError(f"contacts: method {method} needs a Jacobian with contact terms; use DOP853, RK45 or RK23")
         self.net = net
+        self._gravity = np.asarray(gravity, float)
         self.n_nodes = net.n_nodes
         self.n_threads = net.n_threads
         self.method = method
@@ -166,6 +203,36 @@ class ReferenceEngine:
     def contact_state(self) -> dict | None:
         """Contact counts and per-node normal/friction force magnitudes [N] now, or None."""
         return self.contacts.readout(self._y, self._cmode) if self.contacts is not None else None
+
+    def publishers(self) -> list:
+        """The net (and the cylinder target's contacts), then the system's books (netsim.sim.protocol)."""
+        from netsim.observe.system import SystemBooks
+
+        out = [ReferenceNet(self)]
+        if self.contacts is not None:
+            out.append(ReferenceContacts(self))
+        return out + [SystemBooks(self, anchored=self.contacts is not None or bool(self.net.fixed.any()))]
+
+    def system_kinetic_energy(self) -> float:
+        """The nodes' kinetic energy [J] (the nodes are the whole system)."""
+        free = ~self.net.fixed
+        return float(kinetic_energy(self.net.masses[free], self.velocities()[free]))
+
+    def system_momentum(self) -> np.ndarray:
+        free = ~self.net.fixed
+        return linear_momentum(self.net.masses[free], self.velocities()[free])
+
+    def gravity_potential(self) -> float:
+        free = ~self.net.fixed
+        return -float(self.net.masses[free] @ (self.positions()[free] @ self._gravity))
+
+    def diagnostics(self) -> dict:
+        out = {"mujoco_warnings": 0, "reference_accepted_steps": self.accepted_steps,
+               "reference_switch_events": self.switch_events}
+        if self.contacts is not None:
+            # contacts whose Zeno stick/slip chatter was regularised (netsim.reference.contacts)
+            out["friction_regularised"] = self.contacts.regularised
+        return out
 
     @property
     def rhs_evaluations(self) -> int:

@@ -106,12 +106,12 @@ class Derived:
 
     @property
     def has_tether(self) -> bool:
-        return bool(self.log.tether) and len(self.log.tether.get("t_s", ())) > 0
+        return self.log.part("winch") is not None and len(self.log.channel("winch")["t_s"]) > 0
 
     @cached_property
     def tether_t(self) -> np.ndarray | None:
         """Sample times of the tether series [s] (the net's sample times that carry a tether sample)."""
-        return np.asarray(self.log.tether["t_s"], dtype=float) if self.has_tether else None
+        return np.asarray(self.log.channel("winch")["t_s"], dtype=float) if self.has_tether else None
 
     @cached_property
     def winch_rate_achieved(self) -> np.ndarray | None:
@@ -119,7 +119,7 @@ class Derived:
         inside, one-sided at the ends; zeros for a single sample), to 1e-9 m/s."""
         if not self.has_tether:
             return None
-        t, L = self.tether_t, np.asarray(self.log.tether["tether_length_m"], dtype=float)
+        t, L = self.tether_t, np.asarray(self.log.channel("winch")["length_m"], dtype=float)
         if len(t) < 2:
             return np.zeros_like(L)
         # rounded to 1 nm/s: float round-off of L_t (~1e-12 m/s) would otherwise set a plot's scale

@@ -216,18 +216,31 @@ def tension(ctx: PlotContext):
 
 @panel("energy", order=60)
 def energy(ctx: PlotContext):
-    s = ctx.log.scalars
-    keys = [("kinetic_energy_J", "kinetic"), ("strain_energy_J", "strain"), ("mechanical_energy_J", "mechanical")]
-    keys = [(k, n) for k, n in keys if k in s]
-    if not keys:
+    """The system's kinetic energy, every potential energy a component declares, and the mechanical
+    energy of the books (netsim.metrics.books)."""
+    from netsim.metrics.books import mechanical_energy
+
+    log = ctx.log
+    if log.part("system") is None:
         return None
     fig, ax = ctx.figure()
-    for k, n in keys:
-        ax.plot(ctx.log.t, s[k], label=n)
+    ke = log.channel("system")["kinetic_energy_J"]
+    ax.plot(log.t[: len(ke)], ke, label="kinetic (system)")
+    for key, name in log.declared("potential_energy"):
+        v = log.channel(key)[name]
+        if np.any(v):
+            ax.plot(log.t[: len(v)], v, label=f"{key}: {name.removesuffix('_J').replace('_', ' ')}")
+    mech = mechanical_energy(log)
+    ax.plot(log.t[: len(mech)], mech, color="k", lw=1.4, label="mechanical (books)")
     return ctx.finish(fig, ax, "energy [J]", "energies")
 
 
 # --- tether, winch (runs with a tether only) -------------------------------------------------------
+
+def _line(log) -> dict:
+    """The observables of the line the chaser's winch reels (the tether, or the cords standing in for it)."""
+    return log.channel("tether") or log.channel("cord_line")
+
 
 @panel("winch", order=70)
 def winch(ctx: PlotContext):
@@ -236,12 +249,12 @@ def winch(ctx: PlotContext):
     d = ctx.derived
     if not d.has_tether:
         return None
-    tl, t = ctx.log.tether, d.tether_t
+    w, line, t = ctx.log.channel("winch"), _line(ctx.log), d.tether_t
     fig, (ax_l, ax_r) = ctx.figure(2, 1, figsize=(7.0, 5.6), sharex=True)
-    ax_l.plot(t, tl["tether_length_m"], color="C0", lw=1.5, label="paid out L_t")
-    ax_l.plot(t, tl["tether_span_m"], color="C1", lw=1.2, ls="--", label="actual span (port to net)")
+    ax_l.plot(t, w["length_m"], color="C0", lw=1.5, label="paid out L_t")
+    ax_l.plot(t, line["span_m"], color="C1", lw=1.2, ls="--", label="actual span (port to net)")
     ctx.finish(fig, ax_l, "tether length [m]", "winch: tether length", xlabel="")
-    cmd = np.asarray(tl["winch_rate_cmd_m_s"], dtype=float)
+    cmd = np.asarray(w["rate_cmd_m_s"], dtype=float)
     ax_r.plot(t, d.winch_rate_achieved, color="C0", lw=1.0, label="achieved dL_t/dt")
     if np.isfinite(cmd).any():
         ax_r.plot(t, cmd, color="C3", lw=1.5, ls="--", label="commanded")  # NaN (free spooling): gaps
@@ -262,10 +275,10 @@ def tether_tension(ctx: PlotContext):
     d = ctx.derived
     if not d.has_tether:
         return None
-    tl, t = ctx.log.tether, d.tether_t
+    line, t = _line(ctx.log), d.tether_t
     fig, ax = ctx.figure()
-    ax.plot(t, tl["tether_max_tension_N"], color="k", lw=1.4, label="max over tether segments")
-    ax.plot(t, tl["winch_tension_N"], color="C4", lw=1.0, label="at the winch")
+    ax.plot(t, line["max_tension_N"], color="k", lw=1.4, label="max over tether segments")
+    ax.plot(t, line["winch_tension_N"], color="C4", lw=1.0, label="at the winch")
     return ctx.finish(fig, ax, "tension [N]", "tether tensions")
 
 
@@ -275,9 +288,10 @@ def contacts(ctx: PlotContext):
     of metrics.capture.REPORTED_NODES (S4: node 15 on the top face, node 9 on the lateral one)."""
     from netsim.metrics.capture import REPORTED_NODES
 
-    c = ctx.log.contact
+    c = ctx.log.channel("target")
     if not c:
         return None
+    c = {**c, "t": c["t_s"]}
     fig, (ax_n, ax_f) = ctx.figure(2, 1, figsize=(7.0, 5.6), sharex=True)
     ax_n.step(c["t"], c["target_contacts"], where="post", color="C0", lw=1.2, label="node-target")
     ax_n.step(c["t"], c["node_contacts"], where="post", color="C1", lw=1.0, label="node-node")

@@ -299,12 +299,34 @@ class TensionLayer(ScalarPanelLayer):
                             name="max corner-thread tension [N]", color=(255, 150, 40))
 
 
-def energy_layer() -> ScalarPanelLayer:
-    return ScalarPanelLayer("energy", "energy [J]", [
-        ("kinetic_energy_J", "kinetic [J]", (31, 119, 180)),
-        ("strain_energy_J", "strain [J]", (255, 127, 14)),
-        ("mechanical_energy_J", "mechanical [J]", (44, 160, 44)),
-    ])
+class EnergyLayer(Layer):
+    """The system's kinetic energy, each potential energy a component declares (netsim.components.
+    observables), and the mechanical energy of the books (netsim.metrics.books)."""
+
+    name = "energy"
+
+    def applies(self, ctx):
+        return ctx.log.part("system") is not None
+
+    def log(self, ctx):
+        from netsim.metrics.books import mechanical_energy
+
+        log = ctx.log
+        ctx.send_scalar("plots/energy/kinetic", log.channel("system")["kinetic_energy_J"], name="kinetic, system [J]",
+                        color=(31, 119, 180))
+        for key, name in log.declared("potential_energy"):
+            v = log.channel(key)[name]
+            if np.any(v):
+                ctx.send_scalar(f"plots/energy/{key}/{name}", v, name=f"{key}: {name.removesuffix('_J')} [J]")
+        ctx.send_scalar("plots/energy/mechanical", mechanical_energy(log), name="mechanical, books [J]",
+                        color=(44, 160, 44))
+
+    def views(self, ctx):
+        return [(Slot.PLOTS, time_series_view("plots/energy", "energy [J]"))]
+
+
+def energy_layer() -> EnergyLayer:
+    return EnergyLayer()
 
 
 # --- tether, winch and chaser ----------------------------------------------------------------------
@@ -352,14 +374,15 @@ class TetherLayer(Layer):
     def log(self, ctx):
         import rerun as rr
 
-        d, tl = ctx.derived, ctx.log.tether
+        d, w = ctx.derived, ctx.log.channel("winch")
+        line = ctx.log.channel("tether") or ctx.log.channel("cord_line")
         t = d.tether_t
-        shapes = tl["shape"]
+        shapes = line["shape"]
         entity = f"{self.root}/tether"
         ctx.log_static(entity, rr.LineStrips3D.from_fields(radii=TETHER_RADIUS_UI, colors=TETHER_COLOR))
         ctx.send_batched(entity, lambda sl: _polyline_column(shapes[sl]), times=t)
 
-        pose = np.asarray(tl["chaser_pose"], dtype=np.float64).reshape(-1, 7)
+        pose = np.asarray(ctx.log.channel("chaser")["pose"], dtype=np.float64).reshape(-1, 7)
         half = 0.5 * d.chaser_side
         entity = f"{self.root}/chaser"
         ctx.log_static(entity, rr.Boxes3D.from_fields(half_sizes=[(half, half, half)], colors=CHASER_COLOR,
@@ -368,20 +391,20 @@ class TetherLayer(Layer):
         ctx.send_batched(entity, lambda sl: rr.Boxes3D.columns(centers=pose[sl, :3].astype(np.float32),
                                                                quaternions=xyzw[sl]), times=t)
 
-        ctx.send_scalar("plots/tether_length/paid_out", tl["tether_length_m"], name="paid out L_t [m]",
+        ctx.send_scalar("plots/tether_length/paid_out", w["length_m"], name="paid out L_t [m]",
                         color=(31, 119, 180), times=t)
-        ctx.send_scalar("plots/tether_length/span", tl["tether_span_m"], name="actual (port to net) [m]",
+        ctx.send_scalar("plots/tether_length/span", line["span_m"], name="actual (port to net) [m]",
                         color=(255, 127, 14), times=t)
-        cmd = np.asarray(tl["winch_rate_cmd_m_s"], dtype=float)
+        cmd = np.asarray(w["rate_cmd_m_s"], dtype=float)
         # NaN while free spooling: one series per commanded stretch, so no line bridges a free phase
         for k, run in enumerate(_contiguous_runs(np.isfinite(cmd))):
             ctx.send_scalar(f"plots/winch_rate/commanded_{k}", cmd[run], name="commanded [m/s]",
                             color=(214, 39, 40), times=t[run])
         ctx.send_scalar("plots/winch_rate/achieved", d.winch_rate_achieved, name="achieved dL_t/dt [m/s]",
                         color=(31, 119, 180), width=1.0, times=t)
-        ctx.send_scalar("plots/tether_tension/winch", tl["winch_tension_N"], name="winch tension [N]",
+        ctx.send_scalar("plots/tether_tension/winch", line["winch_tension_N"], name="winch tension [N]",
                         color=(148, 103, 189), times=t)
-        ctx.send_scalar("plots/tether_tension/max", tl["tether_max_tension_N"], name="max tether tension [N]",
+        ctx.send_scalar("plots/tether_tension/max", line["max_tension_N"], name="max tether tension [N]",
                         color=(214, 39, 40), times=t)
 
     def views(self, ctx):
@@ -400,7 +423,7 @@ class TargetLayer(Layer):
     - the nodes pressing on the target, per frame, as red points;
     - the contact counts over time.
 
-    Applies to logs with a target (``topology["target"]``)."""
+    Applies to logs with a target component."""
 
     name = "target"
 
@@ -408,12 +431,12 @@ class TargetLayer(Layer):
         self.root, self.show_hulls = root, show_hulls
 
     def applies(self, ctx):
-        return bool(ctx.log.topology.get("target")) and bool(ctx.log.contact)
+        return ctx.log.part("target") is not None
 
     def log(self, ctx):
         import rerun as rr
 
-        tg = ctx.log.topology["target"]
+        tg = ctx.log.part("target")
         entity = f"{self.root}/target"
         if tg["kind"] == "cylinder":
             ctx.log_static(entity, rr.Cylinders3D(
@@ -430,12 +453,13 @@ class TargetLayer(Layer):
                 ctx.log_static(f"{entity}/hulls/{k}", rr.Mesh3D(
                     vertex_positions=v, triangle_indices=ConvexHull(v).simplices.astype(np.uint32),
                     albedo_factor=(80, 180, 230, 90)))
-            pose = np.asarray(ctx.log.target["pose"], np.float64)
+            pose = np.asarray(ctx.log.channel("target")["pose"], np.float64)
             xyzw = pose[:, [4, 5, 6, 3]].astype(np.float32)  # log: qw qx qy qz; Rerun: x y z w
-            times = ctx.log.target["t_s"]
+            times = ctx.log.channel("target")["t_s"]
             ctx.send_batched(entity, lambda sl: rr.Transform3D.columns(translation=pose[sl, :3].astype(np.float32),
                                                                          quaternion=xyzw[sl]), times=times)
-        c = ctx.log.contact
+        c = ctx.log.channel("target")
+        c = {**c, "t": c["t_s"]}
         pos = ctx.log.pos[: len(c["t"])]
         pressing = c["normal_force_N"] > 0
         counts = pressing.sum(axis=1)
@@ -466,18 +490,16 @@ class CordLayer(Layer):
         self.root = root
 
     def applies(self, ctx):
-        return bool(ctx.log.cords)
+        return bool(ctx.log.instances("cord"))
 
     def log(self, ctx):
         import rerun as rr
 
-        cords, topo = ctx.log.cords, ctx.log.topology["cords"]
-        counts = [len(c["route"]) + (1 if c.get("winch") else 0) for c in topo]
-        bounds = np.concatenate([[0], np.cumsum(counts)])
-        t = cords["t"]
-        for k, c in enumerate(topo):
-            shapes = [p[bounds[k]:bounds[k + 1]] for p in cords["points"]]
-            entity = f"{self.root}/cords/{c['name'].strip('/')}"
+        for key in ctx.log.instances("cord"):
+            cord = ctx.log.channel(key)
+            name = key.split("/", 1)[-1]
+            t, shapes = cord["t_s"], cord["points"]
+            entity = f"{self.root}/cords/{name}"
             ctx.log_static(entity, rr.LineStrips3D.from_fields(radii=THREAD_RADIUS_UI, colors=(220, 40, 40)))
             ctx.send_batched(entity, lambda sl, shapes=shapes: _polyline_column(shapes[sl]), times=t)
             rings = np.array([s[1:-1] for s in shapes], np.float32)
@@ -485,8 +507,7 @@ class CordLayer(Layer):
                 ctx.log_static(f"{entity}/rings", rr.Points3D.from_fields(colors=(250, 200, 40), radii=-5.0))
                 ctx.send_batched(f"{entity}/rings", lambda sl, rings=rings: rr.Points3D.columns(
                     positions=rings[sl].reshape(-1, 3)).partition(np.full(sl.stop - sl.start, rings.shape[1])), times=t)
-            ctx.send_scalar(f"plots/cord_tension/{c['name'].strip('/')}", cords["tension_N"][:, k],
-                            name=f"{c['name'].strip('/')} [N]", times=t)
+            ctx.send_scalar(f"plots/cord_tension/{name}", cord["tension_N"], name=f"{name} [N]", times=t)
 
     def views(self, ctx):
         return [(Slot.PLOTS, time_series_view("plots/cord_tension", "cord tension [N]"))]

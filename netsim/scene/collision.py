@@ -12,3 +12,16 @@ NODE_NODE = 4    # the nodes' second spheres: meet each other
 
 NODE_PRIORITY = 1    # node-target contacts take the node sphere's solref, solimp, friction
 TARGET_PRIORITY = 0
+
+#: the MJCF default class of the net's node spheres: targets find the node geoms by it (not by name)
+NODE_CLASS = "net_node"
+
+
+def node_class(spec):
+    """The node spheres' default class in ``spec`` (created on first use; it sets nothing itself)."""
+    return spec.find_default(NODE_CLASS) or spec.add_default(NODE_CLASS, spec.default)
+
+
+def node_geoms(spec) -> list:
+    """The net's node spheres in ``spec``: the geoms of the node class."""
+    return [g for g in spec.geoms if g.classname.name == NODE_CLASS]

@@ -8,25 +8,18 @@ thread law these are the end-of-step tensions K x+ + C v+, see netsim.laws.tendo
 """
 from __future__ import annotations
 
-from typing import Protocol, Sequence
+from typing import Sequence
 
 import mujoco
 import numpy as np
 
 from netsim.jit import njit
 from netsim.scene.builder import Scene
+from netsim.observe.system import SystemBooks
+from netsim.sim.protocol import Controller
 
 _FATAL_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
                    mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_CNSTRFULL)
-
-
-class Controller(Protocol):
-    """Plug-in acting at the runner's hook points (besides the scene's components). Controllers read
-    state and write controls or model fields; they never step or forward the physics themselves."""
-
-    def before_step(self, engine: "MujocoEngine") -> None: ...
-
-    def after_step(self, engine: "MujocoEngine") -> None: ...
 
 
 @njit(cache=True)
@@ -72,6 +65,11 @@ class MujocoEngine:
             c.initialize(self)
         self._before = self.parts.with_hook("before_step")
         self._after = self.parts.with_hook("after_step")
+        # the smooth forces do work only with gravity, passive damping, actuators or a component's
+        # applied forces: otherwise their sum is skipped (controllers may add forces: checked per advance)
+        self._smooth_forces_act = (bool(np.any(m.opt.gravity)) or bool(np.any(m.dof_damping)) or m.nu > 0
+                                   or any(c.applies_forces for c in self.parts))
+        self._books = SystemBooks(self, anchored=any(c.anchored for c in self.parts))
         self._qvel_prev = np.empty(m.nv)
         mujoco.mj_forward(m, d)
 
@@ -92,8 +90,7 @@ class MujocoEngine:
         half_h = 0.5 * m.opt.timestep
         prev, qvel = self._qvel_prev, d.qvel
         qfrc_constraint, qfrc_smooth, damping = d.qfrc_constraint, d.qfrc_smooth, m.dof_damping
-        # Without gravity, applied forces or damping nothing but the constraints does work: skip that sum.
-        track_external = bool(controllers) or bool(np.any(m.opt.gravity)) or len(self.parts.components) > 1
+        track_external = bool(controllers) or self._smooth_forces_act
         self.tracks_external_work = track_external  # a component correcting the books needs to know
         step, copyto = mujoco.mj_step, np.copyto
         before = self._before + [c.before_step for c in controllers]
@@ -138,6 +135,15 @@ class MujocoEngine:
         """Kinetic energy of every body and the drum's armature, qvel^T M qvel / 2 [J], at the current state."""
         return self._kinetic_energy(self._probe_state())
 
+    def gravity_potential(self) -> float:
+        """-sum_b m_b g . x_b over the bodies [J] (run-time masses), at the current state."""
+        m = self.model
+        g = m.opt.gravity
+        if not np.any(g):
+            return 0.0
+        p = self._probe_state()
+        return -float(m.body_mass @ (p.xipos @ g))
+
     def _momentum(self, p: mujoco.MjData) -> np.ndarray:
         m = self.model
         root = p.subtree_com[m.body_rootid]
@@ -152,29 +158,12 @@ class MujocoEngine:
         return 0.5 * float(p.qvel @ out)
 
     # ------------------------------------------------------------------ readout
-    def extra_sample(self) -> dict:
-        """The components' channels for the log; a run with a tether also gets the whole system's books."""
-        extra: dict = {}
-        for c in self.parts:
-            for key, value in c.sample(self).items():
-                if isinstance(value, dict) and isinstance(extra.get(key), dict):
-                    extra[key].update(value)
-                else:
-                    extra[key] = value
-        if "tether_scalars" in extra:
-            probe = self._probe_state()  # once for both books
-            p = self._momentum(probe)
-            scal = extra["tether_scalars"]
-            scal.update({"system_kinetic_energy_J": self._kinetic_energy(probe), "system_momentum_x_Ns": float(p[0]),
-                         "system_momentum_y_Ns": float(p[1]), "system_momentum_z_Ns": float(p[2])})
-            if "chaser_twist" in extra:
-                v = extra["chaser_twist"]
-                scal.update({"chaser_vx_m_s": float(v[0]), "chaser_vy_m_s": float(v[1]), "chaser_vz_m_s": float(v[2])})
-        return extra
+    def publishers(self) -> list:
+        """The scene's components, then the whole system's books (netsim.sim.protocol.SystemBooks)."""
+        return [*self.parts, self._books]
 
-    def contact_state(self) -> dict | None:
-        target = self.parts.get("target")
-        return target.sample(self)["contact"] if target is not None else None
+    def diagnostics(self) -> dict:
+        return {"mujoco_warnings": self.warning_count()}
 
     def positions(self) -> np.ndarray:
         """[N, 3] node positions [m] (a new array)."""

@@ -12,10 +12,11 @@ from typing import Sequence
 import numpy as np
 
 from netsim.config import DivergenceConfig
+from netsim.log.schemas import LAYOUT_VERSION
 from netsim.log.sinks import RunHeader, Sample, Sink
-from netsim.metrics.energy import kinetic_energy, linear_momentum, strain_energy, thread_lengths
+from netsim.metrics.energy import thread_lengths
 from netsim.net.model import LumpedNet
-from netsim.sim.engine import Controller
+from netsim.sim.protocol import Controller
 
 
 @dataclass
@@ -39,7 +40,7 @@ class Runner:
     """Run ``engine`` for ``duration`` seconds, writing a sample every ``output_period`` seconds.
 
     Args:
-        engine: a stepping engine (netsim.sim.engine.MujocoEngine or one with the same interface).
+        engine: a stepping engine (netsim.sim.protocol.Engine).
         net: the lumped net the engine simulates (masses, links, rest lengths, stiffness).
         duration: simulated time [s]. output_period: [s], a whole number of physics steps.
         sinks: where the samples go. controllers: plug-ins at the before/after-step hooks.
@@ -58,41 +59,50 @@ class Runner:
         self.controllers = list(controllers)
         self.divergence = divergence or DivergenceConfig()
         self.progress = progress
-        self._free = ~net.fixed
+        self._publishers = list(engine.publishers())
+        keys = [c.key for c in self._publishers]
+        if len(set(keys)) < len(keys):
+            raise ValueError(f"two publishers share a log key: {keys}")
+        if "net" not in keys:
+            raise ValueError("an engine must publish the net (key 'net')")
+        self._published = [(c.key, c.observables()) for c in self._publishers]
+        self._before_sample = [c.before_sample for c in self._publishers if c.overrides("before_sample")]
 
     def sample(self) -> Sample:
-        e, net = self.engine, self.net
-        pos, vel, ten = e.positions(), e.velocities(), e.tensions()
-        ke = float(kinetic_energy(net.masses[self._free], vel[self._free]))
-        se = float(strain_energy(pos, net.links, net.rest_length, net.stiffness))
-        p = linear_momentum(net.masses[self._free], vel[self._free])
-        scalars = {
-            "t_s": e.time, "kinetic_energy_J": ke, "strain_energy_J": se, "mechanical_energy_J": ke + se,
-            "thread_work_J": e.thread_work, "external_work_J": e.external_work,
-            "max_tension_N": float(ten.max(initial=0.0)), "peak_tension_since_last_N": e.take_peak_tension(),
-            "taut_threads": float(np.count_nonzero(ten > 0)),
-            "momentum_x_Ns": float(p[0]), "momentum_y_Ns": float(p[1]), "momentum_z_Ns": float(p[2]),
-        }
-        extra = e.extra_sample() if hasattr(e, "extra_sample") else {}
-        if "tether_scalars" in extra:
-            extra["tether_scalars"] = {"t_s": e.time, **extra["tether_scalars"]}
-        if "contact" not in extra and hasattr(e, "contact_state"):  # engines without components
-            contact = e.contact_state()
-            if contact is not None:
-                extra["contact"] = contact
-        return Sample(t=e.time, positions=pos, velocities=vel, tensions=ten, scalars=scalars, extra=extra)
+        """Every publisher's observables now (netsim.observe)."""
+        e = self.engine
+        for hook in self._before_sample:
+            hook(e)
+        return Sample(t=e.time, values={key: {o.name: o.read(e) for o in obs} for key, obs in self._published})
+
+    def parts_record(self, first: Sample) -> dict:
+        """The topology attachment: per component key its kind, prefix, whether it anchors the system
+        to the world, its own record (netsim.components.base.Component.topology) and its declared
+        observables, with each array's shape as the first sample has it."""
+        parts = {}
+        for c, (key, obs) in zip(self._publishers, self._published):
+            decls = []
+            for o in obs:
+                d = o.declaration()
+                if o.encoding == "value":
+                    d["shape"] = list(np.shape(first.values[key][o.name]))
+                decls.append(d)
+            parts[key] = {"kind": c.kind, "prefix": c.prefix, "anchored": bool(c.anchored), **c.topology(),
+                          "observables": decls}
+        return {"layout": LAYOUT_VERSION, "parts": parts}
 
     def check(self, sample: Sample) -> str | None:
         """Why the state counts as diverged, or None."""
         problem = self.engine.problems()
         if problem:
             return problem
-        if not (np.all(np.isfinite(sample.positions)) and np.all(np.isfinite(sample.velocities))):
-            bad = int(np.flatnonzero(~np.isfinite(sample.positions).all(1) | ~np.isfinite(sample.velocities).all(1))[0])
-            return f"non-finite state of node {bad + 1} at t = {sample.t:.6g} s"
-        if "tether_shape" in sample.extra and not (np.all(np.isfinite(sample.extra["tether_shape"]))
-                                                   and np.all(np.isfinite(sample.extra["chaser_pose"]))):
-            return f"non-finite tether or chaser state at t = {sample.t:.6g} s"
+        for key, values in sample.values.items():
+            for name, v in values.items():
+                if not np.all(np.isfinite(v)) and not _nan_allowed(v):
+                    if key == "net" and name == "nodes":
+                        bad = int(np.flatnonzero(~np.isfinite(v).all(1))[0])
+                        return f"non-finite state of node {bad + 1} at t = {sample.t:.6g} s"
+                    return f"non-finite {key} {name} at t = {sample.t:.6g} s"
         speed = np.linalg.norm(sample.velocities, axis=1)
         if speed.max() > self.divergence.max_speed:
             i = int(speed.argmax())
@@ -106,13 +116,18 @@ class Runner:
         return None
 
     def run(self, header: RunHeader) -> RunResult:
-        for s in self.sinks:
-            s.begin(header)
+        """Step to the end, writing every sample. ``header.topology`` gets the parts' record (their
+        declarations, with the shapes of the first sample) before the sinks begin."""
         status, message, samples = "completed", "", 0
         bar = _Progress(self.total_steps * self.engine.timestep) if self.progress else None
         wall0 = time.perf_counter()
+        begun = False
         try:
             first = self.sample()
+            header.topology = {**header.topology, **self.parts_record(first)}
+            for s in self.sinks:
+                s.begin(header)
+            begun = True
             message = self.check(first) or ""
             if message:
                 status = "diverged"
@@ -141,8 +156,9 @@ class Runner:
                 bar.close()
             result = RunResult(status=status, message=message, t_end=self.engine.time, samples=samples,
                                steps=self.engine.steps, wall_time_s=wall)
-            for s in self.sinks:
-                s.end(result.as_status())
+            if begun:
+                for s in self.sinks:
+                    s.end(result.as_status())
         return result
 
     def _write(self, sample: Sample) -> None:
@@ -170,6 +186,12 @@ class _Progress:
 
     def close(self) -> None:
         self._p.stop()
+
+
+def _nan_allowed(value) -> bool:
+    """A scalar NaN is a legitimate reading (a commanded rate while free, a closure not yet active);
+    non-finite arrays and infinities are not."""
+    return np.ndim(value) == 0 and bool(np.isnan(value))
 
 
 def progress_wanted(setting: str | bool) -> bool:

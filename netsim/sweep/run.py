@@ -227,7 +227,7 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int = 1, executor: str
 def _remeasure_point(folder: str) -> bool:
     """Recompute one finished point's metrics from its kept log (a worker's job); False without a log."""
     from netsim.log.reader import read_log
-    from netsim.sim.simulate import metrics_from_log
+    from netsim.metrics.summary import metrics_from_log
 
     folder = Path(folder)
     log = folder / "run.mcap"

@@ -1,6 +1,6 @@
-"""Compiled per-step kernels of the bead-chain tether: bending forces (the numba form of
-:func:`netsim.tether.bending.bending_forces`, which stays as the readable numpy form and the test
-oracle) and the reel segment's row for the coming step. They read MjData state and write model and
+"""Compiled per-step kernels of the bead-chain tether: the chain's bending forces (each joint by
+netsim.slender.chain_bending.bending_joint) deposited on the beads, the net and the chaser, and the
+reel segment's row for the coming step. They read MjData state and write model and
 data fields in place; nothing is allocated per step."""
 from __future__ import annotations
 
@@ -8,47 +8,8 @@ import numpy as np
 
 from netsim.components.chaser import chaser_point_state
 from netsim.jit import njit
+from netsim.slender.chain_bending import bending_joint
 from netsim.laws.tendon_limit import implicit_row
-
-DEGENERATE_M = 1e-12  # coincident chain points: no direction (and the fade is ~0 anyway)
-
-
-@njit(cache=True)
-def _fade(length, ref):
-    if length < ref:
-        return (length / ref) ** 2, 2.0 * length / ref**2
-    return 1.0, 0.0
-
-
-@njit(cache=True)
-def bending_joint(pa, pb, pc, k_b, ref1, ref2, fa, fb, fc):
-    """Forces on the three points of one joint (written into fa, fb, fc [3]) and its energy [J]:
-    E = k_b s1 s2 (1 - e1.e2) with the length fades s (netsim.tether.bending)."""
-    d1 = pb - pa
-    d2 = pc - pb
-    l1 = np.sqrt(d1[0] ** 2 + d1[1] ** 2 + d1[2] ** 2)
-    l2 = np.sqrt(d2[0] ** 2 + d2[1] ** 2 + d2[2] ** 2)
-    if l1 < DEGENERATE_M or l2 < DEGENERATE_M or k_b == 0.0:
-        fa[:] = 0.0
-        fb[:] = 0.0
-        fc[:] = 0.0
-        return 0.0
-    e1 = d1 / l1
-    e2 = d2 / l2
-    s1, ds1 = _fade(l1, ref1)
-    s2, ds2 = _fade(l2, ref2)
-    c = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2]
-    om = 1.0 - c
-    for a in range(3):
-        dca = -(e2[a] - c * e1[a]) / l1
-        dcc = (e1[a] - c * e2[a]) / l2
-        gA = k_b * (s2 * om * ds1 * (-e1[a]) - s1 * s2 * dca)
-        gC = k_b * (s1 * om * ds2 * e2[a] - s1 * s2 * dcc)
-        fa[a] = -gA
-        fc[a] = -gC
-        fb[a] = gA + gC
-    return k_b * s1 * s2 * om
-
 
 @njit(cache=True)
 def _add_chaser_force(qfrc, dadr, R, centre, point, f):

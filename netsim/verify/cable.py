@@ -200,8 +200,8 @@ def winch_drum(pull: float = 10.0, load_mass: float = 0.2, drum_mass: float = 2.
     engine, sink, _ = _run(net, tether, winch, 1e-3, hold_at + 0.75, gravity=(0.0, 0.0, 0.0),
                            extra_controllers=[_ConstantPull([0.0, 0.0, -pull])])
     t = np.array([s.t for s in sink.samples])
-    L = np.array([s.extra["tether_scalars"]["tether_length_m"] for s in sink.samples])
-    tension = np.array([s.extra["tether_scalars"]["winch_tension_N"] for s in sink.samples])
+    L = sink.series("winch", "length_m")
+    tension = sink.series("tether", "winch_tension_N")
     free = (t > 0.05) & (t < hold_at - 0.02)
     a_meas = float(np.polyfit(t[free], L[free], 2)[0] * 2.0)
     # the lock stops the drum at once; the load bounces on the cord (slack, then a snap at ~0.1 s) and
@@ -262,10 +262,9 @@ def _pulled_off_spool(spool: str, pull: float, load_mass: float, linear_density:
     engine, sink, d = _run(_tip([0.0, 0.0, -L0], load_mass), tether, winch, 2e-4, duration, gravity=(0.0, 0.0, 0.0),
                            extra_controllers=[_ConstantPull([0.0, 0.0, -pull])])
     t = np.array([s.t for s in sink.samples])
-    scal = [s.extra["tether_scalars"] for s in sink.samples]
-    L = np.array([s["tether_length_m"] for s in scal])
-    v = np.array([s["winch_speed_m_s"] for s in scal])
-    loss = -np.array([s["pickup_work_J"] + s["release_energy_J"] for s in scal])
+    L = sink.series("winch", "length_m")
+    v = sink.series("winch", "speed_m_s")
+    loss = -(sink.series("winch", "pickup_work_J") + sink.series("tether", "release_energy_J"))
     # the store holds every bead at first; those within L0 leave at t = 0 (the ODE's rho_l L0 out)
     stored0 = d.n_beads * d.segment_length - L0
     L_exp, v_exp = spool_payout_ode(pull, load_mass, winch, linear_density, area, stored0, L0, t)

@@ -1,4 +1,5 @@
-"""Cable formulas for the tether (model.md §8, §6): one place for them. SI units, pure numpy."""
+"""Section and segment formulas of slender elements (model.md §6, §8): the tether's cable, the net's
+threads and, later, the cable net's sections. One place for them. SI units, pure numpy."""
 from __future__ import annotations
 
 import numpy as np
@@ -8,9 +9,9 @@ def linear_density(density: float, radius: float) -> float:
     return density * np.pi * radius**2
 
 
-def axial_rigidity(young_modulus: float, radius: float) -> float:
-    """EA [N] of a solid circular section."""
-    return young_modulus * np.pi * radius**2
+def axial_rigidity(young_modulus, radius):
+    """EA [N] of a solid circular section (scalars or arrays)."""
+    return young_modulus * np.pi * np.asarray(radius) ** 2
 
 
 def bending_rigidity(young_modulus: float, radius: float) -> float:

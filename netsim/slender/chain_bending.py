@@ -1,4 +1,6 @@
-"""Bending of a bead chain: rotational springs between consecutive segments.
+"""Bending of a chain of point bodies (the bead tether; later the cable net's threads): rotational
+springs between consecutive segments. :func:`bending_forces` is the readable numpy form and the test
+oracle; :func:`bending_joint` the compiled kernel the per-step loops call.
 
 For a joint at point b between segments (p_a -> p_b) and (p_b -> p_c), with lengths l1, l2, unit
 vectors e1, e2 and c = e1.e2, the energy is
@@ -22,6 +24,8 @@ curvature vector e1 x e2 is not objective (it resists rigid rotation); an object
 from __future__ import annotations
 
 import numpy as np
+
+from netsim.jit import njit
 
 
 def _fade(length: np.ndarray, ref: np.ndarray):
@@ -62,3 +66,43 @@ def bending_forces(pa: np.ndarray, pb: np.ndarray, pc: np.ndarray, k_b, ref1, re
     gB = -(gA + gC)
     energy = float(np.sum(k[:, 0] * s1[:, 0] * s2[:, 0] * one_minus[:, 0]))
     return -gA, -gB, -gC, energy
+
+
+DEGENERATE_M = 1e-12  # coincident chain points: no direction (and the fade is ~0 anyway)
+
+
+@njit(cache=True)
+def _fade_scalar(length, ref):
+    if length < ref:
+        return (length / ref) ** 2, 2.0 * length / ref**2
+    return 1.0, 0.0
+
+
+@njit(cache=True)
+def bending_joint(pa, pb, pc, k_b, ref1, ref2, fa, fb, fc):
+    """Forces on the three points of one joint (written into fa, fb, fc [3]) and its energy [J]:
+    E = k_b s1 s2 (1 - e1.e2) with the length fades s (bending_forces)."""
+    d1 = pb - pa
+    d2 = pc - pb
+    l1 = np.sqrt(d1[0] ** 2 + d1[1] ** 2 + d1[2] ** 2)
+    l2 = np.sqrt(d2[0] ** 2 + d2[1] ** 2 + d2[2] ** 2)
+    if l1 < DEGENERATE_M or l2 < DEGENERATE_M or k_b == 0.0:
+        fa[:] = 0.0
+        fb[:] = 0.0
+        fc[:] = 0.0
+        return 0.0
+    e1 = d1 / l1
+    e2 = d2 / l2
+    s1, ds1 = _fade_scalar(l1, ref1)
+    s2, ds2 = _fade_scalar(l2, ref2)
+    c = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2]
+    om = 1.0 - c
+    for a in range(3):
+        dca = -(e2[a] - c * e1[a]) / l1
+        dcc = (e1[a] - c * e2[a]) / l2
+        gA = k_b * (s2 * om * ds1 * (-e1[a]) - s1 * s2 * dca)
+        gC = k_b * (s1 * om * ds2 * e2[a] - s1 * s2 * dcc)
+        fa[a] = -gA
+        fc[a] = -gC
+        fb[a] = gA + gC
+    return k_b * s1 * s2 * om

@@ -1,0 +1,37 @@
+"""The whole system's books as a publisher: every engine adds one beside its components."""
+from __future__ import annotations
+
+from typing import Any
+
+from netsim.observe.observables import Observable, PerSample, Publisher, Role, scalar
+
+
+class SystemBooks(Publisher):
+    """The whole system's books, published by the engine: kinetic energy of every body, linear
+    momentum, gravity's potential, and the work of the constraint and the smooth forces. With the
+    components' declared energies (netsim.metrics.books) they close the work-energy balance
+    KE - KE0 = W_constraint + W_smooth + sum(transfer energies)."""
+
+    kind = "system"
+
+    def __init__(self, engine: Any, anchored: bool = False):
+        self.engine = engine
+        self._anchored = anchored
+
+    @property
+    def anchored(self) -> bool:
+        return self._anchored
+
+    def observables(self) -> list[Observable]:
+        e = self.engine
+        momentum = PerSample(lambda engine: e.system_momentum())
+        return [
+            scalar("kinetic_energy_J", "J", lambda _: e.system_kinetic_energy(), doc="every body, qvel' M qvel / 2"),
+            Observable("momentum_Ns", "N s", momentum, shape=(3,), doc="linear momentum of every body"),
+            scalar("gravity_potential_J", "J", lambda _: e.gravity_potential(), Role.POTENTIAL_ENERGY,
+                   "-sum m g . x_com over the bodies"),
+            scalar("constraint_work_J", "J", lambda _: e.thread_work,
+                   doc="work of every constraint force since t = 0 (threads, contacts, servos, brakes)"),
+            scalar("smooth_work_J", "J", lambda _: e.external_work,
+                   doc="work of every smooth force since t = 0 (gravity, applied forces, motors at their limit)"),
+        ]
