@@ -107,6 +107,9 @@ def test_two_tethers_on_two_winches():
     winches = [c for c in engine.parts if c.kind == "winch"]
     tethers = [c for c in engine.parts if c.kind == "tether"]
     assert all(t.released > 0 for t in tethers), [t.released for t in tethers]
-    assert winches[0].length != winches[1].length or winches[0].dadr != winches[1].dadr
+    assert winches[0].dadr != winches[1].dadr, "the two winches share a drum dof"
+    for w, t in zip(winches, tethers):  # each drum paid out its own line: its tether's released beads need it
+        assert w.length - w.initial_length > 0.5, f"{w.prefix}: the drum paid out only {w.length - w.initial_length:.3f} m"
+        assert t.released * t.design.segment_length <= w.length + t.design.segment_length, (w.prefix, t.released, w.length)
     drift = float(np.linalg.norm(engine.system_momentum() - p0))
     assert drift <= 1e-9 * float(np.linalg.norm(p0) + 1.0), f"momentum drifted by {drift:.3g} N s"

@@ -76,6 +76,7 @@ def test_overrides_and_resolved_config_round_trip(configs_dir, tmp_path):
     assert yaml.safe_load(dump_config(cfg))["sim"]["duration"] == 6.0
 
 
-def test_required_keys_exist():
+def test_defaults_are_the_specs_S1_values():
+    """A config with no file is the spec's S1 (scenarios.md: Ns 6, l0 1 m, m_CM 0.5 kg, t_f 6 s)."""
     cfg = load_config(None)
-    assert cfg.sim.duration > 0 and cfg.sim.timestep > 0
+    assert (cfg.net.nodes_per_side, cfg.net.mesh_length, cfg.net.corner_mass, cfg.sim.duration) == (6, 1.0, 0.5, 6.0), cfg.net

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import netsim
+from conftest import assert_drawn
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -143,8 +144,7 @@ def test_plots_are_nonempty_pngs(run_dir, tmp_path):
     assert {"mouth_area", "mouth_shape", "net_height", "centroid_velocity", "tension", "energy"} <= names
     assert names <= set(PANELS)
     for p in paths:
-        data = p.read_bytes()
-        assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000, p
+        assert_drawn(p)
 
 
 def test_plot_registry_accepts_new_panels(log, tmp_path):
@@ -163,3 +163,17 @@ def test_plot_registry_accepts_new_panels(log, tmp_path):
         plots.PANELS.pop("test_only_panel")
     with pytest.raises(KeyError):
         plots.make_plots(log, tmp_path, panels=["no_such_panel"])
+
+
+def test_energy_panel_draws_the_declared_energies(log):
+    """The energy panel draws the system's kinetic energy, each declared potential energy and the
+    books' mechanical energy (netsim.metrics.books), point for point."""
+    from netsim.metrics.books import mechanical_energy
+    from netsim.replay.derived import Derived
+    from netsim.replay.plots import PANELS, PlotContext
+
+    fig = PANELS["energy"].make(PlotContext(log=log, derived=Derived(log)))
+    lines = {ln.get_label(): ln.get_ydata() for ln in fig.axes[0].lines}
+    np.testing.assert_array_equal(lines["mechanical (books)"], mechanical_energy(log))
+    np.testing.assert_array_equal(lines["kinetic (system)"], log.channel("system")["kinetic_energy_J"])
+    np.testing.assert_array_equal(lines["net: strain energy"], log.channel("net")["strain_energy_J"])

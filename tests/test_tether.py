@@ -111,8 +111,17 @@ def test_commanded_rate_is_followed(rate_run):
 
 
 def test_tether_changes_the_deployment(free_run, locked_run):
-    """Locking the winch holds the net back: it travels less than with free spooling."""
-    assert locked_run[0].metrics["distance_travelled_m"] < free_run[0].metrics["distance_travelled_m"] + 1e-9
+    """Locking the drum at t_w = 2 s caps the line: from then on the port-to-net span stays within the
+    paid-out length (plus the line's stretch under load, < 0.1 %), and the net travels less than half
+    as far as with free spooling (measured 2.24 m against 6.25 m)."""
+    (_, free), (_, locked) = free_run, locked_run
+    after = locked.t >= 2.0 + 0.011
+    L_locked = locked.channel("winch")["length_m"][after].max()
+    span = locked.channel("tether")["span_m"][after].max()
+    assert span <= L_locked * (1 + 1e-3), f"the locked line spans {span:.4f} m with {L_locked:.4f} m paid out"
+    assert free.channel("winch")["length_m"][-1] > L_locked + 1.0, "the free drum paid out no more than the locked one"
+    d_free, d_locked = (r[0].metrics["distance_travelled_m"] for r in (free_run, locked_run))
+    assert d_locked < 0.5 * d_free, f"the locked line held the net back only to {d_locked:.3f} m (free: {d_free:.3f} m)"
 
 
 def test_cantilever_bending_B3_10N():
