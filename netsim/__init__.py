@@ -5,7 +5,9 @@ Public API: load a scenario with :func:`load_config`, run it with :func:`simulat
 """
 __version__ = "0.1.0"
 
-from netsim.config import Config, ConfigError, load_config  # noqa: E402
+from netsim.config import Config, ConfigError  # noqa: E402
+
+from netsim.config_io import load_config
 from netsim.log.reader import read_log  # noqa: E402
 from netsim.sim.simulate import simulate  # noqa: E402
 

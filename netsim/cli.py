@@ -8,7 +8,9 @@ from typing import List, Optional
 
 import typer
 
-from netsim.config import ConfigError, config_reference, load_config
+from netsim.config import ConfigError
+
+from netsim.config_io import config_reference, load_config
 from netsim.sim.runner import progress_wanted
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,

@@ -1,12 +1,13 @@
 """Scenario configuration: YAML -> validated, typed, frozen models with SI units.
 
-Every field carries its unit in its description; ``netsim config-reference`` prints them all, and the
-README's config reference is generated from it. Errors are reported as one line
-``file:line: a.b.c: reason`` (:class:`ConfigError`), never as a traceback.
+Every field carries its unit in its description; ``netsim config-reference`` prints them all
+(netsim.config_io.config_reference). Reading files, overrides and variants is netsim.config_io; errors
+are reported as one line ``file:line: a.b.c: reason`` (:class:`ConfigError`), never as a traceback.
 """
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 from pathlib import Path
 from typing import Any, Literal
 
@@ -166,6 +167,13 @@ class WinchConfig(_Model):
     tension_limit: float | None = Field(
         None, gt=0, description="lock the winch while any tether tension exceeds this (mode 'pd') [N]")
 
+    @field_validator("control")
+    @classmethod
+    def _control_is_shipped(cls, v: str) -> str:
+        if v != "custom" and v not in named_winch_controls():
+            raise ValueError(f"{v}: not in configs/data/winch_controls.yaml")
+        return v
+
     @model_validator(mode="after")
     def _schedule_in_order(self) -> "WinchConfig":
         starts = [p.start for p in self.schedule]
@@ -174,26 +182,27 @@ class WinchConfig(_Model):
         return self
 
     def phases(self) -> tuple[WinchPhase, ...]:
-        """The schedule in force: the named control's (model.md §8) or the custom one."""
-        tw = self.switch_time
-        free = WinchPhase(start=0.0, mode="free")
-        named = {
-            "D1": (WinchPhase(start=0.0, mode="free"),),
-            "D2": (WinchPhase(start=0.0, mode="free"), WinchPhase(start=tw, mode="locked")),
-            "D3": (WinchPhase(start=0.0, mode="free"), WinchPhase(start=tw, mode="rate", rate=-1.5)),
-            "D4": (WinchPhase(start=0.0, mode="free"), WinchPhase(start=tw, mode="rate", rate=2.0)),
-            "D5": (WinchPhase(start=0.0, mode="free"), WinchPhase(start=tw, mode="rate", rate=4.0)),
-            "D6": (WinchPhase(start=0.0, mode="rate", rate=2.0),),
-            # capture controls: free except in a window (model.md §8; absolute times, not t_w)
-            "C1": (WinchPhase(start=0.0, mode="free"),),
-            "C2": (free, WinchPhase(start=18.0, mode="rate", rate=-2.0), WinchPhase(start=19.0, mode="free")),
-            "C3": (free, WinchPhase(start=29.0, mode="rate", rate=-2.0), WinchPhase(start=31.0, mode="free")),
-            "C4": (free, WinchPhase(start=24.0, mode="rate", rate=-1.0), WinchPhase(start=32.0, mode="free")),
-            "C5": (free, WinchPhase(start=17.0, mode="rate", rate=0.5), WinchPhase(start=30.0, mode="free")),
-            "C6": (free, WinchPhase(start=18.0, mode="rate", rate=-2.0), WinchPhase(start=19.0, mode="rate", rate=0.5),
-                   WinchPhase(start=30.0, mode="free")),
-        }
-        return named.get(self.control, self.schedule)
+        """The schedule in force: the named control's (model.md §8; configs/data/winch_controls.yaml, with
+        "t_w" the switch time) or the custom one."""
+        if self.control == "custom":
+            return self.schedule
+        return tuple(WinchPhase(**{**p, "start": self.switch_time if p["start"] == "t_w" else float(p["start"])})
+                     for p in named_winch_controls()[self.control])
+
+
+def _data_file(name: str) -> Path:
+    """A data file shipped beside the configs (configs/data in a checkout, netsim/_data in a wheel)."""
+    pkg = Path(__file__).resolve().parent
+    for candidate in (pkg.parent / "configs" / "data" / name, pkg / "_data" / name):
+        if candidate.is_file():
+            return candidate
+    raise ConfigError(f"{name}: the shipped data file is not installed")
+
+
+@lru_cache(maxsize=None)
+def named_winch_controls() -> dict:
+    """The named deployment (D1-D6) and capture (C1-C6) controls of model.md §8, read once."""
+    return yaml.safe_load(_data_file("winch_controls.yaml").read_text())
 
 
 class TetherConfig(_Model):
@@ -487,207 +496,3 @@ class Config(_Model):
     def n_outputs(self) -> int:
         """Number of output intervals in the run (the log holds n_outputs + 1 samples, t = 0 included)."""
         return int(math.floor(self.sim.duration / self.output.period + 1e-9))
-
-
-# ----------------------------------------------------------------------------------------------
-# loading, overrides, error formatting
-
-
-def refuse_duplicate_keys(root: yaml.Node | None, source: str) -> None:
-    """ConfigError naming the first key set twice in one mapping (YAML would silently keep the last)."""
-    found = duplicate_key(root)
-    if found is not None:
-        line, key, first = found
-        raise ConfigError(f"{source}:{line}: {key}: duplicate key (first set on line {first}; YAML would "
-                          "silently keep the last)")
-
-
-def duplicate_key(node: yaml.Node | None, prefix: str = "") -> tuple[int, str, int] | None:
-    """(line, dotted key, line of its first setting) of the first key set twice in one mapping, or None."""
-    if isinstance(node, yaml.MappingNode):
-        seen: dict[str, int] = {}
-        for key_node, value_node in node.value:
-            key = f"{prefix}{key_node.value}"
-            if key in seen:
-                return key_node.start_mark.line + 1, key, seen[key]
-            seen[key] = key_node.start_mark.line + 1
-            found = duplicate_key(value_node, f"{key}.")
-            if found is not None:
-                return found
-    elif isinstance(node, yaml.SequenceNode):
-        for k, item in enumerate(node.value):
-            found = duplicate_key(item, f"{prefix.rstrip('.')}[{k}].")
-            if found is not None:
-                return found
-    return None
-
-
-def _yaml_line(root: yaml.Node | None, path: tuple[Any, ...]) -> int | None:
-    """1-based line of the YAML node at ``path`` (or of its deepest existing parent)."""
-    node, line = root, (root.start_mark.line + 1 if root is not None else None)
-    for key in path:
-        if isinstance(node, yaml.MappingNode):
-            for k, v in node.value:
-                if k.value == str(key):
-                    node, line = v, k.start_mark.line + 1
-                    break
-            else:
-                return line
-        elif isinstance(node, yaml.SequenceNode) and isinstance(key, int) and key < len(node.value):
-            node = node.value[key]
-            line = node.start_mark.line + 1
-        else:
-            return line
-    return line
-
-
-def _format_validation_error(err: ValidationError, source: str, root: yaml.Node | None,
-                             overridden: set[str]) -> str:
-    first = err.errors()[0]
-    loc = tuple(x for x in first["loc"] if not (isinstance(x, str) and x.startswith("function-")))
-    dotted = ".".join(str(x) for x in loc) or "<root>"
-    msg = first["msg"]
-    if msg.startswith("Value error, "):
-        msg = msg[len("Value error, "):]
-    if first["type"] == "extra_forbidden":
-        msg = "unknown key"
-    elif "input" in first and first["type"] not in ("missing",) and not isinstance(first["input"], dict):
-        msg = f"{msg} (got {first['input']!r})"
-    where = "--set" if dotted in overridden else source
-    line = None if dotted in overridden else _yaml_line(root, loc)
-    prefix = f"{where}:{line}" if line else where
-    more = f" (and {len(err.errors()) - 1} more)" if len(err.errors()) > 1 else ""
-    return f"{prefix}: {dotted}: {msg}{more}"
-
-
-def parse_override(text: str) -> tuple[list[str], Any]:
-    """Parse ``a.b.c=value`` (value in YAML syntax) into (path, value)."""
-    if "=" not in text:
-        raise ConfigError(f"--set {text}: expected KEY=VALUE with a dotted key, e.g. sim.timestep=1e-4")
-    key, raw = text.split("=", 1)
-    path = [p for p in key.strip().split(".")]
-    if not all(path):
-        raise ConfigError(f"--set {text}: empty component in key {key!r}")
-    try:
-        value = yaml.safe_load(raw) if raw.strip() else None
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"--set {text}: value is not valid YAML ({exc.__class__.__name__})") from None
-    return path, value
-
-
-def set_dotted(data: dict, path: list[str], value: Any, where: str) -> None:
-    """Set ``data[p0][p1]...[pn] = value``, creating missing sections; ``where`` prefixes the error
-    when a part of the path is not a section."""
-    node = data
-    for part in path[:-1]:
-        child = node.get(part)
-        if child is None:
-            child = node[part] = {}
-        if not isinstance(child, dict):
-            raise ConfigError(f"{where}: {part} is not a section")
-        node = child
-    node[path[-1]] = value
-
-
-def apply_overrides(data: dict, overrides: list[str]) -> tuple[dict, set[str]]:
-    """Apply dotted ``--set`` overrides to a raw config mapping; returns (data, dotted keys set)."""
-    touched: set[str] = set()
-    for text in overrides:
-        path, value = parse_override(text)
-        set_dotted(data, path, value, f"--set {text}")
-        touched.add(".".join(path))
-    return data, touched
-
-
-def apply_variants(data: dict, names: list[str], source: str) -> set[str]:
-    """Apply the named entries of ``data['variants']`` (dotted key -> value), in order; returns the keys set."""
-    table = data.get("variants") or {}
-    if not isinstance(table, dict):
-        raise ConfigError(f"{source}: variants: expected a mapping of names to overrides")
-    touched: set[str] = set()
-    for name in names:
-        if name not in table:
-            known = ", ".join(table) or "none"
-            raise ConfigError(f"--variant {name}: no such variant in {source} (known: {known})")
-        entry = table[name] or {}
-        if not isinstance(entry, dict):
-            raise ConfigError(f"{source}: variants.{name}: expected a mapping of dotted keys to values")
-        for key, value in entry.items():
-            set_dotted(data, str(key).split("."), value, f"{source}: variants.{name}: {key}")
-            touched.add(str(key))
-    if names:
-        data["variant"] = "+".join(names)
-    return touched
-
-
-def load_config(path: str | Path | None, overrides: list[str] | None = None,
-                variants: list[str] | None = None) -> Config:
-    """Read, apply the named ``variants`` and the ``--set`` overrides, and validate a scenario. Raises
-    :class:`ConfigError` with a one-line message."""
-    overrides = overrides or []
-    root = None
-    source = "<defaults>"
-    data: dict = {}
-    if path is not None:
-        source = str(path)
-        p = Path(path)
-        if not p.is_file():
-            raise ConfigError(f"{source}: no such config file")
-        text = p.read_text()
-        try:
-            root = yaml.compose(text)
-            data = yaml.safe_load(text)
-        except yaml.YAMLError as exc:
-            mark = getattr(exc, "problem_mark", None)
-            line = f":{mark.line + 1}" if mark is not None else ""
-            problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-            raise ConfigError(f"{source}{line}: invalid YAML: {problem}") from None
-        refuse_duplicate_keys(root, source)
-        if data is None:
-            data = {}
-        if not isinstance(data, dict):
-            raise ConfigError(f"{source}:1: <root>: expected a mapping of sections, got {type(data).__name__}")
-    from_variants = apply_variants(data, list(variants or []), source)
-    data, touched = apply_overrides(data, overrides)
-    touched |= from_variants
-    _resolve_mesh_path(data, Path(path).parent if path is not None else None)
-    try:
-        return Config.model_validate(data)
-    except ValidationError as err:
-        raise ConfigError(_format_validation_error(err, source, root, touched)) from None
-
-
-def _resolve_mesh_path(data: dict, base: Path | None) -> None:
-    """A relative ``target.mesh`` names a file next to the config (or in the working directory)."""
-    target = data.get("target")
-    if not isinstance(target, dict) or not isinstance(target.get("mesh"), str) or base is None:
-        return
-    mesh = Path(target["mesh"])
-    if not mesh.is_absolute() and not mesh.is_file() and (base / mesh).is_file():
-        target["mesh"] = str((base / mesh).resolve())
-
-
-def dump_config(cfg: Config) -> str:
-    """The resolved config as YAML (every field, defaults filled in); loads back to an equal Config."""
-    data = cfg.model_dump(mode="json")
-    return yaml.safe_dump(data, sort_keys=False)
-
-
-def config_reference() -> str:
-    """Markdown table of every config key with its default and description (units included)."""
-    rows = ["| key | default | meaning |", "|---|---|---|"]
-
-    def walk(model: type[BaseModel], prefix: str) -> None:
-        for name, field in model.model_fields.items():
-            ann = field.annotation
-            if isinstance(ann, type) and issubclass(ann, BaseModel):
-                walk(ann, f"{prefix}{name}.")
-                continue
-            default = field.get_default(call_default_factory=True)
-            if isinstance(default, tuple) and default and isinstance(default[0], BaseModel):
-                default = [d.model_dump() for d in default]
-            text = (field.description or "").replace("|", "\\|")
-            rows.append(f"| `{prefix}{name}` | `{default!r}` | {text} |")
-
-    walk(Config, "")
-    return "\n".join(rows)

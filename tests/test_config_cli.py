@@ -5,7 +5,9 @@ import sys
 import pytest
 import yaml
 
-from netsim.config import ConfigError, dump_config, load_config
+from netsim.config import ConfigError
+
+from netsim.config_io import dump_config, load_config
 
 NETSIM = [sys.executable, "-m", "netsim.cli"]
 
@@ -80,3 +82,19 @@ def test_defaults_are_the_specs_S1_values():
     """A config with no file is the spec's S1 (scenarios.md: Ns 6, l0 1 m, m_CM 0.5 kg, t_f 6 s)."""
     cfg = load_config(None)
     assert (cfg.net.nodes_per_side, cfg.net.mesh_length, cfg.net.corner_mass, cfg.sim.duration) == (6, 1.0, 0.5, 6.0), cfg.net
+
+
+def test_named_winch_controls_are_model_md_section_8():
+    """configs/data/winch_controls.yaml holds the named controls: D2-D5 switch at t_w, the capture controls at
+    model.md §8's absolute times; every name the schema accepts is there."""
+    from typing import get_args
+
+    from netsim.config import WinchConfig, named_winch_controls
+
+    names = set(get_args(WinchConfig.model_fields["control"].annotation)) - {"custom"}
+    assert names == set(named_winch_controls()), names ^ set(named_winch_controls())
+    d3 = WinchConfig(control="D3", switch_time=12.5).phases()
+    assert [(p.start, p.mode, p.rate) for p in d3] == [(0.0, "free", d3[0].rate), (12.5, "rate", -1.5)]
+    c6 = WinchConfig(control="C6").phases()
+    assert [(p.start, p.mode) for p in c6] == [(0.0, "free"), (18.0, "rate"), (19.0, "rate"), (30.0, "free")]
+    assert [p.rate for p in c6[1:3]] == [-2.0, 0.5]

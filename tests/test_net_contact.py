@@ -8,7 +8,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from netsim.config import ContactConfig, TargetConfig, load_config
+from netsim.config import ContactConfig, TargetConfig
+
+from netsim.config_io import load_config
 from netsim.contact.geometry import BOTTOM, LATERAL, RIM, TOP, Cylinder
 from netsim.contact.materials import target_surface
 from netsim.contact.pairs import node_pairs, target_pairs

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from netsim.config import load_config
+from netsim.config_io import load_config
 from netsim.net import SquareNetTopology, build_square_net
 from netsim.net.properties import lowest_elastic_frequency
 

@@ -127,7 +127,7 @@ def test_hanging_mass_static_elongation():
 @pytest.fixture(scope="module")
 def s1_run():
     """S1 (40 nodes, 64 threads) for 1.5 s under the Runner (first snaps at ~0.8 s)."""
-    from netsim.config import load_config
+    from netsim.config_io import load_config
     from netsim.net import build_square_net
     from netsim.sim.runner import Runner
 
@@ -184,7 +184,7 @@ def test_mechanical_energy_never_increases(s1_run):
 
 def test_fixed_modes_match_physical_law_where_smooth():
     """Before any thread goes taut the motion is free flight: positions are r0 + v0 t exactly."""
-    from netsim.config import load_config
+    from netsim.config_io import load_config
     from netsim.net import build_square_net
 
     net = build_square_net(load_config(ROOT / "configs/deploy_5m.yaml"))
@@ -214,7 +214,7 @@ def test_no_mujoco_in_reference_package():
 def test_compiled_kernels_match_the_numpy_law():
     """The compiled right-hand side and switching functions (netsim.reference.kernels) are the numpy
     ones of netsim.reference.dynamics to round-off, in a frozen mode and with the physical law."""
-    from netsim.config import load_config
+    from netsim.config_io import load_config
     from netsim.net import build_square_net
     from netsim.reference import kernels
     from netsim.reference.dynamics import NetDynamics
@@ -242,7 +242,7 @@ def test_compiled_kernels_match_the_numpy_law():
 def test_compiled_stepper_follows_scipy_dop853():
     """The compiled DOP853 stepper and scipy's class integrate S1 (0-1.2 s, through the first snaps)
     to the same trajectory within the tolerance-level difference of two event-located runs."""
-    from netsim.config import load_config
+    from netsim.config_io import load_config
     from netsim.net import build_square_net
 
     net = build_square_net(load_config(ROOT / "configs" / "deploy_5m.yaml"))

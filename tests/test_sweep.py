@@ -7,7 +7,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from netsim.config import ConfigError, load_config
+from netsim.config import ConfigError
+
+from netsim.config_io import load_config
 from netsim.sweep.expand import corner_mass_for_ratio_of, expand, load_sweep
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -320,7 +322,7 @@ def test_the_net_model_does_not_depend_on_the_blas_thread_count():
     import subprocess
     import sys
 
-    code = ("from netsim.config import load_config; from netsim.net.model import build_square_net; "
+    code = ("from netsim.config_io import load_config; from netsim.net.model import build_square_net; "
             "import sys; sys.stdout.write(build_square_net(load_config('configs/deploy_5m_fine.yaml')).damping.tobytes().hex())")
     outs = {}
     for threads in ("1", "2"):

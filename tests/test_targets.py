@@ -10,7 +10,9 @@ import mujoco
 import numpy as np
 import pytest
 
-from netsim.config import ConfigError, load_config
+from netsim.config import ConfigError
+
+from netsim.config_io import load_config
 from netsim.sim.engine import MujocoEngine
 from netsim.sim.simulate import build
 from netsim.targets.assets import SHIPPED, AssetError, load_asset, resolve_target

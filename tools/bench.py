@@ -30,7 +30,7 @@ import time
 
 import mujoco
 
-from netsim.config import load_config
+from netsim.config_io import load_config
 from netsim.sim.simulate import build, simulate
 
 CASES = [

@@ -19,7 +19,7 @@ import time
 
 import numpy as np
 
-from netsim.config import load_config
+from netsim.config_io import load_config
 from netsim.sim.simulate import make_engine
 
 CONFIG = "configs/apollo_tumbling.yaml"

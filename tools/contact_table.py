@@ -15,7 +15,7 @@ import argparse
 
 import numpy as np
 
-from netsim.config import load_config
+from netsim.config_io import load_config
 from netsim.contact.materials import target_surface
 from netsim.contact.pairs import pair_solver_parameters, target_pairs, twin_pairs
 from netsim.net.model import build_square_net

@@ -40,7 +40,7 @@ def cone_check(v0: float = 0.5, settle_s: float = 1.5, slide_s: float = 1.5) -> 
     import numpy as np
     import trimesh
 
-    from netsim.config import load_config
+    from netsim.config_io import load_config
     from netsim.sim.engine import MujocoEngine
     from netsim.sim.simulate import build
 
@@ -75,7 +75,7 @@ def solver_phases(at_s: float, window_s: float = 0.5) -> list[tuple]:
     import mujoco
     import numpy as np
 
-    from netsim.config import load_config
+    from netsim.config_io import load_config
     from netsim.sim.simulate import make_engine
 
     cfg = load_config("configs/zenit.yaml", ["output.progress=false"])

@@ -11,7 +11,7 @@ import argparse
 import time
 from pathlib import Path
 
-from netsim.config import load_config
+from netsim.config_io import load_config
 from netsim.metrics.energy import kinetic_energy
 from netsim.net import build_square_net
 from netsim.reference import ReferenceEngine

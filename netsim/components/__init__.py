@@ -17,7 +17,7 @@ from netsim.net.model import LumpedNet
 def _net(cfg: Config, net: LumpedNet) -> list[Component]:
     from netsim.components.net import NetComponent
 
-    return [NetComponent(net, cfg.sim.thread_law, cfg.sim.timestep)]
+    return [NetComponent(net, cfg.sim.thread_law, cfg.sim.timestep, config=cfg.net)]
 
 
 def _target(cfg: Config, net: LumpedNet) -> list[Component]:

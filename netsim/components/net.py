@@ -34,12 +34,16 @@ def peak_limit_force(efc_force, efc_type, efc_id, limit_type, first_id, end_id, 
 class NetComponent(NetReadout, Component):
     """The lumped net (netsim.net.model.LumpedNet) in the scene.
 
-    Args: net: the lumped net; thread_law: 'implicit', 'predictive' or 'explicit'; timestep: h [s]."""
+    Args: net: the lumped net; thread_law: 'implicit', 'predictive' or 'explicit'; timestep: h [s];
+    config: the config's ``net`` section (the threads' further physics reads it; None: the defaults)."""
 
     kind = "net"
 
-    def __init__(self, net: LumpedNet, thread_law: str, timestep: float):
+    def __init__(self, net: LumpedNet, thread_law: str, timestep: float, config=None):
+        from netsim.config import NetConfig
+
         self.net, self.law, self.h = net, thread_law, timestep
+        self.config = config if config is not None else NetConfig()
         self.peak_tension = 0.0  # N, largest thread tension in any step since the last take
         self._predictor: PointTendonPredictor | None = None
 

@@ -13,7 +13,8 @@ import mujoco
 import numpy as np
 
 import netsim
-from netsim.config import Config, ConfigError, dump_config
+from netsim.config import Config, ConfigError
+from netsim.config_io import dump_config
 from netsim.log.mcap_sink import McapSink
 from netsim.log.reader import read_log
 from netsim.log.sinks import RunHeader, Sink

@@ -44,7 +44,9 @@ from typing import Any
 import numpy as np
 import yaml
 
-from netsim.config import ConfigError, refuse_duplicate_keys
+from netsim.config import ConfigError
+
+from netsim.config_io import refuse_duplicate_keys
 
 DERIVED = ("derived.corner_mass_ratio",)
 _INDEXED = re.compile(r"^(?P<path>[A-Za-z_][\w.]*)\[(?P<index>\d+)\]$")

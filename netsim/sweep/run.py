@@ -20,7 +20,9 @@ import traceback
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from pathlib import Path
 
-from netsim.config import ConfigError, dump_config, load_config
+from netsim.config import ConfigError
+
+from netsim.config_io import dump_config, load_config
 from netsim.sweep.expand import Point, Sweep, axis_parts, corner_mass_for_ratio_of, expand, point_key
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
-from netsim.config import load_config
+from netsim.config_io import load_config
 from netsim.log.reader import read_log
 from netsim.metrics.compare import compare_runs
 from netsim.verify.checks import CaseResult, Check
