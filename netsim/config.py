@@ -42,6 +42,29 @@ class NetConfig(_Model):
         description="omega_n1 in c = 2 xi_a k / omega_n1 [rad/s]; default: the lowest non-rigid natural "
         "frequency of the flat taut net (model.md §3), computed")
     corner_mass_density: float = Field(2700.0, gt=0, description="rho_CM, corner-mass density (sphere radius) [kg/m^3]")
+    bending: Literal["none", "solid_rod", "independent_fibres", "given"] = Field(
+        "none", description="the threads' bending stiffness (model.md §6, the augmented model; netsim/slender/beam.py): "
+        "'none', the standard model (axial only); 'solid_rod' EI = E_f pi r^4 / 4; 'independent_fibres' "
+        "EI = beta E_f pi r^2 r_f^2 / 4; 'given' EI = net.bending_rigidity. EA stays E_net pi r^2 in every case")
+    fibre_modulus: float = Field(73e9, gt=0, description="E_f, the braid's fibre modulus (Technora) [Pa]")
+    fibre_radius: float = Field(6e-6, gt=0, description="r_f, one fibre's radius, bending 'independent_fibres' "
+                                "(a 12 um aramid filament) [m]")
+    packing: float = Field(0.3425, gt=0, le=1, description="beta, the braid's packing, bending 'independent_fibres' "
+                           "(0.3425 matches the measured Technora braid's EA to the limit, model.md §6) [-]")
+    bending_rigidity: float = Field(1.34e-6, gt=0, description="EI of an inner thread, bending 'given' (default: "
+                                    "the measured Technora braid); a corner thread's is (r_CT / r_net)^2 times it, "
+                                    "as a braid's EI grows with its fibre count [N m^2]")
+    bending_damping_ratio: float = Field(0.014, ge=0, description="xi_b, the threads' bending damping ratio: "
+                                         "c = 2 xi_b k / omega_b, omega_b a cantilevered thread's first mode [-]")
+    corner_thread_bending: bool = Field(True, description="the corner threads bend too (with their own section; the "
+                                        "spec is silent): the corner masses then carry a rotor as the knots do")
+    bending_fade_ratio: float = Field(
+        0.2, ge=0, lt=1, description="l_f / l0: a thread whose knots come closer than l_f is folded, and its bending "
+        "energy fades as (l / l_f)^2 (netsim/slender/beam.py; 0: no fade) [-]")
+    rotor_inertia: Literal["threads", "knot"] = Field(
+        "threads", description="a bending knot's spin inertia (the spec is silent): 'threads', the knot sphere's "
+        "plus its threads' rotary inertia, mu l0^3 / 78 per thread end (the beam's HRZ-lumped mass matrix); "
+        "'knot', the sphere's 2 m r^2 / 5 alone (a rotor mode ~100x stiffer: steps below 1e-6 s)")
 
     @property
     def corner_thread_length_m(self) -> float:

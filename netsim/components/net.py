@@ -15,10 +15,16 @@ from netsim.jit import njit
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
 from netsim.net.model import LumpedNet
 from netsim.scene import collision, names
-from netsim.slender.point_body import add_point_body
+from netsim.slender import beam, section
+from netsim.slender.point_body import add_point_body, add_rotor
 
 _LIMIT_TENDON = int(mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
 NET_RGBA = (0.9, 0.75, 0.2, 1.0)
+
+
+def rotor_name(index0: int) -> str:
+    """The rotor body and ball joint of node ``index0`` (bending threads only)."""
+    return f"{names.node_body(index0)}/rotor"
 CORNER_RGBA = (0.7, 0.7, 0.75, 1.0)
 
 
@@ -46,6 +52,39 @@ class NetComponent(NetReadout, Component):
         self.config = config if config is not None else NetConfig()
         self.peak_tension = 0.0  # N, largest thread tension in any step since the last take
         self._predictor: PointTendonPredictor | None = None
+        self._bending_design()
+
+    # ------------------------------------------------------------------ bending (model.md §6)
+    def _bending_design(self) -> None:
+        """Per thread 2 EI / l0 and the damping factor 2 xi_b / omega_b (netsim.slender.beam); the knots
+        that carry a rotor (an end of a bending thread that is not pinned)."""
+        cfg, net = self.config, self.net
+        corner = net.is_corner_mass[net.links].any(axis=1)
+        radius = np.where(corner, cfg.corner_thread_radius, cfg.thread_radius)
+        EI = section.braid_bending_rigidity(cfg.bending, radius, cfg.fibre_modulus, cfg.packing, cfg.fibre_radius,
+                                            cfg.bending_rigidity, cfg.thread_radius)
+        if not cfg.corner_thread_bending:
+            EI = np.where(corner, 0.0, EI)
+        self.bending = bool(np.any(EI > 0))
+        self.applies_forces = self.bending  # the engine then books the beam forces' work
+        self.EI = EI
+        self._k2 = 2.0 * EI / net.rest_length
+        mu = section.linear_density(cfg.density, radius)
+        omega_b = np.array([beam.cantilever_frequency(ei, m, l) if ei > 0 else 1.0
+                            for ei, m, l in zip(EI, mu, net.rest_length)])
+        self._beta = 2.0 * cfg.bending_damping_ratio / omega_b
+        self._fade = cfg.bending_fade_ratio * net.rest_length
+        ends = np.zeros(net.n_nodes, bool)
+        ends[net.links[EI > 0].ravel()] = True
+        self.rotor_nodes = np.flatnonzero(ends & ~net.fixed)
+        # spin inertia: the knot sphere's, plus (rotor_inertia 'threads') each bending thread's rotary
+        # inertia at its two ends, mu l^3 / 78 (the HRZ lumping of the Hermite beam's mass matrix)
+        self.spin_inertia = 0.4 * net.masses * net.radii**2
+        if cfg.rotor_inertia == "threads":
+            share = np.where(EI > 0, mu * net.rest_length**3 / 78.0, 0.0)
+            np.add.at(self.spin_inertia, net.links[:, 0], share)
+            np.add.at(self.spin_inertia, net.links[:, 1], share)
+        self.bending_energy = 0.0
 
     # ------------------------------------------------------------------ build
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
@@ -58,6 +97,8 @@ class NetComponent(NetReadout, Component):
                           mass=float(net.masses[i]), contype=0, conaffinity=0, default=node,
                           rgba=CORNER_RGBA if net.is_corner_mass[i] else NET_RGBA)
             body.add_site(name=names.node_site(i))
+        for i in self.rotor_nodes:  # after every node body: the nodes' qpos rows stay their dof rows
+            add_rotor(spec.worldbody, rotor_name(i), net.positions[i], float(self.spin_inertia[i]), float(net.masses[i]))
         for k, (i, j) in enumerate(net.links):
             tendon = spec.add_tendon(name=names.thread_tendon(k), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
                                      range=[0.0, float(net.rest_length[k])], width=0.002,
@@ -95,6 +136,18 @@ class NetComponent(NetReadout, Component):
         self._tendon_to_thread = np.full(model.ntendon, -1, dtype=np.int64)
         self._tendon_to_thread[tendon_ids] = np.arange(net.n_threads)
         self._qpos, self._qvel = data.qpos, data.qvel
+        self._qfrc = data.qfrc_applied
+        if self.bending:
+            self._rot_qadr = np.full(net.n_nodes, -1, dtype=np.int64)
+            self._rot_dadr = np.full(net.n_nodes, -1, dtype=np.int64)
+            for i in self.rotor_nodes:
+                j = model.joint(rotor_name(i))
+                self._rot_qadr[i], self._rot_dadr[i] = int(j.qposadr[0]), int(j.dofadr[0])
+            d = net.positions[net.links[:, 1]] - net.positions[net.links[:, 0]]
+            # stress-free at t = 0: each thread leaves its knots in its initial chord's direction (the
+            # stowed grid is the deployed one scaled: the threads' directions are the deployed net's)
+            self._tangent = np.ascontiguousarray(d / np.linalg.norm(d, axis=1, keepdims=True))
+            self._scratch = np.zeros(model.nv)
         if self.law == "predictive":
             links = net.links
             self._predictor = PointTendonPredictor(
@@ -109,6 +162,30 @@ class NetComponent(NetReadout, Component):
     def before_step(self, engine) -> None:
         if self._predictor is not None:
             self._predictor.before_step(self._qpos, self._qvel)
+        if self.bending:
+            self._beam(self._qfrc, self._beta)
+
+    def _beam(self, qfrc: np.ndarray, beta: np.ndarray) -> float:
+        """Add the beam forces at the current state to ``qfrc``; the elastic energy [J]."""
+        return beam.beam_forces(self._qpos, self._qvel, qfrc, self.net.links, self.qadr, self.qadr, self._pos0,
+                                self._rot_qadr, self._rot_dadr, self._tangent, self._tangent, self._k2, beta,
+                                self._fade)
+
+    def bending_energy_now(self) -> float:
+        """The threads' bending energy at the current state [J] (0 without bending)."""
+        if not self.bending:
+            return 0.0
+        self._scratch[:] = 0.0
+        return self._beam(self._scratch, self._beta)
+
+    def observables(self) -> list:
+        out = super().observables()
+        if self.bending:
+            from netsim.observe import Role, scalar
+
+            out.append(scalar("bending_energy_J", "J", lambda e: self.bending_energy_now(), Role.POTENTIAL_ENERGY,
+                              "the threads' bending energy (netsim.slender.beam)"))
+        return out
 
     def after_step(self, engine) -> None:
         d = self.data

@@ -14,9 +14,9 @@ def axial_rigidity(young_modulus, radius):
     return young_modulus * np.pi * np.asarray(radius) ** 2
 
 
-def bending_rigidity(young_modulus: float, radius: float) -> float:
-    """EI [N m^2] of a solid circular section (I = pi r^4 / 4)."""
-    return young_modulus * np.pi * radius**4 / 4.0
+def bending_rigidity(young_modulus, radius):
+    """EI [N m^2] of a solid circular section (I = pi r^4 / 4; scalars or arrays)."""
+    return young_modulus * np.pi * np.asarray(radius) ** 4 / 4.0
 
 
 def segment_axial_damping(EA: float, segment_length: float, bead_mass: float, damping_ratio: float) -> float:
@@ -34,3 +34,23 @@ def joint_bending_stiffness(EI: float, segment_length: float) -> float:
     With these lengths the bead chain reproduces the Euler-Bernoulli tip deflection of a cantilever
     within 0.3 % for 10 and 20 segments (netsim verify cable_B3, tests/test_tether.py)."""
     return EI / segment_length
+
+
+def braid_bending_rigidity(model: str, radius, fibre_modulus: float, packing: float, fibre_radius: float,
+                           given_EI: float, reference_radius: float):
+    """EI [N m^2] of braided threads of ``radius`` (scalar or array) under a bending model (model.md §6):
+
+    - 'solid_rod': the braid as one rod, E_f pi r^4 / 4;
+    - 'independent_fibres': fibres bending on their own, beta E_f pi r^2 r_f^2 / 4;
+    - 'given': ``given_EI`` for a thread of ``reference_radius``, scaled by (r / r_ref)^2 (the fibre count);
+    - 'none': 0."""
+    r = np.asarray(radius, float)
+    if model == "none":
+        return np.zeros_like(r)
+    if model == "solid_rod":
+        return bending_rigidity(fibre_modulus, r)
+    if model == "independent_fibres":
+        return packing * fibre_modulus * np.pi * r**2 * fibre_radius**2 / 4.0
+    if model == "given":
+        return given_EI * (r / reference_radius) ** 2
+    raise ValueError(f"net.bending: unknown model {model!r}")
