@@ -92,6 +92,21 @@ def test_beam_damping_dissipates_and_spares_rigid_motion():
     assert np.abs(F).max() <= ROUND_OFF and np.abs(M).max() <= ROUND_OFF, (F, M)
 
 
+def test_cantilever_within_one_percent_of_euler_bernoulli():
+    from netsim.verify.bending import cantilever
+
+    case = cantilever()
+    assert case.passed, "; ".join(c.line() for c in case.checks)
+
+
+def test_zero_bending_is_the_standard_model():
+    from netsim.verify.bending import bending_zero_equivalence
+
+    case = bending_zero_equivalence()
+    assert case.passed, "; ".join(c.line() for c in case.checks)
+    assert case.extra["dofs_augmented"] == 2 * case.extra["dofs_standard"], case.extra  # the rotors are there
+
+
 @pytest.fixture(scope="module")
 def s1c_runs(tmp_path_factory):
     from netsim import simulate

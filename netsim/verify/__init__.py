@@ -4,6 +4,7 @@ from __future__ import annotations
 from typing import Callable
 
 from netsim.verify.checks import CaseResult, Check
+from netsim.verify.bending import bending_zero_equivalence, cantilever
 from netsim.verify.cable import cable_B1, cable_B2, cable_B3, spool_pickup, winch_B4, winch_drum
 from netsim.verify.cords import closing_winch, cord_ring
 from netsim.verify.crossverify import crossverify_S1c
@@ -25,6 +26,8 @@ CASES: dict[str, Callable[[], CaseResult]] = {
     "friction_F2": friction_F2,
     "friction_F1_johnson": friction_F1_johnson,
     "friction_F2_johnson": friction_F2_johnson,
+    "cantilever": cantilever,
+    "bending_zero_equivalence": bending_zero_equivalence,
     "crossverify_S1c": crossverify_S1c,  # several minutes
 }
 
