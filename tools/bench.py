@@ -12,6 +12,7 @@ no thread is predicted), so its constraint count differs too.
 
     python tools/bench.py                 # S1, S1c at their config timesteps and at 1e-3 s, 21x21 net
     python tools/bench.py --quick         # fewer cases (a smoke test)
+    python tools/bench.py --bending       # the threads' bending against the standard net (BENDING_CASES)
 
 Each case is measured side by side in one process: bare loop, then the full run (scene build, stepping
 with work/peak bookkeeping, MCAP log, metrics), repeated; the best of the repeats is reported. The full
@@ -51,6 +52,13 @@ CASES = [
     ("S7 zenit.yaml (headline), 120 s", "configs/zenit.yaml", []),
 ]
 QUICK = {"S1c, predictive @1e-3", "S1c, implicit @1e-3"}
+#: the cost of the threads' bending (issue #18): each case with the standard net and with solid-rod threads,
+#: measured side by side in one process, at the step each needs
+BENDING_CASES = [
+    ("S1c deployment @5e-4", "configs/deploy_5m_fine.yaml", ["sim.timestep=5e-4"]),
+    ("S5 scenario 1, first 40 s (deployment + first contacts)", "configs/apollo_tumbling.yaml", ["sim.duration=40"]),
+    ("S5 scenario 1, 120 s", "configs/apollo_tumbling.yaml", []),
+]
 
 
 def bare_loop_seconds(cfg) -> float:
@@ -106,8 +114,12 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--only", nargs="*", default=None, help="case labels to run (default: all)")
+    ap.add_argument("--bending", action="store_true", help="the bending cost table (BENDING_CASES) instead")
     args = ap.parse_args()
     print(f"machine: {cpu_name()}, {os.cpu_count()} cores; mujoco {mujoco.__version__}\n")
+    if args.bending:
+        bending_table(args.repeats, args.only)
+        return
     print("| case | thread law | solver | nodes | threads | timestep [s] | simulated [s] | bare mj_step [s] | netsim run [s] "
           "| real-time factor | run / bare | mj_step inside the run [s] | run / its mj_step |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
@@ -121,6 +133,24 @@ def main() -> None:
         print(f"| {label} | {cfg.sim.thread_law} | {cfg.sim.solver} | {ns * ns + 4} | {2 * ns * (ns - 1) + 4} | {cfg.sim.timestep:g} "
               f"| {cfg.sim.duration:g} | {bare:.2f} | {full:.2f} | {cfg.sim.duration / full:.2f} | {full / bare:.2f} "
               f"| {inside:.2f} | {full / inside:.2f} |", flush=True)
+
+
+def bending_table(repeats: int, only) -> None:
+    """Standard net against solid-rod threads (net.bending), whole runs, best of ``repeats``."""
+    print("| case | nodes | dofs standard / bending | timestep [s] | simulated [s] | standard [s] | bending [s] "
+          "| bending / standard |")
+    print("|---|---|---|---|---|---|---|---|")
+    for label, path, overrides in BENDING_CASES:
+        if only and label not in only:
+            continue
+        walls, dofs = [], []
+        for model in ("none", "solid_rod"):
+            cfg = load_config(path, overrides + ["output.progress=false", f"net.bending={model}"])
+            walls.append(min(full_run_seconds(cfg)[0] for _ in range(repeats)))
+            dofs.append(build(cfg)[1].model.nv)
+        ns = cfg.net.nodes_per_side
+        print(f"| {label} | {ns * ns + 4} | {dofs[0]} / {dofs[1]} | {cfg.sim.timestep:g} | {cfg.sim.duration:g} "
+              f"| {walls[0]:.2f} | {walls[1]:.2f} | {walls[1] / walls[0]:.2f} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -36,6 +36,8 @@ def reference_engine(cfg: Config, net: LumpedNet):
 
     if cfg.tether.enabled:
         raise ValueError("engine: the reference engine has no tether model yet; use engine: mujoco")
+    if cfg.net.bending != "none":
+        raise ValueError("engine: the reference engine has no bending model yet (net.bending); use engine: mujoco")
     if cfg.target.kind == "rigid":
         raise ValueError("engine: the reference engine knows only the analytic cylinder target; a rigid "
                          "(mesh) target needs engine: mujoco")
