@@ -117,7 +117,7 @@ def test_thread_strips_cover_every_link_once(log):
     assert sum(len(s) for s in strips) < 2 * len(log.links)  # cheaper than one 2-point strip per thread
 
 
-def test_custom_layer_adds_entities_and_views(run_dir):
+def test_custom_layer_adds_entities_and_views(run_dir, tmp_path):
     import rerun as rr
 
     from netsim.replay.rerun_replay import Layer, Slot, build_recording, default_layers, time_series_view
@@ -131,9 +131,21 @@ def test_custom_layer_adds_entities_and_views(run_dir):
         def views(self, ctx):
             return [(Slot.PLOTS, time_series_view("plots/dummy", "dummy"))]
 
-    replay = build_recording(run_dir / "run.mcap", layers=[*default_layers(), Dummy()])
+    path = tmp_path / "dummy.rrd"
+    replay = build_recording(run_dir / "run.mcap", layers=[*default_layers(), Dummy()], save=path)
     assert replay.layers[-1].name == "dummy"
     assert isinstance(replay.rec, rr.RecordingStream)
+    # the layer's series is in the recording, one value per frame, as it sent them
+    from rerun.chunk import RrdReader
+
+    values = []
+    for chunk in RrdReader(path).stream().to_chunks():
+        if chunk.entity_path == "/plots/dummy/x" and not chunk.is_static:
+            rb = chunk.to_record_batch()
+            if "Scalars:scalars" in rb.schema.names:
+                values += [v[0] for v in rb.column("Scalars:scalars").to_pylist()]
+    log = netsim.read_log(run_dir / "run.mcap")
+    assert sorted(values) == list(map(float, range(len(log.t)))), values[:5]
 
 
 def test_plots_are_nonempty_pngs(run_dir, tmp_path):
