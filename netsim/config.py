@@ -61,6 +61,11 @@ class NetConfig(_Model):
     bending_fade_ratio: float = Field(
         0.2, ge=0, lt=1, description="l_f / l0: a thread whose knots come closer than l_f is folded, and its bending "
         "energy fades as (l / l_f)^2 (netsim/slender/beam.py; 0: no fade) [-]")
+    thread_contact: Literal["knots", "skin"] = Field(
+        "knots", description="what of the net meets a mesh target: 'knots' (the lumped net: the knots' spheres, "
+        "so threads pass through parts thinner than the mesh) or 'skin', the threads too: a 1D flex over the knots "
+        "as a collision skin of the threads' radius, its contact forces shared by each thread's two knots "
+        "(docs/cable_net.md; no mass or dofs added) [-]")
     rotor_inertia: Literal["threads", "knot"] = Field(
         "threads", description="a bending knot's spin inertia (the spec is silent): 'threads', the knot sphere's "
         "plus its threads' rotary inertia, mu l0^3 / 78 per thread end (the beam's HRZ-lumped mass matrix); "

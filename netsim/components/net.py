@@ -99,12 +99,32 @@ class NetComponent(NetReadout, Component):
             body.add_site(name=names.node_site(i))
         for i in self.rotor_nodes:  # after every node body: the nodes' qpos rows stay their dof rows
             add_rotor(spec.worldbody, rotor_name(i), net.positions[i], float(self.spin_inertia[i]), float(net.masses[i]))
+        if self.config.thread_contact == "skin":
+            self._add_skin(spec)
         for k, (i, j) in enumerate(net.links):
             tendon = spec.add_tendon(name=names.thread_tendon(k), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
                                      range=[0.0, float(net.rest_length[k])], width=0.002,
                                      rgba=(0.95, 0.95, 0.95, 1.0))
             tendon.wrap_site(names.node_site(int(i)))
             tendon.wrap_site(names.node_site(int(j)))
+
+    def _add_skin(self, spec: mujoco.MjSpec) -> None:
+        """The threads' collision skin (docs/cable_net.md): a 1D flex whose vertices are the knots'
+        bodies and whose edges are the threads, capsules of the inner threads' radius. No elasticity:
+        the tendon limits stay the threads' law. It meets the targets' hulls (collision class NET)."""
+        net = self.net
+        flex = spec.add_flex()
+        flex.name = "net/threads"
+        flex.dim = 1
+        flex.radius = float(self.config.thread_radius)
+        flex.vertbody = [names.node_body(i) for i in range(net.n_nodes)]
+        flex.vert = [0.0] * (3 * net.n_nodes)
+        flex.elem = [int(v) for v in net.links.ravel()]
+        flex.contype, flex.conaffinity = collision.NET, 0
+        flex.condim = 3
+        flex.selfcollide = mujoco.mjtFlexSelf.mjFLEXSELF_NONE
+        flex.priority = collision.NODE_PRIORITY
+        flex.rgba = [0.95, 0.95, 0.95, 0.3]
 
     def after_compile(self, model: mujoco.MjModel) -> None:
         ids = self._tendon_ids(model)

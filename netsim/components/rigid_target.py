@@ -59,7 +59,10 @@ class RigidTarget(Component):
 
     # ------------------------------------------------------------------ build
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
-        self.net = net = parts.require("net", "the target").net
+        net_part = parts.require("net", "the target")
+        self.net = net = net_part.net
+        # the threads' collision skin, if the net has one: the contact readout shares its forces
+        self.skin = net_part if net_part.config.thread_contact == "skin" else None
         spec.option.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
         spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
         a = self.asset
@@ -106,6 +109,16 @@ class RigidTarget(Component):
         model.geom_solimp[gids] = solimp
         model.geom_friction[gids, 0] = self.pairs.mu_k
         model.geom_friction[gids, 1:] = 0.0
+        if self.skin is not None:
+            # the threads' skin meets the hulls with an inner knot's contact law (one solref for the whole
+            # flex: the knots' own differ only where their masses do, and the corner masses never touch by
+            # their threads alone); the median knot's, to stay clear of the corner masses' values
+            knots = np.flatnonzero(~self.net.is_corner_mass)
+            mid = knots[np.argsort(solref[knots, 0])[len(knots) // 2]]
+            fid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, "net/threads")
+            model.flex_solref[fid] = solref[mid]
+            model.flex_solimp[fid] = solimp[mid]
+            model.flex_friction[fid] = [float(np.median(self.pairs.mu_k[knots])), 0.0, 0.0]
         if self.twin_pairs is not None:
             nn = np.array([model.geom(names.node_node_geom(i)).id for i in range(n)])
             sr, si, _, _ = pair_solver_parameters(self.twin_pairs, 2.0 * model.body_invweight0[node_bodies, 0],

@@ -87,10 +87,12 @@ def node_geom_table(model: mujoco.MjModel, n_nodes: int) -> np.ndarray:
 
 
 def contact_readout(model: mujoco.MjModel, data: mujoco.MjData, is_target: np.ndarray, geom_to_node: np.ndarray,
-                    n_nodes: int, f6: np.ndarray) -> dict:
+                    n_nodes: int, f6: np.ndarray, skin=None) -> dict:
     """The contacts of the last step: node-target contacts pressing (f_n > 0) and node-node ones, and
     per node the normal force and the friction magnitude against the target [N] (summed over its
-    contact points)."""
+    contact points). ``skin``: (links [K, 2], node positions [N, 3]) of the threads' collision skin
+    (net.thread_contact 'skin'): a thread's contact counts as a target contact, and its force goes to
+    the thread's two knots in proportion to where along the thread it presses."""
     F_n, F_t = np.zeros(n_nodes), np.zeros(n_nodes)
     n_target = n_node = 0
     for k in range(data.ncon):
@@ -99,6 +101,19 @@ def contact_readout(model: mujoco.MjModel, data: mujoco.MjData, is_target: np.nd
             continue
         g1, g2 = c.geom
         mujoco.mj_contactForce(model, data, k, f6)
+        if c.flex[0] >= 0 or c.flex[1] >= 0:  # a thread of the skin against a target hull
+            if skin is not None and f6[0] > 0.0 and (is_target[g1] if g1 >= 0 else is_target[g2]):
+                links, pos = skin
+                i, j = links[c.elem[0] if c.flex[0] >= 0 else c.elem[1]]
+                d = pos[j] - pos[i]
+                s = float(np.clip(np.dot(c.pos - pos[i], d) / max(float(d @ d), 1e-300), 0.0, 1.0))
+                n_target += 1
+                ft = float(np.hypot(f6[1], f6[2]))
+                F_n[i] += (1.0 - s) * f6[0]
+                F_n[j] += s * f6[0]
+                F_t[i] += (1.0 - s) * ft
+                F_t[j] += s * ft
+            continue
         if is_target[g1] or is_target[g2]:
             if f6[0] > 0.0:
                 i = geom_to_node[g2 if is_target[g1] else g1]
@@ -115,8 +130,14 @@ def contact_observables(target) -> list:
     """The contact observables of a target (netsim.components.target.contact_readout, once a sample)."""
     from netsim.observe import Observable, PerSample, scalar
 
-    now = PerSample(lambda engine: contact_readout(target.model, target.data, target._is_target, target._geom_to_node,
-                                                   target.net.n_nodes, target._f6))
+    skin = getattr(target, "skin", None)  # the net component, when its threads carry a collision skin
+
+    def read(engine):
+        threads = (skin.net.links, skin.positions()) if skin is not None else None
+        return contact_readout(target.model, target.data, target._is_target, target._geom_to_node,
+                               target.net.n_nodes, target._f6, threads)
+
+    now = PerSample(read)
     return [scalar("target_contacts", "1", lambda e: float(now(e)["target_contacts"]), doc="node-target contacts pressing"),
             scalar("node_contacts", "1", lambda e: float(now(e)["node_contacts"]), doc="node-node contacts pressing"),
             Observable("normal_force_N", "N", lambda e: now(e)["normal_force_N"], shape=("n_nodes",),

@@ -3,6 +3,7 @@ compile, let the components set what needs the compiled model, and copy it back 
 saved MJCF is the model that runs."""
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import mujoco
@@ -10,6 +11,10 @@ import numpy as np
 
 from netsim.components.base import Component, SceneParts
 from netsim.net.model import LumpedNet
+
+# the threads' collision skin (net.thread_contact: skin) is a flex without elasticity on purpose: the tendon
+# limits are the threads' law (docs/cable_net.md); MuJoCo's warning about it says nothing to a user
+warnings.filterwarnings("ignore", message=r".*is not rigid and has no equality constraints or passive forces")
 
 _INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER,
                 "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST}

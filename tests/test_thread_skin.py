@@ -1,0 +1,56 @@
+"""The threads' collision skin (net.thread_contact: skin, docs/cable_net.md): a lumped net shot at a thin
+blade that lies between two columns of knots. With the knots alone the threads cut through it; with the
+skin they are caught, no deeper than the contact law lets a knot in, and the books stay closed."""
+from __future__ import annotations
+
+import pytest
+
+BLADE_M = (0.02, 6.0, 0.6)  # x, y, z: 2 cm thick, across the whole net, between the columns at x = -/+0.5 m
+SKIN_DEPTH_TOL_M = 0.02     # the deepest point of a thread inside the blade, with the skin
+
+
+@pytest.fixture(scope="module")
+def blade_runs(tmp_path_factory):
+    import trimesh
+
+    from netsim import simulate
+    from netsim.config_io import load_config
+
+    root = tmp_path_factory.mktemp("blade")
+    mesh = root / "blade.stl"
+    trimesh.creation.box(BLADE_M).export(str(mesh))
+    out = {}
+    for contact in ("knots", "skin"):
+        cfg = load_config(None, ["target.kind=rigid", f"target.mesh={mesh}", "target.fixed=true", "target.density=2700",
+                                 "target.position=[0,0,-2.3]", "sim.duration=4", "sim.timestep=1e-3",
+                                 "output.period=0.01", f"net.thread_contact={contact}"])
+        from netsim.log.reader import read_log
+
+        run = simulate(cfg, root / contact, progress=False).metrics
+        log = read_log(root / contact / "run.mcap")
+        knots = [not c for c in log.topology["is_corner_mass"]]
+        run["net_centroid_z_final_m"] = float(log.pos[-1][knots, 2].mean())
+        out[contact] = run
+    return out
+
+
+BLADE_TOP_M, BLADE_BOTTOM_M = -2.3 + BLADE_M[2] / 2, -2.3 - BLADE_M[2] / 2
+
+
+def test_knots_alone_let_the_threads_through(blade_runs):
+    """No knot meets the blade (it lies between two columns), so the whole net passes it."""
+    m = blade_runs["knots"]
+    assert m["status"] == "completed", m["message"]
+    assert m["max_target_contacts"] == 0 and m["threads_through_target_max"] >= 1, m
+    assert m["net_centroid_z_final_m"] < BLADE_BOTTOM_M, m["net_centroid_z_final_m"]
+
+
+def test_the_skin_catches_the_threads(blade_runs):
+    m = blade_runs["skin"]
+    assert m["status"] == "completed", m["message"]
+    assert m["max_target_contacts"] > 0, "no thread touched the blade"
+    # the net hangs on the blade: its knots' centroid stays above the blade's bottom
+    assert m["net_centroid_z_final_m"] > BLADE_BOTTOM_M, m["net_centroid_z_final_m"]
+    assert m["thread_penetration_max_m"] <= SKIN_DEPTH_TOL_M, (
+        f"a thread went {m['thread_penetration_max_m']:.3f} m into the blade (tolerance {SKIN_DEPTH_TOL_M} m)")
+    assert m["energy_balance_rel_error"] <= 1e-9, m["energy_balance_rel_error"]
