@@ -31,8 +31,9 @@ if TYPE_CHECKING:  # pragma: no cover
 
 
 class Component(Publisher):
-    """Base class: every hook is optional (the observables' hooks come from Publisher). ``kind`` names the component's role (one registry entry);
-    ``prefix`` namespaces its MJCF names when there can be several instances."""
+    """Base class: every hook is optional (the observables' hooks come from Publisher). ``kind`` names
+    the component's role (one registry entry); ``prefix`` namespaces its MJCF names when there can be
+    several instances."""
 
     kind: ClassVar[str] = "component"
     #: True if a hook adds forces to ``qfrc_applied`` (or the body's own smooth forces do work): the

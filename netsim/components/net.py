@@ -20,12 +20,12 @@ from netsim.slender.point_body import add_point_body, add_rotor
 
 _LIMIT_TENDON = int(mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
 NET_RGBA = (0.9, 0.75, 0.2, 1.0)
+CORNER_RGBA = (0.7, 0.7, 0.75, 1.0)
 
 
 def rotor_name(index0: int) -> str:
     """The rotor body and ball joint of node ``index0`` (bending threads only)."""
     return f"{names.node_body(index0)}/rotor"
-CORNER_RGBA = (0.7, 0.7, 0.75, 1.0)
 
 
 @njit(cache=True)
@@ -67,7 +67,6 @@ class NetComponent(NetReadout, Component):
             EI = np.where(corner, 0.0, EI)
         self.bending = bool(np.any(EI > 0))
         self.applies_forces = self.bending  # the engine then books the beam forces' work
-        self.EI = EI
         self._k2 = 2.0 * EI / net.rest_length
         mu = section.linear_density(cfg.density, radius)
         omega_b = np.array([beam.cantilever_frequency(ei, m, l) if ei > 0 else 1.0
@@ -84,7 +83,6 @@ class NetComponent(NetReadout, Component):
             share = np.where(EI > 0, mu * net.rest_length**3 / 78.0, 0.0)
             np.add.at(self.spin_inertia, net.links[:, 0], share)
             np.add.at(self.spin_inertia, net.links[:, 1], share)
-        self.bending_energy = 0.0
 
     # ------------------------------------------------------------------ build
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:

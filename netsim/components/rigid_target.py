@@ -47,6 +47,7 @@ class RigidTarget(Component):
     twin_pairs: per-node node-node parameters or None; timestep h [s]."""
 
     kind = "target"
+    skin = None  # set at build: the net component, when its threads carry a collision skin
 
     def __init__(self, asset, hulls, target_cfg, pairs, twin_pairs, timestep: float, law: str = "resolved",
                  omega_h: float = 0.3):
@@ -207,11 +208,11 @@ class RigidTarget(Component):
         return self.fixed
 
     def observables(self) -> list:
+        from netsim.components.target import target_contact_observables
         from netsim.observe import Observable, PerSample
-        from netsim.components.target import contact_observables
 
         now = PerSample(lambda engine: self.state())
-        return contact_observables(self) + [
+        return target_contact_observables(self) + [
             Observable("pose", "m, 1", lambda e: np.concatenate([now(e)["position_m"], now(e)["quat"]]), shape=(7,),
                        encoding="pose", doc="centre of mass and attitude [x y z qw qx qy qz]"),
             Observable("position_m", "m", lambda e: now(e)["position_m"], shape=(3,), doc="centre of mass"),

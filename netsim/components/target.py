@@ -20,6 +20,7 @@ import mujoco
 import numpy as np
 
 from netsim.components.base import Component, SceneParts
+from netsim.components.target_observables import contact_observables
 from netsim.contact.pairs import pair_solver_parameters
 from netsim.scene import collision, names
 
@@ -126,24 +127,17 @@ def contact_readout(model: mujoco.MjModel, data: mujoco.MjData, is_target: np.nd
     return {"target_contacts": n_target, "node_contacts": n_node, "normal_force_N": F_n, "friction_force_N": F_t}
 
 
-def contact_observables(target) -> list:
-    """The contact observables of a target (netsim.components.target.contact_readout, once a sample)."""
-    from netsim.observe import Observable, PerSample, scalar
-
-    skin = getattr(target, "skin", None)  # the net component, when its threads carry a collision skin
+def target_contact_observables(target) -> list:
+    """A MuJoCo target's contact observables: contact_readout once a sample, the threads' skin included
+    (``target.skin``: the net component when its threads carry one, else None)."""
+    skin = target.skin
 
     def read(engine):
         threads = (skin.net.links, skin.positions()) if skin is not None else None
         return contact_readout(target.model, target.data, target._is_target, target._geom_to_node,
                                target.net.n_nodes, target._f6, threads)
 
-    now = PerSample(read)
-    return [scalar("target_contacts", "1", lambda e: float(now(e)["target_contacts"]), doc="node-target contacts pressing"),
-            scalar("node_contacts", "1", lambda e: float(now(e)["node_contacts"]), doc="node-node contacts pressing"),
-            Observable("normal_force_N", "N", lambda e: now(e)["normal_force_N"], shape=("n_nodes",),
-                       doc="per node, the target's normal force on it"),
-            Observable("friction_force_N", "N", lambda e: now(e)["friction_force_N"], shape=("n_nodes",),
-                       doc="per node, the magnitude of the target's friction force on it")]
+    return contact_observables(read)
 
 
 class CylinderTarget(Component):
@@ -175,9 +169,10 @@ class CylinderTarget(Component):
         self._f6 = np.zeros(6)
 
     anchored = True  # the cylinder is fixed in the world
+    skin = None  # its contacts are explicit node pairs: the threads' skin never meets it
 
     def observables(self) -> list:
-        return contact_observables(self)
+        return target_contact_observables(self)
 
     def topology(self) -> dict:
         c = self.cylinder

@@ -61,7 +61,8 @@ class McapSink:
         self.path = Path(path)
         self._file = open(self.path, "wb")
         self._writer = Writer(self._file, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
-        self._plan: list[tuple] = []  # (key, state channel, state class, [(name, channel, encoding)])
+        # per component: (key, state channel, state class, its 'value' names, [(name, channel, encoding, fields)])
+        self._plan: list[tuple] = []
         self._open = False
 
     def _register(self, topic: str, descriptor) -> int:

@@ -59,8 +59,8 @@ class Observable:
         unit: SI unit ('J', 'N', 'm', 'm/s', '1', ...).
         read: ``read(engine)`` -> the value now (a float, an array of ``shape``, or [P, len(fields)] points).
         role: what the value means to the energy books (:class:`Role`).
-        shape: () for a scalar; a fixed shape for an array value (ints, or the name of a count in the
-            component's topology record, e.g. ``("n_nodes",)``, resolved when the log is read).
+        shape: () for a scalar; a fixed shape for an array value (ints, or a name such as
+            ``("n_nodes",)`` that says what it counts; the runner records the first sample's actual shape).
         encoding: 'value', 'points' or 'pose'.
         fields: the column names of a 'points' observable.
         doc: one line for the log's own description.

@@ -24,11 +24,11 @@ class SystemBooks(Publisher):
 
     def observables(self) -> list[Observable]:
         e = self.engine
-        momentum = PerSample(lambda engine: e.system_momentum())
+        now = PerSample(lambda engine: e.system_books())  # one kinematics pass for all three
         return [
-            scalar("kinetic_energy_J", "J", lambda _: e.system_kinetic_energy(), doc="every body, qvel' M qvel / 2"),
-            Observable("momentum_Ns", "N s", momentum, shape=(3,), doc="linear momentum of every body"),
-            scalar("gravity_potential_J", "J", lambda _: e.gravity_potential(), Role.POTENTIAL_ENERGY,
+            scalar("kinetic_energy_J", "J", lambda _: now(e)[0], doc="every body, qvel' M qvel / 2"),
+            Observable("momentum_Ns", "N s", lambda _: now(e)[1], shape=(3,), doc="linear momentum of every body"),
+            scalar("gravity_potential_J", "J", lambda _: now(e)[2], Role.POTENTIAL_ENERGY,
                    "-sum m g . x_com over the bodies"),
             scalar("constraint_work_J", "J", lambda _: e.thread_work,
                    doc="work of every constraint force since t = 0 (threads, contacts, servos, brakes)"),

@@ -98,14 +98,14 @@ class ReferenceContacts(Component):
         self.engine = engine
 
     def observables(self) -> list:
-        from netsim.observe import Observable, PerSample, scalar
+        from netsim.components.target_observables import contact_observables
 
-        now = PerSample(lambda e: self.engine.contact_state())
-        return [scalar("target_contacts", "1", lambda e: float(now(e)["target_contacts"])),
-                scalar("node_contacts", "1", lambda e: float(now(e)["node_contacts"])),
-                Observable("normal_force_N", "N", lambda e: np.asarray(now(e)["normal_force_N"], float), shape=("n_nodes",)),
-                Observable("friction_force_N", "N", lambda e: np.asarray(now(e)["friction_force_N"], float),
-                           shape=("n_nodes",))]
+        def read(engine) -> dict:
+            c = self.engine.contact_state()
+            return {**c, "normal_force_N": np.asarray(c["normal_force_N"], float),
+                    "friction_force_N": np.asarray(c["friction_force_N"], float)}
+
+        return contact_observables(read)
 
     def topology(self) -> dict:
         c = self.engine.contacts.cyl
@@ -205,7 +205,7 @@ class ReferenceEngine:
         return self.contacts.readout(self._y, self._cmode) if self.contacts is not None else None
 
     def publishers(self) -> list:
-        """The net (and the cylinder target's contacts), then the system's books (netsim.sim.protocol)."""
+        """The net (and the cylinder target's contacts), then the system's books (netsim.observe.system)."""
         from netsim.observe.system import SystemBooks
 
         out = [ReferenceNet(self)]
@@ -222,9 +222,12 @@ class ReferenceEngine:
         free = ~self.net.fixed
         return linear_momentum(self.net.masses[free], self.velocities()[free])
 
-    def gravity_potential(self) -> float:
+    def system_books(self) -> tuple[float, np.ndarray, float]:
+        """(kinetic energy [J], momentum [3] [N s], gravity's potential [J]) of the nodes now."""
         free = ~self.net.fixed
-        return -float(self.net.masses[free] @ (self.positions()[free] @ self._gravity))
+        m, v = self.net.masses[free], self.velocities()[free]
+        return (float(kinetic_energy(m, v)), linear_momentum(m, v),
+                -float(m @ (self.positions()[free] @ self._gravity)))
 
     def diagnostics(self) -> dict:
         out = {"mujoco_warnings": 0, "reference_accepted_steps": self.accepted_steps,

@@ -238,8 +238,10 @@ def energy(ctx: PlotContext):
 # --- tether, winch (runs with a tether only) -------------------------------------------------------
 
 def _line(log) -> dict:
-    """The observables of the line the chaser's winch reels (the tether, or the cords standing in for it)."""
-    return log.channel("tether") or log.channel("cord_line")
+    """The observables of the line the chaser's winch reels (netsim.metrics.summary.reeled_line)."""
+    from netsim.metrics.summary import reeled_line
+
+    return reeled_line(log)[1]
 
 
 @panel("winch", order=70)

@@ -375,7 +375,9 @@ class TetherLayer(Layer):
         import rerun as rr
 
         d, w = ctx.derived, ctx.log.channel("winch")
-        line = ctx.log.channel("tether") or ctx.log.channel("cord_line")
+        from netsim.metrics.summary import reeled_line
+
+        line = reeled_line(ctx.log)[1]
         t = d.tether_t
         shapes = line["shape"]
         entity = f"{self.root}/tether"

@@ -135,14 +135,14 @@ class MujocoEngine:
         """Kinetic energy of every body and the drum's armature, qvel^T M qvel / 2 [J], at the current state."""
         return self._kinetic_energy(self._probe_state())
 
-    def gravity_potential(self) -> float:
-        """-sum_b m_b g . x_b over the bodies [J] (run-time masses), at the current state."""
+    def system_books(self) -> tuple[float, np.ndarray, float]:
+        """(kinetic energy [J], linear momentum [3] [N s], gravity's potential -sum_b m_b g . x_b [J]) of
+        every body now, with the run-time masses, from one kinematics pass."""
         m = self.model
-        g = m.opt.gravity
-        if not np.any(g):
-            return 0.0
         p = self._probe_state()
-        return -float(m.body_mass @ (p.xipos @ g))
+        g = m.opt.gravity
+        potential = -float(m.body_mass @ (p.xipos @ g)) if np.any(g) else 0.0
+        return self._kinetic_energy(p), self._momentum(p), potential
 
     def _momentum(self, p: mujoco.MjData) -> np.ndarray:
         m = self.model
@@ -159,7 +159,7 @@ class MujocoEngine:
 
     # ------------------------------------------------------------------ readout
     def publishers(self) -> list:
-        """The scene's components, then the whole system's books (netsim.sim.protocol.SystemBooks)."""
+        """The scene's components, then the whole system's books (netsim.observe.system.SystemBooks)."""
         return [*self.parts, self._books]
 
     def diagnostics(self) -> dict:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Protocol, Sequence, runtime_checkable
 
-from netsim.components.base import Component
+from netsim.observe.observables import Publisher
 
 if TYPE_CHECKING:  # pragma: no cover
     import numpy as np
@@ -43,7 +43,7 @@ class Engine(Protocol):
 
     def advance(self, n_steps: int, controllers: Sequence[Controller] = ()) -> None: ...
 
-    def publishers(self) -> list[Component]:
+    def publishers(self) -> list[Publisher]:
         """Everything that declares observables: the scene's components, then the system's books."""
         ...
 
@@ -51,7 +51,9 @@ class Engine(Protocol):
 
     def system_momentum(self) -> "np.ndarray": ...
 
-    def gravity_potential(self) -> float: ...
+    def system_books(self) -> tuple[float, "np.ndarray", float]:
+        """(kinetic energy, linear momentum, gravity's potential) of the whole system now, in one pass."""
+        ...
 
     def problems(self) -> str | None: ...
 

@@ -1,0 +1,19 @@
+"""A target's contact observables (netsim.observe), shared by every engine's target: the MuJoCo
+targets (netsim.components.target, rigid_target) and the reference engine's cylinder. No MuJoCo here."""
+from __future__ import annotations
+
+from typing import Any, Callable
+
+from netsim.observe import Observable, PerSample, scalar
+
+
+def contact_observables(read: Callable[[Any], dict]) -> list[Observable]:
+    """The four contact observables from ``read(engine)``, a contact readout (target_contacts,
+    node_contacts, normal_force_N [N], friction_force_N [N]) taken once a sample."""
+    now = PerSample(read)
+    return [scalar("target_contacts", "1", lambda e: float(now(e)["target_contacts"]), doc="node-target contacts pressing"),
+            scalar("node_contacts", "1", lambda e: float(now(e)["node_contacts"]), doc="node-node contacts pressing"),
+            Observable("normal_force_N", "N", lambda e: now(e)["normal_force_N"], shape=("n_nodes",),
+                       doc="per node, the target's normal force on it"),
+            Observable("friction_force_N", "N", lambda e: now(e)["friction_force_N"], shape=("n_nodes",),
+                       doc="per node, the magnitude of the target's friction force on it")]
