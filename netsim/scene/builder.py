@@ -14,7 +14,14 @@ from netsim.net.model import LumpedNet
 
 # the threads' collision skin (net.thread_contact: skin) is a flex without elasticity on purpose: the tendon
 # limits are the threads' law (docs/cable_net.md); MuJoCo's warning about it says nothing to a user
-warnings.filterwarnings("ignore", message=r".*is not rigid and has no equality constraints or passive forces")
+_SKIN_WARNING = r".*is not rigid and has no equality constraints or passive forces"
+
+
+def _quiet_skin(call):
+    """``call()`` with MuJoCo's warning about an elasticity-free flex silenced (only there: no global filter)."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message=_SKIN_WARNING)
+        return call()
 
 _INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER,
                 "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST}
@@ -54,7 +61,7 @@ class Scene:
     def to_xml(self) -> str:
         """Exact MJCF of the compiled model (no 6-digit rounding: ``savecompiled=False``)."""
         self.spec.compiler.savecompiled = False
-        return self.spec.to_xml()
+        return _quiet_skin(self.spec.to_xml)
 
 
 def new_spec(settings: SceneSettings, model_name: str = "netsim") -> mujoco.MjSpec:
@@ -87,7 +94,7 @@ def build_scene(net: LumpedNet, settings: SceneSettings, components: list[Compon
     spec = new_spec(settings, model_name)
     for c in parts:
         c.add_to_spec(spec, parts)
-    model = spec.compile()
+    model = _quiet_skin(spec.compile)
     for c in parts:
         c.after_compile(model)
     # The initial velocities are state, not model; they are set by the engine. Copy the solrefs
