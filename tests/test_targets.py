@@ -382,3 +382,47 @@ def test_work_energy_books_of_a_target_tumbling_about_a_general_axis(tmp_path):
     assert m["energy_balance_rel_error"] <= TUMBLE_ENERGY_RTOL, \
         f"energy balance {m['energy_balance_rel_error']:.2e} of E0 (tol {TUMBLE_ENERGY_RTOL:.0e})"
     assert m["momentum_drift_rel"] <= MOMENTUM_RTOL, f"momentum drift {m['momentum_drift_rel']:.2e}"
+
+
+#: the bound of an explicit spring's energy through an impact, as a share of the impact energy, at the
+#: 'resolved' law's omega h = 0.3 (netsim.contact.pairs): symplectic Euler's shadow term h omega^2 x v / 2
+#: (at most omega h / 2), plus the contact found a step late, compressed by up to v0 h before its spring
+#: acts ((omega h)^2)
+CONTACT_OMEGA_H = 0.3
+CONTACT_ENERGY_TOL = 0.5 * CONTACT_OMEGA_H + CONTACT_OMEGA_H**2
+
+
+def test_contact_elastic_energy_closes_the_books_of_an_elastic_impact(tmp_path):
+    """A knot thrown at a fixed box hull, restitution 1 (alpha_c = 0, so the contact row is a pure
+    spring): kinetic energy plus every declared potential (the contact springs' k delta^2 / 2 among
+    them) stays at its initial value to CONTACT_ENERGY_TOL through the impact, and the knot leaves
+    with its speed. Without the contact's elastic energy the books lose the whole impact energy at the
+    deepest compression."""
+    from netsim.observe import Role
+
+    box = _box_mesh(tmp_path)
+    h, v0 = 1e-3, 2.0
+    net, scene = _target_scene([f"target.mesh={box}", "target.density=100", "target.fixed=true",
+                                "target.position=[0,0,-0.56]", f"sim.timestep={h}", "contact.mujoco_law=resolved",
+                                "contact.restitution_slope_al_net=0", f"contact.linear_reference_speed={v0}"])
+    e = MujocoEngine(scene)
+    m, d = e.model, e.data
+    dof = m.body_dofadr[m.body("node_1").id]
+    d.qvel[dof + 2] = -v0
+    potentials = [o for p in e.publishers() for o in p.observables() if o.role == Role.POTENTIAL_ENERGY]
+    contact = [o for o in potentials if o.name == "contact_elastic_energy_J"]
+    assert len(contact) == 1, [o.name for o in potentials]
+
+    def books():
+        return e.system_kinetic_energy(), sum(float(o.read(e)) for o in potentials), float(contact[0].read(e))
+
+    ke0, u0, _ = books()
+    worst, deepest = 0.0, (0.0, 0.0)
+    for _ in range(int(0.1 / h)):
+        e.advance(1)
+        ke, u, uc = books()
+        worst = max(worst, abs(ke + u - ke0 - u0) / ke0)
+        deepest = max(deepest, (uc, ke))
+    assert deepest[0] > 0.5 * ke0, f"the contact spring stored only {deepest[0]:.3g} J of the {ke0:.3g} J impact"
+    assert worst <= CONTACT_ENERGY_TOL, f"KE + potentials moved by {worst:.3f} of the impact energy (tol {CONTACT_ENERGY_TOL})"
+    assert abs(d.qvel[dof + 2] - v0) <= RESTITUTION_TOL * v0, f"rebound speed {d.qvel[dof + 2]:.4f} m/s against {v0}"

@@ -23,7 +23,7 @@ import mujoco
 import numpy as np
 
 from netsim.components.base import Component, SceneParts
-from netsim.components.net import peak_limit_force
+from netsim.components.rows import peak_limit_force, polyline_length, row_force
 from netsim.laws.tendon_limit import thread_solver_parameters
 
 _LIMIT_TENDON = int(mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
@@ -123,7 +123,7 @@ class CordComponent(Component):
 
     def perimeter_length(self) -> float:
         """The cord's length along the mouth, from route point ``perimeter_from`` to its end [m]."""
-        return float(self.segment_lengths()[self.design.perimeter_from:].sum())
+        return polyline_length(self.data.site_xpos, self.site_ids, self.design.perimeter_from)
 
     def segment_lengths(self) -> np.ndarray:
         """[S] the lengths of the route's segments [m], from the sites' current positions."""
@@ -132,9 +132,8 @@ class CordComponent(Component):
 
     def tension(self) -> float:
         """The cord's tension in the last step [N] (0 when slack)."""
-        d = self.data
-        rows = np.flatnonzero((d.efc_type[: d.nefc] == _LIMIT_TENDON) & (d.efc_id[: d.nefc] == self.tendon))
-        return float(d.efc_force[rows].sum()) if rows.size else 0.0
+        d = self.data  # one limit row per cord
+        return row_force(d.efc_force, d.efc_type, d.efc_id, _LIMIT_TENDON, self.tendon)
 
     def set_rest_length(self, rest_length: float) -> None:
         """Reel the cord to ``rest_length`` [m] directly (a programmed reel; a winch does it through its

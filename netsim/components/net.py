@@ -11,7 +11,7 @@ import numpy as np
 
 from netsim.components.base import Component, SceneParts
 from netsim.components.net_observables import NetReadout
-from netsim.jit import njit
+from netsim.components.rows import peak_limit_force
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
 from netsim.net.model import LumpedNet
 from netsim.scene import collision, names
@@ -26,15 +26,6 @@ CORNER_RGBA = (0.7, 0.7, 0.75, 1.0)
 def rotor_name(index0: int) -> str:
     """The rotor body and ball joint of node ``index0`` (bending threads only)."""
     return f"{names.node_body(index0)}/rotor"
-
-
-@njit(cache=True)
-def peak_limit_force(efc_force, efc_type, efc_id, limit_type, first_id, end_id, peak):
-    """max(peak, largest force of the limit rows of tendons first_id <= id < end_id) [N]."""
-    for r in range(efc_force.shape[0]):
-        if efc_type[r] == limit_type and first_id <= efc_id[r] < end_id and efc_force[r] > peak:
-            peak = efc_force[r]
-    return peak
 
 
 class NetComponent(NetReadout, Component):

@@ -19,7 +19,7 @@ import mujoco
 import numpy as np
 
 from netsim.components.base import Component, SceneParts
-from netsim.components.target import contact_readout, node_geom_table
+from netsim.components.target import ContactStiffness, node_geom_table
 from netsim.laws.quaternion import euler_xyz_to_quat
 from netsim.laws.rigid_body import torque_free_step
 from netsim.contact.pairs import pair_solver_parameters
@@ -110,6 +110,7 @@ class RigidTarget(Component):
         model.geom_solimp[gids] = solimp
         model.geom_friction[gids, 0] = self.pairs.mu_k
         model.geom_friction[gids, 1:] = 0.0
+        k_skin = k_twin = None
         if self.skin is not None:
             # the threads' skin meets the hulls with an inner knot's contact law (one solref for the whole
             # flex: the knots' own differ only where their masses do, and the corner masses never touch by
@@ -118,15 +119,17 @@ class RigidTarget(Component):
             mid = knots[np.argsort(solref[knots, 0])[len(knots) // 2]]
             fid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, "net/threads")
             model.flex_solref[fid] = solref[mid]
+            k_skin = float(self.k_eff[mid])
             model.flex_solimp[fid] = solimp[mid]
             model.flex_friction[fid] = [float(np.median(self.pairs.mu_k[knots])), 0.0, 0.0]
         if self.twin_pairs is not None:
             nn = np.array([model.geom(names.node_node_geom(i)).id for i in range(n)])
-            sr, si, _, _ = pair_solver_parameters(self.twin_pairs, 2.0 * model.body_invweight0[node_bodies, 0],
-                                                  self.h, self.law, self.omega_h)
+            sr, si, k_twin, _ = pair_solver_parameters(self.twin_pairs, 2.0 * model.body_invweight0[node_bodies, 0],
+                                                       self.h, self.law, self.omega_h)
             model.geom_solref[nn] = sr
             model.geom_solimp[nn] = si
             model.geom_friction[nn] = 0.0
+        self.contact_stiffness = ContactStiffness(target=self.k_eff, twin=k_twin, skin=k_skin)
 
     # ------------------------------------------------------------------ run
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:

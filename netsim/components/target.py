@@ -16,6 +16,8 @@ engine has exact per-pair parameters).
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import mujoco
 import numpy as np
 
@@ -54,11 +56,12 @@ def _node_geom(i: int) -> str:
 
 
 def set_contact_parameters(model: mujoco.MjModel, pairs, twin_pairs, node_body_ids: np.ndarray, timestep: float,
-                           law: str = "implicit", omega_h: float = 0.3) -> None:
+                           law: str = "implicit", omega_h: float = 0.3) -> ContactStiffness:
     """Write the pair solref/solimp/friction from the physical k_c, c_c, mu_k (after compiling), by
-    netsim.contact.pairs.pair_solver_parameters."""
+    netsim.contact.pairs.pair_solver_parameters; returns the rows' stiffnesses."""
     w = model.body_invweight0[node_body_ids, 0]
-    solref, solimp, _, _ = pair_solver_parameters(pairs, w, timestep, law, omega_h)
+    solref, solimp, k_target, _ = pair_solver_parameters(pairs, w, timestep, law, omega_h)
+    k_twin = None
     ids = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_PAIR, pair_name(i)) for i in range(pairs.size)])
     model.pair_solref[ids] = solref
     model.pair_solreffriction[ids] = 0.0  # friction rows use solref
@@ -71,9 +74,31 @@ def set_contact_parameters(model: mujoco.MjModel, pairs, twin_pairs, node_body_i
         # the w of two equal nodes is 2/m); MuJoCo mixes the two geoms' solrefs
         geom_ids = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, _node_geom(i))
                              for i in range(node_body_ids.size)])
-        sr, si, _, _ = pair_solver_parameters(twin_pairs, 2.0 * w, timestep, law, omega_h)
+        sr, si, k_twin, _ = pair_solver_parameters(twin_pairs, 2.0 * w, timestep, law, omega_h)
         model.geom_solref[geom_ids] = sr
         model.geom_solimp[geom_ids] = si
+    return ContactStiffness(target=k_target, twin=k_twin)
+
+
+@dataclass(frozen=True)
+class ContactStiffness:
+    """The normal rows' spring stiffnesses [N/m], for the contacts' elastic energy: ``target`` [N] each
+    node's against the target, ``twin`` [N] each node's against an identical node (None without
+    node-node contacts; MuJoCo mixes the two geoms' solref, so a pair's is taken as the mean of the
+    two), ``skin`` a thread's against the target (one value for the whole skin, or None)."""
+
+    target: np.ndarray
+    twin: np.ndarray | None = None
+    skin: float | None = None
+
+
+def elastic_energy(stiffness: float, penetration: float) -> float:
+    """A linear contact spring's stored energy k delta^2 / 2 [J] at penetration delta [m] (0 apart).
+
+    The one place of the contacts' potential: MuJoCo's normal row is netsim's linear spring-damper
+    F = k delta + c d(delta)/dt (netsim.contact.pairs.pair_solver_parameters), delta the depth beyond
+    the contact's margin, so its spring stores k delta^2 / 2."""
+    return 0.5 * stiffness * penetration * penetration if penetration > 0.0 else 0.0
 
 
 def node_geom_table(model: mujoco.MjModel, n_nodes: int) -> np.ndarray:
@@ -116,15 +141,41 @@ def contact_readout(model: mujoco.MjModel, data: mujoco.MjData, is_target: np.nd
                 F_t[j] += s * ft
             continue
         if is_target[g1] or is_target[g2]:
-            if f6[0] > 0.0:
-                i = geom_to_node[g2 if is_target[g1] else g1]
-                if i >= 0:
-                    n_target += 1
-                    F_n[i] += f6[0]
-                    F_t[i] += float(np.hypot(f6[1], f6[2]))
+            i = geom_to_node[g2 if is_target[g1] else g1]
+            if f6[0] > 0.0 and i >= 0:
+                n_target += 1
+                F_n[i] += f6[0]
+                F_t[i] += float(np.hypot(f6[1], f6[2]))
         elif geom_to_node[g1] >= 0 and geom_to_node[g2] >= 0:
             n_node += int(f6[0] > 0.0)
     return {"target_contacts": n_target, "node_contacts": n_node, "normal_force_N": F_n, "friction_force_N": F_t}
+
+
+def contact_elastic_energy(model: mujoco.MjModel, contacts: mujoco.MjData, is_target: np.ndarray,
+                           geom_to_node: np.ndarray, stiffness: ContactStiffness) -> float:
+    """The contact springs' stored energy [J] (:func:`elastic_energy` summed) over ``contacts``' contact
+    list: node-target, thread-target (the skin) and node-node contacts. ``contacts``: data whose
+    collision was run at the current state (netsim.sim.engine.MujocoEngine.contacts_now): the main
+    data's contacts were found at the start of the last step, a step behind its positions, and the
+    books need the potential of the state whose kinetic energy they add."""
+    energy = 0.0
+    for k in range(contacts.ncon):
+        c = contacts.contact[k]
+        depth = c.includemargin - c.dist  # > 0: the spring is compressed
+        if depth <= 0.0:
+            continue
+        g1, g2 = c.geom
+        if c.flex[0] >= 0 or c.flex[1] >= 0:  # a thread of the skin
+            if stiffness.skin is not None and (is_target[g1] if g1 >= 0 else is_target[g2]):
+                energy += elastic_energy(stiffness.skin, depth)
+        elif is_target[g1] or is_target[g2]:
+            i = geom_to_node[g2 if is_target[g1] else g1]
+            if i >= 0:
+                energy += elastic_energy(float(stiffness.target[i]), depth)
+        elif stiffness.twin is not None and geom_to_node[g1] >= 0 and geom_to_node[g2] >= 0:
+            energy += elastic_energy(0.5 * float(stiffness.twin[geom_to_node[g1]] + stiffness.twin[geom_to_node[g2]]),
+                                     depth)
+    return energy
 
 
 def target_contact_observables(target) -> list:
@@ -134,10 +185,13 @@ def target_contact_observables(target) -> list:
 
     def read(engine):
         threads = (skin.net.links, skin.positions()) if skin is not None else None
-        return contact_readout(target.model, target.data, target._is_target, target._geom_to_node,
-                               target.net.n_nodes, target._f6, threads)
+        out = contact_readout(target.model, target.data, target._is_target, target._geom_to_node,
+                              target.net.n_nodes, target._f6, threads)
+        out["contact_elastic_energy_J"] = contact_elastic_energy(target.model, engine.contacts_now(), target._is_target,
+                                                                 target._geom_to_node, target.contact_stiffness)
+        return out
 
-    return contact_observables(read)
+    return contact_observables(read, elastic=True)
 
 
 class CylinderTarget(Component):
@@ -159,7 +213,8 @@ class CylinderTarget(Component):
 
     def after_compile(self, model: mujoco.MjModel) -> None:
         body_ids = np.array([model.body(names.node_body(i)).id for i in range(self.net.n_nodes)])
-        set_contact_parameters(model, self.pairs, self.twin_pairs, body_ids, self.h, self.law, self.omega_h)
+        self.contact_stiffness = set_contact_parameters(model, self.pairs, self.twin_pairs, body_ids, self.h, self.law,
+                                                        self.omega_h)
 
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         self.model, self.data = model, data

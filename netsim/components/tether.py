@@ -40,7 +40,7 @@ from netsim.components.base import Component, SceneParts
 from netsim.components.chaser import PORT
 from netsim.components.winch import DRUM_SITE
 from netsim.config import ChaserConfig, TetherConfig
-from netsim.components.net import peak_limit_force
+from netsim.components.rows import peak_limit_force
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
 from netsim.scene import names
 from netsim.scene.inertia import make_inertia_editable

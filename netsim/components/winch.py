@@ -52,8 +52,8 @@ import numpy as np
 
 from netsim.components.base import Component, SceneParts
 from netsim.components.chaser import CHASER
+from netsim.components.rows import row_force
 from netsim.config import WinchConfig
-from netsim.jit import njit
 from netsim.laws.tendon_limit import thread_solver_parameters
 from netsim.scene.inertia import make_inertia_editable
 from netsim.tether import spool as spool_law
@@ -62,16 +62,6 @@ SPOOL, DRUM_JOINT, DRUM_SITE, SERVO, MOTOR = "winch/spool", "winch/drum", "winch
 SPOOL_MASS_KG = 1e-6  # the slider body: negligible (the drum's inertia is the joint's armature)
 DRUM_MARGIN_M = 0.5  # the slider's site never comes closer than this to the port (no degenerate tendon piece)
 _EQUALITY = int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
-
-
-@njit(cache=True)
-def row_force(efc_force, efc_type, efc_id, row_type, row_id):
-    """Sum of the forces of the constraint rows of one element (type, id) in the last step."""
-    f = 0.0
-    for r in range(efc_force.shape[0]):
-        if efc_type[r] == row_type and efc_id[r] == row_id:
-            f += efc_force[r]
-    return f
 
 
 def drum_inertia(cfg: WinchConfig) -> float:
@@ -306,12 +296,12 @@ class WinchComponent(Component):
         if phase.mode == "locked":
             rate = 0.0
         elif phase.mode == "rate":
-            rate = float(np.clip(phase.rate, -cfg.max_rate, cfg.max_rate))
+            rate = min(max(float(phase.rate), -cfg.max_rate), cfg.max_rate)
         else:  # pd on the measured quantity, with the tension lock
             err = self._measure() - cfg.pd_setpoint
             derr = 0.0 if self._err_prev is None else (err - self._err_prev) / self.h
             self._err_prev = err
-            rate = float(np.clip(cfg.pd_kp * err + cfg.pd_kd * derr, -cfg.max_rate, cfg.max_rate))
+            rate = min(max(cfg.pd_kp * err + cfg.pd_kd * derr, -cfg.max_rate), cfg.max_rate)  # per step: no numpy
             self.locked_by_tension = cfg.tension_limit is not None and self.max_line_tension() > cfg.tension_limit
             if self.locked_by_tension:
                 rate = 0.0
@@ -366,7 +356,7 @@ class WinchComponent(Component):
         if self.cfg.pd_quantity == "tether_tension":
             return self.tether.winch_tension() if self.tether is not None else 0.0
         if self.cfg.pd_quantity == "cord_perimeter":  # model.md §10: the cords' length along the mouth
-            return float(np.mean([c.perimeter_length() for c in self.lines])) if self.lines else 0.0
+            return sum(c.perimeter_length() for c in self.lines) / len(self.lines) if self.lines else 0.0
         chaser = self.parts.get("chaser")
         pos = self.net.positions()
         n = self.net.net.topology.n_net_nodes if self.net.net.topology is not None else pos.shape[0]

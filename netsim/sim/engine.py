@@ -59,6 +59,7 @@ class MujocoEngine:
         self.tracks_external_work = False  # set per advance(): whether the smooth forces' work is booked
         self.steps = 0
         self._probe = mujoco.MjData(m)  # diagnostics at the current state, without touching ``data``
+        self._probe_steps, self._probe_contacts = -1, False  # the state the probe holds (see _probe_state)
         for c in self.parts:
             c.bind(m, d)
         for c in self.parts:
@@ -116,14 +117,28 @@ class MujocoEngine:
 
     # ------------------------------------------------------------------ whole-system books
     def _probe_state(self) -> mujoco.MjData:
-        """The probe data at the current state with kinematics, com-based velocities and the mass
-        matrix computed (the main data's derived fields describe the start of the last step)."""
+        """The probe data at the current state with kinematics and com-based velocities computed (the
+        main data's derived fields describe the start of the last step); once per state (the step
+        count, which changes every advance, and the state itself, which a component's initialize sets)."""
         m, p, d = self.model, self._probe, self.data
-        p.qpos[:] = d.qpos
-        p.qvel[:] = d.qvel
-        mujoco.mj_kinematics(m, p)
-        mujoco.mj_comPos(m, p)
-        mujoco.mj_comVel(m, p)
+        if not (self._probe_steps == self.steps and np.array_equal(p.qpos, d.qpos) and np.array_equal(p.qvel, d.qvel)):
+            p.qpos[:] = d.qpos
+            p.qvel[:] = d.qvel
+            mujoco.mj_kinematics(m, p)
+            mujoco.mj_comPos(m, p)
+            mujoco.mj_comVel(m, p)
+            self._probe_steps, self._probe_contacts = self.steps, False
+        return p
+
+    def contacts_now(self) -> mujoco.MjData:
+        """The probe data with the contacts of the current state (mj_collision at the positions now;
+        the main data's contacts describe the start of the last step): the contacts' elastic energy
+        belongs in the books with the kinetic energy of the same state."""
+        p = self._probe_state()
+        if not self._probe_contacts:
+            mujoco.mj_flex(self.model, p)
+            mujoco.mj_collision(self.model, p)
+            self._probe_contacts = True
         return p
 
     def system_momentum(self) -> np.ndarray:
