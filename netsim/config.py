@@ -66,10 +66,30 @@ class NetConfig(_Model):
         "so threads pass through parts thinner than the mesh) or 'skin', the threads too: a 1D flex over the knots "
         "as a collision skin of the threads' radius, its contact forces shared by each thread's two knots "
         "(docs/cable_net.md; no mass or dofs added) [-]")
+    model: Literal["lumped", "cable"] = Field(
+        "lumped", description="'lumped' (model.md §1-3: each thread's mass at its two knots) or 'cable' (model.md §7: "
+        "each thread a chain of net.cable_sections sections with its mass on the section points, the knots keeping "
+        "m_knot and the bullets m_CM; netsim/net/cable.py) [-]")
+    cable_sections: int = Field(4, ge=2, le=64, description="sections per thread of the 'cable' net [-]")
+    cable_mass: Literal["lumped_chain", "source"] = Field(
+        "lumped_chain", description="where a 'cable' net's thread mass goes: 'source' (model.md §7: the knots keep only "
+        "m_knot and m_CM, the section points carry the threads; a knot's axial mode then needs steps of ~1e-5 s) or "
+        "'lumped_chain' (each section's mass at its two ends, as the lumped net and the tether's beads do; runs at "
+        "5e-4 s with 4 sections) [-]")
     rotor_inertia: Literal["threads", "knot"] = Field(
         "threads", description="a bending knot's spin inertia (the spec is silent): 'threads', the knot sphere's "
         "plus its threads' rotary inertia, mu l0^3 / 78 per thread end (the beam's HRZ-lumped mass matrix); "
         "'knot', the sphere's 2 m r^2 / 5 alone (a rotor mode ~100x stiffer: steps below 1e-6 s)")
+
+    @model_validator(mode="after")
+    def _cable_sections_do_not_bend_yet(self) -> "NetConfig":
+        if self.model == "cable" and self.bending != "none":
+            raise ValueError(f"net.bending = {self.bending!r} needs net.model = 'lumped': the cable net's sections "
+                             "do not bend yet")
+        if self.model == "cable" and self.cable_mass == "source" and self.knot_length <= 0:
+            raise ValueError("net.cable_mass = 'source' needs net.knot_length > 0: its knots carry only their own "
+                             "mass rho pi r^2 l_knot (model.md §7), and a massless knot has no dynamics")
+        return self
 
     @property
     def corner_thread_length_m(self) -> float:
@@ -444,6 +464,11 @@ class ContactConfig(_Model):
         "several steps and keeps the restitution (right at any step; penetration ~ v0 h / resolved_omega_h), "
         "'implicit' keeps k_c as a backward-Euler row (exact as h -> 0, close to inelastic when "
         "sqrt(k_c/m) h >> 1)")
+    skin_law: Literal["resolved", "implicit"] = Field(
+        "implicit", description="the threads' collision skin's contact law (net.thread_contact 'skin'): 'implicit', the "
+        "material's k_c as a backward-Euler row (a taut thread sinks ~2T/k_c: 0.5 mm on S9b's panel; the restitution "
+        "of a thread's impact is the step's), or 'resolved' as the knots' (its stiffness capped for a knot's impact, "
+        "221 N/m on S9b: its 60 N threads cut through the 0.12 m panel) [-]")
     resolved_omega_h: float = Field(
         0.3, gt=0, le=0.6, description="'resolved' law: largest sqrt(k/m) h of a contact [-] (0.3: an impact "
         "lasts >= 10 steps)")

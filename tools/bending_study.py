@@ -51,7 +51,7 @@ def s1c_figure(logs: dict, path: Path) -> dict:
 
     a, b = logs["none"], logs["solid_rod"]
     topo = SquareNetTopology(a.nodes_per_side)
-    L = (topo.nodes_per_side - 1) * float(a.rest_length[0])
+    L = (topo.nodes_per_side - 1) * a.mesh_length
     fig = plt.figure(figsize=(13, 8), layout="constrained")
     grid = fig.add_gridspec(3, len(SNAP_TIMES))
     style = {"none": ("0.35", "standard (no bending)"), "solid_rod": ("tab:red", "solid-rod threads")}

@@ -6,7 +6,8 @@
 name: headline_skin_mc
 description: "S7 headline with the threads' collision skin: capture over 10 draws of the corner-speed jitter"
 base: ../zenit.yaml
-set: [net.thread_contact=skin]
+# contact.skin_law resolved: the skin law this table ran with (the default then; implicit since, docs/cable_net.md)
+set: [net.thread_contact=skin, contact.skin_law=resolved]
 seed: 17
 samples: 10
 axes:

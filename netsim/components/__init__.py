@@ -45,7 +45,7 @@ def _target(cfg: Config, net: LumpedNet) -> list[Component]:
         from netsim.targets.decompose import asset_hulls
 
         return [RigidTarget(asset, asset_hulls(asset), cfg.target, pairs, twins, cfg.sim.timestep,
-                            cfg.contact.mujoco_law, cfg.contact.resolved_omega_h)]
+                            cfg.contact.mujoco_law, cfg.contact.resolved_omega_h, cfg.contact.skin_law)]
     from netsim.components.target import CylinderTarget
     from netsim.contact.geometry import Cylinder
 

@@ -49,11 +49,11 @@ def deployed_positions(net) -> np.ndarray:
     corner masses l_CT0 out along the diagonals), z = 0."""
     topo = net.topology
     ns = topo.nodes_per_side
-    l0 = float(net.rest_length[0])
+    l0 = float(net.thread_rest_length[0])
     cr = topo.grid_col_row.astype(float)
     pos = np.zeros((topo.n_nodes, 3))
     pos[: topo.n_net_nodes, :2] = (cr - 0.5 * (ns - 1)) * l0
-    l_ct = float(net.rest_length[-1])
+    l_ct = float(net.thread_rest_length[-1])
     for corner_knot, cm in zip(topo.corner_net_nodes, topo.corner_mass_nodes):
         d = pos[corner_knot, :2] / np.linalg.norm(pos[corner_knot, :2])
         pos[cm, :2] = pos[corner_knot, :2] + l_ct * d

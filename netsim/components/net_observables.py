@@ -67,4 +67,8 @@ class NetReadout:
             "stiffness_N_per_m": net.stiffness.tolist(),
             "damping_Ns_per_m": net.damping.tolist(),
             "damping_frequency_rad_s": net.damping_frequency,
+            "model": net.model,
+            "mesh_length_m": float(net.thread_rest_length[0]) if net.n_threads else None,
+            "n_knots": net.n_knots,
+            "sections_per_thread": int(net.extra.get("sections_per_thread", 1)),
         }

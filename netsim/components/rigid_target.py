@@ -15,6 +15,8 @@ properties (netsim.targets.assets), and the contact of every net node with every
 """
 from __future__ import annotations
 
+import dataclasses
+
 import mujoco
 import numpy as np
 
@@ -50,10 +52,10 @@ class RigidTarget(Component):
     skin = None  # set at build: the net component, when its threads carry a collision skin
 
     def __init__(self, asset, hulls, target_cfg, pairs, twin_pairs, timestep: float, law: str = "resolved",
-                 omega_h: float = 0.3):
+                 omega_h: float = 0.3, skin_law: str = "resolved"):
         self.asset, self.hulls, self.cfg = asset, hulls, target_cfg
         self.pairs, self.twin_pairs, self.h = pairs, twin_pairs, timestep
-        self.law, self.omega_h = law, omega_h
+        self.law, self.omega_h, self.skin_law = law, omega_h, skin_law
         self.fixed = bool(target_cfg.fixed)
         self.quat0 = euler_xyz_to_quat(target_cfg.orientation_deg)
         self.max_hull_vertices = int(asset.decomposition.get("max_ch_vertex", 48))
@@ -118,9 +120,15 @@ class RigidTarget(Component):
             knots = np.flatnonzero(~self.net.is_corner_mass)
             mid = knots[np.argsort(solref[knots, 0])[len(knots) // 2]]
             fid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, "net/threads")
-            model.flex_solref[fid] = solref[mid]
-            k_skin = float(self.k_eff[mid])
-            model.flex_solimp[fid] = solimp[mid]
+            sr, si, k = solref[mid], solimp[mid], float(self.k_eff[mid])
+            if self.skin_law != self.law:  # contact.skin_law: the skin's own mapping of the same k_c, c_c
+                one = dataclasses.replace(self.pairs, **{f.name: getattr(self.pairs, f.name)[mid:mid + 1]
+                                                         for f in dataclasses.fields(self.pairs)})
+                s1, i1, k1, _ = pair_solver_parameters(one, w[mid:mid + 1], self.h, self.skin_law, self.omega_h)
+                sr, si, k = s1[0], i1[0], float(k1[0])
+            model.flex_solref[fid] = sr
+            k_skin = k
+            model.flex_solimp[fid] = si
             model.flex_friction[fid] = [float(np.median(self.pairs.mu_k[knots])), 0.0, 0.0]
         if self.twin_pairs is not None:
             nn = np.array([model.geom(names.node_node_geom(i)).id for i in range(n)])
@@ -236,7 +244,8 @@ class RigidTarget(Component):
                "mesh_vertices_m": np.round(np.asarray(mesh.vertices) - a.com, 6).tolist(),
                "mesh_faces": np.asarray(mesh.faces).tolist(),
                "hull_vertices_m": [np.round(v - a.com, 6).tolist() for v, _ in self.hulls.hulls],
-               "hull_count": len(self.hulls.hulls)}
+               "hull_count": len(self.hulls.hulls),
+               "skin_stiffness_N_per_m": self.contact_stiffness.skin}
         if a.cylinder:
             c = a.cylinder
             out["cylinder"] = {"axis": list(map(float, c["axis"])),

@@ -92,6 +92,17 @@ class RunLog:
     def nodes_per_side(self) -> int | None:
         return self.topology.get("nodes_per_side")
 
+    @property
+    def mesh_length(self) -> float:
+        """l0, an inner thread's rest length knot to knot [m] (logs before the cable net: thread 1's)."""
+        l0 = self.topology.get("mesh_length_m")
+        return float(self.rest_length[0] if l0 is None else l0)
+
+    @property
+    def n_knots(self) -> int:
+        """The knots and corner bullets; a cable net's section points follow them."""
+        return int(self.topology.get("n_knots", len(self.masses)))
+
 
 def _decode_points(data: bytes, n_fields: int) -> np.ndarray:
     """[P, F] rows of a float64 PointCloud."""

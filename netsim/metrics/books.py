@@ -42,7 +42,8 @@ def momentum_conserved(log: RunLog, gravity_free: bool) -> bool:
 
 def energy_books(log: RunLog, gravity_free: bool = True) -> dict:
     """Balance error, largest mechanical-energy rise and energy dissipated, relative to the net's initial
-    kinetic energy E0; the momentum drift relative to the net's momentum scale max(|p0|, sum m |v0|)."""
+    kinetic energy E0 (its largest, for a net that starts at rest; ``energy_scale_J``); the momentum drift
+    relative to the net's momentum scale max(|p0|, sum m |v0|)."""
     sysb = log.channel("system")
     ke = sysb["kinetic_energy_J"]
     n = len(ke)
@@ -51,7 +52,11 @@ def energy_books(log: RunLog, gravity_free: bool = True) -> dict:
         return out
     # the net's own initial kinetic energy is the scale: a tumbling target's or the chaser's would
     # dilute an error the net makes (a 2 t stage spinning holds far more than the shot net)
-    E0 = float(log.channel("net")["kinetic_energy_J"][0])
+    net_ke = log.channel("net")["kinetic_energy_J"]
+    E0 = float(net_ke[0])
+    if E0 <= 0:  # a net dropped from rest (S9b): its largest kinetic energy is the scale
+        E0 = float(net_ke[:n].max())
+    out["energy_scale_J"] = E0
     transfer = _sum_role(log, Role.TRANSFER_ENERGY, n)
     if E0 > 0:
         work = sysb["constraint_work_J"] + sysb["smooth_work_J"] + transfer

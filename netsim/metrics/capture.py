@@ -234,7 +234,7 @@ def envelopment_series(log: RunLog, track: TargetTrack, pos: np.ndarray, at: np.
     com_inside = np.zeros(len(at), bool)
     t = log.t[: len(at)]
     due = -np.inf  # the next time the index is computed
-    margin = hull_margin(float(log.rest_length[0])) if log.topology.get("rest_length_m") else 0.0
+    margin = hull_margin(log.mesh_length) if log.topology.get("rest_length_m") else 0.0
     for k in np.flatnonzero(at):
         eq = _hull_equations(pos[k])
         com_inside[k] = bool(_inside(eq, track.c[k][None])[0])

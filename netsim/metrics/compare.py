@@ -32,16 +32,20 @@ def rmse_stats(a: np.ndarray, b: np.ndarray) -> dict[str, float]:
 
 def compare_runs(log_a, log_b) -> dict:
     """RMSE of positions [m] and velocities [m/s], mouth-area and height differences, for two RunLogs
-    of the same net (same node count and order)."""
-    if log_a.pos.shape[1] != log_b.pos.shape[1]:
-        raise ValueError(f"the runs have different nets ({log_a.pos.shape[1]} vs {log_b.pos.shape[1]} nodes)")
+    of the same net (same knots in the same order). Every node when both nets have the same nodes; the
+    knots and bullets alone when one is a cable net and the other is not (or has other sections):
+    model.md §7's lumped-against-cable check ("same deployment": the knots sit where they do)."""
+    if log_a.n_knots != log_b.n_knots:
+        raise ValueError(f"the runs have different nets ({log_a.n_knots} vs {log_b.n_knots} knots and bullets)")
     ia, ib = common_times(log_a.t, log_b.t)
     if len(ia) < 2:
         raise ValueError("the runs have fewer than two output times in common")
-    pa, pb, va, vb = log_a.pos[ia], log_b.pos[ib], log_a.vel[ia], log_b.vel[ib]
+    n = log_a.pos.shape[1] if log_a.pos.shape[1] == log_b.pos.shape[1] else log_a.n_knots
+    pa, pb = log_a.pos[ia, :n], log_b.pos[ib, :n]
+    va, vb = log_a.vel[ia, :n], log_b.vel[ib, :n]
     pos, vel = rmse_stats(pa, pb), rmse_stats(va, vb)
     out = {
-        "common_samples": len(ia), "t_end_s": float(log_a.t[ia[-1]]),
+        "common_samples": len(ia), "t_end_s": float(log_a.t[ia[-1]]), "compared_nodes": n,
         "max_rmse_pos_m": pos["max_over_nodes"], "mean_rmse_pos_m": pos["mean_over_nodes"],
         "worst_node_pos": pos["worst_node"], "max_rmse_pos_over_time_m": pos["max_over_time"],
         "max_rmse_vel_m_s": vel["max_over_nodes"], "mean_rmse_vel_m_s": vel["mean_over_nodes"],
@@ -49,7 +53,7 @@ def compare_runs(log_a, log_b) -> dict:
     }
     if log_a.nodes_per_side:
         topo = SquareNetTopology(log_a.nodes_per_side)
-        L = (topo.nodes_per_side - 1) * float(log_a.rest_length[0])
+        L = (topo.nodes_per_side - 1) * log_a.mesh_length
         aa, ab = mouth_area(pa, topo) / L**2, mouth_area(pb, topo) / L**2
         out.update({"mouth_area_max_ratio_a": float(aa.max()), "mouth_area_max_ratio_b": float(ab.max()),
                     "max_mouth_area_ratio_difference": float(np.abs(aa - ab).max()),

@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from netsim.metrics.energy import kinetic_energy, linear_momentum
+from netsim.net.cable import net_proper_nodes
 from netsim.net.topology import SquareNetTopology
 
 EFFECTIVE_AREA_FRACTION = 0.8  # metrics.md: effective period = time with A > 0.8 L^2
@@ -50,10 +51,15 @@ def time_above(t: np.ndarray, y: np.ndarray, level: float) -> float:
     return float(total)
 
 
+def net_proper(topo: SquareNetTopology, n_nodes: int) -> np.ndarray:
+    """The net proper's nodes (netsim.net.cable.net_proper_nodes): the knots, and a cable net's section points."""
+    return net_proper_nodes(topo.n_nodes, topo.n_net_nodes, n_nodes)
+
+
 def centroid_velocities(vel: np.ndarray, masses: np.ndarray, topo: SquareNetTopology):
     """(v_c, v_net) [T, 3]: velocities of the corner masses' and the net proper's centres of mass."""
     cm = topo.corner_mass_nodes
-    net = np.arange(topo.n_net_nodes)
+    net = net_proper(topo, masses.shape[0])
     vc = linear_momentum(masses[cm], vel[..., cm, :]) / masses[cm].sum()
     vn = linear_momentum(masses[net], vel[..., net, :]) / masses[net].sum()
     return vc, vn
@@ -65,7 +71,7 @@ def centroid_bounds(vel0: np.ndarray, masses: np.ndarray, topo: SquareNetTopolog
     Returns p0/M, the [lo, hi] intervals of v_c and v_net, eps0 and eps_max [J].
     """
     cm = topo.corner_mass_nodes
-    net = np.arange(topo.n_net_nodes)
+    net = net_proper(topo, masses.shape[0])
     Mc, Mn = masses[cm].sum(), masses[net].sum()
     M = Mc + Mn
     vc0, vn0 = (x[axis] for x in centroid_velocities(vel0, masses, topo))
@@ -87,6 +93,7 @@ def mirror_asymmetry(pos: np.ndarray, topo: SquareNetTopology) -> float:
     """Largest distance [m] between a node and the mirror image of its mirror partner, over both
     mirror planes (y-z: x -> -x; x-z: y -> -y) and all samples."""
     worst = 0.0
+    pos = pos[..., : topo.n_nodes, :]  # the knots and bullets (a cable net's section points follow)
     for perm, flip in ((topo.mirror_x(), np.array([-1.0, 1, 1])), (topo.mirror_y(), np.array([1.0, -1, 1]))):
         worst = max(worst, float(np.linalg.norm(pos - pos[..., perm, :] * flip, axis=-1).max()))
     return worst
@@ -99,7 +106,7 @@ def deployment_metrics(t: np.ndarray, pos: np.ndarray, vel: np.ndarray, masses: 
     L = (topo.nodes_per_side - 1) * mesh_length
     area = mouth_area(pos, topo)
     imax = int(np.argmax(area))
-    net = np.arange(topo.n_net_nodes)
+    net = net_proper(topo, masses.shape[0])
     r_net = np.einsum("n,tnk->tk", masses[net], pos[:, net]) / masses[net].sum()
     out = {
         "mouth_area_max_ratio": float(area[imax] / L**2),

@@ -20,7 +20,7 @@ def metrics_from_log(log: RunLog) -> dict:
     gravity = (cfg.get("sim") or {}).get("gravity", [0.0, 0.0, 0.0])
     gravity_free = not any(gravity)
     topo = SquareNetTopology(log.nodes_per_side)
-    mesh_length = float(log.rest_length[0])  # thread 1 = (1, 2) is an inner thread
+    mesh_length = log.mesh_length
     m = deployment_metrics(log.t, log.pos, log.vel, log.masses, topo, mesh_length)
     m.update(energy_books(log, gravity_free))
     m["samples"] = len(log.t)
@@ -31,6 +31,8 @@ def metrics_from_log(log: RunLog) -> dict:
         from netsim.metrics.capture import capture_metrics
 
         m.update(capture_metrics(log))
+        # the threads' skin's contact spring (net.thread_contact 'skin'): how deep a taut thread may sink
+        m["skin_contact_stiffness_N_per_m"] = log.part("target").get("skin_stiffness_N_per_m")
         # a target takes momentum out of the net: the net's own free-flight bounds do not apply
         m["centroid_bound_violation_m_s"] = None
         tr = log.channel("target")

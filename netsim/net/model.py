@@ -56,6 +56,22 @@ class LumpedNet:
     def total_mass(self) -> float:
         return float(self.masses[~self.fixed].sum())
 
+    @property
+    def model(self) -> str:
+        """'lumped', or 'cable' for a net whose threads are chains of sections (netsim.net.cable)."""
+        return self.extra.get("model", "lumped")
+
+    @property
+    def thread_rest_length(self) -> np.ndarray:
+        """[K0] the rest length of each whole thread, knot to knot [m] (a cable net's sections are a
+        fraction of it); the first is an inner thread's, l0, and the last a corner thread's."""
+        return self.extra.get("thread_rest_length", self.rest_length)
+
+    @property
+    def n_knots(self) -> int:
+        """The knots and corner bullets (the thesis-numbered nodes); a cable net's section points follow."""
+        return int(self.extra.get("n_knots", self.n_nodes))
+
 
 def stowed_positions(topo: SquareNetTopology, net: NetConfig, ej: EjectionConfig) -> np.ndarray:
     """[N, 3] stowed positions (model.md §4): knots on a square grid of pitch alpha*l0 in z = 0,
@@ -124,11 +140,16 @@ def build_square_net(cfg: Config) -> LumpedNet:
     radii = np.where(is_cm,
                      properties.sphere_radius(np.maximum(net.corner_mass, 1e-12), net.corner_mass_density),
                      properties.sphere_radius(masses, net.density))
-    return LumpedNet(
+    lumped = LumpedNet(
         positions=stowed_positions(topo, net, ej), velocities=ejection_velocities(topo, ej),
         masses=masses, radii=radii, fixed=np.zeros(topo.n_nodes, dtype=bool), links=links,
         rest_length=rest, stiffness=stiffness, damping=damping, is_corner_mass=is_cm,
         topology=topo, damping_frequency=omega)
+    if net.model == "cable":
+        from netsim.net.cable import subdivide
+
+        return subdivide(lumped, net.cable_sections, radius, extra, net.density, net.cable_mass)
+    return lumped
 
 
 def taut_positions(topo: SquareNetTopology, net: NetConfig) -> np.ndarray:

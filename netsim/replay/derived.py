@@ -42,7 +42,7 @@ class Derived:
         if not ns:
             return None
         topo = SquareNetTopology(int(ns))
-        return topo if topo.n_nodes == self.log.pos.shape[1] else None
+        return topo if topo.n_nodes == self.log.n_knots else None  # a cable net's section points follow the knots
 
     @cached_property
     def mesh_length(self) -> float | None:

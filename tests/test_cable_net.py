@@ -1,0 +1,151 @@
+"""The cable-based net (model.md §7, netsim/net/cable.py): threads as chains of sections with their mass
+along them. Its construction (mass, stowing, axial law per unit length), MuJoCo against the reference
+integrator on the same cable net, and the config's refusals."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from netsim.config import ConfigError
+from netsim.config_io import load_config
+from netsim.metrics.compare import compare_runs
+from netsim.net.model import build_square_net
+
+S1C = "configs/deploy_5m_fine.yaml"
+MASS_RTOL = 1e-12
+#: MuJoCo (2e-4 s, pgs 1e-10) against the reference engine on the same 4 x 4 cable net, 2 sections, 1 s:
+#: measured 0.66 mm; the lumped S1c net's own MuJoCo-vs-reference RMSE at 2e-4 s is ~16 mm (docs/solver_study.md)
+CABLE_REFERENCE_RMSE_M = 2e-3
+
+
+@pytest.mark.parametrize("sections", [2, 3, 4])
+@pytest.mark.parametrize("mass", ["lumped_chain", "source"])
+def test_cable_net_is_the_lumped_net_cut_into_sections(sections, mass):
+    """The same total mass as the lumped net, placed as ``mass`` says; the knots and bullets where the
+    lumped net stows them; every section at most its rest length when stowed (exactly, but for the last
+    section of an odd count); n sections of n k in series are the lumped thread's k, with n c its c."""
+    over = ["net.knot_length=0.005"]
+    lumped = build_square_net(load_config(S1C, over))
+    cable = build_square_net(load_config(S1C, over + ["net.model=cable", f"net.cable_sections={sections}",
+                                                      f"net.cable_mass={mass}"]))
+    K, N = lumped.n_threads, lumped.n_nodes
+    assert cable.n_threads == sections * K and cable.n_nodes == N + (sections - 1) * K
+    assert cable.n_knots == N
+    assert abs(cable.masses.sum() - lumped.masses.sum()) <= MASS_RTOL * lumped.masses.sum(), \
+        f"cable net {cable.masses.sum()} kg against the lumped {lumped.masses.sum()} kg"
+    own = np.where(lumped.is_corner_mass, load_config(S1C, over).net.corner_mass, 0.0)
+    own[: lumped.topology.n_net_nodes] = 1390.0 * np.pi * 1e-3**2 * 0.005
+    if mass == "source":  # model.md §7: the knots carry only m_knot, the bullets only m_CM
+        np.testing.assert_allclose(cable.masses[:N], own, rtol=1e-12)
+    else:
+        assert np.all(cable.masses[:N] > own), "a lumped chain's knot carries half a section of each thread"
+    np.testing.assert_array_equal(cable.positions[:N], lumped.positions)
+    np.testing.assert_array_equal(cable.velocities[:N], lumped.velocities)
+    span = np.linalg.norm(cable.positions[cable.links[:, 1]] - cable.positions[cable.links[:, 0]], axis=1)
+    ratio = (span / cable.rest_length).reshape(K, sections)
+    assert ratio.max() <= 1 + 1e-12, f"a stowed section is stretched {ratio.max() - 1:.2e}"
+    full = ratio[:, :-1] if sections % 2 else ratio
+    np.testing.assert_allclose(full, 1.0, atol=1e-12)
+    # the chain ends on the thread's two nodes and runs through its own points in order
+    chains = cable.links.reshape(K, sections, 2)
+    np.testing.assert_array_equal(chains[:, 0, 0], lumped.links[:, 0])
+    np.testing.assert_array_equal(chains[:, -1, 1], lumped.links[:, 1])
+    np.testing.assert_array_equal(chains[:, 1:, 0], chains[:, :-1, 1])
+    series = 1.0 / (1.0 / cable.stiffness.reshape(K, sections)).sum(axis=1)
+    np.testing.assert_allclose(series, lumped.stiffness, rtol=1e-12)
+    np.testing.assert_allclose(cable.damping.reshape(K, sections) / sections,
+                               np.repeat(lumped.damping[:, None], sections, axis=1), rtol=1e-12)
+    np.testing.assert_allclose(cable.rest_length.reshape(K, sections).sum(axis=1), lumped.rest_length, rtol=1e-12)
+
+
+def test_cable_net_in_mujoco_follows_the_reference_integrator(tmp_path):
+    """The same 4 x 4 cable net (2 sections, lumped-chain mass), 1 s of the S1c shot, in MuJoCo (2e-4 s,
+    pgs 1e-10) and in the reference engine (adaptive, rtol 1e-10): every node, section points included,
+    within CABLE_REFERENCE_RMSE_M."""
+    from netsim import simulate
+    from netsim.log.reader import read_log
+
+    over = ["net.nodes_per_side=4", "net.model=cable", "net.cable_sections=2", "net.knot_length=0.005",
+            "sim.duration=1.0", "output.progress=false"]
+    runs = {}
+    for engine, extra in (("reference", []), ("mujoco", ["sim.timestep=2e-4", "sim.solver=pgs",
+                                                         "sim.solver_tolerance=1e-10"])):
+        out = simulate(load_config(S1C, over + [f"engine={engine}"] + extra), tmp_path / engine, progress=False)
+        assert out.metrics["status"] == "completed", out.metrics["message"]
+        runs[engine] = read_log(tmp_path / engine / "run.mcap")
+    c = compare_runs(runs["reference"], runs["mujoco"])
+    assert c["compared_nodes"] == runs["mujoco"].pos.shape[1] > runs["mujoco"].n_knots
+    assert c["max_rmse_pos_m"] <= CABLE_REFERENCE_RMSE_M, \
+        f"MuJoCo's cable net is {1e3 * c['max_rmse_pos_m']:.2f} mm from the reference (tol {1e3 * CABLE_REFERENCE_RMSE_M} mm)"
+
+
+@pytest.mark.parametrize("overrides, words", [
+    (["net.model=cable", "net.bending=solid_rod"], "net.bending"),
+    (["net.model=cable", "net.cable_mass=source", "net.knot_length=0"], "net.knot_length"),
+    (["net.model=cable", "net.cable_sections=1"], "cable_sections"),
+])
+def test_cable_net_refusals_are_one_line(overrides, words):
+    with pytest.raises(ConfigError) as err:
+        load_config(S1C, overrides)
+    message = str(err.value)
+    assert words in message and "\n" not in message.strip(), message
+
+
+@pytest.fixture(scope="module")
+def panel_runs(tmp_path_factory):
+    """S9b (configs/solar_panel.yaml) for its first 2 s: the net dropped flat on the 0.12 m panel."""
+    from netsim import simulate
+
+    root = tmp_path_factory.mktemp("panel")
+    out = {}
+    for variant in ("", "lumped_skin", "resolved_skin", "cable_net"):
+        cfg = load_config("configs/solar_panel.yaml", ["sim.duration=2.0", "output.progress=false"],
+                          [variant] if variant else None)
+        out[variant or "lumped"] = simulate(cfg, root / (variant or "lumped"), progress=False)
+    return out
+
+
+PANEL_HALF_THICKNESS_M = 0.06
+
+
+def _allowed_depth(run) -> float:
+    """How deep the skin's contact law lets a thread into the panel: the impact, found a step late and
+    stopped within a step by the implicit row, v0 h (v0 the net's speed after its 0.94 m fall), plus a
+    taut thread wrapped over an edge, pressing with at most twice its tension against the skin's
+    spring k (netsim.contact.pairs): 2 T / k."""
+    cfg = run.metrics
+    v0 = np.sqrt(2 * 9.81 * 0.94)
+    k = cfg["skin_contact_stiffness_N_per_m"]
+    return v0 * run_timestep(run) + 2.0 * cfg["max_tension_N"] / k
+
+
+def run_timestep(run) -> float:
+    import yaml
+
+    return float(yaml.safe_load((run.out_dir / "config.yaml").read_text())["sim"]["timestep"])
+
+
+def test_s9b_lumped_threads_pass_through_the_panel(panel_runs):
+    m = panel_runs["lumped"].metrics
+    assert m["status"] == "completed", m["message"]
+    assert m["threads_through_target_max"] > 0 and m["thread_penetration_max_m"] >= 0.9 * PANEL_HALF_THICKNESS_M, m
+
+
+@pytest.mark.parametrize("variant", ["lumped_skin", "cable_net"])
+def test_s9b_skin_wraps_the_panel_edges_within_the_contact_law(panel_runs, variant):
+    """With the threads' skin (contact.skin_law implicit), lumped or cable net, no thread sinks deeper
+    than the contact law allows; at the knots' capped stiffness (resolved) the threads cut through."""
+    run = panel_runs[variant]
+    m = run.metrics
+    assert m["status"] == "completed", m["message"]
+    assert m["max_target_contacts"] > 0
+    allowed = _allowed_depth(run)
+    assert allowed < 0.1 * PANEL_HALF_THICKNESS_M, f"the law allows {allowed:.3g} m"
+    assert m["thread_penetration_max_m"] <= allowed, (
+        f"{variant}: a thread sank {1e3 * m['thread_penetration_max_m']:.2f} mm, the contact law allows {1e3 * allowed:.2f} mm")
+    assert m["energy_balance_rel_error"] <= 1e-9, m["energy_balance_rel_error"]
+    # at the knots' capped stiffness the law itself lets a taut thread through the panel: 2 T / k beyond its
+    # half thickness, and the threads sink by centimetres
+    soft = panel_runs["resolved_skin"].metrics
+    assert 2.0 * soft["max_tension_N"] / soft["skin_contact_stiffness_N_per_m"] > PANEL_HALF_THICKNESS_M, soft
+    assert soft["thread_penetration_max_m"] >= 0.02, soft["thread_penetration_max_m"]
