@@ -80,3 +80,8 @@ output:
   period: 0.02                 # [s]
 variants:
   drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum
+  # the cable net (model.md §7, docs/cable_net.md): 4 sections per thread with the thread's mass along it, and the
+  # threads' collision skin; 5e-4 s (the sections' axial mode), pgs 1e-10 (cg does not converge on the sections)
+  cable_net: {net.model: cable, net.cable_sections: 4, net.thread_contact: skin, sim.timestep: 5.0e-4,
+              sim.solver_tolerance: 1.0e-10}
+  skin: {net.thread_contact: skin}  # the lumped net with the threads' collision skin

@@ -101,3 +101,8 @@ variants:
   many_rings: {closing.rings: every_node}
   step_1e-3: {sim.timestep: 1.0e-3}
   step_5e-4: {sim.timestep: 5.0e-4}
+  # the cable net (model.md §7, docs/cable_net.md): 4 sections per thread with the thread's mass along it, and the
+  # threads' collision skin; 5e-4 s (the sections' axial mode), pgs 1e-10 (cg does not converge on the sections)
+  cable_net: {net.model: cable, net.cable_sections: 4, net.thread_contact: skin, sim.timestep: 5.0e-4,
+              sim.solver_tolerance: 1.0e-10}
+  skin: {net.thread_contact: skin}  # the lumped net with the threads' collision skin

@@ -66,6 +66,9 @@ class NetConfig(_Model):
         "so threads pass through parts thinner than the mesh) or 'skin', the threads too: a 1D flex over the knots "
         "as a collision skin of the threads' radius, its contact forces shared by each thread's two knots "
         "(docs/cable_net.md; no mass or dofs added) [-]")
+    thread_self_contact: bool = Field(
+        False, description="with net.thread_contact 'skin': the threads' skin also meets itself (thread-thread "
+        "contact, frictional, with the skin's contact law; its cost: docs/cable_net.md) [-]")
     model: Literal["lumped", "cable"] = Field(
         "lumped", description="'lumped' (model.md §1-3: each thread's mass at its two knots) or 'cable' (model.md §7: "
         "each thread a chain of net.cable_sections sections with its mass on the section points, the knots keeping "
@@ -86,6 +89,9 @@ class NetConfig(_Model):
         if self.model == "cable" and self.bending != "none":
             raise ValueError(f"net.bending = {self.bending!r} needs net.model = 'lumped': the cable net's sections "
                              "do not bend yet")
+        if self.thread_self_contact and self.thread_contact != "skin":
+            raise ValueError("net.thread_self_contact needs net.thread_contact = 'skin': thread-thread contact is "
+                             "the threads' skin meeting itself")
         if self.model == "cable" and self.cable_mass == "source" and self.knot_length <= 0:
             raise ValueError("net.cable_mass = 'source' needs net.knot_length > 0: its knots carry only their own "
                              "mass rho pi r^2 l_knot (model.md §7), and a massless knot has no dynamics")

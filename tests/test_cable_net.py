@@ -83,6 +83,7 @@ def test_cable_net_in_mujoco_follows_the_reference_integrator(tmp_path):
     (["net.model=cable", "net.bending=solid_rod"], "net.bending"),
     (["net.model=cable", "net.cable_mass=source", "net.knot_length=0"], "net.knot_length"),
     (["net.model=cable", "net.cable_sections=1"], "cable_sections"),
+    (["net.thread_self_contact=true"], "net.thread_self_contact"),
 ])
 def test_cable_net_refusals_are_one_line(overrides, words):
     with pytest.raises(ConfigError) as err:

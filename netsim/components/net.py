@@ -109,9 +109,12 @@ class NetComponent(NetReadout, Component):
         flex.vertbody = [names.node_body(i) for i in range(net.n_nodes)]
         flex.vert = [0.0] * (3 * net.n_nodes)
         flex.elem = [int(v) for v in net.links.ravel()]
-        flex.contype, flex.conaffinity = collision.NET, 0
+        self_contact = collision.THREAD_SELF if self.config.thread_self_contact else 0
+        flex.contype, flex.conaffinity = collision.NET | self_contact, self_contact
         flex.condim = 3
-        flex.selfcollide = mujoco.mjtFlexSelf.mjFLEXSELF_NONE
+        # thread-thread contact (net.thread_self_contact): MuJoCo's sweep-and-prune midphase for a 1D flex
+        flex.selfcollide = (mujoco.mjtFlexSelf.mjFLEXSELF_AUTO if self.config.thread_self_contact
+                            else mujoco.mjtFlexSelf.mjFLEXSELF_NONE)
         flex.priority = collision.NODE_PRIORITY
         flex.rgba = [0.95, 0.95, 0.95, 0.3]
 

@@ -137,7 +137,9 @@ class RigidTarget(Component):
             model.geom_solref[nn] = sr
             model.geom_solimp[nn] = si
             model.geom_friction[nn] = 0.0
-        self.contact_stiffness = ContactStiffness(target=self.k_eff, twin=k_twin, skin=k_skin)
+        self.contact_stiffness = ContactStiffness(target=self.k_eff, twin=k_twin, skin=k_skin,
+                                                  implicit_knots=self.law == "implicit",
+                                                  implicit_skin=self.skin_law == "implicit")
 
     # ------------------------------------------------------------------ run
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:

@@ -77,7 +77,7 @@ def set_contact_parameters(model: mujoco.MjModel, pairs, twin_pairs, node_body_i
         sr, si, k_twin, _ = pair_solver_parameters(twin_pairs, 2.0 * w, timestep, law, omega_h)
         model.geom_solref[geom_ids] = sr
         model.geom_solimp[geom_ids] = si
-    return ContactStiffness(target=k_target, twin=k_twin)
+    return ContactStiffness(target=k_target, twin=k_twin, implicit_knots=law == "implicit")
 
 
 @dataclass(frozen=True)
@@ -90,6 +90,8 @@ class ContactStiffness:
     target: np.ndarray
     twin: np.ndarray | None = None
     skin: float | None = None
+    implicit_knots: bool = False  # the nodes' rows follow the 'implicit' law (contact.mujoco_law)
+    implicit_skin: bool = False   # the skin's rows do (contact.skin_law)
 
 
 def elastic_energy(stiffness: float, penetration: float) -> float:
@@ -99,6 +101,12 @@ def elastic_energy(stiffness: float, penetration: float) -> float:
     F = k delta + c d(delta)/dt (netsim.contact.pairs.pair_solver_parameters), delta the depth beyond
     the contact's margin, so its spring stores k delta^2 / 2."""
     return 0.5 * stiffness * penetration * penetration if penetration > 0.0 else 0.0
+
+
+def spring_energy_at_force(stiffness: float, force: float) -> float:
+    """The same spring's energy at the force it carries, f^2 / (2 k) [J] (0 when it does not push): an
+    implicit row's (:func:`contact_elastic_energy`)."""
+    return 0.5 * force * force / stiffness if force > 0.0 else 0.0
 
 
 def node_geom_table(model: mujoco.MjModel, n_nodes: int) -> np.ndarray:
@@ -127,6 +135,9 @@ def contact_readout(model: mujoco.MjModel, data: mujoco.MjData, is_target: np.nd
             continue
         g1, g2 = c.geom
         mujoco.mj_contactForce(model, data, k, f6)
+        if c.flex[0] >= 0 and c.flex[1] >= 0:  # two threads of the skin (net.thread_self_contact)
+            n_node += int(f6[0] > 0.0)
+            continue
         if c.flex[0] >= 0 or c.flex[1] >= 0:  # a thread of the skin against a target hull
             if skin is not None and f6[0] > 0.0 and (is_target[g1] if g1 >= 0 else is_target[g2]):
                 links, pos = skin
@@ -151,30 +162,53 @@ def contact_readout(model: mujoco.MjModel, data: mujoco.MjData, is_target: np.nd
     return {"target_contacts": n_target, "node_contacts": n_node, "normal_force_N": F_n, "friction_force_N": F_t}
 
 
-def contact_elastic_energy(model: mujoco.MjModel, contacts: mujoco.MjData, is_target: np.ndarray,
-                           geom_to_node: np.ndarray, stiffness: ContactStiffness) -> float:
-    """The contact springs' stored energy [J] (:func:`elastic_energy` summed) over ``contacts``' contact
-    list: node-target, thread-target (the skin) and node-node contacts. ``contacts``: data whose
-    collision was run at the current state (netsim.sim.engine.MujocoEngine.contacts_now): the main
-    data's contacts were found at the start of the last step, a step behind its positions, and the
-    books need the potential of the state whose kinetic energy they add."""
+def contact_elastic_energy(model: mujoco.MjModel, contacts: mujoco.MjData, data: mujoco.MjData, is_target: np.ndarray,
+                           geom_to_node: np.ndarray, stiffness: ContactStiffness, f6: np.ndarray) -> float:
+    """The contact springs' stored energy [J]: node-target, thread-target (the skin) and node-node
+    contacts, each by its row's law (``stiffness.implicit_knots``, ``stiffness.implicit_skin``):
+
+    - an explicit row (the 'resolved' law) pushes with k delta at the delta it finds, so its spring holds
+      k delta^2 / 2 at the geometric depth of the current state: ``contacts``, data whose collision ran
+      at the positions now (netsim.sim.engine.MujocoEngine.contacts_now; the main data's contacts are
+      a step behind the positions whose kinetic energy the books add);
+    - an implicit row (backward Euler) solves for the force at the end of the step, f = k delta+: its
+      spring holds f^2 / (2 k) with f the row's force in the last step (``data``). A contact the collision
+      finds at the new positions has not been solved yet; its geometric depth (up to v h) is not
+      stored energy, and booking it read as a rise of 57 E0 on the headline with the implicit skin."""
     energy = 0.0
+
+    def classify(c):
+        """(stiffness, implicit) of a contact, or None when it is not one of the net's."""
+        g1, g2 = c.geom
+        if c.flex[0] >= 0 and c.flex[1] >= 0:  # two threads of the skin: the skin's spring
+            return (stiffness.skin, stiffness.implicit_skin) if stiffness.skin is not None else None
+        if c.flex[0] >= 0 or c.flex[1] >= 0:  # a thread of the skin
+            if stiffness.skin is not None and (is_target[g1] if g1 >= 0 else is_target[g2]):
+                return stiffness.skin, stiffness.implicit_skin
+            return None
+        if is_target[g1] or is_target[g2]:
+            i = geom_to_node[g2 if is_target[g1] else g1]
+            return (float(stiffness.target[i]), stiffness.implicit_knots) if i >= 0 else None
+        if stiffness.twin is not None and geom_to_node[g1] >= 0 and geom_to_node[g2] >= 0:
+            return 0.5 * float(stiffness.twin[geom_to_node[g1]] + stiffness.twin[geom_to_node[g2]]), stiffness.implicit_knots
+        return None
+
     for k in range(contacts.ncon):
         c = contacts.contact[k]
         depth = c.includemargin - c.dist  # > 0: the spring is compressed
-        if depth <= 0.0:
-            continue
-        g1, g2 = c.geom
-        if c.flex[0] >= 0 or c.flex[1] >= 0:  # a thread of the skin
-            if stiffness.skin is not None and (is_target[g1] if g1 >= 0 else is_target[g2]):
-                energy += elastic_energy(stiffness.skin, depth)
-        elif is_target[g1] or is_target[g2]:
-            i = geom_to_node[g2 if is_target[g1] else g1]
-            if i >= 0:
-                energy += elastic_energy(float(stiffness.target[i]), depth)
-        elif stiffness.twin is not None and geom_to_node[g1] >= 0 and geom_to_node[g2] >= 0:
-            energy += elastic_energy(0.5 * float(stiffness.twin[geom_to_node[g1]] + stiffness.twin[geom_to_node[g2]]),
-                                     depth)
+        if depth > 0.0:
+            law = classify(c)
+            if law is not None and not law[1]:
+                energy += elastic_energy(law[0], depth)
+    if stiffness.implicit_knots or stiffness.implicit_skin:
+        for k in range(data.ncon):
+            c = data.contact[k]
+            if c.efc_address < 0:
+                continue
+            law = classify(c)
+            if law is not None and law[1]:
+                mujoco.mj_contactForce(model, data, k, f6)
+                energy += spring_energy_at_force(law[0], float(f6[0]))
     return energy
 
 
@@ -187,8 +221,9 @@ def target_contact_observables(target) -> list:
         threads = (skin.net.links, skin.positions()) if skin is not None else None
         out = contact_readout(target.model, target.data, target._is_target, target._geom_to_node,
                               target.net.n_nodes, target._f6, threads)
-        out["contact_elastic_energy_J"] = contact_elastic_energy(target.model, engine.contacts_now(), target._is_target,
-                                                                 target._geom_to_node, target.contact_stiffness)
+        out["contact_elastic_energy_J"] = contact_elastic_energy(target.model, engine.contacts_now(), target.data,
+                                                                 target._is_target, target._geom_to_node,
+                                                                 target.contact_stiffness, target._f6)
         return out
 
     return contact_observables(read, elastic=True)
