@@ -66,7 +66,7 @@ def main() -> None:
     for label, over in CASES:
         if args.quick and "2e-5" in label:
             continue
-        folder = args.out / label.split(",")[0].replace(" ", "_") / str(abs(hash(label)) % 10**6)
+        folder = args.out / "".join(ch if ch.isalnum() else "_" for ch in label)
         t0 = time.perf_counter()
         out = simulate(load_config(CASE, BASE + over), folder, progress=False)
         wall = time.perf_counter() - t0
