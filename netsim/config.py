@@ -86,9 +86,6 @@ class NetConfig(_Model):
 
     @model_validator(mode="after")
     def _cable_sections_do_not_bend_yet(self) -> "NetConfig":
-        if self.model == "cable" and self.bending != "none":
-            raise ValueError(f"net.bending = {self.bending!r} needs net.model = 'lumped': the cable net's sections "
-                             "do not bend yet")
         if self.thread_self_contact and self.thread_contact != "skin":
             raise ValueError("net.thread_self_contact needs net.thread_contact = 'skin': thread-thread contact is "
                              "the threads' skin meeting itself")

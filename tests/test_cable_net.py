@@ -80,7 +80,6 @@ def test_cable_net_in_mujoco_follows_the_reference_integrator(tmp_path):
 
 
 @pytest.mark.parametrize("overrides, words", [
-    (["net.model=cable", "net.bending=solid_rod"], "net.bending"),
     (["net.model=cable", "net.cable_mass=source", "net.knot_length=0"], "net.knot_length"),
     (["net.model=cable", "net.cable_sections=1"], "cable_sections"),
     (["net.thread_self_contact=true"], "net.thread_self_contact"),
@@ -150,3 +149,55 @@ def test_s9b_skin_wraps_the_panel_edges_within_the_contact_law(panel_runs, varia
     soft = panel_runs["resolved_skin"].metrics
     assert 2.0 * soft["max_tension_N"] / soft["skin_contact_stiffness_N_per_m"] > PANEL_HALF_THICKNESS_M, soft
     assert soft["thread_penetration_max_m"] >= 0.02, soft["thread_penetration_max_m"]
+
+
+def test_point_chain_bending_kernel_is_the_chain_law():
+    """The cable net's compiled bending kernel gives the chain law's forces and energy (the numpy form,
+    netsim.slender.chain_bending.bending_forces) on a random chain of free and fixed bodies."""
+    from netsim.slender.chain_bending import bending_forces, point_chain_bending
+
+    rng = np.random.default_rng(3)
+    n = 7
+    pos0 = rng.normal(size=(n, 3))
+    qadr = np.array([0, 3, -1, 6, 9, 12, -1], dtype=np.int64)  # two bodies fixed at pos0
+    qpos = 0.1 * rng.normal(size=15)
+    joints = np.array([[0, 1, 2], [1, 2, 3], [3, 4, 5], [4, 5, 6]], dtype=np.int64)
+    k_b, ref = rng.uniform(0.5, 2.0, 4), rng.uniform(0.2, 3.0, 4)
+    qfrc = np.zeros(15)
+    energy = point_chain_bending(qpos, qfrc, pos0, qadr, joints, k_b, ref)
+    x = pos0.copy()
+    for i in range(n):
+        if qadr[i] >= 0:
+            x[i] += qpos[qadr[i]:qadr[i] + 3]
+    fa, fb, fc, e = bending_forces(x[joints[:, 0]], x[joints[:, 1]], x[joints[:, 2]], k_b, ref, ref)
+    expected = np.zeros((n, 3))
+    for j, (a, b, c) in enumerate(joints):
+        expected[a] += fa[j]
+        expected[b] += fb[j]
+        expected[c] += fc[j]
+    assert abs(energy - e) <= 1e-12 * max(1.0, e)
+    for i in range(n):
+        if qadr[i] >= 0:
+            np.testing.assert_allclose(qfrc[qadr[i]:qadr[i] + 3], expected[i], rtol=1e-12, atol=1e-12)
+
+
+def test_cable_net_bending_is_booked_and_a_stiff_fold_refused(tmp_path):
+    """A 4 x 4 cable net with the measured braid's bending (net.bending given): its bending energy is a
+    declared potential, non-zero in the stowed zig-zag, and the work-energy balance closes; a solid rod's
+    stowed folds hold more energy than the shot and the run is refused in one line."""
+    from netsim import simulate
+    from netsim.log.reader import read_log
+
+    over = ["net.nodes_per_side=4", "net.model=cable", "net.cable_sections=2", "net.knot_length=0.005",
+            "sim.duration=0.5", "sim.timestep=2e-4", "sim.solver=pgs", "sim.solver_tolerance=1e-10",
+            "output.progress=false"]
+    out = simulate(load_config(S1C, over + ["net.bending=given"]), tmp_path / "braid", progress=False)
+    m = out.metrics
+    assert m["status"] == "completed", m["message"]
+    log = read_log(tmp_path / "braid" / "run.mcap")
+    assert ("net", "bending_energy_J") in log.declared("potential_energy")
+    assert log.channel("net")["bending_energy_J"][0] > 0, "the stowed zig-zag is bent"
+    assert m["energy_balance_rel_error"] <= 1e-9, m["energy_balance_rel_error"]
+    with pytest.raises((ValueError, ConfigError)) as err:
+        simulate(load_config(S1C, over + ["net.bending=solid_rod"]), tmp_path / "rod", progress=False)
+    assert "net.bending" in str(err.value) and "\n" not in str(err.value)

@@ -15,7 +15,7 @@ from netsim.components.rows import peak_limit_force
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
 from netsim.net.model import LumpedNet
 from netsim.scene import collision, names
-from netsim.slender import beam, section
+from netsim.slender import beam, chain_bending, section
 from netsim.slender.point_body import add_point_body, add_rotor
 
 _LIMIT_TENDON = int(mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
@@ -50,6 +50,10 @@ class NetComponent(NetReadout, Component):
         """Per thread 2 EI / l0 and the damping factor 2 xi_b / omega_b (netsim.slender.beam); the knots
         that carry a rotor (an end of a bending thread that is not pinned)."""
         cfg, net = self.config, self.net
+        self.chain_bending = False
+        if net.model == "cable":
+            self._cable_bending_design()
+            return
         corner = net.is_corner_mass[net.links].any(axis=1)
         radius = np.where(corner, cfg.corner_thread_radius, cfg.thread_radius)
         EI = section.braid_bending_rigidity(cfg.bending, radius, cfg.fibre_modulus, cfg.packing, cfg.fibre_radius,
@@ -74,6 +78,46 @@ class NetComponent(NetReadout, Component):
             share = np.where(EI > 0, mu * net.rest_length**3 / 78.0, 0.0)
             np.add.at(self.spin_inertia, net.links[:, 0], share)
             np.add.at(self.spin_inertia, net.links[:, 1], share)
+
+    def _cable_bending_design(self) -> None:
+        """The cable net's bending (net.bending with net.model 'cable'): the chain law of the bead tether
+        (netsim.slender.chain_bending) at every section point, k_b = EI / l_s with the thread's EI and
+        its section length l_s, straight at rest; none across a knot (a knot is a free pivot between
+        threads) and no rotors. So the stowed zig-zag stores bending energy (docs/cable_net.md), and the
+        law has no bending damping (net.bending_damping_ratio does not apply)."""
+        cfg, net = self.config, self.net
+        self.bending = False
+        n = int(net.extra["sections_per_thread"])
+        chains = net.links.reshape(-1, n, 2)
+        ends = np.stack([chains[:, 0, 0], chains[:, -1, 1]], axis=1)
+        corner = net.is_corner_mass[ends].any(axis=1)
+        radius = np.where(corner, cfg.corner_thread_radius, cfg.thread_radius)
+        EI = section.braid_bending_rigidity(cfg.bending, radius, cfg.fibre_modulus, cfg.packing, cfg.fibre_radius,
+                                            cfg.bending_rigidity, cfg.thread_radius)
+        if not cfg.corner_thread_bending:
+            EI = np.where(corner, 0.0, EI)
+        nodes = np.concatenate([chains[:, :, 0], chains[:, -1:, 1]], axis=1)  # [K0, n + 1] along each thread
+        joints = np.stack([nodes[:, :-2], nodes[:, 1:-1], nodes[:, 2:]], axis=2).reshape(-1, 3)
+        l_s = np.asarray(net.thread_rest_length, float) / n
+        self._chain_joints = np.ascontiguousarray(joints, dtype=np.int64)
+        self._chain_k = np.repeat(section.joint_bending_stiffness(EI, l_s), n - 1)
+        self._chain_ref = np.repeat(0.5 * l_s, n - 1)  # the tether's fade: half a segment
+        self.chain_bending = bool(np.any(self._chain_k > 0))
+        self.applies_forces = self.chain_bending
+        if self.chain_bending:
+            # the law is straight at rest, so the stowed zig-zag holds bending energy; a stiff section
+            # folded ~150 deg holds far more than the shot (a solid rod on S1c: 684 J against 6.3 J), which
+            # the explicit law releases within a few steps and the books show created (1155 J at 0.01 s)
+            x = net.positions
+            stowed = chain_bending.bending_forces(x[joints[:, 0]], x[joints[:, 1]], x[joints[:, 2]], self._chain_k,
+                                                  self._chain_ref, self._chain_ref)[3]
+            shot = 0.5 * float(np.sum(net.masses * np.sum(net.velocities**2, axis=1)))
+            if stowed > shot:
+                raise ValueError(
+                    f"net.bending = {cfg.bending!r}: the cable net's stowed zig-zag holds {stowed:.4g} J of bending "
+                    f"energy, more than the shot's {shot:.4g} J of kinetic energy (the chain law is straight at rest); "
+                    "use a braid's bending ('given' or 'independent_fibres') or the lumped net")
+        self.rotor_nodes = np.zeros(0, dtype=np.int64)
 
     # ------------------------------------------------------------------ build
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
@@ -160,6 +204,8 @@ class NetComponent(NetReadout, Component):
             # stowed grid is the deployed one scaled: the threads' directions are the deployed net's)
             self._tangent = np.ascontiguousarray(d / np.linalg.norm(d, axis=1, keepdims=True))
             self._scratch = np.zeros(model.nv)
+        if self.chain_bending:
+            self._scratch = np.zeros(model.nv)
         if self.law == "predictive":
             links = net.links
             self._predictor = PointTendonPredictor(
@@ -176,6 +222,13 @@ class NetComponent(NetReadout, Component):
             self._predictor.before_step(self._qpos, self._qvel)
         if self.bending:
             self._beam(self._qfrc, self._beta)
+        elif self.chain_bending:
+            self._chain(self._qfrc)
+
+    def _chain(self, qfrc: np.ndarray) -> float:
+        """Add the cable net's bending forces at the current state to ``qfrc``; the energy [J]."""
+        return chain_bending.point_chain_bending(self._qpos, qfrc, self._pos0, self.qadr, self._chain_joints,
+                                                 self._chain_k, self._chain_ref)
 
     def _beam(self, qfrc: np.ndarray, beta: np.ndarray) -> float:
         """Add the beam forces at the current state to ``qfrc``; the elastic energy [J]."""
@@ -185,14 +238,14 @@ class NetComponent(NetReadout, Component):
 
     def bending_energy_now(self) -> float:
         """The threads' bending energy at the current state [J] (0 without bending)."""
-        if not self.bending:
+        if not (self.bending or self.chain_bending):
             return 0.0
         self._scratch[:] = 0.0
-        return self._beam(self._scratch, self._beta)
+        return self._beam(self._scratch, self._beta) if self.bending else self._chain(self._scratch)
 
     def observables(self) -> list:
         out = super().observables()
-        if self.bending:
+        if self.bending or self.chain_bending:
             from netsim.observe import Role, scalar
 
             out.append(scalar("bending_energy_J", "J", lambda e: self.bending_energy_now(), Role.POTENTIAL_ENERGY,

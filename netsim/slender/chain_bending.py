@@ -106,3 +106,29 @@ def bending_joint(pa, pb, pc, k_b, ref1, ref2, fa, fb, fc):
         fc[a] = -gC
         fb[a] = gA + gC
     return k_b * s1 * s2 * om
+
+
+@njit(cache=True)
+def point_chain_bending(qpos, qfrc, pos0, qadr, joints, k_b, ref):
+    """Bending forces of chains of 3-slide point bodies (the cable net's threads), added to ``qfrc``
+    (qfrc_applied); returns the bending energy [J]. ``joints`` [J, 3]: the bodies (a, b, c) of each
+    joint, at b; a body's position is pos0 + qpos[qadr : qadr + 3] (``qadr`` -1: fixed at pos0, no
+    force); ``k_b`` [J] [N m/rad]; ``ref`` [J] both segments' fade length [m] (:func:`bending_joint`)."""
+    pa, pb, pc = np.empty(3), np.empty(3), np.empty(3)
+    fa, fb, fc = np.empty(3), np.empty(3), np.empty(3)
+    energy = 0.0
+    for j in range(joints.shape[0]):
+        a, b, c = joints[j, 0], joints[j, 1], joints[j, 2]
+        for x in range(3):
+            pa[x] = pos0[a, x] + (qpos[qadr[a] + x] if qadr[a] >= 0 else 0.0)
+            pb[x] = pos0[b, x] + (qpos[qadr[b] + x] if qadr[b] >= 0 else 0.0)
+            pc[x] = pos0[c, x] + (qpos[qadr[c] + x] if qadr[c] >= 0 else 0.0)
+        energy += bending_joint(pa, pb, pc, k_b[j], ref[j], ref[j], fa, fb, fc)
+        for x in range(3):
+            if qadr[a] >= 0:
+                qfrc[qadr[a] + x] += fa[x]
+            if qadr[b] >= 0:
+                qfrc[qadr[b] + x] += fb[x]
+            if qadr[c] >= 0:
+                qfrc[qadr[c] + x] += fc[x]
+    return energy
