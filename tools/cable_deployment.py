@@ -46,7 +46,7 @@ def transverse_energy(log, t: float) -> float:
     if n < 2:
         return 0.0
     k = min(int(np.searchsorted(log.t, t)), len(log.t) - 1)
-    v, m, N = log.vel[k], log.masses, log.n_knots
+    v, m = log.vel[k], log.masses
     chains = log.links.reshape(-1, n, 2)
     ends = chains[:, 0, 0], chains[:, -1, 1]
     frac = (np.arange(1, n) / n)[None, :, None]

@@ -23,10 +23,9 @@ import mujoco
 import numpy as np
 
 from netsim.components.base import Component, SceneParts
-from netsim.components.rows import peak_limit_force, polyline_length, row_force
+from netsim.components.rows import LIMIT_TENDON as _LIMIT_TENDON, peak_limit_force, polyline_length, row_force
 from netsim.laws.tendon_limit import thread_solver_parameters
 
-_LIMIT_TENDON = int(mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
 
 
 @dataclass(frozen=True)

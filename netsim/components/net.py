@@ -11,14 +11,13 @@ import numpy as np
 
 from netsim.components.base import Component, SceneParts
 from netsim.components.net_observables import NetReadout
-from netsim.components.rows import peak_limit_force
+from netsim.components.rows import LIMIT_TENDON as _LIMIT_TENDON, peak_limit_force
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
 from netsim.net.model import LumpedNet
 from netsim.scene import collision, names
 from netsim.slender import beam, chain_bending, section
 from netsim.slender.point_body import add_point_body, add_rotor
 
-_LIMIT_TENDON = int(mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
 NET_RGBA = (0.9, 0.75, 0.2, 1.0)
 CORNER_RGBA = (0.7, 0.7, 0.75, 1.0)
 

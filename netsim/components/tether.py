@@ -40,7 +40,7 @@ from netsim.components.base import Component, SceneParts
 from netsim.components.chaser import PORT
 from netsim.components.winch import DRUM_SITE
 from netsim.config import ChaserConfig, TetherConfig
-from netsim.components.rows import peak_limit_force
+from netsim.components.rows import LIMIT_TENDON as _LIMIT_TENDON, peak_limit_force
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
 from netsim.scene import names
 from netsim.scene.inertia import make_inertia_editable
@@ -53,7 +53,6 @@ TETHER_RGBA = (0.3, 0.8, 1.0, 1.0)
 MIN_REEL_FRACTION = 0.05  # the reel piece's stiffness uses at least this fraction of l_s (EA/l finite)
 STOW_CAPTURE_FRACTION = 0.25  # a bead is stowed when it is this close (in l_s) to the port
 STOWED_BEAD_MASS_KG = 1e-9  # a bead on the drum: its real mass is in the chaser and the drum
-_LIMIT_TENDON = int(mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
 
 
 def bead(i: int, prefix: str = "") -> str:

@@ -52,7 +52,7 @@ import numpy as np
 
 from netsim.components.base import Component, SceneParts
 from netsim.components.chaser import CHASER
-from netsim.components.rows import row_force
+from netsim.components.rows import EQUALITY as _EQUALITY, row_force
 from netsim.config import WinchConfig
 from netsim.laws.tendon_limit import thread_solver_parameters
 from netsim.scene.inertia import make_inertia_editable
@@ -61,7 +61,6 @@ from netsim.tether import spool as spool_law
 SPOOL, DRUM_JOINT, DRUM_SITE, SERVO, MOTOR = "winch/spool", "winch/drum", "winch/drum", "winch/servo", "winch/motor"
 SPOOL_MASS_KG = 1e-6  # the slider body: negligible (the drum's inertia is the joint's armature)
 DRUM_MARGIN_M = 0.5  # the slider's site never comes closer than this to the port (no degenerate tendon piece)
-_EQUALITY = int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
 
 
 def drum_inertia(cfg: WinchConfig) -> float:
