@@ -71,8 +71,8 @@ class NetConfig(_Model):
         "contact, frictional, with the skin's contact law; its cost: docs/cable_net.md) [-]")
     model: Literal["lumped", "cable"] = Field(
         "lumped", description="'lumped' (model.md §1-3: each thread's mass at its two knots) or 'cable' (model.md §7: "
-        "each thread a chain of net.cable_sections sections with its mass on the section points, the knots keeping "
-        "m_knot and the bullets m_CM; netsim/net/cable.py) [-]")
+        "each thread a chain of net.cable_sections sections with its mass along it, placed by net.cable_mass; "
+        "netsim/net/cable.py) [-]")
     cable_sections: int = Field(4, ge=2, le=64, description="sections per thread of the 'cable' net [-]")
     cable_mass: Literal["lumped_chain", "source"] = Field(
         "lumped_chain", description="where a 'cable' net's thread mass goes: 'source' (model.md §7: the knots keep only "

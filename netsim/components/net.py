@@ -13,6 +13,7 @@ from netsim.components.base import Component, SceneParts
 from netsim.components.net_observables import NetReadout
 from netsim.components.rows import LIMIT_TENDON as _LIMIT_TENDON, peak_limit_force
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
+from netsim.metrics.energy import kinetic_energy
 from netsim.net.model import LumpedNet
 from netsim.scene import collision, names
 from netsim.slender import beam, chain_bending, section
@@ -53,12 +54,7 @@ class NetComponent(NetReadout, Component):
         if net.model == "cable":
             self._cable_bending_design()
             return
-        corner = net.is_corner_mass[net.links].any(axis=1)
-        radius = np.where(corner, cfg.corner_thread_radius, cfg.thread_radius)
-        EI = section.braid_bending_rigidity(cfg.bending, radius, cfg.fibre_modulus, cfg.packing, cfg.fibre_radius,
-                                            cfg.bending_rigidity, cfg.thread_radius)
-        if not cfg.corner_thread_bending:
-            EI = np.where(corner, 0.0, EI)
+        radius, EI = self._thread_section(net.is_corner_mass[net.links].any(axis=1))
         self.bending = bool(np.any(EI > 0))
         self.applies_forces = self.bending  # the engine then books the beam forces' work
         self._k2 = 2.0 * EI / net.rest_length
@@ -78,6 +74,17 @@ class NetComponent(NetReadout, Component):
             np.add.at(self.spin_inertia, net.links[:, 0], share)
             np.add.at(self.spin_inertia, net.links[:, 1], share)
 
+    def _thread_section(self, corner: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(radius [m], EI [N m^2]) of each thread, ``corner`` [K] flagging the corner threads: net.bending's
+        model of the braid, and none for the corner threads unless net.corner_thread_bending."""
+        cfg = self.config
+        radius = np.where(corner, cfg.corner_thread_radius, cfg.thread_radius)
+        EI = section.braid_bending_rigidity(cfg.bending, radius, cfg.fibre_modulus, cfg.packing, cfg.fibre_radius,
+                                            cfg.bending_rigidity, cfg.thread_radius)
+        if not cfg.corner_thread_bending:
+            EI = np.where(corner, 0.0, EI)
+        return radius, EI
+
     def _cable_bending_design(self) -> None:
         """The cable net's bending (net.bending with net.model 'cable'): the chain law of the bead tether
         (netsim.slender.chain_bending) at every section point, k_b = EI / l_s with the thread's EI and
@@ -89,12 +96,7 @@ class NetComponent(NetReadout, Component):
         n = int(net.extra["sections_per_thread"])
         chains = net.links.reshape(-1, n, 2)
         ends = np.stack([chains[:, 0, 0], chains[:, -1, 1]], axis=1)
-        corner = net.is_corner_mass[ends].any(axis=1)
-        radius = np.where(corner, cfg.corner_thread_radius, cfg.thread_radius)
-        EI = section.braid_bending_rigidity(cfg.bending, radius, cfg.fibre_modulus, cfg.packing, cfg.fibre_radius,
-                                            cfg.bending_rigidity, cfg.thread_radius)
-        if not cfg.corner_thread_bending:
-            EI = np.where(corner, 0.0, EI)
+        _, EI = self._thread_section(net.is_corner_mass[ends].any(axis=1))
         nodes = np.concatenate([chains[:, :, 0], chains[:, -1:, 1]], axis=1)  # [K0, n + 1] along each thread
         joints = np.stack([nodes[:, :-2], nodes[:, 1:-1], nodes[:, 2:]], axis=2).reshape(-1, 3)
         l_s = np.asarray(net.thread_rest_length, float) / n
@@ -110,7 +112,7 @@ class NetComponent(NetReadout, Component):
             x = net.positions
             stowed = chain_bending.bending_forces(x[joints[:, 0]], x[joints[:, 1]], x[joints[:, 2]], self._chain_k,
                                                   self._chain_ref, self._chain_ref)[3]
-            shot = 0.5 * float(np.sum(net.masses * np.sum(net.velocities**2, axis=1)))
+            shot = float(kinetic_energy(net.masses, net.velocities))
             if stowed > shot:
                 raise ValueError(
                     f"net.bending = {cfg.bending!r}: the cable net's stowed zig-zag holds {stowed:.4g} J of bending "
@@ -202,9 +204,8 @@ class NetComponent(NetReadout, Component):
             # stress-free at t = 0: each thread leaves its knots in its initial chord's direction (the
             # stowed grid is the deployed one scaled: the threads' directions are the deployed net's)
             self._tangent = np.ascontiguousarray(d / np.linalg.norm(d, axis=1, keepdims=True))
-            self._scratch = np.zeros(model.nv)
-        if self.chain_bending:
-            self._scratch = np.zeros(model.nv)
+        if self.bending or self.chain_bending:
+            self._scratch = np.zeros(model.nv)  # the bending energy's force sink (bending_energy_now)
         if self.law == "predictive":
             links = net.links
             self._predictor = PointTendonPredictor(

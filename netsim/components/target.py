@@ -120,6 +120,26 @@ def node_geom_table(model: mujoco.MjModel, n_nodes: int) -> np.ndarray:
     return table
 
 
+def contact_kind(c, is_target: np.ndarray, geom_to_node: np.ndarray) -> tuple[str | None, int, int]:
+    """What a MuJoCo contact ``c`` is to the net, the one classification the readout and the books share:
+    ('threads', -1, -1) two threads of the skin (net.thread_self_contact); ('thread', elem, -1) a thread
+    of the skin against the target; ('node', node, -1) a node against the target; ('nodes', i, j) two
+    nodes; (None, -1, -1) anything else (a flex or a geom against neither)."""
+    g1, g2 = c.geom
+    if c.flex[0] >= 0 and c.flex[1] >= 0:
+        return "threads", -1, -1
+    if c.flex[0] >= 0 or c.flex[1] >= 0:  # one side is the skin: its geom index is -1
+        if is_target[g1] if g1 >= 0 else is_target[g2]:
+            return "thread", int(c.elem[0] if c.flex[0] >= 0 else c.elem[1]), -1
+        return None, -1, -1
+    if is_target[g1] or is_target[g2]:
+        i = int(geom_to_node[g2 if is_target[g1] else g1])
+        return ("node", i, -1) if i >= 0 else (None, -1, -1)
+    if geom_to_node[g1] >= 0 and geom_to_node[g2] >= 0:
+        return "nodes", int(geom_to_node[g1]), int(geom_to_node[g2])
+    return None, -1, -1
+
+
 def contact_readout(model: mujoco.MjModel, data: mujoco.MjData, is_target: np.ndarray, geom_to_node: np.ndarray,
                     n_nodes: int, f6: np.ndarray, skin=None) -> dict:
     """The contacts of the last step: node-target contacts pressing (f_n > 0) and node-node ones, and
@@ -133,15 +153,16 @@ def contact_readout(model: mujoco.MjModel, data: mujoco.MjData, is_target: np.nd
         c = data.contact[k]
         if c.efc_address < 0:
             continue
-        g1, g2 = c.geom
-        mujoco.mj_contactForce(model, data, k, f6)
-        if c.flex[0] >= 0 and c.flex[1] >= 0:  # two threads of the skin (net.thread_self_contact)
-            n_node += int(f6[0] > 0.0)
+        kind, a, _ = contact_kind(c, is_target, geom_to_node)
+        if kind is None:
             continue
-        if c.flex[0] >= 0 or c.flex[1] >= 0:  # a thread of the skin against a target hull
-            if skin is not None and f6[0] > 0.0 and (is_target[g1] if g1 >= 0 else is_target[g2]):
+        mujoco.mj_contactForce(model, data, k, f6)
+        if kind in ("threads", "nodes"):  # thread-thread (net.thread_self_contact) or node-node
+            n_node += int(f6[0] > 0.0)
+        elif kind == "thread":  # a thread of the skin against a target hull
+            if skin is not None and f6[0] > 0.0:
                 links, pos = skin
-                i, j = links[c.elem[0] if c.flex[0] >= 0 else c.elem[1]]
+                i, j = links[a]
                 d = pos[j] - pos[i]
                 s = float(np.clip(np.dot(c.pos - pos[i], d) / max(float(d @ d), 1e-300), 0.0, 1.0))
                 n_target += 1
@@ -150,15 +171,10 @@ def contact_readout(model: mujoco.MjModel, data: mujoco.MjData, is_target: np.nd
                 F_n[j] += s * f6[0]
                 F_t[i] += (1.0 - s) * ft
                 F_t[j] += s * ft
-            continue
-        if is_target[g1] or is_target[g2]:
-            i = geom_to_node[g2 if is_target[g1] else g1]
-            if f6[0] > 0.0 and i >= 0:
-                n_target += 1
-                F_n[i] += f6[0]
-                F_t[i] += float(np.hypot(f6[1], f6[2]))
-        elif geom_to_node[g1] >= 0 and geom_to_node[g2] >= 0:
-            n_node += int(f6[0] > 0.0)
+        elif f6[0] > 0.0:  # a node against the target
+            n_target += 1
+            F_n[a] += f6[0]
+            F_t[a] += float(np.hypot(f6[1], f6[2]))
     return {"target_contacts": n_target, "node_contacts": n_node, "normal_force_N": F_n, "friction_force_N": F_t}
 
 
@@ -178,19 +194,14 @@ def contact_elastic_energy(model: mujoco.MjModel, contacts: mujoco.MjData, data:
     energy = 0.0
 
     def classify(c):
-        """(stiffness, implicit) of a contact, or None when it is not one of the net's."""
-        g1, g2 = c.geom
-        if c.flex[0] >= 0 and c.flex[1] >= 0:  # two threads of the skin: the skin's spring
+        """(stiffness, implicit) of a contact's spring, or None when it has none of the net's."""
+        kind, i, j = contact_kind(c, is_target, geom_to_node)
+        if kind in ("threads", "thread"):  # the skin meets itself with its own spring
             return (stiffness.skin, stiffness.implicit_skin) if stiffness.skin is not None else None
-        if c.flex[0] >= 0 or c.flex[1] >= 0:  # a thread of the skin
-            if stiffness.skin is not None and (is_target[g1] if g1 >= 0 else is_target[g2]):
-                return stiffness.skin, stiffness.implicit_skin
-            return None
-        if is_target[g1] or is_target[g2]:
-            i = geom_to_node[g2 if is_target[g1] else g1]
-            return (float(stiffness.target[i]), stiffness.implicit_knots) if i >= 0 else None
-        if stiffness.twin is not None and geom_to_node[g1] >= 0 and geom_to_node[g2] >= 0:
-            return 0.5 * float(stiffness.twin[geom_to_node[g1]] + stiffness.twin[geom_to_node[g2]]), stiffness.implicit_knots
+        if kind == "node":
+            return float(stiffness.target[i]), stiffness.implicit_knots
+        if kind == "nodes" and stiffness.twin is not None:
+            return 0.5 * float(stiffness.twin[i] + stiffness.twin[j]), stiffness.implicit_knots
         return None
 
     for k in range(contacts.ncon):
