@@ -83,15 +83,17 @@ def run(config: Path = typer.Argument(..., help="scenario YAML"),
         set_: Optional[List[str]] = SetOption,
         variant: Optional[List[str]] = VariantOption,
         out: Optional[Path] = typer.Option(None, "--out", help="output folder (default runs/<name>[-<variant>])"),
-        engine: Optional[str] = typer.Option(None, "--engine", help="mujoco or reference (same as --set engine=...)")):
-    """Run a scenario: writes run.mcap, metrics.json, config.yaml and scene.xml."""
+        engine: Optional[str] = typer.Option(None, "--engine", help="mujoco or reference (same as --set engine=...)"),
+        from_: Optional[str] = typer.Option(None, "--from", help="continue from a checkpoint: RUN_DIR (its last), "
+                                            "RUN_DIR@t (the one at t [s]) or a .ckpt file")):
+    """Run a scenario: writes run.mcap, metrics.json, config.yaml and scene.xml (and checkpoints/)."""
     cfg = _load(config, (set_ or []) + ([f"engine={engine}"] if engine else []), variant)
     from netsim.laws.tendon_limit import ThreadMappingError
     from netsim.sim.simulate import simulate
 
     out_dir = out if out is not None else Path("runs") / (cfg.name + (f"-{cfg.variant}" if cfg.variant else ""))
     try:
-        result = simulate(cfg, out_dir)
+        result = simulate(cfg, out_dir, resume_from=from_)
     except (ThreadMappingError, ConfigError, ValueError) as exc:
         fail(str(exc))
     typer.echo(f"{cfg.name}: {result.result.status}, {result.result.t_end:.3f} s simulated in "

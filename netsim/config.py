@@ -217,6 +217,11 @@ class WinchConfig(_Model):
     max_rate: float = Field(10.0, gt=0, description="largest |dL_t/dt| the winch can run [m/s]")
     tension_limit: float | None = Field(
         None, gt=0, description="lock the winch while any tether tension exceeds this (mode 'pd') [N]")
+    tension_lock: Literal["relay", "take_up"] = Field(
+        "relay", description="how mode 'pd' applies tension_limit each step: 'relay' locks the winch for a step "
+        "whenever the last step's tension exceeded the limit (the source's law read per step); 'take_up' does the "
+        "same and, reeling in closing cords, reels per step no more than takes each cord to the limit (the relay's "
+        "continuous-time sliding mode, without its step-rate chatter; a tether line: as 'relay')")
 
     @field_validator("control")
     @classmethod
@@ -499,6 +504,19 @@ class OutputConfig(_Model):
 
     period: float = Field(0.01, gt=0, description="output period of node states and scalars [s]")
     progress: Literal["auto"] | bool = Field("auto", description="progress bar: true, false, or auto (only on a terminal)")
+    checkpoints: list[float] = Field(
+        default_factory=list, description="simulated times [s] at which the run writes its whole state to "
+        "OUT/checkpoints/ (each rounded to a sample time); `netsim run CONFIG --from OUT@t` continues from one")
+    checkpoint_at_end: bool = Field(
+        True, description="write a checkpoint when the run ends (completed, or stopped by SIGTERM: a killed long run "
+        "leaves a resumable state)")
+
+    @field_validator("checkpoints")
+    @classmethod
+    def _checkpoints_in_run(cls, v: list[float]) -> list[float]:
+        if any(t < 0 for t in v):
+            raise ValueError("checkpoint times must be >= 0")
+        return sorted(v)
 
 
 class Config(_Model):

@@ -117,3 +117,47 @@ def test_closure_activates_on_first_contact_plus_delay(tmp_path):
     assert first is not None and act.activated_at is not None
     assert abs(act.activated_at - (first + 0.2)) <= 1.5e-3, (first, act.activated_at)
     assert all(w.phases[-1].mode == "rate" and w.phases[-1].rate == -cfg.closing.reel_rate for w in act.winches)
+
+
+def _reel_against_anchor(tension_lock: str, timestep: float, limit: float = 1.0, duration_s: float = 2.0):
+    """A winch on a 1e4 kg host reels a 3.2 m cord (EA 2.2e5 N, ~7e4 N/m) towards a fixed anchor 3 m away
+    under the PD law at its 2 m/s rate limit, with the tension lock at ``limit``: [steps] cord tension [N]."""
+    from netsim.components.net import NetComponent
+    from netsim.components.winch import WinchComponent
+    from netsim.config import WinchConfig, WinchPhase
+    from netsim.net.model import LumpedNet
+    from netsim.scene import names
+    from netsim.scene.builder import SceneSettings, build_scene
+    from netsim.sim.engine import MujocoEngine
+
+    L0, h = 3.0, timestep
+    net = LumpedNet(positions=np.array([[0.0, 0.0, 0.0], [L0, 0.0, 0.0]]), velocities=np.zeros((2, 3)),
+                    masses=np.array([1e4, 1.0]), radii=np.array([0.03, 0.03]), fixed=np.array([False, True]),
+                    links=np.zeros((0, 2), np.int64), rest_length=np.zeros(0), stiffness=np.zeros(0),
+                    damping=np.zeros(0), is_corner_mass=np.array([True, False]))
+    wcfg = WinchConfig(schedule=(WinchPhase(start=0.0, mode="pd"),), pd_quantity="cord_perimeter", pd_setpoint=0.0,
+                       pd_kp=-1.0, pd_kd=0.0, tension_limit=limit, tension_lock=tension_lock, mass=0.1, radius=0.02,
+                       motor_force_limit=1e4, max_rate=2.0)
+    winch = WinchComponent(wcfg, capacity=L0, initial_length=L0, timestep=h, min_length=0.2, prefix="cw/", host_node=0)
+    cord = CordComponent(CordDesign(route=(names.node_site(1),), rest_length=L0 + 0.2, axial_stiffness=2.2e5),
+                         "implicit", h, prefix="cw/", winch=winch)
+    settings = SceneSettings(timestep=h, thread_law="implicit", gravity=(0.0, 0.0, 0.0))
+    engine = MujocoEngine(build_scene(net, settings, [NetComponent(net, "implicit", h), winch, cord]))
+    tension = []
+    for _ in range(int(round(duration_s / h))):
+        engine.advance(1)
+        tension.append(cord.tension())
+    return np.array(tension)
+
+
+def test_take_up_tension_lock_holds_a_reeled_cord_at_its_limit_at_any_step():
+    """tension_lock 'take_up': once the cord is taut (t > 1 s), the winch reels exactly as fast as the host
+    closes on the anchor, and the cord's tension stays at the limit from below, 0.85-1.0 of it, at 2 ms and at
+    0.5 ms alike: the relay's continuous-time sliding mode. (The per-step relay at the same settings jerks the
+    cord to 550 N at 2 ms and 82 N at 0.5 ms: its step-rate chatter, docs/validation.md.)"""
+    limit = 1.0
+    for h in (2e-3, 5e-4):
+        tension = _reel_against_anchor("take_up", h, limit)
+        held = tension[int(round(1.0 / h)):]
+        assert held.max() <= limit, f"h {h:g} s: the cord reached {held.max():.3f} N against the {limit} N lock"
+        assert held.min() >= 0.85 * limit, f"h {h:g} s: the cord fell to {held.min():.3f} N: the winch stopped reeling"

@@ -23,7 +23,8 @@ import mujoco
 import numpy as np
 
 from netsim.components.base import Component, SceneParts
-from netsim.components.rows import LIMIT_TENDON as _LIMIT_TENDON, peak_limit_force, polyline_length, row_force
+from netsim.components.rows import (LIMIT_TENDON as _LIMIT_TENDON, peak_limit_force, polyline_length, row_force,
+                                    tendon_length_and_rate)
 from netsim.laws.tendon_limit import thread_solver_parameters
 
 
@@ -133,6 +134,18 @@ class CordComponent(Component):
         """The cord's tension in the last step [N] (0 when slack)."""
         d = self.data  # one limit row per cord
         return row_force(d.efc_force, d.efc_type, d.efc_id, _LIMIT_TENDON, self.tendon)
+
+    def take_up_to(self, tension: float) -> float:
+        """How far the drum can reel in over the coming step before this cord's elastic tension reaches
+        ``tension`` [m] (negative: the cord is stretched beyond it already): the tendon's limit plus the
+        stretch tension / (EA / L), less its length at the end of the step if the drum stood still (the
+        rings keep their speed). A cord on a winch only (the drum segment is in the tendon: reeling in
+        by dL lengthens it by dL)."""
+        m, d = self.model, self.data
+        length, own_rate = tendon_length_and_rate(d.ten_length, d.ten_J, m.ten_J_rowadr, m.ten_J_rownnz,
+                                                  m.ten_J_colind, self.tendon, d.qvel, self.h, self.winch.dadr)
+        stiffness = self.design.axial_stiffness / self.current_rest_length()
+        return float(m.tendon_range[self.tendon, 1]) + tension / stiffness - (length + self.h * own_rate)
 
     def set_rest_length(self, rest_length: float) -> None:
         """Reel the cord to ``rest_length`` [m] directly (a programmed reel; a winch does it through its

@@ -42,3 +42,20 @@ def polyline_length(points, ids, first):
         dz = points[b, 2] - points[a, 2]
         total += (dx * dx + dy * dy + dz * dz) ** 0.5
     return total
+
+
+@njit(cache=True)
+def tendon_length_and_rate(ten_length, ten_J, rowadr, rownnz, colind, tendon, qvel, h, skip_dof):
+    """(length [m], rate [m/s] less the part from dof ``skip_dof``) of a tendon at the current state,
+    from the data's last forward pass, which describes the start of the last step: l + h J qvel
+    (semi-implicit Euler moved qpos by h qvel over that step; J, a step old, is exact to O(h^2) of the
+    tendon's curvature). ``skip_dof`` (-1: none): a dof whose motion the caller sets itself (a drum)."""
+    rate = 0.0
+    skipped = 0.0
+    a = rowadr[tendon]
+    for i in range(a, a + rownnz[tendon]):
+        part = ten_J[i] * qvel[colind[i]]
+        rate += part
+        if colind[i] == skip_dof:
+            skipped += part
+    return ten_length[tendon] + h * rate, rate - skipped

@@ -304,6 +304,11 @@ class WinchComponent(Component):
             self.locked_by_tension = cfg.tension_limit is not None and self.max_line_tension() > cfg.tension_limit
             if self.locked_by_tension:
                 rate = 0.0
+            elif rate < 0.0 and cfg.tension_lock == "take_up" and cfg.tension_limit is not None and self.lines:
+                # the relay's sliding mode: reel no further this step than brings a cord to the limit, so
+                # the lock does not trip on an overshoot of the step's own making and release a step later
+                take = min(c.take_up_to(cfg.tension_limit) for c in self.lines)
+                rate = max(rate, -max(take, 0.0) / self.h)
         self.commanded_rate = rate
         if not self._servo_on and not self.slipping:  # take hold where the drum is
             self._ref = float(d.qpos[self.qadr])

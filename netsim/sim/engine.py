@@ -8,6 +8,7 @@ thread law these are the end-of-step tensions K x+ + C v+, see netsim.laws.tendo
 """
 from __future__ import annotations
 
+import copy
 from typing import Sequence
 
 import mujoco
@@ -58,6 +59,9 @@ class MujocoEngine:
         self.external_work = 0.0  # J, work of the smooth forces (gravity, bending, motor at its limit) since t = 0
         self.tracks_external_work = False  # set per advance(): whether the smooth forces' work is booked
         self.steps = 0
+        # the model as compiled, before the components edit it: MuJoCo serialises a data with its model,
+        # and refuses one whose run-time edits (netsim.scene.inertia) no longer match its sparsity
+        self.compiled_model = copy.deepcopy(m)
         self._probe = mujoco.MjData(m)  # diagnostics at the current state, without touching ``data``
         self._probe_steps, self._probe_contacts = -1, False  # the state the probe holds (see _probe_state)
         for c in self.parts:
@@ -73,6 +77,10 @@ class MujocoEngine:
         self._books = SystemBooks(self, anchored=any(c.anchored for c in self.parts))
         self._qvel_prev = np.empty(m.nv)
         mujoco.mj_forward(m, d)
+
+    def after_restore(self) -> None:
+        """After netsim.sim.checkpoint.restore: the probe's cached state belongs to the run that built it."""
+        self._probe_steps, self._probe_contacts = -1, False
 
     @property
     def time(self) -> float:

@@ -4,9 +4,12 @@ against divergence, and hands one :class:`~netsim.log.sinks.Sample` per output p
 """
 from __future__ import annotations
 
+import signal
 import sys
+import threading
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Sequence
 
 import numpy as np
@@ -36,6 +39,21 @@ class RunResult:
                 "samples": str(self.samples), "steps": str(self.steps), "wall_time_s": repr(self.wall_time_s)}
 
 
+@dataclass
+class CheckpointPlan:
+    """Where a run writes its checkpoints (``folder``), at which simulated times [s], and whether at its end
+    (completed, or stopped by SIGTERM); ``config_yaml`` the run's config, kept in each checkpoint."""
+
+    folder: "Path"
+    times: Sequence[float] = ()
+    at_end: bool = True
+    config_yaml: str = ""
+
+    def steps(self, h: float, steps_per_output: int) -> set[int]:
+        """The step counts of the checkpoints: each time rounded to the nearest sample."""
+        return {int(round(t / (h * steps_per_output))) * steps_per_output for t in self.times}
+
+
 class Runner:
     """Run ``engine`` for ``duration`` seconds, writing a sample every ``output_period`` seconds.
 
@@ -45,16 +63,29 @@ class Runner:
         duration: simulated time [s]. output_period: [s], a whole number of physics steps.
         sinks: where the samples go. controllers: plug-ins at the before/after-step hooks.
         divergence: thresholds that stop the run. progress: show a progress bar.
+        checkpoints: where and when to write the whole state (:class:`CheckpointPlan`), or None.
+
+    An engine restored from a checkpoint (netsim.sim.checkpoint) continues from its step count to the
+    same end, in the same output intervals, so the two halves of a split run equal the unsplit one.
     """
 
     def __init__(self, engine, net: LumpedNet, duration: float, output_period: float,
                  sinks: Sequence[Sink], controllers: Sequence[Controller] = (),
-                 divergence: DivergenceConfig | None = None, progress: bool = False):
+                 divergence: DivergenceConfig | None = None, progress: bool = False,
+                 checkpoints: "CheckpointPlan | None" = None):
         h = engine.timestep
         self.steps_per_output = int(round(output_period / h))
         if self.steps_per_output < 1 or abs(self.steps_per_output * h - output_period) > 1e-9 * output_period:
             raise ValueError(f"output period {output_period:g} s is not a whole number of {h:g} s steps")
         self.total_steps = int(round(duration / h))
+        self.start_step = int(getattr(engine, "steps", 0))
+        if self.start_step % self.steps_per_output:
+            raise ValueError(f"the engine resumes at step {self.start_step}, not a sample of the {output_period:g} s "
+                             "output period")
+        self.checkpoints = checkpoints
+        self._checkpoint_steps = checkpoints.steps(h, self.steps_per_output) if checkpoints else set()
+        self.written_checkpoints: list = []
+        self._stop_requested = False
         self.engine, self.net, self.sinks = engine, net, list(sinks)
         self.controllers = list(controllers)
         self.divergence = divergence or DivergenceConfig()
@@ -117,12 +148,18 @@ class Runner:
 
     def run(self, header: RunHeader) -> RunResult:
         """Step to the end, writing every sample. ``header.topology`` gets the parts' record (their
-        declarations, with the shapes of the first sample) before the sinks begin."""
+        declarations, with the shapes of the first sample) before the sinks begin. A SIGTERM stops the run
+        at the end of the output interval it arrives in, with a checkpoint there if the plan writes one
+        at the end; Ctrl-C stops it at once (the log is kept, no checkpoint: the state is mid-interval)."""
         status, message, samples = "completed", "", 0
         bar = _Progress(self.total_steps * self.engine.timestep) if self.progress else None
         wall0 = time.perf_counter()
         begun = False
+        previous_handler = self._catch_sigterm()
         try:
+            done = self.start_step
+            if done in self._checkpoint_steps:
+                self._checkpoint()
             first = self.sample()
             header.topology = {**header.topology, **self.parts_record(first)}
             for s in self.sinks:
@@ -134,11 +171,16 @@ class Runner:
             else:
                 self._write(first)
                 samples = 1
-            done = 0
             while status == "completed" and done < self.total_steps:
                 n = min(self.steps_per_output, self.total_steps - done)
                 self.engine.advance(n, self.controllers)
                 done += n
+                stop = self._stop_requested
+                at_end = done >= self.total_steps or stop
+                # the state goes to disk before the sample is read: reading takes peaks and resets trackers,
+                # and the resumed run's first sample must read the same
+                if done in self._checkpoint_steps or (at_end and self.checkpoints and self.checkpoints.at_end):
+                    self._checkpoint()
                 smp = self.sample()
                 problem = self.check(smp)
                 if problem:
@@ -148,9 +190,13 @@ class Runner:
                 samples += 1
                 if bar:
                     bar.update(self.engine.time)
+                if stop:
+                    status, message = "interrupted", f"stopped by SIGTERM at t = {self.engine.time:.6g} s"
+                    break
         except KeyboardInterrupt:
             status, message = "interrupted", f"interrupted at t = {self.engine.time:.6g} s"
         finally:
+            self._release_sigterm(previous_handler)
             wall = time.perf_counter() - wall0
             if bar:
                 bar.close()
@@ -160,6 +206,30 @@ class Runner:
                 for s in self.sinks:
                     s.end(result.as_status())
         return result
+
+    def _checkpoint(self) -> None:
+        from netsim.sim import checkpoint
+
+        plan = self.checkpoints
+        state = checkpoint.capture(self.engine, {"output_steps": self.steps_per_output}, plan.config_yaml)
+        path = checkpoint.save(plan.folder / checkpoint.checkpoint_name(self.engine.time), state)
+        self.written_checkpoints.append(path)
+
+    def _catch_sigterm(self):
+        """SIGTERM sets a flag the loop reads once an interval (main thread only), so a killed run ends on a
+        whole state; returns the handler it replaced (None where it could not install one)."""
+        if threading.current_thread() is not threading.main_thread():
+            return None
+
+        def request_stop(signum, frame):
+            self._stop_requested = True
+
+        return signal.signal(signal.SIGTERM, request_stop)
+
+    @staticmethod
+    def _release_sigterm(previous) -> None:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
     def _write(self, sample: Sample) -> None:
         for s in self.sinks:

@@ -23,7 +23,7 @@ from netsim.net.model import LumpedNet, build_square_net
 from netsim.components import components_for
 from netsim.scene.builder import Scene, SceneSettings, build_scene
 from netsim.sim.engine import MujocoEngine
-from netsim.sim.runner import Runner, RunResult, progress_wanted
+from netsim.sim.runner import CheckpointPlan, Runner, RunResult, progress_wanted
 
 
 @dataclass
@@ -91,23 +91,48 @@ def make_engine(cfg: Config):
 
 
 def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[Sink, ...] = (),
-             progress: bool | None = None) -> RunOutput:
+             progress: bool | None = None, resume_from: str | Path | None = None,
+             checkpoints: bool = True) -> RunOutput:
     """Run a scenario. With ``out_dir``: writes run.mcap, metrics.json, config.yaml (and scene.xml
-    for the MuJoCo engine) there."""
+    for the MuJoCo engine) there, and the checkpoints the config asks for (``checkpoints=False``: none).
+    ``resume_from``: a checkpoint, a run folder (its last checkpoint) or ``RUN_DIR@t``; the run continues
+    from that state to ``cfg.sim.duration`` (netsim.sim.checkpoint); the log holds the samples from there."""
+    from netsim.sim import checkpoint as ckpt_io
+
+    ckpt = None
+    if resume_from is not None:
+        if cfg.engine != "mujoco":
+            raise ConfigError("--from: only the MuJoCo engine writes and resumes checkpoints")
+        path = ckpt_io.find(resume_from)
+        ckpt = ckpt_io.load(path)
+        _check_resumable(cfg, ckpt, path)
     net, engine, scene_xml = make_engine(cfg)
+    if ckpt is not None:
+        ckpt_io.restore(engine, ckpt)
+        if engine.steps * cfg.sim.timestep > cfg.sim.duration + 0.5 * cfg.sim.timestep:
+            raise ConfigError(f"sim.duration: {cfg.sim.duration:g} s ends before the checkpoint's "
+                              f"t = {engine.time:g} s")
     config_yaml = dump_config(cfg)
     sinks: list[Sink] = list(extra_sinks)
     out = Path(out_dir) if out_dir is not None else None
+    plan = None
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
         (out / "config.yaml").write_text(config_yaml)
         if scene_xml:
             (out / "scene.xml").write_text(scene_xml)
         sinks.append(McapSink(out / "run.mcap"))
+        if checkpoints and cfg.engine == "mujoco":
+            plan = CheckpointPlan(folder=out / ckpt_io.CHECKPOINT_DIR, times=cfg.output.checkpoints,
+                                  at_end=cfg.output.checkpoint_at_end, config_yaml=config_yaml)
     runner = Runner(engine, net, cfg.sim.duration, cfg.output.period, sinks, divergence=cfg.sim.divergence,
-                    progress=progress_wanted(cfg.output.progress) if progress is None else progress)
-    header = RunHeader(config_yaml=config_yaml, scene_xml=scene_xml, topology={},
-                       metadata=run_metadata(cfg))
+                    progress=progress_wanted(cfg.output.progress) if progress is None else progress,
+                    checkpoints=plan)
+    metadata = run_metadata(cfg)
+    if ckpt is not None:
+        metadata["resumed_from"] = str(path)
+        metadata["resumed_at_s"] = repr(ckpt["t_s"])
+    header = RunHeader(config_yaml=config_yaml, scene_xml=scene_xml, topology={}, metadata=metadata)
     with sigterm_as_interrupt():
         result = runner.run(header)
     metrics: dict = {"status": result.status, "message": result.message}
@@ -115,5 +140,40 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
         metrics.update(metrics_from_log(read_log(out / "run.mcap")))
         metrics["wall_time_s"] = result.wall_time_s
         metrics.update(engine.diagnostics())
+        if ckpt is not None:
+            metrics["resumed_at_s"] = ckpt["t_s"]
         (out / "metrics.json").write_text(json.dumps(metrics, indent=2) + "\n")
     return RunOutput(result=result, metrics=metrics, out_dir=out)
+
+
+#: what a resumed run may change in its config; everything else the state fixes (for now: a later phase's
+#: new controllers, orbit or chaser modes need their own take-over rules)
+RESUMABLE_CHANGES = ("name", "description", "variant", "variants.", "sim.duration", "output.")
+
+
+def _flat(d: dict, prefix: str = "") -> dict:
+    out = {}
+    for k, v in d.items():
+        key = f"{prefix}{k}"
+        if isinstance(v, dict):
+            out.update(_flat(v, key + "."))
+        else:
+            out[key] = v
+    return out
+
+
+def _check_resumable(cfg: Config, ckpt: dict, path: Path) -> None:
+    """A one-line error if ``cfg`` changes what the checkpoint's state fixes."""
+    import yaml
+
+    try:
+        saved = Config.model_validate(yaml.safe_load(ckpt["config_yaml"]))
+    except Exception as err:  # noqa: BLE001 - a checkpoint from another schema
+        raise ConfigError(f"--from {path}: its config no longer loads ({err})") from None
+    old, new = _flat(saved.model_dump(mode="json")), _flat(cfg.model_dump(mode="json"))
+    changed = sorted(k for k in set(old) | set(new) if old.get(k) != new.get(k)
+                     and not any(k == p or (p.endswith(".") and k.startswith(p)) for p in RESUMABLE_CHANGES))
+    if changed:
+        raise ConfigError(f"--from {path}: the config changes {', '.join(changed[:4])}"
+                          f"{' ...' if len(changed) > 4 else ''}, which the checkpoint's state fixes; a resumed run "
+                          f"may change only {', '.join(RESUMABLE_CHANGES)}")

@@ -40,7 +40,7 @@ def run_point(base: str, variants: tuple, overrides: tuple, folder: str, keep_lo
     try:
         cfg = load_config(base, list(overrides) + ["output.progress=false"], list(variants))
         (out / "config.yaml").write_text(dump_config(cfg))
-        run = simulate(cfg, out, progress=False)
+        run = simulate(cfg, out, progress=False, checkpoints=keep_log)  # a point's state is kept with its log
         result = {"status": run.result.status, "message": run.result.message, "seed": cfg.sim.seed,
                   "metrics": {k: v for k, v in run.metrics.items() if k not in ("status", "message")}}
         if not keep_log:

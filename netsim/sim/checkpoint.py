@@ -1,0 +1,271 @@
+"""Checkpoint and resume: the whole state of a MuJoCo run at a sample time, so that a run split in two at
+t continues exactly as the unsplit run did, bit for bit.
+
+What the state is. ``mj_step`` reads only MuJoCo's integration state (qpos, qvel, act, the solver's warm
+start, the applied forces, ...), but the components read more between steps and write the model as they
+go:
+
+- they read the last step's outputs: its constraint forces (a winch's tension lock, the cords' and
+  threads' tensions), the last forward pass's tendon lengths and Jacobian (the take-up lock);
+- they write model fields: the predictive law's tendon ranges and damping (netsim.laws.tendon_limit),
+  the servo's reference, the reel segment's stiffness, the stored cable's armature and masses;
+- they keep their own memory: a winch's phase, servo reference and PD error, a closure's activation
+  time, the released beads, the books' running works, peak trackers.
+
+So a checkpoint holds the whole ``MjData`` (MuJoCo pickles it with its arena: constraint rows and
+contacts), every numeric array of the ``MjModel`` with its option struct, and each component's and the
+engine's *value state*: the numbers, owned arrays, immutable inputs (config sections, designs, winch
+phases: a closure's activation rewrites a winch's schedule) and the plain netsim objects they hold (found
+by walking their attributes, :func:`value_state`); never the views into the model and data, which the
+restore fills in place, nor other components (each is captured on its own).
+
+Resuming rebuilds the scene from the config, lets the components bind and initialise as at t = 0, then
+copies all of the above over it, in place: the components hold views into the model and data, so those
+arrays must stay where they are.
+
+The file is a pickle (protocol 5) of a dict: only resume from checkpoints you wrote yourself.
+"""
+from __future__ import annotations
+
+import dataclasses
+import pickle
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+import netsim
+
+FORMAT = 1
+CHECKPOINT_DIR = "checkpoints"
+_SKIP = object()
+_PLAIN = (bool, int, float, complex, str, bytes, type(None), np.generic)
+
+
+class CheckpointError(ValueError):
+    """A checkpoint that cannot be read or does not fit the scene it should resume."""
+
+
+def checkpoint_name(t: float) -> str:
+    """File name of the checkpoint at simulated time t [s] (sortable, millisecond resolution)."""
+    return f"t{t:012.3f}.ckpt"
+
+
+# ------------------------------------------------------------------ value state
+def _is_mujoco_view(a: np.ndarray) -> bool:
+    """True if ``a`` views memory that MuJoCo owns (an MjModel or MjData array, or a slice of one)."""
+    base = a.base
+    while isinstance(base, np.ndarray):
+        base = base.base
+    return base is not None
+
+
+def _capture(v, roots: set[int], seen: set[int]):
+    if isinstance(v, _PLAIN):
+        return v
+    if isinstance(v, np.ndarray):
+        return _SKIP if _is_mujoco_view(v) else v.copy()
+    if id(v) in roots or id(v) in seen:
+        return _SKIP
+    if isinstance(v, (list, tuple)):
+        items = [_capture(x, roots, seen) for x in v]
+        return _SKIP if any(x is _SKIP for x in items) else type(v)(items) if isinstance(v, list) else tuple(items)
+    if isinstance(v, dict):
+        items = {k: _capture(x, roots, seen) for k, x in v.items()}
+        return _SKIP if any(x is _SKIP for x in items.values()) else items
+    if isinstance(v, (set, frozenset)):
+        return v.copy() if all(isinstance(x, _PLAIN) for x in v) else _SKIP
+    if _is_value_object(v):  # immutable inputs (a config section, a design, a winch phase): kept as they are
+        return v
+    if _is_plain_object(v):
+        seen.add(id(v))
+        return _ObjectState(_attributes(v, roots, seen))
+    return _SKIP
+
+
+def _is_value_object(v) -> bool:
+    """A pydantic config or a frozen dataclass: an immutable value, pickled as it is."""
+    return hasattr(type(v), "model_fields") or (dataclasses.is_dataclass(v) and not isinstance(v, type)
+                                                and type(v).__dataclass_params__.frozen)
+
+
+def _is_plain_object(v) -> bool:
+    """A netsim object with mutable state of its own (a predictor, the books): not a config (pydantic),
+    not a frozen design, not a function."""
+    module = type(v).__module__ or ""
+    if not module.startswith("netsim.") or not hasattr(v, "__dict__") or callable(v):
+        return False
+    return not _is_value_object(v)
+
+
+@dataclasses.dataclass
+class _ObjectState:
+    attributes: dict
+
+
+def _attributes(obj, roots: set[int], seen: set[int]) -> dict:
+    out = {}
+    for name, v in vars(obj).items():
+        s = _capture(v, roots, seen)
+        if s is not _SKIP:
+            out[name] = s
+    return out
+
+
+def value_state(obj, roots: set[int]) -> dict:
+    """The value state of ``obj`` (module docstring): attribute -> copy; ``roots`` the ids of the objects
+    that are captured on their own (the engine, every component), skipped where they are referenced."""
+    return _attributes(obj, roots, set())
+
+
+def _restore_into(obj, state: dict, where: str) -> None:
+    for name, saved in state.items():
+        current = getattr(obj, name, None)
+        if isinstance(saved, _ObjectState):
+            if current is None or not _is_plain_object(current):
+                raise CheckpointError(f"{where}.{name}: the rebuilt scene has no such object")
+            _restore_into(current, saved.attributes, f"{where}.{name}")
+        elif (isinstance(saved, np.ndarray) and isinstance(current, np.ndarray) and current.shape == saved.shape
+              and current.dtype == saved.dtype and current.flags.writeable):
+            np.copyto(current, saved)  # in place: other objects may hold views of it
+        else:
+            setattr(obj, name, saved.copy() if isinstance(saved, np.ndarray) else saved)
+
+
+# ------------------------------------------------------------------ model and data
+def _model_arrays(model: mujoco.MjModel) -> dict[str, np.ndarray]:
+    out = {}
+    for name in dir(model):
+        if name.startswith("_"):
+            continue
+        try:
+            v = getattr(model, name)
+        except Exception:  # noqa: BLE001 - some attributes are not readable as data
+            continue
+        if isinstance(v, np.ndarray):
+            out[name] = v
+    return out
+
+
+def _option_values(model: mujoco.MjModel) -> dict:
+    out = {}
+    for name in dir(model.opt):
+        if name.startswith("_"):
+            continue
+        v = getattr(model.opt, name)
+        if isinstance(v, (int, float, np.ndarray)):
+            out[name] = np.array(v, copy=True) if isinstance(v, np.ndarray) else v
+    return out
+
+
+def _sizes(model: mujoco.MjModel) -> dict[str, int]:
+    return {k: int(getattr(model, k)) for k in ("nq", "nv", "nu", "na", "nbody", "njnt", "ngeom", "nsite",
+                                                 "ntendon", "neq", "nmesh", "nflex")}
+
+
+def _serialised_data(engine) -> bytes:
+    """The engine's MjData, pickled with the model as compiled (engine.compiled_model): the data's arrays
+    and arena are the run's; the model's run-time fields travel in the checkpoint's ``model``."""
+    carrier = mujoco.MjData(engine.compiled_model)
+    mujoco.mj_copyData(carrier, engine.compiled_model, engine.data)
+    return pickle.dumps(carrier, protocol=5)
+
+
+# ------------------------------------------------------------------ save / load
+def capture(engine, runner_state: dict, config_yaml: str) -> dict:
+    """The checkpoint of a MuJoCo engine now (a dict, see :func:`save`)."""
+    components = list(engine.parts)
+    roots = {id(engine), *(id(c) for c in components)}
+    return {
+        "format": FORMAT, "netsim": netsim.__version__, "mujoco": mujoco.__version__,
+        "t_s": float(engine.time), "steps": int(engine.steps), "config_yaml": config_yaml,
+        "sizes": _sizes(engine.model),
+        "model": {k: v.copy() for k, v in _model_arrays(engine.model).items()},
+        "opt": _option_values(engine.model),
+        "data": _serialised_data(engine),
+        "engine": value_state(engine, roots),
+        "components": {f"{c.kind}/{c.prefix}": value_state(c, roots) for c in components},
+        "runner": dict(runner_state),
+    }
+
+
+def save(path: str | Path, checkpoint: dict) -> Path:
+    """Write ``checkpoint`` atomically (a killed write leaves the previous file, never half of one)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    with open(tmp, "wb") as f:
+        pickle.dump(checkpoint, f, protocol=5)
+    tmp.replace(path)
+    return path
+
+
+def load(path: str | Path) -> dict:
+    path = Path(path)
+    try:
+        with open(path, "rb") as f:
+            ckpt = pickle.load(f)
+    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError) as err:
+        raise CheckpointError(f"{path}: not a readable checkpoint ({err})") from None
+    if not isinstance(ckpt, dict) or ckpt.get("format") != FORMAT:
+        raise CheckpointError(f"{path}: not a netsim checkpoint of format {FORMAT}")
+    return ckpt
+
+
+def find(source: str | Path) -> Path:
+    """The checkpoint ``source`` names: a file, a run folder (its last checkpoint) or ``RUN_DIR@t`` (the
+    one at simulated time t [s])."""
+    text = str(source)
+    at = None
+    if "@" in text:
+        text, _, t = text.rpartition("@")
+        try:
+            at = float(t)
+        except ValueError:
+            raise CheckpointError(f"--from {source}: '{t}' after @ is not a time in seconds") from None
+    p = Path(text)
+    if p.is_file():
+        return p
+    folder = p / CHECKPOINT_DIR
+    files = sorted(folder.glob("*.ckpt")) if folder.is_dir() else []
+    if not files:
+        raise CheckpointError(f"--from {source}: no checkpoints in {folder}")
+    if at is None:
+        return files[-1]
+    wanted = folder / checkpoint_name(at)
+    if not wanted.is_file():
+        have = ", ".join(f.stem[1:].lstrip("0") or "0" for f in files)
+        raise CheckpointError(f"--from {source}: no checkpoint at t = {at:g} s (there are: {have})")
+    return wanted
+
+
+def restore(engine, ckpt: dict) -> None:
+    """Put a checkpoint's state into a freshly built engine of the same scene, in place."""
+    m, d = engine.model, engine.data
+    sizes = _sizes(m)
+    if sizes != ckpt["sizes"]:
+        diff = ", ".join(f"{k} {ckpt['sizes'][k]} -> {v}" for k, v in sizes.items() if ckpt["sizes"][k] != v)
+        raise CheckpointError(f"the config builds another scene than the checkpoint's ({diff}): the state fixes it")
+    arrays = _model_arrays(m)
+    for name, saved in ckpt["model"].items():
+        current = arrays.get(name)
+        if current is None or current.shape != saved.shape:
+            raise CheckpointError(f"model field {name}: {saved.shape} in the checkpoint, "
+                                  f"{None if current is None else current.shape} in the scene")
+        if current.flags.writeable:
+            np.copyto(current, saved)
+    for name, v in ckpt["opt"].items():
+        if isinstance(v, np.ndarray):
+            np.copyto(getattr(m.opt, name), v)
+        else:
+            setattr(m.opt, name, v)
+    src = pickle.loads(ckpt["data"])
+    mujoco.mj_copyData(d, m, src)
+    components = {f"{c.kind}/{c.prefix}": c for c in engine.parts}
+    missing = sorted(set(ckpt["components"]) ^ set(components))
+    if missing:
+        raise CheckpointError(f"the scene's components differ from the checkpoint's: {', '.join(missing)}")
+    for key, state in ckpt["components"].items():
+        _restore_into(components[key], state, key)
+    _restore_into(engine, ckpt["engine"], "engine")
+    engine.after_restore()

@@ -1,0 +1,96 @@
+"""Checkpoint and resume (netsim.sim.checkpoint): a run split in two equals the unsplit run bit for bit."""
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from netsim.config import ConfigError
+from netsim.config_io import load_config
+from netsim.log.reader import read_log
+from netsim.sim.checkpoint import CHECKPOINT_DIR, CheckpointError, checkpoint_name
+from netsim.sim.simulate import simulate
+
+ROOT = Path(__file__).resolve().parents[1]
+BASE = ROOT / "configs/deploy_tether_22m.yaml"
+# a 6 m tethered net paying out at 2 m/s from t = 0 (D6: beads leave the spool), its four corner winches
+# reeling the closing cords in from 0.3 s: every kind of run-time state is live at the split
+SPLIT_RUN = ["net.nodes_per_side=7", "closing.kind=corner", "closing.activation=time", "closing.activation_time=0.3",
+             "winch.control=D6", "sim.duration=1.0", "output.progress=false"]
+
+
+def _differences(a, b, k: int) -> list[str]:
+    """The channels of log ``b`` that differ from log ``a``'s samples from index ``k`` on."""
+    out = []
+    assert set(a.parts) == set(b.parts), (sorted(a.parts), sorted(b.parts))
+    for key in a.parts:
+        ca, cb = a.channel(key), b.channel(key)
+        for name in ca:
+            xa, xb = list(ca[name])[k:], list(cb[name])
+            if len(xa) != len(xb) or not all(np.array_equal(np.asarray(p), np.asarray(q), equal_nan=True)
+                                             for p, q in zip(xa, xb)):
+                out.append(f"{key}.{name}")
+    return out
+
+
+def test_a_run_split_at_t_equals_the_unsplit_run_bit_for_bit(tmp_path):
+    """Every logged channel of every component (net, tether beads, chaser winch, corner winches, cords, books)
+    of the resumed half equals the unsplit run's from the split on, exactly."""
+    whole = simulate(load_config(BASE, SPLIT_RUN + ["output.checkpoints=[0.5]"]), tmp_path / "whole")
+    assert whole.result.status == "completed", whole.result.message
+    assert (tmp_path / "whole" / CHECKPOINT_DIR / checkpoint_name(0.5)).is_file()
+    assert (tmp_path / "whole" / CHECKPOINT_DIR / checkpoint_name(1.0)).is_file(), "no checkpoint at the end"
+    half = simulate(load_config(BASE, SPLIT_RUN), tmp_path / "half", resume_from=f"{tmp_path / 'whole'}@0.5")
+    assert half.result.status == "completed", half.result.message
+    a, b = read_log(tmp_path / "whole/run.mcap"), read_log(tmp_path / "half/run.mcap")
+    k = int(np.searchsorted(a.t, 0.5 - 1e-9))
+    assert b.t[0] == a.t[k] and len(b.t) == len(a.t) - k, (b.t[0], a.t[k], len(b.t), len(a.t) - k)
+    assert len(a.parts) >= 10, sorted(a.parts)  # net, chaser, winch, tether, 4 corner winches, 4 cords, ...
+    diff = _differences(a, b, k)
+    assert not diff, f"{len(diff)} channels differ after the resume: {diff[:6]}"
+    assert half.metrics["resumed_at_s"] == pytest.approx(0.5)
+
+
+def test_a_resumed_run_refuses_a_config_that_changes_the_state(tmp_path):
+    """Only the duration, the output and the names may change: anything else is a one-line error naming it."""
+    simulate(load_config(BASE, SPLIT_RUN + ["sim.duration=0.2"]), tmp_path / "a")
+    with pytest.raises(ConfigError, match="winch.mass"):
+        simulate(load_config(BASE, SPLIT_RUN + ["winch.mass=0.2"]), tmp_path / "b", resume_from=tmp_path / "a")
+    with pytest.raises(CheckpointError, match="no checkpoint at t = 0.1 s"):
+        simulate(load_config(BASE, SPLIT_RUN), tmp_path / "b", resume_from=f"{tmp_path / 'a'}@0.1")
+    with pytest.raises(ConfigError, match="sim.duration"):
+        simulate(load_config(BASE, SPLIT_RUN + ["sim.duration=0.1"]), tmp_path / "b", resume_from=tmp_path / "a")
+
+
+def test_a_sigtermed_run_leaves_a_resumable_checkpoint(tmp_path):
+    """SIGTERM stops a run at the end of its output interval with a checkpoint there and a readable log;
+    resumed, it reaches the end with the unsplit run's final state."""
+    args = [sys.executable, "-m", "netsim.cli", "run", str(BASE), "--out", str(tmp_path / "killed"),
+            *[a for s in SPLIT_RUN + ["sim.duration=30"] for a in ("--set", s)]]
+    proc = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            env={**os.environ, "PYTHONUNBUFFERED": "1"})
+    log = tmp_path / "killed" / "run.mcap"
+    deadline = time.time() + 120
+    while time.time() < deadline and not (log.is_file() and log.stat().st_size > 200_000):
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGTERM)
+    out, _ = proc.communicate(timeout=120)
+    text = out.decode()
+    assert "stopped by SIGTERM" in text, text[-800:]
+    stopped = sorted((tmp_path / "killed" / CHECKPOINT_DIR).glob("*.ckpt"))
+    assert len(stopped) == 1, stopped
+    t_stop = read_log(log).t[-1]
+    assert abs(float(stopped[0].stem[1:]) - t_stop) < 1e-6, (stopped[0].name, t_stop)
+    end = min(round(t_stop + 0.2, 6), 30.0)
+    resumed = simulate(load_config(BASE, SPLIT_RUN + [f"sim.duration={end}"]), tmp_path / "resumed",
+                       resume_from=tmp_path / "killed")
+    whole = simulate(load_config(BASE, SPLIT_RUN + [f"sim.duration={end}"]), tmp_path / "whole")
+    a, b = read_log(tmp_path / "whole/run.mcap"), read_log(tmp_path / "resumed/run.mcap")
+    assert resumed.result.status == "completed" and np.array_equal(a.pos[-1], b.pos[-1]), \
+        f"resumed end state differs by {np.abs(a.pos[-1] - b.pos[-1]).max():.3g} m"
