@@ -39,6 +39,7 @@ winch:
   pd_kp: -0.1
   pd_kd: 0.01
   tension_limit: 1.0           # lock the winch whenever a closing cord's tension exceeds 1 N
+  tension_lock: relay          # the source's lock, read each step; -V take_up_lock: its sliding mode
   max_rate: 2.0                # [m/s] the reel rate stays under 2 m/s
   switch_time: 17.0            # t_w [s]
   brake_force: 0.0             # [N] free spooling without friction
@@ -106,3 +107,6 @@ variants:
   cable_net: {net.model: cable, net.cable_sections: 4, net.thread_contact: skin, sim.timestep: 5.0e-4,
               sim.solver_tolerance: 1.0e-10}
   skin: {net.thread_contact: skin}  # the lumped net with the threads' collision skin
+  # the 1 N lock's sliding mode: reel per step no more than takes each cord to the limit, instead of the per-step
+  # relay that jerks a cord to tens of N and back every few steps (docs/validation.md, "the headline's energy")
+  take_up_lock: {winch.tension_lock: take_up}

@@ -7,6 +7,7 @@ are reported as one line ``file:line: a.b.c: reason`` (:class:`ConfigError`), ne
 from __future__ import annotations
 
 import math
+import numpy as np
 from functools import lru_cache
 from pathlib import Path
 from typing import Any, Literal
@@ -485,6 +486,39 @@ class ContactConfig(_Model):
         "impact at v_ref, and xi giving e = 1 - alpha_c v_ref [m/s]")
 
 
+class OrbitConfig(_Model):
+    """Relative motion in a circular reference orbit (netsim.laws.orbit): off by default (deployment and
+    capture last minutes; the source neglects the orbit there)."""
+
+    enabled: bool = Field(False, description="apply the Clohessy-Wiltshire terms (tidal, out-of-plane, Coriolis) "
+                          "to every body and the gravity-gradient torque to rigid bodies; the scene frame is then the "
+                          "orbit's LVLH frame, its origin on the reference orbit")
+    altitude: float = Field(800e3, gt=0, description="altitude of the circular reference orbit [m] (gives the mean "
+                            "motion with the Earth's GM and equatorial radius)")
+    mean_motion: float | None = Field(None, gt=0, description="n [rad/s], instead of the altitude")
+    radial_axis: tuple[float, float, float] = Field(
+        (0.0, 0.0, 1.0), description="the radial (outward, away from the Earth) direction in the scene frame [unit]")
+    normal_axis: tuple[float, float, float] = Field(
+        (0.0, 1.0, 0.0), description="the orbit normal (along the orbital angular momentum) in the scene frame "
+        "[unit]; along-track is normal x radial")
+
+    @model_validator(mode="after")
+    def _axes_orthonormal(self) -> "OrbitConfig":
+        r, h = np.asarray(self.radial_axis, float), np.asarray(self.normal_axis, float)
+        for name, a in (("radial_axis", r), ("normal_axis", h)):
+            if abs(np.linalg.norm(a) - 1.0) > 1e-9:
+                raise ValueError(f"{name}: {list(a)} is not a unit vector")
+        if abs(r @ h) > 1e-9:
+            raise ValueError("radial_axis and normal_axis must be perpendicular")
+        return self
+
+    def resolved_mean_motion(self) -> float:
+        """n [rad/s]: ``mean_motion``, or that of the circular orbit at ``altitude``."""
+        from netsim.laws.orbit import mean_motion
+
+        return float(self.mean_motion) if self.mean_motion is not None else mean_motion(self.altitude)
+
+
 class ReferenceConfig(_Model):
     """The independent reference integrator (``engine: reference``; netsim/reference)."""
 
@@ -537,6 +571,7 @@ class Config(_Model):
     closing: ClosingConfig = Field(default_factory=ClosingConfig)
     capture: CaptureConfig = Field(default_factory=CaptureConfig)
     reference: ReferenceConfig = Field(default_factory=ReferenceConfig)
+    orbit: OrbitConfig = Field(default_factory=OrbitConfig)
     output: OutputConfig = Field(default_factory=OutputConfig)
     variants: dict[str, dict[str, Any]] = Field(
         default_factory=dict, description="named sets of overrides {dotted.key: value} that --variant NAME applies "
@@ -550,6 +585,14 @@ class Config(_Model):
             raise ValueError(
                 f"output.period ({self.output.period:g} s) must be a whole multiple of sim.timestep "
                 f"({self.sim.timestep:g} s)")
+        return self
+
+    @model_validator(mode="after")
+    def _orbit_replaces_gravity(self) -> "Config":
+        if self.orbit.enabled and any(self.sim.gravity):
+            raise ValueError("orbit.enabled: the orbit's field replaces uniform gravity; set sim.gravity to [0, 0, 0]")
+        if self.orbit.enabled and self.engine != "mujoco":
+            raise ValueError("orbit.enabled: only the MuJoCo engine applies the orbit's terms")
         return self
 
     @model_validator(mode="after")

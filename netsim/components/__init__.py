@@ -81,6 +81,14 @@ def _closing(cfg: Config, net: LumpedNet) -> list[Component]:
     return closing_system(cfg, net, cfg.sim.thread_law, cfg.sim.timestep)
 
 
+def _orbit(cfg: Config, net: LumpedNet) -> list[Component]:
+    if not cfg.orbit.enabled:
+        return []
+    from netsim.components.orbit import OrbitComponent
+
+    return [OrbitComponent(cfg.orbit, cfg.sim.timestep)]
+
+
 def tethered_system(chaser_cfg, winch_cfg, tether_cfg, net: LumpedNet, law: str, timestep: float,
                     rings=(), clamped: bool = False, with_tether: bool = True,
                     extra_line: float = 0.0) -> list[Component]:
@@ -110,6 +118,7 @@ REGISTRY: list[tuple[str, Callable[[Config, LumpedNet], list[Component]]]] = [
     ("target", _target),
     ("chaser, winch, tether (and a tether-actuated closure)", _tethered),
     ("closing (standard: corner-mass winches and cords)", _closing),
+    ("orbit (the circular reference orbit's relative-motion field)", _orbit),
 ]
 
 

@@ -216,12 +216,17 @@ class Runner:
         self.written_checkpoints.append(path)
 
     def _catch_sigterm(self):
-        """SIGTERM sets a flag the loop reads once an interval (main thread only), so a killed run ends on a
-        whole state; returns the handler it replaced (None where it could not install one)."""
+        """With an end checkpoint planned, SIGTERM sets a flag the loop reads once an interval (main thread
+        only), so a killed run ends on a whole state; a second SIGTERM, or one without that plan (a
+        reference-engine interval can take minutes), interrupts at once as Ctrl-C does. Returns the
+        handler it replaced (None where it could not install one)."""
         if threading.current_thread() is not threading.main_thread():
             return None
+        deferrable = self.checkpoints is not None and self.checkpoints.at_end
 
         def request_stop(signum, frame):
+            if not deferrable or self._stop_requested:
+                raise KeyboardInterrupt
             self._stop_requested = True
 
         return signal.signal(signal.SIGTERM, request_stop)

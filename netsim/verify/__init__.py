@@ -8,6 +8,7 @@ from netsim.verify.bending import bending_zero_equivalence, cantilever
 from netsim.verify.cable import cable_B1, cable_B2, cable_B3, spool_pickup, winch_B4, winch_drum
 from netsim.verify.cords import closing_winch, cord_ring
 from netsim.verify.crossverify import crossverify_S1c
+from netsim.verify.orbit import cw_drift, gg_libration, jacobi
 from netsim.verify.friction import friction_F1, friction_F1_johnson, friction_F2, friction_F2_johnson
 from netsim.verify.threads import hanging_mass, thread_pair
 
@@ -28,6 +29,9 @@ CASES: dict[str, Callable[[], CaseResult]] = {
     "friction_F2_johnson": friction_F2_johnson,
     "cantilever": cantilever,
     "bending_zero_equivalence": bending_zero_equivalence,
+    "cw_drift": cw_drift,
+    "jacobi": jacobi,
+    "gg_libration": gg_libration,
     "crossverify_S1c": crossverify_S1c,  # several minutes
 }
 
