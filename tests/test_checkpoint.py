@@ -94,3 +94,23 @@ def test_a_sigtermed_run_leaves_a_resumable_checkpoint(tmp_path):
     a, b = read_log(tmp_path / "whole/run.mcap"), read_log(tmp_path / "resumed/run.mcap")
     assert resumed.result.status == "completed" and np.array_equal(a.pos[-1], b.pos[-1]), \
         f"resumed end state differs by {np.abs(a.pos[-1] - b.pos[-1]).max():.3g} m"
+
+
+def test_a_captured_state_can_be_taken_into_orbit(tmp_path):
+    """A checkpoint taken without the orbit resumes with orbit.enabled: the same scene plus the orbit's field
+    (no bodies, no state), and the run diverges from the unsplit one only by the field: the first resumed
+    samples agree to within what the tidal acceleration moves a node in that time."""
+    simulate(load_config(BASE, SPLIT_RUN + ["output.checkpoints=[0.5]"]), tmp_path / "free")
+    orbit = simulate(load_config(BASE, SPLIT_RUN + ["orbit.enabled=true", "orbit.altitude=400e3"]), tmp_path / "orbit",
+                     resume_from=f"{tmp_path / 'free'}@0.5")
+    assert orbit.result.status == "completed", orbit.result.message
+    a, b = read_log(tmp_path / "free/run.mcap"), read_log(tmp_path / "orbit/run.mcap")
+    assert "orbit" in b.parts and "orbit" not in a.parts
+    k = int(np.searchsorted(a.t, 0.5 - 1e-9))
+    assert np.array_equal(a.pos[k], b.pos[0]), "the resumed run does not start from the checkpoint"
+    dt = a.t[-1] - 0.5
+    n = float(b.channel("orbit")["mean_motion_rad_s"][0])
+    reach = float(np.abs(a.pos[k]).max()) + 5.0  # m: the farthest node from the orbit's origin, with margin
+    bound = 0.5 * (3 * n**2 * reach + 2 * n * 5.0) * dt**2  # tidal plus Coriolis at <= 5 m/s, over dt
+    gap = float(np.abs(a.pos[-1] - b.pos[-1]).max())
+    assert 0.0 < gap <= bound, f"the orbit moved the net by {gap:.3g} m in {dt:.2f} s (bound {bound:.3g} m)"

@@ -262,9 +262,11 @@ def restore(engine, ckpt: dict) -> None:
     src = pickle.loads(ckpt["data"])
     mujoco.mj_copyData(d, m, src)
     components = {f"{c.kind}/{c.prefix}": c for c in engine.parts}
-    missing = sorted(set(ckpt["components"]) ^ set(components))
-    if missing:
-        raise CheckpointError(f"the scene's components differ from the checkpoint's: {', '.join(missing)}")
+    lost = sorted(set(ckpt["components"]) - set(components))
+    if lost:
+        raise CheckpointError(f"the scene lacks the checkpoint's components {', '.join(lost)}: their state would be lost")
+    # a component the checkpoint does not have (the orbit field: no body, no state of its own) starts as
+    # initialised; one that added bodies or tendons has already been refused by the sizes above
     for key, state in ckpt["components"].items():
         _restore_into(components[key], state, key)
     _restore_into(engine, ckpt["engine"], "engine")

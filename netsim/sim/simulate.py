@@ -146,9 +146,10 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
     return RunOutput(result=result, metrics=metrics, out_dir=out)
 
 
-#: what a resumed run may change in its config; everything else the state fixes (for now: a later phase's
-#: new controllers, orbit or chaser modes need their own take-over rules)
-RESUMABLE_CHANGES = ("name", "description", "variant", "variants.", "sim.duration", "output.")
+#: what a resumed run may change in its config; everything else the state fixes. The orbit adds no body
+#: and holds no state: a captured state can be taken into orbit. (A later phase's new controllers or chaser
+#: modes need their own take-over rules.)
+RESUMABLE_CHANGES = ("name", "description", "variant", "variants.", "sim.duration", "output.", "orbit.")
 
 
 def _flat(d: dict, prefix: str = "") -> dict:
