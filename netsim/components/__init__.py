@@ -66,6 +66,10 @@ def _tethered(cfg: Config, net: LumpedNet) -> list[Component]:
         extra = tether_cord_perimeter(cfg, net)
     parts = tethered_system(cfg.chaser, cfg.winch, cfg.tether, net, cfg.sim.thread_law, cfg.sim.timestep,
                             with_tether=not cords_are_the_line, extra_line=extra)
+    if cfg.chaser.propulsion.enabled:
+        from netsim.components.propulsion import PropulsionComponent
+
+        parts.append(PropulsionComponent(cfg.chaser.propulsion, cfg.sim.timestep))
     if cfg.closing.kind == "tether":  # the closing cords run on the main tether's winch
         from netsim.components.closing import closing_system
 

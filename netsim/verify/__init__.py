@@ -8,6 +8,7 @@ from netsim.verify.bending import bending_zero_equivalence, cantilever
 from netsim.verify.cable import cable_B1, cable_B2, cable_B3, spool_pickup, winch_B4, winch_drum
 from netsim.verify.cords import closing_winch, cord_ring
 from netsim.verify.crossverify import crossverify_S1c
+from netsim.verify.chaser import station_keeping
 from netsim.verify.orbit import cw_drift, gg_libration, jacobi
 from netsim.verify.friction import friction_F1, friction_F1_johnson, friction_F2, friction_F2_johnson
 from netsim.verify.threads import hanging_mass, thread_pair
@@ -32,6 +33,7 @@ CASES: dict[str, Callable[[], CaseResult]] = {
     "cw_drift": cw_drift,
     "jacobi": jacobi,
     "gg_libration": gg_libration,
+    "station_keeping": station_keeping,
     "crossverify_S1c": crossverify_S1c,  # several minutes
 }
 

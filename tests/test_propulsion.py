@@ -1,0 +1,54 @@
+"""The chaser's thrusters and reaction wheels (netsim.components.propulsion)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from netsim.config import ConfigError
+from netsim.config_io import load_config
+from netsim.verify.chaser import station_keeping
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_station_keeping_case():
+    """A free chaser holds station against a constant 0.5 N inside the box its PD law and smallest pulse
+    allow, and its thrusters' delta-v over the settled window is the disturbance's impulse over its mass."""
+    r = station_keeping()
+    assert r.passed, "\n".join(c.line() for c in r.checks if not c.passed)
+
+
+def test_a_burn_gives_the_chaser_its_impulse_and_books_its_work(tmp_path):
+    """A 10 N burn along +x for 2 s on the tethered chaser (D6 paying out, so the line is slack): the
+    logged delta-v is F t / m to the pulse quantisation (one step), the propellant is the impulse over
+    Isp g0, and the energy books close with the thrust's work supplied."""
+    from netsim.log.reader import read_log
+    from netsim.sim.simulate import simulate
+
+    cfg = load_config(ROOT / "configs/deploy_tether_22m.yaml", [
+        "net.nodes_per_side=7", "winch.control=D6", "sim.duration=3.0", "output.progress=false",
+        "chaser.propulsion.enabled=true",
+        "chaser.propulsion.schedule=[{start: 0, mode: free}, {start: 0.5, mode: burn, thrust: 10, direction: [1, 0, 0]},"
+        " {start: 2.5, mode: free}]"])
+    out = simulate(cfg, tmp_path / "burn")
+    assert out.result.status == "completed", out.result.message
+    log = read_log(tmp_path / "burn/run.mcap")
+    p = log.channel("propulsion")
+    m = float(log.parts["chaser"]["chaser_mass_kg"])
+    impulse = float(p["impulse_Ns"][-1])
+    assert impulse == pytest.approx(10.0 * 2.0, abs=10.0 * cfg.sim.timestep), impulse
+    assert float(p["delta_v_m_s"][-1]) == pytest.approx(impulse / m, rel=1e-3)
+    assert float(p["propellant_kg"][-1]) == pytest.approx(impulse / (220.0 * 9.80665), rel=1e-12)
+    assert out.metrics["energy_balance_rel_error"] <= 1e-8
+    assert out.metrics["mechanical_energy_max_rise_rel"] <= 1e-3, out.metrics["mechanical_energy_max_rise_rel"]
+
+
+def test_propulsion_refusals():
+    with pytest.raises(ConfigError, match="direction"):
+        load_config(ROOT / "configs/deploy_tether_22m.yaml", [
+            "chaser.propulsion.enabled=true", "chaser.propulsion.schedule=[{start: 0, mode: burn, direction: [1, 1, 0]}]"])
+    with pytest.raises(ConfigError, match="schedule"):
+        load_config(ROOT / "configs/deploy_tether_22m.yaml", [
+            "chaser.propulsion.schedule=[{start: 1, mode: free}]"])
