@@ -110,3 +110,10 @@ variants:
   # the 1 N lock's sliding mode: reel per step no more than takes each cord to the limit, instead of the per-step
   # relay that jerks a cord to tens of N and back every few steps (docs/validation.md, "the headline's energy")
   take_up_lock: {winch.tension_lock: take_up}
+  # S12 (issue #20, after the capture): resume the shipped run's end state, spin the stage up to 5 deg/s about its
+  # long axis, take it into an 800 km orbit (radial +z: the chaser above the stage) with the chaser holding station
+  # (thrusters, reaction wheels), 600 s more:
+  #   netsim run configs/zenit.yaml --out runs/zenit
+  #   netsim run configs/zenit.yaml -V s12_detumble --from runs/zenit --out runs/s12
+  s12_detumble: {sim.duration: 720.0, output.period: 0.2, orbit.enabled: true, orbit.altitude: 800.0e+3,
+                 chaser.propulsion.enabled: true, takeover.target_angular_velocity_body_deg_s: [0.0, 0.0, 5.0]}

@@ -563,6 +563,19 @@ class OrbitConfig(_Model):
         return float(self.mean_motion) if self.mean_motion is not None else mean_motion(self.altitude)
 
 
+class TakeoverConfig(_Model):
+    """Edits a resumed run (``netsim run CONFIG --from ...``) makes to the state it takes over, before its
+    first step; refused on a run that starts at t = 0."""
+
+    target_angular_velocity_body_deg_s: tuple[float, float, float] | None = Field(
+        None, description="set the target's angular velocity, in its body frame, about its centre of mass "
+        "(its CoM velocity kept; the net is not moved) [deg/s]")
+
+    @property
+    def edits_state(self) -> bool:
+        return self.target_angular_velocity_body_deg_s is not None
+
+
 class ReferenceConfig(_Model):
     """The independent reference integrator (``engine: reference``; netsim/reference)."""
 
@@ -616,6 +629,7 @@ class Config(_Model):
     capture: CaptureConfig = Field(default_factory=CaptureConfig)
     reference: ReferenceConfig = Field(default_factory=ReferenceConfig)
     orbit: OrbitConfig = Field(default_factory=OrbitConfig)
+    takeover: TakeoverConfig = Field(default_factory=TakeoverConfig)
     output: OutputConfig = Field(default_factory=OutputConfig)
     variants: dict[str, dict[str, Any]] = Field(
         default_factory=dict, description="named sets of overrides {dotted.key: value} that --variant NAME applies "

@@ -54,17 +54,24 @@ def energy_books(log: RunLog, gravity_free: bool = True) -> dict:
     # dilute an error the net makes (a 2 t stage spinning holds far more than the shot net)
     net_ke = log.channel("net")["kinetic_energy_J"]
     E0 = float(net_ke[0])
-    if E0 <= 0:  # a net dropped from rest (S9b): its largest kinetic energy is the scale
+    if "resumed_at_s" in log.metadata:
+        # a run resumed after a capture: the net's kinetic energy at that instant is arbitrary (a net at
+        # rest on the stage); the whole system's largest is the phase's own scale
+        E0 = float(ke.max())
+    elif E0 <= 0:  # a net dropped from rest (S9b): its largest kinetic energy is the scale
         E0 = float(net_ke[:n].max())
     out["energy_scale_J"] = E0
     transfer = _sum_role(log, Role.TRANSFER_ENERGY, n)
     if E0 > 0:
+        # works since the first sample (a resumed run's log starts with the works of its first part)
         work = sysb["constraint_work_J"] + sysb["smooth_work_J"] + transfer
+        work = work - work[0]
         mech = mechanical_energy(log)
         out["energy_balance_rel_error"] = float(np.abs(ke - ke[0] - work).max() / E0)
         out["mechanical_energy_max_rise_rel"] = float((mech - np.minimum.accumulate(mech)).max() / E0)
         out["energy_dissipated_rel"] = float((mech[0] - mech[-1]) / E0)
-        out["supplied_work_J"] = float(_sum_role(log, Role.SUPPLIED_WORK, n)[-1])
+        supplied = _sum_role(log, Role.SUPPLIED_WORK, n)
+        out["supplied_work_J"] = float(supplied[-1] - supplied[0])
     if momentum_conserved(log, gravity_free):
         p = sysb["momentum_Ns"]
         scale = max(float(np.linalg.norm(p[0])), float(np.sum(log.masses * np.linalg.norm(log.vel[0], axis=1))))

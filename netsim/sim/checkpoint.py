@@ -118,8 +118,16 @@ def value_state(obj, roots: set[int]) -> dict:
     return _attributes(obj, roots, set())
 
 
+#: attributes a restore leaves as the rebuilt scene has them: a component's config section comes from the
+#: resumed run's config, which may differ from the checkpoint's only where a resume allows it
+#: (netsim.sim.simulate.RESUMABLE_CHANGES), and may carry fields a newer schema added
+_FROM_THE_CONFIG = ("cfg",)
+
+
 def _restore_into(obj, state: dict, where: str) -> None:
     for name, saved in state.items():
+        if name in _FROM_THE_CONFIG:
+            continue
         current = getattr(obj, name, None)
         if isinstance(saved, _ObjectState):
             if current is None or not _is_plain_object(current):

@@ -106,9 +106,12 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
         path = ckpt_io.find(resume_from)
         ckpt = ckpt_io.load(path)
         _check_resumable(cfg, ckpt, path)
+    if ckpt is None and cfg.takeover.edits_state:
+        raise ConfigError("takeover: edits a resumed state; this run starts at t = 0 (run it with --from)")
     net, engine, scene_xml = make_engine(cfg)
     if ckpt is not None:
         ckpt_io.restore(engine, ckpt)
+        _take_over(cfg, engine)
         if engine.steps * cfg.sim.timestep > cfg.sim.duration + 0.5 * cfg.sim.timestep:
             raise ConfigError(f"sim.duration: {cfg.sim.duration:g} s ends before the checkpoint's "
                               f"t = {engine.time:g} s")
@@ -146,10 +149,31 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
     return RunOutput(result=result, metrics=metrics, out_dir=out)
 
 
-#: what a resumed run may change in its config; everything else the state fixes. The orbit adds no body
-#: and holds no state: a captured state can be taken into orbit. (A later phase's new controllers or chaser
-#: modes need their own take-over rules.)
-RESUMABLE_CHANGES = ("name", "description", "variant", "variants.", "sim.duration", "output.", "orbit.")
+#: what a resumed run may change in its config; everything else the state fixes. The orbit and the chaser's
+#: propulsion add no body and start from the state they find: a captured state can be taken into orbit and
+#: flown. ``takeover`` edits the state itself. (New winch or closing controllers need take-over rules.)
+RESUMABLE_CHANGES = ("name", "description", "variant", "variants.", "sim.duration", "output.", "orbit.",
+                     "chaser.propulsion.", "takeover.")
+
+
+def _take_over(cfg: Config, engine) -> None:
+    """Apply ``cfg.takeover``'s edits to a restored state (before its first step)."""
+    w_body = cfg.takeover.target_angular_velocity_body_deg_s
+    if w_body is None:
+        return
+    target = engine.parts.get("target")
+    if target is None or getattr(target, "fixed", True) or not hasattr(target, "_vadr"):
+        raise ConfigError("takeover.target_angular_velocity_body_deg_s: the scene has no free rigid target")
+    m, d = engine.model, engine.data
+    qa, va, b = target._qadr, target._vadr, target.body_id
+    R = np.empty(9)
+    mujoco.mju_quat2Mat(R, d.qpos[qa + 3:qa + 7])
+    R = R.reshape(3, 3)
+    lever = R @ m.body_ipos[b]  # body origin -> CoM, world
+    v_com = d.qvel[va:va + 3] + np.cross(R @ d.qvel[va + 3:va + 6], lever)
+    w_new = np.deg2rad(np.asarray(w_body, float))
+    d.qvel[va + 3:va + 6] = w_new  # a free joint's angular velocity is in the body frame
+    d.qvel[va:va + 3] = v_com - np.cross(R @ w_new, lever)
 
 
 def _flat(d: dict, prefix: str = "") -> dict:

@@ -1,0 +1,84 @@
+"""The post-capture report of a resumed run (issue #20, S12): the target's angular rate over time and its
+decay time constant, the cords' tension peaks, the net's hold, the chaser's station error and its
+propellant, as a Markdown table and a figure.
+
+    python tools/post_capture_report.py RUN_DIR [--into docs/post_capture.md]
+
+The decay time constant is the least-squares fit of ln |w(t)| = ln |w0| - t / tau over the run (a
+constant rate gives tau = inf, printed as "none")."""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+
+from netsim.log.reader import read_log
+
+
+def report(run: Path) -> tuple[str, dict]:
+    log = read_log(run / "run.mcap")
+    metrics = json.loads((run / "metrics.json").read_text())
+    t = log.t
+    w = np.linalg.norm(np.asarray(log.channel("target")["angular_velocity_rad_s"]), axis=1)
+    slope = float(np.polyfit(t - t[0], np.log(np.maximum(w, 1e-300)), 1)[0])
+    tau = -1.0 / slope if slope < 0 else float("inf")
+    cords = log.instances("cord")
+    peaks = {k: float(np.max(log.channel(k)["peak_tension_N"])) for k in cords}
+    chaser = np.asarray(log.channel("chaser")["pose"])[:, :3]
+    station_error = float(np.linalg.norm(chaser - chaser[0], axis=1).max())
+    prop = log.channel("propulsion") if "propulsion" in log.parts else None
+    out = {
+        "resumed_at_s": float(t[0]), "end_s": float(t[-1]),
+        "target_rate_start_deg_s": float(np.degrees(w[0])), "target_rate_end_deg_s": float(np.degrees(w[-1])),
+        "target_rate_decay_time_constant_s": tau,
+        "max_cord_peak_tension_N": max(peaks.values()) if peaks else float("nan"),
+        "chaser_station_error_max_m": station_error,
+        "chaser_delta_v_m_s": float(prop["delta_v_m_s"][-1] - prop["delta_v_m_s"][0]) if prop else 0.0,
+        "propellant_kg": float(prop["propellant_kg"][-1] - prop["propellant_kg"][0]) if prop else 0.0,
+        "enclosed_s": metrics.get("enclosed_duration_s"), "captured": metrics.get("captured"),
+        "captured_com_in_hull": metrics.get("captured_com_in_hull"),
+        "energy_balance_rel_error": metrics.get("energy_balance_rel_error"),
+        "wall_time_s": metrics.get("wall_time_s"),
+    }
+    fmt = {float: "{:.4g}"}
+    rows = "\n".join(f"| {k} | {fmt[float].format(v) if isinstance(v, float) else v} |" for k, v in out.items())
+    table = f"| quantity | value |\n|---|---|\n{rows}\n"
+    _figure(run, t, w, log, cords)
+    return table, out
+
+
+def _figure(run: Path, t, w, log, cords) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
+    ax[0].plot(t, np.degrees(w))
+    ax[0].set_ylabel("target |w| [deg/s]")
+    for k in cords:
+        ax[1].plot(t, log.channel(k)["peak_tension_N"], lw=0.7, label=k)
+    ax[1].set_ylabel("cord peak tension [N]")
+    ax[1].legend(fontsize=7)
+    chaser = np.asarray(log.channel("chaser")["pose"])[:, :3]
+    target = np.asarray(log.channel("target")["position_m"])
+    ax[2].plot(t, np.linalg.norm(chaser - target, axis=1))
+    ax[2].set_ylabel("chaser-target distance [m]")
+    ax[2].set_xlabel("t [s]")
+    fig.tight_layout()
+    fig.savefig(run / "post_capture.png", dpi=110)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("run", type=Path)
+    args = ap.parse_args()
+    table, out = report(args.run)
+    print(table)
+    print(f"figure: {args.run / 'post_capture.png'}")
+
+
+if __name__ == "__main__":
+    main()
