@@ -163,10 +163,21 @@ class CordComponent(Component):
         if self.winch is not None:  # the cord's stiffness EA / L follows the reeled length (once a sample)
             self._map(self.model, self.current_rest_length())
 
-    def strain_energy(self) -> float:
-        """The cord's elastic energy EA / L0 max(0, L - L0)^2 / 2 [J], with L0 the current rest length."""
+    def length_now(self, engine) -> float:
+        """The cord's length from its exit to its end at the current state [m]: the polyline through its
+        sites' positions now (a spatial tendon through sites is that polyline), where :meth:`length` reads
+        the tendon's length at the start of the last step."""
+        return polyline_length(engine.kinematics_now().site_xpos, self.site_ids, 0)
+
+    def strain_energy(self, engine=None) -> float:
+        """The cord's elastic energy EA / L0 max(0, L - L0)^2 / 2 [J] at the current state, L0 the current rest
+        length. With the engine, L is the length now (:meth:`length_now`): the books pair it with the
+        kinetic energy of the same state. A ring node that a contact throws across centimetres within a
+        step made the step-old length read a stretch of 2.6 cm on a 2.1 m cord (K 1.05e5 N/m: 35 J) while
+        the cord's row held 3 N (the S12 run, docs/post_capture.md)."""
         rest = self.current_rest_length()
-        stretch = max(self.length() - rest, 0.0)
+        length = self.length() if engine is None else self.length_now(engine)
+        stretch = max(length - rest, 0.0)
         return 0.5 * self.design.axial_stiffness / rest * stretch**2
 
     def take_peak_tension(self) -> float:
@@ -180,7 +191,7 @@ class CordComponent(Component):
                 scalar("rest_length_m", "m", lambda e: self.current_rest_length()),
                 scalar("tension_N", "N", lambda e: self.tension()),
                 scalar("peak_tension_N", "N", lambda e: self.take_peak_tension(), doc="largest since the last sample"),
-                scalar("strain_energy_J", "J", lambda e: self.strain_energy(), Role.POTENTIAL_ENERGY),
+                scalar("strain_energy_J", "J", lambda e: self.strain_energy(e), Role.POTENTIAL_ENERGY),
                 Observable("points", "m", lambda e: self.data.site_xpos[self.site_ids].copy(), shape=("points", 3),
                            encoding="points", doc="the cord's route points, exit to end")]
 

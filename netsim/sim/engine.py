@@ -138,6 +138,11 @@ class MujocoEngine:
             self._probe_steps, self._probe_contacts = self.steps, False
         return p
 
+    def kinematics_now(self) -> mujoco.MjData:
+        """The probe data with the kinematics of the current state (positions of bodies and sites now; the
+        main data's describe the start of the last step). Read it, never write it."""
+        return self._probe_state()
+
     def contacts_now(self) -> mujoco.MjData:
         """The probe data with the contacts of the current state (mj_collision at the positions now;
         the main data's contacts describe the start of the last step): the contacts' elastic energy
