@@ -29,6 +29,7 @@ from __future__ import annotations
 import numpy as np
 
 from netsim.jit import njit
+from netsim.laws.quaternion import quat_to_mat_into
 
 EARTH_MU_M3_S2 = 3.986004418e14  # GM of the Earth [m^3/s^2]
 EARTH_RADIUS_M = 6378137.0  # equatorial radius [m]
@@ -121,21 +122,6 @@ def rigid_force_torque(x_com, v_com, omega, inertia_world, m, n, radial, normal,
 
 
 @njit(cache=True)
-def _quat_mat(w, x, y, z):
-    R = np.empty((3, 3))
-    R[0, 0] = 1 - 2 * (y * y + z * z)
-    R[0, 1] = 2 * (x * y - w * z)
-    R[0, 2] = 2 * (x * z + w * y)
-    R[1, 0] = 2 * (x * y + w * z)
-    R[1, 1] = 1 - 2 * (x * x + z * z)
-    R[1, 2] = 2 * (y * z - w * x)
-    R[2, 0] = 2 * (x * z - w * y)
-    R[2, 1] = 2 * (y * z + w * x)
-    R[2, 2] = 1 - 2 * (x * x + y * y)
-    return R
-
-
-@njit(cache=True)
 def _cross(a, b):
     return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
 
@@ -152,9 +138,10 @@ def rigid_forces(qpos, qvel, qadr, dadr, body, body_ipos, body_iquat, body_inert
     for k in range(qadr.shape[0]):
         qa, da, b = qadr[k], dadr[k], body[k]
         q = qpos[qa + 3:qa + 7]
-        norm = np.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
-        R = _quat_mat(q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm)
-        Ri = _quat_mat(body_iquat[b, 0], body_iquat[b, 1], body_iquat[b, 2], body_iquat[b, 3])
+        R = np.empty((3, 3))
+        quat_to_mat_into(q / np.sqrt(q @ q), R)
+        Ri = np.empty((3, 3))
+        quat_to_mat_into(body_iquat[b], Ri)
         lever = R @ body_ipos[b]
         omega = R @ qvel[da + 3:da + 6]
         x_com = qpos[qa:qa + 3] + lever
