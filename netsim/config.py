@@ -159,6 +159,13 @@ class SimConfig(_Model):
     divergence: DivergenceConfig = Field(default_factory=DivergenceConfig)
 
 
+def _check_phases_in_order(schedule) -> None:
+    """A schedule (winch or propulsion) starts at 0 and runs in increasing time order, or a one-line error."""
+    starts = [p.start for p in schedule]
+    if not starts or starts[0] != 0.0 or any(b <= a for a, b in zip(starts, starts[1:])):
+        raise ValueError("schedule: phases must start at 0 and be in increasing time order")
+
+
 class ThrustPhase(_Model):
     """One window of the chaser's propulsion schedule: from ``start`` on, the thrusters run in ``mode``."""
 
@@ -193,9 +200,7 @@ class PropulsionConfig(_Model):
 
     @model_validator(mode="after")
     def _schedule_in_order(self) -> "PropulsionConfig":
-        starts = [p.start for p in self.schedule]
-        if not starts or starts[0] != 0.0 or any(b <= a for a, b in zip(starts, starts[1:])):
-            raise ValueError("schedule: phases must start at 0 and be in increasing time order")
+        _check_phases_in_order(self.schedule)
         for p in self.schedule:
             if p.mode == "burn" and abs(float(np.linalg.norm(p.direction)) - 1.0) > 1e-9:
                 raise ValueError(f"schedule: the burn at {p.start:g} s has a direction that is not a unit vector")
@@ -277,9 +282,7 @@ class WinchConfig(_Model):
 
     @model_validator(mode="after")
     def _schedule_in_order(self) -> "WinchConfig":
-        starts = [p.start for p in self.schedule]
-        if not starts or starts[0] != 0.0 or any(b <= a for a, b in zip(starts, starts[1:])):
-            raise ValueError("schedule: phases must start at 0 and be in increasing time order")
+        _check_phases_in_order(self.schedule)
         return self
 
     def phases(self) -> tuple[WinchPhase, ...]:

@@ -3,8 +3,8 @@
 It adds, before every step, the Clohessy-Wiltshire force to every body with mass and the gravity-
 gradient, centrifugal and gyroscopic torques of the rotating frame to every rigid (free-joint) body,
 into ``qfrc_applied``. It reads the state from qpos and qvel directly (the data's kinematics describe
-the start of the last step): point bodies (three world slides: knots, corner masses, tether beads) in one
-compiled kernel, the few rigid bodies (chaser, target) in numpy. Its potential (tidal plus the rigid
+the start of the last step): point bodies (three world slides: knots, corner masses, tether beads) and
+the few rigid bodies (chaser, target) in two compiled kernels (netsim.laws.orbit). Its potential (tidal plus the rigid
 bodies' orientation energy) is declared, so the energy books' mechanical energy is the Jacobi integral;
 its forces are external to the system, so it declares the system anchored (no momentum check).
 
@@ -36,7 +36,6 @@ class OrbitComponent(Component):
         self.n = cfg.resolved_mean_motion()
         self.radial = np.ascontiguousarray(cfg.radial_axis, dtype=float)
         self.normal = np.ascontiguousarray(cfg.normal_axis, dtype=float)
-        self.potential = 0.0  # J, at the start of the last step (for the books it is recomputed at the sample)
 
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         self.model, self.data = model, data
@@ -75,12 +74,11 @@ class OrbitComponent(Component):
 
     def before_step(self, engine) -> None:
         d = self.data
-        U = law.point_forces(d.qpos, d.qvel, self.point_qadr, self.point_dadr, self.point_pos0, self.point_bodies,
-                             self.model.body_mass, self.n, self.radial, self.normal, self.h, d.qfrc_applied)
+        law.point_forces(d.qpos, d.qvel, self.point_qadr, self.point_dadr, self.point_pos0, self.point_bodies,
+                         self.model.body_mass, self.n, self.radial, self.normal, self.h, d.qfrc_applied)
         if self.rigid_bodies.size:
-            U += law.rigid_forces(d.qpos, d.qvel, *self._rigid_args(), self.n, self.radial, self.normal, self.h,
-                                  d.qfrc_applied)
-        self.potential = U
+            law.rigid_forces(d.qpos, d.qvel, *self._rigid_args(), self.n, self.radial, self.normal, self.h,
+                             d.qfrc_applied)
 
     def potential_now(self) -> float:
         """The orbit field's potential at the current state [J] (tidal and centrifugal, the rigid bodies'

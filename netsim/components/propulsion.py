@@ -68,17 +68,18 @@ class PropulsionComponent(Component):
         if chaser is None or chaser.fixed:
             raise ValueError("chaser.propulsion: needs a free-flying chaser (chaser.fixed: false)")
         self.chaser = chaser
-        self.body = model.body("chaser").id
-        j = int(model.body_jntadr[self.body])
-        self.qadr, self.dadr = int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j])
+        self.dadr = chaser.dadr  # the chaser's free joint: force on its first three dofs, torque on the rest
 
     def _state(self):
-        d = self.data
-        q = d.qpos[self.qadr:self.qadr + 7]
+        """The chaser's (position, quaternion, attitude matrix, velocity, body angular velocity) now."""
+        pos, quat, v, omega = self.chaser.state()
         R = np.empty(9)
-        mujoco.mju_quat2Mat(R, q[3:])
-        return q[:3].copy(), q[3:].copy(), R.reshape(3, 3), d.qvel[self.dadr:self.dadr + 3].copy(), \
-            d.qvel[self.dadr + 3:self.dadr + 6].copy()
+        mujoco.mju_quat2Mat(R, quat)
+        return pos, quat, R.reshape(3, 3), v, omega
+
+    def _mass(self) -> float:
+        """What the thrusters move [kg]: the chaser with the cable on its drum and the bodies it carries."""
+        return self.chaser.mass + self.chaser.carried_mass()
 
     def _enter(self, index: int) -> None:
         self._phase_index = index
@@ -87,7 +88,7 @@ class PropulsionComponent(Component):
 
     def _command(self, phase, pos, v, t: float) -> np.ndarray:
         """The force command [N, world] of the mode."""
-        m, cfg = self.chaser.mass + self.chaser.carried_mass(), self.cfg
+        m, cfg = self._mass(), self.cfg
         if phase.mode == "station_keeping":
             w = cfg.station_frequency
             return -m * (w * w * (pos - self._hold_pos) + 2.0 * w * v)
@@ -133,7 +134,7 @@ class PropulsionComponent(Component):
         inv = np.array([self._hold_quat[0], *(-self._hold_quat[1:])])
         mujoco.mju_mulQuat(err, inv, quat)
         theta = 2.0 * np.sign(err[0] if err[0] != 0 else 1.0) * err[1:]  # small-angle rotation vector
-        inertia = self.model.body_inertia[self.body]
+        inertia = self.model.body_inertia[self.chaser.body]
         w = self.cfg.attitude_frequency
         tau = -inertia * (w * w * theta + 2.0 * w * omega)
         return np.clip(tau, -self.cfg.max_torque, self.cfg.max_torque)
@@ -146,7 +147,7 @@ class PropulsionComponent(Component):
         self.wheel_work += 0.5 * h * float(self.wheel_torque @ v_sum[3:])
         dI = float(np.linalg.norm(self.thrust_world)) * h
         self.impulse += dI
-        self.delta_v += dI / (self.chaser.mass + self.chaser.carried_mass())
+        self.delta_v += dI / self._mass()
         self._step += 1
 
     @property

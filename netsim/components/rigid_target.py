@@ -166,6 +166,20 @@ class RigidTarget(Component):
         w_world = np.deg2rad(np.asarray(self.cfg.angular_velocity_deg_s, float))
         d.qvel[self._vadr + 3:self._vadr + 6] = _mj_quat_to_mat(d.qpos[self._qadr + 3:self._qadr + 7]).T @ w_world
 
+    def spin_about_com(self, omega_body_rad_s) -> None:
+        """Set the body's angular velocity [rad/s, body frame] about its centre of mass, its CoM velocity kept
+        (a resumed run's take-over edit; the body frame's origin need not be the CoM)."""
+        if self.fixed:
+            raise ValueError("the target is fixed: it cannot be spun")
+        m, d = self.model, self.data
+        qa, va = self._qadr, self._vadr
+        R = _mj_quat_to_mat(d.qpos[qa + 3:qa + 7])
+        lever = R @ m.body_ipos[self.body_id]  # body origin -> CoM, world
+        v_com = d.qvel[va:va + 3] + np.cross(R @ d.qvel[va + 3:va + 6], lever)
+        w = np.asarray(omega_body_rad_s, float)
+        d.qvel[va + 3:va + 6] = w  # a free joint's angular velocity is in the body frame
+        d.qvel[va:va + 3] = v_com - np.cross(R @ w, lever)
+
     def before_step(self, engine) -> None:
         if not self.fixed:
             d = self.data

@@ -180,7 +180,7 @@ def _serialised_data(engine) -> bytes:
 
 
 # ------------------------------------------------------------------ save / load
-def capture(engine, runner_state: dict, config_yaml: str) -> dict:
+def capture(engine, config_yaml: str) -> dict:
     """The checkpoint of a MuJoCo engine now (a dict, see :func:`save`)."""
     components = list(engine.parts)
     roots = {id(engine), *(id(c) for c in components)}
@@ -193,7 +193,6 @@ def capture(engine, runner_state: dict, config_yaml: str) -> dict:
         "data": _serialised_data(engine),
         "engine": value_state(engine, roots),
         "components": {f"{c.kind}/{c.prefix}": value_state(c, roots) for c in components},
-        "runner": dict(runner_state),
     }
 
 

@@ -211,7 +211,7 @@ class Runner:
         from netsim.sim import checkpoint
 
         plan = self.checkpoints
-        state = checkpoint.capture(self.engine, {"output_steps": self.steps_per_output}, plan.config_yaml)
+        state = checkpoint.capture(self.engine, plan.config_yaml)
         path = checkpoint.save(plan.folder / checkpoint.checkpoint_name(self.engine.time), state)
         self.written_checkpoints.append(path)
 

@@ -136,8 +136,7 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
         metadata["resumed_from"] = str(path)
         metadata["resumed_at_s"] = repr(ckpt["t_s"])
     header = RunHeader(config_yaml=config_yaml, scene_xml=scene_xml, topology={}, metadata=metadata)
-    with sigterm_as_interrupt():
-        result = runner.run(header)
+    result = runner.run(header)  # it handles SIGTERM itself (netsim.sim.runner.Runner.run)
     metrics: dict = {"status": result.status, "message": result.message}
     if out is not None:
         metrics.update(metrics_from_log(read_log(out / "run.mcap")))
@@ -162,18 +161,9 @@ def _take_over(cfg: Config, engine) -> None:
     if w_body is None:
         return
     target = engine.parts.get("target")
-    if target is None or getattr(target, "fixed", True) or not hasattr(target, "_vadr"):
+    if target is None or not hasattr(target, "spin_about_com") or target.fixed:
         raise ConfigError("takeover.target_angular_velocity_body_deg_s: the scene has no free rigid target")
-    m, d = engine.model, engine.data
-    qa, va, b = target._qadr, target._vadr, target.body_id
-    R = np.empty(9)
-    mujoco.mju_quat2Mat(R, d.qpos[qa + 3:qa + 7])
-    R = R.reshape(3, 3)
-    lever = R @ m.body_ipos[b]  # body origin -> CoM, world
-    v_com = d.qvel[va:va + 3] + np.cross(R @ d.qvel[va + 3:va + 6], lever)
-    w_new = np.deg2rad(np.asarray(w_body, float))
-    d.qvel[va + 3:va + 6] = w_new  # a free joint's angular velocity is in the body frame
-    d.qvel[va:va + 3] = v_com - np.cross(R @ w_new, lever)
+    target.spin_about_com(np.deg2rad(np.asarray(w_body, float)))
 
 
 def _flat(d: dict, prefix: str = "") -> dict:
