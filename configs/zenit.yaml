@@ -117,3 +117,20 @@ variants:
   #   netsim run configs/zenit.yaml -V s12_detumble --from runs/zenit --out runs/s12
   s12_detumble: {sim.duration: 720.0, output.period: 0.2, orbit.enabled: true, orbit.altitude: 800.0e+3,
                  chaser.propulsion.enabled: true, takeover.target_angular_velocity_body_deg_s: [0.0, 0.0, 5.0]}
+  # S13 (issue #20): tow the captured stage. Resume the shipped run's end state at 120 s, in an 800 km orbit with
+  # the chaser leading the stage along the retrograde direction (radial +x, normal +y: along-track is -z, so a
+  # retrograde burn thrusts along +z, the line's direction). The winch takes a towing law: the PD on the line's
+  # tension (the four cords' sum) to 5 N, locked while a cord carries more than 2.5 N (netsim's choice: taut
+  # before the burn, a fixed length under load). Station keeping to 150 s, a retrograde burn from 150 s ramped
+  # over 10 s and cut off at 210 s, then coasting to 300 s (the recoil). 100 N thrusters (netsim's choice, so
+  # that the thrust sweep is not capped).
+  #   netsim run configs/zenit.yaml -V s13_tow --from runs/zenit --out runs/s13
+  #   netsim sweep configs/sweeps/s13_tow.yaml --out runs/sweeps/s13_tow     (thrust and ramp)
+  s13_tow: {sim.duration: 300.0, output.period: 0.1, orbit.enabled: true, orbit.altitude: 800.0e+3,
+            orbit.radial_axis: [1.0, 0.0, 0.0], orbit.normal_axis: [0.0, 1.0, 0.0],
+            chaser.propulsion.enabled: true, chaser.propulsion.max_thrust: 100.0,
+            chaser.propulsion.schedule: [{start: 0.0, mode: station_keeping},
+                                         {start: 150.0, mode: burn, thrust: 20.0, direction: [0.0, 0.0, 1.0], ramp: 10.0},
+                                         {start: 210.0, mode: free}],
+            takeover.winch: {mode: pd, pd_quantity: tether_tension, pd_setpoint: 5.0, pd_kp: 5.0e-3,
+                             tension_limit: 2.5, max_rate: 0.1}}

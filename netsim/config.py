@@ -285,6 +285,10 @@ class WinchConfig(_Model):
         _check_phases_in_order(self.schedule)
         return self
 
+    def law(self) -> "WinchLaw":
+        """The control law of modes 'rate' and 'pd' (a resumed run's ``takeover.winch`` replaces it)."""
+        return WinchLaw(**{k: getattr(self, k) for k in WinchLaw.model_fields})
+
     def phases(self) -> tuple[WinchPhase, ...]:
         """The schedule in force: the named control's (model.md §8; configs/data/winch_controls.yaml, with
         "t_w" the switch time) or the custom one."""
@@ -292,6 +296,43 @@ class WinchConfig(_Model):
             return self.schedule
         return tuple(WinchPhase(**{**p, "start": self.switch_time if p["start"] == "t_w" else float(p["start"])})
                      for p in named_winch_controls()[self.control])
+
+
+class WinchLaw(_Model):
+    """The winch's control law in modes 'rate' and 'pd': the winch section's pd_*, max_rate and tension_*
+    fields (their descriptions there), one value a run carries and a take-over replaces."""
+
+    pd_quantity: Literal["tether_tension", "net_distance", "cord_perimeter"] = "tether_tension"
+    pd_setpoint: float = 0.0
+    pd_kp: float = 0.0
+    pd_kd: float = 0.0
+    max_rate: float = Field(10.0, gt=0)
+    tension_limit: float | None = Field(None, gt=0)
+    tension_lock: Literal["relay", "take_up"] = "relay"
+
+
+class WinchTakeover(_Model):
+    """A new winch controller from the take-over on (a resumed run's own law: the captured run's closing PD
+    is a closing law, not a towing one). One phase, ``mode``, for the rest of the run; the law's fields have
+    the winch section's meaning, and those left out take that section's defaults, not the captured run's."""
+
+    mode: Literal["free", "locked", "rate", "pd"] = Field(..., description="the winch's mode from the take-over on")
+    rate: float = Field(0.0, description="mode 'rate': dL_t/dt, > 0 pays out [m/s]")
+    pd_quantity: Literal["tether_tension", "net_distance", "cord_perimeter"] = Field(
+        "tether_tension", description="mode 'pd': the measured quantity (tether_tension: the line's pull on the drum, "
+        "the closing cords' sum when they are the line) [N or m]")
+    pd_setpoint: float = Field(0.0, description="mode 'pd': set point [N or m]")
+    pd_kp: float = Field(0.0, description="mode 'pd': rate per unit error [m/s per N or 1/s]; > 0 on tension pays "
+                         "out above the set point and reels in below it")
+    pd_kd: float = Field(0.0, description="mode 'pd': rate per unit error rate [m per N or -]")
+    max_rate: float = Field(10.0, gt=0, description="largest |dL_t/dt| [m/s]")
+    tension_limit: float | None = Field(None, gt=0, description="mode 'pd': lock the winch while a line's tension "
+                                        "exceeds this [N] (none: no lock)")
+    tension_lock: Literal["relay", "take_up"] = Field("relay", description="how the lock is applied (the winch "
+                                                      "section's)")
+
+    def law(self) -> WinchLaw:
+        return WinchLaw(**{k: getattr(self, k) for k in WinchLaw.model_fields})
 
 
 def _data_file(name: str) -> Path:
@@ -574,9 +615,13 @@ class TakeoverConfig(_Model):
         None, description="set the target's angular velocity, in its body frame, about its centre of mass "
         "(its CoM velocity kept; the net is not moved) [deg/s]")
 
+    winch: WinchTakeover | None = Field(
+        None, description="replace the chaser winch's controller from the take-over on (one mode for the rest of "
+        "the run); none: the captured run's controller goes on")
+
     @property
     def edits_state(self) -> bool:
-        return self.target_angular_velocity_body_deg_s is not None
+        return self.target_angular_velocity_body_deg_s is not None or self.winch is not None
 
 
 class ReferenceConfig(_Model):

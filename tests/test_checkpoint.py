@@ -114,3 +114,27 @@ def test_a_captured_state_can_be_taken_into_orbit(tmp_path):
     bound = 0.5 * (3 * n**2 * reach + 2 * n * 5.0) * dt**2  # tidal plus Coriolis at <= 5 m/s, over dt
     gap = float(np.abs(a.pos[-1] - b.pos[-1]).max())
     assert 0.0 < gap <= bound, f"the orbit moved the net by {gap:.3g} m in {dt:.2f} s (bound {bound:.3g} m)"
+
+
+def test_a_take_over_hands_the_winch_a_new_law_that_its_checkpoints_carry(tmp_path):
+    """``takeover.winch`` replaces the captured run's controller: the D6 winch paying out at 2 m/s is locked
+    from the resume on (its length holds to within the servo's compliance, motor force limit / servo
+    stiffness); a run resumed from that run's own checkpoint with the original config keeps the new law
+    (the law is state) instead of falling back to D6."""
+    simulate(load_config(BASE, SPLIT_RUN + ["output.checkpoints=[0.5]"]), tmp_path / "paying")
+    locked = SPLIT_RUN + ["takeover.winch={mode: locked}"]
+    held = simulate(load_config(BASE, locked), tmp_path / "held", resume_from=f"{tmp_path / 'paying'}@0.5")
+    assert held.result.status == "completed", held.result.message
+    a, b = read_log(tmp_path / "paying/run.mcap"), read_log(tmp_path / "held/run.mcap")
+    paid_out = np.asarray(a.channel("winch")["length_m"])
+    k = int(np.searchsorted(a.t, 0.5 - 1e-9))
+    assert paid_out[-1] - paid_out[k] > 0.9, "the unsplit D6 run does not pay out (test premise)"
+    held_length = np.asarray(b.channel("winch")["length_m"])
+    compliance = 2000.0 / 1e6  # m: winch.motor_force_limit / winch.servo_stiffness
+    drift = float(np.abs(held_length - held_length[0]).max())
+    assert drift <= compliance, f"the locked winch moved {drift:.3g} m (compliance {compliance:.3g} m)"
+    later = simulate(load_config(BASE, SPLIT_RUN + ["sim.duration=1.2"]), tmp_path / "later", resume_from=tmp_path / "held")
+    assert later.result.status == "completed", later.result.message
+    again = np.asarray(read_log(tmp_path / "later/run.mcap").channel("winch")["length_m"])
+    drift = float(np.abs(again - held_length[0]).max())
+    assert drift <= compliance, f"resumed without the take-over, the winch moved {drift:.3g} m: its law was lost"

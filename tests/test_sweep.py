@@ -496,3 +496,45 @@ metrics: [mouth_area_max_ratio, distance_travelled_m]
     rows = pq.read_table(out / "results.parquet").to_pylist()
     assert [r["status"] for r in rows] == ["completed", "completed"], rows
     assert moved.name in {r["key"] for r in rows}
+
+
+def test_a_field_of_a_list_element_and_a_sweep_that_resumes_a_state(tmp_path):
+    """``a.b[k].f`` sets one field of a mapping element (its other fields and the other elements stay);
+    ``from:`` makes every point resume the same checkpoint, which belongs in the point's key; each point
+    then continues that state (its log starts where the checkpoint is)."""
+    from netsim.config_io import load_config
+    from netsim.log.reader import read_log
+    from netsim.sim.simulate import simulate
+    from netsim.sweep.run import plan, run_sweep
+
+    base = ROOT / "configs/deploy_tether_22m.yaml"
+    quick = ["net.nodes_per_side=5", "sim.duration=0.2", "output.progress=false"]
+    simulate(load_config(base, quick), tmp_path / "start")
+    sched = "[{start: 0.0, mode: station_keeping}, {start: 0.25, mode: burn, thrust: 1.0, ramp: 0.0}]"
+    def write(body: str) -> Path:
+        path = tmp_path / "resumed.yaml"
+        path.write_text(body)
+        return path
+
+    text = f"""base: {base}
+set: [{', '.join(quick[:1])}, sim.duration=0.3, chaser.propulsion.enabled=true, "chaser.propulsion.schedule={sched}"]
+axes:
+  - {{path: "chaser.propulsion.schedule[1].thrust", values: [2.0, 5.0]}}
+"""
+    plain = plan(load_sweep(write(text)))
+    phases = [r["chaser"]["propulsion"]["schedule"] for _, _, r in plain]
+    assert [p[1]["thrust"] for p in phases] == [2.0, 5.0]
+    assert all(p[1]["start"] == 0.25 and p[1]["mode"] == "burn" and p[0]["mode"] == "station_keeping" for p in phases)
+    sw = write(f"from: {tmp_path / 'start'}\n" + text)
+    resumed = plan(load_sweep(sw))
+    assert {k for _, k, _ in resumed}.isdisjoint(k for _, k, _ in plain), "the resumed state is not in the key"
+    counts = run_sweep(load_sweep(sw), tmp_path / "out", keep_logs=True)
+    assert counts["run"] == 2 and counts["failed_now"] == 0, counts
+    for _, k, _ in resumed:
+        log = read_log(tmp_path / "out" / "points" / k / "run.mcap")
+        assert log.t[0] > 0.19, f"point {k} did not resume the 0.2 s state (first sample {log.t[0]} s)"
+    with pytest.raises(ConfigError, match="from"):
+        load_sweep(write(f"from: {tmp_path / 'nowhere'}\n" + text))
+    bad = text.replace("schedule[1].thrust", "schedule[1].thrusts")
+    with pytest.raises(ConfigError, match="no field thrusts"):
+        plan(load_sweep(write(bad)))

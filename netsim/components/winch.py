@@ -86,6 +86,7 @@ class WinchComponent(Component):
         self.host_node = host_node
         self.cfg = cfg
         self.phases = cfg.phases()
+        self.law = cfg.law()  # the control law of modes rate and pd (a take-over replaces it: take_over)
         self.capacity = float(max(capacity, initial_length))
         self.initial_length = float(initial_length)
         self.min_length = float(min(min_length, initial_length))
@@ -270,6 +271,18 @@ class WinchComponent(Component):
             self._phase_index += 1
         return self.phases[self._phase_index]
 
+    def take_over(self, mode: str, rate: float, law) -> None:
+        """A new controller from now on (a resumed run's ``takeover.winch``): one phase in ``mode`` (at
+        ``rate`` [m/s] in mode 'rate') with the control law ``law`` (a WinchLaw). A closing activation that
+        has not fired yet would switch the winch to its closing law again."""
+        from netsim.config import WinchPhase
+
+        self.phases = (WinchPhase(start=0.0, mode=mode, rate=rate),)
+        self._phase_index = 0
+        self.law = law
+        self._err_prev = None  # the PD's error rate starts afresh with its new quantity
+        self.locked_by_tension = False
+
     def _apply_free(self) -> None:
         m, d = self.model, self.data
         d.eq_active[self.eq] = 0
@@ -279,7 +292,7 @@ class WinchComponent(Component):
 
     def before_step(self, engine) -> None:
         phase = self.phase(engine.time)
-        d, cfg = self.data, self.cfg
+        d, cfg, law = self.data, self.cfg, self.law
         self._v_before = float(d.qvel[self.dadr])
         # the static spool's pick-up: the line brings the cable it takes from the store to its speed
         self._pickup_force = (spool_law.pickup_force(self.cable_linear_density, self._v_before)
@@ -295,19 +308,19 @@ class WinchComponent(Component):
         if phase.mode == "locked":
             rate = 0.0
         elif phase.mode == "rate":
-            rate = min(max(float(phase.rate), -cfg.max_rate), cfg.max_rate)
+            rate = min(max(float(phase.rate), -law.max_rate), law.max_rate)
         else:  # pd on the measured quantity, with the tension lock
-            err = self._measure() - cfg.pd_setpoint
+            err = self._measure() - law.pd_setpoint
             derr = 0.0 if self._err_prev is None else (err - self._err_prev) / self.h
             self._err_prev = err
-            rate = min(max(cfg.pd_kp * err + cfg.pd_kd * derr, -cfg.max_rate), cfg.max_rate)  # per step: no numpy
-            self.locked_by_tension = cfg.tension_limit is not None and self.max_line_tension() > cfg.tension_limit
+            rate = min(max(law.pd_kp * err + law.pd_kd * derr, -law.max_rate), law.max_rate)  # per step: no numpy
+            self.locked_by_tension = law.tension_limit is not None and self.max_line_tension() > law.tension_limit
             if self.locked_by_tension:
                 rate = 0.0
-            elif rate < 0.0 and cfg.tension_lock == "take_up" and cfg.tension_limit is not None and self.lines:
+            elif rate < 0.0 and law.tension_lock == "take_up" and law.tension_limit is not None and self.lines:
                 # the relay's sliding mode: reel no further this step than brings a cord to the limit, so
                 # the lock does not trip on an overshoot of the step's own making and release a step later
-                take = min(c.take_up_to(cfg.tension_limit) for c in self.lines)
+                take = min(c.take_up_to(law.tension_limit) for c in self.lines)
                 rate = max(rate, -max(take, 0.0) / self.h)
         self.commanded_rate = rate
         if not self._servo_on and not self.slipping:  # take hold where the drum is
@@ -357,9 +370,9 @@ class WinchComponent(Component):
         return self.tether.max_tension() if self.tether is not None else 0.0
 
     def _measure(self) -> float:
-        if self.cfg.pd_quantity == "tether_tension":
+        if self.law.pd_quantity == "tether_tension":
             return self.tether.winch_tension() if self.tether is not None else 0.0
-        if self.cfg.pd_quantity == "cord_perimeter":  # model.md §10: the cords' length along the mouth
+        if self.law.pd_quantity == "cord_perimeter":  # model.md §10: the cords' length along the mouth
             return sum(c.perimeter_length() for c in self.lines) / len(self.lines) if self.lines else 0.0
         chaser = self.parts.get("chaser")
         pos = self.net.positions()

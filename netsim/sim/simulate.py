@@ -111,7 +111,7 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
     net, engine, scene_xml = make_engine(cfg)
     if ckpt is not None:
         ckpt_io.restore(engine, ckpt)
-        _take_over(cfg, engine)
+        _take_over(cfg, engine, _saved_config(ckpt, path).takeover)
         if engine.steps * cfg.sim.timestep > cfg.sim.duration + 0.5 * cfg.sim.timestep:
             raise ConfigError(f"sim.duration: {cfg.sim.duration:g} s ends before the checkpoint's "
                               f"t = {engine.time:g} s")
@@ -150,20 +150,37 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
 
 #: what a resumed run may change in its config; everything else the state fixes. The orbit and the chaser's
 #: propulsion add no body and start from the state they find: a captured state can be taken into orbit and
-#: flown. ``takeover`` edits the state itself. (New winch or closing controllers need take-over rules.)
+#: flown. ``takeover`` edits the state itself, and hands the winch a new controller (``takeover.winch``).
 RESUMABLE_CHANGES = ("name", "description", "variant", "variants.", "sim.duration", "output.", "orbit.",
                      "chaser.propulsion.", "takeover.")
 
 
-def _take_over(cfg: Config, engine) -> None:
-    """Apply ``cfg.takeover``'s edits to a restored state (before its first step)."""
-    w_body = cfg.takeover.target_angular_velocity_body_deg_s
-    if w_body is None:
-        return
-    target = engine.parts.get("target")
-    if target is None or not hasattr(target, "spin_about_com") or target.fixed:
-        raise ConfigError("takeover.target_angular_velocity_body_deg_s: the scene has no free rigid target")
-    target.spin_about_com(np.deg2rad(np.asarray(w_body, float)))
+def _take_over(cfg: Config, engine, applied) -> None:
+    """Apply ``cfg.takeover``'s edits to a restored state (before its first step). ``applied``: the
+    take-over of the run that wrote the checkpoint; an edit equal to one it made is in the state already
+    (a run resumed from its own checkpoint is not spun up or handed a new winch law twice)."""
+    take = cfg.takeover
+    w_body = take.target_angular_velocity_body_deg_s
+    if w_body is not None and w_body != applied.target_angular_velocity_body_deg_s:
+        target = engine.parts.get("target")
+        if target is None or not hasattr(target, "spin_about_com") or target.fixed:
+            raise ConfigError("takeover.target_angular_velocity_body_deg_s: the scene has no free rigid target")
+        target.spin_about_com(np.deg2rad(np.asarray(w_body, float)))
+    if take.winch is not None and take.winch != applied.winch:
+        winch = engine.parts.get("winch", "")  # the chaser's (a corner-mass winch has its cord's prefix)
+        if winch is None or winch.host_node is not None:
+            raise ConfigError("takeover.winch: the scene has no chaser winch")
+        winch.take_over(take.winch.mode, take.winch.rate, take.winch.law())
+
+
+def _saved_config(ckpt: dict, path: Path) -> Config:
+    """The config of the run that wrote a checkpoint, or a one-line error."""
+    import yaml
+
+    try:
+        return Config.model_validate(yaml.safe_load(ckpt["config_yaml"]))
+    except Exception as err:  # noqa: BLE001 - a checkpoint from another schema
+        raise ConfigError(f"--from {path}: its config no longer loads ({err})") from None
 
 
 def _flat(d: dict, prefix: str = "") -> dict:
@@ -179,12 +196,7 @@ def _flat(d: dict, prefix: str = "") -> dict:
 
 def _check_resumable(cfg: Config, ckpt: dict, path: Path) -> None:
     """A one-line error if ``cfg`` changes what the checkpoint's state fixes."""
-    import yaml
-
-    try:
-        saved = Config.model_validate(yaml.safe_load(ckpt["config_yaml"]))
-    except Exception as err:  # noqa: BLE001 - a checkpoint from another schema
-        raise ConfigError(f"--from {path}: its config no longer loads ({err})") from None
+    saved = _saved_config(ckpt, path)
     old, new = _flat(saved.model_dump(mode="json")), _flat(cfg.model_dump(mode="json"))
     changed = sorted(k for k in set(old) | set(new) if old.get(k) != new.get(k)
                      and not any(k == p or (p.endswith(".") and k.startswith(p)) for p in RESUMABLE_CHANGES))

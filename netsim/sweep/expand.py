@@ -6,6 +6,7 @@ A sweep file (``configs/sweeps/*.yaml``)::
     base: ../deploy_5m_fine.yaml         # the base config, relative to the sweep file
     set: [sim.duration=6]                # --set overrides applied to every point
     variants: []                         # the base config's variants applied to every point
+    from: runs/zenit                     # optional: every point resumes this run's state (netsim run --from)
     seed: 0                              # seeds the Monte-Carlo draws (and is each point's sim.seed base)
     samples: 0                           # Monte-Carlo draws (needed when an axis has a distribution)
     axes:                                # crossed with each other (a grid)
@@ -22,7 +23,8 @@ Axis paths are
 
 - dotted config keys (``ejection.corner_speed``);
 - one element of a list-valued key, ``ejection.perturbation.corner_speed_factors[2]`` (the other
-  elements keep the base config's values; several indices of one list may be swept together);
+  elements keep the base config's values; several indices of one list may be swept together), or one
+  field of a mapping element, ``chaser.propulsion.schedule[1].thrust`` (its other fields stay);
 - ``base``: a config file (relative to the sweep file) in place of the sweep's ``base``, so one table
   can span scenarios (config x variants: the S7-S10 closures); the sweep's ``base`` is then optional;
 - ``variants``: a base-config variant name, or a list of names, applied after the sweep's own
@@ -49,7 +51,7 @@ from netsim.config import ConfigError
 from netsim.config_io import refuse_duplicate_keys
 
 DERIVED = ("derived.corner_mass_ratio",)
-_INDEXED = re.compile(r"^(?P<path>[A-Za-z_][\w.]*)\[(?P<index>\d+)\]$")
+_INDEXED = re.compile(r"^(?P<path>[A-Za-z_][\w.]*)\[(?P<index>\d+)\](?:\.(?P<field>[A-Za-z_]\w*))?$")
 
 
 @dataclass(frozen=True)
@@ -77,6 +79,7 @@ class Sweep:
     metrics: tuple[str, ...] | None
     source: str = "<sweep>"
     table: dict | None = None  # the declarative results table (netsim.sweep.table)
+    resume_from: str | None = None  # every point resumes this state (a run folder, checkpoint or RUN_DIR@t)
     extra: dict = field(default_factory=dict)
 
 
@@ -102,7 +105,7 @@ def load_sweep(path: str | Path) -> Sweep:
     except yaml.YAMLError as exc:
         raise ConfigError(f"{src}: invalid YAML: {getattr(exc, 'problem', exc)}") from None
     refuse_duplicate_keys(root, src)
-    known = {"name", "description", "base", "set", "variants", "seed", "samples", "axes", "metrics", "table"}
+    known = {"name", "description", "base", "set", "variants", "from", "seed", "samples", "axes", "metrics", "table"}
     for key in data:
         if key not in known:
             raise _err(src, str(key), "unknown key")
@@ -137,7 +140,24 @@ def load_sweep(path: str | Path) -> Sweep:
         table = check_table(data["table"], src, swept | set(metrics) if metrics else None)
     return Sweep(name=str(data.get("name", path.stem)), base=base, overrides=tuple(data.get("set") or ()),
                  variants=tuple(data.get("variants") or ()), seed=int(data.get("seed", 0)), samples=samples,
-                 axes=axes, metrics=metrics, source=src, table=table)
+                 axes=axes, metrics=metrics, source=src, table=table, resume_from=_resume_from(data, src))
+
+
+def _resume_from(data: dict, src: str) -> str | None:
+    """The sweep's ``from``: a run folder, checkpoint or ``RUN_DIR@t`` every point resumes (relative to the
+    working directory, as ``netsim run --from``); it must exist when the sweep is planned."""
+    if "from" not in data:
+        return None
+    value = data["from"]
+    if not isinstance(value, str) or not value:
+        raise _err(src, "from", "expected a run folder or checkpoint path")
+    from netsim.sim.checkpoint import CheckpointError, find
+
+    try:
+        find(value)
+    except CheckpointError as exc:
+        raise _err(src, "from", str(exc)) from None
+    return str(Path(value).resolve())  # the workers' own working directory may differ (a cluster)
 
 
 def _check_axis(ax: Any, src: str, where: str) -> None:
@@ -157,7 +177,8 @@ def _check_axis(ax: Any, src: str, where: str) -> None:
         raise _err(src, where, "an axis needs a path")
     path = str(ax["path"])
     if "[" in path and not _INDEXED.match(path):
-        raise _err(src, where + ".path", f"{path!r}: a list element is written key.path[index]")
+        raise _err(src, where + ".path", f"{path!r}: a list element is written key.path[index] (or "
+                   "key.path[index].field, one field of a mapping element)")
     if path == "variants" and "values" in ax:
         for v in ax["values"]:
             names = [v] if isinstance(v, str) else v
@@ -256,7 +277,12 @@ def _overrides(params: dict, sweep: Sweep, corner_mass_for_ratio, base_values: d
             k = int(m["index"])
             if k >= len(base):
                 raise ConfigError(f"{sweep.source}: {path}: index {k} is beyond the list's {len(base)} elements")
-            base[k] = value
+            if m["field"] is None:
+                base[k] = value
+            elif not isinstance(base[k], dict) or m["field"] not in base[k]:
+                raise ConfigError(f"{sweep.source}: {path}: element {k} of {m['path']} has no field {m['field']}")
+            else:  # one field of a mapping element (a schedule phase's thrust); its other fields stay
+                base[k] = {**base[k], m["field"]: value}
         elif path in ("variants", "base") or path.startswith("label."):
             continue  # applied as variants / the point's config / a results column only
         elif path == "derived.corner_mass_ratio":

@@ -26,21 +26,23 @@ from netsim.config_io import dump_config, load_config
 from netsim.sweep.expand import Point, Sweep, axis_parts, corner_mass_for_ratio_of, expand, point_key
 
 
-def run_point(base: str, variants: tuple, overrides: tuple, folder: str, keep_log: bool) -> dict:
+def run_point(base: str, variants: tuple, overrides: tuple, folder: str, keep_log: bool,
+              resume_from: str | None = None) -> dict:
     """Run one point into ``folder`` (a worker's job): writes config.yaml and result.json there and
-    returns the result row's fields (never raises)."""
+    returns the result row's fields (never raises). ``resume_from``: the state the point continues."""
     from netsim.sim.simulate import simulate
 
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
     # what the point is, in the sweep's own terms: the table and --remeasure find the folder by it
     # when a changed default has changed the resolved config's hash (the folder's name)
-    (out / "point.json").write_text(json.dumps(point_identity(base, variants, overrides)))
+    (out / "point.json").write_text(json.dumps(point_identity(base, variants, overrides, resume_from)))
     t0 = time.perf_counter()
     try:
         cfg = load_config(base, list(overrides) + ["output.progress=false"], list(variants))
         (out / "config.yaml").write_text(dump_config(cfg))
-        run = simulate(cfg, out, progress=False, checkpoints=keep_log)  # a point's state is kept with its log
+        # a point's state is kept with its log
+        run = simulate(cfg, out, progress=False, checkpoints=keep_log, resume_from=resume_from)
         result = {"status": run.result.status, "message": run.result.message, "seed": cfg.sim.seed,
                   "metrics": {k: v for k, v in run.metrics.items() if k not in ("status", "message")}}
         if not keep_log:
@@ -62,9 +64,13 @@ def run_point(base: str, variants: tuple, overrides: tuple, folder: str, keep_lo
     return result
 
 
-def point_identity(base, variants, overrides) -> dict:
-    """A point as the sweep file defines it: its config file, variants and overrides."""
-    return {"base": str(Path(base).resolve()), "variants": list(variants), "overrides": list(overrides)}
+def point_identity(base, variants, overrides, resume_from: str | None = None) -> dict:
+    """A point as the sweep file defines it: its config file, variants and overrides (and the state it
+    resumes, if any)."""
+    ident = {"base": str(Path(base).resolve()), "variants": list(variants), "overrides": list(overrides)}
+    if resume_from is not None:
+        ident["from"] = str(Path(resume_from).resolve())
+    return ident
 
 
 def point_folders(sweep: Sweep, planned, out: Path) -> list[Path]:
@@ -78,7 +84,8 @@ def point_folders(sweep: Sweep, planned, out: Path) -> list[Path]:
     for p, key, _ in planned:
         folder = out / "points" / key
         if not (folder / "result.json").is_file():
-            ident = json.dumps(point_identity(p.base or sweep.base, (*sweep.variants, *p.variants), p.overrides))
+            ident = json.dumps(point_identity(p.base or sweep.base, (*sweep.variants, *p.variants), p.overrides,
+                                              sweep.resume_from))
             folder = by_identity.get(ident, folder)
         folders.append(folder)
     return folders
@@ -93,7 +100,9 @@ def plan(sweep: Sweep) -> list[tuple[Point, str, dict | None]]:
         try:
             cfg = load_config(p.base or sweep.base, list(p.overrides), [*sweep.variants, *p.variants])
             resolved = cfg.model_dump(mode="json")
-            out.append((p, point_key(resolved), resolved))
+            # a resumed point is its config and the state it continues: another checkpoint, another key
+            keyed = resolved if sweep.resume_from is None else {**resolved, "resume_from": sweep.resume_from}
+            out.append((p, point_key(keyed), resolved))
         except ConfigError as exc:
             out.append((p, point_key({"invalid": list(p.overrides), "error": str(exc)}), None))
     return out
@@ -201,7 +210,7 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int = 1, executor: str
             ex = make_executor(executor, workers, address)
             try:
                 futures = {ex.submit(run_point, str(p.base or sweep.base), (*sweep.variants, *p.variants), p.overrides,
-                                     str(out / "points" / k), keep_logs): p for p, k in todo}
+                                     str(out / "points" / k), keep_logs, sweep.resume_from): p for p, k in todo}
                 last_table = time.monotonic()
                 for f in as_completed(futures):
                     failures += f.result().get("status") != "completed"
