@@ -37,6 +37,11 @@ class NetConfig(_Model):
     knot_length: float = Field(0.0, ge=0, description="l_knot, thread length lumped into each knot's mass [m]")
     density: float = Field(1390.0, gt=0, description="rho_net, thread material density [kg/m^3]")
     young_modulus: float = Field(70e9, gt=0, description="E_net, thread Young's modulus [Pa]")
+    tensile_strength: float = Field(
+        3.4e9, gt=0, description="the threads' tensile strength [Pa]: the breaking load is strength x pi r^2 (netsim.laws.strength). "
+        "The source gives none; netsim's default is a para-aramid fibre's (Technora, whose 70 GPa and 1390 "
+        "kg/m^3 are the published inputs); a knot or splice weakens a line, which the towing assessment's "
+        "strength factor (capture.tow_strength_factor) covers")
     axial_damping_ratio: float = Field(0.106, ge=0, description="xi_a, axial damping ratio of the threads [-]")
     damping_frequency: float | None = Field(
         None, gt=0,
@@ -358,6 +363,11 @@ class TetherConfig(_Model):
     radius: float = Field(2e-3, gt=0, description="r_t [m]")
     density: float = Field(1390.0, gt=0, description="rho_t [kg/m^3]")
     young_modulus: float = Field(70e9, gt=0, description="E_t [Pa]")
+    tensile_strength: float = Field(
+        3.4e9, gt=0, description="the tether's tensile strength [Pa]: the breaking load is strength x pi r^2 (netsim.laws.strength). "
+        "The source gives none; netsim's default is a para-aramid fibre's (Technora, whose 70 GPa and 1390 "
+        "kg/m^3 are the published inputs); a knot or splice weakens a line, which the towing assessment's "
+        "strength factor (capture.tow_strength_factor) covers")
     axial_damping_ratio: float = Field(0.5, ge=0, description="damping ratio of one segment's axial mode [-]")
     bending: bool = Field(True, description="bending stiffness EI = E pi r^4/4 between segments")
     segment_length: float = Field(0.5, gt=0, description="length of one paid-out segment [m]")
@@ -478,6 +488,11 @@ class ClosingConfig(_Model):
         50.0, gt=0, description="standard closures: the corner winches' motor force limit (they slip above it) [N]")
     cord_radius: float = Field(1.0e-3, gt=0, description="closing cord radius [m] (EA = E pi r^2)")
     cord_young_modulus: float = Field(70e9, gt=0, description="closing cord Young's modulus [Pa]")
+    cord_tensile_strength: float = Field(
+        3.4e9, gt=0, description="the closing cords' tensile strength [Pa]: the breaking load is strength x pi r^2 "
+        "(netsim.laws.strength). The source gives none; netsim's default is a para-aramid fibre's (Technora, "
+        "whose 70 GPa and 1390 kg/m^3 are the published inputs); a knot or splice weakens a line, which the "
+        "towing assessment's strength factor (capture.tow_strength_factor) covers")
     cord_damping_ratio: float = Field(0.5, ge=0, description="damping ratio of a cord's axial mode [-]")
     slack: float = Field(1.0, ge=1.0, description="cord rest length over its path in the flat deployed net [-]")
     tether_line: Literal["cords", "beads"] = Field(
@@ -519,6 +534,14 @@ class CaptureConfig(_Model):
         0.1, gt=0, description="the capture-quality index is computed this often, and held between (its event "
         "times resolve to this) [s]: it tests every target surface sample against every facet of the net's hull, "
         "the capture metrics' largest cost (BENCHMARKS.md); the CoM criterion is evaluated at every sample")
+    tow_strength_factor: float = Field(
+        3.0, ge=1, description="towing (a scheduled burn after capture, netsim.metrics.tow): a tow is safe only if every "
+        "line's breaking load is at least this multiple of its peak tension [-] (netsim's choice: a usual design "
+        "factor for ropes and tethers, which also covers a knot's loss of strength)")
+    tow_keep_out_distance: float = Field(
+        2.5, gt=0, description="towing: a tow is safe only if the chaser's centre stays at least this far from the "
+        "target's hulls, through the burn and after cut-off [m] (netsim's choice: the 1.5 m chaser's 1.3 m "
+        "half-diagonal and a 1.2 m margin)")
 
 
 class ContactConfig(_Model):

@@ -1,5 +1,5 @@
 """The metrics of a logged run (metrics.json): deployment geometry, the system's books, the line and
-winch, capture. Everything is read from the log, so a kept log can be re-measured (``netsim metrics``,
+winch, capture, towing. Everything is read from the log, so a kept log can be re-measured (``netsim metrics``,
 ``netsim sweep --remeasure``)."""
 from __future__ import annotations
 
@@ -31,6 +31,9 @@ def metrics_from_log(log: RunLog) -> dict:
         from netsim.metrics.capture import capture_metrics
 
         m.update(capture_metrics(log))
+        from netsim.metrics.tow import tow_metrics
+
+        m.update(tow_metrics(log, m))  # only a run with a scheduled burn has them
         # the threads' skin's contact spring (net.thread_contact 'skin'): how deep a taut thread may sink
         m["skin_contact_stiffness_N_per_m"] = log.part("target").get("skin_stiffness_N_per_m")
         # a target takes momentum out of the net: the net's own free-flight bounds do not apply
