@@ -52,3 +52,23 @@ def test_propulsion_refusals():
     with pytest.raises(ConfigError, match="schedule"):
         load_config(ROOT / "configs/deploy_tether_22m.yaml", [
             "chaser.propulsion.schedule=[{start: 1, mode: free}]"])
+
+
+def test_a_resume_that_adds_propulsion_keeps_the_schedule_on_the_runs_clock(tmp_path):
+    """A run resumed at 0.5 s with propulsion added burns from the schedule's 1.0 s on, not 1.0 s after the
+    resume: the impulse before 1.0 s is zero, and by the end it is the burn's F (t_end - 1.0)."""
+    from netsim.log.reader import read_log
+    from netsim.sim.simulate import simulate
+
+    base = ["net.nodes_per_side=7", "winch.control=D6", "sim.duration=1.6", "output.progress=false"]
+    simulate(load_config(ROOT / "configs/deploy_tether_22m.yaml", base + ["output.checkpoints=[0.5]"]), tmp_path / "a")
+    cfg = load_config(ROOT / "configs/deploy_tether_22m.yaml", base + [
+        "chaser.propulsion.enabled=true",
+        "chaser.propulsion.schedule=[{start: 0, mode: free}, {start: 1.0, mode: burn, thrust: 10, direction: [1, 0, 0]}]"])
+    out = simulate(cfg, tmp_path / "b", resume_from=f"{tmp_path / 'a'}@0.5")
+    assert out.result.status == "completed", out.result.message
+    log = read_log(tmp_path / "b/run.mcap")
+    impulse = np.asarray(log.channel("propulsion")["impulse_Ns"])
+    before = impulse[log.t <= 1.0 - 1e-9]
+    assert before.max() == 0.0, f"fired {before.max():.3g} N s before the burn's 1.0 s (the resume's clock)"
+    assert impulse[-1] == pytest.approx(10.0 * 0.6, abs=10.0 * cfg.sim.timestep), impulse[-1]

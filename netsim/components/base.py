@@ -16,6 +16,8 @@ Lifecycle, in the order the scene builder and the engine call it:
 6. ``observables()``: the component's typed outputs (netsim.observe), read once per
    output period; everything that writes, reads or books the log iterates over these declarations.
    ``problems(engine)``: a reason to stop the run, or None.
+7. ``join_at(engine)``: on a resume that adds the component (netsim.sim.checkpoint.restore), instead of
+   restoring its state: it starts at the checkpoint's time.
 
 Components find each other through the :class:`SceneParts` they are built into (``parts.get(kind)``),
 never by importing each other's modules' internals; the engine imports no component at all.
@@ -61,6 +63,11 @@ class Component(Publisher):
 
     def problems(self, engine: Any) -> str | None:
         return None
+
+    def join_at(self, engine: Any) -> None:
+        """Called instead of a restore when a resumed run adds this component (the checkpoint has no state
+        of it: a later phase's orbit field or propulsion): it starts at the checkpoint's time, engine.time."""
+        pass
 
 
 class SceneParts:

@@ -9,7 +9,8 @@ no shorter than the bit, a dead band around zero, and a force limit.
 
 Modes (``schedule``): ``free`` (off), ``station_keeping`` (hold the position where the phase starts:
 F = -m (w^2 e + 2 w e'), critically damped at ``station_frequency`` on the chaser's own mass), ``burn``
-(``thrust`` along ``direction``, ramped up over ``ramp``). In every mode but ``free`` the reaction
+(``thrust`` along ``direction``, ramped up over ``ramp``). Phase times are the run's own (a run resumed
+at 120 s with a burn at 150 s burns 30 s after the resume). In every mode but ``free`` the reaction
 wheels hold the attitude the phase starts with: tau = -I (w_a^2 theta + 2 w_a omega), clipped to
 ``max_torque`` per axis. The wheels are not bodies: their torque acts on the chaser as an external
 torque (the wheels' stored angular momentum is not modelled).
@@ -69,6 +70,10 @@ class PropulsionComponent(Component):
             raise ValueError("chaser.propulsion: needs a free-flying chaser (chaser.fixed: false)")
         self.chaser = chaser
         self.dadr = chaser.dadr  # the chaser's free joint: force on its first three dofs, torque on the rest
+
+    def join_at(self, engine) -> None:
+        """Added on a resume: the schedule's times are the run's, so its clock starts at the checkpoint's."""
+        self._step = int(round(engine.time / self.h))
 
     def _state(self):
         """The chaser's (position, quaternion, attitude matrix, velocity, body angular velocity) now."""

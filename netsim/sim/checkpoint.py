@@ -276,5 +276,7 @@ def restore(engine, ckpt: dict) -> None:
     # initialised; one that added bodies or tendons has already been refused by the sizes above
     for key, state in ckpt["components"].items():
         _restore_into(components[key], state, key)
+    for key in sorted(set(components) - set(ckpt["components"])):
+        components[key].join_at(engine)  # it starts now (a propulsion schedule's clock is the run's)
     _restore_into(engine, ckpt["engine"], "engine")
     engine.after_restore()
