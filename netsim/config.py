@@ -471,8 +471,8 @@ class ClosingConfig(_Model):
         1.0, gt=0, description="closing.model 'source': the constant pull between adjacent closing-path nodes [N]; "
         "the source does not publish it. 1 N draws a 0.5 kg corner mass with its share of the 22 m net "
         "(about 1 kg) the 11 m to the mouth's centre in about 5 s, the time the cords' 0.5 m/s reel needs for "
-        "a few metres: a pull of the cords' order, well below their 50 N limit; the sensitivity study over "
-        "0.3, 1 and 3 N is pending (docs/validation.md)")
+        "a few metres: a pull of the cords' order, well below their 50 N limit; the outcome's sensitivity to it "
+        "(0.3, 1 and 3 N) is the S8/S10 table (configs/sweeps/closures.yaml, docs/validation.md)")
     source_latch_distance: float = Field(
         1.0, gt=0, description="closing.model 'source': adjacent closing-path nodes this close are latched: a "
         "distance constraint holds them at most as far apart as they have come since [m]")

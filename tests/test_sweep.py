@@ -538,3 +538,37 @@ axes:
     bad = text.replace("schedule[1].thrust", "schedule[1].thrusts")
     with pytest.raises(ConfigError, match="no field thrusts"):
         plan(load_sweep(write(bad)))
+
+
+def test_a_from_axis_resumes_each_point_from_its_own_state(tmp_path):
+    """A ``from`` axis gives each point its own state: zipped with a label, the two points resume two runs
+    that ended at different times, each log starts at its own state's time, and a missing state is refused
+    when the sweep is read."""
+    from netsim.config_io import load_config
+    from netsim.log.reader import read_log
+    from netsim.sim.simulate import simulate
+    from netsim.sweep.run import plan, run_sweep
+
+    base = ROOT / "configs/deploy_tether_22m.yaml"
+    quick = ["net.nodes_per_side=5", "output.progress=false"]
+    simulate(load_config(base, quick + ["sim.duration=0.1"]), tmp_path / "early")
+    simulate(load_config(base, quick + ["sim.duration=0.2"]), tmp_path / "late")
+    path = tmp_path / "states.yaml"
+    body = f"""base: {base}
+set: [net.nodes_per_side=5, sim.duration=0.3, output.progress=false]
+axes:
+  - zip:
+      - {{path: label.state, values: [early, late]}}
+      - {{path: from, values: [{tmp_path / 'early'}, {tmp_path / 'late'}]}}
+"""
+    path.write_text(body)
+    planned = plan(load_sweep(path))
+    assert [p.resume_from for p, _, _ in planned] == [str(tmp_path / "early"), str(tmp_path / "late")]
+    assert planned[0][1] != planned[1][1], "two states, one key"
+    counts = run_sweep(load_sweep(path), tmp_path / "out", keep_logs=True)
+    assert counts["run"] == 2 and counts["failed_now"] == 0, counts
+    starts = [read_log(tmp_path / "out" / "points" / k / "run.mcap").t[0] for _, k, _ in planned]
+    assert starts == pytest.approx([0.1, 0.2], abs=1e-6), f"the points resumed at {starts} s"
+    path.write_text(body.replace(str(tmp_path / "late"), str(tmp_path / "nowhere")))
+    with pytest.raises(ConfigError, match="from"):
+        load_sweep(path)

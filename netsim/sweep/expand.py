@@ -27,6 +27,8 @@ Axis paths are
   field of a mapping element, ``chaser.propulsion.schedule[1].thrust`` (its other fields stay);
 - ``base``: a config file (relative to the sweep file) in place of the sweep's ``base``, so one table
   can span scenarios (config x variants: the S7-S10 closures); the sweep's ``base`` is then optional;
+- ``from``: the state this point resumes (as the sweep's ``from``), so one table can compare captured
+  states (the lumped net's capture against the skinned net's);
 - ``variants``: a base-config variant name, or a list of names, applied after the sweep's own
   ``variants`` (the S5 robustness cases are the base config's variants);
 - ``label.<name>``: a results column only, no config change (names a case in a zip group);
@@ -65,6 +67,7 @@ class Point:
     sample: int | None = None
     variants: tuple[str, ...] = ()
     base: Path | None = None  # this point's config, when a ``base`` axis sets it (else the sweep's)
+    resume_from: str | None = None  # the state this point resumes, when a ``from`` axis sets it (else the sweep's)
 
 
 @dataclass(frozen=True)
@@ -121,6 +124,11 @@ def load_sweep(path: str | Path) -> Sweep:
         for v in p["values"]:
             if not (path.parent / str(v)).is_file():
                 raise _err(src, "base", f"no such config {v}")
+    for p in (p for p in axis_parts(axes) if p["path"] == "from"):
+        if "values" not in p:
+            raise _err(src, "from", "a from axis lists its states under values")
+        for v in p["values"]:
+            _resume_from({"from": v}, src)
     if "base" not in data and not base_axis:
         raise _err(src, "base", "a sweep needs a base config (or a base axis)")
     base_name = data["base"] if "base" in data else base_axis[0]["values"][0]
@@ -248,7 +256,9 @@ def expand(sweep: Sweep, corner_mass_for_ratio=None, base_values: dict | None = 
             variants = params.get("variants", ())
             variants = (variants,) if isinstance(variants, str) else tuple(variants)
             point_base = (Path(sweep.source).parent / params["base"]).resolve() if "base" in params else None
+            point_from = _resume_from({"from": params["from"]}, sweep.source) if "from" in params else None
             points.append(Point(index=len(points), params=params, sample=s, variants=variants, base=point_base,
+                                resume_from=point_from or sweep.resume_from,
                                 overrides=tuple(_overrides(params, sweep, corner_mass_for_ratio, base_values))))
     return points
 
@@ -283,7 +293,7 @@ def _overrides(params: dict, sweep: Sweep, corner_mass_for_ratio, base_values: d
                 raise ConfigError(f"{sweep.source}: {path}: element {k} of {m['path']} has no field {m['field']}")
             else:  # one field of a mapping element (a schedule phase's thrust); its other fields stay
                 base[k] = {**base[k], m["field"]: value}
-        elif path in ("variants", "base") or path.startswith("label."):
+        elif path in ("variants", "base", "from") or path.startswith("label."):
             continue  # applied as variants / the point's config / a results column only
         elif path == "derived.corner_mass_ratio":
             if corner_mass_for_ratio is None:

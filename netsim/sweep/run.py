@@ -85,7 +85,7 @@ def point_folders(sweep: Sweep, planned, out: Path) -> list[Path]:
         folder = out / "points" / key
         if not (folder / "result.json").is_file():
             ident = json.dumps(point_identity(p.base or sweep.base, (*sweep.variants, *p.variants), p.overrides,
-                                              sweep.resume_from))
+                                              p.resume_from))
             folder = by_identity.get(ident, folder)
         folders.append(folder)
     return folders
@@ -101,7 +101,7 @@ def plan(sweep: Sweep) -> list[tuple[Point, str, dict | None]]:
             cfg = load_config(p.base or sweep.base, list(p.overrides), [*sweep.variants, *p.variants])
             resolved = cfg.model_dump(mode="json")
             # a resumed point is its config and the state it continues: another checkpoint, another key
-            keyed = resolved if sweep.resume_from is None else {**resolved, "resume_from": sweep.resume_from}
+            keyed = resolved if p.resume_from is None else {**resolved, "resume_from": p.resume_from}
             out.append((p, point_key(keyed), resolved))
         except ConfigError as exc:
             out.append((p, point_key({"invalid": list(p.overrides), "error": str(exc)}), None))
@@ -210,7 +210,7 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int = 1, executor: str
             ex = make_executor(executor, workers, address)
             try:
                 futures = {ex.submit(run_point, str(p.base or sweep.base), (*sweep.variants, *p.variants), p.overrides,
-                                     str(out / "points" / k), keep_logs, sweep.resume_from): p for p, k in todo}
+                                     str(out / "points" / k), keep_logs, p.resume_from): p for p, k in todo}
                 last_table = time.monotonic()
                 for f in as_completed(futures):
                     failures += f.result().get("status") != "completed"
