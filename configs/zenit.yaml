@@ -120,17 +120,19 @@ variants:
   # S13 (issue #20): tow the captured stage. Resume the shipped run's end state at 120 s, in an 800 km orbit with
   # the chaser leading the stage along the retrograde direction (radial +x, normal +y: along-track is -z, so a
   # retrograde burn thrusts along +z, the line's direction). The winch takes a towing law: the PD on the line's
-  # tension (the four cords' sum) to 5 N, locked while a cord carries more than 2.5 N (netsim's choice: taut
-  # before the burn, a fixed length under load). Station keeping to 150 s, a retrograde burn from 150 s ramped
+  # tension (the four cords' sum) to 5 N, reeling 0.02 m/s per N of error (the captured stage drifts in at about
+  # 2 cm/s: a 5e-3 gain left the line slack at the burn's start, 0.02 holds it at 3.3 N), locked while a cord
+  # carries more than 2.5 N (netsim's choice: taut before the burn, a fixed length under load). Station keeping to 150 s, a retrograde burn from 150 s ramped
   # over 10 s and cut off at 210 s, then coasting to 300 s (the recoil). 100 N thrusters (netsim's choice, so
   # that the thrust sweep is not capped).
   #   netsim run configs/zenit.yaml -V s13_tow --from runs/zenit --out runs/s13
-  #   netsim sweep configs/sweeps/s13_tow.yaml --out runs/sweeps/s13_tow     (thrust and ramp)
+  #   netsim run configs/zenit.yaml -V skin -V s13_tow --from runs/zenit_skin --out runs/s13_skin  (the skinned capture)
+  #   netsim sweep configs/sweeps/s13_tow.yaml --out runs/sweeps/s13_tow     (thrust, ramp, both captures)
   s13_tow: {sim.duration: 300.0, output.period: 0.1, orbit.enabled: true, orbit.altitude: 800.0e+3,
             orbit.radial_axis: [1.0, 0.0, 0.0], orbit.normal_axis: [0.0, 1.0, 0.0],
             chaser.propulsion.enabled: true, chaser.propulsion.max_thrust: 100.0,
             chaser.propulsion.schedule: [{start: 0.0, mode: station_keeping},
                                          {start: 150.0, mode: burn, thrust: 20.0, direction: [0.0, 0.0, 1.0], ramp: 10.0},
                                          {start: 210.0, mode: free}],
-            takeover.winch: {mode: pd, pd_quantity: tether_tension, pd_setpoint: 5.0, pd_kp: 5.0e-3,
+            takeover.winch: {mode: pd, pd_quantity: tether_tension, pd_setpoint: 5.0, pd_kp: 2.0e-2,
                              tension_limit: 2.5, max_rate: 0.1}}

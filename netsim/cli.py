@@ -104,6 +104,8 @@ def run(config: Path = typer.Argument(..., help="scenario YAML"),
              EXIT_DIVERGED)
     if result.result.status == "interrupted":
         fail(result.result.message + " (log kept)", EXIT_INTERRUPTED)
+    if result.result.status == "failed":
+        fail(f"run stopped: {result.result.message} (log kept up to the last good sample)", EXIT_DIVERGED)
 
 
 @app.command()

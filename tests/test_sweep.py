@@ -533,8 +533,8 @@ axes:
     for _, k, _ in resumed:
         log = read_log(tmp_path / "out" / "points" / k / "run.mcap")
         assert log.t[0] > 0.19, f"point {k} did not resume the 0.2 s state (first sample {log.t[0]} s)"
-    with pytest.raises(ConfigError, match="from"):
-        load_sweep(write(f"from: {tmp_path / 'nowhere'}\n" + text))
+    with pytest.raises(ConfigError, match="from"):  # read and planned before its state exists; refused when run
+        run_sweep(load_sweep(write(f"from: {tmp_path / 'nowhere'}\n" + text)), tmp_path / "out2")
     bad = text.replace("schedule[1].thrust", "schedule[1].thrusts")
     with pytest.raises(ConfigError, match="no field thrusts"):
         plan(load_sweep(write(bad)))
@@ -543,7 +543,7 @@ axes:
 def test_a_from_axis_resumes_each_point_from_its_own_state(tmp_path):
     """A ``from`` axis gives each point its own state: zipped with a label, the two points resume two runs
     that ended at different times, each log starts at its own state's time, and a missing state is refused
-    when the sweep is read."""
+    when the sweep runs (a shipped sweep plans on a clean clone, before its captures are run)."""
     from netsim.config_io import load_config
     from netsim.log.reader import read_log
     from netsim.sim.simulate import simulate
@@ -571,4 +571,4 @@ axes:
     assert starts == pytest.approx([0.1, 0.2], abs=1e-6), f"the points resumed at {starts} s"
     path.write_text(body.replace(str(tmp_path / "late"), str(tmp_path / "nowhere")))
     with pytest.raises(ConfigError, match="from"):
-        load_sweep(path)
+        run_sweep(load_sweep(path), tmp_path / "out2")

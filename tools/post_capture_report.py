@@ -1,8 +1,10 @@
 """The post-capture report of a resumed run (issue #20, S12): the target's angular rate over time and its
 decay time constant, the cords' tension peaks, the net's hold, the chaser's station error and its
-propellant, as a Markdown table and a figure.
+propellant, as a Markdown table and a figure. A run with a burn (S13) also gets the towing assessment
+(netsim.metrics.tow) and a second figure, tow.png: the thrust and the line's tension against the rigid
+tow's share, the chaser-target and net-target distances, the net's contacts with the target.
 
-    python tools/post_capture_report.py RUN_DIR [--into docs/post_capture.md]
+    python tools/post_capture_report.py RUN_DIR
 
 The decay time constant is the least-squares fit of ln |w(t)| = ln |w0| - t / tau over the run (a
 constant rate gives tau = inf, printed as "none")."""
@@ -46,7 +48,49 @@ def report(run: Path) -> tuple[str, dict]:
     rows = "\n".join(f"| {k} | {fmt[float].format(v) if isinstance(v, float) else v} |" for k, v in out.items())
     table = f"| quantity | value |\n|---|---|\n{rows}\n"
     _figure(run, t, w, log, cords)
+    tow = {k: v for k, v in metrics.items() if k.startswith("tow_")}
+    if tow:
+        table += "\n| towing | value |\n|---|---|\n" + "\n".join(
+            f"| {k} | {fmt[float].format(v) if isinstance(v, float) else v} |" for k, v in tow.items()) + "\n"
+        _tow_figure(run, log, tow)
     return table, out
+
+
+def _tow_figure(run: Path, log, tow: dict) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from netsim.metrics.summary import reeled_line
+
+    t = log.t
+    _, line = reeled_line(log)
+    chaser = np.asarray(log.channel("chaser")["pose"])[:, :3]
+    target = np.asarray(log.channel("target")["position_m"])
+    m = log.masses
+    net = np.einsum("n,tni->ti", m, log.pos) / m.sum()
+    # the thrusters fire full-thrust pulses, which the samples alias: the impulse's rate is the mean thrust
+    thrust = np.gradient(np.asarray(log.channel("propulsion")["impulse_Ns"]), t)
+    fig, ax = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
+    ax[0].plot(t, thrust, color="0.5", lw=0.8, label="thrust (impulse rate)")
+    ax[0].plot(t, line["winch_tension_N"], lw=0.8, label="line tension at the winch")
+    if tow.get("tow_line_tension_rigid_tow_N"):
+        ax[0].hlines(tow["tow_line_tension_rigid_tow_N"], tow["tow_burn_start_s"], tow["tow_cut_off_s"], colors="k",
+                     linestyles="--", label="rigid tow's share")
+    ax[0].set_ylabel("force [N]")
+    ax[0].legend(fontsize=7)
+    ax[1].plot(t, np.linalg.norm(chaser - target, axis=1), label="chaser - target CoM")
+    ax[1].plot(t, np.linalg.norm(net - target, axis=1), label="net CoM - target CoM")
+    ax[1].set_ylabel("distance [m]")
+    ax[1].legend(fontsize=7)
+    ax[2].plot(t, log.channel("target")["target_contacts"], lw=0.7)
+    ax[2].set_ylabel("net-target contacts")
+    ax[2].set_xlabel("t [s]")
+    for a in ax:
+        a.axvspan(tow["tow_burn_start_s"], tow["tow_cut_off_s"], color="orange", alpha=0.12)
+    fig.tight_layout()
+    fig.savefig(run / "tow.png", dpi=110)
 
 
 def _figure(run: Path, t, w, log, cords) -> None:

@@ -17,6 +17,7 @@ import numpy as np
 from netsim.config import DivergenceConfig
 from netsim.log.schemas import LAYOUT_VERSION
 from netsim.log.sinks import RunHeader, Sample, Sink
+from netsim.laws.tendon_limit import ThreadMappingError
 from netsim.metrics.energy import thread_lengths
 from netsim.net.model import LumpedNet
 from netsim.sim.protocol import Controller
@@ -24,7 +25,8 @@ from netsim.sim.protocol import Controller
 
 @dataclass
 class RunResult:
-    """How a run ended. ``status`` is 'completed', 'diverged' or 'interrupted'."""
+    """How a run ended. ``status`` is 'completed', 'diverged', 'interrupted' or 'failed' (a force law can no
+    longer represent the state: a cord reeled so short that its stiffness is beyond the step)."""
 
     status: str
     message: str
@@ -195,6 +197,8 @@ class Runner:
                     break
         except KeyboardInterrupt:
             status, message = "interrupted", f"interrupted at t = {self.engine.time:.6g} s"
+        except ThreadMappingError as err:  # raised mid-run by a law re-mapped as the state changes
+            status, message = "failed", f"{err} (at t = {self.engine.time:.6g} s)"
         finally:
             self._release_sigterm(previous_handler)
             wall = time.perf_counter() - wall0

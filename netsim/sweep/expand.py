@@ -153,19 +153,26 @@ def load_sweep(path: str | Path) -> Sweep:
 
 def _resume_from(data: dict, src: str) -> str | None:
     """The sweep's ``from``: a run folder, checkpoint or ``RUN_DIR@t`` every point resumes (relative to the
-    working directory, as ``netsim run --from``); it must exist when the sweep is planned."""
+    working directory, as ``netsim run --from``), resolved. Whether it exists is checked when the sweep runs
+    (:func:`check_resume_states`): a sweep can be read and planned before its captured states are made."""
     if "from" not in data:
         return None
     value = data["from"]
     if not isinstance(value, str) or not value:
         raise _err(src, "from", "expected a run folder or checkpoint path")
+    path, at, t = value.rpartition("@") if "@" in value else (value, "", "")
+    return str(Path(path).resolve()) + (at + t)  # the workers' own working directory may differ (a cluster)
+
+
+def check_resume_states(states, src: str) -> None:
+    """Every state the points resume exists (a one-line ConfigError naming ``from`` otherwise)."""
     from netsim.sim.checkpoint import CheckpointError, find
 
-    try:
-        find(value)
-    except CheckpointError as exc:
-        raise _err(src, "from", str(exc)) from None
-    return str(Path(value).resolve())  # the workers' own working directory may differ (a cluster)
+    for value in dict.fromkeys(s for s in states if s is not None):
+        try:
+            find(value)
+        except CheckpointError as exc:
+            raise _err(src, "from", str(exc)) from None
 
 
 def _check_axis(ax: Any, src: str, where: str) -> None:

@@ -23,7 +23,8 @@ from pathlib import Path
 from netsim.config import ConfigError
 
 from netsim.config_io import dump_config, load_config
-from netsim.sweep.expand import Point, Sweep, axis_parts, corner_mass_for_ratio_of, expand, point_key
+from netsim.sweep.expand import (Point, Sweep, axis_parts, check_resume_states, corner_mass_for_ratio_of, expand,
+                                 point_key)
 
 
 def run_point(base: str, variants: tuple, overrides: tuple, folder: str, keep_log: bool,
@@ -202,6 +203,7 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int = 1, executor: str
                        TimeRemainingColumn(), transient=True)
         bar.start()
         task = bar.add_task("sweep", total=len(todo), failed=0)
+    check_resume_states((p.resume_from for p, _ in todo), sweep.source)
     if todo:
         from netsim.sim.simulate import sigterm_as_interrupt
 
