@@ -318,8 +318,9 @@ class WinchLaw(_Model):
 
 class WinchTakeover(_Model):
     """A new winch controller from the take-over on (a resumed run's own law: the captured run's closing PD
-    is a closing law, not a towing one). One phase, ``mode``, for the rest of the run; the law's fields have
-    the winch section's meaning, and those left out take that section's defaults, not the captured run's."""
+    is a closing law, not a towing one). ``mode`` from the take-over on, then the ``later`` phases at the run's
+    own times (a tow locks the line at the burn's cut-off); the law's fields have the winch section's meaning,
+    and those left out take that section's defaults, not the captured run's."""
 
     mode: Literal["free", "locked", "rate", "pd"] = Field(..., description="the winch's mode from the take-over on")
     rate: float = Field(0.0, description="mode 'rate': dL_t/dt, > 0 pays out [m/s]")
@@ -335,6 +336,15 @@ class WinchTakeover(_Model):
                                         "exceeds this [N] (none: no lock)")
     tension_lock: Literal["relay", "take_up"] = Field("relay", description="how the lock is applied (the winch "
                                                       "section's)")
+    later: tuple[WinchPhase, ...] = Field((), description="phases after the take-over's mode, at the run's times, "
+                                          "in increasing order [{start, mode, rate}]")
+
+    @model_validator(mode="after")
+    def _later_in_order(self) -> "WinchTakeover":
+        starts = [p.start for p in self.later]
+        if any(b <= a for a, b in zip(starts, starts[1:])):
+            raise ValueError("later: phases must be in increasing time order")
+        return self
 
     def law(self) -> WinchLaw:
         return WinchLaw(**{k: getattr(self, k) for k in WinchLaw.model_fields})

@@ -138,3 +138,23 @@ def test_a_take_over_hands_the_winch_a_new_law_that_its_checkpoints_carry(tmp_pa
     again = np.asarray(read_log(tmp_path / "later/run.mcap").channel("winch")["length_m"])
     drift = float(np.abs(again - held_length[0]).max())
     assert drift <= compliance, f"resumed without the take-over, the winch moved {drift:.3g} m: its law was lost"
+
+
+def test_a_take_over_can_change_the_winch_law_again_later(tmp_path):
+    """``takeover.winch.later``: the winch locked from the resume at 0.5 s, then paying out at 1 m/s from the
+    run's 0.8 s on (a tow locks its line at the burn's cut-off the same way): the length holds to the servo's
+    compliance until 0.8 s and grows by 1 m/s x 0.2 s to the end, to within a step's pay-out."""
+    simulate(load_config(BASE, SPLIT_RUN + ["output.checkpoints=[0.5]"]), tmp_path / "paying")
+    law = ["takeover.winch={mode: locked, later: [{start: 0.8, mode: rate, rate: 1.0}]}"]
+    run = simulate(load_config(BASE, SPLIT_RUN + law), tmp_path / "two", resume_from=f"{tmp_path / 'paying'}@0.5")
+    assert run.result.status == "completed", run.result.message
+    log = read_log(tmp_path / "two/run.mcap")
+    length = np.asarray(log.channel("winch")["length_m"])
+    held = length[log.t <= 0.8 + 1e-9]
+    compliance = 2000.0 / 1e6  # m: winch.motor_force_limit / winch.servo_stiffness
+    assert np.abs(held - held[0]).max() <= compliance, f"locked, it moved {np.abs(held - held[0]).max():.3g} m"
+    paid = float(length[-1] - held[-1])
+    assert paid == pytest.approx(1.0 * (1.0 - 0.8), abs=1.0 * 2e-3 + compliance), f"paid out {paid:.4g} m in 0.2 s"
+    with pytest.raises(ConfigError, match="later"):
+        load_config(BASE, SPLIT_RUN + ["takeover.winch={mode: locked, later: [{start: 0.9, mode: free}, "
+                                       "{start: 0.8, mode: free}]}"])

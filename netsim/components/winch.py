@@ -271,13 +271,13 @@ class WinchComponent(Component):
             self._phase_index += 1
         return self.phases[self._phase_index]
 
-    def take_over(self, mode: str, rate: float, law) -> None:
-        """A new controller from now on (a resumed run's ``takeover.winch``): one phase in ``mode`` (at
-        ``rate`` [m/s] in mode 'rate') with the control law ``law`` (a WinchLaw). A closing activation that
-        has not fired yet would switch the winch to its closing law again."""
+    def take_over(self, mode: str, rate: float, law, later=()) -> None:
+        """A new controller from now on (a resumed run's ``takeover.winch``): ``mode`` (at ``rate`` [m/s] in
+        mode 'rate'), then the ``later`` WinchPhases at the run's times, with the control law ``law`` (a
+        WinchLaw). A closing activation that has not fired yet would switch the winch to its closing law again."""
         from netsim.config import WinchPhase
 
-        self.phases = (WinchPhase(start=0.0, mode=mode, rate=rate),)
+        self.phases = (WinchPhase(start=0.0, mode=mode, rate=rate), *later)
         self._phase_index = 0
         self.law = law
         self._err_prev = None  # the PD's error rate starts afresh with its new quantity

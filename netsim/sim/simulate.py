@@ -170,7 +170,7 @@ def _take_over(cfg: Config, engine, applied) -> None:
         winch = engine.parts.get("winch", "")  # the chaser's (a corner-mass winch has its cord's prefix)
         if winch is None or winch.host_node is not None:
             raise ConfigError("takeover.winch: the scene has no chaser winch")
-        winch.take_over(take.winch.mode, take.winch.rate, take.winch.law())
+        winch.take_over(take.winch.mode, take.winch.rate, take.winch.law(), take.winch.later)
 
 
 def _saved_config(ckpt: dict, path: Path) -> Config:
