@@ -61,7 +61,8 @@ def _tow_log() -> tuple[RunLog, dict]:
         "net": {"t_s": t, "peak_tension_since_last_N": 0.5 * line_tension},
         "target": {"t_s": t, "pose": np.concatenate([target, quat], axis=1), "position_m": target,
                    "velocity_m_s": np.stack([np.zeros(T), np.zeros(T), v_target], axis=1)},
-        "chaser": {"t_s": t, "pose": np.concatenate([chaser, quat], axis=1)},
+        "chaser": {"t_s": t, "pose": np.concatenate([chaser, quat], axis=1),
+                   "velocity_m_s": np.stack([np.zeros(T), np.zeros(T), v_chaser], axis=1)},
         "cord_line": {"t_s": t, "winch_tension_N": line_tension, "max_tension_N": line_tension},
         "cord/closing_1": {"t_s": t, "peak_tension_N": line_tension},
         "propulsion": {"t_s": t, "impulse_Ns": impulse, "delta_v_m_s": impulse / M_CHASER},
@@ -82,6 +83,8 @@ def test_the_tow_assessment_reads_a_rigid_tow_its_swing_and_its_recoil():
     # delta-v: the burn's impulse over the whole mass, sampled at the samples bracketing the burn
     assert m["tow_delta_v_rigid_m_s"] == pytest.approx(THRUST * (T1 - T0) / k["m_total"], rel=1e-9)
     assert m["tow_target_delta_v_at_cut_off_m_s"] == pytest.approx(m["tow_delta_v_rigid_m_s"], rel=1e-9)
+    # all at rest at the burn's start: co-moving is rigid
+    assert m["tow_target_delta_v_comoving_m_s"] == pytest.approx(m["tow_delta_v_rigid_m_s"], rel=1e-12)
     assert m["tow_target_delta_v_end_m_s"] == pytest.approx(m["tow_delta_v_rigid_m_s"] + RECOIL_M_S, rel=1e-9)
     # the swing is the constructed offset; unchanged by the recoil's approach only to first order
     assert m["tow_swing_at_burn_start_deg"] == pytest.approx(SWING_DEG, abs=1e-9)
@@ -115,3 +118,15 @@ def test_the_burn_window_is_the_first_burn_to_the_next_phase():
     one = {"chaser": {"propulsion": {"enabled": True, "schedule": [{"start": 5.0, "mode": "burn"}]}}}
     assert burn_window(one, 40.0)[:2] == (5.0, 40.0)  # a burn to the end of the run
     assert burn_window({"chaser": {"propulsion": {"enabled": False}}}, 40.0) is None
+
+
+def test_a_target_drifting_in_gets_less_delta_v_by_its_lag_behind_the_centre_of_mass():
+    """Co-moving at cut-off, the target has the system's centre-of-mass velocity: a target already moving
+    along the burn at U (towards the chaser) when the burn starts gets J / m_total - U (1 - m_target / m_total)."""
+    log, k = _tow_log()
+    U = 0.016
+    log.channels["target"]["velocity_m_s"] = log.channels["target"]["velocity_m_s"] + np.array([0.0, 0.0, U])
+    m = tow_metrics(log, {"captured_com_in_hull": True})
+    expected = THRUST * (T1 - T0) / k["m_total"] - U * (1.0 - M_TARGET / k["m_total"])
+    assert m["tow_target_delta_v_comoving_m_s"] == pytest.approx(expected, rel=1e-9), \
+        (m["tow_target_delta_v_comoving_m_s"], expected)

@@ -27,7 +27,7 @@ metrics: [tow_thrust_N, tow_ramp_s, tow_safe, tow_net_holds_at_end, tow_max_line
           tow_line_strength_margin, tow_thread_strength_margin, tow_line_tension_rigid_tow_N,
           tow_line_tension_rel_to_rigid_tow, tow_swing_at_burn_start_deg, tow_max_swing_burn_deg,
           tow_max_swing_after_cut_off_deg, tow_delta_v_rigid_m_s, tow_target_delta_v_at_cut_off_m_s,
-          tow_target_delta_v_end_m_s, tow_min_distance_burn_m, tow_min_distance_after_cut_off_m,
+          tow_target_delta_v_comoving_m_s, tow_target_delta_v_end_m_s, tow_min_distance_burn_m, tow_min_distance_after_cut_off_m,
           tow_min_clearance_burn_m, tow_min_clearance_after_cut_off_m, tow_min_clearance_after_cut_off_at_s,
           captured_com_in_hull, max_capture_quality, chaser_attitude_excursion_deg, energy_balance_rel_error,
           wall_time_s]
@@ -52,6 +52,7 @@ table:
     - {label: "max swing, after [deg]", value: tow_max_swing_after_cut_off_deg, format: "{:.1f}"}
     - {label: "target dv at cut-off [m/s]", value: tow_target_delta_v_at_cut_off_m_s, format: "{:.4f}"}
     - {label: "rigid dv [m/s]", value: tow_delta_v_rigid_m_s, format: "{:.4f}"}
+    - {label: "co-moving dv [m/s]", value: tow_target_delta_v_comoving_m_s, format: "{:.4f}"}
     - {label: "min clearance, burn [m]", value: tow_min_clearance_burn_m, format: "{:.2f}"}
     - {label: "min clearance, after [m]", value: tow_min_clearance_after_cut_off_m, format: "{:.2f}"}
     - {label: "wall [s]", value: wall_time_s, format: "{:.0f}"}

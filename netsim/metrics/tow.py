@@ -14,7 +14,9 @@ end of the run); "after cut-off" is the rest of the run. Over each of the two wi
 - the swing: the angle between the target-to-chaser line and the burn direction (largest, and at the
   burn's start);
 - the delta-v that reaches the target: its velocity change along the burn direction from the burn's
-  start to cut-off and to the end, against the burn's impulse over the whole system's mass;
+  start to cut-off and to the end, against the burn's impulse over the whole system's mass (``rigid``)
+  and against the co-moving value, that plus the target's lag behind the system's centre of mass at the
+  burn's start (what it gets if it moves with the chaser at cut-off);
 - the separation: the smallest chaser-target centre-of-mass distance and the chaser's centre's
   clearance to the target's hulls (a lower bound, netsim.metrics.capture.TargetTrack.clearance).
 
@@ -141,6 +143,13 @@ def tow_metrics(log: RunLog, capture: dict | None = None) -> dict:
         out["tow_delta_v_rigid_m_s"] = out["tow_impulse_burn_Ns"] / m_total
         out["tow_target_delta_v_at_cut_off_m_s"] = float(v_target[k1] - v_target[k0])
         out["tow_target_delta_v_end_m_s"] = float(v_target[-1] - v_target[k0])
+        # co-moving at cut-off, the target moves with the system's centre of mass, which gained impulse / m_total:
+        # its delta-v is that plus what it lagged the centre of mass by at the burn's start (a stage drifting in
+        # towards the chaser arrives with less)
+        v_chaser = np.asarray(log.channel("chaser")["velocity_m_s"])[:n] @ direction
+        v_net = np.einsum("n,ni->i", log.masses, log.vel[k0]) @ direction
+        v_cm0 = (m_target * v_target[k0] + m_chaser * v_chaser[k0] + v_net) / m_total
+        out["tow_target_delta_v_comoving_m_s"] = out["tow_delta_v_rigid_m_s"] + float(v_cm0 - v_target[k0])
         out["tow_chaser_delta_v_m_s"] = float(prop["delta_v_m_s"][k1] - prop["delta_v_m_s"][k0])
 
     # the separation, through the burn and after cut-off (the recoil)
