@@ -112,15 +112,16 @@ variants:
   take_up_lock: {winch.tension_lock: take_up}
   # S12 (issue #20, after the capture): resume the shipped run's end state, spin the stage up to 5 deg/s about its
   # long axis, take it into an 800 km orbit (radial +z: the chaser above the stage) with the chaser holding station
-  # (thrusters, reaction wheels), 600 s more. The winch takes the towing law of s13_tow (the line held at 5 N, locked
-  # above 2.5 N a cord): the source's closing law, left running, reels the stage up to the chaser (docs/post_capture.md;
-  # --set takeover.winch=null runs it so):
+  # (thrusters, reaction wheels), 600 s more. The winch takes the towing law of s13_tow: the line tensioned to 5 N
+  # for 30 s, then locked. A tension law left on reels the stage in whatever its set point (a constant pull on a
+  # free stage accelerates it towards the chaser: 5 N reeled all 10 m in in 190 s), as the source's closing law
+  # did (docs/post_capture.md; --set takeover.winch=null runs it so):
   #   netsim run configs/zenit.yaml --out runs/zenit
   #   netsim run configs/zenit.yaml -V s12_detumble --from runs/zenit --out runs/s12
   s12_detumble: {sim.duration: 720.0, output.period: 0.2, orbit.enabled: true, orbit.altitude: 800.0e+3,
                  chaser.propulsion.enabled: true, takeover.target_angular_velocity_body_deg_s: [0.0, 0.0, 5.0],
                  takeover.winch: {mode: pd, pd_quantity: tether_tension, pd_setpoint: 5.0, pd_kp: 2.0e-2,
-                                  tension_limit: 2.5, max_rate: 0.1}}
+                                  tension_limit: 2.5, max_rate: 0.1, later: [{start: 150.0, mode: locked}]}}
   # S13 (issue #20): tow the captured stage. Resume the shipped run's end state at 120 s, in an 800 km orbit with
   # the chaser leading the stage along the retrograde direction (radial +x, normal +y: along-track is -z, so a
   # retrograde burn thrusts along +z, the line's direction). The winch takes a towing law: the PD on the line's
