@@ -33,27 +33,28 @@ metrics: [tow_thrust_N, tow_ramp_s, tow_safe, tow_net_holds_at_end, tow_max_line
           wall_time_s]
 table:
   title: "S13: towing the captured Zenit-2 stage (burn 150-210 s, resumed at 120 s)"
+  notes: "safe: every line keeps 3x its peak tension, the chaser's centre stays 2.5 m from the stage's hulls, the
+    net holds the stage (CoM criterion) at the end. holds: that last. T: the line's tension at the winch (the
+    four cords' sum); rigid: the towed share of the thrust, F (m_target + m_net) / m_total; late-burn T /
+    rigid: the mean over the burn's second half over it. Margins: breaking load over peak tension. Swing:
+    the target-to-chaser line's angle from the burn direction. dv: the target's along the burn to cut-off,
+    and co-moving, what it would have moving with the chaser at cut-off. Clearance: from the chaser's centre
+    to the stage's hulls (a lower bound; the chaser's half-diagonal is 1.3 m)."
   columns:
     - {label: capture, value: label.capture}
     - {label: "thrust [N]", value: tow_thrust_N, format: "{:.0f}"}
     - {label: "ramp [s]", value: tow_ramp_s, format: "{:.0f}"}
     - {label: "safe", value: tow_safe, format: yesno}
-    - {label: "net holds (CoM)", value: tow_net_holds_at_end, format: yesno}
+    - {label: "holds", value: tow_net_holds_at_end, format: yesno}
     - {label: "line T, burn [N]", value: tow_max_line_tension_burn_N, format: "{:.1f}"}
     - {label: "rigid tow [N]", value: tow_line_tension_rigid_tow_N, format: "{:.1f}"}
     - {label: "late-burn T / rigid", value: tow_line_tension_rel_to_rigid_tow, format: "{:.3f}"}
-    - {label: "line T, after [N]", value: tow_max_line_tension_after_cut_off_N, format: "{:.1f}"}
-    - {label: "cord T [N]", value: tow_max_cord_tension_burn_N, format: "{:.1f}"}
-    - {label: "thread T [N]", value: tow_max_thread_tension_burn_N, format: "{:.1f}"}
     - {label: "cord margin", value: tow_line_strength_margin, format: "{:.0f}"}
     - {label: "thread margin", value: tow_thread_strength_margin, format: "{:.0f}"}
-    - {label: "swing at start [deg]", value: tow_swing_at_burn_start_deg, format: "{:.1f}"}
     - {label: "max swing, burn [deg]", value: tow_max_swing_burn_deg, format: "{:.1f}"}
     - {label: "max swing, after [deg]", value: tow_max_swing_after_cut_off_deg, format: "{:.1f}"}
     - {label: "target dv at cut-off [m/s]", value: tow_target_delta_v_at_cut_off_m_s, format: "{:.4f}"}
-    - {label: "rigid dv [m/s]", value: tow_delta_v_rigid_m_s, format: "{:.4f}"}
     - {label: "co-moving dv [m/s]", value: tow_target_delta_v_comoving_m_s, format: "{:.4f}"}
     - {label: "min clearance, burn [m]", value: tow_min_clearance_burn_m, format: "{:.2f}"}
     - {label: "min clearance, after [m]", value: tow_min_clearance_after_cut_off_m, format: "{:.2f}"}
-    - {label: "wall [s]", value: wall_time_s, format: "{:.0f}"}
     - {label: status, value: status}
