@@ -62,10 +62,8 @@ def _tow_figure(run: Path, log, tow: dict) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from netsim.metrics.summary import reeled_line
-
     t = log.t
-    _, line = reeled_line(log)
+    _, line = log.reeled_line()
     chaser = np.asarray(log.channel("chaser")["pose"])[:, :3]
     target = np.asarray(log.channel("target")["position_m"])
     m = log.masses

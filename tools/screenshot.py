@@ -77,9 +77,7 @@ def scene_points(log, d, i: int):
     pts = [log.pos[i]]
     if d.has_tether:
         j = int(np.argmin(np.abs(d.tether_t - log.t[i])))
-        from netsim.metrics.summary import reeled_line
-
-        line = reeled_line(log)[1]
+        line = log.reeled_line()[1]
         pts.append(np.asarray(line["shape"][j]).reshape(-1, 3))
         c = log.channel("chaser")["pose"][j, :3]
         r = 0.5 * np.sqrt(3.0) * d.chaser_side

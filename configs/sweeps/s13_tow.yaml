@@ -2,7 +2,7 @@
 # at 120 s with the s13_tow variant: an 800 km orbit, station keeping to 150 s while the winch tensions the
 # line to 5 N, a retrograde burn from 150 s cut off at 210 s, coasting to 300 s. Two captured states: the
 # shipped run's (runs/zenit, the lumped net) and the one with the threads' collision skin (runs/zenit_skin,
-# -V skin), which the quality index calls captured. Swept: the thrust (ramped over 10 s) up to 500 N, and
+# -V skin), which the quality index calls captured. Swept: the thrust (ramped over 10 s) from 5 to 500 N, and
 # the ramp (none, 10 s, 30 s) at 20 N and at 100 N. Above 100 N the thrusters' pair force is raised with
 # it (the chaser's own thrusters are 100 N in s13_tow).
 #   netsim run configs/zenit.yaml --out runs/zenit                       (the captures, once)
@@ -19,9 +19,9 @@ axes:
       - {path: from, values: [runs/zenit, runs/zenit_skin]}
       - {path: variants, values: [[], [skin]]}
   - zip:
-      - {path: "chaser.propulsion.schedule[1].thrust", values: [5.0, 20.0, 100.0, 500.0, 20.0, 20.0, 100.0]}
-      - {path: "chaser.propulsion.schedule[1].ramp", values: [10.0, 10.0, 10.0, 10.0, 0.0, 30.0, 0.0]}
-      - {path: chaser.propulsion.max_thrust, values: [100.0, 100.0, 100.0, 500.0, 100.0, 100.0, 100.0]}
+      - {path: "chaser.propulsion.schedule[1].thrust", values: [5.0, 10.0, 20.0, 100.0, 500.0, 20.0, 20.0, 100.0]}
+      - {path: "chaser.propulsion.schedule[1].ramp", values: [10.0, 10.0, 10.0, 10.0, 10.0, 0.0, 30.0, 0.0]}
+      - {path: chaser.propulsion.max_thrust, values: [100.0, 100.0, 100.0, 100.0, 500.0, 100.0, 100.0, 100.0]}
 metrics: [tow_thrust_N, tow_ramp_s, tow_safe, tow_net_holds_at_end, tow_max_line_tension_burn_N,
           tow_max_line_tension_after_cut_off_N, tow_max_cord_tension_burn_N, tow_max_thread_tension_burn_N,
           tow_line_strength_margin, tow_thread_strength_margin, tow_line_tension_rigid_tow_N,

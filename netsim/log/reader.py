@@ -18,6 +18,11 @@ class LogError(Exception):
     """The file is not a readable netsim log (one-line message)."""
 
 
+#: the kinds of line the chaser's winch can reel (netsim.components.winch): the bead tether, or the
+#: closing cords standing in for it (netsim.components.closing.CordLine)
+LINE_KINDS = ("tether", "cord_line")
+
+
 @dataclass
 class RunLog:
     """A run as logged. Shapes: T samples, N nodes, K threads.
@@ -52,6 +57,13 @@ class RunLog:
     def channel(self, key: str) -> dict:
         """The observables of component ``key`` over the samples ({} if the run has none)."""
         return self.channels.get(key, {})
+
+    def reeled_line(self) -> tuple[str | None, dict]:
+        """(key, observables) of the line the chaser's winch reels (:data:`LINE_KINDS`), or (None, {})."""
+        for key in LINE_KINDS:
+            if self.part(key) is not None:
+                return key, self.channel(key)
+        return None, {}
 
     def instances(self, kind: str) -> list[str]:
         """The keys of every component of ``kind``, in build order."""

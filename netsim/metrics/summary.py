@@ -56,24 +56,11 @@ def _rise_at_events(energy: np.ndarray, released: np.ndarray) -> float:
     return float(max(0.0, float(np.max(energy[changed + 1] - energy[changed]))) / energy[0])
 
 
-#: the kinds of line the chaser's winch can reel (netsim.components.winch): the bead tether, or the
-#: closing cords standing in for it (netsim.components.closing.CordLine)
-LINE_KINDS = ("tether", "cord_line")
-
-
-def reeled_line(log: RunLog) -> tuple[str | None, dict]:
-    """(key, observables) of the line the chaser's winch reels, or (None, {})."""
-    for key in LINE_KINDS:
-        if log.part(key) is not None:
-            return key, log.channel(key)
-    return None, {}
-
-
 def line_metrics(log: RunLog) -> dict:
     """Metrics of the chaser's winch and the line it reels (the bead tether, or the closing cords
     standing in for it): tensions, pay-out, winch tracking, the pick-up's books."""
     w = log.channel("winch")
-    line_key, line = reeled_line(log)
+    line_key, line = log.reeled_line()
     ke = log.channel("net")["kinetic_energy_J"]  # E0: the net's initial kinetic energy (netsim.metrics.books)
     out = {
         "motor_work_J": float(w["motor_work_J"][-1]),

@@ -63,12 +63,11 @@ def tow_metrics(log: RunLog, capture: dict | None = None) -> dict:
     """The towing assessment of a run with a burn (empty if it has none, or no target on a line).
     ``capture``: the run's capture metrics, for the net's hold at the end."""
     from netsim.metrics.capture import TargetTrack
-    from netsim.metrics.summary import reeled_line
 
     cfg = yaml.safe_load(log.config_yaml) if log.config_yaml else {}
     t = log.t
     window = burn_window(cfg or {}, float(t[-1]))
-    line_key, line = reeled_line(log)
+    line_key, line = log.reeled_line()
     if window is None or log.part("target") is None or line_key is None or log.part("chaser") is None:
         return {}
     t0, t1, phase = window

@@ -238,10 +238,8 @@ def energy(ctx: PlotContext):
 # --- tether, winch (runs with a tether only) -------------------------------------------------------
 
 def _line(log) -> dict:
-    """The observables of the line the chaser's winch reels (netsim.metrics.summary.reeled_line)."""
-    from netsim.metrics.summary import reeled_line
-
-    return reeled_line(log)[1]
+    """The observables of the line the chaser's winch reels (netsim.log.reader.RunLog.reeled_line)."""
+    return log.reeled_line()[1]
 
 
 @panel("winch", order=70)

@@ -375,9 +375,7 @@ class TetherLayer(Layer):
         import rerun as rr
 
         d, w = ctx.derived, ctx.log.channel("winch")
-        from netsim.metrics.summary import reeled_line
-
-        line = reeled_line(ctx.log)[1]
+        line = ctx.log.reeled_line()[1]
         t = d.tether_t
         shapes = line["shape"]
         entity = f"{self.root}/tether"
