@@ -18,7 +18,7 @@ M_CHASER, M_TARGET, M_NODE, N_NODES = 1600.0, 8400.0, 1.0, 8
 THRUST, T0, T1, T_END = 50.0, 10.0, 30.0, 50.0
 SWING_DEG = 3.0  # the target sits this far off the burn direction, seen from the chaser
 RECOIL_M_S = 0.05  # after cut-off the target closes on the chaser at this speed
-CONFIG = {"chaser": {"propulsion": {"enabled": True, "schedule": [
+CONFIG = {"sim": {"duration": T_END}, "output": {"period": DT}, "chaser": {"propulsion": {"enabled": True, "schedule": [
     {"start": 0.0, "mode": "station_keeping"},
     {"start": T0, "mode": "burn", "thrust": THRUST, "direction": [0.0, 0.0, 1.0], "ramp": 0.0},
     {"start": T1, "mode": "free"}]}},
@@ -130,3 +130,11 @@ def test_a_target_drifting_in_gets_less_delta_v_by_its_lag_behind_the_centre_of_
     expected = THRUST * (T1 - T0) / k["m_total"] - U * (1.0 - M_TARGET / k["m_total"])
     assert m["tow_target_delta_v_comoving_m_s"] == pytest.approx(expected, rel=1e-9), \
         (m["tow_target_delta_v_comoving_m_s"], expected)
+
+
+def test_a_run_that_stopped_early_gets_no_verdict():
+    """A log that ends before the run's duration (a diverged run) is not judged safe or held."""
+    log, _ = _tow_log()
+    log.config_yaml = yaml.safe_dump(dict(CONFIG, sim={"duration": T_END + 10.0}))
+    m = tow_metrics(log, {"captured_com_in_hull": True})
+    assert m["tow_safe"] is None and m["tow_net_holds_at_end"] is None, m

@@ -20,7 +20,7 @@ end of the run); "after cut-off" is the rest of the run. Over each of the two wi
 - the separation: the smallest chaser-target centre-of-mass distance and the chaser's centre's
   clearance to the target's hulls (a lower bound, netsim.metrics.capture.TargetTrack.clearance).
 
-``tow_safe``: every line keeps at least ``capture.tow_strength_factor`` of margin, the chaser stays at
+``tow_safe`` (None for a run that stopped before its end): every line keeps at least ``capture.tow_strength_factor`` of margin, the chaser stays at
 least ``capture.tow_keep_out_distance`` from the target's hulls after the burn starts, and the net still
 holds the target at the end (the CoM criterion: the target's centre of mass inside the nodes' hull).
 """
@@ -158,7 +158,12 @@ def tow_metrics(log: RunLog, capture: dict | None = None) -> dict:
         out[f"tow_min_distance_{name}_m"], out[f"tow_min_distance_{name}_at_s"] = _argmin_at(dist, t, mask)
         out[f"tow_min_clearance_{name}_m"], out[f"tow_min_clearance_{name}_at_s"] = _argmin_at(clearance, t, mask)
 
-    # the verdict
+    # the verdict, only for a run that reached its end (a diverged one's short log holds nothing)
+    duration = float((cfg.get("sim") or {}).get("duration", t[-1]))
+    period = float((cfg.get("output") or {}).get("period", 0.0))
+    if t[-1] < duration - period - 1e-9:
+        out["tow_net_holds_at_end"] = out["tow_safe"] = None
+        return out
     holds = bool((capture or {}).get("captured_com_in_hull"))
     clear = [c for c in (out["tow_min_clearance_burn_m"], out["tow_min_clearance_after_cut_off_m"]) if c is not None]
     margins = [m for m in (out["tow_line_strength_margin"], out["tow_thread_strength_margin"]) if m is not None]
