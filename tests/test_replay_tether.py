@@ -158,3 +158,38 @@ def test_no_tether_log_skips_the_tether_layer_and_panels(tmp_path):
     assert "tether" not in {layer.name for layer in replay.layers}
     names = {p.stem for p in make_plots(log, tmp_path / "plots")}
     assert "mouth_area" in names and not names & {"winch", "tether_tension"}
+
+
+def test_orbit_frame_and_thrust_arrows(tmp_path):
+    """A tethered run in orbit with a 10 N burn along +x from 0.3 s: the replay draws the LVLH triad once
+    (radial, along-track = normal x radial, normal; 5 m each) and a thrust arrow at the chaser per frame
+    whose length is the mean thrust (the impulse's rate, 0.1 m per N): zero before the burn, 1 m along +x
+    once the burn has filled a sample interval."""
+    from rerun.chunk import RrdReader
+
+    from netsim.replay.rerun_replay import ORBIT_AXIS_LENGTH_M, THRUST_ARROW_M_PER_N, build_recording
+
+    cfg = netsim.load_config(CONFIG, [
+        "sim.duration=0.8", "net.nodes_per_side=5", "winch.control=D6", "orbit.enabled=true", "orbit.altitude=800e3",
+        "chaser.propulsion.enabled=true",
+        "chaser.propulsion.schedule=[{start: 0, mode: free}, {start: 0.3, mode: burn, thrust: 10, direction: [1, 0, 0]}]"])
+    netsim.simulate(cfg, tmp_path / "run")
+    log = netsim.read_log(tmp_path / "run/run.mcap")
+    replay = build_recording(log, save=tmp_path / "r.rrd")
+    assert {"orbit", "propulsion"} <= {layer.name for layer in replay.layers}
+    static = {}
+    for chunk in RrdReader(tmp_path / "r.rrd").stream().to_chunks():
+        if chunk.entity_path == "/world/orbit_frame" and chunk.is_static:
+            rb = chunk.to_record_batch()
+            if "Arrows3D:vectors" in rb.schema.names:
+                static = np.asarray(rb.column("Arrows3D:vectors").to_pylist()[-1])
+    o = log.part("orbit")
+    radial, normal = np.asarray(o["radial_axis"]), np.asarray(o["normal_axis"])
+    np.testing.assert_allclose(static, ORBIT_AXIS_LENGTH_M * np.stack([radial, np.cross(normal, radial), normal]))
+    times, rows = _column_rows(tmp_path / "r.rrd", "/world/chaser_thrust", "Arrows3D:vectors")
+    arrows = np.array([r[0] for r in rows])
+    t = times * 1e-9
+    assert np.abs(arrows[t < 0.3 - 1e-6]).max() == 0.0, "a thrust arrow before the burn"
+    late = arrows[t > 0.45]
+    np.testing.assert_allclose(late, np.tile([10.0 * THRUST_ARROW_M_PER_N, 0.0, 0.0], (len(late), 1)), atol=0.02,
+                               err_msg="the arrow is not the burn's mean thrust")

@@ -68,10 +68,11 @@ def _tow_figure(run: Path, log, tow: dict) -> None:
     target = np.asarray(log.channel("target")["position_m"])
     m = log.masses
     net = np.einsum("n,tni->ti", m, log.pos) / m.sum()
-    # the thrusters fire full-thrust pulses, which the samples alias: the impulse's rate is the mean thrust
-    thrust = np.gradient(np.asarray(log.channel("propulsion")["impulse_Ns"]), t)
+    from netsim.replay.derived import mean_thrust
+
+    thrust = np.linalg.norm(mean_thrust(log), axis=1)  # the pulses' mean over a control period
     fig, ax = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
-    ax[0].plot(t, thrust, color="0.5", lw=0.8, label="thrust (impulse rate)")
+    ax[0].plot(t, thrust, color="0.5", lw=0.8, label="thrust (mean over a control period)")
     ax[0].plot(t, line["winch_tension_N"], lw=0.8, label="line tension at the winch")
     if tow.get("tow_line_tension_rigid_tow_N"):
         ax[0].hlines(tow["tow_line_tension_rigid_tow_N"], tow["tow_burn_start_s"], tow["tow_cut_off_s"], colors="k",

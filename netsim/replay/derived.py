@@ -17,6 +17,30 @@ def as_log(log_or_path) -> RunLog:
     return log_or_path if isinstance(log_or_path, RunLog) else read_log(Path(log_or_path))
 
 
+def mean_thrust(log: RunLog) -> np.ndarray:
+    """[T, 3] the thrusters' mean force over the control period that ends at each sample [N, scene frame]:
+    the impulse's rate along the last firing direction. The thrusters fire full-thrust pulses at the start
+    of each control period, so the last step's thrust alone aliases (it reads 0 or the full pair force)."""
+    import yaml
+
+    p = log.channel("propulsion")
+    t = np.asarray(p["t_s"], float)
+    impulse = np.asarray(p["impulse_Ns"], float)
+    cfg = yaml.safe_load(log.config_yaml) if log.config_yaml else {}
+    period = float((((cfg or {}).get("chaser") or {}).get("propulsion") or {}).get("control_period", 0.1))
+    before = np.interp(t - period, t, impulse, left=impulse[0] if len(t) else 0.0)
+    rate = (impulse - before) / period
+    f = np.asarray(p["thrust_N"], float)
+    unit = np.zeros_like(f)
+    norm = np.linalg.norm(f, axis=1)
+    unit[norm > 0] = f[norm > 0] / norm[norm > 0, None]
+    # hold the last firing direction through samples that caught no pulse
+    for k in range(1, len(unit)):
+        if norm[k] == 0:
+            unit[k] = unit[k - 1]
+    return unit * rate[:, None]
+
+
 class Derived:
     """Lazy views on one log: square-net topology, net side, mouth area, net height, centroids."""
 
