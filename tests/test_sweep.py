@@ -572,3 +572,26 @@ axes:
     path.write_text(body.replace(str(tmp_path / "late"), str(tmp_path / "nowhere")))
     with pytest.raises(ConfigError, match="from"):
         run_sweep(load_sweep(path), tmp_path / "out2")
+
+
+def test_a_point_key_ignores_the_variants_it_does_not_apply(tmp_path):
+    """Editing a base-file variant that a point does not apply keeps the point's key (its results stay
+    done); editing the one it applies changes it."""
+    from netsim.sweep.run import plan
+
+    text = (ROOT / "configs/deploy_tether_22m.yaml").read_text()
+    assert "  drum_spool: {winch.spool: drum}" in text
+    base = tmp_path / "base.yaml"
+    sweep = tmp_path / "s.yaml"
+    sweep.write_text(f"base: {base}\naxes:\n  - {{path: variants, values: [[], [fast]]}}\n")
+
+    def keys(fast_speed: float, unused_spool: str) -> list[str]:
+        base.write_text(text.replace("  drum_spool: {winch.spool: drum}",
+                                     f"  drum_spool: {{winch.spool: {unused_spool}}}\n"
+                                     f"  fast: {{ejection.corner_speed: {fast_speed}}}"))
+        return [k for _, k, _ in plan(load_sweep(sweep))]
+
+    a = keys(3.0, "drum")
+    assert keys(3.0, "static") == a, "an unapplied variant's definition moved the keys"
+    b = keys(3.5, "drum")
+    assert b[0] == a[0] and b[1] != a[1], "the applied variant's edit must change its point's key only"

@@ -101,8 +101,12 @@ def plan(sweep: Sweep) -> list[tuple[Point, str, dict | None]]:
         try:
             cfg = load_config(p.base or sweep.base, list(p.overrides), [*sweep.variants, *p.variants])
             resolved = cfg.model_dump(mode="json")
+            # the key is what the run uses: the base file's variant *definitions* are not (the applied ones
+            # are in the resolved fields), so editing a variant the point does not apply keeps its results;
             # a resumed point is its config and the state it continues: another checkpoint, another key
-            keyed = resolved if p.resume_from is None else {**resolved, "resume_from": p.resume_from}
+            keyed = {k: v for k, v in resolved.items() if k != "variants"}
+            if p.resume_from is not None:
+                keyed["resume_from"] = p.resume_from
             out.append((p, point_key(keyed), resolved))
         except ConfigError as exc:
             out.append((p, point_key({"invalid": list(p.overrides), "error": str(exc)}), None))
