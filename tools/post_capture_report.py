@@ -68,9 +68,9 @@ def _tow_figure(run: Path, log, tow: dict) -> None:
     target = np.asarray(log.channel("target")["position_m"])
     m = log.masses
     net = np.einsum("n,tni->ti", m, log.pos) / m.sum()
-    from netsim.replay.derived import mean_thrust
+    from netsim.replay.derived import mean_thrust_magnitude
 
-    thrust = np.linalg.norm(mean_thrust(log), axis=1)  # the pulses' mean over a control period
+    thrust = mean_thrust_magnitude(log)  # the pulses' mean over a control period
     fig, ax = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
     ax[0].plot(t, thrust, color="0.5", lw=0.8, label="thrust (mean over a control period)")
     ax[0].plot(t, line["winch_tension_N"], lw=0.8, label="line tension at the winch")

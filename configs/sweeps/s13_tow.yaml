@@ -22,7 +22,7 @@ axes:
       - {path: "chaser.propulsion.schedule[1].thrust", values: [5.0, 10.0, 20.0, 100.0, 500.0, 20.0, 20.0, 100.0]}
       - {path: "chaser.propulsion.schedule[1].ramp", values: [10.0, 10.0, 10.0, 10.0, 10.0, 0.0, 30.0, 0.0]}
       - {path: chaser.propulsion.max_thrust, values: [100.0, 100.0, 100.0, 100.0, 500.0, 100.0, 100.0, 100.0]}
-metrics: [tow_thrust_N, tow_ramp_s, tow_safe, tow_net_holds_at_end, tow_max_line_tension_burn_N,
+metrics: [tow_thrust_N, tow_thrust_late_burn_N, tow_ramp_s, tow_safe, tow_net_holds_at_end, tow_max_line_tension_burn_N,
           tow_max_line_tension_after_cut_off_N, tow_max_cord_tension_burn_N, tow_max_thread_tension_burn_N,
           tow_line_strength_margin, tow_thread_strength_margin, tow_line_tension_rigid_tow_N,
           tow_line_tension_rel_to_rigid_tow, tow_swing_at_burn_start_deg, tow_max_swing_burn_deg,
@@ -35,7 +35,8 @@ table:
   title: "S13: towing the captured Zenit-2 stage (burn 150-210 s, resumed at 120 s)"
   notes: "safe: every line keeps 3x its peak tension, the chaser's centre stays 2.5 m from the stage's hulls, the
     net holds the stage (CoM criterion) at the end. holds: that last. T: the line's tension at the winch (the
-    four cords' sum); rigid: the towed share of the thrust, F (m_target + m_net) / m_total; late-burn T /
+    four cords' sum); thrust given: the pulses' mean over the burn's second half (whole 2 ms steps at the pair force
+    quantise a small command); rigid: the towed share of it, F (m_target + m_net) / m_total; late-burn T /
     rigid: the mean over the burn's second half over it. Margins: breaking load over peak tension. Swing:
     the target-to-chaser line's angle from the burn direction. dv: the target's along the burn to cut-off,
     and co-moving, what it would have moving with the chaser at cut-off. Clearance: from the chaser's centre
@@ -47,6 +48,7 @@ table:
     - {label: "safe", value: tow_safe, format: yesno}
     - {label: "holds", value: tow_net_holds_at_end, format: yesno}
     - {label: "line T, burn [N]", value: tow_max_line_tension_burn_N, format: "{:.1f}"}
+    - {label: "thrust given [N]", value: tow_thrust_late_burn_N, format: "{:.1f}"}
     - {label: "rigid tow [N]", value: tow_line_tension_rigid_tow_N, format: "{:.1f}"}
     - {label: "late-burn T / rigid", value: tow_line_tension_rel_to_rigid_tow, format: "{:.3f}"}
     - {label: "cord margin", value: tow_line_strength_margin, format: "{:.0f}"}

@@ -51,6 +51,8 @@ class PropulsionComponent(Component):
         self._on_steps = np.zeros(3, dtype=np.int64)  # steps each axis fires in this period
         self._sign = np.zeros(3)  # each axis' thrust direction in this period
         self.thrust_world = np.zeros(3)  # N in the last step
+        self.thrust_mean = np.zeros(3)  # N, world: the mean over the last complete control period
+        self._period_impulse = np.zeros(3)  # N s, world: summed over the current control period
         self.wheel_torque = np.zeros(3)  # N m (body frame) in the last step
         self.impulse = 0.0  # N s, the thrusters' total since t = 0
         self.delta_v = 0.0  # m/s, impulse / mass summed step by step
@@ -150,6 +152,10 @@ class PropulsionComponent(Component):
         v_sum = self._v_before + v_after
         self.thrust_work += 0.5 * h * float(self.thrust_world @ v_sum[:3])
         self.wheel_work += 0.5 * h * float(self.wheel_torque @ v_sum[3:])
+        self._period_impulse += self.thrust_world * h
+        if (self._step + 1) % self.period_steps == 0:  # the period's last step: its mean thrust is known
+            self.thrust_mean = self._period_impulse / self.cfg.control_period
+            self._period_impulse = np.zeros(3)
         dI = float(np.linalg.norm(self.thrust_world)) * h
         self.impulse += dI
         self.delta_v += dI / self._mass()
@@ -165,7 +171,10 @@ class PropulsionComponent(Component):
 
         return [Observable("thrust_N", "N", lambda e: self.thrust_world.copy(), shape=(3,),
                            doc="the thrusters' force in the last step, scene frame"),
-                Observable("wheel_torque_Nm", "N m", lambda e: self.wheel_torque.copy(), shape=(3,),
+                Observable("thrust_mean_N", "N", lambda e: self.thrust_mean.copy(), shape=(3,),
+                           doc="the thrusters' mean force over the last complete control period, scene frame "
+                           "(the pulses' average: what a sample of thrust_N aliases)"),
+                                Observable("wheel_torque_Nm", "N m", lambda e: self.wheel_torque.copy(), shape=(3,),
                            doc="the reaction wheels' torque in the last step, chaser frame"),
                 scalar("delta_v_m_s", "m/s", lambda e: self.delta_v, doc="the thrusters' impulse over the mass, summed"),
                 scalar("impulse_Ns", "N s", lambda e: self.impulse, doc="the thrusters' total impulse"),

@@ -10,7 +10,8 @@ end of the run); "after cut-off" is the rest of the run. Over each of the two wi
   (netsim.laws.strength) over its peak tension;
 - the rigid-tow check: with the chaser, the net and the target moving as one body, the line would carry
   F (m_target + m_net) / m_total; the mean line tension over the burn's last half against it (the
-  ramp and the line's oscillation are over by then);
+  ramp and the line's oscillation are over by then), F the thrust the pulses gave over that half (their
+  impulse over its time: whole steps at the pair force quantise a small command);
 - the swing: the angle between the target-to-chaser line and the burn direction (largest, and at the
   burn's start);
 - the delta-v that reaches the target: its velocity change along the burn direction from the burn's
@@ -115,8 +116,17 @@ def tow_metrics(log: RunLog, capture: dict | None = None) -> dict:
     m_chaser = float(log.part("chaser")["chaser_mass_kg"])
     m_total = m_target + m_net + m_chaser
     late = burn & (t >= t0 + 0.5 * (t1 - t0))
+    prop = log.channel("propulsion")
     if late.any() and out["tow_thrust_N"] > 0:
-        expected = out["tow_thrust_N"] * (m_target + m_net) / m_total
+        # the thrust the pulses gave over that window (their quantisation: whole steps at the pair force),
+        # else the commanded one
+        thrust = out["tow_thrust_N"]
+        k_late = np.flatnonzero(late)
+        if "impulse_Ns" in prop and t[k_late[-1]] > t[k_late[0]]:
+            impulse = np.asarray(prop["impulse_Ns"][:n])
+            thrust = float((impulse[k_late[-1]] - impulse[k_late[0]]) / (t[k_late[-1]] - t[k_late[0]]))
+        out["tow_thrust_late_burn_N"] = thrust
+        expected = thrust * (m_target + m_net) / m_total
         out["tow_line_tension_rigid_tow_N"] = expected
         out["tow_line_tension_mean_late_burn_N"] = float(np.mean(winch_tension[late]))
         out["tow_line_tension_rel_to_rigid_tow"] = float(np.mean(winch_tension[late]) / expected)
@@ -133,7 +143,6 @@ def tow_metrics(log: RunLog, capture: dict | None = None) -> dict:
     out["tow_max_swing_after_cut_off_deg"] = _peak(swing, after)
 
     # the delta-v that reaches the target, against the burn's impulse over the whole system's mass
-    prop = log.channel("propulsion")
     v_target = np.asarray(log.channel("target")["velocity_m_s"])[:n] @ direction
     if k0 is not None and "impulse_Ns" in prop:
         impulse = np.asarray(prop["impulse_Ns"][:n])

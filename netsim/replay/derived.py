@@ -17,10 +17,10 @@ def as_log(log_or_path) -> RunLog:
     return log_or_path if isinstance(log_or_path, RunLog) else read_log(Path(log_or_path))
 
 
-def mean_thrust(log: RunLog) -> np.ndarray:
-    """[T, 3] the thrusters' mean force over the control period that ends at each sample [N, scene frame]:
-    the impulse's rate along the last firing direction. The thrusters fire full-thrust pulses at the start
-    of each control period, so the last step's thrust alone aliases (it reads 0 or the full pair force)."""
+def mean_thrust_magnitude(log: RunLog) -> np.ndarray:
+    """[T] the thrusters' mean force over the control period that ends at each sample [N]: the impulse's
+    rate. The thrusters fire full-thrust pulses at the start of each control period, so the last step's
+    thrust alone aliases (it reads 0 or the full pair force)."""
     import yaml
 
     p = log.channel("propulsion")
@@ -29,16 +29,24 @@ def mean_thrust(log: RunLog) -> np.ndarray:
     cfg = yaml.safe_load(log.config_yaml) if log.config_yaml else {}
     period = float((((cfg or {}).get("chaser") or {}).get("propulsion") or {}).get("control_period", 0.1))
     before = np.interp(t - period, t, impulse, left=impulse[0] if len(t) else 0.0)
-    rate = (impulse - before) / period
+    return (impulse - before) / period
+
+
+def mean_thrust(log: RunLog) -> np.ndarray:
+    """[T, 3] the thrusters' mean force over the last complete control period [N, scene frame], as the
+    propulsion component logs it (``thrust_mean_N``); for a log without it, the impulse's rate along the
+    last firing direction the samples caught (zero where they caught none)."""
+    p = log.channel("propulsion")
+    if "thrust_mean_N" in p:
+        return np.asarray(p["thrust_mean_N"], float)
     f = np.asarray(p["thrust_N"], float)
     unit = np.zeros_like(f)
     norm = np.linalg.norm(f, axis=1)
     unit[norm > 0] = f[norm > 0] / norm[norm > 0, None]
-    # hold the last firing direction through samples that caught no pulse
-    for k in range(1, len(unit)):
+    for k in range(1, len(unit)):  # hold the last firing direction through samples that caught no pulse
         if norm[k] == 0:
             unit[k] = unit[k - 1]
-    return unit * rate[:, None]
+    return unit * mean_thrust_magnitude(log)[:, None]
 
 
 class Derived:

@@ -30,7 +30,7 @@ import numpy as np
 
 from netsim.log.reader import RunLog
 from netsim.metrics.deployment import EFFECTIVE_AREA_FRACTION
-from netsim.replay.derived import Derived, as_log, mean_thrust
+from netsim.replay.derived import Derived, as_log, mean_thrust, mean_thrust_magnitude
 
 TIMELINE = "sim_time"
 APPLICATION_ID = "netsim"
@@ -566,7 +566,7 @@ class PropulsionLayer(Layer):
         vectors = (THRUST_ARROW_M_PER_N * force).astype(np.float32)
         ctx.send_batched(entity, lambda sl: rr.Arrows3D.columns(origins=chaser[sl].astype(np.float32),
                                                                 vectors=vectors[sl]), times=t)
-        ctx.send_scalar("plots/thrust/mean", np.linalg.norm(force, axis=1), name="mean thrust [N]",
+        ctx.send_scalar("plots/thrust/mean", mean_thrust_magnitude(log), name="mean thrust [N]",
                         color=(250, 140, 0), times=t)
         ctx.send_scalar("plots/delta_v/chaser", log.channel("propulsion")["delta_v_m_s"], name="chaser delta-v [m/s]",
                         color=(31, 119, 180), times=t)
