@@ -316,26 +316,14 @@ class WinchLaw(_Model):
     tension_lock: Literal["relay", "take_up"] = "relay"
 
 
-class WinchTakeover(_Model):
+class WinchTakeover(WinchLaw):
     """A new winch controller from the take-over on (a resumed run's own law: the captured run's closing PD
     is a closing law, not a towing one). ``mode`` from the take-over on, then the ``later`` phases at the run's
-    own times (a tow locks the line at the burn's cut-off); the law's fields have the winch section's meaning,
-    and those left out take that section's defaults, not the captured run's."""
+    own times (a tow locks the line at the burn's cut-off); the law's fields (WinchLaw) have the winch
+    section's meaning, and those left out take that section's defaults, not the captured run's."""
 
     mode: Literal["free", "locked", "rate", "pd"] = Field(..., description="the winch's mode from the take-over on")
     rate: float = Field(0.0, description="mode 'rate': dL_t/dt, > 0 pays out [m/s]")
-    pd_quantity: Literal["tether_tension", "net_distance", "cord_perimeter"] = Field(
-        "tether_tension", description="mode 'pd': the measured quantity (tether_tension: the line's pull on the drum, "
-        "the closing cords' sum when they are the line) [N or m]")
-    pd_setpoint: float = Field(0.0, description="mode 'pd': set point [N or m]")
-    pd_kp: float = Field(0.0, description="mode 'pd': rate per unit error [m/s per N or 1/s]; > 0 on tension pays "
-                         "out above the set point and reels in below it")
-    pd_kd: float = Field(0.0, description="mode 'pd': rate per unit error rate [m per N or -]")
-    max_rate: float = Field(10.0, gt=0, description="largest |dL_t/dt| [m/s]")
-    tension_limit: float | None = Field(None, gt=0, description="mode 'pd': lock the winch while a line's tension "
-                                        "exceeds this [N] (none: no lock)")
-    tension_lock: Literal["relay", "take_up"] = Field("relay", description="how the lock is applied (the winch "
-                                                      "section's)")
     later: tuple[WinchPhase, ...] = Field((), description="phases after the take-over's mode, at the run's times, "
                                           "in increasing order [{start, mode, rate}]")
 
@@ -649,8 +637,8 @@ class TakeoverConfig(_Model):
         "(its CoM velocity kept; the net is not moved) [deg/s]")
 
     winch: WinchTakeover | None = Field(
-        None, description="replace the chaser winch's controller from the take-over on (one mode for the rest of "
-        "the run); none: the captured run's controller goes on")
+        None, description="replace the chaser winch's controller from the take-over on (a mode, then the later "
+        "phases at the run's times); none: the captured run's controller goes on")
 
     @property
     def edits_state(self) -> bool:

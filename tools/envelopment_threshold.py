@@ -28,7 +28,7 @@ def study(log, thresholds: list[float]) -> dict:
     T = min(track.n, len(log.t), len(contact["t_s"]))
     t = log.t[:T]
     in_contact = contact["target_contacts"][:T] > 0
-    th = cap._thresholds(log)
+    th = cap.thresholds(log)
     held = cap.in_contact_window(t, in_contact, th["contact_loss_time"])
     ratio = cap.mouth_radius_ratio(log, track, T)
     closed = ratio < th["closed_mouth_radius"] if ratio is not None else None

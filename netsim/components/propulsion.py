@@ -174,7 +174,7 @@ class PropulsionComponent(Component):
                 Observable("thrust_mean_N", "N", lambda e: self.thrust_mean.copy(), shape=(3,),
                            doc="the thrusters' mean force over the last complete control period, scene frame "
                            "(the pulses' average: what a sample of thrust_N aliases)"),
-                                Observable("wheel_torque_Nm", "N m", lambda e: self.wheel_torque.copy(), shape=(3,),
+                Observable("wheel_torque_Nm", "N m", lambda e: self.wheel_torque.copy(), shape=(3,),
                            doc="the reaction wheels' torque in the last step, chaser frame"),
                 scalar("delta_v_m_s", "m/s", lambda e: self.delta_v, doc="the thrusters' impulse over the mass, summed"),
                 scalar("impulse_Ns", "N s", lambda e: self.impulse, doc="the thrusters' total impulse"),

@@ -54,7 +54,7 @@ REPORTED_NODES = (15, 9)  # thesis numbers (S4)
 AXIS_ALIGNMENT_DEG = 10.0  # closure is defined for a cylinder whose axis is this close to the ejection direction
 DEFAULT_THRESHOLDS = {"closure_time_required": 10.0, "contact_loss_time": 1.0, "fly_away_distance": 2.0,
                       "closed_mouth_radius": 1.0, "envelopment": "quality_index", "envelopment_threshold": 0.8,
-                      "quality_period": 0.1}
+                      "quality_period": 0.1, "tow_strength_factor": 3.0, "tow_keep_out_distance": 2.5}
 CYLINDER_SURFACE_RINGS = 9  # a fixed cylinder's surface samples: rings of 64 points along its height, plus caps
 
 
@@ -203,7 +203,8 @@ def capture_quality(pos: np.ndarray, eq: np.ndarray | None, surface_world: np.nd
     return float(weights[inside].sum())
 
 
-def _thresholds(log: RunLog) -> dict:
+def thresholds(log: RunLog) -> dict:
+    """The run's capture and towing thresholds: the ``capture:`` section over the defaults."""
     cfg = yaml.safe_load(log.config_yaml) if log.config_yaml else {}
     return {**DEFAULT_THRESHOLDS, **((cfg or {}).get("capture") or {})}
 
@@ -257,7 +258,7 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
     t = log.t[:T]
     c = {k: contact[k][:T] for k in ("target_contacts", "node_contacts", "normal_force_N", "friction_force_N")}
     pos = log.pos[:T]
-    th = _thresholds(log)
+    th = thresholds(log)
     corners = np.flatnonzero(np.asarray(log.topology["is_corner_mass"], bool))
     pc = pos[:, corners]                                           # [T, 4, 3]
     in_contact = c["target_contacts"] > 0

@@ -33,9 +33,6 @@ import yaml
 from netsim.laws.strength import breaking_load_N
 from netsim.log.reader import RunLog
 
-DEFAULTS = {"tow_strength_factor": 3.0, "tow_keep_out_distance": 2.5}
-
-
 def burn_window(cfg: dict, t_end: float) -> tuple[float, float, dict] | None:
     """(start [s], cut-off [s], phase) of the schedule's first burn, or None."""
     prop = ((cfg.get("chaser") or {}).get("propulsion") or {})
@@ -63,7 +60,7 @@ def _argmin_at(x: np.ndarray, t: np.ndarray, mask: np.ndarray) -> tuple[float | 
 def tow_metrics(log: RunLog, capture: dict | None = None) -> dict:
     """The towing assessment of a run with a burn (empty if it has none, or no target on a line).
     ``capture``: the run's capture metrics, for the net's hold at the end."""
-    from netsim.metrics.capture import TargetTrack
+    from netsim.metrics.capture import TargetTrack, thresholds
 
     cfg = yaml.safe_load(log.config_yaml) if log.config_yaml else {}
     t = log.t
@@ -72,7 +69,7 @@ def tow_metrics(log: RunLog, capture: dict | None = None) -> dict:
     if window is None or log.part("target") is None or line_key is None or log.part("chaser") is None:
         return {}
     t0, t1, phase = window
-    th = {**DEFAULTS, **((cfg.get("capture") or {}))}
+    th = thresholds(log)
     n = min(len(t), len(line["winch_tension_N"]), len(log.channel("target")["t_s"]), len(log.channel("chaser")["t_s"]))
     t = t[:n]
     burn = (t >= t0) & (t <= t1)
@@ -117,13 +114,13 @@ def tow_metrics(log: RunLog, capture: dict | None = None) -> dict:
     m_total = m_target + m_net + m_chaser
     late = burn & (t >= t0 + 0.5 * (t1 - t0))
     prop = log.channel("propulsion")
+    impulse = np.asarray(prop["impulse_Ns"][:n]) if "impulse_Ns" in prop else None
     if late.any() and out["tow_thrust_N"] > 0:
         # the thrust the pulses gave over that window (their quantisation: whole steps at the pair force),
         # else the commanded one
         thrust = out["tow_thrust_N"]
         k_late = np.flatnonzero(late)
-        if "impulse_Ns" in prop and t[k_late[-1]] > t[k_late[0]]:
-            impulse = np.asarray(prop["impulse_Ns"][:n])
+        if impulse is not None and t[k_late[-1]] > t[k_late[0]]:
             thrust = float((impulse[k_late[-1]] - impulse[k_late[0]]) / (t[k_late[-1]] - t[k_late[0]]))
         out["tow_thrust_late_burn_N"] = thrust
         expected = thrust * (m_target + m_net) / m_total
@@ -144,8 +141,7 @@ def tow_metrics(log: RunLog, capture: dict | None = None) -> dict:
 
     # the delta-v that reaches the target, against the burn's impulse over the whole system's mass
     v_target = np.asarray(log.channel("target")["velocity_m_s"])[:n] @ direction
-    if k0 is not None and "impulse_Ns" in prop:
-        impulse = np.asarray(prop["impulse_Ns"][:n])
+    if k0 is not None and impulse is not None:
         k1 = int(np.flatnonzero(burn)[-1])
         out["tow_impulse_burn_Ns"] = float(impulse[k1] - impulse[k0])
         out["tow_delta_v_rigid_m_s"] = out["tow_impulse_burn_Ns"] / m_total
