@@ -129,3 +129,30 @@ def test_killed_run_leaves_a_readable_log(configs_dir, tmp_path):
     proc.wait(timeout=30)
     log = read_log(mcap)
     assert log.truncated and len(log.t) > 10 and np.all(np.isfinite(log.pos))
+
+
+def test_a_force_law_that_fails_mid_run_ends_it_as_failed_with_a_readable_log(configs_dir, tmp_path, monkeypatch):
+    """A law re-mapped mid-run that can no longer represent the state (ThreadMappingError: a cord reeled
+    below the shortest length the implicit law holds at the step) ends the run as 'failed', with the law's
+    message and the time, the log readable up to the last good sample and the metrics computed; the log used
+    to say 'completed'."""
+    from netsim.components.winch import WinchComponent
+    from netsim.laws.tendon_limit import ThreadMappingError
+
+    original = WinchComponent.before_step
+
+    def failing(self, engine):
+        if engine.time >= 0.3:
+            raise ThreadMappingError("implicit thread law: impedance d above MuJoCo's 0.9999 (test)")
+        original(self, engine)
+
+    monkeypatch.setattr(WinchComponent, "before_step", failing)
+    cfg = load_config(configs_dir / "deploy_tether_22m.yaml", ["net.nodes_per_side=5", "sim.duration=1.0",
+                                                               "output.progress=false"])
+    run = simulate(cfg, tmp_path, progress=False)
+    assert run.result.status == "failed", run.result.status
+    assert "impedance" in run.result.message and "t = 0.3" in run.result.message, run.result.message
+    log = read_log(tmp_path / "run.mcap")
+    assert log.status["status"] == "failed" and not log.truncated
+    assert 0.25 <= log.t[-1] <= 0.3 + 1e-9, f"the log ends at {log.t[-1]} s, not at the last good sample"
+    assert run.metrics["status"] == "failed" and "samples" in run.metrics

@@ -15,9 +15,9 @@ from typing import Sequence
 import numpy as np
 
 from netsim.config import DivergenceConfig
+from netsim.laws.tendon_limit import ThreadMappingError
 from netsim.log.schemas import LAYOUT_VERSION
 from netsim.log.sinks import RunHeader, Sample, Sink
-from netsim.laws.tendon_limit import ThreadMappingError
 from netsim.metrics.energy import thread_lengths
 from netsim.net.model import LumpedNet
 from netsim.sim.protocol import Controller
