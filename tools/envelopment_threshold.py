@@ -33,7 +33,7 @@ def study(log, thresholds: list[float]) -> dict:
     ratio = cap.mouth_radius_ratio(log, track, T)
     closed = ratio < th["closed_mouth_radius"] if ratio is not None else None
     quality, com_inside = cap.envelopment_series(log, track, log.pos[:T], held, th["quality_period"], closed)
-    dist = np.linalg.norm(cap._net_centre_of_mass(log)[:T] - track.c[:T], axis=1)
+    dist = np.linalg.norm(cap.net_centre_of_mass(log)[:T] - track.c[:T], axis=1)
     first = cap._first(t, in_contact)
     out = {"first_contact_s": first,
            "index_at_first_contact": float(quality[int(np.argmax(in_contact))]) if in_contact.any() else None,

@@ -44,16 +44,18 @@ def report(run: Path) -> tuple[str, dict]:
         "energy_balance_rel_error": metrics.get("energy_balance_rel_error"),
         "wall_time_s": metrics.get("wall_time_s"),
     }
-    fmt = {float: "{:.4g}"}
-    rows = "\n".join(f"| {k} | {fmt[float].format(v) if isinstance(v, float) else v} |" for k, v in out.items())
-    table = f"| quantity | value |\n|---|---|\n{rows}\n"
+    table = _table("quantity", out)
     _figure(run, t, w, log, cords)
     tow = {k: v for k, v in metrics.items() if k.startswith("tow_")}
     if tow:
-        table += "\n| towing | value |\n|---|---|\n" + "\n".join(
-            f"| {k} | {fmt[float].format(v) if isinstance(v, float) else v} |" for k, v in tow.items()) + "\n"
+        table += "\n" + _table("towing", tow)
         _tow_figure(run, log, tow)
     return table, out
+
+
+def _table(header: str, values: dict) -> str:
+    rows = "\n".join(f"| {k} | {f'{v:.4g}' if isinstance(v, float) else v} |" for k, v in values.items())
+    return f"| {header} | value |\n|---|---|\n{rows}\n"
 
 
 def _tow_figure(run: Path, log, tow: dict) -> None:
@@ -66,9 +68,10 @@ def _tow_figure(run: Path, log, tow: dict) -> None:
     _, line = log.reeled_line()
     chaser = np.asarray(log.channel("chaser")["pose"])[:, :3]
     target = np.asarray(log.channel("target")["position_m"])
-    m = log.masses
-    net = np.einsum("n,tni->ti", m, log.pos) / m.sum()
+    from netsim.metrics.capture import net_centre_of_mass
     from netsim.replay.derived import mean_thrust_magnitude
+
+    net = net_centre_of_mass(log)
 
     thrust = mean_thrust_magnitude(log)  # the pulses' mean over a control period
     fig, ax = plt.subplots(3, 1, figsize=(8, 8), sharex=True)

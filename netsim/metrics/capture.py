@@ -209,7 +209,8 @@ def thresholds(log: RunLog) -> dict:
     return {**DEFAULT_THRESHOLDS, **((cfg or {}).get("capture") or {})}
 
 
-def _net_centre_of_mass(log: RunLog) -> np.ndarray:
+def net_centre_of_mass(log: RunLog) -> np.ndarray:
+    """[T, 3] the net's centre of mass (its nodes') [m]."""
     m = log.masses
     return np.einsum("n,tni->ti", m, log.pos) / m.sum()
 
@@ -281,7 +282,7 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
     ratio = mouth_radius_ratio(log, track, T)
     closed = ratio < th["closed_mouth_radius"] if ratio is not None else None
     quality, com_inside = envelopment_series(log, track, pos, held, th["quality_period"], closed)
-    dist = np.linalg.norm(_net_centre_of_mass(log)[:T] - track.c[:T], axis=1)
+    dist = np.linalg.norm(net_centre_of_mass(log)[:T] - track.c[:T], axis=1)
     verdicts = {"com_in_hull": com_inside, "quality_index": held & (quality >= th["envelopment_threshold"] - 1e-12)}
     first_contact = _first(t, in_contact)
     out: dict = {}
