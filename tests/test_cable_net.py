@@ -201,3 +201,48 @@ def test_cable_net_bending_is_booked_and_a_stiff_fold_refused(tmp_path):
     with pytest.raises((ValueError, ConfigError)) as err:
         simulate(load_config(S1C, over + ["net.bending=solid_rod"]), tmp_path / "rod", progress=False)
     assert "net.bending" in str(err.value) and "\n" not in str(err.value)
+
+
+def test_thread_self_contact_stops_a_thread_crossing_another():
+    """Two skinned threads crossing at right angles, 1 cm apart, a light one falling on a heavy one (10^4 x its
+    mass) at 5 cm/s (no
+    knot shared, nothing else in the scene): with net.thread_self_contact the falling thread comes to rest
+    on the other, its axis within the two skins' radii plus the contact's penetration; without, it passes
+    through. (MuJoCo's default contact law here: the skin's law comes from a target's material, and this is
+    a test of the thread-thread collision itself: its collision bits, the flex midphase, the readout.)"""
+    import mujoco
+
+    from netsim.components.net import NetComponent
+    from netsim.components.target import contact_kind
+    from netsim.config import NetConfig
+    from netsim.net.model import LumpedNet
+    from netsim.scene.builder import SceneSettings, build_scene
+    from netsim.sim.engine import MujocoEngine
+
+    r, gap, speed, h = 1e-3, 0.01, 0.05, 1e-3
+    positions = np.array([[-0.5, 0, 0], [0.5, 0, 0], [0, -0.5, gap], [0, 0.5, gap]], float)
+    velocities = np.array([[0, 0, 0], [0, 0, 0], [0, 0, -speed], [0, 0, -speed]], float)
+    lowest, self_contacts = {}, {}
+    for on in (True, False):
+        net = LumpedNet(positions=positions, velocities=velocities, masses=np.array([100.0, 100.0, 0.01, 0.01]), radii=np.full(4, 0.004),
+                        fixed=np.zeros(4, bool), links=np.array([[0, 1], [2, 3]]),
+                        rest_length=np.array([1.0, 1.0]), stiffness=np.full(2, 1e4), damping=np.full(2, 1.0),
+                        is_corner_mass=np.zeros(4, bool))
+        cfg = NetConfig(thread_contact="skin", thread_self_contact=on, thread_radius=r)
+        engine = MujocoEngine(build_scene(net, SceneSettings(timestep=h, thread_law="implicit"),
+                                          [NetComponent(net, "implicit", h, config=cfg)]))
+        is_target = np.zeros(engine.model.ngeom, bool)
+        no_node = np.full(engine.model.ngeom, -1)
+        z, seen = [], 0
+        for _ in range(600):  # 0.6 s: the falling thread would travel 3 cm
+            engine.advance(1)
+            z.append(engine.positions()[2:, 2].min())
+            d = engine.data
+            seen = max(seen, sum(contact_kind(d.contact[k], is_target, no_node)[0] == "threads" for k in range(d.ncon)))
+        lowest[on], self_contacts[on] = min(z), seen
+    assert self_contacts[True] >= 1 and self_contacts[False] == 0, self_contacts
+    allowance = 2 * r + 0.5e-3  # the skins touch at 2 r; MuJoCo's default soft contact sinks ~v tau / e = 0.4 mm
+    assert lowest[True] >= 2 * r - 0.5e-3, \
+        f"with thread-thread contact the falling thread sank to z = {lowest[True] * 1e3:.3f} mm (skins touch at {2e3 * r:.1f} mm)"
+    assert lowest[True] <= allowance, f"it did not reach the other thread: z = {lowest[True] * 1e3:.3f} mm"
+    assert lowest[False] < -gap, f"without it the thread should pass through: z = {lowest[False] * 1e3:.3f} mm"

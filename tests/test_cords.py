@@ -56,6 +56,13 @@ def test_cord_through_many_rings_is_one_length_and_one_tension():
     assert abs(T - 20.0) < 1e-6 * 20, f"tension {T} N against the 20 N pull"
     assert abs(cord.length() - cord.segment_lengths().sum()) < 1e-12
     assert abs(cord.length() - rest * (1 + 20.0 / 1e5)) < 1e-6, (cord.length(), rest)
+    # the implicit row stores the spring of the force it holds, T^2 / (2 K); at rest that is K dl^2 / 2 of
+    # the geometric stretch too (they part only while a ring crosses a kink, CordComponent.strain_energy)
+    K = 1e5 / rest
+    assert cord.row_is_implicit
+    assert abs(cord.strain_energy() - T * T / (2 * K)) <= 1e-12, (cord.strain_energy(), T * T / (2 * K))
+    geometric = 0.5 * K * (cord.length() - rest) ** 2
+    assert abs(cord.strain_energy() - geometric) <= 1e-6 * geometric, (cord.strain_energy(), geometric)
 
 
 def test_closing_winch_case():

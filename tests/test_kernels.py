@@ -1,5 +1,6 @@
 """The compiled per-step kernels against their readable numpy forms (the test oracles)."""
 import numpy as np
+import pytest
 
 from netsim.laws.tendon_limit import (MJ_MAXIMP, activate_point_tendons, implicit_row, predictive_damping_gain,
                                       thread_solver_parameters)
@@ -28,9 +29,11 @@ def test_bending_kernel_matches_numpy_form():
     assert abs(e_sum - energy) <= KERNEL_REL_TOL * abs(energy), f"energy {e_sum!r} against {energy!r}"
 
 
-def test_predictive_kernel_matches_the_law():
-    """Rows the kernel activates are exactly those with x <= 0 < x + h v, with b from
-    predictive_damping_gain; a row predicted before and not now gets its normal row back."""
+@pytest.mark.parametrize("reach_speed", [0.0, 8.0])
+def test_predictive_kernel_matches_the_law(reach_speed):
+    """Rows the kernel activates are exactly those with x <= 0 < x + h v (and, with a reach v_r, the slack
+    ones within h v_r of taut whose b >= 0), with b from predictive_damping_gain; a row predicted before
+    and not now gets its normal row back."""
     rng = np.random.default_rng(5)
     K = 50
     h = 1e-3
@@ -58,10 +61,18 @@ def test_predictive_kernel_matches_the_law():
     was = predicted.copy()
     activate_point_tendons(qpos, qvel, qadr_a, qadr_b, qadr_a, qadr_b, pos0_a, pos0_b, rest, stiffness, damping, h,
                            impedance, normal_range, normal_solref, np.ones(K, bool), predicted, np.arange(K),
-                           tendon_range, tendon_solref)
-    b = predictive_damping_gain(length - rest, rate, stiffness, damping, h)
+                           tendon_range, tendon_solref, reach_speed)
+    b = predictive_damping_gain(length - rest, rate, stiffness, damping, h, reach_speed)
     now = (length - rest <= 0) & ~np.isnan(b)
     assert np.array_equal(predicted, now)
+    assert np.all(b[now] >= 0), "a row with negative damping gain (MuJoCo replaces a mixed solref)"
+    x = length - rest
+    reach_only = now & ~(x + h * rate > 0)
+    if reach_speed > 0:
+        assert reach_only.any() and np.all(x[reach_only] > -h * reach_speed)
+        assert (reach_only & (rate < 0)).any()  # a thread going slacker: b > 1/h
+    else:
+        assert not reach_only.any()
     np.testing.assert_allclose(tendon_solref[now, 1], -b[now] * impedance[now], rtol=KERNEL_REL_TOL)
     np.testing.assert_allclose(tendon_range[now, 1], length[now] * (1 - 1e-13), rtol=KERNEL_REL_TOL)
     back = was & ~now

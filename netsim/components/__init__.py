@@ -17,7 +17,8 @@ from netsim.net.model import LumpedNet
 def _net(cfg: Config, net: LumpedNet) -> list[Component]:
     from netsim.components.net import NetComponent
 
-    return [NetComponent(net, cfg.sim.thread_law, cfg.sim.timestep, config=cfg.net)]
+    return [NetComponent(net, cfg.sim.thread_law, cfg.sim.timestep, config=cfg.net,
+                         reach_speed=cfg.sim.thread_reach_speed)]
 
 
 def _target(cfg: Config, net: LumpedNet) -> list[Component]:

@@ -25,7 +25,7 @@ import numpy as np
 from netsim.components.base import Component, SceneParts
 from netsim.components.rows import (LIMIT_TENDON as _LIMIT_TENDON, peak_limit_force, polyline_length, row_force,
                                     tendon_length_and_rate)
-from netsim.laws.tendon_limit import thread_solver_parameters
+from netsim.laws.tendon_limit import elastic_energy, spring_energy_at_force, thread_solver_parameters
 
 
 
@@ -100,6 +100,8 @@ class CordComponent(Component):
         solref, solimp = thread_solver_parameters(law, np.array([K]), np.array([C]), np.array([w]), self.h)
         model.tendon_solref_lim[k] = solref[0]
         model.tendon_solimp_lim[k] = solimp[0]
+        # a soft row (impedance clamped to 0) follows the explicit law even when the implicit one is asked
+        self.row_is_implicit = law == "implicit" and solimp[0, 0] > 0.0
 
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         self.model, self.data = model, data
@@ -170,15 +172,25 @@ class CordComponent(Component):
         return polyline_length(engine.kinematics_now().site_xpos, self.site_ids, 0)
 
     def strain_energy(self, engine=None) -> float:
-        """The cord's elastic energy EA / L0 max(0, L - L0)^2 / 2 [J] at the current state, L0 the current rest
-        length. With the engine, L is the length now (:meth:`length_now`): the books pair it with the
-        kinetic energy of the same state. A ring node that a contact throws across centimetres within a
-        step made the step-old length read a stretch of 2.6 cm on a 2.1 m cord (K 1.05e5 N/m: 35 J) while
-        the cord's row held 3 N (the S12 run, docs/post_capture.md)."""
+        """The cord's elastic energy [J], K = EA / L0 with L0 the current rest length, as the spring its
+        row is (netsim.laws.tendon_limit):
+
+        - an implicit row (backward Euler) holds the force f of the last step: f^2 / (2 K)
+          (netsim.laws.tendon_limit.spring_energy_at_force). Neither the geometric stretch of the state
+          now nor the row's stretch linearised over the step is what it stores where two ring sites
+          nearly coincide (a cinched mouth): the tendon's length has a kink there, and a ring chattering
+          across it read 1.7 mm of stretch at 1 N on the headline's cords (0.08 J, 1.3e-2 E0 of the books'
+          rise, from nothing and gone one sample later; the linearised stretch read 1.5 mm at 1 N);
+        - an explicit row pulls with K delta at the delta it finds, so it stores K delta^2 / 2 at the
+          geometric stretch of the state now, with the engine (:meth:`length_now`). (The step-old length
+          read a stretch of 2.6 cm on a 2.1 m cord, K 1.05e5 N/m: 35 J, while the cord's row held 3 N: a
+          ring node that a contact throws across centimetres within a step, the S12 run.)"""
         rest = self.current_rest_length()
+        stiffness = self.design.axial_stiffness / rest
+        if self.row_is_implicit:
+            return spring_energy_at_force(stiffness, self.tension())
         length = self.length() if engine is None else self.length_now(engine)
-        stretch = max(length - rest, 0.0)
-        return 0.5 * self.design.axial_stiffness / rest * stretch**2
+        return elastic_energy(stiffness, length - rest)
 
     def take_peak_tension(self) -> float:
         peak, self.peak_tension = self.peak_tension, 0.0

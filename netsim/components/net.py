@@ -32,14 +32,16 @@ class NetComponent(NetReadout, Component):
     """The lumped net (netsim.net.model.LumpedNet) in the scene.
 
     Args: net: the lumped net; thread_law: 'implicit', 'predictive' or 'explicit'; timestep: h [s];
-    config: the config's ``net`` section (the threads' further physics reads it; None: the defaults)."""
+    config: the config's ``net`` section (the threads' further physics reads it; None: the defaults);
+    reach_speed: the predictive law's reach v_r [m/s] (``sim.thread_reach_speed``; 0: none)."""
 
     kind = "net"
 
-    def __init__(self, net: LumpedNet, thread_law: str, timestep: float, config=None):
+    def __init__(self, net: LumpedNet, thread_law: str, timestep: float, config=None, reach_speed: float = 0.0):
         from netsim.config import NetConfig
 
         self.net, self.law, self.h = net, thread_law, timestep
+        self.reach_speed = reach_speed  # the predictive law's reach v_r [m/s] (netsim.laws.tendon_limit)
         self.config = config if config is not None else NetConfig()
         self.peak_tension = 0.0  # N, largest thread tension in any step since the last take
         self._predictor: PointTendonPredictor | None = None
@@ -162,6 +164,10 @@ class NetComponent(NetReadout, Component):
                             else mujoco.mjtFlexSelf.mjFLEXSELF_NONE)
         flex.priority = collision.NODE_PRIORITY
         flex.rgba = [0.95, 0.95, 0.95, 0.3]
+        if self.config.thread_self_contact:
+            # the scene enables contacts only with a target (netsim.scene.builder); the skin meeting itself
+            # needs them without one too (a deployment): before, a target-less scene ignored the option
+            spec.option.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
 
     def after_compile(self, model: mujoco.MjModel) -> None:
         ids = self._tendon_ids(model)
@@ -211,7 +217,8 @@ class NetComponent(NetReadout, Component):
             self._predictor = PointTendonPredictor(
                 model, tendon_ids, self.qadr[links[:, 0]], self.qadr[links[:, 1]], self.qadr[links[:, 0]],
                 self.qadr[links[:, 1]], net.positions[links[:, 0]],
-                net.positions[links[:, 1]], net.rest_length, net.stiffness, net.damping, self.h)
+                net.positions[links[:, 1]], net.rest_length, net.stiffness, net.damping, self.h,
+                reach_speed=self.reach_speed)
 
     def initialize(self, engine) -> None:
         self._qvel[self._rows] = self.net.velocities[self._free]

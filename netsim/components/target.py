@@ -24,6 +24,7 @@ import numpy as np
 from netsim.components.base import Component, SceneParts
 from netsim.components.target_observables import contact_observables
 from netsim.contact.pairs import pair_solver_parameters
+from netsim.laws.tendon_limit import elastic_energy, spring_energy_at_force
 from netsim.scene import collision, names
 
 TARGET_GEOM = "target"
@@ -92,21 +93,6 @@ class ContactStiffness:
     skin: float | None = None
     implicit_knots: bool = False  # the nodes' rows follow the 'implicit' law (contact.mujoco_law)
     implicit_skin: bool = False   # the skin's rows do (contact.skin_law)
-
-
-def elastic_energy(stiffness: float, penetration: float) -> float:
-    """A linear contact spring's stored energy k delta^2 / 2 [J] at penetration delta [m] (0 apart).
-
-    The one place of the contacts' potential: MuJoCo's normal row is netsim's linear spring-damper
-    F = k delta + c d(delta)/dt (netsim.contact.pairs.pair_solver_parameters), delta the depth beyond
-    the contact's margin, so its spring stores k delta^2 / 2."""
-    return 0.5 * stiffness * penetration * penetration if penetration > 0.0 else 0.0
-
-
-def spring_energy_at_force(stiffness: float, force: float) -> float:
-    """The same spring's energy at the force it carries, f^2 / (2 k) [J] (0 when it does not push): an
-    implicit row's (:func:`contact_elastic_energy`)."""
-    return 0.5 * force * force / stiffness if force > 0.0 else 0.0
 
 
 def node_geom_table(model: mujoco.MjModel, n_nodes: int) -> np.ndarray:

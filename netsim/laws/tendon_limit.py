@@ -47,6 +47,19 @@ carries it taut by the end of the step, x + h v > 0 (:class:`PointTendonPredicto
 thread that *ends* the step taut, so the damper never acts on a thread that stays slack; f >= 0
 (complementarity) takes care of predictions that do not come true. R and d are those of the implicit law.
 
+**Reach** (``sim.thread_reach_speed`` v_r, predictive law only; 0 is the law above). The start-of-step
+velocity does not know the impulses of the step itself: a knot that a contact (or a cord) kicks within
+the step carries a thread taut that no row holds, which ends the step stretched by up to h dv with no
+force, and the next step's row starts from that stretch: ½ K delta^2 from nothing (the headline's contact
+phase: 6 such threads a step, 2.3 J over 2 s; E0 = 6.3 J). With v_r > 0, every slack thread within
+h v_r of taut (x > -h v_r) also gets the row, wherever b >= 0, which MuJoCo needs (a direct solref
+with a positive damping term is "mixed" and replaced by its default): always for a thread going slacker
+(v < 0), and for v > 0 when x + (h + C/K) v >= 0. Its force is then decided in the same solve as the
+contacts': f = max(0, K x + (K h + C) v+), zero for a thread that stays slack, except where
+K x + (K h + C) v+ > 0 > x + h v+, a thread ending slack by less than (C/K) v+ whose damper then pulls
+(at most C v+). The rows that cannot be offered are the still ones (|v| < ``RATE_FLOOR``, where b v
+would be a rounding) and those approaching too slowly for b >= 0.
+
 All mappings need ``w`` from the compiled model, so they are applied after compiling.
 
 This module is the one place of the law: net threads, tether segments, the winch's reel segment and
@@ -61,10 +74,45 @@ import numpy as np
 
 from netsim.jit import njit
 
+RATE_FLOOR = 1e-6  # m/s: a slack thread slower than this is not offered a reach row (b v would be rounding)
 MJ_MINIMP = 1e-4  # MuJoCo clamps the impedance to [mjMINIMP, mjMAXIMP]
 MJ_MAXIMP = 0.9999
 SOLIMP_WIDTH = 1e-3  # irrelevant when d0 = d_width (constant impedance), kept at MuJoCo's default
 SOLIMP_MID, SOLIMP_POWER = 0.5, 2.0
+
+
+def elastic_energy(stiffness: float, stretch: float) -> float:
+    """A linear row spring's stored energy k delta^2 / 2 [J] at stretch (or penetration) delta [m], 0 when
+    it does not act (delta <= 0). The one place of the rows' potential for an explicit row, which pushes
+    with k delta at the delta it finds: a contact's normal row (netsim.contact.pairs.pair_solver_parameters,
+    delta the depth beyond the contact's margin) and an explicit cord."""
+    return 0.5 * stiffness * stretch * stretch if stretch > 0.0 else 0.0
+
+
+def spring_energy_at_force(stiffness: float, force: float) -> float:
+    """The same spring's energy at the force it carries, f^2 / (2 k) [J] (0 when it does not act): an
+    implicit row's, which solves for the force at the end of the step, f = k delta+ (+ its damper's share,
+    which this counts as spring). The geometric delta of the state now is not what it stores: a contact the
+    collision finds at the new positions has not been solved yet, and a tendon through nearly coincident
+    sites has a kink that reads millimetres for a step (netsim.components.cord.CordComponent.strain_energy)."""
+    return 0.5 * force * force / stiffness if force > 0.0 else 0.0
+
+
+def elastic_energy(stiffness: float, stretch: float) -> float:
+    """A linear row spring's stored energy k delta^2 / 2 [J] at stretch (or penetration) delta [m], 0 when
+    it does not act (delta <= 0). The one place of the rows' potential for an explicit row, which pushes
+    with k delta at the delta it finds: a contact's normal row (netsim.contact.pairs.pair_solver_parameters,
+    delta the depth beyond the contact's margin) and an explicit cord."""
+    return 0.5 * stiffness * stretch * stretch if stretch > 0.0 else 0.0
+
+
+def spring_energy_at_force(stiffness: float, force: float) -> float:
+    """The same spring's energy at the force it carries, f^2 / (2 k) [J] (0 when it does not act): an
+    implicit row's, which solves for the force at the end of the step, f = k delta+ (+ its damper's share,
+    which this counts as spring). The geometric delta of the state now is not what it stores: a contact the
+    collision finds at the new positions has not been solved yet, and a tendon through nearly coincident
+    sites has a kink that reads millimetres for a step (netsim.components.cord.CordComponent.strain_energy)."""
+    return 0.5 * force * force / stiffness if force > 0.0 else 0.0
 
 
 class ThreadMappingError(ValueError):
@@ -72,16 +120,21 @@ class ThreadMappingError(ValueError):
 
 
 def predictive_damping_gain(stretch: np.ndarray, stretch_rate: np.ndarray, stiffness: np.ndarray,
-                            damping: np.ndarray, timestep: float) -> np.ndarray:
-    """b [1/s] of a slack thread's row under the predictive law (module docstring); NaN where the
-    start-of-step velocity does not carry the thread taut by the end of the step (x + h v <= 0).
+                            damping: np.ndarray, timestep: float, reach_speed: float = 0.0) -> np.ndarray:
+    """b [1/s] of a slack thread's row under the predictive law (module docstring); NaN where no row is
+    offered: the start-of-step velocity does not carry the thread taut by the end of the step
+    (x + h v <= 0) and, with ``reach_speed`` v_r [m/s] > 0, the thread is not within h v_r of taut, moves
+    slower than RATE_FLOOR, or would need b < 0.
 
     The law f = K x + (K h + C) v+ holds only if the thread ends the step taut (x+ = x + h v+ > 0);
-    the damper must not act on a thread that stays slack, so the row is offered only then."""
+    without reach the row is offered only to threads predicted so; with it, the complementarity (f >= 0)
+    decides in the same solve as the contacts'."""
     h = timestep
     with np.errstate(divide="ignore", invalid="ignore"):
         b = (1.0 / h) * (1.0 + stiffness * stretch / ((stiffness * h + damping) * stretch_rate))
-    return np.where((stretch_rate > 0) & (stretch + h * stretch_rate > 0), b, np.nan)
+    predicted = (stretch_rate > 0) & (stretch + h * stretch_rate > 0)
+    reached = ((stretch > -h * reach_speed) & (np.abs(stretch_rate) > RATE_FLOOR) & (b >= 0)) if reach_speed > 0 else False
+    return np.where((stretch <= 0) & (predicted | reached), b, np.nan)
 
 
 def thread_solver_parameters(law: str, stiffness: np.ndarray, damping: np.ndarray,
@@ -130,7 +183,7 @@ def thread_solver_parameters(law: str, stiffness: np.ndarray, damping: np.ndarra
 @njit(cache=True)
 def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, pos0_b, rest, stiffness, damping, h, impedance,
                            normal_range, normal_solref, eligible, predicted, tendon_ids, tendon_range,
-                           tendon_solref):
+                           tendon_solref, reach_speed):
     """The per-step part of the predictive law for tendons between two points on 3-slide bodies.
 
     Before each step, a slack tendon whose ends approach fast enough to be taut by the end of the step
@@ -142,7 +195,8 @@ def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, p
     Args: qpos, qvel: the model's state; qadr_a/b, dadr_a/b [K]: qpos and qvel address of the x slide
     of each end, -1 for a fixed end; pos0_a/b [K, 3]: the ends' body positions at qpos = 0 [m];
     rest [K] m, stiffness [K] N/m, damping [K] N s/m, h s; impedance [K] the rows' d; normal_range [K]
-    m and normal_solref [K, 2]: what an unpredicted row has; eligible [K]: tendons that may be predicted.
+    m and normal_solref [K, 2]: what an unpredicted row has; eligible [K]: tendons that may be predicted;
+    reach_speed v_r [m/s]: also offer the row to slack tendons within h v_r of taut (module docstring, 0: off).
     """
     for k in range(rest.shape[0]):
         ia, ib = qadr_a[k], qadr_b[k]
@@ -167,6 +221,9 @@ def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, p
             rate = ((vbx - vax) * dx + (vby - vay) * dy + (vbz - vaz) * dz) / length
             x = length - rest[k]
             now = x <= 0.0 and x + h * rate > 0.0
+            if not now and reach_speed > 0.0 and x <= 0.0 and x > -h * reach_speed and abs(rate) > RATE_FLOOR:
+                # b >= 0: always for a thread going slacker, else when x + (h + C/K) v >= 0
+                now = rate < 0.0 or x + (h + damping[k] / stiffness[k]) * rate >= 0.0
         tid = tendon_ids[k]
         if now:
             K = stiffness[k]
@@ -221,11 +278,11 @@ class PointTendonPredictor:
     tendon_ids [K]; qadr_a, qadr_b, dadr_a, dadr_b [K] qpos and qvel address of each end's x slide
     (-1: fixed end);
     pos0_a, pos0_b [K, 3] the ends' body positions at qpos = 0 [m]; rest [K] m; stiffness [K] N/m;
-    damping [K] N s/m; h: the step [s].
+    damping [K] N s/m; h: the step [s]; reach_speed: v_r [m/s] of the reach rows (module docstring; 0: none).
     """
 
     def __init__(self, model, tendon_ids, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, pos0_b, rest, stiffness,
-                 damping, h: float):
+                 damping, h: float, reach_speed: float = 0.0):
         self.ids = np.ascontiguousarray(tendon_ids, dtype=np.int64)
         self.qadr_a = np.ascontiguousarray(qadr_a, dtype=np.int64)
         self.qadr_b = np.ascontiguousarray(qadr_b, dtype=np.int64)
@@ -237,6 +294,7 @@ class PointTendonPredictor:
         self.K = np.ascontiguousarray(stiffness, dtype=float)
         self.C = np.ascontiguousarray(damping, dtype=float)
         self.h = float(h)
+        self.reach_speed = float(reach_speed)
         self.impedance = model.tendon_solimp_lim[self.ids, 0].copy()
         self.normal_solref = model.tendon_solref_lim[self.ids].copy()
         self.normal_range = model.tendon_range[self.ids, 1].copy()
@@ -247,4 +305,4 @@ class PointTendonPredictor:
     def before_step(self, qpos, qvel) -> None:
         activate_point_tendons(qpos, qvel, self.qadr_a, self.qadr_b, self.dadr_a, self.dadr_b, self.pos0_a, self.pos0_b, self.rest, self.K,
                                self.C, self.h, self.impedance, self.normal_range, self.normal_solref, self.eligible,
-                               self.predicted, self.ids, self._range, self._solref)
+                               self.predicted, self.ids, self._range, self._solref, self.reach_speed)
