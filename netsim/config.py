@@ -437,6 +437,11 @@ class TargetConfig(_Model):
     angular_velocity_deg_s: tuple[float, float, float] = Field(
         (0.0, 0.0, 0.0), description="rigid: angular velocity at t = 0, net (world) frame [deg/s]")
     fixed: bool = Field(False, description="rigid: fix the body in space (validation cases)")
+    seam_overlap: float = Field(
+        0.0, ge=0, le=0.1, description="rigid: extrude every hull across each face it shares with a neighbour (a cut "
+        "plane of the decomposition) by up to this much, staying inside the original hulls, so that neighbours "
+        "overlap and a node or thread pressed into a seam is pushed out of the surface, not squeezed sideways "
+        "between two hulls (netsim/targets/seams.py; 0: the hulls as decomposed) [m]")
     decomposition: DecompositionConfig = Field(default_factory=DecompositionConfig)
     young_modulus: float | None = Field(
         None, gt=0, description="E_T, target Young's modulus [Pa]; default the material's (aluminium 69 GPa)")

@@ -45,7 +45,13 @@ def _target(cfg: Config, net: LumpedNet) -> list[Component]:
         from netsim.components.rigid_target import RigidTarget
         from netsim.targets.decompose import asset_hulls
 
-        return [RigidTarget(asset, asset_hulls(asset), cfg.target, pairs, twins, cfg.sim.timestep,
+        hulls = asset_hulls(asset)
+        if cfg.target.seam_overlap > 0:  # the hulls overlap across their seams (netsim.targets.seams)
+            from netsim.targets.seams import overlap_seams
+
+            extruded, report = overlap_seams(hulls.hulls, cfg.target.seam_overlap)
+            hulls = dataclasses.replace(hulls, hulls=extruded, manifest={**hulls.manifest, "seam_overlap": report})
+        return [RigidTarget(asset, hulls, cfg.target, pairs, twins, cfg.sim.timestep,
                             cfg.contact.mujoco_law, cfg.contact.resolved_omega_h, cfg.contact.skin_law)]
     from netsim.components.target import CylinderTarget
     from netsim.contact.geometry import Cylinder

@@ -84,7 +84,9 @@ class RigidTarget(Component):
                       contype=0, conaffinity=0, group=VISUAL_GROUP, rgba=VISUAL_RGBA, mass=0.0)
         for k, (v, f) in enumerate(self.hulls.hulls):
             spec.add_mesh(name=names.target_hull(k), uservert=(v - a.com).ravel().tolist(),
-                          userface=np.asarray(f).ravel().tolist(), maxhullvert=self.max_hull_vertices,
+                          userface=np.asarray(f).ravel().tolist(),
+                          # a hull overlapped across its seams may hold more vertices than CoACD's cap
+                          maxhullvert=max(self.max_hull_vertices, len(v)),
                           inertia=mujoco.mjtMeshInertia.mjMESH_INERTIA_CONVEX)
             body.add_geom(name=names.target_hull(k), type=mujoco.mjtGeom.mjGEOM_MESH, meshname=names.target_hull(k),
                           contype=collision.TARGET, conaffinity=collision.NET, condim=3,
@@ -261,6 +263,7 @@ class RigidTarget(Component):
                "mesh_faces": np.asarray(mesh.faces).tolist(),
                "hull_vertices_m": [np.round(v - a.com, 6).tolist() for v, _ in self.hulls.hulls],
                "hull_count": len(self.hulls.hulls),
+               "seam_overlap": self.hulls.manifest.get("seam_overlap"),
                "skin_stiffness_N_per_m": self.contact_stiffness.skin}
         if a.cylinder:
             c = a.cylinder
