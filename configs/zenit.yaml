@@ -107,6 +107,10 @@ variants:
   cable_net: {net.model: cable, net.cable_sections: 4, net.thread_contact: skin, sim.timestep: 5.0e-4,
               sim.solver_tolerance: 1.0e-10}
   skin: {net.thread_contact: skin}  # the lumped net with the threads' collision skin
+  # the hulls overlapped by up to 2 cm across the decomposition's cut faces (netsim/targets/seams.py): a knot or thread
+  # pressed into a seam is pushed out of the surface instead of squeezed sideways between two hulls (the skinned
+  # headline's chattering knot at the engine end, docs/cable_net.md); combine: -V skin -V seams
+  seams: {target.seam_overlap: 0.02}
   # the 1 N lock's sliding mode: reel per step no more than takes each cord to the limit, instead of the per-step
   # relay that jerks a cord to tens of N and back every few steps (docs/validation.md, "the headline's energy")
   take_up_lock: {winch.tension_lock: take_up}
@@ -134,7 +138,7 @@ variants:
   # over 10 s and cut off at 210 s, then coasting to 300 s (the recoil). 100 N thrusters (netsim's choice, so
   # that the thrust sweep is not capped).
   #   netsim run configs/zenit.yaml -V s13_tow --from runs/zenit --out runs/s13
-  #   netsim run configs/zenit.yaml -V skin -V s13_tow --from runs/zenit_skin --out runs/s13_skin  (the skinned capture)
+  #   netsim run configs/zenit.yaml -V skin -V seams -V s13_tow --from runs/zenit_skin_seams --out runs/s13_skin  (the bag)
   #   netsim sweep configs/sweeps/s13_tow.yaml --out runs/sweeps/s13_tow     (thrust, ramp, both captures)
   s13_tow: {sim.duration: 300.0, output.period: 0.1, orbit.enabled: true, orbit.altitude: 800.0e+3,
             orbit.radial_axis: [1.0, 0.0, 0.0], orbit.normal_axis: [0.0, 1.0, 0.0],
