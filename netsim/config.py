@@ -165,6 +165,10 @@ class SimConfig(_Model):
     solver_iterations: int = Field(20, ge=1, description="maximum constraint-solver iterations [-]")
     solver_tolerance: float = Field(1e-10, gt=0, description="constraint-solver tolerance [-]")
     gravity: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="gravity vector [m/s^2]")
+    arena_memory_mb: float | None = Field(
+        None, gt=0, description="MuJoCo's arena for a step's contacts and constraint rows [MB]; default: MuJoCo's own "
+        "estimate from the model (37 MB for the skinned headline). A step that fills it ends the run with "
+        "mjWARN_CNSTRFULL, which names this field")
     seed: int = Field(0, ge=0, description="random seed recorded with the run (stochastic inputs draw from it)")
     divergence: DivergenceConfig = Field(default_factory=DivergenceConfig)
 

@@ -156,3 +156,17 @@ def test_a_force_law_that_fails_mid_run_ends_it_as_failed_with_a_readable_log(co
     assert log.status["status"] == "failed" and not log.truncated
     assert 0.25 <= log.t[-1] <= 0.3 + 1e-9, f"the log ends at {log.t[-1]} s, not at the last good sample"
     assert run.metrics["status"] == "failed" and "samples" in run.metrics
+
+
+def test_a_step_that_outgrows_mujocos_arena_ends_the_run_as_failed_naming_the_setting(configs_dir, tmp_path):
+    """MuJoCo aborts a step whose stack outgrows the arena with a FatalError; the run ends as 'failed' with
+    a one-line message naming sim.arena_memory_mb, the log readable up to the last good sample (it was a
+    traceback, with the log's footer lost). A 20 kB arena holds the 5 m net until its threads go taut."""
+    cfg = load_config(configs_dir / "deploy_5m.yaml", ["sim.arena_memory_mb=0.02", "sim.duration=4.0",
+                                                       "output.progress=false"])
+    run = simulate(cfg, tmp_path, progress=False)
+    assert run.result.status == "failed", (run.result.status, run.result.message)
+    assert "sim.arena_memory_mb" in run.result.message and "\n" not in run.result.message, run.result.message
+    log = read_log(tmp_path / "run.mcap")
+    assert log.status["status"] == "failed" and not log.truncated and len(log.t) > 10
+    assert np.all(np.isfinite(log.pos))

@@ -40,12 +40,14 @@ class SceneSettings:
     solver_iterations: int = 20
     solver_tolerance: float = 1e-10
     gravity: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    arena_memory_mb: float | None = None  # None: MuJoCo's own estimate
 
     @classmethod
     def from_config(cls, sim) -> "SceneSettings":
         return cls(timestep=sim.timestep, thread_law=sim.thread_law, integrator=sim.integrator,
                    solver=sim.solver, solver_iterations=sim.solver_iterations,
-                   solver_tolerance=sim.solver_tolerance, gravity=tuple(sim.gravity))
+                   solver_tolerance=sim.solver_tolerance, gravity=tuple(sim.gravity),
+                   arena_memory_mb=sim.arena_memory_mb)
 
 
 @dataclass
@@ -75,6 +77,8 @@ def new_spec(settings: SceneSettings, model_name: str = "netsim") -> mujoco.MjSp
     opt.iterations = settings.solver_iterations
     opt.tolerance = settings.solver_tolerance
     opt.gravity = np.asarray(settings.gravity, float)
+    if settings.arena_memory_mb is not None:
+        spec.memory = int(settings.arena_memory_mb * 2**20)
     # Contacts only with a target (its component enables them); a NaN must surface as divergence
     # instead of a silent reset of the state.
     # Islands off: with constraint islands (MuJoCo 4 default) the solution of a chaser held to its

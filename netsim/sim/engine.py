@@ -17,7 +17,7 @@ import numpy as np
 from netsim.jit import njit
 from netsim.scene.builder import Scene
 from netsim.observe.system import SystemBooks
-from netsim.sim.protocol import Controller
+from netsim.sim.protocol import Controller, EngineStopped
 
 _FATAL_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
                    mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_CNSTRFULL)
@@ -113,7 +113,10 @@ class MujocoEngine:
             for hook in before:
                 hook(self)
             copyto(prev, qvel)
-            step(m, d)
+            try:
+                step(m, d)
+            except mujoco.FatalError as err:  # MuJoCo aborts a step whose stack outgrows the arena
+                raise EngineStopped(self._fatal_message(err)) from None
             a, b = step_work(qfrc_constraint, qfrc_smooth, damping, prev, qvel, track_external)
             w_c += a
             w_e += b
@@ -215,12 +218,21 @@ class MujocoEngine:
         for w in _FATAL_WARNINGS:
             info = d.warning[w]
             if info.number:
+                if w == mujoco.mjtWarning.mjWARN_CNSTRFULL:  # a resource, not the physics: say which knob
+                    return (f"MuJoCo's arena is full (mjWARN_CNSTRFULL: the contacts and constraint rows of a step) at "
+                            f"t = {d.time:.6g} s: raise sim.arena_memory_mb (now {self.model.narena / 2**20:.1f} MB)")
                 return f"MuJoCo warning {mujoco.mjtWarning(w).name} (index {info.lastinfo}) at t = {d.time:.6g} s"
         for c in self.parts:
             problem = c.problems(self)
             if problem:
                 return problem
         return None
+
+    def _fatal_message(self, err: Exception) -> str:
+        first = str(err).strip().splitlines()[0]
+        hint = (f": raise sim.arena_memory_mb (now {self.model.narena / 2**20:.3g} MB)"
+                if "out of memory" in first else "")
+        return f"MuJoCo stopped the step at t = {self.data.time:.6g} s ({first}){hint}"
 
     def warning_count(self) -> int:
         return int(sum(w.number for w in self.data.warning))

@@ -15,6 +15,11 @@ if TYPE_CHECKING:  # pragma: no cover
     import numpy as np
 
 
+class EngineStopped(RuntimeError):
+    """An engine could not complete a step (MuJoCo's arena ran out inside it): the message says where and
+    which setting to change. The runner ends the run as 'failed', keeping what it logged."""
+
+
 class Controller(Protocol):
     """Plug-in acting at the runner's hook points (besides the scene's components). Controllers read
     state and write controls or model fields; they never step or forward the physics themselves."""

@@ -16,6 +16,7 @@ import numpy as np
 
 from netsim.config import DivergenceConfig
 from netsim.laws.tendon_limit import ThreadMappingError
+from netsim.sim.protocol import EngineStopped
 from netsim.log.schemas import LAYOUT_VERSION
 from netsim.log.sinks import RunHeader, Sample, Sink
 from netsim.metrics.energy import thread_lengths
@@ -199,6 +200,8 @@ class Runner:
             status, message = "interrupted", f"interrupted at t = {self.engine.time:.6g} s"
         except ThreadMappingError as err:  # raised mid-run by a law re-mapped as the state changes
             status, message = "failed", f"{err} (at t = {self.engine.time:.6g} s)"
+        except EngineStopped as err:  # the engine gave up inside a step (MuJoCo's arena ran out)
+            status, message = "failed", str(err)
         finally:
             self._release_sigterm(previous_handler)
             wall = time.perf_counter() - wall0
