@@ -111,6 +111,10 @@ variants:
   # pressed into a seam is pushed out of the surface instead of squeezed sideways between two hulls (the skinned
   # headline's chattering knot at the engine end, docs/cable_net.md); combine: -V skin -V seams
   seams: {target.seam_overlap: 0.02}
+  # the predictive law's reach (netsim/laws/tendon_limit.py): slack threads within 2 ms x 3 m/s of taut get their row in
+  # the step, so a knot kicked by a contact within the step meets its threads' springs in the same solve. With the skin
+  # it takes the books' rise from 7.6e-2 to 9.2e-3 E0 at no cost; on the lumped net it costs 1.54x (docs/validation.md)
+  reach: {sim.thread_reach_speed: 3.0}
   # the 1 N lock's sliding mode: reel per step no more than takes each cord to the limit, instead of the per-step
   # relay that jerks a cord to tens of N and back every few steps (docs/validation.md, "the headline's energy")
   take_up_lock: {winch.tension_lock: take_up}
