@@ -205,10 +205,9 @@ def test_cable_net_bending_is_booked_and_a_stiff_fold_refused(tmp_path):
 
 def test_thread_self_contact_stops_a_thread_crossing_another():
     """Two skinned threads crossing at right angles, 1 cm apart, a light one falling on a heavy one (10^4 x its
-    mass) at 5 cm/s (no
-    knot shared, nothing else in the scene): with net.thread_self_contact the falling thread comes to rest
-    on the other, its axis within the two skins' radii plus the contact's penetration; without, it passes
-    through. (MuJoCo's default contact law here: the skin's law comes from a target's material, and this is
+    mass) at 5 cm/s (no knot shared, nothing else in the scene): with net.thread_self_contact the falling
+    thread comes to rest on the other, its axis within the two skins' radii plus the contact's penetration;
+    without, it passes through. (MuJoCo's default contact law here: the skin's law comes from a target's material, and this is
     a test of the thread-thread collision itself: its collision bits, the flex midphase, the readout.)"""
     import mujoco
 

@@ -98,23 +98,6 @@ def spring_energy_at_force(stiffness: float, force: float) -> float:
     return 0.5 * force * force / stiffness if force > 0.0 else 0.0
 
 
-def elastic_energy(stiffness: float, stretch: float) -> float:
-    """A linear row spring's stored energy k delta^2 / 2 [J] at stretch (or penetration) delta [m], 0 when
-    it does not act (delta <= 0). The one place of the rows' potential for an explicit row, which pushes
-    with k delta at the delta it finds: a contact's normal row (netsim.contact.pairs.pair_solver_parameters,
-    delta the depth beyond the contact's margin) and an explicit cord."""
-    return 0.5 * stiffness * stretch * stretch if stretch > 0.0 else 0.0
-
-
-def spring_energy_at_force(stiffness: float, force: float) -> float:
-    """The same spring's energy at the force it carries, f^2 / (2 k) [J] (0 when it does not act): an
-    implicit row's, which solves for the force at the end of the step, f = k delta+ (+ its damper's share,
-    which this counts as spring). The geometric delta of the state now is not what it stores: a contact the
-    collision finds at the new positions has not been solved yet, and a tendon through nearly coincident
-    sites has a kink that reads millimetres for a step (netsim.components.cord.CordComponent.strain_energy)."""
-    return 0.5 * force * force / stiffness if force > 0.0 else 0.0
-
-
 class ThreadMappingError(ValueError):
     """The requested thread law cannot be realised exactly with these parameters."""
 

@@ -220,7 +220,7 @@ class MujocoEngine:
             if info.number:
                 if w == mujoco.mjtWarning.mjWARN_CNSTRFULL:  # a resource, not the physics: say which knob
                     return (f"MuJoCo's arena is full (mjWARN_CNSTRFULL: the contacts and constraint rows of a step) at "
-                            f"t = {d.time:.6g} s: raise sim.arena_memory_mb (now {self.model.narena / 2**20:.1f} MB)")
+                            f"t = {d.time:.6g} s{self._arena_hint()}")
                 return f"MuJoCo warning {mujoco.mjtWarning(w).name} (index {info.lastinfo}) at t = {d.time:.6g} s"
         for c in self.parts:
             problem = c.problems(self)
@@ -228,10 +228,13 @@ class MujocoEngine:
                 return problem
         return None
 
+    def _arena_hint(self) -> str:
+        """The setting to change when MuJoCo's arena runs out, with its size now."""
+        return f": raise sim.arena_memory_mb (now {self.model.narena / 2**20:.3g} MB)"
+
     def _fatal_message(self, err: Exception) -> str:
         first = str(err).strip().splitlines()[0]
-        hint = (f": raise sim.arena_memory_mb (now {self.model.narena / 2**20:.3g} MB)"
-                if "out of memory" in first else "")
+        hint = self._arena_hint() if "out of memory" in first else ""
         return f"MuJoCo stopped the step at t = {self.data.time:.6g} s ({first}){hint}"
 
     def warning_count(self) -> int:

@@ -41,7 +41,8 @@ def _outside(points: np.ndarray, planes: list[np.ndarray]) -> np.ndarray:
     return np.min(np.stack([np.max(points @ q[:, :3].T + q[:, 3], axis=1) for q in planes]), axis=0)
 
 
-def _in_plane_box(points: np.ndarray, n: np.ndarray) -> np.ndarray:
+def _in_plane_box(points: np.ndarray, n: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(the points' bounding box in the plane of normal ``n`` [4], the plane's two axes a, b [3])."""
     a = np.cross(n, [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0])
     a /= np.linalg.norm(a)
     b = np.cross(n, a)
@@ -49,9 +50,10 @@ def _in_plane_box(points: np.ndarray, n: np.ndarray) -> np.ndarray:
     return np.array([pa.min(), pa.max(), pb.min(), pb.max()]), a, b
 
 
-def seam_faces(hulls: list[np.ndarray]) -> list[list[tuple[np.ndarray, np.ndarray]]]:
-    """Per hull, its faces on a seam: (plane (n, d) [4], the hull's vertex indices on it)."""
-    planes = [_planes(v) for v in hulls]
+def seam_faces(hulls: list[np.ndarray], planes: list[np.ndarray] | None = None) -> list[list[tuple[np.ndarray, np.ndarray]]]:
+    """Per hull, its faces on a seam: (plane (n, d) [4], the hull's vertex indices on it). ``planes``: each
+    hull's :func:`_planes`, when the caller has them already."""
+    planes = planes if planes is not None else [_planes(v) for v in hulls]
     out: list[list[tuple[np.ndarray, np.ndarray]]] = [[] for _ in hulls]
     for k, v in enumerate(hulls):
         for e in planes[k]:
@@ -87,7 +89,7 @@ def overlap_seams(hulls: list[tuple[np.ndarray, np.ndarray]], distance: float) -
         return hulls, {"seam_faces": 0}
     verts = [np.asarray(v, float) for v, _ in hulls]
     planes = [_planes(v) for v in verts]
-    faces = seam_faces(verts)
+    faces = seam_faces(verts, planes)
     new, moved, reach = [], 0, []
     for v, seams in zip(verts, faces):
         extra = []
