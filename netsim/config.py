@@ -154,10 +154,14 @@ class SimConfig(_Model):
         "stable at large h), 'predictive' (implicit, and threads going taut within a step act in that step) "
         "or 'explicit' (exact force law, needs omega*h < ~0.6); see netsim/laws/tendon_limit.py")
     thread_reach_speed: float = Field(
-        0.0, ge=0, description="predictive law only: v_r [m/s]; a slack thread within h v_r of taut also gets "
-        "its implicit row in the step, so a contact's or a cord's impulse within the step that carries it taut "
-        "meets its spring in the same solve (0: only threads the start-of-step velocity carries taut; "
-        "netsim/laws/tendon_limit.py, 'Reach')")
+        0.0, ge=0, description="predictive law only: v_r [m/s]; a slack thread that a change of its rate by up "
+        "to v_r within the step would carry taut, x + h (v + v_r) > 0, also gets its implicit row in the step, so a "
+        "contact's or a cord's impulse within the step that carries it taut meets its spring in the same solve "
+        "(0: only threads the start-of-step velocity carries taut; netsim/laws/tendon_limit.py, 'Reach')")
+    thread_retries: int = Field(
+        0, ge=0, le=10, description="predictive law only: a step that ends with a thread stretched that started "
+        "it slack without a row is taken again from the same state with that row, up to this many times (0: off; "
+        "netsim/laws/tendon_limit.py, 'Retry')")
     integrator: Literal["euler", "implicitfast"] = Field("euler", description="MuJoCo integrator")
     solver: Literal["cg", "newton", "pgs"] = Field(
         "newton", description="MuJoCo constraint solver (defaults from docs/solver_study.md: newton converges in "

@@ -2,8 +2,9 @@
 import numpy as np
 import pytest
 
-from netsim.laws.tendon_limit import (MJ_MAXIMP, activate_point_tendons, implicit_row, predictive_damping_gain,
-                                      thread_solver_parameters)
+from netsim.laws.tendon_limit import (LIMIT_TENDON, MISSED_STRETCH_TOL_M, MJ_MAXIMP, activate_point_tendons,
+                                      implicit_row, offer_missed_rows, predictive_reference, predictive_rows,
+                                      thread_solver_parameters, write_reach_references)
 from netsim.slender.chain_bending import bending_forces
 from netsim.slender.chain_bending import bending_joint
 
@@ -31,11 +32,12 @@ def test_bending_kernel_matches_numpy_form():
 
 @pytest.mark.parametrize("reach_speed", [0.0, 8.0])
 def test_predictive_kernel_matches_the_law(reach_speed):
-    """Rows the kernel activates are exactly those with x <= 0 < x + h v (and, with a reach v_r, the slack
-    ones within h v_r of taut whose b >= 0), with b from predictive_damping_gain; a row predicted before
-    and not now gets its normal row back."""
+    """Rows the kernel activates are exactly those with x <= 0 < x + h v (and, with a reach v_r, every
+    slack one with x + h (v + v_r) > 0, still ones included), with b from predictive_rows where b >= 0 and no
+    damping term where none expresses the law; a row predicted before and not now gets its normal row
+    back. The references written between the half-steps are predictive_reference's."""
     rng = np.random.default_rng(5)
-    K = 50
+    K = 60
     h = 1e-3
     rest = rng.uniform(0.5, 1.5, K)
     pos0_a = np.zeros((K, 3))
@@ -46,6 +48,7 @@ def test_predictive_kernel_matches_the_law(reach_speed):
     qpos = np.zeros(3 * K)
     qvel = np.zeros(3 * K)
     rate = rng.uniform(-30.0, 30.0, K)
+    rate[::5] = 0.0  # still threads (the knots of a cinched mouth)
     qvel[:] = (direction * rate[:, None]).ravel()  # end b moves along the tendon at ``rate``
     qadr_a = np.full(K, -1)
     qadr_b = 3 * np.arange(K)
@@ -59,26 +62,85 @@ def test_predictive_kernel_matches_the_law(reach_speed):
     predicted = np.zeros(K, bool)
     predicted[::7] = True  # some were predicted last step
     was = predicted.copy()
+    x0, v0 = np.zeros(K), np.zeros(K)
     activate_point_tendons(qpos, qvel, qadr_a, qadr_b, qadr_a, qadr_b, pos0_a, pos0_b, rest, stiffness, damping, h,
                            impedance, normal_range, normal_solref, np.ones(K, bool), predicted, np.arange(K),
-                           tendon_range, tendon_solref, reach_speed)
-    b = predictive_damping_gain(length - rest, rate, stiffness, damping, h, reach_speed)
-    now = (length - rest <= 0) & ~np.isnan(b)
-    assert np.array_equal(predicted, now)
-    assert np.all(b[now] >= 0), "a row with negative damping gain (MuJoCo replaces a mixed solref)"
+                           tendon_range, tendon_solref, reach_speed, x0, v0)
     x = length - rest
+    now, b = predictive_rows(x, rate, stiffness, damping, h, reach_speed)
+    assert np.array_equal(predicted, now)
+    folded = now & ~np.isnan(b)
+    assert np.all(b[folded] >= 0), "a row with negative damping gain (MuJoCo replaces a mixed solref)"
     reach_only = now & ~(x + h * rate > 0)
     if reach_speed > 0:
-        assert reach_only.any() and np.all(x[reach_only] > -h * reach_speed)
+        assert reach_only.any() and np.all(x[reach_only] + h * (rate[reach_only] + reach_speed) > 0)
         assert (reach_only & (rate < 0)).any()  # a thread going slacker: b > 1/h
+        assert (reach_only & (rate == 0)).any() and np.all(np.isnan(b[now & (rate == 0)]))  # still ones
+        assert (now & np.isnan(b) & (rate > 0)).any()  # approaching too slowly for b >= 0
     else:
-        assert not reach_only.any()
-    np.testing.assert_allclose(tendon_solref[now, 1], -b[now] * impedance[now], rtol=KERNEL_REL_TOL)
+        assert not reach_only.any() and np.array_equal(folded, now)
+    np.testing.assert_allclose(tendon_solref[folded, 1], -b[folded] * impedance[folded], rtol=KERNEL_REL_TOL)
+    np.testing.assert_array_equal(tendon_solref[now & ~folded], 0.0)
     np.testing.assert_allclose(tendon_range[now, 1], length[now] * (1 - 1e-13), rtol=KERNEL_REL_TOL)
+    np.testing.assert_allclose(x0[now], x[now], rtol=KERNEL_REL_TOL, atol=1e-15)
+    np.testing.assert_allclose(v0[now], rate[now], rtol=KERNEL_REL_TOL, atol=1e-12)
     back = was & ~now
     assert back.any()
     np.testing.assert_array_equal(tendon_range[back, 1], normal_range[back])
     np.testing.assert_array_equal(tendon_solref[back], normal_solref[back])
+
+    # the references: one limit row per offered tendon among other rows, in scrambled order
+    ids = np.concatenate([np.nonzero(now)[0], np.arange(K)])
+    types = np.concatenate([np.full(now.sum(), LIMIT_TENDON), np.full(K, LIMIT_TENDON + 1)])
+    order = rng.permutation(ids.size)
+    ids, types = ids[order], types[order]
+    aref = np.full(ids.size, -7.0)
+    written = write_reach_references(ids.size, types, ids, aref, LIMIT_TENDON, np.arange(K), predicted, x0, v0,
+                                     stiffness, damping, h)
+    assert written == now.sum()
+    rows = types == LIMIT_TENDON
+    np.testing.assert_allclose(aref[rows], predictive_reference(x, rate, stiffness, damping, h)[ids[rows]],
+                               rtol=KERNEL_REL_TOL)
+    assert np.all(aref[~rows] == -7.0), "a row of another kind was written"
+    # where b >= 0 the reference is the one the row's own solref gives: a_ref = b v
+    np.testing.assert_allclose(predictive_reference(x, rate, stiffness, damping, h)[folded], (b * rate)[folded],
+                               rtol=1e-9, atol=1e-9)
+
+
+def test_limit_tendon_row_type_is_mujocos():
+    import mujoco
+
+    assert LIMIT_TENDON == int(mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
+
+
+def test_missed_rows_are_the_slack_started_unrowed_threads_ending_taut():
+    """offer_missed_rows offers a row exactly to the eligible threads that started the step slack, had no
+    row and end it stretched beyond the tolerance, with the range of their start length (a hair below)
+    and no solref term; every other thread's fields are left as they were."""
+    rng = np.random.default_rng(11)
+    K = 80
+    rest = rng.uniform(0.5, 1.5, K)
+    direction = rng.normal(size=(K, 3))
+    direction /= np.linalg.norm(direction, axis=1, keepdims=True)
+    end_stretch = rng.uniform(-1e-3, 1e-3, K)
+    end_stretch[:4] = 0.5 * MISSED_STRETCH_TOL_M  # within the tolerance: not a miss
+    qpos = (direction * (rest + end_stretch)[:, None]).ravel()
+    qadr_a, qadr_b = np.full(K, -1), 3 * np.arange(K)
+    start_stretch = rng.uniform(-1e-3, 1e-3, K)
+    eligible = rng.random(K) > 0.1
+    predicted = rng.random(K) > 0.7
+    tendon_range = np.full((K, 2), 7.0)
+    tendon_solref = np.full((K, 2), -3.0)
+    miss = eligible & ~predicted & (start_stretch <= 0) & (end_stretch > MISSED_STRETCH_TOL_M)
+    was = predicted.copy()
+    n = offer_missed_rows(qpos, qadr_a, qadr_b, np.zeros((K, 3)), np.zeros((K, 3)), rest, eligible, predicted,
+                          start_stretch, MISSED_STRETCH_TOL_M, np.arange(K), tendon_range, tendon_solref)
+    assert n == miss.sum() and n > 0
+    np.testing.assert_array_equal(predicted, was | miss)
+    np.testing.assert_allclose(tendon_range[miss, 1], (rest + start_stretch)[miss] * (1 - 1e-13), rtol=KERNEL_REL_TOL)
+    np.testing.assert_array_equal(tendon_solref[miss], 0.0)
+    np.testing.assert_array_equal(tendon_range[~miss], 7.0)
+    np.testing.assert_array_equal(tendon_solref[~miss], -3.0)
 
 
 def test_implicit_row_matches_thread_mapping():

@@ -17,11 +17,16 @@ def test_thread_pair_tension_law_and_motion(law, h):
     assert r.values["tension_law_max_rel_error"] < 1e-9, "the mapping is exact, not approximate"
 
 
-def test_reach_row_meets_an_impulse_within_the_step():
-    """A slack thread (x = -0.1 mm, closing at 1 cm/s) that a force within the step carries taut: with the
-    predictive law's reach its row acts in that step with backward Euler's force,
-    f = [K x + (K h + C)(v + h F/m)] / (1 + (K h + C) h / mu), to 1e-9; without it the row is absent and
-    the thread ends the step stretched with no force (the missed activation the reach removes)."""
+@pytest.mark.parametrize("x0,v0", [(-1e-4, -0.01), (-1e-4, 0.0), (-1e-4, 0.02)],
+                         ids=["going-slack", "still", "approaching-slowly"])
+def test_reach_and_retry_rows_meet_an_impulse_within_the_step(x0, v0):
+    """A slack thread (x = -0.1 mm) that a force within the step carries taut: with the predictive law's
+    reach, or with its retry, the row acts in that step with backward Euler's force,
+    f = [K x + (K h + C)(v + h F/m)] / (1 + (K h + C) h / mu), to 1e-9 (the retry takes the step once
+    more, and the state it ends in is the reach's to 1e-12); without either the row is absent and the
+    thread ends the step stretched with no force (the missed activation). The still thread and the slowly
+    approaching one (0 < v < -K x/(K h + C), so b < 0) are the rows no solref expresses: their reference is
+    written between MuJoCo's half-steps."""
     import mujoco
     import numpy as np
 
@@ -32,24 +37,29 @@ def test_reach_row_meets_an_impulse_within_the_step():
     from netsim.verify.threads import _two_nodes
 
     K, C, L0, m, h, F = 1e4, 10.0, 1.0, 1.0, 1e-3, 200.0
-    x0, v0 = -1e-4, -0.01
     mu = m / 2.0
     expected = (K * x0 + (K * h + C) * (v0 + h * F / m)) / (1.0 + (K * h + C) * h / mu)
     results = {}
-    for reach in (0.0, 1.0):
+    for mode, reach, retries in (("none", 0.0, 0), ("reach", 1.0, 0), ("retry", 0.0, 2)):
         net = _two_nodes([[0, 0, 0], [L0 + x0, 0, 0]], [[0, 0, 0], [v0, 0, 0]], [m, m], [False, False], K, C, L0)
         settings = SceneSettings(timestep=h, thread_law="predictive")
-        engine = MujocoEngine(build_scene(net, settings, [NetComponent(net, "predictive", h, reach_speed=reach)]))
+        part = NetComponent(net, "predictive", h, reach_speed=reach, retries=retries)
+        engine = MujocoEngine(build_scene(net, settings, [part]))
         d = engine.data
         d.xfrc_applied[mujoco.mj_name2id(engine.model, mujoco.mjtObj.mjOBJ_BODY, names.node_body(1)), 0] = F
         engine.advance(1)
         rows = d.efc_type[:d.nefc] == mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON
         force = float(d.efc_force[:d.nefc][rows].sum())
         p = engine.positions()
-        results[reach] = (force, float(p[1, 0] - p[0, 0] - L0))
-    force, stretch_end = results[1.0]
-    assert expected > 0 and abs(force - expected) <= 1e-9 * expected, \
-        f"reach row force {force!r} N against backward Euler's {expected!r} N"
-    assert stretch_end > 0, "the case must end the step taut"
-    force0, stretch0 = results[0.0]
-    assert force0 == 0.0 and stretch0 > 0, f"without reach: force {force0} N at an end stretch {stretch0:.3g} m"
+        results[mode] = (force, float(p[1, 0] - p[0, 0] - L0), p.copy(), engine.retried_steps, float(d.time))
+    for mode in ("reach", "retry"):
+        force, stretch_end = results[mode][:2]
+        assert expected > 0 and abs(force - expected) <= 1e-9 * expected, \
+            f"{mode} row force {force!r} N against backward Euler's {expected!r} N"
+        assert stretch_end > 0, "the case must end the step taut"
+    assert results["retry"][3] == 1 and results["reach"][3] == 0, "the retry takes the step exactly once more"
+    assert results["retry"][4] == results["none"][4] == h, "a retried step starts again from the saved time"
+    moved = np.abs(results["retry"][2] - results["reach"][2]).max()
+    assert moved <= 1e-12, f"the retried step ends {moved:.3g} m from the reach's"
+    force0, stretch0 = results["none"][:2]
+    assert force0 == 0.0 and stretch0 > 0, f"without either: force {force0} N at an end stretch {stretch0:.3g} m"

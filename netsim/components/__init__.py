@@ -18,7 +18,7 @@ def _net(cfg: Config, net: LumpedNet) -> list[Component]:
     from netsim.components.net import NetComponent
 
     return [NetComponent(net, cfg.sim.thread_law, cfg.sim.timestep, config=cfg.net,
-                         reach_speed=cfg.sim.thread_reach_speed)]
+                         reach_speed=cfg.sim.thread_reach_speed, retries=cfg.sim.thread_retries)]
 
 
 def _target(cfg: Config, net: LumpedNet) -> list[Component]:

@@ -13,6 +13,12 @@ Lifecycle, in the order the scene builder and the engine call it:
 5. ``before_step(engine)`` / ``after_step(engine)``: per-step physics that lives outside ``mj_step``.
    They are the runner's hook points; a component that does not override one is never called there
    (dm_control's rule: hooks that do nothing are skipped), so a passive part costs nothing per step.
+   ``mid_step(engine)``: between ``mj_step1`` (the constraint rows and their references built) and
+   ``mj_step2`` (solved, integrated), for a row law MuJoCo's solver parameters cannot express
+   (netsim.laws.tendon_limit, "Reach"); the engine splits the step only when a component has it.
+   ``missed_rows(engine)``: after the step, rows the step showed missing (a thread it carried taut
+   without one); when a component with ``retries`` > 0 offers any, the engine restores MuJoCo's
+   integration state and takes the step again (netsim.laws.tendon_limit, "Retry").
 6. ``observables()``: the component's typed outputs (netsim.observe), read once per
    output period; everything that writes, reads or books the log iterates over these declarations.
    ``problems(engine)``: a reason to stop the run, or None.
@@ -41,6 +47,8 @@ class Component(Publisher):
     #: True if a hook adds forces to ``qfrc_applied`` (or the body's own smooth forces do work): the
     #: engine then books the smooth forces' work (netsim.sim.engine.step_work)
     applies_forces: ClassVar[bool] = False
+    #: True (set at bind) if this scene needs the component's ``mid_step``: the engine then splits MuJoCo's step
+    needs_mid_step: bool = False
     prefix: str = ""
 
     def add_to_spec(self, spec: "mujoco.MjSpec", parts: "SceneParts") -> None:
@@ -57,6 +65,13 @@ class Component(Publisher):
 
     def before_step(self, engine: Any) -> None:
         pass
+
+    def mid_step(self, engine: Any) -> None:
+        pass
+
+    def missed_rows(self, engine: Any) -> int:
+        """After a step: how many rows the component offers for taking it again (0: the step stands)."""
+        return 0
 
     def after_step(self, engine: Any) -> None:
         pass

@@ -51,14 +51,31 @@ thread that *ends* the step taut, so the damper never acts on a thread that stay
 velocity does not know the impulses of the step itself: a knot that a contact (or a cord) kicks within
 the step carries a thread taut that no row holds, which ends the step stretched by up to h dv with no
 force, and the next step's row starts from that stretch: ½ K delta^2 from nothing (the headline's contact
-phase: 6 such threads a step, 2.3 J over 2 s; E0 = 6.3 J). With v_r > 0, every slack thread within
-h v_r of taut (x > -h v_r) also gets the row, wherever b >= 0, which MuJoCo needs (a direct solref
-with a positive damping term is "mixed" and replaced by its default): always for a thread going slacker
-(v < 0), and for v > 0 when x + (h + C/K) v >= 0. Its force is then decided in the same solve as the
-contacts': f = max(0, K x + (K h + C) v+), zero for a thread that stays slack, except where
-K x + (K h + C) v+ > 0 > x + h v+, a thread ending slack by less than (C/K) v+ whose damper then pulls
-(at most C v+). The rows that cannot be offered are the still ones (|v| < ``RATE_FLOOR``, where b v
-would be a rounding) and those approaching too slowly for b >= 0.
+phase: 6 such threads a step, 2.3 J over 2 s; E0 = 6.3 J). With v_r > 0, every slack thread that a
+change of its rate by up to v_r within the step would carry taut, x + h (v + v_r) > 0, also gets the
+row: a still one within h v_r of taut, an approaching one from further, a receding one only if close.
+Its force is then decided in the
+same solve as the contacts': f = max(0, K x + (K h + C) v+), zero for a thread that stays slack, except
+where K x + (K h + C) v+ > 0 > x + h v+, a thread ending slack by less than (C/K) v+ whose damper then
+pulls (at most C v+).
+
+The folded damping gain b cannot express every such row: MuJoCo's direct solref needs b >= 0 (one with a
+positive damping term is "mixed" and replaced by its default), and a still thread (v = 0, the knots of a
+cinched mouth) has no v to fold K x into. So the engine splits MuJoCo's step where a component asks
+(``mid_step``): ``mj_step1`` builds the rows and their references, :func:`write_reach_references` writes
+each offered row's reference a_ref = v/h + K x / (h (K h + C)) into ``efc_aref``, and ``mj_step2`` solves
+and integrates. For b >= 0 this is the value the solref gave; for the others it is the law no solref
+can give. Written into the row, the force is backward Euler's to round-off (tests/test_threads.py).
+
+**Retry** (``sim.thread_retries`` n, predictive law only; 0: off). No reach is large enough for every
+kick, and a large one offers rows to many threads that stay slack: on the headline at 2 ms, 5 threads a
+step end a step stretched without a row at v_r = 0 (in 80-98 % of the steps), none in 99 % of the steps at
+v_r = 0.1 m/s with 50 rows offered, and 106 rows at v_r = 1 m/s. So the step is checked instead: after
+``mj_step2``, every thread that started the step slack, had no row and ends it stretched by more than
+MISSED_STRETCH_TOL_M is offered its row for the step's start (:func:`offer_missed_rows`), and the engine
+takes the step again from the same state (MuJoCo's integration state, restored), up to n times. That
+is an active-set iteration of the implicit step: it ends when the rows offered are all the threads the
+step carries taut.
 
 All mappings need ``w`` from the compiled model, so they are applied after compiling.
 
@@ -74,7 +91,13 @@ import numpy as np
 
 from netsim.jit import njit
 
-RATE_FLOOR = 1e-6  # m/s: a slack thread slower than this is not offered a reach row (b v would be rounding)
+RATE_FLOOR = 1e-6  # m/s: below it a row's damping gain b = (1/h)(1 + K x/((K h + C) v)) is a rounding
+# mjtConstraint.mjCNSTR_LIMIT_TENDON, the efc_type of a tendon's limit row (laws import no MuJoCo: the value
+# is checked against MuJoCo's enum in tests/test_kernels.py)
+LIMIT_TENDON = 4
+# m: a thread ending a step stretched by more than this without a row is a missed activation ("Retry"); its
+# spring's ½ K x^2 at 1 µm is 3e-8 J for the headline's 5.5e4 N/m threads, 5e-9 of its E0
+MISSED_STRETCH_TOL_M = 1e-6
 MJ_MINIMP = 1e-4  # MuJoCo clamps the impedance to [mjMINIMP, mjMAXIMP]
 MJ_MAXIMP = 0.9999
 SOLIMP_WIDTH = 1e-3  # irrelevant when d0 = d_width (constant impedance), kept at MuJoCo's default
@@ -102,22 +125,34 @@ class ThreadMappingError(ValueError):
     """The requested thread law cannot be realised exactly with these parameters."""
 
 
-def predictive_damping_gain(stretch: np.ndarray, stretch_rate: np.ndarray, stiffness: np.ndarray,
-                            damping: np.ndarray, timestep: float, reach_speed: float = 0.0) -> np.ndarray:
-    """b [1/s] of a slack thread's row under the predictive law (module docstring); NaN where no row is
-    offered: the start-of-step velocity does not carry the thread taut by the end of the step
-    (x + h v <= 0) and, with ``reach_speed`` v_r [m/s] > 0, the thread is not within h v_r of taut, moves
-    slower than RATE_FLOOR, or would need b < 0.
+def predictive_rows(stretch: np.ndarray, stretch_rate: np.ndarray, stiffness: np.ndarray, damping: np.ndarray,
+                    timestep: float, reach_speed: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """(offered [K] bool, b [K] 1/s): which slack threads get a row this step under the predictive law
+    (module docstring), and the damping gain that makes a row's own solref the law, NaN where none does
+    (b < 0, or |v| <= RATE_FLOOR: the still threads), so the reference is written between the half-steps.
 
-    The law f = K x + (K h + C) v+ holds only if the thread ends the step taut (x+ = x + h v+ > 0);
-    without reach the row is offered only to threads predicted so; with it, the complementarity (f >= 0)
-    decides in the same solve as the contacts'."""
+    Offered: the start-of-step velocity carries the thread taut by the end of the step (x + h v > 0),
+    or, with ``reach_speed`` v_r [m/s] > 0, a change of its rate by up to v_r within the step would,
+    x + h (v + v_r) > 0. The law
+    f = K x + (K h + C) v+ holds only if the thread ends the step taut (x+ = x + h v+ > 0); the
+    complementarity (f >= 0) decides in the same solve as the contacts'. The numpy form of the kernel
+    :func:`activate_point_tendons`."""
     h = timestep
     with np.errstate(divide="ignore", invalid="ignore"):
         b = (1.0 / h) * (1.0 + stiffness * stretch / ((stiffness * h + damping) * stretch_rate))
     predicted = (stretch_rate > 0) & (stretch + h * stretch_rate > 0)
-    reached = ((stretch > -h * reach_speed) & (np.abs(stretch_rate) > RATE_FLOOR) & (b >= 0)) if reach_speed > 0 else False
-    return np.where((stretch <= 0) & (predicted | reached), b, np.nan)
+    reached = (stretch + h * (stretch_rate + reach_speed) > 0) if reach_speed > 0 else False
+    offered = (stretch <= 0) & (predicted | reached)
+    expressible = offered & (predicted | (np.abs(stretch_rate) > RATE_FLOOR)) & (b >= 0)
+    return offered, np.where(expressible, b, np.nan)
+
+
+def predictive_reference(stretch: np.ndarray, stretch_rate: np.ndarray, stiffness: np.ndarray,
+                         damping: np.ndarray, timestep: float) -> np.ndarray:
+    """a_ref [m/s^2] of an offered row, v/h + K x / (h (K h + C)) (module docstring): the numpy form of
+    :func:`write_reach_references`."""
+    h = timestep
+    return stretch_rate / h + stiffness * stretch / (h * (stiffness * h + damping))
 
 
 def thread_solver_parameters(law: str, stiffness: np.ndarray, damping: np.ndarray,
@@ -166,20 +201,23 @@ def thread_solver_parameters(law: str, stiffness: np.ndarray, damping: np.ndarra
 @njit(cache=True)
 def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, pos0_b, rest, stiffness, damping, h, impedance,
                            normal_range, normal_solref, eligible, predicted, tendon_ids, tendon_range,
-                           tendon_solref, reach_speed):
+                           tendon_solref, reach_speed, start_stretch, start_rate):
     """The per-step part of the predictive law for tendons between two points on 3-slide bodies.
 
     Before each step, a slack tendon whose ends approach fast enough to be taut by the end of the step
-    (x <= 0 < x + h v) gets an active row with k = 0 and the damping gain of
-    :func:`predictive_damping_gain`; a tendon predicted in the last step but not now gets its normal
-    row back. Writes ``tendon_range`` [ntendon, 2] and ``tendon_solref`` [ntendon, 2] of the model in
+    (x <= 0 < x + h v), or with reach x + h (v + v_r) > 0, gets an active row with k = 0 and the damping
+    gain of :func:`predictive_rows` (0 where none expresses the law: its reference is written between the
+    half-steps); a tendon predicted in the last step but not now gets its normal row back. Writes ``tendon_range`` [ntendon, 2] and ``tendon_solref`` [ntendon, 2] of the model in
     place; ``predicted`` [K] is the state between calls.
 
     Args: qpos, qvel: the model's state; qadr_a/b, dadr_a/b [K]: qpos and qvel address of the x slide
     of each end, -1 for a fixed end; pos0_a/b [K, 3]: the ends' body positions at qpos = 0 [m];
     rest [K] m, stiffness [K] N/m, damping [K] N s/m, h s; impedance [K] the rows' d; normal_range [K]
     m and normal_solref [K, 2]: what an unpredicted row has; eligible [K]: tendons that may be predicted;
-    reach_speed v_r [m/s]: also offer the row to slack tendons within h v_r of taut (module docstring, 0: off).
+    reach_speed v_r [m/s]: also offer the row to slack tendons that a rate change of up to v_r within the
+    step carries taut, x + h (v + v_r) > 0 (module docstring, 0: off);
+    start_stretch, start_rate [K] m, m/s: written for every eligible tendon, the x and v that
+    :func:`write_reach_references` and :func:`offer_missed_rows` need.
     """
     for k in range(rest.shape[0]):
         ia, ib = qadr_a[k], qadr_b[k]
@@ -203,24 +241,95 @@ def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, p
         if eligible[k] and length > 0.0:
             rate = ((vbx - vax) * dx + (vby - vay) * dy + (vbz - vaz) * dz) / length
             x = length - rest[k]
+            start_stretch[k] = x
+            start_rate[k] = rate
             now = x <= 0.0 and x + h * rate > 0.0
-            if not now and reach_speed > 0.0 and x <= 0.0 and x > -h * reach_speed and abs(rate) > RATE_FLOOR:
-                # b >= 0: always for a thread going slacker, else when x + (h + C/K) v >= 0
-                now = rate < 0.0 or x + (h + damping[k] / stiffness[k]) * rate >= 0.0
+            if not now and reach_speed > 0.0 and x <= 0.0 and x + h * (rate + reach_speed) > 0.0:
+                now = True  # a kick of up to v_r along the thread within the step carries it taut
         tid = tendon_ids[k]
         if now:
             K = stiffness[k]
-            b = (1.0 / h) * (1.0 + K * x / ((K * h + damping[k]) * rate))
             # range a hair below the current length: the row exists (MuJoCo needs l > range strictly)
             tendon_range[tid, 1] = length * (1.0 - 1e-13)
             tendon_solref[tid, 0] = 0.0
-            tendon_solref[tid, 1] = -b * impedance[k]
+            b = -1.0
+            if x + h * rate > 0.0 or abs(rate) > RATE_FLOOR:  # predicted: rate > 0, b > 0
+                b = (1.0 / h) * (1.0 + K * x / ((K * h + damping[k]) * rate))
+            # b >= 0: the row's own damping term is the law (a predicted row always, a reach row going
+            # slacker or approaching fast enough); else (a still thread, a slow one) its reference is
+            # written between the half-steps (write_reach_references), and the row here has none
+            tendon_solref[tid, 1] = -b * impedance[k] if b >= 0.0 else 0.0
             predicted[k] = True
         elif predicted[k]:
             tendon_range[tid, 1] = normal_range[k]
             tendon_solref[tid, 0] = normal_solref[k, 0]
             tendon_solref[tid, 1] = normal_solref[k, 1]
             predicted[k] = False
+
+
+@njit(cache=True)
+def write_reach_references(nefc, efc_type, efc_id, efc_aref, limit_tendon_type, tendon_slot, predicted,
+                           start_stretch, start_rate, stiffness, damping, h):
+    """The predictive law's reference for every offered row, written into MuJoCo's ``efc_aref`` after
+    ``mj_step1`` (rows built, references computed) and before ``mj_step2`` (solved):
+
+        a_ref = v/h + K x / (h (K h + C)),
+
+    the backward-Euler row of a slack start (module docstring), for any v, the still threads' included,
+    which no (k, b) >= 0 expresses. Where b >= 0 it equals what the row's own solref gave (to rounding).
+
+    Args: nefc and MuJoCo's efc_type, efc_id, efc_aref [nefc]; limit_tendon_type: mjCNSTR_LIMIT_TENDON;
+    tendon_slot [ntendon]: each tendon's index k in this set, -1 for others; predicted [K]: the rows
+    offered this step; start_stretch, start_rate [K]: their x [m] and v [m/s] at the step's start;
+    stiffness [K] N/m, damping [K] N s/m; h [s]. Returns how many references were written."""
+    written = 0
+    for i in range(nefc):
+        if efc_type[i] != limit_tendon_type:
+            continue
+        k = tendon_slot[efc_id[i]]
+        if k < 0 or not predicted[k]:
+            continue
+        K = stiffness[k]
+        efc_aref[i] = start_rate[k] / h + K * start_stretch[k] / (h * (K * h + damping[k]))
+        written += 1
+    return written
+
+
+@njit(cache=True)
+def offer_missed_rows(qpos, qadr_a, qadr_b, pos0_a, pos0_b, rest, eligible, predicted, start_stretch, tolerance,
+                      tendon_ids, tendon_range, tendon_solref):
+    """After a step: every eligible tendon that started it slack, had no row, and ends it stretched by more
+    than ``tolerance`` [m] (a missed activation: module docstring, "Retry") gets the predictive row for the
+    step's start (range a hair below its start length, no solref term: its reference is written between the
+    half-steps) and is marked ``predicted``, so the step can be taken again. Returns how many were offered.
+
+    Args: qpos: the state at the end of the step; qadr_a/b [K], pos0_a/b [K, 3], rest [K], eligible [K],
+    predicted [K], start_stretch [K] (from :func:`activate_point_tendons` at the step's start), the
+    tendon ids [K] and the model's tendon_range / tendon_solref_lim, written in place."""
+    offered = 0
+    for k in range(rest.shape[0]):
+        if not eligible[k] or predicted[k] or start_stretch[k] > 0.0:
+            continue
+        ia, ib = qadr_a[k], qadr_b[k]
+        pax, pay, paz = pos0_a[k, 0], pos0_a[k, 1], pos0_a[k, 2]
+        pbx, pby, pbz = pos0_b[k, 0], pos0_b[k, 1], pos0_b[k, 2]
+        if ia >= 0:
+            pax += qpos[ia]
+            pay += qpos[ia + 1]
+            paz += qpos[ia + 2]
+        if ib >= 0:
+            pbx += qpos[ib]
+            pby += qpos[ib + 1]
+            pbz += qpos[ib + 2]
+        dx, dy, dz = pbx - pax, pby - pay, pbz - paz
+        if np.sqrt(dx * dx + dy * dy + dz * dz) - rest[k] > tolerance:
+            tid = tendon_ids[k]
+            tendon_range[tid, 1] = (rest[k] + start_stretch[k]) * (1.0 - 1e-13)
+            tendon_solref[tid, 0] = 0.0
+            tendon_solref[tid, 1] = 0.0
+            predicted[k] = True
+            offered += 1
+    return offered
 
 
 @njit(cache=True)
@@ -261,11 +370,12 @@ class PointTendonPredictor:
     tendon_ids [K]; qadr_a, qadr_b, dadr_a, dadr_b [K] qpos and qvel address of each end's x slide
     (-1: fixed end);
     pos0_a, pos0_b [K, 3] the ends' body positions at qpos = 0 [m]; rest [K] m; stiffness [K] N/m;
-    damping [K] N s/m; h: the step [s]; reach_speed: v_r [m/s] of the reach rows (module docstring; 0: none).
+    damping [K] N s/m; h: the step [s]; reach_speed: v_r [m/s] of the reach rows (module docstring; 0: none);
+    retries: how many times a step that missed an activation may be taken again ("Retry"; 0: none).
     """
 
     def __init__(self, model, tendon_ids, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, pos0_b, rest, stiffness,
-                 damping, h: float, reach_speed: float = 0.0):
+                 damping, h: float, reach_speed: float = 0.0, retries: int = 0):
         self.ids = np.ascontiguousarray(tendon_ids, dtype=np.int64)
         self.qadr_a = np.ascontiguousarray(qadr_a, dtype=np.int64)
         self.qadr_b = np.ascontiguousarray(qadr_b, dtype=np.int64)
@@ -278,14 +388,44 @@ class PointTendonPredictor:
         self.C = np.ascontiguousarray(damping, dtype=float)
         self.h = float(h)
         self.reach_speed = float(reach_speed)
+        self.retries = int(retries)  # the most times a step is taken again (module docstring, "Retry")
         self.impedance = model.tendon_solimp_lim[self.ids, 0].copy()
         self.normal_solref = model.tendon_solref_lim[self.ids].copy()
         self.normal_range = model.tendon_range[self.ids, 1].copy()
         self.eligible = np.ones(self.ids.size, dtype=np.bool_)
         self.predicted = np.zeros(self.ids.size, dtype=np.bool_)
+        self.start_stretch = np.zeros(self.ids.size)
+        self.start_rate = np.zeros(self.ids.size)
+        self.tendon_slot = np.full(model.ntendon, -1, dtype=np.int64)
+        self.tendon_slot[self.ids] = np.arange(self.ids.size)
         self._range, self._solref = model.tendon_range, model.tendon_solref_lim
 
     def before_step(self, qpos, qvel) -> None:
         activate_point_tendons(qpos, qvel, self.qadr_a, self.qadr_b, self.dadr_a, self.dadr_b, self.pos0_a, self.pos0_b, self.rest, self.K,
                                self.C, self.h, self.impedance, self.normal_range, self.normal_solref, self.eligible,
-                               self.predicted, self.ids, self._range, self._solref, self.reach_speed)
+                               self.predicted, self.ids, self._range, self._solref, self.reach_speed,
+                               self.start_stretch, self.start_rate)
+
+    @property
+    def writes_references(self) -> bool:
+        """Whether rows a solref cannot express are offered (reach or retry): the step must then be split."""
+        return self.reach_speed > 0.0 or self.retries > 0
+
+    def mid_step(self, data) -> int:
+        """Between ``mj_step1`` and ``mj_step2``: the offered rows' references (:func:`write_reach_references`).
+        Only reach and retry rows can need it (a predicted row's own damping gain is exact), so without
+        them it is skipped. Returns how many references were written."""
+        if not self.writes_references:
+            return 0
+        return write_reach_references(data.nefc, data.efc_type, data.efc_id, data.efc_aref, LIMIT_TENDON,
+                                      self.tendon_slot, self.predicted, self.start_stretch, self.start_rate,
+                                      self.K, self.C, self.h)
+
+    def offer_missed(self, qpos) -> int:
+        """After a step, with retries on: offer rows to the threads it carried taut without one
+        (:func:`offer_missed_rows`); how many (0: the step stands)."""
+        if self.retries <= 0:
+            return 0
+        return offer_missed_rows(qpos, self.qadr_a, self.qadr_b, self.pos0_a, self.pos0_b, self.rest, self.eligible,
+                                 self.predicted, self.start_stretch, MISSED_STRETCH_TOL_M, self.ids, self._range,
+                                 self._solref)

@@ -69,6 +69,15 @@ class MujocoEngine:
         for c in self.parts:
             c.initialize(self)
         self._before = self.parts.with_hook("before_step")
+        self._mid = [c.mid_step for c in self.parts if c.overrides("mid_step") and c.needs_mid_step]
+        # components that check a step and may ask for it again (the predictive law's retry): the state to
+        # take it again from is MuJoCo's integration state, saved before each step
+        self._retry = [(c.missed_rows, c.retries) for c in self.parts
+                       if c.overrides("missed_rows") and getattr(c, "retries", 0) > 0]
+        self.max_retries = max((n for _, n in self._retry), default=0)
+        self.retried_steps = 0  # steps taken again since t = 0
+        self._state_spec = mujoco.mjtState.mjSTATE_INTEGRATION
+        self._saved_state = np.empty(mujoco.mj_stateSize(m, self._state_spec))
         self._after = self.parts.with_hook("after_step")
         # the smooth forces do work only with gravity, passive damping, actuators or a component's
         # applied forces: otherwise their sum is skipped (controllers may add forces: checked per advance)
@@ -101,7 +110,9 @@ class MujocoEngine:
         qfrc_constraint, qfrc_smooth, damping = d.qfrc_constraint, d.qfrc_smooth, m.dof_damping
         track_external = bool(controllers) or self._smooth_forces_act
         self.tracks_external_work = track_external  # a component correcting the books needs to know
-        step, copyto = mujoco.mj_step, np.copyto
+        step, step1, step2, copyto = mujoco.mj_step, mujoco.mj_step1, mujoco.mj_step2, np.copyto
+        mid, retry = self._mid, self._retry
+        get_state, set_state, saved, spec = mujoco.mj_getState, mujoco.mj_setState, self._saved_state, self._state_spec
         before = self._before + [c.before_step for c in controllers]
         after = self._after + [c.after_step for c in controllers]
         w_c = w_e = 0.0
@@ -114,7 +125,15 @@ class MujocoEngine:
                 hook(self)
             copyto(prev, qvel)
             try:
-                step(m, d)
+                if retry:
+                    get_state(m, d, saved, spec)
+                self._one_step(step, step1, step2, mid)
+                for _attempt in range(self.max_retries if retry else 0):
+                    if not any([check(self) for check, _ in retry]):  # every check runs: each offers its rows
+                        break
+                    set_state(m, d, saved, spec)
+                    self._one_step(step, step1, step2, mid)
+                    self.retried_steps += 1
             except mujoco.FatalError as err:  # MuJoCo aborts a step whose stack outgrows the arena
                 raise EngineStopped(self._fatal_message(err)) from None
             a, b = step_work(qfrc_constraint, qfrc_smooth, damping, prev, qvel, track_external)
@@ -125,6 +144,17 @@ class MujocoEngine:
         self.thread_work += half_h * w_c
         self.external_work += half_h * w_e
         self.steps += n_steps
+
+    def _one_step(self, step, step1, step2, mid) -> None:
+        """One MuJoCo step; split where a component writes rows between the half-steps (``mid_step``)."""
+        m, d = self.model, self.data
+        if mid:
+            step1(m, d)  # rows and references built: a component may write its rows' references
+            for hook in mid:
+                hook(self)
+            step2(m, d)
+        else:
+            step(m, d)
 
     # ------------------------------------------------------------------ whole-system books
     def _probe_state(self) -> mujoco.MjData:
@@ -194,7 +224,10 @@ class MujocoEngine:
         return [*self.parts, self._books]
 
     def diagnostics(self) -> dict:
-        return {"mujoco_warnings": self.warning_count()}
+        out = {"mujoco_warnings": self.warning_count()}
+        if self._retry:  # the predictive law's retries (netsim.laws.tendon_limit, "Retry")
+            out["retried_steps"] = self.retried_steps
+        return out
 
     def positions(self) -> np.ndarray:
         """[N, 3] node positions [m] (a new array)."""
