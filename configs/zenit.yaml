@@ -89,6 +89,11 @@ sim:
   # keeps the 120 s run within the quick start's two minutes; -V step_1e-3, -V step_5e-4
   timestep: 2.0e-3
   thread_law: predictive
+  # the predictive law's reach (netsim/laws/tendon_limit.py, "Reach"): a slack thread that a kick of up to 1 m/s
+  # within the step would carry taut gets its row in the step, so a knot a contact or a cord kicks meets its threads'
+  # springs in the same solve. It takes the books' rise from 3.7e-3 to 1.6e-4 E0 for 1.26x the run wall time
+  # (93.6 -> 118.0 s, docs/validation.md); -V no_reach runs without it (the tables of docs/results.md ran so)
+  thread_reach_speed: 1.0
   integrator: euler
   # the cheapest converged solver for this 533-node net at 1 ms (docs/solver_study.md, BENCHMARKS.md):
   # pgs at 1e-8 closes the work-energy balance to 1e-14; newton costs 1.3 ms a step here, pgs 0.8 ms
@@ -111,10 +116,14 @@ variants:
   # pressed into a seam is pushed out of the surface instead of squeezed sideways between two hulls (the skinned
   # headline's chattering knot at the engine end, docs/cable_net.md); combine: -V skin -V seams
   seams: {target.seam_overlap: 0.02}
-  # the predictive law's reach (netsim/laws/tendon_limit.py): slack threads within 2 ms x 3 m/s of taut get their row in
-  # the step, so a knot kicked by a contact within the step meets its threads' springs in the same solve. With the skin
-  # it takes the books' rise from 7.6e-2 to 9.2e-3 E0 at no cost; on the lumped net it costs 1.54x (docs/validation.md)
+  # the predictive law without its reach (the shipped headline before 2026-12-22, and every table run before it)
+  no_reach: {sim.thread_reach_speed: 0.0}
+  # a reach of 3 m/s (before 2026-12-22 a kick of 3 m/s within 2 ms, and only where a solref could express the row:
+  # with the skin on overlapped hulls, rise 7.6e-2 -> 9.2e-3 E0 at no cost, docs/cable_net.md)
   reach: {sim.thread_reach_speed: 3.0}
+  # instead of the reach, the step checked and taken again when it carried threads taut without their rows and
+  # their springs hold more than 1 mJ (netsim/laws/tendon_limit.py, "Retry"): rise 2.0e-4 E0, 138 s, 6335 steps again
+  retry: {sim.thread_reach_speed: 0.0, sim.thread_retries: 2, sim.thread_retry_energy: 1.0e-3}
   # the 1 N lock's sliding mode: reel per step no more than takes each cord to the limit, instead of the per-step
   # relay that jerks a cord to tens of N and back every few steps (docs/validation.md, "the headline's energy")
   take_up_lock: {winch.tension_lock: take_up}

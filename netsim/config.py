@@ -162,6 +162,9 @@ class SimConfig(_Model):
         0, ge=0, le=10, description="predictive law only: a step that ends with a thread stretched that started "
         "it slack without a row is taken again from the same state with that row, up to this many times (0: off; "
         "netsim/laws/tendon_limit.py, 'Retry')")
+    thread_retry_energy: float = Field(
+        0.0, ge=0, description="with thread_retries: the step stands if the springs of the threads it carried taut "
+        "without a row hold no more than this, sum of K x^2 / 2 [J] (0: any miss beyond 1 µm is taken again)")
     integrator: Literal["euler", "implicitfast"] = Field("euler", description="MuJoCo integrator")
     solver: Literal["cg", "newton", "pgs"] = Field(
         "newton", description="MuJoCo constraint solver (defaults from docs/solver_study.md: newton converges in "

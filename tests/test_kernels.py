@@ -116,7 +116,8 @@ def test_limit_tendon_row_type_is_mujocos():
 def test_missed_rows_are_the_slack_started_unrowed_threads_ending_taut():
     """offer_missed_rows offers a row exactly to the eligible threads that started the step slack, had no
     row and end it stretched beyond the tolerance, with the range of their start length (a hair below)
-    and no solref term; every other thread's fields are left as they were."""
+    and no solref term, once their springs hold more than the energy tolerance; every other thread's fields
+    are left as they were."""
     rng = np.random.default_rng(11)
     K = 80
     rest = rng.uniform(0.5, 1.5, K)
@@ -133,8 +134,15 @@ def test_missed_rows_are_the_slack_started_unrowed_threads_ending_taut():
     tendon_solref = np.full((K, 2), -3.0)
     miss = eligible & ~predicted & (start_stretch <= 0) & (end_stretch > MISSED_STRETCH_TOL_M)
     was = predicted.copy()
-    n = offer_missed_rows(qpos, qadr_a, qadr_b, np.zeros((K, 3)), np.zeros((K, 3)), rest, eligible, predicted,
-                          start_stretch, MISSED_STRETCH_TOL_M, np.arange(K), tendon_range, tendon_solref)
+    stiffness = rng.uniform(1e4, 1e5, K)
+    missed_energy = float((0.5 * stiffness * end_stretch ** 2)[miss].sum())
+    args = (qpos, qadr_a, qadr_b, np.zeros((K, 3)), np.zeros((K, 3)), rest, stiffness, eligible)
+    fields = (np.arange(K), tendon_range, tendon_solref, np.zeros(K))
+    # springs holding no more than the energy tolerance let the step stand: nothing is offered or written
+    n = offer_missed_rows(*args, predicted, start_stretch, MISSED_STRETCH_TOL_M, 1.001 * missed_energy, *fields)
+    assert n == 0 and np.array_equal(predicted, was)
+    assert np.all(tendon_range == 7.0) and np.all(tendon_solref == -3.0)
+    n = offer_missed_rows(*args, predicted, start_stretch, MISSED_STRETCH_TOL_M, 0.999 * missed_energy, *fields)
     assert n == miss.sum() and n > 0
     np.testing.assert_array_equal(predicted, was | miss)
     np.testing.assert_allclose(tendon_range[miss, 1], (rest + start_stretch)[miss] * (1 - 1e-13), rtol=KERNEL_REL_TOL)

@@ -18,7 +18,8 @@ def _net(cfg: Config, net: LumpedNet) -> list[Component]:
     from netsim.components.net import NetComponent
 
     return [NetComponent(net, cfg.sim.thread_law, cfg.sim.timestep, config=cfg.net,
-                         reach_speed=cfg.sim.thread_reach_speed, retries=cfg.sim.thread_retries)]
+                         reach_speed=cfg.sim.thread_reach_speed, retries=cfg.sim.thread_retries,
+                         retry_energy=cfg.sim.thread_retry_energy)]
 
 
 def _target(cfg: Config, net: LumpedNet) -> list[Component]:

@@ -34,18 +34,19 @@ class NetComponent(NetReadout, Component):
     Args: net: the lumped net; thread_law: 'implicit', 'predictive' or 'explicit'; timestep: h [s];
     config: the config's ``net`` section (the threads' further physics reads it; None: the defaults);
     reach_speed: the predictive law's reach v_r [m/s] (``sim.thread_reach_speed``; 0: none); retries: how many
-    times a step that carried a thread taut without its row is taken again (``sim.thread_retries``; 0: none)."""
+    times a step that carried a thread taut without its row is taken again (``sim.thread_retries``; 0: none);
+    retry_energy: the missed springs' energy [J] a step may leave (``sim.thread_retry_energy``)."""
 
     kind = "net"
 
     def __init__(self, net: LumpedNet, thread_law: str, timestep: float, config=None, reach_speed: float = 0.0,
-                 retries: int = 0):
+                 retries: int = 0, retry_energy: float = 0.0):
         from netsim.config import NetConfig
 
         self.net, self.law, self.h = net, thread_law, timestep
         self.reach_speed = reach_speed  # the predictive law's reach v_r [m/s] (netsim.laws.tendon_limit)
         self.retries = retries  # the predictive law's retries per step (netsim.laws.tendon_limit, "Retry")
-        self.retried_steps = 0  # steps taken again since t = 0 (a diagnostic)
+        self.retry_energy = retry_energy  # J: the missed springs a step may leave (``sim.thread_retry_energy``)
         self.config = config if config is not None else NetConfig()
         self.peak_tension = 0.0  # N, largest thread tension in any step since the last take
         self._predictor: PointTendonPredictor | None = None
@@ -222,7 +223,7 @@ class NetComponent(NetReadout, Component):
                 model, tendon_ids, self.qadr[links[:, 0]], self.qadr[links[:, 1]], self.qadr[links[:, 0]],
                 self.qadr[links[:, 1]], net.positions[links[:, 0]],
                 net.positions[links[:, 1]], net.rest_length, net.stiffness, net.damping, self.h,
-                reach_speed=self.reach_speed, retries=self.retries)
+                reach_speed=self.reach_speed, retries=self.retries, retry_energy=self.retry_energy)
             self.needs_mid_step = self._predictor.writes_references  # rows a solref cannot express
 
     def initialize(self, engine) -> None:

@@ -75,7 +75,10 @@ v_r = 0.1 m/s with 50 rows offered, and 106 rows at v_r = 1 m/s. So the step is 
 MISSED_STRETCH_TOL_M is offered its row for the step's start (:func:`offer_missed_rows`), and the engine
 takes the step again from the same state (MuJoCo's integration state, restored), up to n times. That
 is an active-set iteration of the implicit step: it ends when the rows offered are all the threads the
-step carries taut.
+step carries taut. Most misses are small (at v_r = 0 the missed springs hold more than 1e-4 J in 24 % of
+the steps, more than 1e-3 J in 7.7 %, more than 1e-2 J in 1.5 %) and the next steps' implicit damping
+takes them out, so ``sim.thread_retry_energy`` lets a step stand whose missed springs hold no more than
+that in all.
 
 All mappings need ``w`` from the compiled model, so they are applied after compiling.
 
@@ -296,18 +299,23 @@ def write_reach_references(nefc, efc_type, efc_id, efc_aref, limit_tendon_type, 
 
 
 @njit(cache=True)
-def offer_missed_rows(qpos, qadr_a, qadr_b, pos0_a, pos0_b, rest, eligible, predicted, start_stretch, tolerance,
-                      tendon_ids, tendon_range, tendon_solref):
+def offer_missed_rows(qpos, qadr_a, qadr_b, pos0_a, pos0_b, rest, stiffness, eligible, predicted, start_stretch,
+                      tolerance, energy_tolerance, tendon_ids, tendon_range, tendon_solref, end_stretch):
     """After a step: every eligible tendon that started it slack, had no row, and ends it stretched by more
     than ``tolerance`` [m] (a missed activation: module docstring, "Retry") gets the predictive row for the
     step's start (range a hair below its start length, no solref term: its reference is written between the
-    half-steps) and is marked ``predicted``, so the step can be taken again. Returns how many were offered.
+    half-steps) and is marked ``predicted``, so the step can be taken again, if the springs the missed
+    threads end with, sum of ½ K x^2, hold more than ``energy_tolerance`` [J] (0: any miss). Returns how
+    many were offered (0: the step stands).
 
-    Args: qpos: the state at the end of the step; qadr_a/b [K], pos0_a/b [K, 3], rest [K], eligible [K],
-    predicted [K], start_stretch [K] (from :func:`activate_point_tendons` at the step's start), the
-    tendon ids [K] and the model's tendon_range / tendon_solref_lim, written in place."""
-    offered = 0
+    Args: qpos: the state at the end of the step; qadr_a/b [K], pos0_a/b [K, 3], rest [K], stiffness [K]
+    N/m, eligible [K], predicted [K], start_stretch [K] (from :func:`activate_point_tendons` at the step's
+    start), the tendon ids [K] and the model's tendon_range / tendon_solref_lim, written in place;
+    end_stretch [K]: scratch."""
+    missed_energy = 0.0
+    n_missed = 0
     for k in range(rest.shape[0]):
+        end_stretch[k] = 0.0
         if not eligible[k] or predicted[k] or start_stretch[k] > 0.0:
             continue
         ia, ib = qadr_a[k], qadr_b[k]
@@ -322,14 +330,21 @@ def offer_missed_rows(qpos, qadr_a, qadr_b, pos0_a, pos0_b, rest, eligible, pred
             pby += qpos[ib + 1]
             pbz += qpos[ib + 2]
         dx, dy, dz = pbx - pax, pby - pay, pbz - paz
-        if np.sqrt(dx * dx + dy * dy + dz * dz) - rest[k] > tolerance:
+        x = np.sqrt(dx * dx + dy * dy + dz * dz) - rest[k]
+        if x > tolerance:
+            end_stretch[k] = x
+            missed_energy += 0.5 * stiffness[k] * x * x
+            n_missed += 1
+    if n_missed == 0 or missed_energy <= energy_tolerance:
+        return 0
+    for k in range(rest.shape[0]):
+        if end_stretch[k] > 0.0:
             tid = tendon_ids[k]
             tendon_range[tid, 1] = (rest[k] + start_stretch[k]) * (1.0 - 1e-13)
             tendon_solref[tid, 0] = 0.0
             tendon_solref[tid, 1] = 0.0
             predicted[k] = True
-            offered += 1
-    return offered
+    return n_missed
 
 
 @njit(cache=True)
@@ -371,11 +386,12 @@ class PointTendonPredictor:
     (-1: fixed end);
     pos0_a, pos0_b [K, 3] the ends' body positions at qpos = 0 [m]; rest [K] m; stiffness [K] N/m;
     damping [K] N s/m; h: the step [s]; reach_speed: v_r [m/s] of the reach rows (module docstring; 0: none);
-    retries: how many times a step that missed an activation may be taken again ("Retry"; 0: none).
+    retries: how many times a step that missed an activation may be taken again ("Retry"; 0: none);
+    retry_energy: the missed springs' energy [J] up to which the step stands (0: any miss is taken again).
     """
 
     def __init__(self, model, tendon_ids, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, pos0_b, rest, stiffness,
-                 damping, h: float, reach_speed: float = 0.0, retries: int = 0):
+                 damping, h: float, reach_speed: float = 0.0, retries: int = 0, retry_energy: float = 0.0):
         self.ids = np.ascontiguousarray(tendon_ids, dtype=np.int64)
         self.qadr_a = np.ascontiguousarray(qadr_a, dtype=np.int64)
         self.qadr_b = np.ascontiguousarray(qadr_b, dtype=np.int64)
@@ -389,6 +405,7 @@ class PointTendonPredictor:
         self.h = float(h)
         self.reach_speed = float(reach_speed)
         self.retries = int(retries)  # the most times a step is taken again (module docstring, "Retry")
+        self.retry_energy = float(retry_energy)  # J: missed springs up to this let the step stand
         self.impedance = model.tendon_solimp_lim[self.ids, 0].copy()
         self.normal_solref = model.tendon_solref_lim[self.ids].copy()
         self.normal_range = model.tendon_range[self.ids, 1].copy()
@@ -396,6 +413,7 @@ class PointTendonPredictor:
         self.predicted = np.zeros(self.ids.size, dtype=np.bool_)
         self.start_stretch = np.zeros(self.ids.size)
         self.start_rate = np.zeros(self.ids.size)
+        self._end_stretch = np.zeros(self.ids.size)
         self.tendon_slot = np.full(model.ntendon, -1, dtype=np.int64)
         self.tendon_slot[self.ids] = np.arange(self.ids.size)
         self._range, self._solref = model.tendon_range, model.tendon_solref_lim
@@ -426,6 +444,6 @@ class PointTendonPredictor:
         (:func:`offer_missed_rows`); how many (0: the step stands)."""
         if self.retries <= 0:
             return 0
-        return offer_missed_rows(qpos, self.qadr_a, self.qadr_b, self.pos0_a, self.pos0_b, self.rest, self.eligible,
-                                 self.predicted, self.start_stretch, MISSED_STRETCH_TOL_M, self.ids, self._range,
-                                 self._solref)
+        return offer_missed_rows(qpos, self.qadr_a, self.qadr_b, self.pos0_a, self.pos0_b, self.rest, self.K,
+                                 self.eligible, self.predicted, self.start_stretch, MISSED_STRETCH_TOL_M,
+                                 self.retry_energy, self.ids, self._range, self._solref, self._end_stretch)
