@@ -49,6 +49,8 @@ class Component(Publisher):
     applies_forces: ClassVar[bool] = False
     #: True (set at bind) if this scene needs the component's ``mid_step``: the engine then splits MuJoCo's step
     needs_mid_step: bool = False
+    #: how many times a step whose ``missed_rows`` offers rows may be taken again (0: it is never checked)
+    retries: int = 0
     prefix: str = ""
 
     def add_to_spec(self, spec: "mujoco.MjSpec", parts: "SceneParts") -> None:

@@ -202,6 +202,24 @@ def thread_solver_parameters(law: str, stiffness: np.ndarray, damping: np.ndarra
 
 
 @njit(cache=True)
+def _chord(qpos, qadr_a, qadr_b, pos0_a, pos0_b, k):
+    """(dx, dy, dz) [m]: tendon k's vector from end a to end b, each end a point on a 3-slide body
+    (qadr -1: a fixed end at pos0)."""
+    ia, ib = qadr_a[k], qadr_b[k]
+    pax, pay, paz = pos0_a[k, 0], pos0_a[k, 1], pos0_a[k, 2]
+    pbx, pby, pbz = pos0_b[k, 0], pos0_b[k, 1], pos0_b[k, 2]
+    if ia >= 0:
+        pax += qpos[ia]
+        pay += qpos[ia + 1]
+        paz += qpos[ia + 2]
+    if ib >= 0:
+        pbx += qpos[ib]
+        pby += qpos[ib + 1]
+        pbz += qpos[ib + 2]
+    return pbx - pax, pby - pay, pbz - paz
+
+
+@njit(cache=True)
 def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, pos0_b, rest, stiffness, damping, h, impedance,
                            normal_range, normal_solref, eligible, predicted, tendon_ids, tendon_range,
                            tendon_solref, reach_speed, start_stretch, start_rate):
@@ -223,22 +241,13 @@ def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, p
     :func:`write_reach_references` and :func:`offer_missed_rows` need.
     """
     for k in range(rest.shape[0]):
-        ia, ib = qadr_a[k], qadr_b[k]
         ja, jb = dadr_a[k], dadr_b[k]
-        pax, pay, paz = pos0_a[k, 0], pos0_a[k, 1], pos0_a[k, 2]
-        pbx, pby, pbz = pos0_b[k, 0], pos0_b[k, 1], pos0_b[k, 2]
         vax = vay = vaz = vbx = vby = vbz = 0.0
-        if ia >= 0:
-            pax += qpos[ia]
-            pay += qpos[ia + 1]
-            paz += qpos[ia + 2]
+        if qadr_a[k] >= 0:
             vax, vay, vaz = qvel[ja], qvel[ja + 1], qvel[ja + 2]
-        if ib >= 0:
-            pbx += qpos[ib]
-            pby += qpos[ib + 1]
-            pbz += qpos[ib + 2]
+        if qadr_b[k] >= 0:
             vbx, vby, vbz = qvel[jb], qvel[jb + 1], qvel[jb + 2]
-        dx, dy, dz = pbx - pax, pby - pay, pbz - paz
+        dx, dy, dz = _chord(qpos, qadr_a, qadr_b, pos0_a, pos0_b, k)
         length = np.sqrt(dx * dx + dy * dy + dz * dz)
         now = False
         if eligible[k] and length > 0.0:
@@ -318,18 +327,7 @@ def offer_missed_rows(qpos, qadr_a, qadr_b, pos0_a, pos0_b, rest, stiffness, eli
         end_stretch[k] = 0.0
         if not eligible[k] or predicted[k] or start_stretch[k] > 0.0:
             continue
-        ia, ib = qadr_a[k], qadr_b[k]
-        pax, pay, paz = pos0_a[k, 0], pos0_a[k, 1], pos0_a[k, 2]
-        pbx, pby, pbz = pos0_b[k, 0], pos0_b[k, 1], pos0_b[k, 2]
-        if ia >= 0:
-            pax += qpos[ia]
-            pay += qpos[ia + 1]
-            paz += qpos[ia + 2]
-        if ib >= 0:
-            pbx += qpos[ib]
-            pby += qpos[ib + 1]
-            pbz += qpos[ib + 2]
-        dx, dy, dz = pbx - pax, pby - pay, pbz - paz
+        dx, dy, dz = _chord(qpos, qadr_a, qadr_b, pos0_a, pos0_b, k)
         x = np.sqrt(dx * dx + dy * dy + dz * dz) - rest[k]
         if x > tolerance:
             end_stretch[k] = x

@@ -72,9 +72,9 @@ class MujocoEngine:
         self._mid = [c.mid_step for c in self.parts if c.overrides("mid_step") and c.needs_mid_step]
         # components that check a step and may ask for it again (the predictive law's retry): the state to
         # take it again from is MuJoCo's integration state, saved before each step
-        self._retry = [(c.missed_rows, c.retries) for c in self.parts
-                       if c.overrides("missed_rows") and getattr(c, "retries", 0) > 0]
-        self.max_retries = max((n for _, n in self._retry), default=0)
+        checked = [c for c in self.parts if c.overrides("missed_rows") and c.retries > 0]
+        self._retry = [c.missed_rows for c in checked]
+        self.max_retries = max((c.retries for c in checked), default=0)
         self.retried_steps = 0  # steps taken again since t = 0
         self._state_spec = mujoco.mjtState.mjSTATE_INTEGRATION
         self._saved_state = np.empty(mujoco.mj_stateSize(m, self._state_spec))
@@ -110,8 +110,7 @@ class MujocoEngine:
         qfrc_constraint, qfrc_smooth, damping = d.qfrc_constraint, d.qfrc_smooth, m.dof_damping
         track_external = bool(controllers) or self._smooth_forces_act
         self.tracks_external_work = track_external  # a component correcting the books needs to know
-        step, step1, step2, copyto = mujoco.mj_step, mujoco.mj_step1, mujoco.mj_step2, np.copyto
-        mid, retry = self._mid, self._retry
+        copyto, retry = np.copyto, self._retry
         get_state, set_state, saved, spec = mujoco.mj_getState, mujoco.mj_setState, self._saved_state, self._state_spec
         before = self._before + [c.before_step for c in controllers]
         after = self._after + [c.after_step for c in controllers]
@@ -127,12 +126,12 @@ class MujocoEngine:
             try:
                 if retry:
                     get_state(m, d, saved, spec)
-                self._one_step(step, step1, step2, mid)
-                for _attempt in range(self.max_retries if retry else 0):
-                    if not any([check(self) for check, _ in retry]):  # every check runs: each offers its rows
+                self._one_step()
+                for _attempt in range(self.max_retries):
+                    if not any([check(self) for check in retry]):  # every check runs: each offers its rows
                         break
                     set_state(m, d, saved, spec)
-                    self._one_step(step, step1, step2, mid)
+                    self._one_step()
                     self.retried_steps += 1
             except mujoco.FatalError as err:  # MuJoCo aborts a step whose stack outgrows the arena
                 raise EngineStopped(self._fatal_message(err)) from None
@@ -145,16 +144,16 @@ class MujocoEngine:
         self.external_work += half_h * w_e
         self.steps += n_steps
 
-    def _one_step(self, step, step1, step2, mid) -> None:
+    def _one_step(self) -> None:
         """One MuJoCo step; split where a component writes rows between the half-steps (``mid_step``)."""
         m, d = self.model, self.data
-        if mid:
-            step1(m, d)  # rows and references built: a component may write its rows' references
-            for hook in mid:
+        if self._mid:
+            mujoco.mj_step1(m, d)  # rows and references built: a component may write its rows' references
+            for hook in self._mid:
                 hook(self)
-            step2(m, d)
+            mujoco.mj_step2(m, d)
         else:
-            step(m, d)
+            mujoco.mj_step(m, d)
 
     # ------------------------------------------------------------------ whole-system books
     def _probe_state(self) -> mujoco.MjData:
