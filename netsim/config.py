@@ -179,6 +179,19 @@ class SimConfig(_Model):
     seed: int = Field(0, ge=0, description="random seed recorded with the run (stochastic inputs draw from it)")
     divergence: DivergenceConfig = Field(default_factory=DivergenceConfig)
 
+    @model_validator(mode="after")
+    def _law_options_need_their_law(self) -> "SimConfig":
+        # the reach and the retries are the predictive law's: any other law would ignore them without a word
+        if self.thread_law != "predictive":
+            for key in ("thread_reach_speed", "thread_retries", "thread_retry_energy"):
+                if getattr(self, key) > 0:
+                    raise ValueError(f"sim.{key} is an option of sim.thread_law 'predictive', not of "
+                                     f"'{self.thread_law}': set it to 0 or use the predictive law")
+        if self.thread_retry_energy > 0 and self.thread_retries == 0:
+            raise ValueError("sim.thread_retry_energy needs sim.thread_retries > 0: without retries no step is "
+                             "taken again")
+        return self
+
 
 def _check_phases_in_order(schedule) -> None:
     """A schedule (winch or propulsion) starts at 0 and runs in increasing time order, or a one-line error."""

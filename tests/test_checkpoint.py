@@ -68,6 +68,34 @@ def test_a_resumed_run_refuses_a_config_that_changes_the_state(tmp_path):
         simulate(load_config(BASE, SPLIT_RUN + ["sim.duration=0.1"]), tmp_path / "b", resume_from=tmp_path / "a")
 
 
+def test_a_resume_takes_the_predictive_laws_reach_and_retries_from_its_own_config(tmp_path):
+    """The reach and the retries choose each step's rows, not the model's structure: a resumed run may change
+    them (RESUMABLE_CHANGES), and the restore must not put the checkpoint's values back over the new ones
+    (the net component's, its predictor's and the engine's copies, netsim.sim.checkpoint.kept_on_restore)."""
+    from netsim.sim import checkpoint as ckpt_io
+    from netsim.sim.simulate import make_engine
+
+    first = simulate(load_config(BASE, SPLIT_RUN + ["sim.duration=0.2"]), tmp_path / "a")
+    assert first.result.status == "completed", first.result.message
+    law = ["sim.thread_reach_speed=1.5", "sim.thread_retries=2", "sim.thread_retry_energy=1e-6"]
+    _, engine, _ = make_engine(load_config(BASE, SPLIT_RUN + law))
+    saved = ckpt_io.load(ckpt_io.find(tmp_path / "a"))
+    assert saved["engine"]["max_retries"] == 0  # the checkpoint's run had neither
+    ckpt_io.restore(engine, saved)
+    net = engine.parts.get("net")
+    kept = {"net.reach_speed": net.reach_speed, "predictor.reach_speed": net._predictor.reach_speed,
+            "net.retries": net.retries, "predictor.retries": net._predictor.retries,
+            "predictor.retry_energy": net._predictor.retry_energy, "net.needs_mid_step": net.needs_mid_step,
+            "engine.max_retries": engine.max_retries}
+    assert kept == {"net.reach_speed": 1.5, "predictor.reach_speed": 1.5, "net.retries": 2, "predictor.retries": 2,
+                    "predictor.retry_energy": 1e-6, "net.needs_mid_step": True, "engine.max_retries": 2}, kept
+    # the engine's hooks are the resumed scene's: the checkpoint's run had none to split the step or retry it
+    assert len(engine._mid) == 1 and len(engine._retry) == 1, (engine._mid, engine._retry)
+    resumed = simulate(load_config(BASE, SPLIT_RUN + ["sim.duration=0.4"] + law), tmp_path / "b",
+                       resume_from=tmp_path / "a")
+    assert resumed.result.status == "completed", resumed.result.message
+
+
 def test_a_sigtermed_run_leaves_a_resumable_checkpoint(tmp_path):
     """SIGTERM stops a run at the end of its output interval with a checkpoint there and a readable log;
     resumed, it reaches the end with the unsplit run's final state."""

@@ -35,6 +35,11 @@ BAD = [
      "bad.yaml:3: winch.switch_time: duplicate key (first set on line 2"),
     ("period not whole steps", "sim:\n  timestep: 3e-3\noutput:\n  period: 0.01\n",
      "output.period (0.01 s) must be a whole multiple of sim.timestep"),
+    # the predictive law's options on another law were ignored without a word
+    ("reach without its law", "sim:\n  thread_law: implicit\n  thread_reach_speed: 1.0\n",
+     "sim.thread_reach_speed is an option of sim.thread_law 'predictive', not of 'implicit'"),
+    ("retry energy without retries", "sim:\n  thread_law: predictive\n  thread_retry_energy: 1.0e-3\n",
+     "sim.thread_retry_energy needs sim.thread_retries > 0"),
 ]
 
 

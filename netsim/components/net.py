@@ -38,6 +38,8 @@ class NetComponent(NetReadout, Component):
     retry_energy: the missed springs' energy [J] a step may leave (``sim.thread_retry_energy``)."""
 
     kind = "net"
+    #: set from resumable config keys: a resumed run's own, not the checkpoint's (netsim.sim.checkpoint)
+    kept_on_restore = ("reach_speed", "retries", "retry_energy", "needs_mid_step")
 
     def __init__(self, net: LumpedNet, thread_law: str, timestep: float, config=None, reach_speed: float = 0.0,
                  retries: int = 0, retry_energy: float = 0.0):

@@ -388,6 +388,10 @@ class PointTendonPredictor:
     retry_energy: the missed springs' energy [J] up to which the step stands (0: any miss is taken again).
     """
 
+    #: set from resumable config keys (netsim.sim.simulate.RESUMABLE_CHANGES): a resumed run's own, not the
+    #: checkpoint's (netsim.sim.checkpoint)
+    kept_on_restore = ("reach_speed", "retries", "retry_energy")
+
     def __init__(self, model, tendon_ids, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, pos0_b, rest, stiffness,
                  damping, h: float, reach_speed: float = 0.0, retries: int = 0, retry_energy: float = 0.0):
         self.ids = np.ascontiguousarray(tendon_ids, dtype=np.int64)

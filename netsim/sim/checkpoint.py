@@ -120,13 +120,16 @@ def value_state(obj, roots: set[int]) -> dict:
 
 #: attributes a restore leaves as the rebuilt scene has them: a component's config section comes from the
 #: resumed run's config, which may differ from the checkpoint's only where a resume allows it
-#: (netsim.sim.simulate.RESUMABLE_CHANGES), and may carry fields a newer schema added
+#: (netsim.sim.simulate.RESUMABLE_CHANGES), and may carry fields a newer schema added. A class adds its own
+#: in ``kept_on_restore``: the attributes it sets from a resumable config key (the predictive law's reach
+#: and retries), which the resumed run's config decides, not the checkpoint
 _FROM_THE_CONFIG = ("cfg",)
 
 
 def _restore_into(obj, state: dict, where: str) -> None:
+    kept = _FROM_THE_CONFIG + tuple(getattr(type(obj), "kept_on_restore", ()))
     for name, saved in state.items():
-        if name in _FROM_THE_CONFIG:
+        if name in kept:
             continue
         current = getattr(obj, name, None)
         if isinstance(saved, _ObjectState):

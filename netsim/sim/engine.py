@@ -44,6 +44,10 @@ class MujocoEngine:
     """Owns ``MjData`` for a :class:`Scene`; the runner owns the clock and calls :meth:`advance`."""
 
     name = "mujoco"
+    #: a resumed run's own, not the checkpoint's (netsim.sim.checkpoint): the hook lists built from its components
+    #: (an empty list is a value the checkpoint would carry: a run saved without the reach would resume without
+    #: its mid-step hook) and the retries, set from resumable config keys
+    kept_on_restore = ("max_retries", "_before", "_mid", "_retry", "_after")
 
     def __init__(self, scene: Scene):
         self.scene = scene

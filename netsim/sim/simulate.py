@@ -152,7 +152,9 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
 #: propulsion add no body and start from the state they find: a captured state can be taken into orbit and
 #: flown. ``takeover`` edits the state itself, and hands the winch a new controller (``takeover.winch``).
 RESUMABLE_CHANGES = ("name", "description", "variant", "variants.", "sim.duration", "output.", "orbit.",
-                     "chaser.propulsion.", "takeover.")
+                     "chaser.propulsion.", "takeover.",
+                     # the predictive law's options: how each step's rows are chosen, not the model's structure
+                     "sim.thread_reach_speed", "sim.thread_retries", "sim.thread_retry_energy")
 
 
 def _take_over(cfg: Config, engine, applied) -> None:
