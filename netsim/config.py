@@ -165,6 +165,11 @@ class SimConfig(_Model):
     thread_retry_energy: float = Field(
         0.0, ge=0, description="with thread_retries: the step stands if the springs of the threads it carried taut "
         "without a row hold no more than this, sum of K x^2 / 2 [J] (0: any miss beyond 1 µm is taken again)")
+    thread_turning_stretch: bool = Field(
+        False, description="predictive law only: add a turning chord's lengthening within the step, h^2 |w_perp|^2 "
+        "/ (2 l), to the stretch each thread row is built for (MuJoCo's row is the length linearised at the step's "
+        "start; a taut chord that turns ends every step longer than its row assumed, which pumps energy into short, "
+        "fast-turning threads such as the cable net's sections; netsim/laws/tendon_limit.py, 'Turning')")
     integrator: Literal["euler", "implicitfast"] = Field("euler", description="MuJoCo integrator")
     solver: Literal["cg", "newton", "pgs"] = Field(
         "newton", description="MuJoCo constraint solver (defaults from docs/solver_study.md: newton converges in "
@@ -183,7 +188,7 @@ class SimConfig(_Model):
     def _law_options_need_their_law(self) -> "SimConfig":
         # the reach and the retries are the predictive law's: any other law would ignore them without a word
         if self.thread_law != "predictive":
-            for key in ("thread_reach_speed", "thread_retries", "thread_retry_energy"):
+            for key in ("thread_reach_speed", "thread_retries", "thread_retry_energy", "thread_turning_stretch"):
                 if getattr(self, key) > 0:
                     raise ValueError(f"sim.{key} is an option of sim.thread_law 'predictive', not of "
                                      f"'{self.thread_law}': set it to 0 or use the predictive law")

@@ -4,7 +4,7 @@ import pytest
 
 from netsim.laws.tendon_limit import (LIMIT_TENDON, MISSED_STRETCH_TOL_M, MJ_MAXIMP, activate_point_tendons,
                                       implicit_row, offer_missed_rows, predictive_reference, predictive_rows,
-                                      thread_solver_parameters, write_reach_references)
+                                      thread_solver_parameters, turning_stretch, write_reach_references)
 from netsim.slender.chain_bending import bending_forces
 from netsim.slender.chain_bending import bending_joint
 
@@ -30,12 +30,14 @@ def test_bending_kernel_matches_numpy_form():
     assert abs(e_sum - energy) <= KERNEL_REL_TOL * abs(energy), f"energy {e_sum!r} against {energy!r}"
 
 
-@pytest.mark.parametrize("reach_speed", [0.0, 8.0])
-def test_predictive_kernel_matches_the_law(reach_speed):
+@pytest.mark.parametrize("reach_speed,turning", [(0.0, False), (8.0, False), (8.0, True)])
+def test_predictive_kernel_matches_the_law(reach_speed, turning):
     """Rows the kernel activates are exactly those with x <= 0 < x + h v (and, with a reach v_r, every
     slack one with x + h (v + v_r) > 0, still ones included), with b from predictive_rows where b >= 0 and no
     damping term where none expresses the law; a row predicted before and not now gets its normal row
-    back. The references written between the half-steps are predictive_reference's."""
+    back. The references written between the half-steps are predictive_reference's. With turning, x is
+    x + q everywhere (q = turning_stretch: the ends also move across the chord), and every row not offered
+    has its range lowered by q."""
     rng = np.random.default_rng(5)
     K = 60
     h = 1e-3
@@ -49,7 +51,13 @@ def test_predictive_kernel_matches_the_law(reach_speed):
     qvel = np.zeros(3 * K)
     rate = rng.uniform(-30.0, 30.0, K)
     rate[::5] = 0.0  # still threads (the knots of a cinched mouth)
-    qvel[:] = (direction * rate[:, None]).ravel()  # end b moves along the tendon at ``rate``
+    w = direction * rate[:, None]  # end b moves along the tendon at ``rate``
+    if turning:  # every third also across it, up to 150 m/s: q up to ~1e-2 m, as large as the slacks (2e-2 m)
+        side = np.random.default_rng(6)  # its own stream: the other draws stay those of the cases above
+        across = np.cross(direction, side.normal(size=(K, 3)))
+        across /= np.linalg.norm(across, axis=1, keepdims=True)
+        w[1::3] += across[1::3] * side.uniform(0.0, 150.0, K)[1::3, None]
+    qvel[:] = w.ravel()
     qadr_a = np.full(K, -1)
     qadr_b = 3 * np.arange(K)
     stiffness = rng.uniform(1e4, 1e6, K)
@@ -62,11 +70,15 @@ def test_predictive_kernel_matches_the_law(reach_speed):
     predicted = np.zeros(K, bool)
     predicted[::7] = True  # some were predicted last step
     was = predicted.copy()
-    x0, v0 = np.zeros(K), np.zeros(K)
+    x0, v0, turn = np.zeros(K), np.zeros(K), np.full(K, -1.0)
     activate_point_tendons(qpos, qvel, qadr_a, qadr_b, qadr_a, qadr_b, pos0_a, pos0_b, rest, stiffness, damping, h,
                            impedance, normal_range, normal_solref, np.ones(K, bool), predicted, np.arange(K),
-                           tendon_range, tendon_solref, reach_speed, x0, v0)
-    x = length - rest
+                           tendon_range, tendon_solref, reach_speed, x0, v0, turning, turn)
+    q = turning_stretch(pos0_b, w, h) if turning else np.zeros(K)
+    np.testing.assert_allclose(turn, q, rtol=KERNEL_REL_TOL, atol=1e-18)
+    if turning:
+        assert q.max() > 1e-4, "the turning term is too small here to tell anything"
+    x = length - rest + q
     now, b = predictive_rows(x, rate, stiffness, damping, h, reach_speed)
     assert np.array_equal(predicted, now)
     folded = now & ~np.isnan(b)
@@ -74,10 +86,11 @@ def test_predictive_kernel_matches_the_law(reach_speed):
     reach_only = now & ~(x + h * rate > 0)
     if reach_speed > 0:
         assert reach_only.any() and np.all(x[reach_only] + h * (rate[reach_only] + reach_speed) > 0)
+    if reach_speed > 0 and not turning:  # each kind of reach row is drawn (the turning case redraws a third)
         assert (reach_only & (rate < 0)).any()  # a thread going slacker: b > 1/h
         assert (reach_only & (rate == 0)).any() and np.all(np.isnan(b[now & (rate == 0)]))  # still ones
         assert (now & np.isnan(b) & (rate > 0)).any()  # approaching too slowly for b >= 0
-    else:
+    elif reach_speed == 0:
         assert not reach_only.any() and np.array_equal(folded, now)
     np.testing.assert_allclose(tendon_solref[folded, 1], -b[folded] * impedance[folded], rtol=KERNEL_REL_TOL)
     np.testing.assert_array_equal(tendon_solref[now & ~folded], 0.0)
@@ -86,8 +99,11 @@ def test_predictive_kernel_matches_the_law(reach_speed):
     np.testing.assert_allclose(v0[now], rate[now], rtol=KERNEL_REL_TOL, atol=1e-12)
     back = was & ~now
     assert back.any()
-    np.testing.assert_array_equal(tendon_range[back, 1], normal_range[back])
+    np.testing.assert_allclose(tendon_range[back, 1], (normal_range - q)[back], rtol=KERNEL_REL_TOL)
     np.testing.assert_array_equal(tendon_solref[back], normal_solref[back])
+    if turning:  # every row not offered reads x + q: its range is lowered by q
+        np.testing.assert_allclose(tendon_range[~now, 1], (normal_range - q)[~now], rtol=KERNEL_REL_TOL)
+        assert (now & (length - rest + h * (rate + reach_speed) <= 0)).any(), "no row that only q offers"
 
     # the references: one limit row per offered tendon among other rows, in scrambled order
     ids = np.concatenate([np.nonzero(now)[0], np.arange(K)])
@@ -127,7 +143,8 @@ def test_missed_rows_are_the_slack_started_unrowed_threads_ending_taut():
     end_stretch[:4] = 0.5 * MISSED_STRETCH_TOL_M  # within the tolerance: not a miss
     qpos = (direction * (rest + end_stretch)[:, None]).ravel()
     qadr_a, qadr_b = np.full(K, -1), 3 * np.arange(K)
-    start_stretch = rng.uniform(-1e-3, 1e-3, K)
+    start_stretch = rng.uniform(-1e-3, 1e-3, K)  # the predicted stretch x + q of the step's start
+    start_turn = rng.uniform(0.0, 1e-4, K)  # its turning part q (the start length is rest + x)
     eligible = rng.random(K) > 0.1
     predicted = rng.random(K) > 0.7
     tendon_range = np.full((K, 2), 7.0)
@@ -139,13 +156,14 @@ def test_missed_rows_are_the_slack_started_unrowed_threads_ending_taut():
     args = (qpos, qadr_a, qadr_b, np.zeros((K, 3)), np.zeros((K, 3)), rest, stiffness, eligible)
     fields = (np.arange(K), tendon_range, tendon_solref, np.zeros(K))
     # springs holding no more than the energy tolerance let the step stand: nothing is offered or written
-    n = offer_missed_rows(*args, predicted, start_stretch, MISSED_STRETCH_TOL_M, 1.001 * missed_energy, *fields)
+    n = offer_missed_rows(*args, predicted, start_stretch, start_turn, MISSED_STRETCH_TOL_M, 1.001 * missed_energy, *fields)
     assert n == 0 and np.array_equal(predicted, was)
     assert np.all(tendon_range == 7.0) and np.all(tendon_solref == -3.0)
-    n = offer_missed_rows(*args, predicted, start_stretch, MISSED_STRETCH_TOL_M, 0.999 * missed_energy, *fields)
+    n = offer_missed_rows(*args, predicted, start_stretch, start_turn, MISSED_STRETCH_TOL_M, 0.999 * missed_energy, *fields)
     assert n == miss.sum() and n > 0
     np.testing.assert_array_equal(predicted, was | miss)
-    np.testing.assert_allclose(tendon_range[miss, 1], (rest + start_stretch)[miss] * (1 - 1e-13), rtol=KERNEL_REL_TOL)
+    np.testing.assert_allclose(tendon_range[miss, 1], (rest + start_stretch - start_turn)[miss] * (1 - 1e-13),
+                               rtol=KERNEL_REL_TOL)
     np.testing.assert_array_equal(tendon_solref[miss], 0.0)
     np.testing.assert_array_equal(tendon_range[~miss], 7.0)
     np.testing.assert_array_equal(tendon_solref[~miss], -3.0)

@@ -63,3 +63,46 @@ def test_reach_and_retry_rows_meet_an_impulse_within_the_step(x0, v0):
     assert moved <= 1e-12, f"the retried step ends {moved:.3g} m from the reach's"
     force0, stretch0 = results["none"][:2]
     assert force0 == 0.0 and stretch0 > 0, f"without either: force {force0} N at an end stretch {stretch0:.3g} m"
+
+
+# a free taut section spinning: the relative gain of its energy over 1 s, with the turning term (measured 5.7e-4
+# at 1e-3 s for this case: the O(h^3) the term leaves); without it 0.25
+TURNING_ENERGY_TOL = 1e-3
+
+
+def _spinning_section_energy_gain(h: float, turning: bool, duration: float = 1.0) -> float:
+    """E(t_end)/E0 - 1 of two 2 g point masses on a 0.125 m, 4.4e5 N/m undamped thread (a cable-net section),
+    spinning at 48 rad/s about their centre from rest length (the thread goes taut at once and carries the
+    centripetal pull; no other force, so the energy must stay what it is)."""
+    import numpy as np
+
+    from netsim.components.net import NetComponent
+    from netsim.scene.builder import SceneSettings, build_scene
+    from netsim.sim.engine import MujocoEngine
+    from netsim.verify.threads import _two_nodes
+
+    l0, m, K, v = 0.125, 2e-3, 4.4e5, 3.0
+    net = _two_nodes([[-l0 / 2, 0, 0], [l0 / 2, 0, 0]], [[0, -v, 0], [0, v, 0]], [m, m], [False, False], K, 0.0, l0)
+    engine = MujocoEngine(build_scene(net, SceneSettings(timestep=h, thread_law="predictive", solver="newton",
+                                                         solver_tolerance=1e-12),
+                                      [NetComponent(net, "predictive", h, turning=turning)]))
+    engine.advance(int(round(duration / h)))
+    x, u = engine.positions(), engine.velocities()
+    stretch = max(float(np.linalg.norm(x[1] - x[0])) - l0, 0.0)
+    return (0.5 * m * float((u ** 2).sum()) + 0.5 * K * stretch ** 2) / (m * v * v) - 1.0
+
+
+def test_a_spinning_section_keeps_its_energy_with_the_turning_term():
+    """MuJoCo's row is the thread's length linearised at the step's start; a turning chord lengthens by
+    h^2 |w_perp|^2 / (2 l) more within the step, which no force pays for: the spinning section gains energy,
+    at fourth order in h. sim.thread_turning_stretch builds the row for that lengthening too: the gain falls
+    below TURNING_ENERGY_TOL and to second order (netsim/laws/tendon_limit.py, "Turning")."""
+    plain = {h: _spinning_section_energy_gain(h, False) for h in (1e-3, 5e-4)}
+    turned = {h: _spinning_section_energy_gain(h, True) for h in (1e-3, 5e-4)}
+    assert plain[1e-3] > 30 * TURNING_ENERGY_TOL, f"the linearised row gains only {plain[1e-3]:.3g}: no effect to fix"
+    assert abs(turned[1e-3]) <= TURNING_ENERGY_TOL, (
+        f"with the turning term the section still gains {turned[1e-3]:.3g} of its energy in 1 s at 1 ms "
+        f"(tolerance {TURNING_ENERGY_TOL:g}; without it {plain[1e-3]:.3g})")
+    # the order in h: without the term a halved step gains ~16x less (h^4), with it ~4x (h^2)
+    assert plain[1e-3] / plain[5e-4] > 10, plain
+    assert 2.5 < turned[1e-3] / turned[5e-4] < 8, turned

@@ -19,7 +19,7 @@ def _net(cfg: Config, net: LumpedNet) -> list[Component]:
 
     return [NetComponent(net, cfg.sim.thread_law, cfg.sim.timestep, config=cfg.net,
                          reach_speed=cfg.sim.thread_reach_speed, retries=cfg.sim.thread_retries,
-                         retry_energy=cfg.sim.thread_retry_energy)]
+                         retry_energy=cfg.sim.thread_retry_energy, turning=cfg.sim.thread_turning_stretch)]
 
 
 def _target(cfg: Config, net: LumpedNet) -> list[Component]:

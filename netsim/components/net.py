@@ -35,20 +35,22 @@ class NetComponent(NetReadout, Component):
     config: the config's ``net`` section (the threads' further physics reads it; None: the defaults);
     reach_speed: the predictive law's reach v_r [m/s] (``sim.thread_reach_speed``; 0: none); retries: how many
     times a step that carried a thread taut without its row is taken again (``sim.thread_retries``; 0: none);
-    retry_energy: the missed springs' energy [J] a step may leave (``sim.thread_retry_energy``)."""
+    retry_energy: the missed springs' energy [J] a step may leave (``sim.thread_retry_energy``); turning: the
+    turning chord's lengthening in the rows (``sim.thread_turning_stretch``)."""
 
     kind = "net"
     #: set from resumable config keys: a resumed run's own, not the checkpoint's (netsim.sim.checkpoint)
-    kept_on_restore = ("reach_speed", "retries", "retry_energy", "needs_mid_step")
+    kept_on_restore = ("reach_speed", "retries", "retry_energy", "turning", "needs_mid_step")
 
     def __init__(self, net: LumpedNet, thread_law: str, timestep: float, config=None, reach_speed: float = 0.0,
-                 retries: int = 0, retry_energy: float = 0.0):
+                 retries: int = 0, retry_energy: float = 0.0, turning: bool = False):
         from netsim.config import NetConfig
 
         self.net, self.law, self.h = net, thread_law, timestep
         self.reach_speed = reach_speed  # the predictive law's reach v_r [m/s] (netsim.laws.tendon_limit)
         self.retries = retries  # the predictive law's retries per step (netsim.laws.tendon_limit, "Retry")
         self.retry_energy = retry_energy  # J: the missed springs a step may leave (``sim.thread_retry_energy``)
+        self.turning = turning  # the turning chord's lengthening in the rows (``sim.thread_turning_stretch``)
         self.config = config if config is not None else NetConfig()
         self.peak_tension = 0.0  # N, largest thread tension in any step since the last take
         self._predictor: PointTendonPredictor | None = None
@@ -225,7 +227,8 @@ class NetComponent(NetReadout, Component):
                 model, tendon_ids, self.qadr[links[:, 0]], self.qadr[links[:, 1]], self.qadr[links[:, 0]],
                 self.qadr[links[:, 1]], net.positions[links[:, 0]],
                 net.positions[links[:, 1]], net.rest_length, net.stiffness, net.damping, self.h,
-                reach_speed=self.reach_speed, retries=self.retries, retry_energy=self.retry_energy)
+                reach_speed=self.reach_speed, retries=self.retries, retry_energy=self.retry_energy,
+                turning=self.turning)
             self.needs_mid_step = self._predictor.writes_references  # rows a solref cannot express
 
     def initialize(self, engine) -> None:

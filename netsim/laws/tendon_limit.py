@@ -80,6 +80,18 @@ the steps, more than 1e-3 J in 7.7 %, more than 1e-2 J in 1.5 %) and the next st
 takes them out, so ``sim.thread_retry_energy`` lets a step stand whose missed springs hold no more than
 that in all.
 
+**Turning** (``sim.thread_turning_stretch``, predictive law only; off by default). MuJoCo's row is the
+thread's length linearised at the step's start, l + h u . w+ (u the chord's direction, w the ends'
+relative velocity). A chord that turns lengthens at second order too: semi-implicit Euler moves the ends
+by h w+, and |d + h w+| = l + h u . w+ + h^2 |w_perp|^2 / (2 l) + O(h^3). The row does not see that term,
+so every step of a turning taut thread ends it longer than its row assumed, by q = h^2 |w_perp|^2 / (2 l),
+and the next step's spring starts from a stretch no force paid for: a spinning section pumps energy into
+itself (a free 0.125 m section of 4.4e5 N/m spinning at 16 rad/s gains 2.8 % of its energy a second at
+1e-3 s, 0.18 % at 5e-4 s; the cable net's short sections in their transverse waves are such chords). With
+the option on, q from the start-of-step velocity is added to the stretch the row is built for: in the
+offer criteria, the folded gain, the written reference, and, for a row not offered, by lowering its range
+by q. The end-of-step length then matches the row's to O(h^3).
+
 All mappings need ``w`` from the compiled model, so they are applied after compiling.
 
 This module is the one place of the law: net threads, tether segments, the winch's reel segment and
@@ -148,6 +160,15 @@ def predictive_rows(stretch: np.ndarray, stretch_rate: np.ndarray, stiffness: np
     offered = (stretch <= 0) & (predicted | reached)
     expressible = offered & (predicted | (np.abs(stretch_rate) > RATE_FLOOR)) & (b >= 0)
     return offered, np.where(expressible, b, np.nan)
+
+
+def turning_stretch(chord: np.ndarray, relative_velocity: np.ndarray, timestep: float) -> np.ndarray:
+    """q [K] m: how much a chord d [K, 3] lengthens within a step h at second order when its ends move apart
+    at w [K, 3], h^2 |w_perp|^2 / (2 |d|) (module docstring, "Turning"): the numpy form of the kernel's term."""
+    length = np.linalg.norm(chord, axis=1)
+    rate = np.einsum("ij,ij->i", relative_velocity, chord) / length
+    w_perp2 = np.maximum(np.einsum("ij,ij->i", relative_velocity, relative_velocity) - rate * rate, 0.0)
+    return 0.5 * timestep * timestep * w_perp2 / length
 
 
 def predictive_reference(stretch: np.ndarray, stretch_rate: np.ndarray, stiffness: np.ndarray,
@@ -222,7 +243,7 @@ def _chord(qpos, qadr_a, qadr_b, pos0_a, pos0_b, k):
 @njit(cache=True)
 def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, pos0_b, rest, stiffness, damping, h, impedance,
                            normal_range, normal_solref, eligible, predicted, tendon_ids, tendon_range,
-                           tendon_solref, reach_speed, start_stretch, start_rate):
+                           tendon_solref, reach_speed, start_stretch, start_rate, turning, start_turn):
     """The per-step part of the predictive law for tendons between two points on 3-slide bodies.
 
     Before each step, a slack tendon whose ends approach fast enough to be taut by the end of the step
@@ -238,7 +259,10 @@ def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, p
     reach_speed v_r [m/s]: also offer the row to slack tendons that a rate change of up to v_r within the
     step carries taut, x + h (v + v_r) > 0 (module docstring, 0: off);
     start_stretch, start_rate [K] m, m/s: written for every eligible tendon, the x and v that
-    :func:`write_reach_references` and :func:`offer_missed_rows` need.
+    :func:`write_reach_references` and :func:`offer_missed_rows` need; turning: add the turning chord's
+    lengthening q = h^2 |w_perp|^2 / (2 l) to the step's predicted stretch (module docstring, "Turning"):
+    x in every criterion, gain and reference above is then x + q, ``start_stretch`` holds x + q, q goes into
+    ``start_turn`` [K] m, and a row that is not offered has its range lowered by q (its solref reads x + q).
     """
     for k in range(rest.shape[0]):
         ja, jb = dadr_a[k], dadr_b[k]
@@ -250,9 +274,14 @@ def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, p
         dx, dy, dz = _chord(qpos, qadr_a, qadr_b, pos0_a, pos0_b, k)
         length = np.sqrt(dx * dx + dy * dy + dz * dz)
         now = False
+        q = 0.0
         if eligible[k] and length > 0.0:
-            rate = ((vbx - vax) * dx + (vby - vay) * dy + (vbz - vaz) * dz) / length
-            x = length - rest[k]
+            wx, wy, wz = vbx - vax, vby - vay, vbz - vaz
+            rate = (wx * dx + wy * dy + wz * dz) / length
+            if turning:  # the chord turning at w_perp lengthens by h^2 |w_perp|^2 / (2 l) within the step
+                q = 0.5 * h * h * max(wx * wx + wy * wy + wz * wz - rate * rate, 0.0) / length
+            start_turn[k] = q
+            x = length - rest[k] + q
             start_stretch[k] = x
             start_rate[k] = rate
             now = x <= 0.0 and x + h * rate > 0.0
@@ -272,11 +301,14 @@ def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, p
             # written between the half-steps (write_reach_references), and the row here has none
             tendon_solref[tid, 1] = -b * impedance[k] if b >= 0.0 else 0.0
             predicted[k] = True
-        elif predicted[k]:
-            tendon_range[tid, 1] = normal_range[k]
-            tendon_solref[tid, 0] = normal_solref[k, 0]
-            tendon_solref[tid, 1] = normal_solref[k, 1]
-            predicted[k] = False
+        else:
+            was_predicted = predicted[k]
+            if was_predicted:
+                tendon_solref[tid, 0] = normal_solref[k, 0]
+                tendon_solref[tid, 1] = normal_solref[k, 1]
+                predicted[k] = False
+            if was_predicted or turning:
+                tendon_range[tid, 1] = normal_range[k] - q  # the row's r = range - l reads the stretch x + q
 
 
 @njit(cache=True)
@@ -309,7 +341,7 @@ def write_reach_references(nefc, efc_type, efc_id, efc_aref, limit_tendon_type, 
 
 @njit(cache=True)
 def offer_missed_rows(qpos, qadr_a, qadr_b, pos0_a, pos0_b, rest, stiffness, eligible, predicted, start_stretch,
-                      tolerance, energy_tolerance, tendon_ids, tendon_range, tendon_solref, end_stretch):
+                      start_turn, tolerance, energy_tolerance, tendon_ids, tendon_range, tendon_solref, end_stretch):
     """After a step: every eligible tendon that started it slack, had no row, and ends it stretched by more
     than ``tolerance`` [m] (a missed activation: module docstring, "Retry") gets the predictive row for the
     step's start (range a hair below its start length, no solref term: its reference is written between the
@@ -318,8 +350,8 @@ def offer_missed_rows(qpos, qadr_a, qadr_b, pos0_a, pos0_b, rest, stiffness, eli
     many were offered (0: the step stands).
 
     Args: qpos: the state at the end of the step; qadr_a/b [K], pos0_a/b [K, 3], rest [K], stiffness [K]
-    N/m, eligible [K], predicted [K], start_stretch [K] (from :func:`activate_point_tendons` at the step's
-    start), the tendon ids [K] and the model's tendon_range / tendon_solref_lim, written in place;
+    N/m, eligible [K], predicted [K], start_stretch and start_turn [K] (from :func:`activate_point_tendons` at
+    the step's start: the predicted stretch x + q and the turning part q), the tendon ids [K] and the model's tendon_range / tendon_solref_lim, written in place;
     end_stretch [K]: scratch."""
     missed_energy = 0.0
     n_missed = 0
@@ -338,7 +370,7 @@ def offer_missed_rows(qpos, qadr_a, qadr_b, pos0_a, pos0_b, rest, stiffness, eli
     for k in range(rest.shape[0]):
         if end_stretch[k] > 0.0:
             tid = tendon_ids[k]
-            tendon_range[tid, 1] = (rest[k] + start_stretch[k]) * (1.0 - 1e-13)
+            tendon_range[tid, 1] = (rest[k] + start_stretch[k] - start_turn[k]) * (1.0 - 1e-13)  # start length
             tendon_solref[tid, 0] = 0.0
             tendon_solref[tid, 1] = 0.0
             predicted[k] = True
@@ -385,15 +417,17 @@ class PointTendonPredictor:
     pos0_a, pos0_b [K, 3] the ends' body positions at qpos = 0 [m]; rest [K] m; stiffness [K] N/m;
     damping [K] N s/m; h: the step [s]; reach_speed: v_r [m/s] of the reach rows (module docstring; 0: none);
     retries: how many times a step that missed an activation may be taken again ("Retry"; 0: none);
-    retry_energy: the missed springs' energy [J] up to which the step stands (0: any miss is taken again).
+    retry_energy: the missed springs' energy [J] up to which the step stands (0: any miss is taken again);
+    turning: the turning chord's lengthening in every row's predicted stretch (module docstring, "Turning").
     """
 
     #: set from resumable config keys (netsim.sim.simulate.RESUMABLE_CHANGES): a resumed run's own, not the
     #: checkpoint's (netsim.sim.checkpoint)
-    kept_on_restore = ("reach_speed", "retries", "retry_energy")
+    kept_on_restore = ("reach_speed", "retries", "retry_energy", "turning")
 
     def __init__(self, model, tendon_ids, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, pos0_b, rest, stiffness,
-                 damping, h: float, reach_speed: float = 0.0, retries: int = 0, retry_energy: float = 0.0):
+                 damping, h: float, reach_speed: float = 0.0, retries: int = 0, retry_energy: float = 0.0,
+                 turning: bool = False):
         self.ids = np.ascontiguousarray(tendon_ids, dtype=np.int64)
         self.qadr_a = np.ascontiguousarray(qadr_a, dtype=np.int64)
         self.qadr_b = np.ascontiguousarray(qadr_b, dtype=np.int64)
@@ -408,6 +442,8 @@ class PointTendonPredictor:
         self.reach_speed = float(reach_speed)
         self.retries = int(retries)  # the most times a step is taken again (module docstring, "Retry")
         self.retry_energy = float(retry_energy)  # J: missed springs up to this let the step stand
+        self.turning = bool(turning)  # the turning chord's lengthening in the predicted stretch ("Turning")
+        self.start_turn = np.zeros(self.ids.size)
         self.impedance = model.tendon_solimp_lim[self.ids, 0].copy()
         self.normal_solref = model.tendon_solref_lim[self.ids].copy()
         self.normal_range = model.tendon_range[self.ids, 1].copy()
@@ -424,7 +460,7 @@ class PointTendonPredictor:
         activate_point_tendons(qpos, qvel, self.qadr_a, self.qadr_b, self.dadr_a, self.dadr_b, self.pos0_a, self.pos0_b, self.rest, self.K,
                                self.C, self.h, self.impedance, self.normal_range, self.normal_solref, self.eligible,
                                self.predicted, self.ids, self._range, self._solref, self.reach_speed,
-                               self.start_stretch, self.start_rate)
+                               self.start_stretch, self.start_rate, self.turning, self.start_turn)
 
     @property
     def writes_references(self) -> bool:
@@ -447,5 +483,5 @@ class PointTendonPredictor:
         if self.retries <= 0:
             return 0
         return offer_missed_rows(qpos, self.qadr_a, self.qadr_b, self.pos0_a, self.pos0_b, self.rest, self.K,
-                                 self.eligible, self.predicted, self.start_stretch, MISSED_STRETCH_TOL_M,
+                                 self.eligible, self.predicted, self.start_stretch, self.start_turn, MISSED_STRETCH_TOL_M,
                                  self.retry_energy, self.ids, self._range, self._solref, self._end_stretch)

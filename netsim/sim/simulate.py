@@ -154,7 +154,8 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
 RESUMABLE_CHANGES = ("name", "description", "variant", "variants.", "sim.duration", "output.", "orbit.",
                      "chaser.propulsion.", "takeover.",
                      # the predictive law's options: how each step's rows are chosen, not the model's structure
-                     "sim.thread_reach_speed", "sim.thread_retries", "sim.thread_retry_energy")
+                     "sim.thread_reach_speed", "sim.thread_retries", "sim.thread_retry_energy",
+                     "sim.thread_turning_stretch")
 
 
 def _take_over(cfg: Config, engine, applied) -> None:
