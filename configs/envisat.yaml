@@ -82,6 +82,8 @@ variants:
   drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum
   # the cable net (model.md §7, docs/cable_net.md): 4 sections per thread with the thread's mass along it, and the
   # threads' collision skin; 5e-4 s (the sections' axial mode), pgs 1e-10 (cg does not converge on the sections)
+  # with the predictive law's reach and turning term (their light, short sections' books: docs/cable_net.md, "The
+  # cable net's books"; -V cable_net --set sim.timestep=1e-3 runs twice as fast with the same books on S9)
   cable_net: {net.model: cable, net.cable_sections: 4, net.thread_contact: skin, sim.timestep: 5.0e-4,
-              sim.solver_tolerance: 1.0e-10}
+              sim.solver_tolerance: 1.0e-10, sim.thread_reach_speed: 1.0, sim.thread_turning_stretch: true}
   skin: {net.thread_contact: skin}  # the lumped net with the threads' collision skin

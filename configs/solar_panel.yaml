@@ -55,7 +55,9 @@ output:
 variants:
   # the cable net (model.md §7, netsim/net/cable.py): 4 sections per thread, the thread's mass along it, and the
   # threads' collision skin (contact.skin_law implicit); 5e-4 s (the sections' axial mode) with pgs 1e-10
+  # with the predictive law's reach and turning term (their light, short sections' books: docs/cable_net.md, "The
+  # cable net's books"; -V cable_net --set sim.timestep=1e-3 runs twice as fast with the same books on S9)
   cable_net: {net.model: cable, net.cable_sections: 4, net.thread_contact: skin, sim.timestep: 5.0e-4,
-              sim.solver_tolerance: 1.0e-10}
+              sim.solver_tolerance: 1.0e-10, sim.thread_reach_speed: 1.0, sim.thread_turning_stretch: true}
   resolved_skin: {net.thread_contact: skin, contact.skin_law: resolved}  # the skin at the knots' capped stiffness
   lumped_skin: {net.thread_contact: skin}   # the lumped net with the skin: contact along the threads, no mass there

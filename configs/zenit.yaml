@@ -108,9 +108,10 @@ variants:
   step_1e-3: {sim.timestep: 1.0e-3}
   step_5e-4: {sim.timestep: 5.0e-4}
   # the cable net (model.md §7, docs/cable_net.md): 4 sections per thread with the thread's mass along it, and the
-  # threads' collision skin; 5e-4 s (the sections' axial mode), pgs 1e-10 (cg does not converge on the sections)
+  # threads' collision skin; 5e-4 s (the sections' axial mode), pgs 1e-10 (cg does not converge on the sections),
+  # and the predictive law's turning term (the sections' books, docs/cable_net.md; the reach is the headline's own)
   cable_net: {net.model: cable, net.cable_sections: 4, net.thread_contact: skin, sim.timestep: 5.0e-4,
-              sim.solver_tolerance: 1.0e-10}
+              sim.solver_tolerance: 1.0e-10, sim.thread_turning_stretch: true}
   skin: {net.thread_contact: skin}  # the lumped net with the threads' collision skin
   # the hulls overlapped by up to 2 cm across the decomposition's cut faces (netsim/targets/seams.py): a knot or thread
   # pressed into a seam is pushed out of the surface instead of squeezed sideways between two hulls (the skinned

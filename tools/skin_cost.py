@@ -41,6 +41,8 @@ def _collision_ms(model, data, n: int = 200) -> tuple[float, int]:
     mujoco.mj_kinematics(model, d)
     mujoco.mj_comPos(model, d)
     mujoco.mj_flex(model, d)
+    for _ in range(20):  # warm the caches: the first calls at a new state cost up to 1.5x
+        mujoco.mj_collision(model, d)
     t0 = time.perf_counter()
     for _ in range(n):
         mujoco.mj_collision(model, d)
