@@ -9,6 +9,9 @@ radius between two such knots (3 slides each, a 1D flex, no tendon), frictionles
 - **Sliding off an edge**: the thread settles on a box's top face under gravity, is given 1 m/s along x and
   slides off the box's edge, at 0, 30 and 60 degrees to the edge's normal; and the same across a seam of two
   boxes first. KE + m g z must not rise: the largest rise is printed, relative to the slide's kinetic energy.
+- **Pressed across a seam**: the same slide at 1 g and at 100 g (a load like the cords' cinch, pressing the
+  skin into the hulls), on one long face, across two boxes that abut (a decomposition's cut) and across two
+  that overlap by 2 cm (`target.seam_overlap`): the largest rise, and the largest gain in one step.
 - **Impact**: the thread dropped onto the face at 0.3, 1 and 3 m/s from three heights (the contact found at
   different depths within its first step), no gravity: the rebound's kinetic energy over the incoming.
 """
@@ -75,6 +78,29 @@ def main() -> None:
                 mujoco.mj_step(m, d)
                 rise = max(rise, energy() - e0)
             print(f"| {label} | {angle} | {rise / mass:.2e} |")
+    print("\n| pressed slide | load | largest rise / slide KE | largest gain in one step / slide KE |")
+    print("|---|---|---|---|")
+    paths = (("one long face", ((3.0, 3.0, 0.5, 0.0, 0.0, -0.5),)),
+             ("across two abutting boxes", ((0.5, 2.0, 0.5, -0.6, 0.0, -0.5), (0.5, 2.0, 0.5, 0.4, 0.0, -0.5))),
+             ("across two boxes overlapping by 2 cm", ((0.5, 2.0, 0.5, -0.6, 0.0, -0.5), (0.5, 2.0, 0.5, 0.38, 0.0, -0.5))))
+    for label, boxes in paths:
+        for load in (1.0, 100.0):
+            m = mujoco.MjModel.from_xml_string(_scene(solref, solimp, mass, radius, h, 0, boxes, g * load))
+            d = mujoco.MjData(m)
+            d.qpos[0] = d.qpos[3] = -0.7  # the thread on the first box, 0.6 m from the seam
+            for _ in range(int(0.5 / h)):
+                mujoco.mj_step(m, d)
+            d.qvel[0::3] = 1.0
+
+            def loaded_energy():
+                return 0.5 * mass * float(d.qvel @ d.qvel) - mass * g * load * float(d.qpos[2] + d.qpos[5])
+
+            e0, rise, gain, last = loaded_energy(), 0.0, 0.0, 0.0
+            for _ in range(int(0.9 / h)):
+                mujoco.mj_step(m, d)
+                now = loaded_energy() - e0
+                rise, gain, last = max(rise, now), max(gain, now - last), now
+            print(f"| {label} | {load:g} g | {rise / mass:.2e} | {gain / mass:.2e} |")
     print("\n| impact speed [m/s] | contact depth at its first step [mm] | rebound KE / incoming |")
     print("|---|---|---|")
     for v in (0.3, 1.0, 3.0):
