@@ -59,3 +59,63 @@ def test_the_skin_catches_the_threads(blade_runs):
     assert m["thread_penetration_max_m"] <= SKIN_DEPTH_TOL_M, (
         f"a thread went {m['thread_penetration_max_m']:.3f} m into the blade (tolerance {SKIN_DEPTH_TOL_M} m)")
     assert m["energy_balance_rel_error"] <= ENERGY_BALANCE_TOL, m["energy_balance_rel_error"]
+
+
+# The headline's skin row (`python tools/skin_edge_probe.py` prints them from configs/zenit.yaml -V skin -V seams):
+# the implicit law's solref and impedance for its median 2.18 g knot at 2 ms, the skin's 0.5 mm radius
+HEADLINE_SKIN_SOLREF = (-249669.06517492, -499.90939744)
+HEADLINE_SKIN_IMPEDANCE = 0.999818795
+#: KE + m g z of a thread pressed at 100 g and slid 0.9 m may rise by this share of its slide energy: the solver's
+#: residual (measured 2e-13 on one face)
+PRESSED_SLIDE_ENERGY_TOL = 1e-6
+
+
+def _pressed_slide_energy_gain(boxes) -> float:
+    """Largest rise of KE + m g z over the slide energy: a 1 m thread of the headline's skin law between two 2.18 g
+    knots (3 slides each, a 1D flex, no tendon), frictionless, pressed onto the box tops at 100 g (a load like the
+    cords' cinch) and slid at 1 m/s along x from 0.6 m before x = -0.1."""
+    import mujoco
+    import numpy as np
+
+    mass, radius, h, g = 2.183e-3, 5e-4, 2e-3, -981.0
+    geoms = "".join(f'<geom type="box" size="{sx} {sy} {sz}" pos="{px} {py} {pz}" condim="1"/>'
+                    for (sx, sy, sz, px, py, pz) in boxes)
+    bodies = "".join(f'<body name="{n}" pos="{x} 0 {radius}"><joint type="slide" axis="1 0 0"/><joint type="slide" '
+                     f'axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom type="sphere" size="1e-4" mass="{mass}" '
+                     f'contype="0" conaffinity="0"/></body>' for n, x in (("a", -1.2), ("b", -0.2)))
+    d_imp = HEADLINE_SKIN_IMPEDANCE
+    xml = (f'<mujoco><option timestep="{h}" gravity="0 0 {g}" integrator="Euler" solver="Newton" tolerance="1e-12" '
+           f'iterations="100"/><worldbody>{geoms}{bodies}</worldbody><deformable><flex name="skin" dim="1" '
+           f'body="a b" vertex="0 0 0 0 0 0" element="0 1" radius="{radius}"><contact condim="1" '
+           f'solref="{HEADLINE_SKIN_SOLREF[0]} {HEADLINE_SKIN_SOLREF[1]}" solimp="{d_imp} {d_imp} 0.001 0.5 2"/>'
+           f'</flex></deformable></mujoco>')
+    m = mujoco.MjModel.from_xml_string(xml)
+    d = mujoco.MjData(m)
+    for _ in range(int(0.5 / h)):  # settle on the first box
+        mujoco.mj_step(m, d)
+    d.qvel[0::3] = 1.0
+
+    def energy():
+        return 0.5 * mass * float(d.qvel @ d.qvel) - mass * g * float(d.qpos[2] + d.qpos[5])
+
+    e0, rise = energy(), 0.0
+    for _ in range(int(0.9 / h)):
+        mujoco.mj_step(m, d)
+        rise = max(rise, energy() - e0)
+    return rise / mass  # the slide energy: 2 x m (1 m/s)^2 / 2
+
+
+def test_a_pressed_thread_sliding_on_one_face_keeps_its_energy():
+    """The skin's row on one face is a passive spring-damper: pressed at 100 g and slid, the thread gains nothing."""
+    gain = _pressed_slide_energy_gain(((3.0, 3.0, 0.5, 0.0, 0.0, -0.5),))
+    assert gain <= PRESSED_SLIDE_ENERGY_TOL, f"the pressed slide on one face gained {gain:.3g} of its energy"
+
+
+@pytest.mark.xfail(strict=True, reason="a pressed thread crossing two hulls' seam gains 17 % of its slide energy: near "
+                   "the buried face the contact's normal jumps to sideways (docs/cable_net.md, the skinned headline); "
+                   "target.seam_overlap moves the buried face but does not remove it. Not fixed yet (issue #19)")
+@pytest.mark.parametrize("overlap_m", [0.0, 0.02], ids=["abutting", "overlapped-2cm"])
+def test_a_pressed_thread_crossing_a_seam_keeps_its_energy(overlap_m):
+    # the first box wholly under the thread ([-2.1, -0.1] m), the second from -0.1 m (less the overlap) on
+    gain = _pressed_slide_energy_gain(((1.0, 2.0, 0.5, -1.1, 0.0, -0.5), (0.5, 2.0, 0.5, 0.4 - overlap_m, 0.0, -0.5)))
+    assert gain <= PRESSED_SLIDE_ENERGY_TOL, f"crossing the seam the pressed thread gained {gain:.3g} of its energy"

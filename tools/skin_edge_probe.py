@@ -81,8 +81,8 @@ def main() -> None:
     print("\n| pressed slide | load | largest rise / slide KE | largest gain in one step / slide KE |")
     print("|---|---|---|---|")
     paths = (("one long face", ((3.0, 3.0, 0.5, 0.0, 0.0, -0.5),)),
-             ("across two abutting boxes", ((0.5, 2.0, 0.5, -0.6, 0.0, -0.5), (0.5, 2.0, 0.5, 0.4, 0.0, -0.5))),
-             ("across two boxes overlapping by 2 cm", ((0.5, 2.0, 0.5, -0.6, 0.0, -0.5), (0.5, 2.0, 0.5, 0.38, 0.0, -0.5))))
+             ("across two abutting boxes", ((1.0, 2.0, 0.5, -1.1, 0.0, -0.5), (0.5, 2.0, 0.5, 0.4, 0.0, -0.5))),
+             ("across two boxes overlapping by 2 cm", ((1.0, 2.0, 0.5, -1.1, 0.0, -0.5), (0.5, 2.0, 0.5, 0.38, 0.0, -0.5))))
     for label, boxes in paths:
         for load in (1.0, 100.0):
             m = mujoco.MjModel.from_xml_string(_scene(solref, solimp, mass, radius, h, 0, boxes, g * load))
