@@ -307,8 +307,10 @@ def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, p
                 tendon_solref[tid, 0] = normal_solref[k, 0]
                 tendon_solref[tid, 1] = normal_solref[k, 1]
                 predicted[k] = False
-            if was_predicted or turning:
-                tendon_range[tid, 1] = normal_range[k] - q  # the row's r = range - l reads the stretch x + q
+            # the row's r = range - l reads the stretch x + q; without turning a range left lowered (a run
+            # resumed with the term switched off) goes back to the normal one
+            if was_predicted or turning or tendon_range[tid, 1] != normal_range[k]:
+                tendon_range[tid, 1] = normal_range[k] - q
 
 
 @njit(cache=True)
@@ -351,8 +353,8 @@ def offer_missed_rows(qpos, qadr_a, qadr_b, pos0_a, pos0_b, rest, stiffness, eli
 
     Args: qpos: the state at the end of the step; qadr_a/b [K], pos0_a/b [K, 3], rest [K], stiffness [K]
     N/m, eligible [K], predicted [K], start_stretch and start_turn [K] (from :func:`activate_point_tendons` at
-    the step's start: the predicted stretch x + q and the turning part q), the tendon ids [K] and the model's tendon_range / tendon_solref_lim, written in place;
-    end_stretch [K]: scratch."""
+    the step's start: the predicted stretch x + q and the turning part q), the tendon ids [K] and the model's
+    tendon_range / tendon_solref_lim, written in place; end_stretch [K]: scratch."""
     missed_energy = 0.0
     n_missed = 0
     for k in range(rest.shape[0]):
