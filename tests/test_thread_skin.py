@@ -71,38 +71,15 @@ PRESSED_SLIDE_ENERGY_TOL = 1e-6
 
 
 def _pressed_slide_energy_gain(boxes) -> float:
-    """Largest rise of KE + m g z over the slide energy: a 1 m thread of the headline's skin law between two 2.18 g
-    knots (3 slides each, a 1D flex, no tendon), frictionless, pressed onto the box tops at 100 g (a load like the
-    cords' cinch) and slid at 1 m/s along x from 0.6 m before x = -0.1."""
-    import mujoco
-    import numpy as np
+    """Largest rise of KE + m g z over the slide energy (netsim.verify.skin_edge): a 1 m thread of the headline's
+    skin row between two 2.18 g knots, pressed onto the box tops at 100 g (a load like the cords' cinch) and slid
+    at 1 m/s along x for 0.9 s from 0.6 m before x = -0.1."""
+    from netsim.verify.skin_edge import SkinRow, slide_energy_gain
 
-    mass, radius, h, g = 2.183e-3, 5e-4, 2e-3, -981.0
-    geoms = "".join(f'<geom type="box" size="{sx} {sy} {sz}" pos="{px} {py} {pz}" condim="1"/>'
-                    for (sx, sy, sz, px, py, pz) in boxes)
-    bodies = "".join(f'<body name="{n}" pos="{x} 0 {radius}"><joint type="slide" axis="1 0 0"/><joint type="slide" '
-                     f'axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom type="sphere" size="1e-4" mass="{mass}" '
-                     f'contype="0" conaffinity="0"/></body>' for n, x in (("a", -1.2), ("b", -0.2)))
-    d_imp = HEADLINE_SKIN_IMPEDANCE
-    xml = (f'<mujoco><option timestep="{h}" gravity="0 0 {g}" integrator="Euler" solver="Newton" tolerance="1e-12" '
-           f'iterations="100"/><worldbody>{geoms}{bodies}</worldbody><deformable><flex name="skin" dim="1" '
-           f'body="a b" vertex="0 0 0 0 0 0" element="0 1" radius="{radius}"><contact condim="1" '
-           f'solref="{HEADLINE_SKIN_SOLREF[0]} {HEADLINE_SKIN_SOLREF[1]}" solimp="{d_imp} {d_imp} 0.001 0.5 2"/>'
-           f'</flex></deformable></mujoco>')
-    m = mujoco.MjModel.from_xml_string(xml)
-    d = mujoco.MjData(m)
-    for _ in range(int(0.5 / h)):  # settle on the first box
-        mujoco.mj_step(m, d)
-    d.qvel[0::3] = 1.0
-
-    def energy():
-        return 0.5 * mass * float(d.qvel @ d.qvel) - mass * g * float(d.qpos[2] + d.qpos[5])
-
-    e0, rise = energy(), 0.0
-    for _ in range(int(0.9 / h)):
-        mujoco.mj_step(m, d)
-        rise = max(rise, energy() - e0)
-    return rise / mass  # the slide energy: 2 x m (1 m/s)^2 / 2
+    d = HEADLINE_SKIN_IMPEDANCE
+    skin = SkinRow(solref=HEADLINE_SKIN_SOLREF, solimp=(d, d, 0.001, 0.5, 2.0), knot_mass=2.183e-3, radius=5e-4)
+    rise, _ = slide_energy_gain(skin, boxes, timestep=2e-3, gravity=-981.0, slide_s=0.9, shift_x=-0.7)
+    return rise
 
 
 def test_a_pressed_thread_sliding_on_one_face_keeps_its_energy():

@@ -19,27 +19,9 @@ from __future__ import annotations
 
 import argparse
 
-import mujoco
 import numpy as np
 
-
-def _scene(solref, solimp, mass, radius, h, angle_deg, boxes, gravity) -> str:
-    geoms = "".join(f'<geom type="box" size="{sx} {sy} {sz}" pos="{px} {py} {pz}" condim="1"/>'
-                    for (sx, sy, sz, px, py, pz) in boxes)
-    a = np.deg2rad(angle_deg)
-    p1 = np.array([-0.5 * np.cos(a), -0.5 * np.sin(a), radius])
-    p2 = np.array([0.5 * np.cos(a), 0.5 * np.sin(a), radius])
-
-    def body(name, p):
-        return (f'<body name="{name}" pos="{p[0]} {p[1]} {p[2]}"><joint type="slide" axis="1 0 0"/>'
-                f'<joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/>'
-                f'<geom type="sphere" size="1e-4" mass="{mass}" contype="0" conaffinity="0"/></body>')
-
-    sr, si = " ".join(f"{v:.12g}" for v in solref), " ".join(f"{v:.12g}" for v in solimp)
-    return (f'<mujoco><option timestep="{h}" gravity="0 0 {gravity}" integrator="Euler" solver="Newton" '
-            f'tolerance="1e-12" iterations="100"/><worldbody>{geoms}{body("a", p1)}{body("b", p2)}</worldbody>'
-            f'<deformable><flex name="skin" dim="1" body="a b" vertex="0 0 0 0 0 0" element="0 1" radius="{radius}">'
-            f'<contact condim="1" solref="{sr}" solimp="{si}"/></flex></deformable></mujoco>')
+from netsim.verify.skin_edge import SkinRow, slide_energy_gain, thread_on_boxes
 
 
 def main() -> None:
@@ -47,37 +29,27 @@ def main() -> None:
     ap.add_argument("--config", default="configs/zenit.yaml")
     ap.add_argument("-V", dest="variants", action="append", default=None)
     args = ap.parse_args()
+    import mujoco
+
     from netsim.config_io import load_config
     from netsim.sim.simulate import make_engine
 
     cfg = load_config(args.config, ["sim.duration=0.01"], args.variants or ["skin", "seams"])
     net, engine, _ = make_engine(cfg)
     m0 = engine.model
-    solref, solimp = m0.flex_solref[0].copy(), m0.flex_solimp[0].copy()
-    mass = float(np.median(net.masses[~net.is_corner_mass]))
-    radius, h, g = float(m0.flex_radius[0]), float(m0.opt.timestep), -9.81
-    print(f"skin solref {solref}, solimp d {solimp[0]:.6g}, knot {mass * 1e3:.3f} g, radius {radius * 1e3:.2f} mm, "
-          f"h {h:g} s\n")
+    skin = SkinRow(solref=tuple(m0.flex_solref[0]), solimp=tuple(m0.flex_solimp[0]),
+                   knot_mass=float(np.median(net.masses[~net.is_corner_mass])), radius=float(m0.flex_radius[0]))
+    h, g = float(m0.opt.timestep), -9.81
+    print(f"skin solref {np.array(skin.solref)}, solimp d {skin.solimp[0]:.6g}, knot {skin.knot_mass * 1e3:.3f} g, "
+          f"radius {skin.radius * 1e3:.2f} mm, h {h:g} s\n")
     one_box = ((1.0, 2.0, 0.5, -0.6, 0.0, -0.5),)
     seam = ((0.5, 2.0, 0.5, -0.6, 0.0, -0.5), (0.5, 2.0, 0.5, 0.4, 0.0, -0.5))
     print("| slide off the edge | thread to the edge's normal [deg] | largest rise of KE + m g z / slide KE |")
     print("|---|---|---|")
     for label, boxes in (("one box", one_box), ("across a seam, then off", seam)):
         for angle in (0, 30, 60):
-            m = mujoco.MjModel.from_xml_string(_scene(solref, solimp, mass, radius, h, angle, boxes, g))
-            d = mujoco.MjData(m)
-            for _ in range(int(0.5 / h)):  # settle on the top face
-                mujoco.mj_step(m, d)
-            d.qvel[0::3] = 1.0
-
-            def energy():
-                return 0.5 * mass * float(d.qvel @ d.qvel) - mass * g * float(d.qpos[2] + d.qpos[5])
-
-            e0, rise = energy(), 0.0
-            for _ in range(int(1.5 / h)):
-                mujoco.mj_step(m, d)
-                rise = max(rise, energy() - e0)
-            print(f"| {label} | {angle} | {rise / mass:.2e} |")
+            rise, _ = slide_energy_gain(skin, boxes, h, g, slide_s=1.5, angle_deg=angle)
+            print(f"| {label} | {angle} | {rise:.2e} |")
     print("\n| pressed slide | load | largest rise / slide KE | largest gain in one step / slide KE |")
     print("|---|---|---|---|")
     paths = (("one long face", ((3.0, 3.0, 0.5, 0.0, 0.0, -0.5),)),
@@ -85,28 +57,14 @@ def main() -> None:
              ("across two boxes overlapping by 2 cm", ((1.0, 2.0, 0.5, -1.1, 0.0, -0.5), (0.5, 2.0, 0.5, 0.38, 0.0, -0.5))))
     for label, boxes in paths:
         for load in (1.0, 100.0):
-            m = mujoco.MjModel.from_xml_string(_scene(solref, solimp, mass, radius, h, 0, boxes, g * load))
-            d = mujoco.MjData(m)
-            d.qpos[0] = d.qpos[3] = -0.7  # the thread on the first box, 0.6 m from the seam
-            for _ in range(int(0.5 / h)):
-                mujoco.mj_step(m, d)
-            d.qvel[0::3] = 1.0
-
-            def loaded_energy():
-                return 0.5 * mass * float(d.qvel @ d.qvel) - mass * g * load * float(d.qpos[2] + d.qpos[5])
-
-            e0, rise, gain, last = loaded_energy(), 0.0, 0.0, 0.0
-            for _ in range(int(0.9 / h)):
-                mujoco.mj_step(m, d)
-                now = loaded_energy() - e0
-                rise, gain, last = max(rise, now), max(gain, now - last), now
-            print(f"| {label} | {load:g} g | {rise / mass:.2e} | {gain / mass:.2e} |")
+            # the thread on the first box, 0.6 m from the seam
+            rise, gain = slide_energy_gain(skin, boxes, h, g * load, slide_s=0.9, shift_x=-0.7)
+            print(f"| {label} | {load:g} g | {rise:.2e} | {gain:.2e} |")
     print("\n| impact speed [m/s] | contact depth at its first step [mm] | rebound KE / incoming |")
     print("|---|---|---|")
     for v in (0.3, 1.0, 3.0):
         for gap in (0.1e-3, 0.37e-3, 0.7e-3):
-            m = mujoco.MjModel.from_xml_string(_scene(solref, solimp, mass, radius, h, 30, one_box, 0.0))
-            d = mujoco.MjData(m)
+            m, d = thread_on_boxes(skin, one_box, h, 0.0, angle_deg=30)
             d.qpos[2] = d.qpos[5] = gap  # the skin's surface this far above the face
             d.qvel[:] = [0, 0, -v, 0, 0, -v]
             for _ in range(int(0.4 / h)):
