@@ -40,7 +40,7 @@ class NetComponent(NetReadout, Component):
 
     kind = "net"
     #: set from resumable config keys: a resumed run's own, not the checkpoint's (netsim.sim.checkpoint)
-    kept_on_restore = ("reach_speed", "retries", "retry_energy", "turning", "needs_mid_step")
+    kept_on_restore = ("reach_speed", "retries", "retry_energy", "turning")
 
     def __init__(self, net: LumpedNet, thread_law: str, timestep: float, config=None, reach_speed: float = 0.0,
                  retries: int = 0, retry_energy: float = 0.0, turning: bool = False):
@@ -229,7 +229,6 @@ class NetComponent(NetReadout, Component):
                 net.positions[links[:, 1]], net.rest_length, net.stiffness, net.damping, self.h,
                 reach_speed=self.reach_speed, retries=self.retries, retry_energy=self.retry_energy,
                 turning=self.turning)
-            self.needs_mid_step = self._predictor.writes_references  # rows a solref cannot express
 
     def initialize(self, engine) -> None:
         self._qvel[self._rows] = self.net.velocities[self._free]
@@ -242,6 +241,11 @@ class NetComponent(NetReadout, Component):
             self._beam(self._qfrc, self._beta)
         elif self.chain_bending:
             self._chain(self._qfrc)
+
+    @property
+    def needs_mid_step(self) -> bool:
+        """Whether the predictive law offers rows a solref cannot express (reach or retry): the step is split."""
+        return self._predictor is not None and self._predictor.writes_references
 
     def mid_step(self, engine) -> None:
         self._predictor.mid_step(engine.data)
