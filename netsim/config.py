@@ -626,6 +626,12 @@ class ContactConfig(_Model):
         "material's k_c as a backward-Euler row (a taut thread sinks ~2T/k_c: 0.5 mm on S9b's panel; the restitution "
         "of a thread's impact is the step's), or 'resolved' as the knots' (its stiffness capped for a knot's impact, "
         "221 N/m on S9b: its 60 N threads cut through the 0.12 m panel) [-]")
+    section_point_law: Literal["skin", "knots"] = Field(
+        "skin", description="the contact law of a cable net's section points' spheres (net.model 'cable' with the "
+        "skin): 'skin', the threads' own (contact.skin_law): a section point is a point of its thread, and with the "
+        "knots' soft row its sphere sinks under a load until the skin's single capsule-mesh contact takes the load and "
+        "rocks along the section, feeding it energy (docs/cable_net.md, 'The skin at a seam, re-measured'); "
+        "'knots', the knots' (contact.mujoco_law), netsim's before 2026-12-23 [-]")
     resolved_omega_h: float = Field(
         0.3, gt=0, le=0.6, description="'resolved' law: largest sqrt(k/m) h of a contact [-] (0.3: an impact "
         "lasts >= 10 steps)")

@@ -3,6 +3,7 @@ share of the collision, and the element-hull pairs its narrowphase tests (issue 
 
     netsim run configs/zenit.yaml -V skin -V seams --set 'output.checkpoints=[40.0,80.0]' --out runs/zenit_skin_seams
     python tools/skin_cost.py runs/zenit_skin_seams@40 runs/zenit_skin_seams@80 [--variants skin,seams]
+    python tools/skin_cost.py RUN@15 --config configs/envisat.yaml --variants cable_net --set sim.timestep=1e-3
 
 At each checkpoint the run is restored and stepped 20 steps on; then, on copies of its data (the run itself is
 stepped by the engine, with its hooks), each stage is timed over ``--steps`` steps: the kinematics, the flex
@@ -26,8 +27,8 @@ from netsim.sim import checkpoint as ckpt_io
 from netsim.sim.simulate import make_engine
 
 
-def _restored(source: str, variants: list[str]):
-    cfg = load_config("configs/zenit.yaml", [], variants)
+def _restored(source: str, config: str, sets: list[str], variants: list[str]):
+    cfg = load_config(config, sets, variants)
     net, engine, _ = make_engine(cfg)
     ckpt_io.restore(engine, ckpt_io.load(ckpt_io.find(source)))
     engine.advance(20)
@@ -117,13 +118,15 @@ def collision_levers(net, engine, scene_xml: str) -> list[tuple[str, float, int]
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("checkpoints", nargs="+", help="RUN_DIR@t of a skinned headline run")
+    ap.add_argument("checkpoints", nargs="+", help="RUN_DIR@t of a skinned run of --config")
+    ap.add_argument("--config", default="configs/zenit.yaml", help="the run's config")
+    ap.add_argument("--set", dest="sets", action="append", default=[], help="the run's --set overrides, KEY=VALUE")
     ap.add_argument("--variants", default="skin,seams")
     ap.add_argument("--steps", type=int, default=200)
     args = ap.parse_args()
     variants = [v for v in args.variants.split(",") if v]
     for source in args.checkpoints:
-        net, engine = _restored(source, variants)
+        net, engine = _restored(source, args.config, args.sets, variants)
         d = engine.data
         print(f"\n### {source}: t = {d.time:.2f} s, {d.ncon} contacts, {d.nefc} constraint rows\n")
         print("| stage | ms a step |\n|---|---|")

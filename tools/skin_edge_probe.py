@@ -9,9 +9,13 @@ radius between two such knots (3 slides each, a 1D flex, no tendon), frictionles
 - **Sliding off an edge**: the thread settles on a box's top face under gravity, is given 1 m/s along x and
   slides off the box's edge, at 0, 30 and 60 degrees to the edge's normal; and the same across a seam of two
   boxes first. KE + m g z must not rise: the largest rise is printed, relative to the slide's kinetic energy.
-- **Pressed across a seam**: the same slide at 1 g and at 100 g (a load like the cords' cinch, pressing the
-  skin into the hulls), on one long face, across two boxes that abut (a decomposition's cut) and across two
-  that overlap by 2 cm (`target.seam_overlap`): the largest rise, and the largest gain in one step.
+- **Pressed across a seam**: the same slide at 100 g (a load like the cords' cinch, pressing the skin into the
+  hulls), on one long face, across two boxes that abut (a decomposition's cut) and across two that overlap by
+  2 cm (`target.seam_overlap`): the largest rise, the largest gain in one step, and the elastic energy the
+  contacts hold at rest (what a contact taking over the load at full depth can release). For a bare skin, for
+  ends with spheres of the skin's radius (the cable net's section points) and of the knots' radius (the lumped
+  net), each on mesh hulls (what a target's decomposition is: one contact per capsule-mesh pair) and on box
+  primitives (a dedicated collider with two).
 - **Impact**: the thread dropped onto the face at 0.3, 1 and 3 m/s from three heights (the contact found at
   different depths within its first step), no gravity: the rebound's kinetic energy over the incoming.
 """
@@ -21,7 +25,8 @@ import argparse
 
 import numpy as np
 
-from netsim.verify.skin_edge import SkinRow, slide_energy_gain, thread_on_boxes
+from netsim.scene import names
+from netsim.verify.skin_edge import SkinRow, pressed_elastic_energy, slide_energy_gain, thread_on_boxes
 
 
 def main() -> None:
@@ -44,23 +49,41 @@ def main() -> None:
           f"radius {skin.radius * 1e3:.2f} mm, h {h:g} s\n")
     one_box = ((1.0, 2.0, 0.5, -0.6, 0.0, -0.5),)
     seam = ((0.5, 2.0, 0.5, -0.6, 0.0, -0.5), (0.5, 2.0, 0.5, 0.4, 0.0, -0.5))
-    print("| slide off the edge | thread to the edge's normal [deg] | largest rise of KE + m g z / slide KE |")
-    print("|---|---|---|")
-    for label, boxes in (("one box", one_box), ("across a seam, then off", seam)):
-        for angle in (0, 30, 60):
-            rise, _ = slide_energy_gain(skin, boxes, h, g, slide_s=1.5, angle_deg=angle)
-            print(f"| {label} | {angle} | {rise:.2e} |")
-    print("\n| pressed slide | load | largest rise / slide KE | largest gain in one step / slide KE |")
+    knots = np.flatnonzero(~net.is_corner_mass[:net.n_knots])
+    median_knot = int(knots[np.argsort(net.masses[knots])[len(knots) // 2]])
+    knot_radius = float(net.radii[median_knot])
+    gid = engine.parts.get("net").model.geom(names.node_body(median_knot)).id
+    knot_row = (tuple(m0.geom_solref[gid]), tuple(m0.geom_solimp[gid]))  # the knots' law (contact.mujoco_law)
+    ends = (("bare skin", None, None),
+            ("ends of the skin's radius with the skin's row (a cable net's section points)", skin.radius, None),
+            ("ends of the skin's radius with the knots' row (contact.section_point_law: knots)", skin.radius, knot_row),
+            (f"ends of the median knot's radius, {knot_radius * 1e3:.2f} mm, with the knots' row (a lumped net's knots)",
+             knot_radius, knot_row))
+    print("| slide off the edge, mesh hulls | thread ends | thread to the edge's normal [deg] "
+          "| largest rise of KE + m g z / slide KE |")
     print("|---|---|---|---|")
+    for label, boxes in (("one box", one_box), ("across a seam, then off", seam)):
+        for end_label, end_radius, end_row in ends:
+            for angle in (0, 30, 60):
+                rise, _ = slide_energy_gain(skin, boxes, h, g, slide_s=1.5, angle_deg=angle, end_sphere_radius=end_radius,
+                                            end_row=end_row)
+                print(f"| {label} | {end_label} | {angle} | {rise:.2e} |")
+    print("\n| pressed slide at 100 g | thread ends | hull | largest rise / slide KE | largest gain in one step "
+          "/ slide KE | the contacts' elastic energy at rest / slide KE |")
+    print("|---|---|---|---|---|---|")
     paths = (("one long face", ((3.0, 3.0, 0.5, 0.0, 0.0, -0.5),)),
              ("across two abutting boxes", ((1.0, 2.0, 0.5, -1.1, 0.0, -0.5), (0.5, 2.0, 0.5, 0.4, 0.0, -0.5))),
              ("across two boxes overlapping by 2 cm", ((1.0, 2.0, 0.5, -1.1, 0.0, -0.5), (0.5, 2.0, 0.5, 0.38, 0.0, -0.5))))
-    for label, boxes in paths:
-        for load in (1.0, 100.0):
-            # the thread on the first box, 0.6 m from the seam
-            rise, gain = slide_energy_gain(skin, boxes, h, g * load, slide_s=0.9, shift_x=-0.7)
-            print(f"| {label} | {load:g} g | {rise:.2e} | {gain:.2e} |")
-    print("\n| impact speed [m/s] | contact depth at its first step [mm] | rebound KE / incoming |")
+    for end_label, end_radius, end_row in ends:
+        for hull in ("mesh", "box"):
+            stored = pressed_elastic_energy(skin, h, g * 100.0, hull, end_radius, end_row)
+            for label, boxes in paths:
+                # the thread on the first box, 0.6 m from the seam
+                rise, gain = slide_energy_gain(skin, boxes, h, g * 100.0, slide_s=0.9, shift_x=-0.7, hull=hull,
+                                               end_sphere_radius=end_radius, end_row=end_row)
+                print(f"| {label} | {end_label} | {hull} | {rise:.2e} | {gain:.2e} | {stored:.2e} |")
+    print("\n| impact of the bare skin on a mesh face, speed [m/s] | contact depth at its first step [mm] "
+          "| rebound KE / incoming |")
     print("|---|---|---|")
     for v in (0.3, 1.0, 3.0):
         for gap in (0.1e-3, 0.37e-3, 0.7e-3):

@@ -53,7 +53,8 @@ def _target(cfg: Config, net: LumpedNet) -> list[Component]:
             extruded, report = overlap_seams(hulls.hulls, cfg.target.seam_overlap)
             hulls = dataclasses.replace(hulls, hulls=extruded, manifest={**hulls.manifest, "seam_overlap": report})
         return [RigidTarget(asset, hulls, cfg.target, pairs, twins, cfg.sim.timestep,
-                            cfg.contact.mujoco_law, cfg.contact.resolved_omega_h, cfg.contact.skin_law)]
+                            cfg.contact.mujoco_law, cfg.contact.resolved_omega_h, cfg.contact.skin_law,
+                            cfg.contact.section_point_law)]
     from netsim.components.target import CylinderTarget
     from netsim.contact.geometry import Cylinder
 

@@ -52,10 +52,11 @@ class RigidTarget(Component):
     skin = None  # set at build: the net component, when its threads carry a collision skin
 
     def __init__(self, asset, hulls, target_cfg, pairs, twin_pairs, timestep: float, law: str = "resolved",
-                 omega_h: float = 0.3, skin_law: str = "resolved"):
+                 omega_h: float = 0.3, skin_law: str = "resolved", section_point_law: str = "knots"):
         self.asset, self.hulls, self.cfg = asset, hulls, target_cfg
         self.pairs, self.twin_pairs, self.h = pairs, twin_pairs, timestep
         self.law, self.omega_h, self.skin_law = law, omega_h, skin_law
+        self.section_point_law = section_point_law  # 'skin' or 'knots': whose law a cable net's section points take
         self.fixed = bool(target_cfg.fixed)
         self.quat0 = euler_xyz_to_quat(target_cfg.orientation_deg)
         self.max_hull_vertices = int(asset.decomposition.get("max_ch_vertex", 48))
@@ -108,7 +109,20 @@ class RigidTarget(Component):
         node_bodies = np.array([model.body(names.node_body(i)).id for i in range(n)])
         target_body = model.body(names.TARGET_BODY).id
         w = model.body_invweight0[node_bodies, 0] + model.body_invweight0[target_body, 0]
-        solref, solimp, self.k_eff, self.c_eff = pair_solver_parameters(self.pairs, w, self.h, self.law, self.omega_h)
+        # each node's law: the knots' (contact.mujoco_law); a cable net's section points, with the skin on, the
+        # threads' own when contact.section_point_law is 'skin' (they are points of a thread)
+        laws = np.full(n, self.law, dtype=object)
+        if self.skin is not None and self.section_point_law == "skin":
+            laws[self.net.n_knots:] = self.skin_law
+        solref, solimp = np.empty((n, 2)), np.empty((n, 5))
+        self.k_eff, self.c_eff = np.empty(n), np.empty(n)
+        for law in set(laws):
+            sel = np.flatnonzero(laws == law)
+            part = dataclasses.replace(self.pairs, **{f.name: getattr(self.pairs, f.name)[sel]
+                                                      for f in dataclasses.fields(self.pairs)})
+            solref[sel], solimp[sel], self.k_eff[sel], self.c_eff[sel] = pair_solver_parameters(
+                part, w[sel], self.h, law, self.omega_h)
+        self._implicit_nodes = laws == "implicit"
         gids = np.array([model.geom(names.node_body(i)).id for i in range(n)])
         model.geom_solref[gids] = solref
         model.geom_solimp[gids] = solimp
@@ -141,6 +155,7 @@ class RigidTarget(Component):
             model.geom_friction[nn] = 0.0
         self.contact_stiffness = ContactStiffness(target=self.k_eff, twin=k_twin, skin=k_skin,
                                                   implicit_knots=self.law == "implicit",
+                                                  implicit_nodes=self._implicit_nodes,
                                                   implicit_skin=self.skin_law == "implicit")
 
     # ------------------------------------------------------------------ run

@@ -93,6 +93,17 @@ class ContactStiffness:
     skin: float | None = None
     implicit_knots: bool = False  # the nodes' rows follow the 'implicit' law (contact.mujoco_law)
     implicit_skin: bool = False   # the skin's rows do (contact.skin_law)
+    #: [N] each node's row against the target follows the 'implicit' law (a cable net's section points may take
+    #: the skin's, contact.section_point_law); None: every node's is the knots' (``implicit_knots``)
+    implicit_nodes: np.ndarray | None = None
+
+    def node_is_implicit(self, i: int) -> bool:
+        return bool(self.implicit_nodes[i]) if self.implicit_nodes is not None else self.implicit_knots
+
+    @property
+    def any_implicit(self) -> bool:
+        nodes = bool(np.any(self.implicit_nodes)) if self.implicit_nodes is not None else self.implicit_knots
+        return nodes or self.implicit_knots or self.implicit_skin
 
 
 def node_geom_table(model: mujoco.MjModel, n_nodes: int) -> np.ndarray:
@@ -185,7 +196,7 @@ def contact_elastic_energy(model: mujoco.MjModel, contacts: mujoco.MjData, data:
         if kind in ("threads", "thread"):  # the skin meets itself with its own spring
             return (stiffness.skin, stiffness.implicit_skin) if stiffness.skin is not None else None
         if kind == "node":
-            return float(stiffness.target[i]), stiffness.implicit_knots
+            return float(stiffness.target[i]), stiffness.node_is_implicit(i)
         if kind == "nodes" and stiffness.twin is not None:
             return 0.5 * float(stiffness.twin[i] + stiffness.twin[j]), stiffness.implicit_knots
         return None
@@ -197,7 +208,7 @@ def contact_elastic_energy(model: mujoco.MjModel, contacts: mujoco.MjData, data:
             law = classify(c)
             if law is not None and not law[1]:
                 energy += elastic_energy(law[0], depth)
-    if stiffness.implicit_knots or stiffness.implicit_skin:
+    if stiffness.any_implicit:
         for k in range(data.ncon):
             c = data.contact[k]
             if c.efc_address < 0:

@@ -2,7 +2,20 @@
 (issue #19, docs/cable_net.md). Used by tests/test_thread_skin.py and tools/skin_edge_probe.py.
 
 The scene: a 1 m thread between two point knots (3 slides each), a 1D flex of the skin's radius with the
-given contact row (solref, solimp), no tendon, frictionless, on boxes fixed in the world.
+given contact row (solref, solimp), no tendon, frictionless, on boxes fixed in the world. It is built as
+netsim builds a net on a target, so that the contact MuJoCo makes is the one a run makes:
+
+- the boxes are **mesh hulls** (``hull="mesh"``, the default), as a target's convex decomposition is: MuJoCo
+  collides a flex capsule with a mesh through its general convex collider, which returns one contact per
+  pair, where a box primitive (``hull="box"``) has a dedicated capsule-box collider that returns two;
+- the flex has the node **priority** over the hulls (netsim.scene.collision.NODE_PRIORITY), so the contact
+  takes the skin's solref and solimp whole; without it MuJoCo averages the impedance with the hull's default
+  (0.95 instead of the skin's 0.9998), a far softer row than any run has;
+- with ``end_sphere_radius`` each knot has its own colliding sphere, as the cable net's section points
+  (netsim.net.cable: a section point's sphere has the thread's radius) and the lumped net's knots (their own,
+  larger, radius) have; with the skin's row, or with ``end_row`` (solref, solimp): in a run a node's sphere
+  has the knots' contact law (netsim.contact.pairs, 'resolved' by default: a softer spring than the skin's
+  implicit row).
 """
 from __future__ import annotations
 
@@ -10,6 +23,8 @@ from dataclasses import dataclass
 
 import mujoco
 import numpy as np
+
+from netsim.scene.collision import NODE_PRIORITY, TARGET_PRIORITY
 
 SETTLE_S = 0.5  # s on the first box before the slide: the skin's row at rest under the load
 
@@ -25,33 +40,59 @@ class SkinRow:
     radius: float
 
 
+def _hull_xml(index: int, box, hull: str) -> tuple[str, str]:
+    """(asset, geom) of one fixed box: half sizes and centre, 6 numbers [m]."""
+    sx, sy, sz, px, py, pz = box
+    if hull == "box":
+        return "", f'<geom type="box" size="{sx} {sy} {sz}" pos="{px} {py} {pz}" condim="1" priority="{TARGET_PRIORITY}"/>'
+    if hull != "mesh":
+        raise ValueError(f"hull: 'mesh' or 'box', not {hull!r}")
+    vertices = " ".join(f"{a * sx} {b * sy} {c * sz}" for a in (-1, 1) for b in (-1, 1) for c in (-1, 1))
+    return (f'<mesh name="hull{index}" vertex="{vertices}"/>',
+            f'<geom type="mesh" mesh="hull{index}" pos="{px} {py} {pz}" condim="1" priority="{TARGET_PRIORITY}"/>')
+
+
 def thread_on_boxes(skin: SkinRow, boxes, timestep: float, gravity: float, angle_deg: float = 0.0,
-                    shift_x: float = 0.0) -> tuple[mujoco.MjModel, mujoco.MjData]:
+                    shift_x: float = 0.0, hull: str = "mesh",
+                    end_sphere_radius: float | None = None, end_row=None) -> tuple[mujoco.MjModel, mujoco.MjData]:
     """The scene above: ``boxes`` (half sizes and centre, 6 numbers each [m]), gravity along z [m/s^2], the
-    thread at ``angle_deg`` to x, centred at x = ``shift_x``, its skin touching z = 0 from above."""
-    geoms = "".join(f'<geom type="box" size="{sx} {sy} {sz}" pos="{px} {py} {pz}" condim="1"/>'
-                    for (sx, sy, sz, px, py, pz) in boxes)
+    thread at ``angle_deg`` to x, centred at x = ``shift_x``, resting on z = 0 (its skin, or its knots'
+    spheres of ``end_sphere_radius`` [m] when they are the larger, touching it)."""
+    parts = [_hull_xml(i, b, hull) for i, b in enumerate(boxes)]
+    assets, geoms = "".join(a for a, _ in parts), "".join(g for _, g in parts)
+    sr, si = " ".join(f"{v:.12g}" for v in skin.solref), " ".join(f"{v:.12g}" for v in skin.solimp)
+    row = f'condim="1" priority="{NODE_PRIORITY}" solref="{sr}" solimp="{si}"'
+    if end_sphere_radius is None:
+        sphere = 'size="1e-4" contype="0" conaffinity="0"'
+        height = skin.radius
+    else:
+        end = row
+        if end_row is not None:
+            esr, esi = (" ".join(f"{v:.12g}" for v in x) for x in end_row)
+            end = f'condim="1" priority="{NODE_PRIORITY}" solref="{esr}" solimp="{esi}"'
+        sphere = f'size="{end_sphere_radius}" {end}'
+        height = max(skin.radius, end_sphere_radius)
     a = np.deg2rad(angle_deg)
     ends = [(shift_x + s * 0.5 * np.cos(a), s * 0.5 * np.sin(a)) for s in (-1.0, 1.0)]
-    bodies = "".join(f'<body name="{n}" pos="{x} {y} {skin.radius}"><joint type="slide" axis="1 0 0"/>'
+    bodies = "".join(f'<body name="{n}" pos="{x} {y} {height}"><joint type="slide" axis="1 0 0"/>'
                      f'<joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/>'
-                     f'<geom type="sphere" size="1e-4" mass="{skin.knot_mass}" contype="0" conaffinity="0"/></body>'
+                     f'<geom type="sphere" mass="{skin.knot_mass}" {sphere}/></body>'
                      for n, (x, y) in zip("ab", ends))
-    sr, si = " ".join(f"{v:.12g}" for v in skin.solref), " ".join(f"{v:.12g}" for v in skin.solimp)
     xml = (f'<mujoco><option timestep="{timestep}" gravity="0 0 {gravity}" integrator="Euler" solver="Newton" '
-           f'tolerance="1e-12" iterations="100"/><worldbody>{geoms}{bodies}</worldbody><deformable><flex '
-           f'name="skin" dim="1" body="a b" vertex="0 0 0 0 0 0" element="0 1" radius="{skin.radius}"><contact '
-           f'condim="1" solref="{sr}" solimp="{si}"/></flex></deformable></mujoco>')
+           f'tolerance="1e-12" iterations="100"/><asset>{assets}</asset><worldbody>{geoms}{bodies}</worldbody>'
+           f'<deformable><flex name="skin" dim="1" body="a b" vertex="0 0 0 0 0 0" element="0 1" '
+           f'radius="{skin.radius}"><contact {row}/></flex></deformable></mujoco>')
     model = mujoco.MjModel.from_xml_string(xml)
     return model, mujoco.MjData(model)
 
 
 def slide_energy_gain(skin: SkinRow, boxes, timestep: float, gravity: float, slide_s: float,
-                      angle_deg: float = 0.0, shift_x: float = 0.0) -> tuple[float, float]:
+                      angle_deg: float = 0.0, shift_x: float = 0.0, hull: str = "mesh",
+                      end_sphere_radius: float | None = None, end_row=None) -> tuple[float, float]:
     """(largest rise, largest gain in one step) of KE + m g z, over the slide's kinetic energy: the thread
     settles on the boxes for SETTLE_S, is given 1 m/s along x and slides for ``slide_s``. A passive row gains
     nothing beyond the solver's residual."""
-    model, data = thread_on_boxes(skin, boxes, timestep, gravity, angle_deg, shift_x)
+    model, data = thread_on_boxes(skin, boxes, timestep, gravity, angle_deg, shift_x, hull, end_sphere_radius, end_row)
     m = skin.knot_mass
     for _ in range(int(SETTLE_S / timestep)):
         mujoco.mj_step(model, data)
@@ -67,3 +108,20 @@ def slide_energy_gain(skin: SkinRow, boxes, timestep: float, gravity: float, sli
         rise, gain, last = max(rise, now), max(gain, now - last), now
     slide_energy = m  # two knots at 1 m/s: 2 x m (1 m/s)^2 / 2
     return rise / slide_energy, gain / slide_energy
+
+
+def pressed_elastic_energy(skin: SkinRow, timestep: float, gravity: float, hull: str = "mesh",
+                           end_sphere_radius: float | None = None, end_row=None) -> float:
+    """The elastic energy the pressed thread's contacts hold at rest on one face, over the slide's kinetic
+    energy: sum over contacts of f |dist| / 2 (a linear spring's f x / 2) after SETTLE_S. A contact that appears
+    or vanishes at full depth (another hull taking the load at a seam) can release at most about this."""
+    model, data = thread_on_boxes(skin, ((3.0, 3.0, 0.5, 0.0, 0.0, -0.5),), timestep, gravity, hull=hull,
+                                  end_sphere_radius=end_sphere_radius, end_row=end_row)
+    for _ in range(int(SETTLE_S / timestep)):
+        mujoco.mj_step(model, data)
+    f6 = np.zeros(6)
+    energy = 0.0
+    for i in range(data.ncon):
+        mujoco.mj_contactForce(model, data, i, f6)
+        energy += 0.5 * abs(f6[0]) * max(0.0, -float(data.contact[i].dist))
+    return energy / skin.knot_mass
