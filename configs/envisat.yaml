@@ -86,4 +86,9 @@ variants:
   # cable net's books"; -V cable_net --set sim.timestep=1e-3 runs twice as fast with the same books on S9)
   cable_net: {net.model: cable, net.cable_sections: 4, net.thread_contact: skin, sim.timestep: 5.0e-4,
               sim.solver_tolerance: 1.0e-10, sim.thread_reach_speed: 1.0, sim.thread_turning_stretch: true}
+  # the cable net at >= 0.25x real time on one core (docs/cable_net.md, "S9 at a quarter of real time"): 2 sections
+  # per thread at 1 ms; their light middle points are kicked by the skin and the cords within a step, so the reach
+  # is 10 m/s (at 1 m/s the books rose 6 E0 at the cinch, at 10 m/s 5e-4 E0)
+  cable_net_fast: {net.model: cable, net.cable_sections: 2, net.thread_contact: skin, sim.timestep: 1.0e-3,
+                   sim.solver_tolerance: 1.0e-10, sim.thread_reach_speed: 10.0, sim.thread_turning_stretch: true}
   skin: {net.thread_contact: skin}  # the lumped net with the threads' collision skin

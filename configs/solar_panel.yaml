@@ -59,5 +59,9 @@ variants:
   # cable net's books"; -V cable_net --set sim.timestep=1e-3 runs twice as fast with the same books on S9)
   cable_net: {net.model: cable, net.cable_sections: 4, net.thread_contact: skin, sim.timestep: 5.0e-4,
               sim.solver_tolerance: 1.0e-10, sim.thread_reach_speed: 1.0, sim.thread_turning_stretch: true}
+  # the fast cable net: 2 sections per thread at 1 ms with a reach of 10 m/s (their light middle points are kicked
+  # within a step; S9 at >= 0.25x real time, docs/cable_net.md, "S9 at a quarter of real time")
+  cable_net_fast: {net.model: cable, net.cable_sections: 2, net.thread_contact: skin, sim.timestep: 1.0e-3,
+                   sim.solver_tolerance: 1.0e-10, sim.thread_reach_speed: 10.0, sim.thread_turning_stretch: true}
   resolved_skin: {net.thread_contact: skin, contact.skin_law: resolved}  # the skin at the knots' capped stiffness
   lumped_skin: {net.thread_contact: skin}   # the lumped net with the skin: contact along the threads, no mass there

@@ -112,6 +112,10 @@ variants:
   # and the predictive law's turning term (the sections' books, docs/cable_net.md; the reach is the headline's own)
   cable_net: {net.model: cable, net.cable_sections: 4, net.thread_contact: skin, sim.timestep: 5.0e-4,
               sim.solver_tolerance: 1.0e-10, sim.thread_turning_stretch: true}
+  # the fast cable net: 2 sections per thread at 1 ms with a reach of 10 m/s (their light middle points are kicked
+  # within a step; S9 at >= 0.25x real time, docs/cable_net.md, "S9 at a quarter of real time")
+  cable_net_fast: {net.model: cable, net.cable_sections: 2, net.thread_contact: skin, sim.timestep: 1.0e-3,
+                   sim.solver_tolerance: 1.0e-10, sim.thread_reach_speed: 10.0, sim.thread_turning_stretch: true}
   skin: {net.thread_contact: skin}  # the lumped net with the threads' collision skin
   # the hulls overlapped by up to 2 cm across the decomposition's cut faces (netsim/targets/seams.py): a knot or thread
   # pressed into a seam is pushed out of the surface instead of squeezed sideways between two hulls (the skinned
