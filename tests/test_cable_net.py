@@ -245,3 +245,35 @@ def test_thread_self_contact_stops_a_thread_crossing_another():
         f"with thread-thread contact the falling thread sank to z = {lowest[True] * 1e3:.3f} mm (skins touch at {2e3 * r:.1f} mm)"
     assert lowest[True] <= allowance, f"it did not reach the other thread: z = {lowest[True] * 1e3:.3f} mm"
     assert lowest[False] < -gap, f"without it the thread should pass through: z = {lowest[False] * 1e3:.3f} mm"
+
+
+@pytest.mark.parametrize("law", ["skin", "knots"])
+def test_section_points_take_the_threads_contact_law(law):
+    """contact.section_point_law: a cable net's section points are points of their threads, so by default their
+    spheres meet the target with the threads' law (contact.skin_law, implicit), which the books read as implicit
+    rows; 'knots' gives them the knots' law (contact.mujoco_law, resolved). The knots keep theirs either way."""
+    import dataclasses
+
+    from netsim.contact.pairs import pair_solver_parameters
+    from netsim.scene import names
+    from netsim.sim.simulate import make_engine
+
+    cfg = load_config("configs/solar_panel.yaml", ["sim.duration=0.01", f"contact.section_point_law={law}"], ["cable_net"])
+    net, engine, _ = make_engine(cfg)
+    m, target = engine.model, engine.parts.get("target")
+    assert cfg.contact.skin_law == "implicit" and cfg.contact.mujoco_law == "resolved"
+    n_knots, n = net.n_knots, net.n_nodes
+    assert n > n_knots
+    gids = np.array([m.geom(names.node_body(i)).id for i in range(n)])
+    bodies = np.array([m.body(names.node_body(i)).id for i in range(n)])
+    w = m.body_invweight0[bodies, 0] + m.body_invweight0[m.body(names.TARGET_BODY).id, 0]
+    point_law = "implicit" if law == "skin" else "resolved"
+    for nodes, expected in ((np.arange(n_knots), "resolved"), (np.arange(n_knots, n), point_law)):
+        pairs = dataclasses.replace(target.pairs, **{f.name: getattr(target.pairs, f.name)[nodes]
+                                                     for f in dataclasses.fields(target.pairs)})
+        solref, solimp, k, _ = pair_solver_parameters(pairs, w[nodes], cfg.sim.timestep, expected,
+                                                      cfg.contact.resolved_omega_h)
+        np.testing.assert_allclose(m.geom_solref[gids[nodes]], solref, rtol=1e-6, err_msg=f"{expected} solref")
+        np.testing.assert_allclose(m.geom_solimp[gids[nodes]], solimp, rtol=1e-6, err_msg=f"{expected} solimp")
+        np.testing.assert_allclose(target.contact_stiffness.target[nodes], k, rtol=1e-12)
+        assert np.all(target.contact_stiffness.implicit_nodes[nodes] == (expected == "implicit"))
