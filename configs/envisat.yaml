@@ -83,7 +83,7 @@ variants:
   # the cable net (model.md §7, docs/cable_net.md): 4 sections per thread with the thread's mass along it, and the
   # threads' collision skin; 5e-4 s (the sections' axial mode), pgs 1e-10 (cg does not converge on the sections)
   # with the predictive law's reach and turning term (their light, short sections' books: docs/cable_net.md, "The
-  # cable net's books"; -V cable_net --set sim.timestep=1e-3 runs twice as fast with the same books on S9)
+  # cable net's books"; at 1e-3 s its books break over jittered draws, configs/sweeps/s9_cable_mc.yaml: use -V cable_net_fast)
   cable_net: {net.model: cable, net.cable_sections: 4, net.thread_contact: skin, sim.timestep: 5.0e-4,
               sim.solver_tolerance: 1.0e-10, sim.thread_reach_speed: 1.0, sim.thread_turning_stretch: true}
   # the cable net at >= 0.25x real time on one core (docs/cable_net.md, "S9 at a quarter of real time"): 2 sections

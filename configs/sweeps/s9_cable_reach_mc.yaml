@@ -35,3 +35,4 @@ table:
     - {label: balance / E0, value: energy_balance_rel_error, format: "{:.0e}"}
     - {label: "mechanical-energy rise / E0", value: mechanical_energy_max_rise_rel, format: "{:.1e}"}
     - {label: "wall [s]", value: wall_time_s, format: "{:.0f}"}
+    - {label: status, value: status}
