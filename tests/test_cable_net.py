@@ -252,8 +252,6 @@ def test_section_points_take_the_threads_contact_law(law):
     """contact.section_point_law: a cable net's section points are points of their threads, so by default their
     spheres meet the target with the threads' law (contact.skin_law, implicit), which the books read as implicit
     rows; 'knots' gives them the knots' law (contact.mujoco_law, resolved). The knots keep theirs either way."""
-    import dataclasses
-
     from netsim.contact.pairs import pair_solver_parameters
     from netsim.scene import names
     from netsim.sim.simulate import make_engine
@@ -269,9 +267,7 @@ def test_section_points_take_the_threads_contact_law(law):
     w = m.body_invweight0[bodies, 0] + m.body_invweight0[m.body(names.TARGET_BODY).id, 0]
     point_law = "implicit" if law == "skin" else "resolved"
     for nodes, expected in ((np.arange(n_knots), "resolved"), (np.arange(n_knots, n), point_law)):
-        pairs = dataclasses.replace(target.pairs, **{f.name: getattr(target.pairs, f.name)[nodes]
-                                                     for f in dataclasses.fields(target.pairs)})
-        solref, solimp, k, _ = pair_solver_parameters(pairs, w[nodes], cfg.sim.timestep, expected,
+        solref, solimp, k, _ = pair_solver_parameters(target.pairs.subset(nodes), w[nodes], cfg.sim.timestep, expected,
                                                       cfg.contact.resolved_omega_h)
         np.testing.assert_allclose(m.geom_solref[gids[nodes]], solref, rtol=1e-6, err_msg=f"{expected} solref")
         np.testing.assert_allclose(m.geom_solimp[gids[nodes]], solimp, rtol=1e-6, err_msg=f"{expected} solimp")

@@ -46,6 +46,7 @@ def main() -> None:
     ap.add_argument("--variants", default="cable_net,cable_net_fast", help="the cable-net variants, comma-separated")
     args = ap.parse_args()
     from netsim.config_io import load_config
+    from netsim.net.model import build_square_net
 
     variants = [v for v in args.variants.split(",") if v]
     print(f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
@@ -61,10 +62,7 @@ def main() -> None:
                 cfg = load_config(config, [], [v] if v else [])
                 r = _run(config, [v] if v else [], Path(tmp) / f"{case}_{v or 'lumped'}")
                 lumped = lumped or r["wall"]
-                ns = cfg.net.nodes_per_side
-                n = ns ** 2 + 4  # knots and corner masses; a cable net adds sections - 1 points on each thread
-                if cfg.net.model == "cable":
-                    n += (2 * ns * (ns - 1) + 4) * (cfg.net.cable_sections - 1)
+                n = build_square_net(cfg).n_nodes  # knots, corner masses and a cable net's section points
                 print(f"| {case} | {v or 'lumped'} | {n} | {cfg.sim.timestep:g} | {cfg.sim.duration:g} | {r['wall']:.1f} "
                       f"| {r['process']:.1f} | {r['wall'] / lumped:.2f} | {cfg.sim.duration / r['wall']:.3f}x "
                       f"| {r['rss_gb']:.2f} | {r['rise']:.1e} |", flush=True)

@@ -52,7 +52,7 @@ def main() -> None:
     knots = np.flatnonzero(~net.is_corner_mass[:net.n_knots])
     median_knot = int(knots[np.argsort(net.masses[knots])[len(knots) // 2]])
     knot_radius = float(net.radii[median_knot])
-    gid = engine.parts.get("net").model.geom(names.node_body(median_knot)).id
+    gid = m0.geom(names.node_body(median_knot)).id
     knot_row = (tuple(m0.geom_solref[gid]), tuple(m0.geom_solimp[gid]))  # the knots' law (contact.mujoco_law)
     ends = (("bare skin", None, None),
             ("ends of the skin's radius with the skin's row (a cable net's section points)", skin.radius, None),

@@ -15,8 +15,6 @@ properties (netsim.targets.assets), and the contact of every net node with every
 """
 from __future__ import annotations
 
-import dataclasses
-
 import mujoco
 import numpy as np
 
@@ -109,20 +107,16 @@ class RigidTarget(Component):
         node_bodies = np.array([model.body(names.node_body(i)).id for i in range(n)])
         target_body = model.body(names.TARGET_BODY).id
         w = model.body_invweight0[node_bodies, 0] + model.body_invweight0[target_body, 0]
-        # each node's law: the knots' (contact.mujoco_law); a cable net's section points, with the skin on, the
-        # threads' own when contact.section_point_law is 'skin' (they are points of a thread)
-        laws = np.full(n, self.law, dtype=object)
-        if self.skin is not None and self.section_point_law == "skin":
-            laws[self.net.n_knots:] = self.skin_law
-        solref, solimp = np.empty((n, 2)), np.empty((n, 5))
-        self.k_eff, self.c_eff = np.empty(n), np.empty(n)
-        for law in set(laws):
-            sel = np.flatnonzero(laws == law)
-            part = dataclasses.replace(self.pairs, **{f.name: getattr(self.pairs, f.name)[sel]
-                                                      for f in dataclasses.fields(self.pairs)})
-            solref[sel], solimp[sel], self.k_eff[sel], self.c_eff[sel] = pair_solver_parameters(
-                part, w[sel], self.h, law, self.omega_h)
-        self._implicit_nodes = laws == "implicit"
+        solref, solimp, self.k_eff, self.c_eff = pair_solver_parameters(self.pairs, w, self.h, self.law, self.omega_h)
+        knots_solref = solref.copy()  # every node at the knots' law: what the skin's median knot is chosen by
+        # a cable net's section points, with the skin on, take the threads' own law when contact.section_point_law
+        # is 'skin' (they are points of a thread); the knots keep theirs (contact.mujoco_law)
+        self._implicit_nodes = np.full(n, self.law == "implicit")
+        if self.skin is not None and self.section_point_law == "skin" and self.skin_law != self.law:
+            points = np.arange(self.net.n_knots, n)
+            solref[points], solimp[points], self.k_eff[points], self.c_eff[points] = pair_solver_parameters(
+                self.pairs.subset(points), w[points], self.h, self.skin_law, self.omega_h)
+            self._implicit_nodes[points] = self.skin_law == "implicit"
         gids = np.array([model.geom(names.node_body(i)).id for i in range(n)])
         model.geom_solref[gids] = solref
         model.geom_solimp[gids] = solimp
@@ -134,13 +128,12 @@ class RigidTarget(Component):
             # flex: the knots' own differ only where their masses do, and the corner masses never touch by
             # their threads alone); the median knot's, to stay clear of the corner masses' values
             knots = np.flatnonzero(~self.net.is_corner_mass)
-            mid = knots[np.argsort(solref[knots, 0])[len(knots) // 2]]
+            mid = knots[np.argsort(knots_solref[knots, 0])[len(knots) // 2]]
             fid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, "net/threads")
             sr, si, k = solref[mid], solimp[mid], float(self.k_eff[mid])
             if self.skin_law != self.law:  # contact.skin_law: the skin's own mapping of the same k_c, c_c
-                one = dataclasses.replace(self.pairs, **{f.name: getattr(self.pairs, f.name)[mid:mid + 1]
-                                                         for f in dataclasses.fields(self.pairs)})
-                s1, i1, k1, _ = pair_solver_parameters(one, w[mid:mid + 1], self.h, self.skin_law, self.omega_h)
+                s1, i1, k1, _ = pair_solver_parameters(self.pairs.subset(slice(mid, mid + 1)), w[mid:mid + 1], self.h,
+                                                       self.skin_law, self.omega_h)
                 sr, si, k = s1[0], i1[0], float(k1[0])
             model.flex_solref[fid] = sr
             k_skin = k

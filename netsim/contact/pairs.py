@@ -20,6 +20,7 @@ its material density). Pair quantities:
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -50,6 +51,10 @@ class PairSet:
     @property
     def size(self) -> int:
         return int(self.i.size)
+
+    def subset(self, index) -> "PairSet":
+        """The pairs at ``index`` (an index array or a slice), every parameter with them."""
+        return dataclasses.replace(self, **{f.name: getattr(self, f.name)[index] for f in dataclasses.fields(self)})
 
 
 def _linear(k_bar, m_c, alpha_c, v_ref):

@@ -52,6 +52,12 @@ def _hull_xml(index: int, box, hull: str) -> tuple[str, str]:
             f'<geom type="mesh" mesh="hull{index}" pos="{px} {py} {pz}" condim="1" priority="{TARGET_PRIORITY}"/>')
 
 
+def _row_xml(solref, solimp) -> str:
+    """The contact attributes of a node's row: frictionless, with the node priority over the hulls."""
+    sr, si = " ".join(f"{v:.12g}" for v in solref), " ".join(f"{v:.12g}" for v in solimp)
+    return f'condim="1" priority="{NODE_PRIORITY}" solref="{sr}" solimp="{si}"'
+
+
 def thread_on_boxes(skin: SkinRow, boxes, timestep: float, gravity: float, angle_deg: float = 0.0,
                     shift_x: float = 0.0, hull: str = "mesh",
                     end_sphere_radius: float | None = None, end_row=None) -> tuple[mujoco.MjModel, mujoco.MjData]:
@@ -60,17 +66,12 @@ def thread_on_boxes(skin: SkinRow, boxes, timestep: float, gravity: float, angle
     spheres of ``end_sphere_radius`` [m] when they are the larger, touching it)."""
     parts = [_hull_xml(i, b, hull) for i, b in enumerate(boxes)]
     assets, geoms = "".join(a for a, _ in parts), "".join(g for _, g in parts)
-    sr, si = " ".join(f"{v:.12g}" for v in skin.solref), " ".join(f"{v:.12g}" for v in skin.solimp)
-    row = f'condim="1" priority="{NODE_PRIORITY}" solref="{sr}" solimp="{si}"'
+    row = _row_xml(skin.solref, skin.solimp)
     if end_sphere_radius is None:
         sphere = 'size="1e-4" contype="0" conaffinity="0"'
         height = skin.radius
     else:
-        end = row
-        if end_row is not None:
-            esr, esi = (" ".join(f"{v:.12g}" for v in x) for x in end_row)
-            end = f'condim="1" priority="{NODE_PRIORITY}" solref="{esr}" solimp="{esi}"'
-        sphere = f'size="{end_sphere_radius}" {end}'
+        sphere = f'size="{end_sphere_radius}" {row if end_row is None else _row_xml(*end_row)}'
         height = max(skin.radius, end_sphere_radius)
     a = np.deg2rad(angle_deg)
     ends = [(shift_x + s * 0.5 * np.cos(a), s * 0.5 * np.sin(a)) for s in (-1.0, 1.0)]
