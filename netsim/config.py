@@ -182,6 +182,11 @@ class SimConfig(_Model):
         "estimate from the model (37 MB for the skinned headline). A step that fills it ends the run with "
         "mjWARN_CNSTRFULL, which names this field")
     seed: int = Field(0, ge=0, description="random seed recorded with the run (stochastic inputs draw from it)")
+    threads: int | None = Field(
+        None, ge=1, le=64, description="MuJoCo's worker threads for one run (mju_threadpool: collision detection and "
+        "the constraint solve across islands); default: the cores this process may use, at most "
+        "netsim.sim.engine.THREADS_THAT_PAY, divided between a sweep's workers. A run is bit-identical at any count "
+        "on MuJoCo 4.2 (tests/test_threads.py); not part of a sweep point's key [-]")
     divergence: DivergenceConfig = Field(default_factory=DivergenceConfig)
 
     @model_validator(mode="after")
@@ -423,6 +428,20 @@ class DecompositionConfig(_Model):
     max_ch_vertex: int | None = Field(None, ge=4, le=1000, description="largest vertex count of one hull (also "
                                       "MuJoCo's maxhullvert): bounds the narrow-phase cost [-]")
     seed: int | None = Field(None, ge=0, description="CoACD's random seed (the result is deterministic for a seed) [-]")
+    solid: Literal["reachable", "mesh"] | None = Field(
+        None, description="what is decomposed: 'reachable' (default), the solid a net can reach, the mesh with its "
+        "enclosed cavities filled and its openings kept (netsim/targets/reachable.py), or 'mesh', the mesh as drawn "
+        "(a thin-walled stage comes out as slabs of its wall, with a seam between every two)")
+    probe_radius: float | None = Field(
+        None, gt=0, description="solid 'reachable': the radius of the probe that explores the outside; openings "
+        "narrower than about twice it are closed, concave corners rounded to it (default 0.05) [m]")
+    voxel_size: float | None = Field(None, gt=0, description="solid 'reachable': the voxel grid's spacing (default: "
+                                     "the mesh's longest extent / 384) [m]")
+    refit_band: float | None = Field(None, gt=0, description="solid 'reachable': how far outside a part the mesh's "
+                                     "points still refit its hull (default one voxel) [m]")
+    convex_tolerance: float | None = Field(
+        None, gt=0, description="solid 'reachable': how deep a slab's hull may reach into the space a net can reach "
+        "and still be one convex hull (default two voxels) [m]")
 
 
 class TargetConfig(_Model):

@@ -41,13 +41,14 @@ class SceneSettings:
     solver_tolerance: float = 1e-10
     gravity: tuple[float, float, float] = (0.0, 0.0, 0.0)
     arena_memory_mb: float | None = None  # None: MuJoCo's own estimate
+    threads: int | None = None  # MuJoCo's worker threads (None: netsim.sim.engine.default_threads())
 
     @classmethod
     def from_config(cls, sim) -> "SceneSettings":
         return cls(timestep=sim.timestep, thread_law=sim.thread_law, integrator=sim.integrator,
                    solver=sim.solver, solver_iterations=sim.solver_iterations,
                    solver_tolerance=sim.solver_tolerance, gravity=tuple(sim.gravity),
-                   arena_memory_mb=sim.arena_memory_mb)
+                   arena_memory_mb=sim.arena_memory_mb, threads=sim.threads)
 
 
 @dataclass

@@ -9,6 +9,7 @@ thread law these are the end-of-step tensions K x+ + C v+, see netsim.laws.tendo
 from __future__ import annotations
 
 import copy
+import os
 from typing import Sequence
 
 import mujoco
@@ -18,6 +19,35 @@ from netsim.jit import njit
 from netsim.scene.builder import Scene
 from netsim.observe.system import SystemBooks
 from netsim.sim.protocol import Controller, EngineStopped
+
+#: the most worker threads a run gets by default: MuJoCo threads collision detection and the constraint
+#: solve across islands, and a net on a target is one large island with a few small ones, so more
+#: threads than this buy little (BENCHMARKS.md, "Threads")
+THREADS_THAT_PAY = 2
+#: set by a sweep's workers (netsim.sweep.run): the threads each of its runs gets, the cores divided
+#: between the workers so that points do not oversubscribe the machine
+THREADS_ENV = "NETSIM_THREADS"
+
+
+def available_cores() -> int:
+    """The cores this process may run on (its affinity where the OS tells it)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def default_threads() -> int:
+    """MuJoCo's worker threads for a run that does not set sim.threads: the sweep's share
+    (``NETSIM_THREADS``), else the available cores up to THREADS_THAT_PAY."""
+    env = os.environ.get(THREADS_ENV)
+    if env:
+        try:
+            return max(1, int(env))
+        except ValueError:
+            pass
+    return min(available_cores(), THREADS_THAT_PAY)
+
 
 _FATAL_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
                    mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_CNSTRFULL)
@@ -47,12 +77,15 @@ class MujocoEngine:
     #: a resumed run's own, not the checkpoint's (netsim.sim.checkpoint): the hook lists built from its components
     #: (an empty list is a value the checkpoint would carry: a run saved without the reach would resume without
     #: its mid-step hook) and the retries, set from resumable config keys
-    kept_on_restore = ("max_retries", "_before", "_mid", "_retry", "_after")
+    kept_on_restore = ("max_retries", "_before", "_mid", "_retry", "_after", "threads")
 
     def __init__(self, scene: Scene):
         self.scene = scene
         self.model = m = scene.model
         self.data = d = mujoco.MjData(m)
+        self.threads = scene.settings.threads or default_threads()
+        if self.threads > 1:
+            mujoco.mju_threadpool(d, self.threads)
         self.parts = scene.parts
         self.net_part = self.parts.get("net")
         if self.net_part is None:

@@ -105,6 +105,8 @@ def plan(sweep: Sweep) -> list[tuple[Point, str, dict | None]]:
             # are in the resolved fields), so editing a variant the point does not apply keeps its results;
             # a resumed point is its config and the state it continues: another checkpoint, another key
             keyed = {k: v for k, v in resolved.items() if k != "variants"}
+            # the threads a run uses change its wall time, not its result (bit-identical, sim.threads)
+            keyed["sim"] = {k: v for k, v in keyed["sim"].items() if k != "threads"}
             if p.resume_from is not None:
                 keyed["resume_from"] = p.resume_from
             out.append((p, point_key(keyed), resolved))
@@ -117,11 +119,23 @@ class SweepInterrupted(Exception):
     """The sweep was stopped (SIGTERM, SIGINT) before every point ran; what finished is kept."""
 
 
-def _watch_parent(parent_pid: int, period_s: float = 0.5) -> None:
-    """Worker initializer: exit when the driver is gone (e.g. SIGKILLed), so that no orphan worker
-    goes on running or writing points behind a restarted sweep."""
+def threads_per_worker(workers: int) -> int:
+    """MuJoCo threads for each of ``workers`` concurrent points: the cores divided between them."""
+    from netsim.sim.engine import THREADS_THAT_PAY, available_cores
+
+    return max(1, min(THREADS_THAT_PAY, available_cores() // max(1, workers)))
+
+
+def _watch_parent(parent_pid: int, threads: int = 1, period_s: float = 0.5) -> None:
+    """Worker initializer: give the worker's runs their share of the cores (``threads``), and exit when
+    the driver is gone (e.g. SIGKILLed), so that no orphan worker goes on running or writing points
+    behind a restarted sweep."""
     import os
     import threading
+
+    from netsim.sim.engine import THREADS_ENV
+
+    os.environ[THREADS_ENV] = str(threads)
 
     def watch():
         while True:
@@ -138,7 +152,7 @@ def make_executor(kind: str, workers: int, address: str | None) -> Executor:
         import os
 
         return ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
-                                   initializer=_watch_parent, initargs=(os.getpid(),))
+                                   initializer=_watch_parent, initargs=(os.getpid(), threads_per_worker(workers)))
     if kind == "dask":
         try:
             from distributed import Client, LocalCluster
@@ -147,7 +161,10 @@ def make_executor(kind: str, workers: int, address: str | None) -> Executor:
         if address:
             client = Client(address)
         else:
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+            from netsim.sim.engine import THREADS_ENV
+
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                                   env={THREADS_ENV: str(threads_per_worker(workers))})
             client = Client(cluster)
         ex = client.get_executor()
         ex._netsim_client = client  # closed with the executor
