@@ -19,6 +19,9 @@ net:
   axial_damping_ratio: 0.106   # xi_a [-]
   damping_frequency: null      # computed (model.md §3)
   corner_mass_density: 2700.0
+  # netsim's choice, the most physical of its models: the threads' collision skin meets the stage's hulls, so a
+  # thread cannot cut through the tube wall the way the source's knots-only net does; -V knots runs the source's
+  thread_contact: skin
 ejection:
   stowing_ratio: 0.05          # alpha_net: stowed in a 1.1 m square (22 m x 0.05)
   corner_speed: 2.5            # v_e [m/s]
@@ -116,7 +119,12 @@ variants:
   # within a step; S9 at >= 0.25x real time, docs/cable_net.md, "S9 at a quarter of real time")
   cable_net_fast: {net.model: cable, net.cable_sections: 2, net.thread_contact: skin, sim.timestep: 1.0e-3,
                    sim.solver_tolerance: 1.0e-10, sim.thread_reach_speed: 10.0, sim.thread_turning_stretch: true}
-  skin: {net.thread_contact: skin}  # the lumped net with the threads' collision skin
+  # the source's lumped net: only the knots' spheres meet the stage, so its threads pass through the tube (a belt,
+  # not a bag: docs/validation.md); the tables that reproduce the source's run with it
+  knots: {net.thread_contact: knots}
+  skin: {net.thread_contact: skin}  # the default, by name: a sweep sets it beside -V knots
+  # the stage decomposed as drawn (the tube wall in slabs cut along the body) instead of the solid the net can reach
+  mesh_hulls: {target.decomposition.solid: mesh}
   # the hulls overlapped by up to 2 cm across the decomposition's cut faces (netsim/targets/seams.py): a knot or thread
   # pressed into a seam is pushed out of the surface instead of squeezed sideways between two hulls (the skinned
   # headline's chattering knot at the engine end, docs/cable_net.md); combine: -V skin -V seams

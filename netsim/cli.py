@@ -243,27 +243,36 @@ def sweep_plot(folder: Path = typer.Argument(..., help="a sweep's output folder 
 
 @app.command()
 def decompose(assets: Optional[List[str]] = typer.Argument(None, help="asset names or folders (default: every shipped asset)"),
+              solid: Optional[str] = typer.Option(None, "--solid", help="'reachable' (the solid a net can reach, into "
+                                                  "hulls/) or 'mesh' (the mesh as drawn, into hulls_mesh/); default "
+                                                  "the asset's decomposition block"),
               force: bool = typer.Option(False, "--force", help="recompute even when the shipped hulls match")):
     """Convex-decompose target assets with CoACD into their hulls/ folders (manifest with coverage)."""
     import dataclasses
     import time
 
     from netsim.targets.assets import SHIPPED, AssetError, load_asset
-    from netsim.targets.decompose import asset_hulls
+    from netsim.targets.decompose import asset_hulls, shipped_folder
 
+    if solid not in (None, "reachable", "mesh"):
+        fail(f"--solid: expected 'reachable' or 'mesh', got {solid!r}")
     for name in assets or list(SHIPPED):
         try:
             asset = load_asset(name)
         except AssetError as exc:
             fail(str(exc))
-        if force and asset.folder is not None and (asset.folder / "hulls" / "manifest.json").is_file():
-            (asset.folder / "hulls" / "manifest.json").unlink()
+        if solid is not None:
+            asset = dataclasses.replace(asset, decomposition={**asset.decomposition, "solid": solid})
+        folder = shipped_folder(asset)
+        if force and folder is not None and (folder / "manifest.json").is_file():
+            (folder / "manifest.json").unlink()
         t0 = time.perf_counter()
-        hs = asset_hulls(dataclasses.replace(asset), write_shipped=True)
+        hs = asset_hulls(asset, write_shipped=True)
         cov = hs.manifest["coverage"]
-        typer.echo(f"{asset.name}: {len(hs.hulls)} hulls, hull/mesh volume {cov['volume_ratio']:.3f}, surface covered "
-                   f"{100 * cov['surface_covered_fraction']:.2f} % (largest gap {cov['largest_gap_m']:.3f} m), "
-                   f"{time.perf_counter() - t0:.1f} s -> {hs.folder}")
+        typer.echo(f"{asset.name}: {len(hs.hulls)} hulls (longest {cov.get('longest_hull_m', float('nan')):.2f} m, "
+                   f"{cov.get('seam_faces', 0)} seam faces), hull/mesh volume {cov['volume_ratio']:.3f}, "
+                   f"{cov.get('surface', 'whole')} surface covered {100 * cov['surface_covered_fraction']:.2f} % "
+                   f"(largest gap {cov['largest_gap_m']:.3f} m), {time.perf_counter() - t0:.1f} s -> {hs.folder}")
 
 
 @app.command()

@@ -436,9 +436,12 @@ class DecompositionConfig(_Model):
         None, gt=0, description="solid 'reachable': the radius of the probe that explores the outside; openings "
         "narrower than about twice it are closed, concave corners rounded to it (default 0.05) [m]")
     voxel_size: float | None = Field(None, gt=0, description="solid 'reachable': the voxel grid's spacing (default: "
-                                     "the mesh's longest extent / 384) [m]")
+                                     "the spacing that fills the mesh's bounding box with 6 million voxels) [m]")
     refit_band: float | None = Field(None, gt=0, description="solid 'reachable': how far outside a part the mesh's "
-                                     "points still refit its hull (default one voxel) [m]")
+                                     "points still refit its hull (default two voxels) [m]")
+    slab_threshold: float | None = Field(
+        None, gt=0, le=1, description="solid 'reachable': CoACD's concavity threshold for the slabs that are not convex "
+        "(an open rim, an engine in its skirt); default the threshold above [-]")
     convex_tolerance: float | None = Field(
         None, gt=0, description="solid 'reachable': how deep a slab's hull may reach into the space a net can reach "
         "and still be one convex hull (default two voxels) [m]")

@@ -69,22 +69,61 @@ def test_asset_mass_properties_are_the_published_ones(name):
     assert np.all(m.geom_type[m.geom_bodyid == b] == mujoco.mjtGeom.mjGEOM_MESH)
 
 
+@pytest.mark.parametrize("solid", ["reachable", "mesh"])
 @pytest.mark.parametrize("name", SHIPPED)
-def test_shipped_hulls_are_current_and_cover_the_mesh(name):
+def test_shipped_hulls_are_current_and_cover_the_mesh(name, solid):
+    """Both shipped decompositions are current; the reachable solid's hulls cover the surface a net can reach
+    (the exterior: a filled cavity's walls are inside them), the mesh's hulls the whole surface."""
+    import dataclasses
+
+    from netsim.targets.decompose import exterior_probe, shipped_folder
+
     asset = load_asset(name)
-    manifest = json.loads((asset.folder / "hulls" / "manifest.json").read_text())
+    asset = dataclasses.replace(asset, decomposition={**asset.decomposition, "solid": solid})
+    folder = shipped_folder(asset)
+    manifest = json.loads((folder / "manifest.json").read_text())
     mesh = asset.load_mesh()
     source = asset.mesh_path.read_bytes()
     assert manifest["key"] == cache_key(source, dict(asset.decomposition)), \
-        f"{name}: the shipped hulls are stale (run `netsim decompose {name}`)"
-    hs = decompose(mesh, dict(asset.decomposition), shipped_folder=asset.folder / "hulls", source=source)
-    assert hs.folder == asset.folder / "hulls", f"{name}: the shipped hulls were not used ({hs.folder})"
-    cov = coverage(mesh, hs.hulls, asset.coverage_tolerance)  # recomputed, not read from the manifest
-    assert HULL_VOLUME_RATIO_MIN <= cov["volume_ratio"] <= HULL_VOLUME_RATIO_MAX[name], \
-        f"{name}: hull/mesh volume {cov['volume_ratio']:.3f} outside [{HULL_VOLUME_RATIO_MIN}, {HULL_VOLUME_RATIO_MAX[name]}]"
+        f"{name}: the shipped hulls are stale (run `netsim decompose {name} --solid {solid}`)"
+    hs = decompose(mesh, dict(asset.decomposition), shipped_folder=folder, source=source)
+    assert hs.folder == folder, f"{name}: the shipped hulls were not used ({hs.folder})"
+    # recomputed, not read from the manifest
+    cov = coverage(mesh, hs.hulls, asset.coverage_tolerance, exterior_probe=exterior_probe(asset.decomposition))
+    if solid == "mesh":  # the reachable solid's hulls fill cavities: their volume is not the mesh's
+        assert HULL_VOLUME_RATIO_MIN <= cov["volume_ratio"] <= HULL_VOLUME_RATIO_MAX[name], \
+            f"{name}: hull/mesh volume {cov['volume_ratio']:.3f} outside [{HULL_VOLUME_RATIO_MIN}, {HULL_VOLUME_RATIO_MAX[name]}]"
     assert cov["surface_covered_fraction"] >= SURFACE_COVERED_MIN, \
-        f"{name}: only {100 * cov['surface_covered_fraction']:.2f} % of the surface inside the hulls (gap {cov['largest_gap_m']:.3f} m)"
-    assert all(n <= asset.decomposition["max_ch_vertex"] for n in manifest["hull_vertices"]), manifest["hull_vertices"]
+        (f"{name}: only {100 * cov['surface_covered_fraction']:.2f} % of the {cov['surface']} surface inside the hulls "
+         f"(gap {cov['largest_gap_m']:.3f} m)")
+    if solid == "mesh":  # CoACD's hulls are decimated; the reachable solid's are the mesh's own faces, as many as needed
+        assert all(n <= asset.decomposition["max_ch_vertex"] for n in manifest["hull_vertices"]), manifest["hull_vertices"]
+
+
+#: Zenit-2's reachable solid (issue #32): the closed body between the bulkheads is one hull, at most this many hulls
+#: are longer than 3 m along the body (the mesh as drawn: 14), fewer hulls than the 43 of the mesh as drawn, and the
+#: exterior surface within EXTERIOR_GAP_M of them on dense samples
+ZENIT_LONG_HULLS_MAX = 1
+ZENIT_MESH_HULLS = 43
+EXTERIOR_GAP_M = 5e-3
+
+
+def test_zenit_reachable_hulls_are_one_body_with_short_rims():
+    from netsim.targets.decompose import asset_hulls, exterior_probe
+
+    asset = load_asset("zenit2")
+    hulls = asset_hulls(asset).hulls
+    along = [float(np.ptp(v[:, 2])) for v, _ in hulls]  # body z: the tube's axis
+    long_ = [a for a in along if a > 3.0]
+    assert len(long_) <= ZENIT_LONG_HULLS_MAX, f"{len(long_)} hulls longer than 3 m along the body: {long_}"
+    assert len(hulls) < ZENIT_MESH_HULLS, f"{len(hulls)} hulls, not fewer than the mesh's {ZENIT_MESH_HULLS}"
+    body = [v for v, _ in hulls if np.ptp(v[:, 2]) > 3.0][0]
+    r = np.hypot(body[:, 0], body[:, 1])
+    assert r.max() <= 1.95 + 1e-6 and np.ptp(body[:, 2]) >= 8.0, \
+        f"the body hull spans {np.ptp(body[:, 2]):.2f} m to radius {r.max():.3f} m (the tube: 8.1 m between bulkheads, 1.95 m)"
+    cov = coverage(asset.load_mesh(), hulls, EXTERIOR_GAP_M, exterior_probe=exterior_probe(asset.decomposition))
+    assert cov["surface_covered_fraction"] >= SURFACE_COVERED_MIN, \
+        f"{100 * cov['surface_covered_fraction']:.2f} % of the exterior within {EXTERIOR_GAP_M} m (gap {cov['largest_gap_m']:.4f} m)"
 
 
 def _ray_hits(vertices, faces, origins, direction):
@@ -426,3 +465,47 @@ def test_contact_elastic_energy_closes_the_books_of_an_elastic_impact(tmp_path):
     assert deepest[0] > 0.5 * ke0, f"the contact spring stored only {deepest[0]:.3g} J of the {ke0:.3g} J impact"
     assert worst <= CONTACT_ENERGY_TOL, f"KE + potentials moved by {worst:.3f} of the impact energy (tol {CONTACT_ENERGY_TOL})"
     assert abs(d.qvel[dof + 2] - v0) <= RESTITUTION_TOL * v0, f"rebound speed {d.qvel[dof + 2]:.4f} m/s against {v0}"
+
+
+def _box_walls(lid: bool):
+    """A 1 m cube's five 3 cm walls as disjoint boxes (as Zenit-2's parts are), with a lid 2 cm below the
+    top inside the walls leaving a 1 cm slot all round (``lid``), or open at the top."""
+    import trimesh
+
+    t, s = 0.03, 1.0
+    parts = [trimesh.creation.box((s, s, t), trimesh.transformations.translation_matrix((0, 0, -s / 2 + t / 2)))]
+    for axis, sign in ((0, 1), (0, -1), (1, 1), (1, -1)):
+        ext = [s, s, s - t]
+        ext[axis] = t
+        c = [0.0, 0.0, t / 2]
+        c[axis] = sign * (s / 2 - t / 2)
+        parts.append(trimesh.creation.box(ext, trimesh.transformations.translation_matrix(c)))
+    if lid:
+        inner = s - 2 * t - 0.02
+        parts.append(trimesh.creation.box((inner, inner, t), trimesh.transformations.translation_matrix((0, 0, s / 2 - 0.02 - t / 2))))
+    return trimesh.util.concatenate(parts)
+
+
+REACHABLE_PARAMS = {"probe_radius": 0.05, "voxel_size": 0.02, "refit_band": None, "convex_tolerance": None}
+
+
+def test_reachable_solid_fills_a_sealed_cavity_and_keeps_an_open_one():
+    """The solid a net can reach (netsim/targets/reachable.py): a box of five thin walls closed by a lid with a
+    1 cm slot round it (narrower than the 5 cm probe) is one solid block, one hull whose faces are the walls'
+    outer faces to REFIT_TOL_M; the same box open at the top keeps its inside reachable: no hull holds the
+    point 30 cm inside the open box."""
+    from netsim.targets.assets import COACD_DEFAULTS
+    from netsim.targets.decompose import hull_halfspaces, split_params
+    from netsim.targets.reachable import reachable_hulls
+
+    REFIT_TOL_M = 1e-6
+    coacd, _ = split_params(dict(COACD_DEFAULTS))
+    sealed, _ = reachable_hulls(_box_walls(lid=True), REACHABLE_PARAMS, coacd)
+    assert len(sealed) == 1, f"the sealed box gave {len(sealed)} hulls, not one"
+    v = sealed[0][0]
+    assert np.allclose(v.min(axis=0), [-0.5, -0.5, -0.5], atol=REFIT_TOL_M) and \
+        np.allclose(v.max(axis=0), [0.5, 0.5, 0.5], atol=REFIT_TOL_M), (v.min(axis=0), v.max(axis=0))
+    opened, _ = reachable_hulls(_box_walls(lid=False), REACHABLE_PARAMS, coacd)
+    inside = np.array([0.0, 0.0, 0.2])
+    holding = [k for k, (v, _) in enumerate(opened) if np.all(hull_halfspaces(v)[:, :3] @ inside + hull_halfspaces(v)[:, 3] <= 0)]
+    assert not holding, f"hulls {holding} of {len(opened)} fill the open box's inside at {inside}"

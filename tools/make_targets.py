@@ -270,6 +270,9 @@ class Target:
     # how far outside the collision hulls the visual surface may lie in the coverage check [m]: the
     # depth a knot can sink into the drawn surface (decimated hulls lie inside curved surfaces)
     coverage_tolerance: float = 0.01
+    # CoACD's threshold for the reachable solid's slabs that are not convex (netsim/targets/reachable.py), if not
+    # the threshold above
+    slab_threshold: float | None = None
     mesh: trimesh.Trimesh | None = None
     gaps: list | None = None
     extra: dict = field(default_factory=dict)
@@ -278,6 +281,8 @@ class Target:
         d = dict(DECOMP_DEFAULTS)
         d["threshold"] = self.threshold
         d["max_ch_vertex"] = self.max_ch_vertex
+        if self.slab_threshold is not None:
+            d["slab_threshold"] = self.slab_threshold
         return d
 
     def yaml_text(self) -> str:
@@ -403,7 +408,7 @@ def zenit2() -> Target:
         inertia=[[94880.0, 0.0, 0.0], [0.0, 94880.0, 0.0], [0.0, 0.0, 46295.5]],
         material="aluminium", parts=parts,
         cylinder=dict(axis=[0.0, 0.0, 1.0], centre_m=[0.0, 0.0, 0.0], radius_m=r_o, length_m=length),
-        threshold=0.04, readme=None, size="11.0 m long (tube 10.2 m), 3.9 m diameter",
+        threshold=0.04, slab_threshold=0.1, readme=None, size="11.0 m long (tube 10.2 m), 3.9 m diameter",
         max_ch_vertex=128, coverage_tolerance=0.01)
     t.extra.update(z_fb=z_fb, fb0=fb0, fb1=fb1, r_o=r_o, r_i=r_i, length=length, z_bh=z_bh, t_bh=t_bh, r_bh=r_bh, bh0=bh0,
                    bh1=bh1, ch_top=ch_top, ch_bot=ch_bot, ch_r=ch_r, noz=noz,

@@ -18,7 +18,12 @@ import yaml
 #: vertex count: the narrow-phase cost), overridden by an asset's and a config's values
 COACD_DEFAULTS = {"threshold": 0.05, "max_convex_hull": -1, "preprocess_mode": "auto", "preprocess_resolution": 50,
                   "resolution": 2000, "mcts_nodes": 20, "mcts_iterations": 150, "mcts_max_depth": 3,
-                  "decimate": True, "max_ch_vertex": 48, "seed": 0}
+                  "decimate": True, "max_ch_vertex": 48, "seed": 0,
+                  # netsim's: decompose the solid a net can reach (netsim.targets.reachable), or the mesh as drawn
+                  "solid": "reachable", "probe_radius": 0.05, "voxel_size": None, "refit_band": None,
+                  "convex_tolerance": None, "slab_threshold": None}
+#: the keys of the decomposition block that are netsim's, not CoACD's (netsim.targets.reachable)
+REACHABLE_KEYS = ("solid", "probe_radius", "voxel_size", "refit_band", "convex_tolerance", "slab_threshold")
 SHIPPED = ("zenit2", "apollo_stage", "envisat", "asteroid_bennu_like")
 
 

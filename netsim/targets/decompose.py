@@ -52,12 +52,25 @@ def mesh_bytes(mesh) -> bytes:
             + np.ascontiguousarray(mesh.faces, dtype="<i8").tobytes())
 
 
+def split_params(params: dict) -> tuple[dict, dict | None]:
+    """(CoACD's parameters, netsim.targets.reachable's or None for the mesh as drawn) of a
+    decomposition block."""
+    from netsim.targets.assets import REACHABLE_KEYS
+
+    coacd = {k: v for k, v in params.items() if k not in REACHABLE_KEYS}
+    if params.get("solid", "reachable") == "mesh":
+        return coacd, None
+    return coacd, {k: params.get(k) for k in REACHABLE_KEYS}
+
+
 def cache_key(source: bytes, params: dict) -> str:
     """SHA-256 of the mesh's identifying bytes (its file, or :func:`mesh_bytes`), the parameters and
-    the CoACD version."""
+    the CoACD version. The mesh as drawn (solid 'mesh') is keyed by CoACD's parameters alone, as it was
+    before the reachable solid existed, so its shipped hulls stay current."""
+    coacd, reach = split_params(params)
     h = hashlib.sha256()
     h.update(source)
-    h.update(json.dumps(params, sort_keys=True).encode())
+    h.update(json.dumps(coacd if reach is None else {**coacd, **reach}, sort_keys=True).encode())
     h.update(coacd_version().encode())
     return h.hexdigest()
 
@@ -89,22 +102,41 @@ def hull_halfspaces(vertices: np.ndarray) -> np.ndarray:
     return ConvexHull(vertices).equations
 
 
-def coverage(mesh, hulls: list, tolerance: float = COVERAGE_TOLERANCE_M) -> dict:
-    """Volume ratio and surface coverage of ``hulls`` over ``mesh`` (see the module docstring)."""
+def coverage(mesh, hulls: list, tolerance: float = COVERAGE_TOLERANCE_M, exterior_probe: float | None = None) -> dict:
+    """Volume ratio and surface coverage of ``hulls`` over ``mesh`` (see the module docstring).
+
+    ``exterior_probe`` [m]: the coverage of the surface a probe of that radius reaches from outside
+    (netsim.targets.reachable) instead of the whole surface: a filled cavity's walls are inside the
+    hulls' solid, not on it. Also reported: the hulls' count, their longest extent [m], how far the
+    hulls reach beyond the mesh into the space outside it [m] and the seams left between hulls."""
     import trimesh
 
-    pts, _ = trimesh.sample.sample_surface(mesh, COVERAGE_SAMPLES, seed=COVERAGE_SEED)  # area-weighted
+    pts, face = trimesh.sample.sample_surface(mesh, COVERAGE_SAMPLES, seed=COVERAGE_SEED)  # area-weighted
+    keep = np.ones(len(pts), bool)
+    if exterior_probe is not None:
+        from netsim.targets.reachable import ReachableGrid, exterior_mask
+
+        grid = ReachableGrid(mesh, exterior_probe, float(np.max(mesh.extents)) / 192)
+        keep = exterior_mask(mesh, pts, face, grid)
+    pts = pts[keep]
     outside = np.full(len(pts), np.inf)
     hull_volume = 0.0
+    longest = 0.0
     for v, _f in hulls:
         eq = hull_halfspaces(v)
         outside = np.minimum(outside, (pts @ eq[:, :3].T + eq[:, 3]).max(axis=1))
         hull_volume += float(trimesh.convex.convex_hull(v).volume)
+        longest = max(longest, float(np.max(np.linalg.norm(v[:, None] - v[None], axis=-1))))
     covered = outside <= tolerance
+    from netsim.targets.seams import seam_faces
+
+    seams = sum(len(x) for x in seam_faces([np.asarray(v, float) for v, _ in hulls]))
     return {"mesh_volume_m3": float(mesh.volume), "hull_volume_m3": hull_volume,
             "volume_ratio": hull_volume / float(mesh.volume) if mesh.volume > 0 else None,
+            "surface": "exterior" if exterior_probe is not None else "whole",
             "surface_samples": int(len(pts)), "surface_covered_fraction": float(covered.mean()),
-            "largest_gap_m": float(max(outside.max(), 0.0)), "tolerance_m": float(tolerance)}
+            "largest_gap_m": float(max(outside.max(), 0.0)), "tolerance_m": float(tolerance),
+            "hull_count": len(hulls), "longest_hull_m": longest, "seam_faces": int(seams)}
 
 
 def run_coacd(mesh, params: dict) -> list:
@@ -125,13 +157,14 @@ def decompose(mesh, params: dict, shipped_folder: Path | None = None, write_to: 
     import trimesh
 
     key = cache_key(source if source is not None else mesh_bytes(mesh), params)
-    hulls, seconds = None, None
+    hulls, seconds, solid_report = None, None, None
     for folder in ([shipped_folder] if shipped_folder is not None else []) + [cache_dir() / key]:
         hit = _read(folder, key)
         if hit is not None:
             if write_to is None or folder == write_to:
                 return hit
             hulls, seconds = hit.hulls, hit.manifest.get("coacd_seconds")
+            solid_report = hit.manifest.get("reachable_solid")
             break
     if hulls is None:
         import sys
@@ -139,7 +172,13 @@ def decompose(mesh, params: dict, shipped_folder: Path | None = None, write_to: 
         print(f"netsim: convex-decomposing the target mesh with CoACD (once; cached under {write_to or cache_dir()})",
               file=sys.stderr, flush=True)
         t0 = time.perf_counter()
-        hulls = run_coacd(mesh, params)
+        coacd, reach = split_params(params)
+        if reach is None:
+            hulls = run_coacd(mesh, coacd)
+        else:
+            from netsim.targets.reachable import reachable_hulls
+
+            hulls, solid_report = reachable_hulls(mesh, reach, coacd)
         seconds = round(time.perf_counter() - t0, 2)
     out = write_to if write_to is not None else cache_dir() / key
     out.mkdir(parents=True, exist_ok=True)
@@ -152,16 +191,38 @@ def decompose(mesh, params: dict, shipped_folder: Path | None = None, write_to: 
         names.append(name)
     manifest = {"key": key, "coacd_version": coacd_version(), "parameters": params, "hulls": names,
                 "hull_vertices": [int(len(v)) for v, _ in hulls], "coacd_seconds": seconds,
-                "coverage": coverage(mesh, hulls, tolerance)}
+                "coverage": coverage(mesh, hulls, tolerance, exterior_probe=exterior_probe(params))}
+    if solid_report is not None:
+        manifest["reachable_solid"] = solid_report
     (out / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
     return HullSet(hulls, manifest, out)
+
+
+def exterior_probe(params: dict) -> float | None:
+    """The probe radius the coverage check explores the outside with [m], or None for the whole surface
+    (the mesh as drawn)."""
+    _, reach = split_params(params)
+    if reach is None:
+        return None
+    from netsim.targets.assets import COACD_DEFAULTS
+
+    return float(reach.get("probe_radius") or COACD_DEFAULTS["probe_radius"])
+
+
+def shipped_folder(asset) -> Path | None:
+    """Where an asset keeps the hulls of its decomposition block: ``hulls/`` for the reachable solid,
+    ``hulls_mesh/`` for the mesh as drawn."""
+    if asset.folder is None:
+        return None
+    _, reach = split_params(asset.decomposition)
+    return asset.folder / ("hulls" if reach is not None else "hulls_mesh")
 
 
 def asset_hulls(asset, write_shipped: bool = False) -> HullSet:
     """The hulls of a :class:`~netsim.targets.assets.TargetAsset` (``write_shipped``: store a fresh
     decomposition in the asset's own ``hulls/`` folder, as ``netsim decompose`` does)."""
     mesh = asset.load_mesh()
-    shipped = asset.folder / "hulls" if asset.folder is not None else None
+    shipped = shipped_folder(asset)
     return decompose(mesh, dict(asset.decomposition), shipped_folder=shipped,
                      write_to=shipped if write_shipped else None, tolerance=asset.coverage_tolerance,
                      source=Path(asset.mesh_path).read_bytes())

@@ -7,5 +7,5 @@ com_m: [0.0, 0.0, -1.183]
 inertia_kg_m2: [[94880.0, 0.0, 0.0], [0.0, 94880.0, 0.0], [0.0, 0.0, 46295.5]]
 material: aluminium
 cylinder: {axis: [0.0, 0.0, 1.0], centre_m: [0.0, 0.0, 0.0], radius_m: 1.95, length_m: 10.2}
-decomposition: {threshold: 0.04, max_convex_hull: -1, preprocess_mode: auto, preprocess_resolution: 50, resolution: 2000, mcts_nodes: 20, mcts_iterations: 150, mcts_max_depth: 3, max_ch_vertex: 128, seed: 0}
+decomposition: {threshold: 0.04, max_convex_hull: -1, preprocess_mode: auto, preprocess_resolution: 50, resolution: 2000, mcts_nodes: 20, mcts_iterations: 150, mcts_max_depth: 3, max_ch_vertex: 128, seed: 0, slab_threshold: 0.1}
 coverage_tolerance_m: 0.01
