@@ -170,16 +170,6 @@ def _hull(points: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
     return points[keep], index[tri]
 
 
-def decimate_hull(vertices: np.ndarray, max_vertices: int) -> np.ndarray:
-    """At most ``max_vertices`` of the hull's vertices, chosen as Qhull builds a hull: the farthest point
-    from the hull so far first (option TA, as MuJoCo's maxhullvert does); the hull only shrinks, by at
-    most the distance of the first point left out."""
-    from scipy.spatial import ConvexHull
-
-    v = np.asarray(vertices, float)
-    return v[ConvexHull(v, qhull_options=f"Qt TA{max(max_vertices - 4, 1)}").vertices]
-
-
 def clipped_mesh_points(mesh, planes: np.ndarray, band: float) -> np.ndarray:
     """[P, 3] the vertices of the mesh clipped to the convex region n.x + d <= band of ``planes`` [F, 4]
     (unit n): the mesh's own corners inside it and the exact points where its faces cross the region's
@@ -218,6 +208,7 @@ def refit_parts(mesh, parts: list, grid: ReachableGrid, band: float, max_vertice
         near = clipped_mesh_points(mesh, planes, band)
         fill = v[grid.shell_distance(v) > far]
         pts = np.vstack([near, fill])
+        # rounded to 0.1 mm: the points where neighbouring faces cross a plane coincide, and merge
         hull = _hull(np.unique(np.round(pts, 4), axis=0)) if len(pts) >= 4 else None
         if hull is None:  # nothing of the mesh's with a volume near this part: keep the part as CoACD made it
             hull = _hull(v)
@@ -350,13 +341,13 @@ def reachable_hulls(mesh, params: dict, coacd_params: dict) -> tuple[list, dict]
     that are not convex."""
     from scipy import ndimage
 
+    from netsim.targets.assets import COACD_DEFAULTS
     from netsim.targets.decompose import run_coacd
 
+    params = {**params, "probe_radius": float(params.get("probe_radius") or COACD_DEFAULTS["probe_radius"])}
     if mesh.is_watertight and mesh.volume > 0 and mesh.volume >= CONVEX_VOLUME_RATIO * mesh.convex_hull.volume:
+        # the mesh's own hull, every vertex kept (its faces are the mesh's, as a refitted part's are)
         hull = _hull(np.asarray(mesh.convex_hull.vertices, float))
-        v = hull[0]
-        if len(v) > int(coacd_params.get("max_ch_vertex", 48)):
-            hull = _hull(decimate_hull(v, int(coacd_params.get("max_ch_vertex", 48))))
         return [hull], {"convex": True, "probe_radius_m": float(params["probe_radius"])}
     h = voxel_size_for(mesh, params)
     grid = ReachableGrid(mesh, float(params["probe_radius"]), h)
