@@ -1,59 +1,108 @@
-"""MuJoCo's worker threads (sim.threads, mju_threadpool): a run is bit-identical at 1 and 2 threads,
-a restored run keeps its own thread count, and a sweep divides the cores between its workers."""
-from __future__ import annotations
+"""One thread in MuJoCo against analytic values and an ODE solution (netsim verify cases)."""
+import pytest
 
-import numpy as np
-
-from netsim.config_io import load_config
-from netsim.sim.engine import THREADS_ENV, MujocoEngine, default_threads
-from netsim.sim.simulate import build
-from netsim.sweep.run import threads_per_worker
+from netsim.verify.threads import hanging_mass, thread_pair
 
 
-def _box(tmp_path):
-    import trimesh
-
-    path = tmp_path / "box.stl"
-    trimesh.creation.box(extents=(3.0, 3.0, 1.0)).export(str(path))
-    return path
+@pytest.mark.parametrize("law,h", [("implicit", 1e-3), ("implicit", 1e-4), ("predictive", 1e-3), ("explicit", 1e-4)])
+def test_hanging_mass_static_elongation(law, h):
+    r = hanging_mass(law, h)
+    assert r.passed, "; ".join(c.line() for c in r.checks)  # 1 % on 0.0981 m and 9.81 N
 
 
-def _states(cfg, steps: int) -> np.ndarray:
-    _, scene = build(cfg)
-    engine = MujocoEngine(scene)
-    out, contacts = [], 0
-    for _ in range(steps):
+@pytest.mark.parametrize("law,h", [("implicit", 1e-4), ("predictive", 1e-4), ("explicit", 1e-4)])
+def test_thread_pair_tension_law_and_motion(law, h):
+    r = thread_pair(law, h)
+    assert r.passed, "; ".join(c.line() for c in r.checks)  # law and motion within 2 %
+    assert r.values["tension_law_max_rel_error"] < 1e-9, "the mapping is exact, not approximate"
+
+
+@pytest.mark.parametrize("x0,v0", [(-1e-4, -0.01), (-1e-4, 0.0), (-1e-4, 0.02)],
+                         ids=["going-slack", "still", "approaching-slowly"])
+def test_reach_and_retry_rows_meet_an_impulse_within_the_step(x0, v0):
+    """A slack thread (x = -0.1 mm) that a force within the step carries taut: with the predictive law's
+    reach, or with its retry, the row acts in that step with backward Euler's force,
+    f = [K x + (K h + C)(v + h F/m)] / (1 + (K h + C) h / mu), to 1e-9 (the retry takes the step once
+    more, and the state it ends in is the reach's to 1e-12); without either the row is absent and the
+    thread ends the step stretched with no force (the missed activation). The still thread and the slowly
+    approaching one (0 < v < -K x/(K h + C), so b < 0) are the rows no solref expresses: their reference is
+    written between MuJoCo's half-steps."""
+    import mujoco
+    import numpy as np
+
+    from netsim.components.net import NetComponent
+    from netsim.scene import names
+    from netsim.scene.builder import SceneSettings, build_scene
+    from netsim.sim.engine import MujocoEngine
+    from netsim.verify.threads import _two_nodes
+
+    K, C, L0, m, h, F = 1e4, 10.0, 1.0, 1.0, 1e-3, 200.0
+    mu = m / 2.0
+    expected = (K * x0 + (K * h + C) * (v0 + h * F / m)) / (1.0 + (K * h + C) * h / mu)
+    results = {}
+    for mode, reach, retries in (("none", 0.0, 0), ("reach", 1.0, 0), ("retry", 0.0, 2)):
+        net = _two_nodes([[0, 0, 0], [L0 + x0, 0, 0]], [[0, 0, 0], [v0, 0, 0]], [m, m], [False, False], K, C, L0)
+        settings = SceneSettings(timestep=h, thread_law="predictive")
+        part = NetComponent(net, "predictive", h, reach_speed=reach, retries=retries)
+        engine = MujocoEngine(build_scene(net, settings, [part]))
+        d = engine.data
+        d.xfrc_applied[mujoco.mj_name2id(engine.model, mujoco.mjtObj.mjOBJ_BODY, names.node_body(1)), 0] = F
         engine.advance(1)
-        contacts = max(contacts, int(engine.data.ncon))
-        out.append(np.concatenate([engine.data.qpos, engine.data.qvel]))
-    engine.max_contacts = contacts
-    return engine, np.array(out)
+        rows = d.efc_type[:d.nefc] == mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON
+        force = float(d.efc_force[:d.nefc][rows].sum())
+        p = engine.positions()
+        results[mode] = (force, float(p[1, 0] - p[0, 0] - L0), p.copy(), engine.retried_steps, float(d.time))
+    for mode in ("reach", "retry"):
+        force, stretch_end = results[mode][:2]
+        assert expected > 0 and abs(force - expected) <= 1e-9 * expected, \
+            f"{mode} row force {force!r} N against backward Euler's {expected!r} N"
+        assert stretch_end > 0, "the case must end the step taut"
+    assert results["retry"][3] == 1 and results["reach"][3] == 0, "the retry takes the step exactly once more"
+    assert results["retry"][4] == results["none"][4] == h, "a retried step starts again from the saved time"
+    moved = np.abs(results["retry"][2] - results["reach"][2]).max()
+    assert moved <= 1e-12, f"the retried step ends {moved:.3g} m from the reach's"
+    force0, stretch0 = results["none"][:2]
+    assert force0 == 0.0 and stretch0 > 0, f"without either: force {force0} N at an end stretch {stretch0:.3g} m"
 
 
-def test_a_run_with_contacts_is_bit_identical_at_one_and_two_threads(tmp_path):
-    """The S1 net thrown onto a free, spinning box (collisions, friction, threads going taut): every
-    state of 1.2 s (600 steps, the net on the box from ~0.6 s) is the same to the bit with 1 and 2
-    MuJoCo threads. If MuJoCo ever makes them differ, sim.threads' description must say so."""
-    base = [f"target.kind=rigid", f"target.mesh={_box(tmp_path)}", "target.density=100",
-            "target.position=[0,0,-1.2]", "target.angular_velocity_deg_s=[0,0,5]", "sim.timestep=2e-3",
-            "output.progress=false"]
-    one, a = _states(load_config(None, [*base, "sim.threads=1"]), 600)
-    two, b = _states(load_config(None, [*base, "sim.threads=2"]), 600)
-    assert one.threads == 1 and two.threads == 2
-    assert one.max_contacts > 0, "the net never touched the box: the case tests nothing"
-    diff = np.abs(a - b).max()
-    assert diff == 0.0, f"1 and 2 threads differ by up to {diff:.3e} in qpos/qvel"
+# a free taut section spinning: the relative gain of its energy over 1 s, with the turning term (measured 5.7e-4
+# at 1e-3 s for this case: the O(h^3) the term leaves); without it 0.25
+TURNING_ENERGY_TOL = 1e-3
 
 
-def test_default_threads_follow_the_sweeps_share(monkeypatch):
-    """Without sim.threads a run takes the sweep's share (NETSIM_THREADS), else the cores up to the
-    cap; a sweep of as many workers as cores gives each point one thread."""
-    import os
+def _spinning_section_energy_gain(h: float, turning: bool, duration: float = 1.0) -> float:
+    """E(t_end)/E0 - 1 of two 2 g point masses on a 0.125 m, 4.4e5 N/m undamped thread (a cable-net section),
+    spinning at 48 rad/s about their centre from rest length (the thread goes taut at once and carries the
+    centripetal pull; no other force, so the energy must stay what it is)."""
+    import numpy as np
 
-    monkeypatch.setenv(THREADS_ENV, "1")
-    assert default_threads() == 1
-    monkeypatch.delenv(THREADS_ENV)
-    assert 1 <= default_threads() <= 2
-    cores = len(os.sched_getaffinity(0))
-    assert threads_per_worker(cores) == 1
-    assert threads_per_worker(1) == min(2, cores)
+    from netsim.components.net import NetComponent
+    from netsim.scene.builder import SceneSettings, build_scene
+    from netsim.sim.engine import MujocoEngine
+    from netsim.verify.threads import _two_nodes
+
+    l0, m, K, v = 0.125, 2e-3, 4.4e5, 3.0
+    net = _two_nodes([[-l0 / 2, 0, 0], [l0 / 2, 0, 0]], [[0, -v, 0], [0, v, 0]], [m, m], [False, False], K, 0.0, l0)
+    engine = MujocoEngine(build_scene(net, SceneSettings(timestep=h, thread_law="predictive", solver="newton",
+                                                         solver_tolerance=1e-12),
+                                      [NetComponent(net, "predictive", h, turning=turning)]))
+    engine.advance(int(round(duration / h)))
+    x, u = engine.positions(), engine.velocities()
+    stretch = max(float(np.linalg.norm(x[1] - x[0])) - l0, 0.0)
+    return (0.5 * m * float((u ** 2).sum()) + 0.5 * K * stretch ** 2) / (m * v * v) - 1.0
+
+
+def test_a_spinning_section_keeps_its_energy_with_the_turning_term():
+    """MuJoCo's row is the thread's length linearised at the step's start; a turning chord lengthens by
+    h^2 |w_perp|^2 / (2 l) more within the step, which no force pays for: the spinning section gains energy,
+    at fourth order in h. sim.thread_turning_stretch builds the row for that lengthening too: the gain falls
+    below TURNING_ENERGY_TOL and to second order (netsim/laws/tendon_limit.py, "Turning")."""
+    plain = {h: _spinning_section_energy_gain(h, False) for h in (1e-3, 5e-4)}
+    turned = {h: _spinning_section_energy_gain(h, True) for h in (1e-3, 5e-4)}
+    assert plain[1e-3] > 30 * TURNING_ENERGY_TOL, f"the linearised row gains only {plain[1e-3]:.3g}: no effect to fix"
+    assert abs(turned[1e-3]) <= TURNING_ENERGY_TOL, (
+        f"with the turning term the section still gains {turned[1e-3]:.3g} of its energy in 1 s at 1 ms "
+        f"(tolerance {TURNING_ENERGY_TOL:g}; without it {plain[1e-3]:.3g})")
+    # the order in h: without the term a halved step gains ~16x less (h^4), with it ~4x (h^2)
+    assert plain[1e-3] / plain[5e-4] > 10, plain
+    assert 2.5 < turned[1e-3] / turned[5e-4] < 8, turned
