@@ -34,7 +34,7 @@ def test_a_run_with_contacts_is_bit_identical_at_one_and_two_threads(tmp_path):
     """The S1 net thrown onto a free, spinning box (collisions, friction, threads going taut): every
     state of 1.2 s (600 steps, the net on the box from ~0.6 s) is the same to the bit with 1 and 2
     MuJoCo threads. If MuJoCo ever makes them differ, sim.threads' description must say so."""
-    base = [f"target.kind=rigid", f"target.mesh={_box(tmp_path)}", "target.density=100",
+    base = ["target.kind=rigid", f"target.mesh={_box(tmp_path)}", "target.density=100",
             "target.position=[0,0,-1.2]", "target.angular_velocity_deg_s=[0,0,5]", "sim.timestep=2e-3",
             "output.progress=false"]
     one, a = _states(load_config(None, [*base, "sim.threads=1"]), 600)

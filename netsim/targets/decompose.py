@@ -55,12 +55,13 @@ def mesh_bytes(mesh) -> bytes:
 def split_params(params: dict) -> tuple[dict, dict | None]:
     """(CoACD's parameters, netsim.targets.reachable's or None for the mesh as drawn) of a
     decomposition block."""
-    from netsim.targets.assets import REACHABLE_KEYS
+    from netsim.targets.assets import COACD_DEFAULTS, REACHABLE_KEYS
 
     coacd = {k: v for k, v in params.items() if k not in REACHABLE_KEYS}
-    if params.get("solid", "reachable") == "mesh":
+    if params.get("solid", COACD_DEFAULTS["solid"]) == "mesh":
         return coacd, None
-    return coacd, {k: params.get(k) for k in REACHABLE_KEYS}
+    # netsim's defaults where a block leaves a key out (an asset's block has them all, merged at load)
+    return coacd, {k: params[k] if params.get(k) is not None else COACD_DEFAULTS[k] for k in REACHABLE_KEYS}
 
 
 def cache_key(source: bytes, params: dict) -> str:
@@ -102,13 +103,29 @@ def hull_halfspaces(vertices: np.ndarray) -> np.ndarray:
     return ConvexHull(vertices).equations
 
 
+def outward_hull(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(vertices [V, 3], faces [F, 3]) of the convex hull of ``points``, each face wound along its facet's
+    outward normal (raises scipy's QhullError for a flat or degenerate set)."""
+    from scipy.spatial import ConvexHull
+
+    hull = ConvexHull(points)
+    keep = hull.vertices
+    index = np.full(len(points), -1)
+    index[keep] = np.arange(keep.size)
+    tri = hull.simplices.copy()
+    p = points[tri]
+    flip = np.einsum("ij,ij->i", np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), hull.equations[:, :3]) < 0
+    tri[flip] = tri[flip][:, ::-1]
+    return points[keep], index[tri]
+
+
 def coverage(mesh, hulls: list, tolerance: float = COVERAGE_TOLERANCE_M, exterior_probe: float | None = None) -> dict:
     """Volume ratio and surface coverage of ``hulls`` over ``mesh`` (see the module docstring).
 
     ``exterior_probe`` [m]: the coverage of the surface a probe of that radius reaches from outside
     (netsim.targets.reachable) instead of the whole surface: a filled cavity's walls are inside the
-    hulls' solid, not on it. Also reported: the hulls' count, their longest extent [m], how far the
-    hulls reach beyond the mesh into the space outside it [m] and the seams left between hulls."""
+    hulls' solid, not on it. Also reported: the hulls' count, their longest extent [m] and the seam
+    faces left between hulls (netsim.targets.seams.seam_faces)."""
     import trimesh
 
     pts, face = trimesh.sample.sample_surface(mesh, COVERAGE_SAMPLES, seed=COVERAGE_SEED)  # area-weighted
@@ -202,11 +219,7 @@ def exterior_probe(params: dict) -> float | None:
     """The probe radius the coverage check explores the outside with [m], or None for the whole surface
     (the mesh as drawn)."""
     _, reach = split_params(params)
-    if reach is None:
-        return None
-    from netsim.targets.assets import COACD_DEFAULTS
-
-    return float(reach.get("probe_radius") or COACD_DEFAULTS["probe_radius"])
+    return None if reach is None else float(reach["probe_radius"])
 
 
 def shipped_folder(asset) -> Path | None:

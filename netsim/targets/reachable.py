@@ -17,13 +17,14 @@ The reachable space, on a voxel grid of spacing h (``voxel_size``):
    the probe passes through (a rocket's open rim, a nozzle, the space between a skirt and its engine)
    is kept, and concave corners are rounded to the probe's radius.
 
-CoACD then decomposes the marching-cubes surface of S into near-convex parts. That surface lies up
-to about a voxel off the true one (the shell thickens thin walls to a voxel), so each part is
-*refitted* to the mesh: its hull is rebuilt from the mesh's own vertices and edge points that lie
-within ``refit_band`` (default 2 h) of the part (and points sampled on its faces, where a part ends in
-the middle of a face), plus the part's vertices that lie far from every mesh
-face (where the part fills a cavity's mouth). The hulls' outer faces are then the mesh's faces,
-exactly; where two parts meet they overlap by up to twice the band, so no seam is a slot.
+The solid is cut across its long axis into slabs: consecutive sections whose joint hull reaches no
+deeper than ``convex_tolerance`` into R are one part (a stage's closed body), and each connected piece
+of the other slabs goes to CoACD, as the marching-cubes surface of its voxels. That surface lies up to
+about a voxel off the true one (the shell thickens thin walls to a voxel), so each part is *refitted*
+to the mesh: its hull is rebuilt from the mesh's faces clipped to the part grown by ``refit_band``
+(default 2 h), plus the part's vertices that lie far from every mesh face (where the part fills a
+cavity's mouth). The hulls' outer faces are then the mesh's faces (to the refit's 0.1 mm rounding);
+where two parts meet they overlap by up to twice the band, so no seam is a slot.
 
 A surface point is *exterior* if the probe can touch it from its outward side: the point one probe
 radius plus two voxels out along the face's normal lies in F (both sides for a mesh without a
@@ -106,22 +107,6 @@ class ReachableGrid:
         i = self.index(points)
         return self.dist_to_shell[i[:, 0], i[:, 1], i[:, 2]] * self.h
 
-    def solid_surface(self):
-        """The marching-cubes surface of S as a watertight trimesh.Trimesh [m]."""
-        import mcubes
-        import trimesh
-
-        field = np.pad(self.solid.astype(float), 1)
-        field = mcubes.smooth(field) if hasattr(mcubes, "smooth") else field
-        level = 0.0 if hasattr(mcubes, "smooth") else 0.5
-        v, f = mcubes.marching_cubes(field, level)
-        v = (v - 1.0) * self.h + self.origin
-        mesh = trimesh.Trimesh(v, f[:, ::-1], process=True)
-        if mesh.volume < 0:
-            mesh.invert()
-        return mesh
-
-
 def exterior_mask(mesh, points: np.ndarray, face_index: np.ndarray, grid: ReachableGrid) -> np.ndarray:
     """[P] whether each surface point (on face ``face_index``) can be touched by the probe from outside
     (module docstring)."""
@@ -134,40 +119,16 @@ def exterior_mask(mesh, points: np.ndarray, face_index: np.ndarray, grid: Reacha
     return ext
 
 
-def mesh_points(mesh, spacing: float) -> np.ndarray:
-    """[P, 3] the mesh's vertices, points along every edge at most ``spacing`` apart and points sampled
-    on its faces about ``spacing`` apart [m]: a part that cuts a face in its middle finds the face's
-    points up to its cut."""
-    import trimesh
-
-    faces, _ = trimesh.sample.sample_surface(mesh, int(2.0 * mesh.area / spacing**2) + 1, seed=5)
-    edges = np.asarray(mesh.edges_unique, int)
-    a, b = mesh.vertices[edges[:, 0]], mesh.vertices[edges[:, 1]]
-    length = np.linalg.norm(b - a, axis=1)
-    counts = np.maximum(np.ceil(length / spacing).astype(int), 1)
-    rows = np.repeat(np.arange(len(edges)), counts + 1)
-    starts = np.concatenate([[0], np.cumsum(counts + 1)[:-1]])
-    k = np.arange(rows.size) - np.repeat(starts, counts + 1)
-    s = (k / np.repeat(counts, counts + 1))[:, None]
-    return np.vstack([np.unique(np.round(a[rows] * (1 - s) + b[rows] * s, 9), axis=0), faces])
-
-
 def _hull(points: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-    """(vertices [V, 3], outward faces [F, 3]) of the convex hull of ``points``, or None if it is flat."""
-    from scipy.spatial import ConvexHull, QhullError
+    """netsim.targets.decompose.outward_hull of ``points``, or None if they are flat."""
+    from scipy.spatial import QhullError
+
+    from netsim.targets.decompose import outward_hull
 
     try:
-        hull = ConvexHull(points)
+        return outward_hull(points)
     except (QhullError, ValueError):
         return None
-    keep = hull.vertices
-    index = np.full(len(points), -1)
-    index[keep] = np.arange(keep.size)
-    tri = hull.simplices.copy()
-    p = points[tri]
-    flip = np.einsum("ij,ij->i", np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), hull.equations[:, :3]) < 0
-    tri[flip] = tri[flip][:, ::-1]
-    return points[keep], index[tri]
 
 
 def clipped_mesh_points(mesh, planes: np.ndarray, band: float) -> np.ndarray:
@@ -192,28 +153,33 @@ def clipped_mesh_points(mesh, planes: np.ndarray, band: float) -> np.ndarray:
     return verts[np.unique(tris)]
 
 
-def refit_parts(mesh, parts: list, grid: ReachableGrid, band: float, max_vertices: int) -> list:
-    """Each CoACD part of the solid's surface rebuilt on the mesh (module docstring): the hull of the
-    mesh clipped to the part grown by ``band`` [m], and the part's own vertices that lie far from every
-    mesh face. A hull that needs more than ``max_vertices`` keeps them (its faces are the mesh's)."""
-    from scipy.spatial import ConvexHull
+def refit_parts(mesh, parts: list, grid: ReachableGrid, band: float) -> list:
+    """Each part of the solid rebuilt on the mesh (module docstring): the hull of the mesh clipped to the
+    part grown by ``band`` [m], and the part's own vertices that lie far from every mesh face. A hull keeps
+    every vertex that needs (its faces are the mesh's), however many."""
+    from netsim.targets.decompose import hull_halfspaces
 
     far = grid.probe_radius + FILL_VERTEX_VOXELS * grid.h
     out = []
-    for v, f in parts:
+    for v, _ in parts:
         v = np.asarray(v, float)
-        if _hull(v) is None:
+        part = _hull(v)
+        if part is None:
             continue
-        planes = ConvexHull(v).equations
-        near = clipped_mesh_points(mesh, planes, band)
+        near = clipped_mesh_points(mesh, hull_halfspaces(part[0]), band)
         fill = v[grid.shell_distance(v) > far]
         pts = np.vstack([near, fill])
         # rounded to 0.1 mm: the points where neighbouring faces cross a plane coincide, and merge
         hull = _hull(np.unique(np.round(pts, 4), axis=0)) if len(pts) >= 4 else None
-        if hull is None:  # nothing of the mesh's with a volume near this part: keep the part as CoACD made it
-            hull = _hull(v)
-        out.append(hull)
+        # nothing of the mesh's with a volume near this part: keep the part as CoACD made it
+        out.append(hull if hull is not None else part)
     return out
+
+
+def _with_voxel_faces(centres: np.ndarray, h: float, axis: np.ndarray) -> np.ndarray:
+    """Voxel centres [N, 3] and their faces across ``axis`` [2N, 3] [m]: a single layer of voxels then has a
+    volume (its hull is not flat)."""
+    return np.vstack([centres - 0.5 * h * axis, centres + 0.5 * h * axis])
 
 
 def principal_axis(points: np.ndarray) -> np.ndarray:
@@ -233,7 +199,6 @@ class _Intrusion:
         depth = ndimage.distance_transform_edt(grid.reachable) * grid.h
         deep = np.argwhere(depth > tolerance)
         self.points = grid.origin + deep * grid.h
-        self.depth = depth[deep[:, 0], deep[:, 1], deep[:, 2]]
 
     def too_deep(self, hull_points: np.ndarray) -> bool:
         """Whether a reachable voxel deeper than the tolerance lies inside the hull of ``hull_points``."""
@@ -255,7 +220,7 @@ class _Intrusion:
 def slabs(grid: ReachableGrid, tolerance: float) -> tuple[np.ndarray, list[tuple[int, int, bool]], np.ndarray,
                                                           np.ndarray]:
     """The solid cut across its long axis into slabs: (the solid voxels' layer index [N], the slabs as
-    (first layer, end layer, convex), the solid voxels' centres [N, 3] [m], the axis [3]).
+    (first layer, end layer, convex), the solid voxels' indices [N, 3], the axis [3]).
 
     A layer is convex when the hull of its section reaches into the reachable space by no more than
     ``tolerance``; consecutive convex layers are joined while the hull of the run still does (the closed
@@ -271,9 +236,7 @@ def slabs(grid: ReachableGrid, tolerance: float) -> tuple[np.ndarray, list[tuple
     intrusion = _Intrusion(grid, tolerance)
 
     def pts(a: int, b: int) -> np.ndarray:
-        # the voxels' faces across the axis too, so that a single layer has a volume
-        c = centres[order[bounds[a]:bounds[b]]]
-        return np.vstack([c - 0.5 * grid.h * axis, c + 0.5 * grid.h * axis])
+        return _with_voxel_faces(centres[order[bounds[a]:bounds[b]]], grid.h, axis)
 
     def convex_run(a: int, b: int) -> bool:
         p = pts(a, b)
@@ -304,7 +267,7 @@ def slabs(grid: ReachableGrid, tolerance: float) -> tuple[np.ndarray, list[tuple
                 hi = mid
         out.append((i, lo, True))
         i = lo
-    return layer, out, centres, axis
+    return layer, out, idx, axis
 
 
 def _thin(points: np.ndarray) -> np.ndarray:
@@ -336,15 +299,13 @@ def _slab_surface(grid: ReachableGrid, mask: np.ndarray):
 
 def reachable_hulls(mesh, params: dict, coacd_params: dict) -> tuple[list, dict]:
     """(hulls [(vertices [V, 3] m, faces [F, 3])], a report) of the solid of ``mesh`` that a net can reach
-    (module docstring). ``params``: probe_radius [m], voxel_size [m] (None: derived), refit_band [m]
-    (None: two voxels), convex_tolerance [m] (None: two voxels), slab_threshold (None: CoACD's threshold); ``coacd_params``: CoACD's, for the slabs
-    that are not convex."""
+    (module docstring). ``params`` (netsim.targets.decompose.split_params): probe_radius [m], voxel_size [m]
+    (None: derived), refit_band [m] (None: two voxels), convex_tolerance [m] (None: two voxels),
+    slab_threshold (None: CoACD's threshold); ``coacd_params``: CoACD's, for the slabs that are not convex."""
     from scipy import ndimage
 
-    from netsim.targets.assets import COACD_DEFAULTS
     from netsim.targets.decompose import run_coacd
 
-    params = {**params, "probe_radius": float(params.get("probe_radius") or COACD_DEFAULTS["probe_radius"])}
     if mesh.is_watertight and mesh.volume > 0 and mesh.volume >= CONVEX_VOLUME_RATIO * mesh.convex_hull.volume:
         # the mesh's own hull, every vertex kept (its faces are the mesh's, as a refitted part's are)
         hull = _hull(np.asarray(mesh.convex_hull.vertices, float))
@@ -355,14 +316,13 @@ def reachable_hulls(mesh, params: dict, coacd_params: dict) -> tuple[list, dict]
     band = float(params.get("refit_band") or 2.0 * h)
     if params.get("slab_threshold"):
         coacd_params = {**coacd_params, "threshold": float(params["slab_threshold"])}
-    layer, runs, centres, axis = slabs(grid, tol)
-    solid_idx = np.argwhere(grid.solid)
+    layer, runs, solid_idx, axis = slabs(grid, tol)
+    centres = grid.origin + solid_idx * h
     parts, slab_report = [], []
     for a, b, convex in runs:
         sel = (layer >= a) & (layer < b)
         if convex:
-            c = centres[sel]
-            parts.append((_thin(np.vstack([c - 0.5 * h * axis, c + 0.5 * h * axis])), None))
+            parts.append((_thin(_with_voxel_faces(centres[sel], h, axis)), None))
             slab_report.append({"layers": [a, b], "convex": True, "parts": 1})
             continue
         mask = np.zeros(grid.shape, bool)
@@ -379,7 +339,7 @@ def reachable_hulls(mesh, params: dict, coacd_params: dict) -> tuple[list, dict]
             got.extend(run_coacd(_slab_surface(grid, piece), coacd_params))
         parts.extend(got)
         slab_report.append({"layers": [a, b], "convex": False, "pieces": int(n_pieces), "parts": len(got)})
-    hulls = refit_parts(mesh, parts, grid, band, int(coacd_params.get("max_ch_vertex", 48)))
+    hulls = refit_parts(mesh, parts, grid, band)
     report = {"voxel_size_m": h, "probe_radius_m": float(params["probe_radius"]), "refit_band_m": band,
               "convex_tolerance_m": tol, "grid": list(grid.shape), "slabs": slab_report,
               "solid_volume_m3": float(grid.solid.sum() * h**3)}

@@ -22,6 +22,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import ConvexHull
 
+from netsim.targets.decompose import outward_hull
+
 GAP_TOLERANCE_M = 2e-3      # two cut faces this far apart (a crack) still make one seam
 ON_PLANE_M = 1e-5           # a vertex this close to a facet's plane lies on it
 SURFACE_TOLERANCE_M = 5e-4  # how far outside the original hulls an extruded vertex may reach
@@ -109,17 +111,7 @@ def overlap_seams(hulls: list[tuple[np.ndarray, np.ndarray]], distance: float) -
             extra.append(base + lo[:, None] * n)
             moved += int(np.count_nonzero(lo > 0))
             reach.extend(lo.tolist())
-        allv = np.vstack([v] + extra) if extra else v
-        hull = ConvexHull(allv)
-        keep = hull.vertices
-        index = np.full(len(allv), -1)
-        index[keep] = np.arange(keep.size)
-        tri = hull.simplices.copy()
-        # outward winding: each triangle's normal along its facet's outward normal
-        p = allv[tri]
-        flip = np.einsum("ij,ij->i", np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), hull.equations[:, :3]) < 0
-        tri[flip] = tri[flip][:, ::-1]
-        new.append((allv[keep], index[tri]))
+        new.append(outward_hull(np.vstack([v] + extra) if extra else v))
     out_reach = float(max((_outside(v, planes).max() for v, _ in new), default=0.0))
     report = {"seam_faces": int(sum(len(s) for s in faces)), "vertices_moved": moved,
               "mean_extrusion_m": float(np.mean(reach)) if reach else 0.0,
