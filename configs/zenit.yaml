@@ -127,7 +127,8 @@ variants:
   mesh_hulls: {target.decomposition.solid: mesh}
   # the hulls overlapped by up to 2 cm across the decomposition's cut faces (netsim/targets/seams.py): a knot or thread
   # pressed into a seam is pushed out of the surface instead of squeezed sideways between two hulls (the skinned
-  # headline's chattering knot at the engine end, docs/cable_net.md); combine: -V skin -V seams
+  # headline's chattering knot at the engine end, docs/cable_net.md). It acts on the hulls of the mesh as drawn
+  # (-V mesh_hulls -V seams): the reachable solid's hulls already overlap at their cuts and share no seam face
   seams: {target.seam_overlap: 0.02}
   # the predictive law without its reach (the shipped headline before 2026-12-22, and every table run before it)
   no_reach: {sim.thread_reach_speed: 0.0}
