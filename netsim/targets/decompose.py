@@ -25,6 +25,8 @@ from pathlib import Path
 
 import numpy as np
 
+from netsim.targets.convex import hull_halfspaces, run_coacd
+
 COVERAGE_TOLERANCE_M = 0.01  # default: a surface point is covered if at most this far outside every hull
 COVERAGE_SAMPLES = 20000
 COVERAGE_SEED = 7
@@ -96,29 +98,6 @@ def _read(folder: Path, key: str) -> HullSet | None:
     return HullSet(hulls, manifest, folder)
 
 
-def hull_halfspaces(vertices: np.ndarray) -> np.ndarray:
-    """[F, 4] outward facet planes (n, d) of the convex hull of ``vertices``: inside where n.x + d <= 0."""
-    from scipy.spatial import ConvexHull
-
-    return ConvexHull(vertices).equations
-
-
-def outward_hull(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(vertices [V, 3], faces [F, 3]) of the convex hull of ``points``, each face wound along its facet's
-    outward normal (raises scipy's QhullError for a flat or degenerate set)."""
-    from scipy.spatial import ConvexHull
-
-    hull = ConvexHull(points)
-    keep = hull.vertices
-    index = np.full(len(points), -1)
-    index[keep] = np.arange(keep.size)
-    tri = hull.simplices.copy()
-    p = points[tri]
-    flip = np.einsum("ij,ij->i", np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), hull.equations[:, :3]) < 0
-    tri[flip] = tri[flip][:, ::-1]
-    return points[keep], index[tri]
-
-
 def coverage(mesh, hulls: list, tolerance: float = COVERAGE_TOLERANCE_M, exterior_probe: float | None = None) -> dict:
     """Volume ratio and surface coverage of ``hulls`` over ``mesh`` (see the module docstring).
 
@@ -154,15 +133,6 @@ def coverage(mesh, hulls: list, tolerance: float = COVERAGE_TOLERANCE_M, exterio
             "surface_samples": int(len(pts)), "surface_covered_fraction": float(covered.mean()),
             "largest_gap_m": float(max(outside.max(), 0.0)), "tolerance_m": float(tolerance),
             "hull_count": len(hulls), "longest_hull_m": longest, "seam_faces": int(seams)}
-
-
-def run_coacd(mesh, params: dict) -> list:
-    import coacd
-
-    coacd.set_log_level("error")
-    cm = coacd.Mesh(np.asarray(mesh.vertices, float), np.asarray(mesh.faces, np.int64))
-    parts = coacd.run_coacd(cm, **params)
-    return [(np.asarray(v, float), np.asarray(f, np.int64)) for v, f in parts]
 
 
 def decompose(mesh, params: dict, shipped_folder: Path | None = None, write_to: Path | None = None,

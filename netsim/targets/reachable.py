@@ -120,10 +120,10 @@ def exterior_mask(mesh, points: np.ndarray, face_index: np.ndarray, grid: Reacha
 
 
 def _hull(points: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-    """netsim.targets.decompose.outward_hull of ``points``, or None if they are flat."""
+    """netsim.targets.convex.outward_hull of ``points``, or None if they are flat."""
     from scipy.spatial import QhullError
 
-    from netsim.targets.decompose import outward_hull
+    from netsim.targets.convex import outward_hull
 
     try:
         return outward_hull(points)
@@ -157,7 +157,7 @@ def refit_parts(mesh, parts: list, grid: ReachableGrid, band: float) -> list:
     """Each part of the solid rebuilt on the mesh (module docstring): the hull of the mesh clipped to the
     part grown by ``band`` [m], and the part's own vertices that lie far from every mesh face. A hull keeps
     every vertex that needs (its faces are the mesh's), however many."""
-    from netsim.targets.decompose import hull_halfspaces
+    from netsim.targets.convex import hull_halfspaces
 
     far = grid.probe_radius + FILL_VERTEX_VOXELS * grid.h
     out = []
@@ -304,7 +304,7 @@ def reachable_hulls(mesh, params: dict, coacd_params: dict) -> tuple[list, dict]
     slab_threshold (None: CoACD's threshold); ``coacd_params``: CoACD's, for the slabs that are not convex."""
     from scipy import ndimage
 
-    from netsim.targets.decompose import run_coacd
+    from netsim.targets.convex import run_coacd
 
     if mesh.is_watertight and mesh.volume > 0 and mesh.volume >= CONVEX_VOLUME_RATIO * mesh.convex_hull.volume:
         # the mesh's own hull, every vertex kept (its faces are the mesh's, as a refitted part's are)

@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import ConvexHull
 
-from netsim.targets.decompose import outward_hull
+from netsim.targets.convex import outward_hull
 
 GAP_TOLERANCE_M = 2e-3      # two cut faces this far apart (a crack) still make one seam
 ON_PLANE_M = 1e-5           # a vertex this close to a facet's plane lies on it
