@@ -648,6 +648,14 @@ class ContactConfig(_Model):
         "material's k_c as a backward-Euler row (a taut thread sinks ~2T/k_c: 0.5 mm on S9b's panel; the restitution "
         "of a thread's impact is the step's), or 'resolved' as the knots' (its stiffness capped for a knot's impact, "
         "221 N/m on S9b: its 60 N threads cut through the 0.12 m panel) [-]")
+    skin_reach_speed: float = Field(
+        0.0, ge=0, description="the threads' skin (net.thread_contact 'skin', contact.skin_law 'implicit'): a skin-hull "
+        "contact is found up to this speed times the step before it touches (MuJoCo's flex margin), and its row "
+        "is the implicit law's at the true separation, so it pushes only in a step that would carry the thread "
+        "in, and then stops it at the surface. 0: a contact is found once the thread has sunk in, up to its "
+        "approach speed times the step, and the next step's stiff row throws it back out: a taut thread across "
+        "a curved hull rattles on it, up to 2.5 mm deep on the headline (docs/cable_net.md, 'Speculative skin "
+        "contacts') [m/s]")
     section_point_law: Literal["skin", "knots"] = Field(
         "skin", description="the contact law of a cable net's section points' spheres (net.model 'cable' with the "
         "skin): 'skin', the threads' own (contact.skin_law): a section point is a point of its thread, and with the "
@@ -779,6 +787,13 @@ class Config(_Model):
             raise ValueError(
                 f"output.period ({self.output.period:g} s) must be a whole multiple of sim.timestep "
                 f"({self.sim.timestep:g} s)")
+        return self
+
+    @model_validator(mode="after")
+    def _skin_reach_needs_the_implicit_skin(self) -> "Config":
+        if self.contact.skin_reach_speed > 0 and self.contact.skin_law != "implicit":
+            raise ValueError("contact.skin_reach_speed: a contact found before it touches needs the implicit skin law "
+                             "(contact.skin_law: implicit); the resolved law's row would push across the margin")
         return self
 
     @model_validator(mode="after")

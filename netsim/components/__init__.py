@@ -54,7 +54,7 @@ def _target(cfg: Config, net: LumpedNet) -> list[Component]:
             hulls = dataclasses.replace(hulls, hulls=extruded, manifest={**hulls.manifest, "seam_overlap": report})
         return [RigidTarget(asset, hulls, cfg.target, pairs, twins, cfg.sim.timestep,
                             cfg.contact.mujoco_law, cfg.contact.resolved_omega_h, cfg.contact.skin_law,
-                            cfg.contact.section_point_law)]
+                            cfg.contact.section_point_law, cfg.contact.skin_reach_speed)]
     from netsim.components.target import CylinderTarget
     from netsim.contact.geometry import Cylinder
 

@@ -23,6 +23,7 @@ from netsim.components.target import ContactStiffness, node_geom_table
 from netsim.laws.quaternion import euler_xyz_to_quat
 from netsim.laws.rigid_body import torque_free_step
 from netsim.contact.pairs import pair_solver_parameters
+from netsim.contact.speculative import rows_at_true_separation
 from netsim.scene import collision, names
 
 VISUAL_RGBA = (0.62, 0.66, 0.74, 1.0)
@@ -50,11 +51,14 @@ class RigidTarget(Component):
     skin = None  # set at build: the net component, when its threads carry a collision skin
 
     def __init__(self, asset, hulls, target_cfg, pairs, twin_pairs, timestep: float, law: str = "resolved",
-                 omega_h: float = 0.3, skin_law: str = "resolved", section_point_law: str = "knots"):
+                 omega_h: float = 0.3, skin_law: str = "resolved", section_point_law: str = "knots",
+                 skin_reach_speed: float = 0.0):
         self.asset, self.hulls, self.cfg = asset, hulls, target_cfg
         self.pairs, self.twin_pairs, self.h = pairs, twin_pairs, timestep
         self.law, self.omega_h, self.skin_law = law, omega_h, skin_law
         self.section_point_law = section_point_law  # 'skin' or 'knots': whose law a cable net's section points take
+        # m: the skin's contacts are found this far before they touch (contact.skin_reach_speed x h; see mid_step)
+        self.skin_margin = float(skin_reach_speed) * timestep
         self.fixed = bool(target_cfg.fixed)
         self.quat0 = euler_xyz_to_quat(target_cfg.orientation_deg)
         self.max_hull_vertices = int(asset.decomposition.get("max_ch_vertex", 48))
@@ -137,6 +141,9 @@ class RigidTarget(Component):
                 sr, si, k = s1[0], i1[0], float(k1[0])
             model.flex_solref[fid] = sr
             k_skin = k
+            # a flex-geom pair's margin is the larger of the two: the hulls keep 0, so only the skin's contacts
+            # are found early (mid_step takes the margin back out of their rows)
+            model.flex_margin[fid] = self.skin_margin
             model.flex_solimp[fid] = si
             model.flex_friction[fid] = [float(np.median(self.pairs.mu_k[knots])), 0.0, 0.0]
         if self.twin_pairs is not None:
@@ -150,6 +157,16 @@ class RigidTarget(Component):
                                                   implicit_knots=self.law == "implicit",
                                                   implicit_nodes=self._implicit_nodes,
                                                   implicit_skin=self.skin_law == "implicit")
+
+    @property
+    def needs_mid_step(self) -> bool:
+        """Whether the skin's contacts are found before they touch: their rows are then rewritten each step."""
+        return self.skin is not None and self.skin_margin > 0.0
+
+    def mid_step(self, engine) -> None:
+        """Speculative skin contacts (contact.skin_reach_speed): the skin's contacts, found within the flex's
+        margin, get the implicit law's rows at their true separation (netsim.contact.speculative)."""
+        rows_at_true_separation(engine.model, engine.data)
 
     # ------------------------------------------------------------------ run
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:

@@ -45,9 +45,13 @@ def _hull_xml(index: int, box, hull: str) -> tuple[str, str]:
     sx, sy, sz, px, py, pz = box
     if hull == "box":
         return "", f'<geom type="box" size="{sx} {sy} {sz}" pos="{px} {py} {pz}" condim="1" priority="{TARGET_PRIORITY}"/>'
-    if hull != "mesh":
-        raise ValueError(f"hull: 'mesh' or 'box', not {hull!r}")
-    vertices = " ".join(f"{a * sx} {b * sy} {c * sz}" for a in (-1, 1) for b in (-1, 1) for c in (-1, 1))
+    if hull == "ridge":  # a prism whose top is a ridge along y over the box's centre (a chord on a convex hull)
+        vertices = " ".join([f"{a * sx} {b * sy} {-sz}" for a in (-1, 1) for b in (-1, 1)]
+                            + [f"0 {b * sy} {sz}" for b in (-1, 1)])
+    elif hull == "mesh":
+        vertices = " ".join(f"{a * sx} {b * sy} {c * sz}" for a in (-1, 1) for b in (-1, 1) for c in (-1, 1))
+    else:
+        raise ValueError(f"hull: 'mesh', 'ridge' or 'box', not {hull!r}")
     return (f'<mesh name="hull{index}" vertex="{vertices}"/>',
             f'<geom type="mesh" mesh="hull{index}" pos="{px} {py} {pz}" condim="1" priority="{TARGET_PRIORITY}"/>')
 
@@ -126,3 +130,27 @@ def pressed_elastic_energy(skin: SkinRow, timestep: float, gravity: float, hull:
         mujoco.mj_contactForce(model, data, i, f6)
         energy += 0.5 * abs(f6[0]) * max(0.0, -float(data.contact[i].dist))
     return energy / skin.knot_mass
+
+
+def drop_on_ridge(skin: SkinRow, timestep: float, speed: float, margin: float, start_gap: float,
+                  fall_s: float = 0.05) -> tuple[float, float]:
+    """(deepest sink of the skin into the hull [m], rebound speed over the approach speed) of a bare thread
+    dropped at ``speed`` [m/s], no gravity, across the ridge of a mesh prism under its middle: one contact,
+    as a taut chord meets a convex hull (the headline's threads across the stage). Its skin starts
+    ``start_gap`` [m] above the ridge. ``margin`` [m]: the flex's contact margin, its rows written back to the
+    true separation each step (netsim.contact.speculative, contact.skin_reach_speed); 0: MuJoCo's contact
+    as found."""
+    from netsim.contact.speculative import rows_at_true_separation
+
+    model, data = thread_on_boxes(skin, ((1.0, 3.0, 0.5, 0.0, 0.0, -0.5),), timestep, 0.0, hull="ridge")
+    model.flex_margin[0] = margin
+    data.qpos[2] = data.qpos[5] = start_gap
+    data.qvel[2] = data.qvel[5] = -speed
+    deepest = 0.0
+    for _ in range(int(round(fall_s / timestep))):
+        mujoco.mj_step1(model, data)
+        if margin > 0.0:
+            rows_at_true_separation(model, data)
+        mujoco.mj_step2(model, data)
+        deepest = max(deepest, -float(0.5 * (data.qpos[2] + data.qpos[5])))  # the thread's middle, on the ridge
+    return deepest, float(0.5 * (data.qvel[2] + data.qvel[5])) / speed
