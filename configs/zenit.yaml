@@ -73,6 +73,11 @@ contact:
   static_friction_al_al: 0.42
   static_friction_al_net: 0.19
   linear_reference_speed: 2.5  # netsim's choice: the corner masses' ejection speed sizes the linear model
+  # netsim's choice: a thread's contact with the stage is found up to 1 m/s x h (2 mm) before it touches, and
+  # its row pushes only in a step that would carry it in (netsim/contact/speculative.py). Found only once sunk
+  # in, the threads lying across the stage rattled on it at ~1 m/s, up to 2.5 mm deep, and fed the books
+  # (docs/cable_net.md, "Speculative skin contacts"); -V skin_late_contacts runs without it
+  skin_reach_speed: 1.0
 closing:
   kind: tether                 # 4 cords on the chaser's winch: port -> central knot -> net corner -> side rings -> next corner
   rings: published             # the source's 3 rings per cord (centre, corner, side middle); -V many_rings
@@ -97,6 +102,12 @@ sim:
   # springs in the same solve. It takes the books' rise from 3.7e-3 to 1.6e-4 E0 for 1.26x the run wall time
   # (93.6 -> 118.0 s, docs/validation.md); -V no_reach runs without it (the tables of docs/results.md ran so)
   thread_reach_speed: 1.0
+  # a step that carried threads taut without their rows (the corner threads under the cords' kicks, at up to 5 m/s,
+  # beyond the reach) and whose missed springs hold more than 1 mJ is taken again with those rows, up to twice
+  # (netsim/laws/tendon_limit.py, "Retry"): on the skinned headline the rise falls from 3.7e-2 to 1.8e-3 E0
+  # for 1.05x the wall time (docs/validation.md)
+  thread_retries: 2
+  thread_retry_energy: 1.0e-3
   integrator: euler
   # the cheapest converged solver for this 533-node net at 1 ms (docs/solver_study.md, BENCHMARKS.md):
   # pgs at 1e-8 closes the work-energy balance to 1e-14; newton costs 1.3 ms a step here, pgs 0.8 ms
@@ -123,6 +134,9 @@ variants:
   # not a bag: docs/validation.md); the tables that reproduce the source's run with it
   knots: {net.thread_contact: knots}
   skin: {net.thread_contact: skin}  # the default, by name: a sweep sets it beside -V knots
+  # the skin's contacts found only once a thread has sunk in (cheaper: a third of the wall time, but the threads
+  # across the stage rattle on it, up to 2.5 mm deep, and the books rise by 3.7e-2 E0)
+  skin_late_contacts: {contact.skin_reach_speed: 0.0}
   # the stage decomposed as drawn (the tube wall in slabs cut along the body) instead of the solid the net can reach
   mesh_hulls: {target.decomposition.solid: mesh}
   # the hulls overlapped by up to 2 cm across the decomposition's cut faces (netsim/targets/seams.py): a knot or thread
@@ -130,14 +144,16 @@ variants:
   # headline's chattering knot at the engine end, docs/cable_net.md). It acts on the hulls of the mesh as drawn
   # (-V mesh_hulls -V seams): the reachable solid's hulls already overlap at their cuts and share no seam face
   seams: {target.seam_overlap: 0.02}
-  # the predictive law without its reach (the shipped headline before 2026-12-22, and every table run before it)
-  no_reach: {sim.thread_reach_speed: 0.0}
+  # the predictive law without its reach (every table of docs/results.md ran so)
+  no_reach: {sim.thread_reach_speed: 0.0, sim.thread_retries: 0, sim.thread_retry_energy: 0.0}
   # a reach of 3 m/s (before 2026-12-22 a kick of 3 m/s within 2 ms, and only where a solref could express the row:
   # with the skin on overlapped hulls, rise 7.6e-2 -> 9.2e-3 E0 at no cost, docs/cable_net.md)
   reach: {sim.thread_reach_speed: 3.0}
   # instead of the reach, the step checked and taken again when it carried threads taut without their rows and
   # their springs hold more than 1 mJ (netsim/laws/tendon_limit.py, "Retry"): rise 2.0e-4 E0, 138 s, 6335 steps again
   retry: {sim.thread_reach_speed: 0.0, sim.thread_retries: 2, sim.thread_retry_energy: 1.0e-3}
+  # the reach alone, without the retry
+  no_retry: {sim.thread_retries: 0, sim.thread_retry_energy: 0.0}
   # the 1 N lock's sliding mode: reel per step no more than takes each cord to the limit, instead of the per-step
   # relay that jerks a cord to tens of N and back every few steps (docs/validation.md, "the headline's energy")
   take_up_lock: {winch.tension_lock: take_up}

@@ -40,6 +40,8 @@ BAD = [
      "sim.thread_reach_speed is an option of sim.thread_law 'predictive', not of 'implicit'"),
     ("retry energy without retries", "sim:\n  thread_law: predictive\n  thread_retry_energy: 1.0e-3\n",
      "sim.thread_retry_energy needs sim.thread_retries > 0"),
+    ("skin reach on the resolved skin", "contact:\n  skin_law: resolved\n  skin_reach_speed: 1.0\n",
+     "contact.skin_reach_speed: a contact found before it touches needs the implicit skin law"),
 ]
 
 

@@ -138,3 +138,35 @@ def test_a_bare_skin_on_a_mesh_face_gets_one_contact():
         data.qpos[2] = data.qpos[5] = -1e-4  # both ends 0.1 mm into the face
         mujoco.mj_forward(model, data)
         assert data.ncon == contacts, f"a flat capsule on a {hull}: {data.ncon} contacts, expected {contacts}"
+
+
+#: the sink of a thread met within a step by a contact found before it touches: the implicit row's own, a
+#: backward-Euler spring of the skin's k stopping the thread's momentum within the step (about m v / (k h), well
+#: under a micron); measured at most 0.6 um at 1 m/s. 10 um is 2 % of the skin's radius
+SPECULATIVE_SINK_TOL_M = 1e-5
+#: the rebound of the same: the implicit row is nearly inelastic at this step (measured e <= 3e-4)
+SPECULATIVE_REBOUND_TOL = 1e-2
+
+
+@pytest.mark.parametrize("speed", [0.3, 1.0])
+@pytest.mark.parametrize("start_gap", [0.1e-3, 0.7e-3, 1.3e-3])
+def test_a_thread_met_within_a_step_is_stopped_at_the_surface(speed, start_gap):
+    """contact.skin_reach_speed (netsim.contact.speculative): a thread dropped across a hull's ridge (one contact
+    at its middle, as a taut chord meets the stage) is found before it touches and stopped at the surface within
+    the step, at the headline's 2 ms; without the margin the contact is found only once the thread has sunk in by
+    up to v h, and the next step's stiff row throws it back out at up to the approach speed (the headline's threads
+    rattled on the stage so, up to 2.5 mm deep)."""
+    from netsim.verify.skin_edge import drop_on_ridge
+
+    h = 2e-3
+    reach_speed = 1.0
+    sink, rebound = drop_on_ridge(_skin(), h, speed, margin=reach_speed * h, start_gap=start_gap)
+    assert sink <= SPECULATIVE_SINK_TOL_M, (f"at {speed} m/s from {start_gap * 1e3:.1f} mm the skin sank "
+                                            f"{sink * 1e3:.4f} mm (tolerance {SPECULATIVE_SINK_TOL_M * 1e3} mm)")
+    assert rebound <= SPECULATIVE_REBOUND_TOL, f"it rebounded at {rebound:.3g} of its approach speed"
+    late_sink, late_rebound = drop_on_ridge(_skin(), h, speed, margin=0.0, start_gap=start_gap)
+    # the step that carries it in ends this deep, before any row exists
+    expected = speed * h - (start_gap % (speed * h))
+    assert late_sink >= 0.99 * expected, (f"without the margin the skin sank only {late_sink * 1e3:.3f} mm, "
+                                          f"not the {expected * 1e3:.3f} mm of a contact found a step late")
+    assert late_rebound >= 0.3, f"without the margin it rebounded at only {late_rebound:.3g} of its approach speed"
