@@ -184,7 +184,7 @@ class SimConfig(_Model):
     seed: int = Field(0, ge=0, description="random seed recorded with the run (stochastic inputs draw from it)")
     threads: int | None = Field(
         None, ge=1, le=64, description="MuJoCo's worker threads for one run (mju_threadpool: collision detection and "
-        "the constraint solve across islands); default: the cores this process may use, at most "
+        "the constraint solve across islands, which MuJoCo builds for newton and cg, not for pgs); default: the cores this process may use, at most "
         "netsim.sim.engine.THREADS_THAT_PAY, divided between a sweep's workers. A run is bit-identical at any count "
         "on MuJoCo 4.2 (tests/test_engine_threads.py); not part of a sweep point's key [-]")
     divergence: DivergenceConfig = Field(default_factory=DivergenceConfig)

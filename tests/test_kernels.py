@@ -129,6 +129,14 @@ def test_limit_tendon_row_type_is_mujocos():
     assert LIMIT_TENDON == int(mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
 
 
+def test_elliptic_cone_value_is_mujocos():
+    import mujoco
+
+    from netsim.contact.speculative import ELLIPTIC_CONE
+
+    assert ELLIPTIC_CONE == int(mujoco.mjtCone.mjCONE_ELLIPTIC)
+
+
 def test_missed_rows_are_the_slack_started_unrowed_threads_ending_taut():
     """offer_missed_rows offers a row exactly to the eligible threads that started the step slack, had no
     row and end it stretched beyond the tolerance, with the range of their start length (a hair below)

@@ -13,6 +13,8 @@ no thread is predicted), so its constraint count differs too.
     python tools/bench.py                 # S1, S1c at their config timesteps and at 1e-3 s, 21x21 net
     python tools/bench.py --quick         # fewer cases (a smoke test)
     python tools/bench.py --bending       # the threads' bending against the standard net (BENDING_CASES)
+    python tools/bench.py --contact       # the headline: the threads' skin (the default) against the knots-only net
+    python tools/bench.py --threads       # 1 against 2 MuJoCo worker threads (sim.threads) on THREAD_CASES
 
 Each case is measured side by side in one process: bare loop, then the full run (scene build, stepping
 with work/peak bookkeeping, MCAP log, metrics), repeated; the best of the repeats is reported. The full
@@ -60,6 +62,16 @@ BENDING_CASES = [
     ("S5 scenario 1, 120 s", "configs/apollo_tumbling.yaml", []),
 ]
 
+#: sim.threads 1 against 2 (issue #32), whole runs side by side
+THREAD_CASES = [
+    ("S7 zenit.yaml (headline), 120 s", "configs/zenit.yaml", []),
+    ("S5 scenario 1 (default), 120 s", "configs/apollo_tumbling.yaml", []),
+    ("S3 D1 (default), 30 s", "configs/deploy_tether_22m.yaml", []),
+]
+#: the headline's contact models side by side (issue #32): label, variants
+CONTACT_CASES = [("threads' skin, speculative contacts (default)", []), ("knots only (-V knots)", ["knots"]),
+                 ("skin, late contacts (-V skin_late_contacts)", ["skin_late_contacts"])]
+
 
 def bare_loop_seconds(cfg) -> float:
     _, scene = build(cfg)
@@ -73,6 +85,14 @@ def bare_loop_seconds(cfg) -> float:
     for _ in range(n):
         mujoco.mj_step(m, d)
     return time.perf_counter() - t0
+
+
+def full_run(cfg) -> tuple[float, dict]:
+    """(wall time of the whole run [s], its metrics)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        metrics = simulate(cfg, tmp, progress=False).metrics
+        return time.perf_counter() - t0, metrics
 
 
 def full_run_seconds(cfg) -> tuple[float, float]:
@@ -115,10 +135,18 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--only", nargs="*", default=None, help="case labels to run (default: all)")
     ap.add_argument("--bending", action="store_true", help="the bending cost table (BENDING_CASES) instead")
+    ap.add_argument("--contact", action="store_true", help="the headline's contact models (CONTACT_CASES) instead")
+    ap.add_argument("--threads", action="store_true", help="1 against 2 worker threads (THREAD_CASES) instead")
     args = ap.parse_args()
     print(f"machine: {cpu_name()}, {os.cpu_count()} cores; mujoco {mujoco.__version__}\n")
     if args.bending:
         bending_table(args.repeats, args.only)
+        return
+    if args.contact:
+        contact_table(args.repeats)
+        return
+    if args.threads:
+        threads_table(args.repeats, args.only)
         return
     print("| case | thread law | solver | nodes | threads | timestep [s] | simulated [s] | bare mj_step [s] | netsim run [s] "
           "| real-time factor | run / bare | mj_step inside the run [s] | run / its mj_step |")
@@ -151,6 +179,42 @@ def bending_table(repeats: int, only) -> None:
         ns = cfg.net.nodes_per_side
         print(f"| {label} | {ns * ns + 4} | {dofs[0]} / {dofs[1]} | {cfg.sim.timestep:g} | {cfg.sim.duration:g} "
               f"| {walls[0]:.2f} | {walls[1]:.2f} | {walls[1] / walls[0]:.2f} |", flush=True)
+
+
+def contact_table(repeats: int) -> None:
+    """The headline with each contact model, whole runs, best of ``repeats``, with what each run measured."""
+    print("| model | nodes | simulated [s] | run wall time [s] | / the first row | captured (quality index) | enclosed [s] "
+          "| threads through, most at once | deepest thread in the stage [mm] | most target contacts "
+          "| mechanical-energy rise [E0] | balance [E0] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    first = None
+    for label, variants in CONTACT_CASES:
+        cfg = load_config("configs/zenit.yaml", ["output.progress=false"], variants)
+        runs = [full_run(cfg) for _ in range(repeats)]
+        wall, m = min(runs, key=lambda r: r[0])
+        first = first or wall
+        ns = cfg.net.nodes_per_side
+        print(f"| {label} | {ns * ns + 4} | {cfg.sim.duration:g} | {wall:.1f} | {wall / first:.2f} "
+              f"| {m.get('captured_quality_index')} | {m.get('enclosed_duration_s_quality_index')} "
+              f"| {m.get('threads_through_target_max')} | {1e3 * (m.get('thread_penetration_max_m') or 0.0):.2f} "
+              f"| {m.get('max_target_contacts')} | {m.get('mechanical_energy_max_rise_rel', float('nan')):.2g} "
+              f"| {m.get('energy_balance_rel_error', float('nan')):.2g} |", flush=True)
+
+
+def threads_table(repeats: int, only) -> None:
+    """Each case at sim.threads 1 and 2, whole runs side by side, best of ``repeats``."""
+    print("| case | nodes | simulated [s] | 1 thread [s] | 2 threads [s] | 1 / 2 |")
+    print("|---|---|---|---|---|---|")
+    for label, path, overrides in THREAD_CASES:
+        if only and label not in only:
+            continue
+        walls = []
+        for n in (1, 2):
+            cfg = load_config(path, overrides + ["output.progress=false", f"sim.threads={n}"])
+            walls.append(min(full_run(cfg)[0] for _ in range(repeats)))
+        ns = cfg.net.nodes_per_side
+        print(f"| {label} | {ns * ns + 4} | {cfg.sim.duration:g} | {walls[0]:.1f} | {walls[1]:.1f} "
+              f"| {walls[0] / walls[1]:.2f} |", flush=True)
 
 
 if __name__ == "__main__":

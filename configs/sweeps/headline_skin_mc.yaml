@@ -6,8 +6,10 @@
 name: headline_skin_mc
 description: "S7 headline with the threads' collision skin: capture over 10 draws of the corner-speed jitter"
 base: ../zenit.yaml
-# contact.skin_law resolved: the skin law this table ran with (the default then; implicit since, docs/cable_net.md)
-set: [net.thread_contact=skin, contact.skin_law=resolved]
+# contact.skin_law resolved: the skin law this table ran with (implicit is the default, docs/cable_net.md), hence
+# no speculative skin contacts (they need the implicit law), and the predictive law without its retry, as it ran
+set: [net.thread_contact=skin, contact.skin_law=resolved, contact.skin_reach_speed=0.0, sim.thread_retries=0,
+      sim.thread_retry_energy=0.0]
 seed: 17
 samples: 10
 axes:

@@ -15,11 +15,14 @@ regulariser would still be the margin's.
 """
 from __future__ import annotations
 
-import mujoco
 import numpy as np
 
+# mjtCone.mjCONE_ELLIPTIC: the contact layer imports no MuJoCo (the value is checked against MuJoCo's enum in
+# tests/test_kernels.py)
+ELLIPTIC_CONE = 1
 
-def flex_contact_rows(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
+
+def flex_contact_rows(model, data) -> np.ndarray:
     """The constraint rows that carry the residual r of the contacts with a flex side: the normal row of an
     elliptic (or frictionless) contact, every edge of a pyramidal one."""
     n = data.ncon
@@ -30,7 +33,7 @@ def flex_contact_rows(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
     start = contacts.efc_address[:n]
     keep = ((flex[:, 0] >= 0) | (flex[:, 1] >= 0)) & (start >= 0)
     start, dim = start[keep], contacts.dim[:n][keep]
-    if model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC:
+    if int(model.opt.cone) == ELLIPTIC_CONE:
         return start.astype(np.int64)
     count = np.where(dim == 1, 1, 2 * (dim - 1))  # a pyramidal contact's edges all carry r
     first = np.repeat(start, count)
@@ -38,7 +41,7 @@ def flex_contact_rows(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
     return (first + within).astype(np.int64)
 
 
-def rows_at_true_separation(model: mujoco.MjModel, data: mujoco.MjData) -> int:
+def rows_at_true_separation(model, data) -> int:
     """Between ``mj_step1`` and ``mj_step2``: take the margin back out of the flex contacts' rows (the module
     docstring), a_ref += -K I margin. Returns how many rows were rewritten."""
     rows = flex_contact_rows(model, data)
