@@ -195,7 +195,7 @@ def contact_table(repeats: int) -> None:
         first = first or wall
         ns = cfg.net.nodes_per_side
         print(f"| {label} | {ns * ns + 4} | {cfg.sim.duration:g} | {wall:.1f} | {wall / first:.2f} "
-              f"| {m.get('captured_quality_index')} | {m.get('enclosed_duration_s_quality_index')} "
+              f"| {m.get('captured_quality_index')} | {m.get('enclosed_duration_s_quality_index') or 0.0:.1f} "
               f"| {m.get('threads_through_target_max')} | {1e3 * (m.get('thread_penetration_max_m') or 0.0):.2f} "
               f"| {m.get('max_target_contacts')} | {m.get('mechanical_energy_max_rise_rel', float('nan')):.2g} "
               f"| {m.get('energy_balance_rel_error', float('nan')):.2g} |", flush=True)
