@@ -170,3 +170,25 @@ def test_a_thread_met_within_a_step_is_stopped_at_the_surface(speed, start_gap):
     assert late_sink >= 0.99 * expected, (f"without the margin the skin sank only {late_sink * 1e3:.3f} mm, "
                                           f"not the {expected * 1e3:.3f} mm of a contact found a step late")
     assert late_rebound >= 0.3, f"without the margin it rebounded at only {late_rebound:.3g} of its approach speed"
+
+
+def test_the_headline_finds_its_skin_contacts_before_they_touch():
+    """The wiring of contact.skin_reach_speed on the headline: the skin's flex carries the margin v_r h and the
+    target rewrites the rows between MuJoCo's half-steps; the knots' spheres and the hulls keep no margin."""
+    import numpy as np
+
+    from netsim.config_io import load_config
+    from netsim.scene import names
+    from netsim.sim.simulate import make_engine
+
+    cfg = load_config("configs/zenit.yaml", ["sim.duration=0.01"])
+    assert cfg.net.thread_contact == "skin" and cfg.contact.skin_reach_speed > 0, "the headline's skin is not speculative"
+    net, engine, _ = make_engine(cfg)
+    m = engine.model
+    margin = cfg.contact.skin_reach_speed * cfg.sim.timestep
+    assert m.flex_margin[0] == pytest.approx(margin), f"skin margin {m.flex_margin[0]} m, expected {margin} m"
+    target = engine.component("target")
+    assert target.needs_mid_step, "the target does not rewrite the skin's rows"
+    knots = [m.geom(names.node_body(i)).id for i in range(net.n_nodes)]
+    hulls = np.flatnonzero(m.geom_bodyid == m.body(names.TARGET_BODY).id)
+    assert not np.any(m.geom_margin[knots]) and not np.any(m.geom_margin[hulls]), "a geom carries a margin"

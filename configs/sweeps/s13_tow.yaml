@@ -1,14 +1,12 @@
-# S13 (issue #20): towing the captured Zenit-2 stage. Every point resumes the shipped capture's end state
-# at 120 s with the s13_tow variant: an 800 km orbit, station keeping to 150 s while the winch tensions the
-# line to 5 N, a retrograde burn from 150 s cut off at 210 s, coasting to 300 s. Two captured states: the
-# shipped run's (runs/zenit, the lumped net) and the one with the threads' collision skin on hulls overlapped
-# across their seams (runs/zenit_skin_seams, -V skin -V seams), which the quality index calls captured. (The
-# skin on the hulls as decomposed squeezes a knot in a seam at the engine end; every tow resumed from that
-# capture diverged within 2.5 s: docs/cable_net.md.) Swept: the thrust (ramped over 10 s) from 5 to 500 N, and
-# the ramp (none, 10 s, 30 s) at 20 N and at 100 N. Above 100 N the thrusters' pair force is raised with
-# it (the chaser's own thrusters are 100 N in s13_tow).
+# S13 (issue #20): towing the captured Zenit-2 stage. Every point resumes a capture's end state at 120 s with the
+# s13_tow variant: an 800 km orbit, station keeping to 150 s while the winch tensions the line to 5 N, a
+# retrograde burn from 150 s cut off at 210 s, coasting to 300 s. Two captured states: the shipped run's
+# (runs/zenit: the threads' skin with speculative contacts, a bag) and the source's knots-only net's
+# (runs/zenit_knots, -V knots: a belt, its threads through the stage). Swept: the thrust (ramped over 10 s) from 5
+# to 500 N, and the ramp (none, 10 s, 30 s) at 20 N and at 100 N. Above 100 N the thrusters' pair force is raised
+# with it (the chaser's own thrusters are 100 N in s13_tow).
 #   netsim run configs/zenit.yaml --out runs/zenit                       (the captures, once)
-#   netsim run configs/zenit.yaml -V skin -V seams --out runs/zenit_skin_seams
+#   netsim run configs/zenit.yaml -V knots --out runs/zenit_knots
 #   netsim sweep configs/sweeps/s13_tow.yaml --out runs/sweeps/s13_tow --workers 2
 #   netsim sweep-plot runs/sweeps/s13_tow --into docs/post_capture.md
 name: s13_tow
@@ -16,10 +14,10 @@ description: "S13: tow the captured stage, thrust and ramp"
 base: ../zenit.yaml
 variants: [s13_tow]
 axes:
-  - zip:  # the two captured states: the shipped lumped net, and the skinned net on overlapped hulls
-      - {path: label.capture, values: [lumped, skin + seams]}
-      - {path: from, values: [runs/zenit, runs/zenit_skin_seams]}
-      - {path: variants, values: [[], [skin, seams]]}
+  - zip:  # the two captured states: the shipped net (the threads' skin), and the source's knots-only net
+      - {path: label.capture, values: [skin, knots]}
+      - {path: from, values: [runs/zenit, runs/zenit_knots]}
+      - {path: variants, values: [[], [knots]]}
   - zip:
       - {path: "chaser.propulsion.schedule[1].thrust", values: [5.0, 10.0, 20.0, 100.0, 500.0, 20.0, 20.0, 100.0]}
       - {path: "chaser.propulsion.schedule[1].ramp", values: [10.0, 10.0, 10.0, 10.0, 10.0, 0.0, 30.0, 0.0]}
