@@ -111,10 +111,7 @@ def full_run_seconds(cfg) -> tuple[float, float]:
 
     engine_module.mujoco.mj_step = timed_step
     try:
-        with tempfile.TemporaryDirectory() as tmp:
-            t0 = time.perf_counter()
-            simulate(cfg, tmp, progress=False)
-            return time.perf_counter() - t0, inside[0]
+        return full_run(cfg)[0], inside[0]
     finally:
         engine_module.mujoco.mj_step = real_step
 
