@@ -19,9 +19,48 @@ app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_
 EXIT_USAGE, EXIT_DIVERGED, EXIT_INTERRUPTED = 2, 3, 130
 
 
+def _print_version(value: bool) -> None:
+    if value:
+        from netsim.sim.simulate import versions
+
+        typer.echo(" ".join(f"{k} {v}" for k, v in versions().items()))
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(version: bool = typer.Option(False, "--version", callback=_print_version, is_eager=True,
+                                       help="print the versions of netsim and of what its results depend on, and exit")) -> None:
+    """netsim: tether-net deployment and capture simulation on MuJoCo."""
+
+
 def fail(message: str, code: int = EXIT_USAGE) -> None:
     typer.echo(f"error: {message}", err=True)
     raise typer.Exit(code)
+
+
+def _output_file(path: Path, option: str) -> Path:
+    """``path`` if a file can be written there; else one line naming the option and the problem."""
+    parent = path.parent
+    if path.is_dir():
+        fail(f"{option} {path}: is a folder; give a file name")
+    if not parent.is_dir():
+        fail(f"{option} {path}: the folder {parent} does not exist" if not parent.exists()
+             else f"{option} {path}: {parent} is not a folder")
+    return path
+
+
+def _output_folder(path: Path, option: str) -> Path:
+    """``path`` as a folder to write into (made, with its parents, when missing); else one line."""
+    for p in (path, *path.parents):
+        if p.exists():
+            if not p.is_dir():
+                fail(f"{option} {path}: {p} is a file, not a folder")
+            break
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        fail(f"{option} {path}: cannot be made ({exc.strerror})")
+    return path
 
 
 def _load(config: Path, overrides: list[str] | None, variants: list[str] | None = None):
@@ -78,6 +117,20 @@ def print_metrics(metrics: dict) -> None:
             typer.echo(f"  {label:<{width}}  {'none' if value is None else fmt.format(value)}")
 
 
+#: [s of wall per simulated s per node] of the reference integrator on S4 (40 nodes against the cylinder, with
+#: its contact events): 79 s for 2.5 s simulated on the project's 2-core VM, against 0.45 s in MuJoCo
+REFERENCE_WALL_PER_SIM_S_PER_NODE = 79.0 / 2.5 / 40
+
+
+def reference_engine_estimate(cfg) -> str:
+    """What a run on the reference engine is in for: a rough wall time from S4's measured rate."""
+    nodes = cfg.net.nodes_per_side ** 2 + 4
+    minutes = REFERENCE_WALL_PER_SIM_S_PER_NODE * nodes * cfg.sim.duration / 60.0
+    return (f"engine: reference, the independent adaptive integrator (for verification), is slow: S4's rate "
+            f"(32 s of wall per simulated second for 40 nodes, 2-core VM) puts these {nodes} nodes over "
+            f"{cfg.sim.duration:g} s at about {minutes:.0f} min; --engine mujoco runs the scenario in MuJoCo")
+
+
 @app.command()
 def run(config: Path = typer.Argument(..., help="scenario YAML"),
         set_: Optional[List[str]] = SetOption,
@@ -92,6 +145,8 @@ def run(config: Path = typer.Argument(..., help="scenario YAML"),
     from netsim.sim.simulate import simulate
 
     out_dir = out if out is not None else Path("runs") / (cfg.name + (f"-{cfg.variant}" if cfg.variant else ""))
+    if cfg.engine == "reference":
+        typer.echo(f"warning: {reference_engine_estimate(cfg)}", err=True)
     try:
         result = simulate(cfg, out_dir, resume_from=from_)
     except (ThreadMappingError, ConfigError, ValueError) as exc:
@@ -117,6 +172,7 @@ def scene(config: Path = typer.Argument(..., help="scenario YAML"),
     cfg = _load(config, set_, variant)
     from netsim.sim.simulate import build
 
+    _output_file(output, "--output")
     _, sc = build(cfg)
     output.write_text(sc.to_xml())
     typer.echo(f"wrote {output} ({sc.model.nbody - 1} bodies, {sc.model.ntendon} tendons)")
@@ -127,6 +183,7 @@ def export(log: Path = typer.Argument(..., help="run.mcap"), output: Path = type
     """Export a log to numpy: t, pos, vel, mass, links, rest_length, tension."""
     from netsim.log.reader import LogError, export_npz, read_log
 
+    _output_file(output, "OUT.npz")
     try:
         data = read_log(log)
     except LogError as exc:
@@ -275,10 +332,18 @@ def decompose(assets: Optional[List[str]] = typer.Argument(None, help="asset nam
                    f"(largest gap {cov['largest_gap_m']:.3f} m), {time.perf_counter() - t0:.1f} s -> {hs.folder}")
 
 
+def _verify_case_names() -> str:
+    from netsim.verify import CASES
+
+    return ", ".join(CASES)
+
+
 @app.command()
-def verify(cases: Optional[List[str]] = typer.Argument(None, help="case names (default: all)"),
-           as_json: bool = typer.Option(False, "--json", help="print {case: {quantity: value}} as JSON")):
-    """Run named verification cases and print measured against expected values."""
+def verify(cases: Optional[List[str]] = typer.Argument(None, help="case names (default: all but crossverify_S1c, "
+                                                       "which takes minutes): " + _verify_case_names()),
+           as_json: bool = typer.Option(False, "--json", help="print each case's pass/fail and its checks' measured "
+                                        "and expected values and tolerances as JSON")):
+    """Run named verification cases and print measured against expected values (exit 1 if one fails)."""
     from netsim.verify import CASES, run_cases
 
     names = cases or [c for c in CASES if c != "crossverify_S1c"]  # that one takes minutes: ask for it
@@ -287,7 +352,7 @@ def verify(cases: Optional[List[str]] = typer.Argument(None, help="case names (d
         fail(f"unknown verification case {unknown[0]!r}; known: {', '.join(CASES)}")
     results = run_cases(names)
     if as_json:
-        typer.echo(json.dumps({name: r.values for name, r in results.items()}, indent=2))
+        typer.echo(json.dumps({name: r.as_json() for name, r in results.items()}, indent=2))
     else:
         for name, r in results.items():
             typer.echo(f"{name}: {'PASS' if r.passed else 'FAIL'}  ({r.description})")
@@ -295,6 +360,13 @@ def verify(cases: Optional[List[str]] = typer.Argument(None, help="case names (d
                 typer.echo(f"  {c.line()}")
     if not all(r.passed for r in results.values()):
         raise typer.Exit(1)
+
+
+def _has_display() -> bool:
+    """Whether a viewer window can open here: always on macOS and Windows; on Linux, an X or Wayland display."""
+    import os
+
+    return not sys.platform.startswith("linux") or bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
 
 
 @app.command()
@@ -305,8 +377,14 @@ def replay(log: Path = typer.Argument(..., help="run.mcap"),
     from netsim.log.reader import LogError
     from netsim.replay.rerun_replay import build_recording
 
+    spawn = (save is None) if spawn is None else spawn
+    if spawn and not _has_display():
+        fail("no display to open the Rerun viewer on: write a recording with --save RUN.rrd and open it where "
+             "there is one (rerun RUN.rrd)")
+    if save is not None:
+        _output_file(save, "--save")
     try:
-        r = build_recording(log, save=save, spawn=(save is None) if spawn is None else spawn)
+        r = build_recording(log, save=save, spawn=spawn)
     except LogError as exc:
         fail(str(exc))
     typer.echo(f"{r.n_frames} frames" + (f" -> {r.saved}" if r.saved else ""))
@@ -319,8 +397,11 @@ def plot(log: Path = typer.Argument(..., help="run.mcap"),
     from netsim.log.reader import LogError
     from netsim.replay.plots import make_plots
 
+    if not log.exists():
+        fail(f"{log}: no such log file")
+    folder = _output_folder(out if out is not None else log.parent / "plots", "--out")
     try:
-        paths = make_plots(log, out if out is not None else log.parent / "plots")
+        paths = make_plots(log, folder)
     except LogError as exc:
         fail(str(exc))
     for p in paths:

@@ -738,7 +738,8 @@ class OutputConfig(_Model):
     """What is logged and how often."""
 
     period: float = Field(0.01, gt=0, description="output period of node states and scalars [s]")
-    progress: Literal["auto"] | bool = Field("auto", description="progress bar: true, false, or auto (only on a terminal)")
+    progress: Literal["auto"] | bool = Field("auto", description="progress on stderr: auto or true (a bar on a terminal, "
+                                               "elsewhere a line every 30 s of wall time with the time left) or false")
     checkpoints: list[float] = Field(
         default_factory=list, description="simulated times [s] at which the run writes its whole state to "
         "OUT/checkpoints/ (each rounded to a sample time); `netsim run CONFIG --from OUT@t` continues from one")

@@ -151,9 +151,16 @@ def load_config(path: str | Path | None, overrides: list[str] | None = None,
     if path is not None:
         source = str(path)
         p = Path(path)
+        if p.is_dir():
+            raise ConfigError(f"{source}: is a folder, not a config file (give a scenario's .yaml, e.g. configs/zenit.yaml)")
         if not p.is_file():
             raise ConfigError(f"{source}: no such config file")
-        text = p.read_text()
+        try:
+            text = p.read_text(encoding="utf-8")
+        except UnicodeDecodeError:
+            raise ConfigError(f"{source}: not a YAML text file (it is not UTF-8 text)") from None
+        except OSError as exc:
+            raise ConfigError(f"{source}: cannot be read ({exc.strerror})") from None
         try:
             root = yaml.compose(text)
             data = yaml.safe_load(text)
@@ -163,8 +170,9 @@ def load_config(path: str | Path | None, overrides: list[str] | None = None,
             problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
             raise ConfigError(f"{source}{line}: invalid YAML: {problem}") from None
         refuse_duplicate_keys(root, source)
-        if data is None:
-            data = {}
+        if data is None:  # an empty file would otherwise run the schema's default 6 s scenario unasked
+            raise ConfigError(f"{source}: the config file is empty (a scenario needs at least one section, "
+                              "e.g. net: or sim:)")
         if not isinstance(data, dict):
             raise ConfigError(f"{source}:1: <root>: expected a mapping of sections, got {type(data).__name__}")
     from_variants = apply_variants(data, list(variants or []), source)

@@ -69,6 +69,68 @@ def test_cli_missing_file(tmp_path):
     assert r.returncode == 2 and r.stderr.strip() == f"error: {tmp_path / 'nope.yaml'}: no such config file"
 
 
+PNG_HEADER = b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR"
+
+
+def _bad_inputs(tmp_path, configs_dir):
+    """(label, argv, what the one line must say) for inputs that once gave a traceback or misled."""
+    (tmp_path / "picture.png").write_bytes(PNG_HEADER)
+    (tmp_path / "empty.yaml").write_text("")
+    (tmp_path / "a_file").write_text("x")
+    log = tmp_path / "no_log.mcap"
+    return [
+        ("config not text", ["run", str(tmp_path / "picture.png")], "not a YAML text file (it is not UTF-8 text)"),
+        ("empty config", ["run", str(tmp_path / "empty.yaml")], "the config file is empty"),
+        ("folder as config", ["run", str(tmp_path)], "is a folder, not a config file"),
+        ("scenario as sweep", ["sweep", str(configs_dir / "zenit.yaml"), "--out", str(tmp_path / "sw")],
+         "a scenario config, not a sweep file"),
+        ("sweep not text", ["sweep", str(tmp_path / "picture.png"), "--out", str(tmp_path / "sw")],
+         "not a YAML text file"),
+        ("export into a missing folder", ["export", str(log), str(tmp_path / "nope" / "out.npz")],
+         "the folder " + str(tmp_path / "nope") + " does not exist"),
+        ("scene into a missing folder", ["scene", str(configs_dir / "deploy_5m.yaml"), "-o",
+                                         str(tmp_path / "nope" / "s.xml")], "does not exist"),
+        ("plot into a file", ["plot", str(log), "--out", str(tmp_path / "a_file" / "plots")], "no such log file"),
+    ]
+
+
+@pytest.mark.parametrize("case", range(8))
+def test_cli_bad_input_is_one_line_exit_2(tmp_path, configs_dir, case):
+    label, argv, expected = _bad_inputs(tmp_path, configs_dir)[case]
+    r = netsim(*argv)
+    lines = r.stderr.strip().splitlines()
+    assert r.returncode == 2, f"{label}: exit {r.returncode}, stderr {r.stderr[-500:]}"
+    assert "Traceback" not in r.stderr + r.stdout, f"{label}: {r.stderr[-500:]}"
+    assert len(lines) == 1 and expected in lines[0], f"{label}: {r.stderr}"
+
+
+def test_cli_plot_into_a_file_names_the_file(tmp_path, configs_dir):
+    run = tmp_path / "run"
+    assert netsim("run", str(configs_dir / "deploy_5m.yaml"), "--set", "sim.duration=0.02", "--out", str(run)).returncode == 0
+    (tmp_path / "a_file").write_text("x")
+    r = netsim("plot", str(run / "run.mcap"), "--out", str(tmp_path / "a_file" / "plots"))
+    assert r.returncode == 2 and r.stderr.strip() == (f"error: --out {tmp_path / 'a_file' / 'plots'}: "
+                                                     f"{tmp_path / 'a_file'} is a file, not a folder"), r.stderr
+
+
+def test_cli_replay_without_display_says_how(tmp_path, configs_dir):
+    import os
+
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    r = subprocess.run([*NETSIM, "replay", str(tmp_path / "run.mcap")], capture_output=True, text=True, env=env,
+                       timeout=120)
+    if sys.platform.startswith("linux"):
+        assert r.returncode == 2 and r.stderr.strip().startswith("error: no display to open the Rerun viewer on"), r.stderr
+        assert "--save" in r.stderr
+
+
+def test_cli_reference_engine_warns_how_long(configs_dir, tmp_path):
+    r = netsim("run", str(configs_dir / "capture_cylinder.yaml"), "--set", "sim.duration=0.002", "--out",
+               str(tmp_path / "ref"))
+    assert r.returncode == 0, r.stderr
+    assert "warning: engine: reference" in r.stderr and "--engine mujoco" in r.stderr, r.stderr
+
+
 def test_cli_bad_override(configs_dir, tmp_path):
     r = netsim("run", str(configs_dir / "deploy_5m.yaml"), "--set", "sim.duratoin=1", "--out", str(tmp_path))
     assert r.returncode == 2 and r.stderr.strip() == "error: --set: sim.duratoin: unknown key", r.stderr

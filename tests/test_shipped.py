@@ -38,8 +38,12 @@ def test_verify_json():
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stdout + r.stderr
     data = json.loads(r.stdout)
-    assert abs(data["thread_hanging_mass"]["elongation_m"] - 0.0981) / 0.0981 < 0.01
-    assert data["thread_pair"]["tension_law_max_rel_error"] < 0.02
+    hanging = data["thread_hanging_mass"]["checks"]["elongation_m"]
+    assert abs(hanging["measured"] - 0.0981) / 0.0981 < 0.01, f"elongation {hanging['measured']} m, not 0.0981 m"
+    assert hanging["expected"] == 0.0981 and hanging["passed"], hanging
+    pair = data["thread_pair"]
+    assert pair["checks"]["tension_law_max_rel_error"]["measured"] < 0.02, pair["checks"]
+    assert pair["passed"] and data["thread_hanging_mass"]["passed"]
 
 
 # packages that must not depend on the physics engine, and the one-way import order

@@ -49,6 +49,14 @@ class RunLog:
     status: dict[str, str] = field(default_factory=dict)
     truncated: bool = False
 
+    def __repr__(self) -> str:
+        """One line (the arrays would fill a notebook cell): samples, span, sizes, parts and how it ended."""
+        span = f"{self.t[0]:g}..{self.t[-1]:g} s" if len(self.t) else "no samples"
+        ended = self.status.get("status", "truncated" if self.truncated else "unknown")
+        return (f"RunLog({len(self.t)} samples, {span}, {self.pos.shape[1] if self.pos.ndim == 3 else 0} nodes, "
+                f"{self.tension.shape[1] if self.tension.ndim == 2 else 0} threads, parts={sorted(self.parts)}, "
+                f"status={ended!r})")
+
     # ------------------------------------------------------------------ by component
     def part(self, key: str) -> dict | None:
         """The record of component ``key`` (``net``, ``winch``, ``target``, ``cord/closing_1``), or None."""

@@ -249,25 +249,47 @@ class Runner:
 
 
 class _Progress:
-    """A minimal progress bar on stderr (rich), updated once per output sample."""
+    """Progress on stderr, updated once per output sample: a bar (rich) on a terminal; elsewhere (a job's log,
+    a pipe) one line every ``LINE_PERIOD_S`` of wall time with the simulated time and an estimate of the time
+    left."""
+
+    LINE_PERIOD_S = 30.0
 
     def __init__(self, total_s: float):
-        from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
-
-        self._p = Progress(TextColumn("simulating"), BarColumn(), TextColumn("{task.completed:.2f}/{task.total:.2f} s"),
-                           TimeRemainingColumn(), transient=True)
-        self._p.start()
-        self._task = self._p.add_task("sim", total=total_s)
+        self._total, self._wall0 = total_s, time.perf_counter()
         self._last = 0.0
+        self._p = None
+        if sys.stderr.isatty():
+            from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+            self._p = Progress(TextColumn("simulating"), BarColumn(),
+                               TextColumn("{task.completed:.2f}/{task.total:.2f} s"), TimeRemainingColumn(),
+                               transient=True)
+            self._p.start()
+            self._task = self._p.add_task("sim", total=total_s)
+        self._t0: float | None = None
 
     def update(self, t: float) -> None:
         now = time.perf_counter()
-        if now - self._last > 0.1:
-            self._p.update(self._task, completed=t)
+        if self._p is not None:
+            if now - self._last > 0.1:
+                self._p.update(self._task, completed=t)
+                self._last = now
+            return
+        if self._t0 is None:  # a resumed run starts at its checkpoint's time
+            self._t0, self._last = t, now
+            return
+        if now - self._last >= self.LINE_PERIOD_S:
             self._last = now
+            elapsed = now - self._wall0
+            rate = (t - self._t0) / elapsed if elapsed > 0 else 0.0
+            left = f", about {(self._total - t) / rate:.0f} s left" if rate > 0 else ""
+            print(f"simulated {t:.2f}/{self._total:.2f} s ({100 * t / self._total:.0f} %), {elapsed:.0f} s of wall"
+                  f"{left}", file=sys.stderr, flush=True)
 
     def close(self) -> None:
-        self._p.stop()
+        if self._p is not None:
+            self._p.stop()
 
 
 def _nan_allowed(value) -> bool:
@@ -277,4 +299,5 @@ def _nan_allowed(value) -> bool:
 
 
 def progress_wanted(setting: str | bool) -> bool:
-    return setting is True or (setting == "auto" and sys.stderr.isatty())
+    """``output.progress``: true or auto show progress (auto: a bar on a terminal, a line every 30 s elsewhere)."""
+    return setting is True or setting == "auto"

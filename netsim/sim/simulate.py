@@ -5,6 +5,7 @@ import json
 import platform
 import signal
 import subprocess
+import tempfile
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -28,9 +29,13 @@ from netsim.sim.runner import CheckpointPlan, Runner, RunResult, progress_wanted
 
 @dataclass
 class RunOutput:
+    """What :func:`simulate` returns: how the run ended, its metrics (metrics.json's keys) and its log
+    (read back from run.mcap: in memory whether or not a folder was given)."""
+
     result: RunResult
     metrics: dict
     out_dir: Path | None
+    log: RunLog | None = None
 
 
 def build(cfg: Config) -> tuple[LumpedNet, Scene]:
@@ -51,10 +56,16 @@ def _git_sha() -> str:
         return "unknown"
 
 
-def run_metadata(cfg: Config) -> dict[str, str]:
+def versions() -> dict[str, str]:
+    """The versions a result depends on (recorded in every log and metrics.json; ``netsim --version``).
+    A chaotic run's details differ between MuJoCo minor versions: a table says which one ran it."""
     return {"netsim": netsim.__version__, "mujoco": mujoco.__version__, "numpy": np.__version__,
-            "python": platform.python_version(), "engine": cfg.engine, "scenario": cfg.name,
-            "seed": str(cfg.sim.seed), "git_sha": _git_sha()}
+            "python": platform.python_version()}
+
+
+def run_metadata(cfg: Config) -> dict[str, str]:
+    return {**versions(), "engine": cfg.engine, "scenario": cfg.name, "seed": str(cfg.sim.seed),
+            "git_sha": _git_sha()}
 
 
 @contextmanager
@@ -93,8 +104,10 @@ def make_engine(cfg: Config):
 def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[Sink, ...] = (),
              progress: bool | None = None, resume_from: str | Path | None = None,
              checkpoints: bool = True) -> RunOutput:
-    """Run a scenario. With ``out_dir``: writes run.mcap, metrics.json, config.yaml (and scene.xml
-    for the MuJoCo engine) there, and the checkpoints the config asks for (``checkpoints=False``: none).
+    """Run a scenario and return its metrics and log (:class:`RunOutput`). With ``out_dir``: writes
+    run.mcap, metrics.json, config.yaml (and scene.xml for the MuJoCo engine) there, and the checkpoints
+    the config asks for (``checkpoints=False``: none); without it, the log goes to a temporary folder that
+    is removed once it has been read back into memory.
     ``resume_from``: a checkpoint, a run folder (its last checkpoint) or ``RUN_DIR@t``; the run continues
     from that state to ``cfg.sim.duration`` (netsim.sim.checkpoint); the log holds the samples from there."""
     from netsim.sim import checkpoint as ckpt_io
@@ -117,35 +130,41 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
                               f"t = {engine.time:g} s")
     config_yaml = dump_config(cfg)
     sinks: list[Sink] = list(extra_sinks)
-    out = Path(out_dir) if out_dir is not None else None
+    scratch = tempfile.TemporaryDirectory(prefix="netsim_") if out_dir is None else None
+    out = Path(out_dir) if out_dir is not None else Path(scratch.name)
     plan = None
-    if out is not None:
+    try:
         out.mkdir(parents=True, exist_ok=True)
         (out / "config.yaml").write_text(config_yaml)
         if scene_xml:
             (out / "scene.xml").write_text(scene_xml)
         sinks.append(McapSink(out / "run.mcap"))
-        if checkpoints and cfg.engine == "mujoco":
+        if checkpoints and cfg.engine == "mujoco" and scratch is None:
             plan = CheckpointPlan(folder=out / ckpt_io.CHECKPOINT_DIR, times=cfg.output.checkpoints,
                                   at_end=cfg.output.checkpoint_at_end, config_yaml=config_yaml)
-    runner = Runner(engine, net, cfg.sim.duration, cfg.output.period, sinks, divergence=cfg.sim.divergence,
-                    progress=progress_wanted(cfg.output.progress) if progress is None else progress,
-                    checkpoints=plan)
-    metadata = run_metadata(cfg)
-    if ckpt is not None:
-        metadata["resumed_from"] = str(path)
-        metadata["resumed_at_s"] = repr(ckpt["t_s"])
-    header = RunHeader(config_yaml=config_yaml, scene_xml=scene_xml, topology={}, metadata=metadata)
-    result = runner.run(header)  # it handles SIGTERM itself (netsim.sim.runner.Runner.run)
-    metrics: dict = {"status": result.status, "message": result.message}
-    if out is not None:
-        metrics.update(metrics_from_log(read_log(out / "run.mcap")))
+        runner = Runner(engine, net, cfg.sim.duration, cfg.output.period, sinks, divergence=cfg.sim.divergence,
+                        progress=progress_wanted(cfg.output.progress) if progress is None else progress,
+                        checkpoints=plan)
+        metadata = run_metadata(cfg)
+        if ckpt is not None:
+            metadata["resumed_from"] = str(path)
+            metadata["resumed_at_s"] = repr(ckpt["t_s"])
+        header = RunHeader(config_yaml=config_yaml, scene_xml=scene_xml, topology={}, metadata=metadata)
+        result = runner.run(header)  # it handles SIGTERM itself (netsim.sim.runner.Runner.run)
+        metrics: dict = {"status": result.status, "message": result.message}
+        log = read_log(out / "run.mcap")
+        metrics.update(metrics_from_log(log))
         metrics["wall_time_s"] = result.wall_time_s
         metrics.update(engine.diagnostics())
         if ckpt is not None:
             metrics["resumed_at_s"] = ckpt["t_s"]
-        (out / "metrics.json").write_text(json.dumps(metrics, indent=2) + "\n")
-    return RunOutput(result=result, metrics=metrics, out_dir=out)
+        metrics.update({f"{name}_version": v for name, v in versions().items()})
+        if scratch is None:
+            (out / "metrics.json").write_text(json.dumps(metrics, indent=2) + "\n")
+    finally:
+        if scratch is not None:
+            scratch.cleanup()
+    return RunOutput(result=result, metrics=metrics, out_dir=None if scratch is not None else out, log=log)
 
 
 #: what a resumed run may change in its config; everything else the state fixes. The orbit and the chaser's

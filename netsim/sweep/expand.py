@@ -99,16 +99,26 @@ def load_sweep(path: str | Path) -> Sweep:
     """Read and check a sweep file (one-line ConfigError on a problem)."""
     path = Path(path)
     src = str(path)
+    if path.is_dir():
+        raise ConfigError(f"{src}: is a folder, not a sweep file (e.g. configs/sweeps/headline_mc.yaml)")
     if not path.is_file():
         raise ConfigError(f"{src}: no such sweep file")
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
         root = yaml.compose(text)
         data = yaml.safe_load(text) or {}
+    except UnicodeDecodeError:
+        raise ConfigError(f"{src}: not a YAML text file (it is not UTF-8 text)") from None
     except yaml.YAMLError as exc:
         raise ConfigError(f"{src}: invalid YAML: {getattr(exc, 'problem', exc)}") from None
     refuse_duplicate_keys(root, src)
+    if not isinstance(data, dict):
+        raise ConfigError(f"{src}: expected a mapping (name:, base:, axes:, ...), got {type(data).__name__}")
     known = {"name", "description", "base", "set", "variants", "from", "seed", "samples", "axes", "metrics", "table"}
+    scenario_sections = {"net", "sim", "target", "chaser", "winch", "tether", "closing", "ejection", "output"}
+    if "axes" not in data and "base" not in data and scenario_sections & set(data):
+        raise ConfigError(f"{src}: a scenario config, not a sweep file (a sweep file names its base: and axes:); "
+                          "run a scenario with `netsim run`")
     for key in data:
         if key not in known:
             raise _err(src, str(key), "unknown key")

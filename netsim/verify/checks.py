@@ -51,7 +51,17 @@ class CaseResult:
 
     @property
     def passed(self) -> bool:
-        return all(c.passed for c in self.checks)
+        """True when every check passed; a case that checked nothing has not passed."""
+        return bool(self.checks) and all(c.passed for c in self.checks)
+
+    def as_json(self) -> dict:
+        """What ``netsim verify --json`` prints for the case: pass/fail, each check's measured and expected
+        values with its tolerance, and the extra reported values."""
+        return {"passed": self.passed, "description": self.description,
+                "checks": {c.quantity: {"measured": c.measured, "expected": c.expected, "rel_tol": c.rel_tol,
+                                        "abs_tol": c.abs_tol, "unit": c.unit, "passed": c.passed}
+                           for c in self.checks},
+                "extra": dict(self.extra)}
 
     @property
     def values(self) -> dict[str, float]:
