@@ -2,8 +2,10 @@
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import mujoco
+import pytest
 
 import netsim
 
@@ -40,3 +42,12 @@ def test_runlog_repr_is_one_short_line(configs_dir):
 def test_cli_version():
     r = subprocess.run([sys.executable, "-m", "netsim.cli", "--version"], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0 and r.stdout.split()[:4] == ["netsim", netsim.__version__, "mujoco", mujoco.__version__]
+
+
+@pytest.mark.slow
+def test_the_tutorial_runs(tmp_path):
+    """examples/tutorial.py is the API page's script: it must run as the page shows it."""
+    r = subprocess.run([sys.executable, "examples/tutorial.py"], capture_output=True, text=True, timeout=300,
+                       cwd=Path(__file__).resolve().parent.parent)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "A_max = 0.99" in r.stdout, r.stdout

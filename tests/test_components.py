@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from netsim import load_config
-from netsim.components.base import Component, SceneParts
+from netsim.lifecycle import Component, SceneParts
 from netsim.components.chaser import ChaserComponent
 from netsim.components.net import NetComponent
 from netsim.components.tether import TetherComponent, chaser_centre, design, initial_line_length

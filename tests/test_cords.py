@@ -6,7 +6,7 @@ import numpy as np
 
 from pathlib import Path
 
-from netsim.components.base import SceneParts
+from netsim.lifecycle import SceneParts
 from netsim.config_io import load_config
 from netsim.components.cord import CordComponent, CordDesign
 from netsim.verify.cords import cord_ring

@@ -46,20 +46,28 @@ def test_verify_json():
     assert pair["passed"] and data["thread_hanging_mass"]["passed"]
 
 
-# packages that must not depend on the physics engine, and the one-way import order
+# packages that must not depend on the physics engine, and the one-way import order: every forbidden direction
+# is named here. The layers, bottom up: observe, jit, laws, net, metrics, log | lifecycle (the components' hooks),
+# contact, slender, tether, targets | scene | components | sim | reference | replay, sweep, verify, cli
 FORBIDDEN = {
     "netsim/laws": {"mujoco", "netsim.scene", "netsim.sim", "netsim.reference", "netsim.components", "netsim.log"},
     # the engine loop and the runner are generic: they call the hooks of whatever components a scene has
     "netsim/sim/engine.py": {"netsim.components", "netsim.tether", "netsim.contact"},
     "netsim/sim/runner.py": {"netsim.components", "netsim.tether", "netsim.contact"},
-    "netsim/scene/builder.py": {"netsim.components.net", "netsim.components.tether", "netsim.components.winch",
-                                "netsim.components.chaser", "netsim.components.target"},
-    "netsim/net": {"mujoco", "netsim.scene", "netsim.sim", "netsim.log"},
+    # the scene builder sees components only through the lifecycle (netsim.lifecycle), never a component module
+    "netsim/scene": {"netsim.components", "netsim.sim", "netsim.reference"},
+    "netsim/lifecycle.py": {"netsim.components", "netsim.scene", "netsim.sim", "netsim.reference"},
+    "netsim/net": {"mujoco", "netsim.scene", "netsim.sim", "netsim.log", "netsim.components"},
     "netsim/contact": {"mujoco", "netsim.scene", "netsim.sim", "netsim.reference", "netsim.components"},
-    "netsim/metrics": {"mujoco", "netsim.scene", "netsim.sim"},
-    "netsim/log": {"mujoco", "netsim.sim", "netsim.scene"},
-    "netsim/reference": {"mujoco", "netsim.scene"},
-    "netsim/replay": {"mujoco", "netsim.sim", "netsim.scene"},
+    "netsim/tether": {"netsim.components", "netsim.sim", "netsim.reference"},
+    "netsim/slender": {"netsim.components", "netsim.sim", "netsim.reference", "netsim.scene"},
+    "netsim/targets": {"netsim.components", "netsim.sim", "netsim.reference", "netsim.scene"},
+    "netsim/metrics": {"mujoco", "netsim.scene", "netsim.sim", "netsim.components"},
+    "netsim/log": {"mujoco", "netsim.sim", "netsim.scene", "netsim.components"},
+    "netsim/observe": {"mujoco", "netsim.components", "netsim.scene", "netsim.sim", "netsim.reference"},
+    # the reference integrator is independent of MuJoCo's scene and of its components
+    "netsim/reference": {"mujoco", "netsim.scene", "netsim.components"},
+    "netsim/replay": {"mujoco", "netsim.sim", "netsim.scene", "netsim.components"},
 }
 
 

@@ -2,14 +2,14 @@
 
 Each entry of :data:`REGISTRY` reads its config section(s) and returns the components it stands for
 (or none). Adding a physical part means: its module here, its config section, and one entry below.
-The scene builder and the engine only see :class:`~netsim.components.base.Component` objects.
+The scene builder and the engine only see :class:`~netsim.lifecycle.Component` objects.
 """
 from __future__ import annotations
 
 from typing import Callable
 
 
-from netsim.components.base import Component, SceneParts
+from netsim.lifecycle import Component, SceneParts
 from netsim.config import Config
 from netsim.net.model import LumpedNet
 

@@ -10,34 +10,11 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from netsim.components.base import Component, SceneParts
+from netsim.lifecycle import Component, SceneParts
 from netsim.config import ChaserConfig
-from netsim.jit import njit
-from netsim.laws.quaternion import quat_to_mat_into
+from netsim.tether.kernels import body_point_state
 
 CHASER, PORT = "chaser", "chaser/port"
-
-
-@njit(cache=True)
-def chaser_point_state(qpos, qvel, qadr, dadr, fixed_pos, local, R, out_p, out_v):
-    """World position and velocity of a point fixed in the chaser (``local`` [3] in its frame);
-    ``qadr`` < 0: the chaser is fixed at ``fixed_pos``. Writes R [3, 3], out_p [3], out_v [3]."""
-    if qadr < 0:
-        for a in range(3):
-            out_p[a] = fixed_pos[a] + local[a]
-            out_v[a] = 0.0
-            for b in range(3):
-                R[a, b] = 1.0 if a == b else 0.0
-        return
-    quat_to_mat_into(qpos[qadr + 3: qadr + 7], R)
-    # free joint: linear velocity in the world frame, angular velocity in the body frame
-    wx, wy, wz = qvel[dadr + 3], qvel[dadr + 4], qvel[dadr + 5]
-    cx = wy * local[2] - wz * local[1]
-    cy = wz * local[0] - wx * local[2]
-    cz = wx * local[1] - wy * local[0]
-    for a in range(3):
-        out_p[a] = qpos[qadr + a] + R[a, 0] * local[0] + R[a, 1] * local[1] + R[a, 2] * local[2]
-        out_v[a] = qvel[dadr + a] + R[a, 0] * cx + R[a, 1] * cy + R[a, 2] * cz
 
 
 class ChaserComponent(Component):
@@ -93,7 +70,7 @@ class ChaserComponent(Component):
 
     def port_state(self) -> tuple[np.ndarray, np.ndarray]:
         """(world position [3] m, velocity [3] m/s) of the port now (new arrays)."""
-        chaser_point_state(self.data.qpos, self.data.qvel, self.qadr, self.dadr, self.centre, self.port_local,
+        body_point_state(self.data.qpos, self.data.qvel, self.qadr, self.dadr, self.centre, self.port_local,
                            self._R, self._p, self._v)
         return self._p.copy(), self._v.copy()
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from netsim.components.base import Component
+from netsim.lifecycle import Component
 from netsim.components.cord import CordComponent, CordDesign
 from netsim.config import WinchConfig, WinchPhase
 from netsim.scene import names

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from netsim.components.base import Component, SceneParts
+from netsim.lifecycle import Component, SceneParts
 from netsim.components.rows import (LIMIT_TENDON as _LIMIT_TENDON, peak_limit_force, polyline_length, row_force,
                                     tendon_length_and_rate)
 from netsim.laws.tendon_limit import elastic_energy, spring_energy_at_force, thread_solver_parameters

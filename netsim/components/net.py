@@ -9,8 +9,8 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from netsim.components.base import Component, SceneParts
-from netsim.components.net_observables import NetReadout
+from netsim.lifecycle import Component, SceneParts
+from netsim.net.readout import NetReadout
 from netsim.components.rows import LIMIT_TENDON as _LIMIT_TENDON, peak_limit_force
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
 from netsim.metrics.energy import kinetic_energy

@@ -16,7 +16,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from netsim.components.base import Component
+from netsim.lifecycle import Component
 from netsim.config import OrbitConfig
 from netsim.laws import orbit as law
 

@@ -25,7 +25,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from netsim.components.base import Component
+from netsim.lifecycle import Component
 from netsim.config import PropulsionConfig
 
 G0_M_S2 = 9.80665  # standard gravity, the specific impulse's unit [m/s^2]

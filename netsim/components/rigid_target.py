@@ -18,7 +18,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from netsim.components.base import Component, SceneParts
+from netsim.lifecycle import Component, SceneParts
 from netsim.components.target import ContactStiffness, node_geom_table
 from netsim.laws.quaternion import euler_xyz_to_quat
 from netsim.laws.rigid_body import torque_free_step

@@ -21,8 +21,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from netsim.components.base import Component, SceneParts
-from netsim.components.target_observables import contact_observables
+from netsim.lifecycle import Component, SceneParts
+from netsim.contact.observables import contact_observables
 from netsim.contact.pairs import pair_solver_parameters
 from netsim.laws.tendon_limit import elastic_energy, spring_energy_at_force
 from netsim.scene import collision, names

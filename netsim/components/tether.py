@@ -36,7 +36,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from netsim.components.base import Component, SceneParts
+from netsim.lifecycle import Component, SceneParts
 from netsim.components.chaser import PORT
 from netsim.components.winch import DRUM_SITE
 from netsim.config import ChaserConfig, TetherConfig

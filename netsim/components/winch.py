@@ -50,7 +50,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from netsim.components.base import Component, SceneParts
+from netsim.lifecycle import Component, SceneParts
 from netsim.components.chaser import CHASER
 from netsim.components.rows import EQUALITY as _EQUALITY, row_force
 from netsim.config import WinchConfig

@@ -112,7 +112,7 @@ class PerSample:
 
 
 class Publisher:
-    """Anything that puts observables in the log: every scene component (netsim.components.base.Component
+    """Anything that puts observables in the log: every scene component (netsim.lifecycle.Component
     adds the simulation lifecycle to this) and the engine's books (netsim.observe.system).
 
     ``kind`` names its role; ``prefix`` tells instances of one kind apart; ``key`` is its name in the

@@ -66,8 +66,8 @@ from typing import Sequence
 import numpy as np
 from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
 
-from netsim.components.base import Component
-from netsim.components.net_observables import NetReadout
+from netsim.lifecycle import Component
+from netsim.net.readout import NetReadout
 from netsim.metrics.energy import kinetic_energy, linear_momentum
 from netsim.net.model import LumpedNet
 from netsim.reference import kernels
@@ -98,7 +98,7 @@ class ReferenceContacts(Component):
         self.engine = engine
 
     def observables(self) -> list:
-        from netsim.components.target_observables import contact_observables
+        from netsim.contact.observables import contact_observables
 
         def read(engine) -> dict:
             c = self.engine.contact_state()

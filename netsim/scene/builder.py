@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from netsim.components.base import Component, SceneParts
+from netsim.lifecycle import Component, SceneParts
 from netsim.net.model import LumpedNet
 
 # the threads' collision skin (net.thread_contact: skin) is a flex without elasticity on purpose: the tendon

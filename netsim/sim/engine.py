@@ -1,6 +1,6 @@
 """The MuJoCo engine: owns ``MjData`` for a compiled :class:`~netsim.scene.builder.Scene`, steps it, and
 calls the components' per-step hooks. It imports no component: the scene's parts are duck-typed
-(netsim.components.base), and the loop calls only the hooks a component implements.
+(netsim.lifecycle), and the loop calls only the hooks a component implements.
 
 Timing convention: after :meth:`MujocoEngine.advance`, ``time``, node positions and velocities are at
 the end of the last step; thread tensions are the forces applied during that step (for the implicit

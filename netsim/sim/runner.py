@@ -111,7 +111,7 @@ class Runner:
 
     def parts_record(self, first: Sample) -> dict:
         """The topology attachment: per component key its kind, prefix, whether it anchors the system
-        to the world, its own record (netsim.components.base.Component.topology) and its declared
+        to the world, its own record (netsim.lifecycle.Component.topology) and its declared
         observables, with each array's shape as the first sample has it."""
         parts = {}
         for c, (key, obs) in zip(self._publishers, self._published):

@@ -6,10 +6,33 @@ from __future__ import annotations
 
 import numpy as np
 
-from netsim.components.chaser import chaser_point_state
 from netsim.jit import njit
 from netsim.slender.chain_bending import bending_joint
+from netsim.laws.quaternion import quat_to_mat_into
 from netsim.laws.tendon_limit import implicit_row
+
+@njit(cache=True)
+def body_point_state(qpos, qvel, qadr, dadr, fixed_pos, local, R, out_p, out_v):
+    """World position and velocity of a point fixed in a free body (``local`` [3] in its frame; the chaser's
+    tether port): ``qadr``/``dadr`` its free joint's addresses, < 0: the body is fixed at ``fixed_pos``. Writes R [3, 3], out_p [3], out_v [3]."""
+    if qadr < 0:
+        for a in range(3):
+            out_p[a] = fixed_pos[a] + local[a]
+            out_v[a] = 0.0
+            for b in range(3):
+                R[a, b] = 1.0 if a == b else 0.0
+        return
+    quat_to_mat_into(qpos[qadr + 3: qadr + 7], R)
+    # free joint: linear velocity in the world frame, angular velocity in the body frame
+    wx, wy, wz = qvel[dadr + 3], qvel[dadr + 4], qvel[dadr + 5]
+    cx = wy * local[2] - wz * local[1]
+    cy = wz * local[0] - wx * local[2]
+    cz = wx * local[1] - wy * local[0]
+    for a in range(3):
+        out_p[a] = qpos[qadr + a] + R[a, 0] * local[0] + R[a, 1] * local[1] + R[a, 2] * local[2]
+        out_v[a] = qvel[dadr + a] + R[a, 0] * cx + R[a, 1] * cy + R[a, 2] * cz
+
+
 
 @njit(cache=True)
 def _add_chaser_force(qfrc, dadr, R, centre, point, f):
@@ -90,7 +113,7 @@ def line_piece(qpos, qvel, chaser_qadr, chaser_dadr, chaser_fixed_centre, port_l
     """Port state (written into R [3, 3], port [3], v_port [3]) and the straight paid-out piece from the
     port to the line's last released point (a 3-slide body: end_qadr/end_dadr, end_pos0): returns its
     (length [m], lengthening rate [m/s])."""
-    chaser_point_state(qpos, qvel, chaser_qadr, chaser_dadr, chaser_fixed_centre, port_local, R, port, v_port)
+    body_point_state(qpos, qvel, chaser_qadr, chaser_dadr, chaser_fixed_centre, port_local, R, port, v_port)
     ux = end_pos0[0] + (qpos[end_qadr] if end_qadr >= 0 else 0.0) - port[0]
     uy = end_pos0[1] + (qpos[end_qadr + 1] if end_qadr >= 0 else 0.0) - port[1]
     uz = end_pos0[2] + (qpos[end_qadr + 2] if end_qadr >= 0 else 0.0) - port[2]

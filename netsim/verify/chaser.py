@@ -15,7 +15,7 @@ def station_keeping(disturbance_N: float = 0.5, duration_s: float = 600.0, settl
     across it (F_db = bit / period, the dead band of the smallest pulse: the minimum impulse bit, or one step at
     full thrust if that is more), and the thrusters' delta-v
     over the settled window equals the disturbance's impulse over the mass to 2 %."""
-    from netsim.components.base import SceneParts
+    from netsim.lifecycle import SceneParts
     from netsim.components.chaser import ChaserComponent
     from netsim.components.propulsion import PropulsionComponent
 

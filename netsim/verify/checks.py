@@ -57,11 +57,15 @@ class CaseResult:
     def as_json(self) -> dict:
         """What ``netsim verify --json`` prints for the case: pass/fail, each check's measured and expected
         values with its tolerance, and the extra reported values."""
-        return {"passed": self.passed, "description": self.description,
-                "checks": {c.quantity: {"measured": c.measured, "expected": c.expected, "rel_tol": c.rel_tol,
-                                        "abs_tol": c.abs_tol, "unit": c.unit, "passed": c.passed}
+        def number(x):
+            return None if x is None else float(x)
+
+        return {"passed": bool(self.passed), "description": self.description,
+                "checks": {c.quantity: {"measured": number(c.measured), "expected": number(c.expected),
+                                        "rel_tol": number(c.rel_tol), "abs_tol": number(c.abs_tol), "unit": c.unit,
+                                        "passed": bool(c.passed)}
                            for c in self.checks},
-                "extra": dict(self.extra)}
+                "extra": {k: (v.item() if hasattr(v, "item") else v) for k, v in self.extra.items()}}
 
     @property
     def values(self) -> dict[str, float]:

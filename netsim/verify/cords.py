@@ -4,7 +4,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from netsim.components.base import SceneParts
+from netsim.lifecycle import SceneParts
 from netsim.components.cord import CordComponent, CordDesign
 from netsim.verify.checks import CaseResult, Check
 
