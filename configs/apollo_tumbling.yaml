@@ -1,11 +1,11 @@
-# S5 — a tumbling Apollo-like upper stage, no closing mechanism (shared/spec/scenarios.md S5; target
-# model.md §11, scenes/apollo_stage/). Every value is the published input unless a comment says it is
+# S5 — a tumbling Apollo-like upper stage, no closing mechanism (docs/models/scenarios.md S5; target
+# docs/models/targets.md#target-bodies, scenes/apollo_stage/). Every value is the published input unless a comment says it is
 # netsim's choice.
 #   scenario 1 (nominal):   netsim run configs/apollo_tumbling.yaml
 #   scenario 2:             netsim run configs/apollo_tumbling.yaml -V scenario2
 #   a perturbation:         netsim run configs/apollo_tumbling.yaml -V scenario2 -V x_offset_4m
 #   the robustness table:   netsim sweep configs/sweeps/robustness.yaml --out runs/sweeps/robustness --workers 2
-# Bending stiffness of the threads (the source's second case) is not modelled yet (model.md §6).
+# Bending stiffness of the threads (the source's second case) is not modelled yet (docs/models/bending.md#augmented-model).
 name: apollo_tumbling
 description: "S5: 20 m net thrown at an Apollo-like stage 10 m away spinning 5 deg/s, 120 s, no closing"
 net:

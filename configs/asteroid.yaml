@@ -1,4 +1,4 @@
-# S10 — a small Bennu-like asteroid (scenarios.md S10; scenes/asteroid_bennu_like/): a 40 m net on a
+# S10 — a small Bennu-like asteroid (docs/models/scenarios.md S10; scenes/asteroid_bennu_like/): a 40 m net on a
 # 3 mm tether, free then locked at 22 s, corner-only closure at 22 s.
 name: asteroid
 description: "S10: 40 m net (2 m mesh, 4 kg corner masses) against a 25 m rock asteroid spinning 4e-4 rad/s, corner-only closure at 22 s, 60 s"
@@ -13,7 +13,7 @@ net:
   density: 1390.0              # rho_net [kg/m^3]
   young_modulus: 70.0e+9       # E_net [Pa]
   axial_damping_ratio: 0.106   # xi_a [-]
-  damping_frequency: null      # computed (model.md §3)
+  damping_frequency: null      # computed (docs/models/net.md#thread-tension)
   corner_mass_density: 2700.0
 ejection:
   stowing_ratio: 0.05          # alpha_net
@@ -40,7 +40,7 @@ tether:
   young_modulus: 70.0e+9       # E_t [Pa]
   # netsim's choices (the source gives only xi_b): segment damping ratio, segment length, drum capacity
   axial_damping_ratio: 0.5
-  bending: true                # EI = E pi r^4 / 4 (solid rod; model.md §6 gives the braid limits)
+  bending: true                # EI = E pi r^4 / 4 (solid rod; docs/models/bending.md#augmented-model gives the braid limits)
   segment_length: 1.0          # [m]; stiffness is EA/L for any segment count (tests/test_tether.py)
   max_length: 80.0             # [m] on the drum: D5 pays out 4 m/s for 13 s
   attach_node: null            # the central knot (node 265)
@@ -66,7 +66,7 @@ sim:
   timestep: 1.0e-3
   thread_law: predictive
   integrator: euler
-  # the cheapest converged solver for this 533-node net at 1 ms (docs/solver_study.md, BENCHMARKS.md):
+  # the cheapest converged solver for this 533-node net at 1 ms (docs/notes/solver_study.md, BENCHMARKS.md):
   # pgs at 1e-8 closes the work-energy balance to 1e-14; newton costs 1.3 ms a step here, pgs 0.8 ms
   solver: pgs
   solver_tolerance: 1.0e-8

@@ -1,5 +1,5 @@
-# S4 — simplified capture of a fixed cylinder, the contact-model study (shared/spec/scenarios.md, S4;
-# physics in model.md §9). Every value below is the published input unless the comment says it is
+# S4 — simplified capture of a fixed cylinder, the contact-model study (docs/models/scenarios.md, S4;
+# physics in docs/models/contact.md#normal-force). Every value below is the published input unless the comment says it is
 # netsim's choice. Run every normal-force model with and without friction:
 #   netsim sweep configs/sweeps/capture_contact_models.yaml --out runs/sweeps/s4_models --workers 2
 name: capture_cylinder
@@ -33,7 +33,7 @@ target:
   poisson_ratio: 0.33          # nu_Al [-]
 contact:
   normal_model: hunt_crossley
-  friction: bristle            # damped bristle (model.md §9, preferred)
+  friction: bristle            # damped bristle (docs/models/contact.md#normal-force, preferred)
   node_node: true              # knot-knot and knot-bullet spheres (alpha_c net-net 0.05)
   hertz_divisor: 10.0          # the source's lumping correction
   net_poisson_ratio: 0.36

@@ -1,4 +1,4 @@
-# S3 — deployment of a 22 m net with chaser, tether and winch (shared/spec/scenarios.md S3; model.md §8).
+# S3 — deployment of a 22 m net with chaser, tether and winch (docs/models/scenarios.md S3; docs/models/chaser_tether_winch.md#chaser).
 # Controls D1-D6 by name:  netsim run configs/deploy_tether_22m.yaml --set winch.control=D4
 # No-tether baseline:     netsim run configs/deploy_tether_22m.yaml --set tether.enabled=false
 name: deploy_tether_22m
@@ -14,7 +14,7 @@ net:
   density: 1390.0              # rho_net [kg/m^3]
   young_modulus: 70.0e+9       # E_net [Pa]
   axial_damping_ratio: 0.106   # xi_a [-]
-  damping_frequency: null      # computed (model.md §3)
+  damping_frequency: null      # computed (docs/models/net.md#thread-tension)
   corner_mass_density: 2700.0
 ejection:
   stowing_ratio: 0.05          # alpha_net: stowed in a 1.1 m square (22 m x 0.05)
@@ -28,7 +28,7 @@ chaser:
   velocity: [0.0, 0.0, 0.0]
 winch:
   spool: static                # the source's: a non-rotating store; the line picks the cable up (rho_l v^2). -V drum_spool: wound on the turning drum
-  control: D1                  # D1 free throughout (model.md §8); D2-D5 switch at t_w; D6 pays out 2 m/s from 0
+  control: D1                  # D1 free throughout (docs/models/chaser_tether_winch.md#chaser); D2-D5 switch at t_w; D6 pays out 2 m/s from 0
   switch_time: 17.0            # t_w [s]
   brake_force: 0.0             # [N] free spooling without friction
   radius: 0.05                 # r_w [m]
@@ -41,7 +41,7 @@ tether:
   young_modulus: 70.0e+9       # E_t [Pa]
   # netsim's choices (the source gives only xi_b): segment damping ratio, segment length, drum capacity
   axial_damping_ratio: 0.5
-  bending: true                # EI = E pi r^4 / 4 (solid rod; model.md §6 gives the braid limits)
+  bending: true                # EI = E pi r^4 / 4 (solid rod; docs/models/bending.md#augmented-model gives the braid limits)
   segment_length: 1.0          # [m]; stiffness is EA/L for any segment count (tests/test_tether.py)
   max_length: 80.0             # [m] on the drum: D5 pays out 4 m/s for 13 s
   attach_node: null            # the central knot (node 265)
@@ -52,7 +52,7 @@ sim:
   timestep: 1.0e-3
   thread_law: predictive
   integrator: euler
-  # the cheapest converged solver for this 533-node net at 1 ms (docs/solver_study.md, BENCHMARKS.md):
+  # the cheapest converged solver for this 533-node net at 1 ms (docs/notes/solver_study.md, BENCHMARKS.md):
   # pgs at 1e-8 closes the work-energy balance to 1e-14; newton costs 1.3 ms a step here, pgs 0.8 ms
   solver: pgs
   solver_tolerance: 1.0e-8

@@ -1,6 +1,6 @@
 # S9 — Envisat spinning 5 deg/s about an axis parallel to z through its CoM, perimeter-interlaced
-# standard closure at 15 s (scenarios.md S9; scenes/envisat/). The lumped net's threads do not touch
-# the target (model.md §9): where they pass through the 5 cm antenna or the 12 cm array the capture
+# standard closure at 15 s (docs/models/scenarios.md S9; scenes/envisat/). The lumped net's threads do not touch
+# the target (docs/models/contact.md#normal-force): where they pass through the 5 cm antenna or the 12 cm array the capture
 # metrics count it (threads_through_target_max, thread_penetration_max_m).
 name: envisat
 description: "S9: 22 m tethered net, perimeter-interlaced closure at 15 s, Envisat spinning 5 deg/s about z, 60 s"
@@ -15,7 +15,7 @@ net:
   density: 1390.0              # rho_net [kg/m^3]
   young_modulus: 70.0e+9       # E_net [Pa]
   axial_damping_ratio: 0.106   # xi_a [-]
-  damping_frequency: null      # computed (model.md §3)
+  damping_frequency: null      # computed (docs/models/net.md#thread-tension)
   corner_mass_density: 2700.0
 ejection:
   stowing_ratio: 0.05          # alpha_net: stowed in a 1.1 m square (22 m x 0.05)
@@ -42,7 +42,7 @@ tether:
   young_modulus: 70.0e+9       # E_t [Pa]
   # netsim's choices (the source gives only xi_b): segment damping ratio, segment length, drum capacity
   axial_damping_ratio: 0.5
-  bending: true                # EI = E pi r^4 / 4 (solid rod; model.md §6 gives the braid limits)
+  bending: true                # EI = E pi r^4 / 4 (solid rod; docs/models/bending.md#augmented-model gives the braid limits)
   segment_length: 1.0          # [m]; stiffness is EA/L for any segment count (tests/test_tether.py)
   max_length: 80.0             # [m] on the drum: D5 pays out 4 m/s for 13 s
   attach_node: null            # the central knot (node 265)
@@ -71,7 +71,7 @@ sim:
   timestep: 1.0e-3
   thread_law: predictive
   integrator: euler
-  # the cheapest converged solver for this 533-node net at 1 ms (docs/solver_study.md, BENCHMARKS.md):
+  # the cheapest converged solver for this 533-node net at 1 ms (docs/notes/solver_study.md, BENCHMARKS.md):
   # pgs at 1e-8 closes the work-energy balance to 1e-14; newton costs 1.3 ms a step here, pgs 0.8 ms
   solver: pgs
   solver_tolerance: 1.0e-8
@@ -80,13 +80,13 @@ output:
   period: 0.02                 # [s]
 variants:
   drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum
-  # the cable net (model.md §7, docs/cable_net.md): 4 sections per thread with the thread's mass along it, and the
+  # the cable net (docs/models/cable_net.md#cable-model, docs/notes/cable_net.md): 4 sections per thread with the thread's mass along it, and the
   # threads' collision skin; 5e-4 s (the sections' axial mode), pgs 1e-10 (cg does not converge on the sections)
-  # with the predictive law's reach and turning term (their light, short sections' books: docs/cable_net.md, "The
+  # with the predictive law's reach and turning term (their light, short sections' books: docs/notes/cable_net.md, "The
   # cable net's books"; at 1e-3 s its books break over jittered draws, configs/sweeps/s9_cable_mc.yaml: use -V cable_net_fast)
   cable_net: {net.model: cable, net.cable_sections: 4, net.thread_contact: skin, sim.timestep: 5.0e-4,
               sim.solver_tolerance: 1.0e-10, sim.thread_reach_speed: 1.0, sim.thread_turning_stretch: true}
-  # the cable net at >= 0.25x real time on one core (docs/cable_net.md, "S9 at a quarter of real time"): 2 sections
+  # the cable net at >= 0.25x real time on one core (docs/notes/cable_net.md, "S9 at a quarter of real time"): 2 sections
   # per thread at 1 ms; their light middle points are kicked by the skin and the cords within a step, so the reach
   # is 10 m/s (at 1 m/s the books rose 6 E0 at the cinch, at 10 m/s 5e-4 E0)
   cable_net_fast: {net.model: cable, net.cable_sections: 2, net.thread_contact: skin, sim.timestep: 1.0e-3,

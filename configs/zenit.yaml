@@ -1,5 +1,5 @@
 # S7 — the headline mission: the tethered 22 m net captures a Zenit-2 stage 2 and the tether-actuated
-# closing mechanism cinches it shut (shared/spec/scenarios.md S7; model.md §10; scenes/zenit2/).
+# closing mechanism cinches it shut (docs/models/scenarios.md S7; docs/models/closing.md#cords-and-rings; scenes/zenit2/).
 #   netsim run configs/zenit.yaml                      (the README quick start)
 #   netsim run configs/zenit.yaml -V many_rings        (a ring at every side knot instead of the published 3)
 #   netsim sweep configs/sweeps/s7_s9.yaml --out runs/sweeps/s7_s9   (S7 steps, S9; S8/S10: closures.yaml)
@@ -17,7 +17,7 @@ net:
   density: 1390.0              # rho_net [kg/m^3]
   young_modulus: 70.0e+9       # E_net [Pa]
   axial_damping_ratio: 0.106   # xi_a [-]
-  damping_frequency: null      # computed (model.md §3)
+  damping_frequency: null      # computed (docs/models/net.md#thread-tension)
   corner_mass_density: 2700.0
   # netsim's choice, the most physical of its models: the threads' collision skin meets the stage's hulls, so a
   # thread cannot cut through the tube wall the way the source's knots-only net does; -V knots runs the source's
@@ -35,7 +35,7 @@ chaser:
 winch:
   spool: static                # the source's: a non-rotating store; the line picks the cable up (rho_l v^2). -V drum_spool: wound on the turning drum
   control: C1                  # free; the closing activation switches it to the PD law below (closing:)
-  # model.md §10: dL_t/dt = -(K_P d + K_D dd/dt), reeling in, d = the cords' length along the mouth;
+  # docs/models/closing.md#cords-and-rings: dL_t/dt = -(K_P d + K_D dd/dt), reeling in, d = the cords' length along the mouth;
   # K_P = 0.1 1/s, K_D = -0.01 in the source's reel-in convention (here pd_kp = -K_P, pd_kd = -K_D)
   pd_quantity: cord_perimeter
   pd_setpoint: 0.0
@@ -56,7 +56,7 @@ tether:
   young_modulus: 70.0e+9       # E_t [Pa]
   # netsim's choices (the source gives only xi_b): segment damping ratio, segment length, drum capacity
   axial_damping_ratio: 0.5
-  bending: true                # EI = E pi r^4 / 4 (solid rod; model.md §6 gives the braid limits)
+  bending: true                # EI = E pi r^4 / 4 (solid rod; docs/models/bending.md#augmented-model gives the braid limits)
   segment_length: 1.0          # [m]; stiffness is EA/L for any segment count (tests/test_tether.py)
   max_length: 80.0             # [m] on the drum: D5 pays out 4 m/s for 13 s
   attach_node: null            # the central knot (node 265)
@@ -76,7 +76,7 @@ contact:
   # netsim's choice: a thread's contact with the stage is found up to 1 m/s x h (2 mm) before it touches, and
   # its row pushes only in a step that would carry it in (netsim/contact/speculative.py). Found only once sunk
   # in, the threads lying across the stage rattled on it at ~1 m/s, up to 2.5 mm deep, and fed the books
-  # (docs/cable_net.md, "Speculative skin contacts"); -V skin_late_contacts runs without it
+  # (docs/notes/cable_net.md, "Speculative skin contacts"); -V skin_late_contacts runs without it
   skin_reach_speed: 1.0
 closing:
   kind: tether                 # 4 cords on the chaser's winch: port -> central knot -> net corner -> side rings -> next corner
@@ -100,16 +100,16 @@ sim:
   # the predictive law's reach (netsim/laws/tendon_limit.py, "Reach"): a slack thread that a kick of up to 1 m/s
   # within the step would carry taut gets its row in the step, so a knot a contact or a cord kicks meets its threads'
   # springs in the same solve. It takes the books' rise from 3.7e-3 to 1.6e-4 E0 for 1.26x the run wall time
-  # (93.6 -> 118.0 s, docs/validation.md); -V no_reach runs without it (the tables of docs/results.md ran so)
+  # (93.6 -> 118.0 s, docs/notes/validation.md); -V no_reach runs without it (the tables of docs/notes/results.md ran so)
   thread_reach_speed: 1.0
   # a step that carried threads taut without their rows (the corner threads under the cords' kicks, at up to 5 m/s,
   # beyond the reach) and whose missed springs hold more than 1 mJ is taken again with those rows, up to twice
   # (netsim/laws/tendon_limit.py, "Retry"): on the skinned headline the rise falls from 3.7e-2 to 1.8e-3 E0
-  # for 1.05x the wall time (docs/validation.md)
+  # for 1.05x the wall time (docs/notes/validation.md)
   thread_retries: 2
   thread_retry_energy: 1.0e-3
   integrator: euler
-  # the cheapest converged solver for this 533-node net at 1 ms (docs/solver_study.md, BENCHMARKS.md):
+  # the cheapest converged solver for this 533-node net at 1 ms (docs/notes/solver_study.md, BENCHMARKS.md):
   # pgs at 1e-8 closes the work-energy balance to 1e-14; newton costs 1.3 ms a step here, pgs 0.8 ms
   solver: pgs
   solver_tolerance: 1.0e-8
@@ -121,17 +121,17 @@ variants:
   many_rings: {closing.rings: every_node}
   step_1e-3: {sim.timestep: 1.0e-3}
   step_5e-4: {sim.timestep: 5.0e-4}
-  # the cable net (model.md §7, docs/cable_net.md): 4 sections per thread with the thread's mass along it, and the
+  # the cable net (docs/models/cable_net.md#cable-model, docs/notes/cable_net.md): 4 sections per thread with the thread's mass along it, and the
   # threads' collision skin; 5e-4 s (the sections' axial mode), pgs 1e-10 (cg does not converge on the sections),
-  # and the predictive law's turning term (the sections' books, docs/cable_net.md; the reach is the headline's own)
+  # and the predictive law's turning term (the sections' books, docs/notes/cable_net.md; the reach is the headline's own)
   cable_net: {net.model: cable, net.cable_sections: 4, net.thread_contact: skin, sim.timestep: 5.0e-4,
               sim.solver_tolerance: 1.0e-10, sim.thread_turning_stretch: true}
   # the fast cable net: 2 sections per thread at 1 ms with a reach of 10 m/s (their light middle points are kicked
-  # within a step; S9 at >= 0.25x real time, docs/cable_net.md, "S9 at a quarter of real time")
+  # within a step; S9 at >= 0.25x real time, docs/notes/cable_net.md, "S9 at a quarter of real time")
   cable_net_fast: {net.model: cable, net.cable_sections: 2, net.thread_contact: skin, sim.timestep: 1.0e-3,
                    sim.solver_tolerance: 1.0e-10, sim.thread_reach_speed: 10.0, sim.thread_turning_stretch: true}
   # the source's lumped net: only the knots' spheres meet the stage, so its threads pass through the tube (a belt,
-  # not a bag: docs/validation.md); the tables that reproduce the source's run with it
+  # not a bag: docs/notes/validation.md); the tables that reproduce the source's run with it
   knots: {net.thread_contact: knots}
   skin: {net.thread_contact: skin}  # the default, by name: a sweep sets it beside -V knots
   # the skin's contacts found only once a thread has sunk in (cheaper: a third of the wall time, but the threads
@@ -141,13 +141,13 @@ variants:
   mesh_hulls: {target.decomposition.solid: mesh}
   # the hulls overlapped by up to 2 cm across the decomposition's cut faces (netsim/targets/seams.py): a knot or thread
   # pressed into a seam is pushed out of the surface instead of squeezed sideways between two hulls (the skinned
-  # headline's chattering knot at the engine end, docs/cable_net.md). It acts on the hulls of the mesh as drawn
+  # headline's chattering knot at the engine end, docs/notes/cable_net.md). It acts on the hulls of the mesh as drawn
   # (-V mesh_hulls -V seams): the reachable solid's hulls already overlap at their cuts and share no seam face
   seams: {target.seam_overlap: 0.02}
-  # the predictive law without its reach (every table of docs/results.md ran so)
+  # the predictive law without its reach (every table of docs/notes/results.md ran so)
   no_reach: {sim.thread_reach_speed: 0.0, sim.thread_retries: 0, sim.thread_retry_energy: 0.0}
   # a reach of 3 m/s (before 2026-12-22 a kick of 3 m/s within 2 ms, and only where a solref could express the row:
-  # with the skin on overlapped hulls, rise 7.6e-2 -> 9.2e-3 E0 at no cost, docs/cable_net.md)
+  # with the skin on overlapped hulls, rise 7.6e-2 -> 9.2e-3 E0 at no cost, docs/notes/cable_net.md)
   reach: {sim.thread_reach_speed: 3.0}
   # instead of the reach, the step checked and taken again when it carried threads taut without their rows and
   # their springs hold more than 1 mJ (netsim/laws/tendon_limit.py, "Retry"): rise 2.0e-4 E0, 138 s, 6335 steps again
@@ -155,14 +155,14 @@ variants:
   # the reach alone, without the retry
   no_retry: {sim.thread_retries: 0, sim.thread_retry_energy: 0.0}
   # the 1 N lock's sliding mode: reel per step no more than takes each cord to the limit, instead of the per-step
-  # relay that jerks a cord to tens of N and back every few steps (docs/validation.md, "the headline's energy")
+  # relay that jerks a cord to tens of N and back every few steps (docs/notes/validation.md, "the headline's energy")
   take_up_lock: {winch.tension_lock: take_up}
   # S12 (issue #20, after the capture): resume the shipped run's end state, spin the stage up to 5 deg/s about its
   # long axis, take it into an 800 km orbit (radial +z: the chaser above the stage) with the chaser holding station
   # (thrusters, reaction wheels), 600 s more. The winch takes the towing law of s13_tow: the line tensioned to 5 N
   # for 30 s, then locked. A tension law left on reels the stage in whatever its set point (a constant pull on a
   # free stage accelerates it towards the chaser: 5 N reeled all 10 m in in 190 s), as the source's closing law
-  # did (docs/post_capture.md; --set takeover.winch=null runs it so):
+  # did (docs/notes/post_capture.md; --set takeover.winch=null runs it so):
   #   netsim run configs/zenit.yaml --out runs/zenit
   #   netsim run configs/zenit.yaml -V s12_detumble --from runs/zenit --out runs/s12
   s12_detumble: {sim.duration: 720.0, output.period: 0.2, orbit.enabled: true, orbit.altitude: 800.0e+3,

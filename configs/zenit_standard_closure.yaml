@@ -1,5 +1,5 @@
-# S8 — Zenit-2 rotating 5 deg/s about its long axis, standard closing mechanisms (scenarios.md S8;
-# model.md §10). The main tether is free during deployment and locked at 15 s; the closing winches in
+# S8 — Zenit-2 rotating 5 deg/s about its long axis, standard closing mechanisms (docs/models/scenarios.md S8;
+# docs/models/closing.md#cords-and-rings). The main tether is free during deployment and locked at 15 s; the closing winches in
 # the corner masses reel in from 15 s.
 #   netsim run configs/zenit_standard_closure.yaml                   (perimeter-interlaced, axis across the shot)
 #   netsim run configs/zenit_standard_closure.yaml -V corner_only
@@ -18,7 +18,7 @@ net:
   density: 1390.0              # rho_net [kg/m^3]
   young_modulus: 70.0e+9       # E_net [Pa]
   axial_damping_ratio: 0.106   # xi_a [-]
-  damping_frequency: null      # computed (model.md §3)
+  damping_frequency: null      # computed (docs/models/net.md#thread-tension)
   corner_mass_density: 2700.0
 ejection:
   stowing_ratio: 0.05          # alpha_net: stowed in a 1.1 m square (22 m x 0.05)
@@ -45,7 +45,7 @@ tether:
   young_modulus: 70.0e+9       # E_t [Pa]
   # netsim's choices (the source gives only xi_b): segment damping ratio, segment length, drum capacity
   axial_damping_ratio: 0.5
-  bending: true                # EI = E pi r^4 / 4 (solid rod; model.md §6 gives the braid limits)
+  bending: true                # EI = E pi r^4 / 4 (solid rod; docs/models/bending.md#augmented-model gives the braid limits)
   segment_length: 1.0          # [m]; stiffness is EA/L for any segment count (tests/test_tether.py)
   max_length: 80.0             # [m] on the drum: D5 pays out 4 m/s for 13 s
   attach_node: null            # the central knot (node 265)
@@ -78,7 +78,7 @@ sim:
   timestep: 1.0e-3
   thread_law: predictive
   integrator: euler
-  # the cheapest converged solver for this 533-node net at 1 ms (docs/solver_study.md, BENCHMARKS.md):
+  # the cheapest converged solver for this 533-node net at 1 ms (docs/notes/solver_study.md, BENCHMARKS.md):
   # pgs at 1e-8 closes the work-energy balance to 1e-14; newton costs 1.3 ms a step here, pgs 0.8 ms
   solver: pgs
   solver_tolerance: 1.0e-8

@@ -1,5 +1,5 @@
-# S6 — Zenit-2 stage 2 capture with the tether controls C1-C6, non-rotating (shared/spec/scenarios.md
-# S6; model.md §8 controls, §11 target; scenes/zenit2/). System as S3 (configs/deploy_tether_22m.yaml).
+# S6 — Zenit-2 stage 2 capture with the tether controls C1-C6, non-rotating (docs/models/scenarios.md
+# S6; docs/models/chaser_tether_winch.md#chaser controls, §11 target; scenes/zenit2/). System as S3 (configs/deploy_tether_22m.yaml).
 #   netsim run configs/zenit_tether_controls.yaml --set winch.control=C3
 #   netsim sweep configs/sweeps/s6_spools.yaml --out runs/sweeps/s6_spools          (C1-C6: first contact, beyond-distal windows, closure, re-opening,
 #                                      peak tether tension)
@@ -16,7 +16,7 @@ net:
   density: 1390.0              # rho_net [kg/m^3]
   young_modulus: 70.0e+9       # E_net [Pa]
   axial_damping_ratio: 0.106   # xi_a [-]
-  damping_frequency: null      # computed (model.md §3)
+  damping_frequency: null      # computed (docs/models/net.md#thread-tension)
   corner_mass_density: 2700.0
 ejection:
   stowing_ratio: 0.05          # alpha_net: stowed in a 1.1 m square (22 m x 0.05)
@@ -30,7 +30,7 @@ chaser:
   velocity: [0.0, 0.0, 0.0]
 winch:
   spool: static                # the source's: a non-rotating store; the line picks the cable up (rho_l v^2). -V drum_spool: wound on the turning drum
-  control: C1                  # C1 free throughout; C2-C6 reel in or pay out in a window (model.md §8)
+  control: C1                  # C1 free throughout; C2-C6 reel in or pay out in a window (docs/models/chaser_tether_winch.md#chaser)
   switch_time: 17.0            # t_w [s]
   brake_force: 0.0             # [N] free spooling without friction
   radius: 0.05                 # r_w [m]
@@ -43,7 +43,7 @@ tether:
   young_modulus: 70.0e+9       # E_t [Pa]
   # netsim's choices (the source gives only xi_b): segment damping ratio, segment length, drum capacity
   axial_damping_ratio: 0.5
-  bending: true                # EI = E pi r^4 / 4 (solid rod; model.md §6 gives the braid limits)
+  bending: true                # EI = E pi r^4 / 4 (solid rod; docs/models/bending.md#augmented-model gives the braid limits)
   segment_length: 1.0          # [m]; stiffness is EA/L for any segment count (tests/test_tether.py)
   max_length: 80.0             # [m] on the drum: D5 pays out 4 m/s for 13 s
   attach_node: null            # the central knot (node 265)
@@ -59,7 +59,7 @@ target:
   material: aluminium
 contact:
   node_node: false
-  static_friction_al_al: 0.42  # model.md §11: Al-Al 0.42-0.45, Al-net 0.15-0.19 (S4's values)
+  static_friction_al_al: 0.42  # docs/models/targets.md#target-bodies: Al-Al 0.42-0.45, Al-net 0.15-0.19 (S4's values)
   static_friction_al_net: 0.19
   linear_reference_speed: 2.5  # netsim's choice: the corner masses' ejection speed sizes the linear model
 sim:
@@ -69,7 +69,7 @@ sim:
   timestep: 1.0e-3
   thread_law: predictive
   integrator: euler
-  # the cheapest converged solver for this 533-node net at 1 ms (docs/solver_study.md, BENCHMARKS.md):
+  # the cheapest converged solver for this 533-node net at 1 ms (docs/notes/solver_study.md, BENCHMARKS.md):
   # pgs at 1e-8 closes the work-energy balance to 1e-14; newton costs 1.3 ms a step here, pgs 0.8 ms
   solver: pgs
   solver_tolerance: 1.0e-8

@@ -25,7 +25,7 @@ class _Model(BaseModel):
 
 
 class NetConfig(_Model):
-    """Square net of model.md §1-2 (lumped masses at the knots)."""
+    """Square net of docs/models/net.md#topology (lumped masses at the knots)."""
 
     nodes_per_side: int = Field(6, ge=2, le=201, description="Ns, knots per side of the net proper [-]")
     mesh_length: float = Field(1.0, gt=0, description="l0, unstretched length of an inner thread [m]")
@@ -46,17 +46,17 @@ class NetConfig(_Model):
     damping_frequency: float | None = Field(
         None, gt=0,
         description="omega_n1 in c = 2 xi_a k / omega_n1 [rad/s]; default: the lowest non-rigid natural "
-        "frequency of the flat taut net (model.md §3), computed")
+        "frequency of the flat taut net (docs/models/net.md#thread-tension), computed")
     corner_mass_density: float = Field(2700.0, gt=0, description="rho_CM, corner-mass density (sphere radius) [kg/m^3]")
     bending: Literal["none", "solid_rod", "independent_fibres", "given"] = Field(
-        "none", description="the threads' bending stiffness (model.md §6, the augmented model; netsim/slender/beam.py): "
+        "none", description="the threads' bending stiffness (docs/models/bending.md#augmented-model, the augmented model; netsim/slender/beam.py): "
         "'none', the standard model (axial only); 'solid_rod' EI = E_f pi r^4 / 4; 'independent_fibres' "
         "EI = beta E_f pi r^2 r_f^2 / 4; 'given' EI = net.bending_rigidity. EA stays E_net pi r^2 in every case")
     fibre_modulus: float = Field(73e9, gt=0, description="E_f, the braid's fibre modulus (Technora) [Pa]")
     fibre_radius: float = Field(6e-6, gt=0, description="r_f, one fibre's radius, bending 'independent_fibres' "
                                 "(a 12 um aramid filament) [m]")
     packing: float = Field(0.3425, gt=0, le=1, description="beta, the braid's packing, bending 'independent_fibres' "
-                           "(0.3425 matches the measured Technora braid's EA to the limit, model.md §6) [-]")
+                           "(0.3425 matches the measured Technora braid's EA to the limit, docs/models/bending.md#augmented-model) [-]")
     bending_rigidity: float = Field(1.34e-6, gt=0, description="EI of an inner thread, bending 'given' (default: "
                                     "the measured Technora braid); a corner thread's is (r_CT / r_net)^2 times it, "
                                     "as a braid's EI grows with its fibre count [N m^2]")
@@ -71,17 +71,17 @@ class NetConfig(_Model):
         "knots", description="what of the net meets a mesh target: 'knots' (the lumped net: the knots' spheres, "
         "so threads pass through parts thinner than the mesh) or 'skin', the threads too: a 1D flex over the knots "
         "as a collision skin of the threads' radius, its contact forces shared by each thread's two knots "
-        "(docs/cable_net.md; no mass or dofs added) [-]")
+        "(docs/notes/cable_net.md; no mass or dofs added) [-]")
     thread_self_contact: bool = Field(
         False, description="with net.thread_contact 'skin': the threads' skin also meets itself (thread-thread "
-        "contact, frictional, with the skin's contact law; its cost: docs/cable_net.md) [-]")
+        "contact, frictional, with the skin's contact law; its cost: docs/notes/cable_net.md) [-]")
     model: Literal["lumped", "cable"] = Field(
-        "lumped", description="'lumped' (model.md §1-3: each thread's mass at its two knots) or 'cable' (model.md §7: "
+        "lumped", description="'lumped' (docs/models/net.md#topology: each thread's mass at its two knots) or 'cable' (docs/models/cable_net.md#cable-model: "
         "each thread a chain of net.cable_sections sections with its mass along it, placed by net.cable_mass; "
         "netsim/net/cable.py) [-]")
     cable_sections: int = Field(4, ge=2, le=64, description="sections per thread of the 'cable' net [-]")
     cable_mass: Literal["lumped_chain", "source"] = Field(
-        "lumped_chain", description="where a 'cable' net's thread mass goes: 'source' (model.md §7: the knots keep only "
+        "lumped_chain", description="where a 'cable' net's thread mass goes: 'source' (docs/models/cable_net.md#cable-model: the knots keep only "
         "m_knot and m_CM, the section points carry the threads; a knot's axial mode then needs steps of ~1e-5 s) or "
         "'lumped_chain' (each section's mass at its two ends, as the lumped net and the tether's beads do; runs at "
         "5e-4 s with 4 sections) [-]")
@@ -97,7 +97,7 @@ class NetConfig(_Model):
                              "the threads' skin meeting itself")
         if self.model == "cable" and self.cable_mass == "source" and self.knot_length <= 0:
             raise ValueError("net.cable_mass = 'source' needs net.knot_length > 0: its knots carry only their own "
-                             "mass rho pi r^2 l_knot (model.md §7), and a massless knot has no dynamics")
+                             "mass rho pi r^2 l_knot (docs/models/cable_net.md#cable-model), and a massless knot has no dynamics")
         return self
 
     @property
@@ -106,7 +106,7 @@ class NetConfig(_Model):
 
 
 class PerturbationConfig(_Model):
-    """Robustness perturbations of the ejection (model.md §4)."""
+    """Robustness perturbations of the ejection (docs/models/net.md#stowed-state-and-ejection)."""
 
     failed_corner: int | None = Field(None, ge=1, le=4, description="corner mass 1..4 that fails, or none [-]")
     failed_corner_speed_factor: float = Field(
@@ -126,7 +126,7 @@ class PerturbationConfig(_Model):
 
 
 class EjectionConfig(_Model):
-    """Stowed state and ejection velocities (model.md §4)."""
+    """Stowed state and ejection velocities (docs/models/net.md#stowed-state-and-ejection)."""
 
     stowing_ratio: float = Field(0.25, gt=0, le=1, description="alpha_net, stowed pitch / mesh length [-]")
     corner_speed: float = Field(2.5, ge=0, description="v_e, corner-mass ejection speed [m/s]")
@@ -172,7 +172,7 @@ class SimConfig(_Model):
         "fast-turning threads such as the cable net's sections; netsim/laws/tendon_limit.py, 'Turning')")
     integrator: Literal["euler", "implicitfast"] = Field("euler", description="MuJoCo integrator")
     solver: Literal["cg", "newton", "pgs"] = Field(
-        "newton", description="MuJoCo constraint solver (defaults from docs/solver_study.md: newton converges in "
+        "newton", description="MuJoCo constraint solver (defaults from docs/notes/solver_study.md: newton converges in "
         "~2 iterations at 1e-3 s; see the configs for cg at 2e-5 s and pgs on the 533-node net)")
     solver_iterations: int = Field(20, ge=1, description="maximum constraint-solver iterations [-]")
     solver_tolerance: float = Field(1e-10, gt=0, description="constraint-solver tolerance [-]")
@@ -252,7 +252,7 @@ class PropulsionConfig(_Model):
 
 
 class ChaserConfig(_Model):
-    """The chaser spacecraft (model.md §8): a free-floating cube above the stowed net."""
+    """The chaser spacecraft (docs/models/chaser_tether_winch.md#chaser): a free-floating cube above the stowed net."""
 
     side: float = Field(1.5, gt=0, description="L_ch, cube side [m]")
     mass: float = Field(1600.0, gt=0, description="m_ch [kg]")
@@ -271,11 +271,11 @@ class WinchPhase(_Model):
 
 
 class WinchConfig(_Model):
-    """The winch on the chaser (model.md §8): a slider whose position is the paid-out length L_t, with
+    """The winch on the chaser (docs/models/chaser_tether_winch.md#chaser): a slider whose position is the paid-out length L_t, with
     the drum's inertia, a brake and a force-limited velocity servo (netsim/components/winch.py)."""
 
     control: Literal["custom", "D1", "D2", "D3", "D4", "D5", "D6", "C1", "C2", "C3", "C4", "C5", "C6"] = Field(
-        "custom", description="a named deployment (D1-D6) or capture (C1-C6) control of model.md §8 (sets the "
+        "custom", description="a named deployment (D1-D6) or capture (C1-C6) control of docs/models/chaser_tether_winch.md#chaser (sets the "
         "schedule), or 'custom'")
     switch_time: float = Field(17.0, ge=0, description="t_w, when the named controls D2-D5 leave free spooling [s]")
     schedule: tuple[WinchPhase, ...] = Field(
@@ -304,7 +304,7 @@ class WinchConfig(_Model):
                         "winch slider's armature)")
     pd_quantity: Literal["tether_tension", "net_distance", "cord_perimeter"] = Field(
         "tether_tension", description="measured quantity of mode 'pd': winch tension [N], chaser-net distance [m], "
-        "or the closing cords' mean length along the mouth [m] (tether-actuated closure, model.md §10)")
+        "or the closing cords' mean length along the mouth [m] (tether-actuated closure, docs/models/closing.md#cords-and-rings)")
     pd_setpoint: float = Field(0.0, description="set point of mode 'pd' [N or m]")
     pd_kp: float = Field(0.0, description="rate per unit error of mode 'pd' [m/s per N or 1/s]")
     pd_kd: float = Field(0.0, description="rate per unit error rate of mode 'pd' [m per N or -]")
@@ -334,7 +334,7 @@ class WinchConfig(_Model):
         return WinchLaw(**{k: getattr(self, k) for k in WinchLaw.model_fields})
 
     def phases(self) -> tuple[WinchPhase, ...]:
-        """The schedule in force: the named control's (model.md §8; configs/data/winch_controls.yaml, with
+        """The schedule in force: the named control's (docs/models/chaser_tether_winch.md#chaser; configs/data/winch_controls.yaml, with
         "t_w" the switch time) or the custom one."""
         if self.control == "custom":
             return self.schedule
@@ -388,12 +388,12 @@ def _data_file(name: str) -> Path:
 
 @lru_cache(maxsize=None)
 def named_winch_controls() -> dict:
-    """The named deployment (D1-D6) and capture (C1-C6) controls of model.md §8, read once."""
+    """The named deployment (D1-D6) and capture (C1-C6) controls of docs/models/chaser_tether_winch.md#chaser, read once."""
     return yaml.safe_load(_data_file("winch_controls.yaml").read_text())
 
 
 class TetherConfig(_Model):
-    """Main tether from the chaser's winch to a net node (model.md §8): a chain of beads joined by
+    """Main tether from the chaser's winch to a net node (docs/models/chaser_tether_winch.md#chaser): a chain of beads joined by
     tension-only segments, paid out from the winch bead by bead (netsim/tether)."""
 
     enabled: bool = Field(False, description="model the chaser, tether and winch")
@@ -448,7 +448,7 @@ class DecompositionConfig(_Model):
 
 
 class TargetConfig(_Model):
-    """The capture target (model.md §11).
+    """The capture target (docs/models/targets.md#target-bodies).
 
     ``cylinder``: a fixed, infinitely massive cylinder with its axis along z (scenario S4); its top,
     lateral and bottom faces (and rims) are contact surfaces; both engines.
@@ -509,7 +509,7 @@ class TargetConfig(_Model):
 
 
 class ClosingConfig(_Model):
-    """Closing mechanism (model.md §10; netsim/components/closing.py). Cords are tension-only elastic
+    """Closing mechanism (docs/models/closing.md#cords-and-rings; netsim/components/closing.py). Cords are tension-only elastic
     lines through frictionless rings on net nodes (spatial tendons through sites).
 
     - ``corner``: a cord from each corner mass to the next, reeled by a winch in the corner mass;
@@ -531,7 +531,7 @@ class ClosingConfig(_Model):
         "the source does not publish it. 1 N draws a 0.5 kg corner mass with its share of the 22 m net "
         "(about 1 kg) the 11 m to the mouth's centre in about 5 s, the time the cords' 0.5 m/s reel needs for "
         "a few metres: a pull of the cords' order, well below their 50 N limit; the outcome's sensitivity to it "
-        "(0.3, 1 and 3 N) is the S8/S10 table (configs/sweeps/closures.yaml, docs/validation.md)")
+        "(0.3, 1 and 3 N) is the S8/S10 table (configs/sweeps/closures.yaml, docs/notes/validation.md)")
     source_latch_distance: float = Field(
         1.0, gt=0, description="closing.model 'source': adjacent closing-path nodes this close are latched: a "
         "distance constraint holds them at most as far apart as they have come since [m]")
@@ -566,7 +566,7 @@ class ClosingConfig(_Model):
 
 
 class CaptureConfig(_Model):
-    """Thresholds of the capture assessment (metrics.md "Capture"; netsim/metrics/capture.py)."""
+    """Thresholds of the capture assessment (docs/models/metrics.md "Capture"; netsim/metrics/capture.py)."""
 
     closure_time_required: float = Field(
         10.0, gt=0, description="an envelopment at least this long is 'sufficient for closure' [s]")
@@ -583,10 +583,10 @@ class CaptureConfig(_Model):
         "quality_index", description="envelopment criterion (with the net in contact): 'quality_index', the share "
         "of the target's surface inside the nodes' convex hull and on the bag's side of the mouth is at least "
         "envelopment_threshold (the source's 'the net goes around the whole debris'); 'com_in_hull', the target's "
-        "centre of mass inside the nodes' convex hull (netsim's earlier criterion, metrics.md's example)")
+        "centre of mass inside the nodes' convex hull (netsim's earlier criterion, docs/models/metrics.md's example)")
     envelopment_threshold: float = Field(
         0.8, gt=0, le=1, description="'quality_index' envelopment: the smallest share of the target's surface "
-        "(area-weighted) inside the net [-]. From the 26 S5 logs (docs/validation.md, tools/envelopment_threshold.py): "
+        "(area-weighted) inside the net [-]. From the 26 S5 logs (docs/notes/validation.md, tools/envelopment_threshold.py): "
         "0.5 classifies every case as the CoM criterion does; 0.75, 0.8 and 0.9 change the same 5 (a plateau: the "
         "net holds too little of the stage in them); 0.95 changes 9. 0.8 lies inside the plateau")
     quality_period: float = Field(
@@ -604,7 +604,7 @@ class CaptureConfig(_Model):
 
 
 class ContactConfig(_Model):
-    """Compliant contact and friction (model.md §9), used when a target is present. Materials: the
+    """Compliant contact and friction (docs/models/contact.md#normal-force), used when a target is present. Materials: the
     net threads (E_net of ``net``, ``net_poisson_ratio``), the aluminium corner masses and the target."""
 
     normal_model: Literal["kelvin_voigt", "hunt_crossley", "herbert_mcwhannell", "lee_wang",
@@ -627,7 +627,7 @@ class ContactConfig(_Model):
     static_friction_al_al: float = Field(0.42, ge=0, description="mu_s, corner mass on an aluminium target [-]")
     static_friction_al_net: float = Field(0.19, ge=0, description="mu_s, net knot on an aluminium target [-]")
     static_friction_rock: float = Field(0.2, ge=0, description="mu_s of a rock target against knots and corner masses "
-                                        "(model.md §11: rock-net = rock-Al = 0.2) [-]")
+                                        "(docs/models/targets.md#target-bodies: rock-net = rock-Al = 0.2) [-]")
     restitution_slope_rock_net: float = Field(
         0.05, ge=0, description="alpha_c of knot-rock contacts; netsim's choice (the spec gives none): the knot's "
         "value against aluminium [s/m]")
@@ -654,13 +654,13 @@ class ContactConfig(_Model):
         "is the implicit law's at the true separation, so it pushes only in a step that would carry the thread "
         "in, and then stops it at the surface. 0: a contact is found once the thread has sunk in, up to its "
         "approach speed times the step, and the next step's stiff row throws it back out: a taut thread across "
-        "a curved hull rattles on it, up to 2.5 mm deep on the headline (docs/cable_net.md, 'Speculative skin "
+        "a curved hull rattles on it, up to 2.5 mm deep on the headline (docs/notes/cable_net.md, 'Speculative skin "
         "contacts') [m/s]")
     section_point_law: Literal["skin", "knots"] = Field(
         "skin", description="the contact law of a cable net's section points' spheres (net.model 'cable' with the "
         "skin): 'skin', the threads' own (contact.skin_law): a section point is a point of its thread, and with the "
         "knots' soft row its sphere sinks under a load until the skin's single capsule-mesh contact takes the load and "
-        "rocks along the section, feeding it energy (docs/cable_net.md, 'The skin at a seam, re-measured'); "
+        "rocks along the section, feeding it energy (docs/notes/cable_net.md, 'The skin at a seam, re-measured'); "
         "'knots', the knots' (contact.mujoco_law), netsim's before 2026-12-23 [-]")
     resolved_omega_h: float = Field(
         0.3, gt=0, le=0.6, description="'resolved' law: largest sqrt(k/m) h of a contact [-] (0.3: an impact "

@@ -46,12 +46,15 @@ class Component(Publisher):
     kind: ClassVar[str] = "component"
     #: True if a hook adds forces to ``qfrc_applied`` (or the body's own smooth forces do work): the
     #: engine then books the smooth forces' work (netsim.sim.engine.step_work)
-    applies_forces: ClassVar[bool] = False
-    #: True (set at bind) if this scene needs the component's ``mid_step``: the engine then splits MuJoCo's step
-    needs_mid_step: bool = False
+    applies_forces: bool = False  # (a class constant, or set per instance where the build decides it)
     #: how many times a step whose ``missed_rows`` offers rows may be taken again (0: it is never checked)
     retries: int = 0
     prefix: str = ""
+
+    @property
+    def needs_mid_step(self) -> bool:
+        """True (known at bind) if this scene needs the component's ``mid_step``: the engine then splits MuJoCo's step."""
+        return False
 
     def add_to_spec(self, spec: "mujoco.MjSpec", parts: "SceneParts") -> None:
         pass

@@ -1,4 +1,4 @@
-"""Threads that bend (model.md §6, netsim/slender/beam.py): the beam element's forces against its
+"""Threads that bend (docs/models/bending.md#augmented-model, netsim/slender/beam.py): the beam element's forces against its
 energy, its damping against the second law, the spec's cantilever, the zero-bending equivalence and
 S1c's books with bending on."""
 from __future__ import annotations
@@ -11,6 +11,7 @@ from netsim.slender.beam import beam_forces
 
 FD_TOL = 1e-8           # |f - (-grad U)| by central differences at eps 1e-6, relative to max |f|
 ROUND_OFF = 1e-12       # net force and moment of an internal force system, N and N m
+RIGIDITY_REL_TOL = 1e-12  # a beam element's 2 EI / l0 against the hand-computed value: round-off
 
 
 def _chain(rng, n=3):
@@ -92,10 +93,22 @@ def test_beam_damping_dissipates_and_spares_rigid_motion():
     assert np.abs(F).max() <= ROUND_OFF and np.abs(M).max() <= ROUND_OFF, (F, M)
 
 
+CANTILEVER_TOL = 0.01   # relative: the lumped cantilever's tip deflection against Euler-Bernoulli
+EQUIVALENCE_TOL_M = 1e-9  # position RMSE of the augmented model at EI = 0 against the standard one (round-off)
+
+
 def test_cantilever_within_one_percent_of_euler_bernoulli():
+    """A 0.5 m aluminium rod (r = 1 cm, E = 69 GPa, 2700 kg/m^3) clamped at one end, under its own weight and
+    262 N at the tip: delta = P L^3 / (3 EI) + w L^4 / (8 EI) = 0.020264 m (EI = E pi r^4 / 4 = 541.9 N m^2)."""
     from netsim.verify.bending import cantilever
 
     case = cantilever()
+    EI = 69e9 * np.pi * 0.01**4 / 4
+    w = 2700.0 * np.pi * 0.01**2 * 9.81  # N/m
+    expected = 262.0 * 0.5**3 / (3 * EI) + w * 0.5**4 / (8 * EI)
+    delta = {c.quantity: c.measured for c in case.checks}["tip_deflection_m"]
+    err = abs(delta - expected) / expected
+    assert err <= CANTILEVER_TOL, f"tip deflection {delta:.6g} m vs Euler-Bernoulli {expected:.6g} m ({100 * err:.3g} %)"
     assert case.passed, "; ".join(c.line() for c in case.checks)
 
 
@@ -103,6 +116,8 @@ def test_zero_bending_is_the_standard_model():
     from netsim.verify.bending import bending_zero_equivalence
 
     case = bending_zero_equivalence()
+    rmse = {c.quantity: c.measured for c in case.checks}["max_rmse_pos_m"]
+    assert rmse <= EQUIVALENCE_TOL_M, f"at EI = 0 the augmented model departs from the standard one by {rmse:.3g} m RMSE"
     assert case.passed, "; ".join(c.line() for c in case.checks)
     assert case.extra["dofs_augmented"] == 2 * case.extra["dofs_standard"], case.extra  # the rotors are there
 
@@ -122,7 +137,7 @@ def s1c_runs(tmp_path_factory):
 
 
 def test_s1c_books_close_with_bending(s1c_runs):
-    """model.md §6 on S1c at 1e-3 s: with solid-rod threads the work-energy balance closes to <= 1e-5
+    """docs/models/bending.md#augmented-model on S1c at 1e-3 s: with solid-rod threads the work-energy balance closes to <= 1e-5
     E0, the mechanical energy (the bending energy included) never rises by more than 1e-3 E0, and
     momentum is kept to round-off."""
     m = s1c_runs["solid_rod"]
@@ -133,7 +148,7 @@ def test_s1c_books_close_with_bending(s1c_runs):
 
 
 def test_bending_opens_the_mouth_faster(s1c_runs):
-    """The source's finding (model.md §6): with bending the mouth stays convex and the area grows
+    """The source's finding (docs/models/bending.md#augmented-model): with bending the mouth stays convex and the area grows
     faster. S1c at 1e-3 s, measured: A_max / L^2 0.991 at 2.56 s with solid-rod threads, 0.942 at
     3.0 s (the end) without."""
     a, b = s1c_runs["none"], s1c_runs["solid_rod"]
@@ -141,11 +156,29 @@ def test_bending_opens_the_mouth_faster(s1c_runs):
     assert b["time_of_max_area_s"] < a["time_of_max_area_s"] - 0.2, (a["time_of_max_area_s"], b["time_of_max_area_s"])
 
 
-def test_bending_model_names_are_checked():
+def test_bending_model_names_are_checked_and_given_rigidity_reaches_the_threads():
+    """An unknown net.bending is refused; 'given' puts net.bending_rigidity into the beam elements: the
+    default S1 net's inner threads (r = 1 mm, l0 = 1 m) get 2 EI / l0 = 4e-6 N m, its corner threads
+    (r = 2 mm, l0 = sqrt(2) m) EI (2 mm / 1 mm)^2 (their fibre count), 2 * 8e-6 / sqrt(2) = 1.1314e-5 N m,
+    and every free knot a rotor; 'none' leaves the net without bending."""
+    from netsim.components.net import NetComponent
     from netsim.config import ConfigError
     from netsim.config_io import load_config
+    from netsim.net.model import build_square_net
 
     with pytest.raises(ConfigError, match="net.bending"):
         load_config(None, ["net.bending=rubber"])
-    cfg = load_config(None, ["net.bending=given", "net.bending_rigidity=2e-6"])
-    assert cfg.net.bending == "given" and cfg.net.bending_rigidity == 2e-6
+
+    def component(*over):
+        cfg = load_config(None, list(over))
+        net = build_square_net(cfg)
+        return net, NetComponent(net, cfg.sim.thread_law, cfg.sim.timestep, config=cfg.net)
+
+    net, given = component("net.bending=given", "net.bending_rigidity=2e-6")
+    corner = net.is_corner_mass[net.links].any(axis=1)
+    expected = np.where(corner, 2 * 2e-6 * 2.0**2 / np.sqrt(2.0), 2 * 2e-6 / 1.0)  # 2 EI / l0 [N m]
+    err = np.abs(given._k2 - expected).max() / expected.max()
+    assert err <= RIGIDITY_REL_TOL, f"the beam elements' 2 EI / l0 depart from net.bending_rigidity's by {err:.3g}"
+    assert given.bending and len(given.rotor_nodes) == net.n_nodes, (given.bending, len(given.rotor_nodes))
+    _, none = component("net.bending=none")
+    assert not none.bending and none._k2.max() == 0.0 and len(none.rotor_nodes) == 0

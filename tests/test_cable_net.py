@@ -1,4 +1,4 @@
-"""The cable-based net (model.md §7, netsim/net/cable.py): threads as chains of sections with their mass
+"""The cable-based net (docs/models/cable_net.md#cable-model, netsim/net/cable.py): threads as chains of sections with their mass
 along them. Its construction (mass, stowing, axial law per unit length), MuJoCo against the reference
 integrator on the same cable net, and the config's refusals."""
 from __future__ import annotations
@@ -14,7 +14,7 @@ from netsim.net.model import build_square_net
 S1C = "configs/deploy_5m_fine.yaml"
 MASS_RTOL = 1e-12
 #: MuJoCo (2e-4 s, pgs 1e-10) against the reference engine on the same 4 x 4 cable net, 2 sections, 1 s:
-#: measured 0.66 mm; the lumped S1c net's own MuJoCo-vs-reference RMSE at 2e-4 s is ~16 mm (docs/solver_study.md)
+#: measured 0.66 mm; the lumped S1c net's own MuJoCo-vs-reference RMSE at 2e-4 s is ~16 mm (docs/notes/solver_study.md)
 CABLE_REFERENCE_RMSE_M = 2e-3
 
 
@@ -35,7 +35,7 @@ def test_cable_net_is_the_lumped_net_cut_into_sections(sections, mass):
         f"cable net {cable.masses.sum()} kg against the lumped {lumped.masses.sum()} kg"
     own = np.where(lumped.is_corner_mass, load_config(S1C, over).net.corner_mass, 0.0)
     own[: lumped.topology.n_net_nodes] = 1390.0 * np.pi * 1e-3**2 * 0.005
-    if mass == "source":  # model.md §7: the knots carry only m_knot, the bullets only m_CM
+    if mass == "source":  # docs/models/cable_net.md#cable-model: the knots carry only m_knot, the bullets only m_CM
         np.testing.assert_allclose(cable.masses[:N], own, rtol=1e-12)
     else:
         assert np.all(cable.masses[:N] > own), "a lumped chain's knot carries half a section of each thread"
@@ -247,12 +247,22 @@ def test_thread_self_contact_stops_a_thread_crossing_another():
     assert lowest[False] < -gap, f"without it the thread should pass through: z = {lowest[False] * 1e3:.3f} mm"
 
 
+ROW_REL_TOL = 1e-9  # relative: a contact row's coefficients against the law's, hand-derived (round-off)
+
+
 @pytest.mark.parametrize("law", ["skin", "knots"])
 def test_section_points_take_the_threads_contact_law(law):
     """contact.section_point_law: a cable net's section points are points of their threads, so by default their
     spheres meet the target with the threads' law (contact.skin_law, implicit), which the books read as implicit
-    rows; 'knots' gives them the knots' law (contact.mujoco_law, resolved). The knots keep theirs either way."""
-    from netsim.contact.pairs import pair_solver_parameters
+    rows; 'knots' gives them the knots' law (contact.mujoco_law, resolved). The knots keep theirs either way.
+
+    Each node's row is read as MuJoCo applies it (with d = dmax, a = (1 - d) a0 + solref[1] v + solref[0] x for
+    a penetration x < 0 closing at v) and held against the law's own physics:
+    - implicit: backward Euler of the pair's k, c on the row's mass 1/w, m a = F - k (x + h v+) - c v+, i.e.
+      d = w h (k h + c) / (1 + w h (k h + c)), -solref[0] = k w (1 - d), -solref[1] = w (k h + c) (1 - d);
+    - resolved: the force -k_e x - c_e v applied explicitly (d at MuJoCo's floor, solimp 0), its frequency
+      sqrt(k_e / m_c) at most omega_h / h (an impact of at least pi / omega_h steps: the cap binds here) and the
+      pair's damping ratio c / (2 sqrt(m_c k)) kept."""
     from netsim.scene import names
     from netsim.sim.simulate import make_engine
 
@@ -265,11 +275,35 @@ def test_section_points_take_the_threads_contact_law(law):
     gids = np.array([m.geom(names.node_body(i)).id for i in range(n)])
     bodies = np.array([m.body(names.node_body(i)).id for i in range(n)])
     w = m.body_invweight0[bodies, 0] + m.body_invweight0[m.body(names.TARGET_BODY).id, 0]
+    h, omega_h = cfg.sim.timestep, cfg.contact.resolved_omega_h
     point_law = "implicit" if law == "skin" else "resolved"
+
+    def rel(a, b):
+        return float(np.max(np.abs(a - b) / np.abs(b)))
+
     for nodes, expected in ((np.arange(n_knots), "resolved"), (np.arange(n_knots, n), point_law)):
-        solref, solimp, k, _ = pair_solver_parameters(target.pairs.subset(nodes), w[nodes], cfg.sim.timestep, expected,
-                                                      cfg.contact.resolved_omega_h)
-        np.testing.assert_allclose(m.geom_solref[gids[nodes]], solref, rtol=1e-6, err_msg=f"{expected} solref")
-        np.testing.assert_allclose(m.geom_solimp[gids[nodes]], solimp, rtol=1e-6, err_msg=f"{expected} solimp")
-        np.testing.assert_allclose(target.contact_stiffness.target[nodes], k, rtol=1e-12)
+        pairs = target.pairs.subset(nodes)
+        assert np.array_equal(pairs.i, nodes), "one target pair per node, in node order"
+        k, c, m_c, wn = pairs.k_lin, pairs.c_lin, pairs.m_c, w[nodes]
+        solref, solimp = m.geom_solref[gids[nodes]], m.geom_solimp[gids[nodes]]
+        k_row = target.contact_stiffness.target[nodes]
+        if expected == "implicit":
+            X = k * h + c
+            d = wn * h * X / (1 + wn * h * X)
+            assert np.all(d > 1e-4), "the rows are stiff enough for the implicit law (not its explicit fallback)"
+            for name, got, want in (("d", solimp[:, 0], d), ("dmax", solimp[:, 1], d),
+                                    ("-solref[0]", -solref[:, 0], k * wn * (1 - d)),
+                                    ("-solref[1]", -solref[:, 1], wn * X * (1 - d)), ("k", k_row, k)):
+                assert rel(got, want) <= ROW_REL_TOL, f"{law}: implicit rows' {name} off backward Euler's by {rel(got, want):.3g}"
+        else:
+            assert np.all(solimp[:, :2] == 0.0), f"{law}: resolved rows must be explicit (solimp {solimp[:2, :2]})"
+            k_e, c_e = -solref[:, 0] / wn, -solref[:, 1] / wn
+            assert np.all(np.sqrt(k_e / m_c) * h <= omega_h * (1 + ROW_REL_TOL)), f"{law}: a resolved impact is shorter than pi / omega_h steps"
+            assert np.all(k_e <= k * (1 + ROW_REL_TOL)), f"{law}: a resolved row is stiffer than the pair's law"
+            capped = k_e < k * (1 - ROW_REL_TOL)
+            assert capped.any() and rel(np.sqrt(k_e[capped] / m_c[capped]) * h, omega_h) <= ROW_REL_TOL, (
+                f"{law}: a capped row's omega h is not omega_h = {omega_h}")
+            zeta_row, zeta_pair = c_e / (2 * np.sqrt(m_c * k_e)), c / (2 * np.sqrt(m_c * k))
+            assert rel(zeta_row, zeta_pair) <= ROW_REL_TOL, f"{law}: resolved rows' damping ratio off the pair's by {rel(zeta_row, zeta_pair):.3g}"
+            assert rel(k_row, k_e) <= ROW_REL_TOL, f"{law}: the books' contact stiffness is not the row's"
         assert np.all(target.contact_stiffness.implicit_nodes[nodes] == (expected == "implicit"))

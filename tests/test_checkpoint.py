@@ -186,3 +186,63 @@ def test_a_take_over_can_change_the_winch_law_again_later(tmp_path):
     with pytest.raises(ConfigError, match="later"):
         load_config(BASE, SPLIT_RUN + ["takeover.winch={mode: locked, later: [{start: 0.9, mode: free}, "
                                        "{start: 0.8, mode: free}]}"])
+
+
+def _small_checkpoint(tmp_path) -> Path:
+    run = simulate(load_config(BASE, SPLIT_RUN + ["sim.duration=0.1"]), tmp_path / "small")
+    assert run.result.status == "completed", run.result.message
+    return tmp_path / "small" / CHECKPOINT_DIR / checkpoint_name(0.1)
+
+
+def test_a_checkpoint_loads_without_pickle_and_refuses_one(tmp_path):
+    """The file is an npz of plain arrays (it loads with allow_pickle=False); a pickle in its place is refused
+    with one line, before anything in it is unpickled."""
+    import pickle
+
+    from netsim.sim.checkpoint import load
+
+    path = _small_checkpoint(tmp_path)
+    with np.load(path, allow_pickle=False) as z:
+        assert {"meta", "mjdata"} <= set(z.files) and all(z[k].dtype != object for k in z.files)
+    ckpt = load(path)
+    assert ckpt["t_s"] == pytest.approx(0.1) and ckpt["steps"] > 0
+
+    class Marker:  # unpickling this would construct it: the loader must never get that far
+        def __reduce__(self):
+            return (os.system, ("touch " + str(tmp_path / "ran"),))
+
+    evil = tmp_path / "evil.ckpt"
+    evil.write_bytes(pickle.dumps({"format": 1, "x": Marker()}, protocol=5))
+    with pytest.raises(CheckpointError) as err:
+        load(evil)
+    assert "old pickle format" in str(err.value) and "\n" not in str(err.value)
+    assert not (tmp_path / "ran").exists(), "loading the pickle ran its code"
+
+
+def test_a_checkpoint_of_another_mujoco_version_is_refused(tmp_path):
+    import json
+    import zipfile
+
+    from netsim.sim.checkpoint import load
+
+    path = _small_checkpoint(tmp_path)
+    with np.load(path, allow_pickle=False) as z:
+        entries = {k: z[k] for k in z.files}
+    meta = json.loads(entries["meta"].tobytes())
+    meta["mujoco"] = "3.0.0"
+    entries["meta"] = np.frombuffer(json.dumps(meta).encode(), dtype=np.uint8)
+    other = tmp_path / "other.ckpt"
+    with open(other, "wb") as f:
+        np.savez(f, **entries)
+    assert zipfile.is_zipfile(other)
+    with pytest.raises(CheckpointError, match="written by MuJoCo 3.0.0, this is MuJoCo"):
+        load(other)
+
+
+def test_cli_from_a_file_that_is_no_checkpoint_is_one_line(tmp_path):
+    bogus = tmp_path / "bogus.ckpt"
+    bogus.write_text("not a checkpoint")
+    r = subprocess.run([sys.executable, "-m", "netsim.cli", "run", str(BASE), "--set", "sim.duration=0.2",
+                        "--out", str(tmp_path / "r"), "--from", str(bogus)], capture_output=True, text=True, timeout=120)
+    lines = r.stderr.strip().splitlines()
+    assert r.returncode == 2 and len(lines) == 1 and "not a readable checkpoint" in lines[0], r.stderr

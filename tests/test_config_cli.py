@@ -148,14 +148,14 @@ def test_overrides_and_resolved_config_round_trip(configs_dir, tmp_path):
 
 
 def test_defaults_are_the_specs_S1_values():
-    """A config with no file is the spec's S1 (scenarios.md: Ns 6, l0 1 m, m_CM 0.5 kg, t_f 6 s)."""
+    """A config with no file is the spec's S1 (docs/models/scenarios.md: Ns 6, l0 1 m, m_CM 0.5 kg, t_f 6 s)."""
     cfg = load_config(None)
     assert (cfg.net.nodes_per_side, cfg.net.mesh_length, cfg.net.corner_mass, cfg.sim.duration) == (6, 1.0, 0.5, 6.0), cfg.net
 
 
 def test_named_winch_controls_are_model_md_section_8():
     """configs/data/winch_controls.yaml holds the named controls: D2-D5 switch at t_w, the capture controls at
-    model.md §8's absolute times; every name the schema accepts is there."""
+    docs/models/chaser_tether_winch.md#chaser's absolute times; every name the schema accepts is there."""
     from typing import get_args
 
     from netsim.config import WinchConfig, named_winch_controls

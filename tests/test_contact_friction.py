@@ -1,4 +1,4 @@
-"""Compliant contact (model.md §9) and friction (F1, F2) of the reference integrator: physical facts."""
+"""Compliant contact (docs/models/contact.md#normal-force) and friction (F1, F2) of the reference integrator: physical facts."""
 import numpy as np
 import pytest
 
@@ -11,7 +11,7 @@ from netsim.laws.friction import (BristleParams, bristle_initial_state, bristle_
 from netsim.verify.friction import coulomb_slope_analytic, coulomb_slope_ode, friction_F1, friction_F2
 
 AL_E, AL_NU, AL_G = 69e9, 0.33, 25e9
-R_CM = 0.0353  # corner-mass radius of model.md §9 [m]
+R_CM = 0.0353  # corner-mass radius of docs/models/contact.md#normal-force [m]
 K_AL = float(hertz_stiffness(R_CM, effective_modulus(AL_E, AL_NU, AL_E, AL_NU)))
 HC_FAMILY = ["hunt_crossley", "herbert_mcwhannell", "lee_wang", "lankarani_nikravesh", "zhang_sharf"]
 
@@ -22,13 +22,13 @@ def test_published_pair_stiffness_follows_standard_hertz_form():
     published, tol = 9.71e9, 0.005  # 0.5 %: the spec gives R only as "about 0.0353 m"
     err = abs(K_AL - published) / published
     assert err < tol, f"k_bar(Al-Al, R = 0.0353 m) = {K_AL:.4g} N/m vs published {published:.4g} ({100 * err:.2f} %)"
-    # the radius that reproduces 9.71e9 exactly lies within 0.5 % of 0.0353 m
-    E_star = float(effective_modulus(AL_E, AL_NU, AL_E, AL_NU))
-    R_exact = (published / (4 / 3 * E_star)) ** 2
-    assert abs(R_exact - R_CM) / R_CM < 0.005, f"R for 9.71e9 N/m = {R_exact:.5f} m vs 0.0353 m"
-    # the form printed in the source (E* = sum of E/(1 - nu^2)) is ~4x off the published value
+    # netsim combines the moduli harmonically, 1/E* = sum (1 - nu^2)/E: by hand 69e9 / (2 (1 - 0.33^2)) =
+    # 3.8716e10 Pa, so 4/3 sqrt(0.0353) E* = 9.6988e9 N/m; not the form printed in the source (E* = sum of
+    # E/(1 - nu^2)), which is 4x that for two equal materials and ~4x off the published value
+    by_hand = 4 / 3 * np.sqrt(R_CM) * AL_E / (2 * (1 - AL_NU**2))
+    assert abs(K_AL - by_hand) <= 1e-12 * by_hand, f"k_bar(Al-Al) = {K_AL!r} N/m vs {by_hand!r} N/m by hand"
     printed = 4 / 3 * np.sqrt(R_CM) * 2 * AL_E / (1 - AL_NU**2)
-    assert printed / published > 3.5, f"printed form gives {printed:.3g} N/m, expected ~4x the published value"
+    assert abs(printed / K_AL - 4.0) <= 1e-12, f"the printed form is {printed / K_AL:.6g} x netsim's, not 4 x"
 
 
 def test_material_helpers():
@@ -74,7 +74,7 @@ def test_normal_force_registry_and_sign():
         normal_force("nope", 1e-5, 0.0, 1.0, p)
 
 
-M_IMPACT, ALPHA_AL = 0.5, 0.25  # ~ a corner mass on an aluminium target (model.md §2, §11)
+M_IMPACT, ALPHA_AL = 0.5, 0.25  # ~ a corner mass on an aluminium target (docs/models/net.md#lumped-masses, §11)
 
 
 @pytest.mark.parametrize("v0", [0.2, 1.0, 2.0])
@@ -160,13 +160,61 @@ def test_F1_closed_form_matches_ode():
         assert abs(u - w) / abs(w) < 1e-7, f"Coulomb slope {q}: closed form {u!r} vs ODE {w!r}"
 
 
+# F1's ideal-Coulomb reference (1 kg, 15 deg slope, 0.4 m/s across it, mu_k = 0.5), the closed form of
+# coulomb_slope_analytic (against its ODE: test_F1_closed_form_matches_ode): it slows to v_d = 1e-3 m/s at
+# 0.1179861 s at (18.19132, 6.34700) mm and stops at (18.19132, 6.34723) mm
+F1_SLOW_TIME_S = 0.117986102
+F1_SLOW_POINT_M = (0.0181913155, 0.0063470004)
+F1_STOP_POINT_M = (0.0181913162, 0.0063472278)
+STOP_TIME_TOL = 1e-3      # relative: the friction law slides as Coulomb, only event/solver error remains
+SLIDE_POINT_TOL_M = 1e-6  # the position when the speed falls to v_d (5e-5 of the 19 mm path)
+DIRECTION_TOL_DEG = 1.0   # friction against -v while sliding: a lateral error of sin 1 deg = 1.7 % of mu_k F_n
+ONSET_TOL = 0.04          # relative: F2's slip onset against mu_s m g / ramp
+SLIDING_FORCE_TOL = 0.02  # relative: F2's sliding friction against mu_k F_n
+
+
+def _tangential_stiffness(model: str, F_n: float) -> float:
+    """k [N/m] of the friction spring: the bristle's 5e4 N/m (F1), or Johnson's k_t = 8 sqrt(R delta) G* of
+    the aluminium sphere tip (R = 0.0353 m) on aluminium under F_n, delta = (F_n / k_bar)^(2/3), by hand."""
+    if model == "bristle":
+        return 5e4
+    E_star, G_star = AL_E / (2 * (1 - AL_NU**2)), AL_G / (2 * (2 - AL_NU))
+    delta = (F_n / (4 / 3 * np.sqrt(R_CM) * E_star)) ** (2 / 3)
+    return 8 * np.sqrt(R_CM * delta) * G_star
+
+
 @pytest.mark.parametrize("model", ["bristle", "johnson"])
 def test_friction_F1(model):
+    """F1: the mass slides as Coulomb's and stops where Coulomb's does, within the change of the spring's
+    deflection between re-stick and rest, 2 mu_s F_n / k (0.23 mm for the bristle, 1.0 um for Johnson's)."""
     r = friction_F1(model)
+    c = {k.quantity: k.measured for k in r.checks}
+    err = abs(c["stop_time_s"] - F1_SLOW_TIME_S) / F1_SLOW_TIME_S
+    assert err <= STOP_TIME_TOL, f"{model}: slows to v_d at {c['stop_time_s']:.7g} s vs {F1_SLOW_TIME_S} s ({err:.2e})"
+    off = np.hypot(r.extra["stop_x_m"] - F1_SLOW_POINT_M[0], r.extra["stop_y_m"] - F1_SLOW_POINT_M[1])
+    assert off <= SLIDE_POINT_TOL_M, f"{model}: at v_d the mass is {off:.3g} m from Coulomb's point"
+    F_n = 9.81 * np.cos(np.radians(15.0))
+    rest_tol = 2 * 0.6 * F_n / _tangential_stiffness(model, F_n)
+    off = np.hypot(r.extra["rest_x_m"] - F1_STOP_POINT_M[0], r.extra["rest_y_m"] - F1_STOP_POINT_M[1])
+    assert off <= rest_tol, f"{model}: rests {off:.3g} m from Coulomb's stop point (tolerance {rest_tol:.3g} m)"
+    assert c["max_direction_error_deg"] <= DIRECTION_TOL_DEG, (
+        f"{model}: friction {c['max_direction_error_deg']:.3g} deg off -v while sliding")
+    assert c["sticking_at_end"] == 1.0, f"{model}: the mass does not stick at the end (tan 15 deg < mu_s = 0.6)"
     assert r.passed, "; ".join(c.line() for c in r.checks)
 
 
 @pytest.mark.parametrize("model", ["bristle", "johnson"])
 def test_friction_F2(model):
+    """F2: 2 kg pulled by 39.24 t N slips when the pull reaches mu_s m g, at 0.5 * 2 * 9.81 / 39.24 = 0.25 s,
+    and then slides against mu_k F_n = 7.848 N, opposite its velocity."""
     r = friction_F2(model)
+    c = {k.quantity: k.measured for k in r.checks}
+    onset = 0.5 * 2.0 * 9.81 / 39.24
+    err = abs(c["slip_onset_s"] - onset) / onset
+    assert err <= ONSET_TOL, f"{model}: slip onset {c['slip_onset_s']:.6g} s vs {onset:.6g} s ({100 * err:.3g} %)"
+    err = abs(c["sliding_friction_over_mu_k_Fn"] - 1.0)
+    assert err <= SLIDING_FORCE_TOL, (
+        f"{model}: sliding friction {c['sliding_friction_over_mu_k_Fn']:.6g} mu_k F_n at its furthest from mu_k F_n")
+    assert c["sliding_direction_error_deg"] <= DIRECTION_TOL_DEG, (
+        f"{model}: friction {c['sliding_direction_error_deg']:.3g} deg off -v while sliding")
     assert r.passed, "; ".join(c.line() for c in r.checks)

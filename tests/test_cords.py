@@ -1,4 +1,4 @@
-"""Cords through rings (netsim.components.cord, model.md §10)."""
+"""Cords through rings (netsim.components.cord, docs/models/closing.md#cords-and-rings)."""
 from __future__ import annotations
 
 import mujoco
@@ -14,10 +14,43 @@ from netsim.verify.cords import cord_ring
 ROOT = Path(__file__).resolve().parents[1]
 
 
+RESULTANT_TOL = 1e-9  # of T: the ring's constraint force against T (u_A + u_B)
+WINCH_LENGTH_TOL = 1e-3  # of the set length: the segments' sum against the winch's length plus the stretch
+RING_CENTRE_TOL_M = 1e-3  # the ring's x at rest (0 by symmetry)
+SEGMENT_EQUAL_TOL_M = 2e-3  # |l_A - l_B| at rest
+PULLEY_STATICS_TOL = 1e-3  # relative, on the ring's depth and the cord's tension at rest
+
+
+def _pulley_statics(mass=1.0, span=2.0, rest=2.5, EA=1e5):
+    """(depth [m], tension [N]) of a ring of ``mass`` hanging in the middle of an elastic cord of rest length
+    ``rest`` between two points ``span`` apart: T = m g / (2 sin a), sin a = depth / (l / 2), the cord
+    stretched to l = rest (1 + T / EA); a fixed point from the inextensible cord."""
+    l = rest
+    for _ in range(50):
+        depth = np.sqrt((0.5 * l) ** 2 - (0.5 * span) ** 2)
+        T = mass * 9.81 / (2 * depth / (0.5 * l))
+        l = rest * (1 + T / EA)
+    return float(depth), float(T)
+
+
 def test_cord_ring_case():
-    """The verify case: ring force = T (u_A + u_B) to 1e-9, length = the winch's within the stretch,
-    the ring slides to the middle, the pulley statics to 1e-3."""
+    """The verify case: ring force = T (u_A + u_B), length = the winch's within the stretch, the ring slides
+    to the middle, and at rest the pulley statics of a 1 kg ring on a 2.5 m cord over a 2 m span
+    (depth 0.7502 m, tension 8.174 N)."""
     r = cord_ring()
+    c = {k.quantity: k.measured for k in r.checks}
+    assert c["ring_force_vs_segment_resultant_rel"] <= RESULTANT_TOL, (
+        f"the ring's force departs from T (u_A + u_B) by {c['ring_force_vs_segment_resultant_rel']:.3g} T")
+    assert c["length_vs_winch_rel"] <= WINCH_LENGTH_TOL, (
+        f"the cord's length departs from the winch's by {c['length_vs_winch_rel']:.3g} of it")
+    assert c["ring_x_at_rest_m"] <= RING_CENTRE_TOL_M, f"the ring rests {c['ring_x_at_rest_m']:.3g} m off centre"
+    assert c["segment_difference_at_rest_m"] <= SEGMENT_EQUAL_TOL_M, (
+        f"the segments differ by {c['segment_difference_at_rest_m']:.3g} m at rest")
+    depth, T = _pulley_statics()
+    err = abs(c["ring_depth_m"] - depth) / depth
+    assert err <= PULLEY_STATICS_TOL, f"ring depth {c['ring_depth_m']:.6g} m vs {depth:.6g} m ({err:.2e})"
+    err = abs(c["tension_at_rest_N"] - T) / T
+    assert err <= PULLEY_STATICS_TOL, f"tension {c['tension_at_rest_N']:.6g} N vs {T:.6g} N ({err:.2e})"
     assert r.passed, "\n".join(c.line() for c in r.checks if not c.passed)
 
 
@@ -69,7 +102,16 @@ def test_closing_winch_case():
     """A corner-mass winch reels in at its commanded rate within 1 %, its reaction on the corner mass."""
     from netsim.verify.cords import closing_winch
 
+    rate_tol, momentum_tol = 0.01, 1e-5  # relative: the reel rate; the momentum change against the impulse
     r = closing_winch()
+    c = {k.quantity: k.measured for k in r.checks}
+    err = abs(c["reel_rate_m_s"] - 0.5) / 0.5
+    assert err <= rate_tol, f"reel rate {c['reel_rate_m_s']:.6g} m/s against the commanded 0.5 m/s ({100 * err:.3g} %)"
+    assert c["corner_mass_momentum_vs_cord_impulse_rel"] <= momentum_tol, (
+        f"the corner mass's momentum change departs from the cord's impulse by "
+        f"{c['corner_mass_momentum_vs_cord_impulse_rel']:.3g} of it")
+    # the cord pulls (0.38 N s measured), so the momentum check above weighs something
+    assert r.extra["cord_impulse_Ns"] > 0.1, f"the cord pulled with only {r.extra['cord_impulse_Ns']:.3g} N s"
     assert r.passed, "\n".join(c.line() for c in r.checks if not c.passed)
 
 
@@ -161,7 +203,7 @@ def test_take_up_tension_lock_holds_a_reeled_cord_at_its_limit_at_any_step():
     """tension_lock 'take_up': once the cord is taut (t > 1 s), the winch reels exactly as fast as the host
     closes on the anchor, and the cord's tension stays at the limit from below, 0.85-1.0 of it, at 2 ms and at
     0.5 ms alike: the relay's continuous-time sliding mode. (The per-step relay at the same settings jerks the
-    cord to 550 N at 2 ms and 82 N at 0.5 ms: its step-rate chatter, docs/validation.md.)"""
+    cord to 550 N at 2 ms and 82 N at 0.5 ms: its step-rate chatter, docs/notes/validation.md.)"""
     limit = 1.0
     for h in (2e-3, 5e-4):
         tension = _reel_against_anchor("take_up", h, limit)

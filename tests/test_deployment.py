@@ -1,4 +1,4 @@
-"""Free deployment of S1 and S1b: conservation laws, analytic bounds and symmetry (metrics.md)."""
+"""Free deployment of S1 and S1b: conservation laws, analytic bounds and symmetry (docs/models/metrics.md)."""
 import numpy as np
 import pytest
 

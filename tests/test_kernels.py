@@ -191,16 +191,36 @@ def test_implicit_row_matches_thread_mapping():
         np.testing.assert_allclose(solimp[:2], ref_solimp[0, :2], rtol=KERNEL_REL_TOL)
 
 
+CAPPED_ROW_TOL = 1e-6  # relative, on the stretch one MuJoCo step leaves (solver round-off: 3e-10 measured)
+
+
 def test_implicit_row_caps_a_spring_too_stiff_for_the_step():
-    """A spring whose row would need d > mjMAXIMP gets the stiffest representable row (d = mjMAXIMP)
-    with a consistent effective stiffness, never an impedance MuJoCo would clamp silently."""
-    solref, solimp = np.zeros(2), np.zeros(5)
-    w, h = 100.0, 1e-3
+    """A spring whose row would need d > mjMAXIMP gets the stiffest representable row (d = mjMAXIMP = 0.9999)
+    with a consistent effective stiffness, never an impedance MuJoCo would clamp silently: in MuJoCo, a
+    0.01 kg body on a 1e9 N/m undamped tendon limit (h = 1 ms, so h^2 K / m = 1e5 wants d = 0.99999) ends
+    the step with the stretch backward Euler leaves for the stiffness that d = 0.9999 represents,
+    (1 - 0.9999) (x + h v): it is rigid to 1e-4. (The uncapped stiffness with d = 0.9999 would overshoot to
+    -9 (x + h v).)"""
+    import mujoco
+
+    h, mass, x0, v0 = 1e-3, 0.01, 1e-3, 0.05
+    m = mujoco.MjModel.from_xml_string(f"""<mujoco><option timestep="{h}" gravity="0 0 0" integrator="Euler"/>
+      <worldbody><site name="a"/><body name="b" pos="1 0 0"><joint type="slide" axis="1 0 0"/>
+        <inertial pos="0 0 0" mass="{mass}" diaginertia="1e-6 1e-6 1e-6"/><site name="b"/></body></worldbody>
+      <tendon><spatial limited="true" range="0 1"><site site="a"/><site site="b"/></spatial></tendon></mujoco>""")
+    w = float(m.tendon_invweight0[0])
+    assert abs(w - 1.0 / mass) <= 1e-12 / mass, w
+    solref, solimp = np.zeros(2), np.array([0.0, 0.0, 1e-3, 0.5, 2.0])
     d = implicit_row(1e9, 0.0, w, h, solref, solimp)
-    assert d == MJ_MAXIMP and solimp[0] == MJ_MAXIMP
-    R = w * (1 - d) / d
-    K_eff = 1.0 / (h * R) / h
-    np.testing.assert_allclose(solref, [-K_eff * d * R, -d / h], rtol=KERNEL_REL_TOL)
+    assert d == MJ_MAXIMP == 0.9999 and solimp[0] == solimp[1] == MJ_MAXIMP, (d, solimp)
+    m.tendon_solref_lim[0], m.tendon_solimp_lim[0] = solref, solimp
+    data = mujoco.MjData(m)
+    data.qpos[0], data.qvel[0] = x0, v0  # the tendon 1 m + x0 long, opening at v0
+    mujoco.mj_step(m, data)
+    mujoco.mj_forward(m, data)
+    stretch, expected = data.ten_length[0] - 1.0, (1 - 0.9999) * (x0 + h * v0)
+    assert abs(stretch - expected) <= CAPPED_ROW_TOL * expected, (
+        f"the capped row leaves a stretch of {stretch:.6g} m, backward Euler at d = 0.9999 leaves {expected:.6g} m")
 
 
 def test_quaternion_helpers_match_mujoco():

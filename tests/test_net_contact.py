@@ -1,4 +1,4 @@
-"""Contact of net nodes in both engines (model.md §9, scenario S4): geometry, impacts against the
+"""Contact of net nodes in both engines (docs/models/contact.md#normal-force, scenario S4): geometry, impacts against the
 cylinder and between nodes, friction on a face, and the capture metrics of the shipped S4 config.
 
 Each test asserts a physical fact against an independent expectation with a named tolerance.

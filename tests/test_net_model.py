@@ -1,4 +1,4 @@
-"""Topology, lumped masses and the damping frequency against model.md §1-3."""
+"""Topology, lumped masses and the damping frequency against docs/models/net.md#topology."""
 import numpy as np
 import pytest
 
@@ -19,7 +19,7 @@ def test_s1_counts_and_numbering(s1):
     assert (s1.n_nodes, s1.n_threads) == (40, 64)
     links1 = s1.links + 1  # thesis numbering
     for k, pair in {1: (1, 2), 2: (1, 7), 61: (1, 37), 64: (36, 40)}.items():
-        assert tuple(links1[k - 1]) == pair, f"link {k} is {tuple(links1[k - 1])}, model.md §1 says {pair}"
+        assert tuple(links1[k - 1]) == pair, f"link {k} is {tuple(links1[k - 1])}, docs/models/net.md#topology says {pair}"
     assert topo.n_inner_threads == 2 * 6 * 5
 
 
@@ -42,14 +42,43 @@ def test_s1_masses(s1):
     assert abs(Mc / M - 0.868) < 1e-3, f"M_c/M = {Mc / M:.4f}, spec 0.868"
 
 
+SPEC_FREQUENCY_TOL = 0.005  # relative: the spec prints omega_n1 as "~382" / "~399" rad/s
+MODAL_DAMPING_TOL = 1e-9  # the lowest mode's damping ratio against xi_a = 0.106: eigen-solver round-off
+
+
+def _axial_matrix(positions, links, coefficients):
+    """[3N, 3N] matrix of axial spring (or dashpot) coefficients along the links at the given positions."""
+    n = len(positions)
+    A = np.zeros((3 * n, 3 * n))
+    for (i, j), kk in zip(links, coefficients, strict=True):
+        e = positions[j] - positions[i]
+        e /= np.linalg.norm(e)
+        block = kk * np.outer(e, e)
+        for a, b, sign in ((i, i, 1), (j, j, 1), (i, j, -1), (j, i, -1)):
+            A[3 * a:3 * a + 3, 3 * b:3 * b + 3] += sign * block
+    return A
+
+
 def test_damping_frequency_is_the_lowest_elastic_mode(configs_dir):
-    """model.md §3: ~382 rad/s for the 1 m mesh, ~399 rad/s for the 0.5 m mesh."""
+    """docs/models/net.md#thread-tension: ~382 rad/s for the 1 m mesh, ~399 rad/s for the 0.5 m mesh; and the
+    threads' dashpots damp the taut net's lowest elastic mode at the axial damping ratio xi_a = 0.106 (modal
+    analysis of the taut net: zeta_1 = phi^T C phi / (2 omega_1 phi^T M phi))."""
+    from netsim.net.model import taut_positions
+
     for name, expected in (("deploy_5m.yaml", 382.0), ("deploy_5m_fine.yaml", 399.0)):
-        net = build_square_net(load_config(configs_dir / name))
-        assert abs(net.damping_frequency - expected) / expected < 0.005, (
+        cfg = load_config(configs_dir / name)
+        net = build_square_net(cfg)
+        assert abs(net.damping_frequency - expected) / expected < SPEC_FREQUENCY_TOL, (
             f"{name}: omega_n1 = {net.damping_frequency:.1f} rad/s, spec ~{expected} rad/s")
-        k = net.stiffness[0]
-        assert np.isclose(net.damping[0], 2 * 0.106 * k / net.damping_frequency, rtol=1e-12)
+        x = taut_positions(net.topology, cfg.net)
+        K, C = _axial_matrix(x, net.links, net.stiffness), _axial_matrix(x, net.links, net.damping)
+        s = 1.0 / np.sqrt(np.repeat(net.masses, 3))
+        lam, phi = np.linalg.eigh(K * s[:, None] * s[None, :])
+        k1 = int(np.flatnonzero(lam > 1e-9 * lam.max())[0])  # the lowest elastic mode (rigid/mechanism ones below)
+        omega1, u = np.sqrt(lam[k1]), phi[:, k1]
+        zeta = float(u @ (C * s[:, None] * s[None, :]) @ u) / (2 * omega1)
+        assert abs(zeta - 0.106) <= MODAL_DAMPING_TOL, (
+            f"{name}: the lowest elastic mode ({omega1:.1f} rad/s) is damped at zeta = {zeta:.6g}, spec xi_a = 0.106")
 
 
 def test_modal_frequency_of_a_single_spring():
@@ -68,8 +97,8 @@ def test_stowed_state_and_ejection(s1):
     d = s1.positions[topo.corner_mass_nodes] - s1.positions[topo.corner_net_nodes]
     assert np.allclose(np.linalg.norm(d, axis=1), 0.25 * 1.4142)
     v = s1.velocities[topo.corner_mass_nodes]
-    # model.md §4: v_x0 = v_y0 = v_e sin(theta)/sqrt(2) = 1.0607 m/s, v_z0 = v_e cos(theta) = 2.000 m/s
-    # (scenarios.md's parenthetical "v_x0 = v_y0 = 1" is not consistent with v_e = 2.5, theta = 36.87 deg)
+    # docs/models/net.md#stowed-state-and-ejection: v_x0 = v_y0 = v_e sin(theta)/sqrt(2) = 1.0607 m/s, v_z0 = v_e cos(theta) = 2.000 m/s
+    # (docs/models/scenarios.md's parenthetical "v_x0 = v_y0 = 1" is not consistent with v_e = 2.5, theta = 36.87 deg)
     assert np.allclose(np.abs(v[:, :2]), 2.5 * 0.6 / np.sqrt(2), atol=1e-4), f"in-plane velocity {v[:, :2]}"
     assert np.allclose(v[:, 2], -2.0, atol=1e-4), f"v_z0 = {v[:, 2]}, expected -2 m/s"
     assert np.all(np.sign(v[:, :2]) == np.sign(d[:, :2])), "corner masses fly outward along their diagonal"
@@ -79,3 +108,17 @@ def test_failed_corner_perturbation(configs_dir):
     net = build_square_net(load_config(configs_dir / "deploy_5m.yaml", ["ejection.perturbation.failed_corner=3"]))
     speeds = np.linalg.norm(net.velocities[net.topology.corner_mass_nodes], axis=1)
     assert np.allclose(speeds, [2.5, 2.5, 1.25, 2.5])
+
+
+def test_the_net_height_is_measured_at_the_centre_knot():
+    """Odd Ns: the one knot at the net's geometric centre; even Ns: the four knots around it (their mean is the
+    centre). Checked on the flat stowed grid, where the centre is the grid's mean position."""
+    from netsim.net.topology import SquareNetTopology
+
+    for ns in (5, 6, 11, 23):
+        topo = SquareNetTopology(ns)
+        col, row = np.divmod(np.arange(ns * ns), ns)[::-1]  # knot i at column i mod Ns, row i div Ns
+        xy = np.stack([col, row], axis=1).astype(float)
+        centre = xy[topo.centre_nodes].mean(axis=0)
+        assert np.allclose(centre, [(ns - 1) / 2, (ns - 1) / 2], atol=1e-12), (
+            f"Ns = {ns}: the height's inner point sits at {centre}, not the centre {(ns - 1) / 2}")

@@ -14,12 +14,51 @@ from netsim.verify.orbit import cw_drift, gg_libration, jacobi
 ROOT = Path(__file__).resolve().parents[1]
 
 
-@pytest.mark.parametrize("case", [cw_drift, jacobi, gg_libration], ids=["cw_drift", "jacobi", "gg_libration"])
-def test_orbit_verify_case(case):
-    """cw_drift: free points match the CW closed form over one orbit to 1e-6 (1.7e-8 measured); jacobi: the
-    Jacobi integral of free points holds to 1e-8 of its energy scale over one orbit; gg_libration: a rigid
-    dumbbell's pitch period is the pendulum's of sqrt(3) n to 1e-4."""
-    r = case()
+CW_POSITION_TOL = 1e-6  # of each point's largest distance: free points against the CW closed form over one orbit
+JACOBI_POINTS_TOL = 1e-8  # of the points' energy scale: the change of their Jacobi integral over one orbit
+LIBRATION_PERIOD_TOL = 1e-4  # relative: the dumbbell's pitch period against the pendulum's
+
+
+def test_orbit_cw_drift_case():
+    """Free points over one 800 km orbit match the CW closed form to CW_POSITION_TOL (1.7e-8 measured)."""
+    r = cw_drift()
+    err = {c.quantity: c.measured for c in r.checks}["position_error_rel"]
+    assert err <= CW_POSITION_TOL, f"free points are {err:.3g} of their range off the CW closed form after one orbit"
+    n = np.sqrt(3.986004418e14 / (6378137.0 + 800e3) ** 3)  # Kepler: sqrt(mu / a^3)
+    assert abs(r.extra["orbit_period_s"] - 2 * np.pi / n) <= 1e-9 * 2 * np.pi / n, r.extra
+    assert r.passed, "\n".join(c.line() for c in r.checks if not c.passed)
+
+
+def test_orbit_jacobi_case():
+    """The Jacobi integral (the energy in the rotating frame) of free points holds to JACOBI_POINTS_TOL of their
+    energy scale over one orbit; a slowly tumbling box's to 10 h |w| (its Euler step's drift: h = 0.1 s,
+    |w| = 3.7e-3 rad/s)."""
+    r = jacobi()
+    c = {k.quantity: k.measured for k in r.checks}
+    assert c["points_jacobi_change_per_energy_scale"] <= JACOBI_POINTS_TOL, (
+        f"the points' Jacobi integral changed by {c['points_jacobi_change_per_energy_scale']:.3g} of their energy scale")
+    box_tol = 10 * 0.1 * float(np.linalg.norm([0.002, -0.001, 0.003]))
+    assert c["tumbling_box_jacobi_change_rel"] <= box_tol, (
+        f"the tumbling box's Jacobi integral changed by {c['tumbling_box_jacobi_change_rel']:.3g} of itself "
+        f"(tolerance {box_tol:.3g})")
+    assert r.passed, "\n".join(c.line() for c in r.checks if not c.passed)
+
+
+def test_orbit_gg_libration_case():
+    """A dumbbell (two 50 kg spheres of 0.1 m radius, 10 m apart) pitched 2 deg in the orbit plane at 800 km
+    librates with the pendulum's period for w0 = sqrt(3 (I_t - I_a) / I_t) n and amplitude 4 deg,
+    T = 4 K(sin^2 2 deg) / w0 = 3495.7 s, to LIBRATION_PERIOD_TOL."""
+    from scipy.special import ellipk
+
+    r = gg_libration()
+    n = np.sqrt(3.986004418e14 / (6378137.0 + 800e3) ** 3)
+    I_axial = 2 * 0.4 * 50.0 * 0.1**2  # the spheres about the long axis
+    I_transverse = 2 * (50.0 * 5.0**2 + 0.4 * 50.0 * 0.1**2)  # about a transverse axis through the centre
+    w0 = np.sqrt(3 * (I_transverse - I_axial) / I_transverse) * n
+    expected = 4 / w0 * ellipk(np.sin(np.radians(2.0)) ** 2)
+    T = {c.quantity: c.measured for c in r.checks}["libration_period_s"]
+    err = abs(T - expected) / expected
+    assert err <= LIBRATION_PERIOD_TOL, f"libration period {T:.6g} s vs the pendulum's {expected:.6g} s ({err:.2e})"
     assert r.passed, "\n".join(c.line() for c in r.checks if not c.passed)
 
 

@@ -16,7 +16,22 @@ ROOT = Path(__file__).resolve().parents[1]
 def test_station_keeping_case():
     """A free chaser holds station against a constant 0.5 N inside the box its PD law and smallest pulse
     allow, and its thrusters' delta-v over the settled window is the disturbance's impulse over its mass."""
+    dv_tol = 0.02  # relative: the settled delta-v against the disturbance's impulse over the mass
     r = station_keeping()
+    c = {k.quantity: k.measured for k in r.checks}
+    # the PD law's box (default propulsion: 1600 kg, w = 0.05 rad/s, 20 N thrusters pulsing whole 0.01 s steps,
+    # so the smallest pulse is 0.2 N s and its dead band 0.2 N s / 0.1 s = 2 N): (d + F_db) / (m w^2) along the
+    # 0.5 N disturbance, F_db / (m w^2) across it
+    m_w2 = 1600.0 * 0.05**2
+    along, across = (0.5 + 2.0) / m_w2, 2.0 / m_w2
+    assert c["offset_along_disturbance_m"] <= along, (
+        f"offset along the disturbance {c['offset_along_disturbance_m']:.4g} m, the law allows {along:.4g} m")
+    assert c["offset_across_m"] <= across, f"offset across {c['offset_across_m']:.4g} m, the law allows {across:.4g} m"
+    expected_dv = 0.5 * (600.0 - 200.0) / 1600.0  # F t / m over the settled 400 s
+    err = abs(c["settled_delta_v_m_s"] - expected_dv) / expected_dv
+    assert err <= dv_tol, f"settled delta-v {c['settled_delta_v_m_s']:.6g} m/s vs F t / m = {expected_dv:.6g} m/s ({100 * err:.3g} %)"
+    assert abs(r.extra["impulse_Ns"] - 0.5 * 600.0) <= dv_tol * 0.5 * 600.0, (
+        f"the thrusters' impulse {r.extra['impulse_Ns']:.6g} N s against the disturbance's 300 N s over 600 s")
     assert r.passed, "\n".join(c.line() for c in r.checks if not c.passed)
 
 

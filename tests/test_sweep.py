@@ -6,9 +6,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import assert_drawn
 
 from netsim.config import ConfigError
-
 from netsim.config_io import load_config
 from netsim.sweep.expand import corner_mass_for_ratio_of, expand, load_sweep
 
@@ -126,7 +126,8 @@ metrics: [mouth_area_max_ratio, distance_travelled_m]
     run_sweep(sw, tmp_path / "out", workers=1)
     files = sweep_plots(tmp_path / "out")
     assert sorted(f.name for f in files) == ["distance_travelled_m.png", "mouth_area_max_ratio.png"]
-    assert all(f.stat().st_size > 1000 for f in files)
+    for f in files:
+        assert_drawn(f)
 
 
 # points of ~1.5 s each, so that the kill finds workers in the middle of a point

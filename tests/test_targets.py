@@ -1,4 +1,4 @@
-"""Rigid targets from meshes (model.md §11): the shipped assets' mass properties and hulls, collision
+"""Rigid targets from meshes (docs/models/targets.md#target-bodies): the shipped assets' mass properties and hulls, collision
 from every side, the restitution of a node on a hull, the exact torque-free rotation of a tumbling
 target, and the capture classification."""
 from __future__ import annotations
@@ -20,7 +20,7 @@ from netsim.targets.decompose import cache_key, coverage, decompose
 
 ROOT = Path(__file__).resolve().parents[1]
 
-#: model.md §11, copied here so the test does not trust the assets' own target.yaml
+#: docs/models/targets.md#target-bodies, copied here so the test does not trust the assets' own target.yaml
 PUBLISHED = {
     "apollo_stage": (11900.0, (-0.604, -0.115, -0.339),
                      [[63371.5, 108.328, 464.155], [108.328, 63384.9, -825.275], [464.155, -825.275, 16523.1]]),
@@ -343,7 +343,9 @@ def test_target_input_errors_are_one_line(tmp_path):
 
 
 def test_decomposition_cache_hits_and_keys(tmp_path, monkeypatch):
-    import time
+    """A second decomposition of the same mesh and parameters is read from the cache: CoACD does not run, the
+    stored hulls are not rewritten, and the hulls are the first run's; another seed is another key."""
+    import netsim.targets.decompose as decompose_module
 
     monkeypatch.setenv("NETSIM_CACHE_DIR", str(tmp_path / "cache"))
     import trimesh
@@ -352,11 +354,18 @@ def test_decomposition_cache_hits_and_keys(tmp_path, monkeypatch):
     params = {"threshold": 0.1, "max_convex_hull": -1, "preprocess_mode": "off", "resolution": 500,
               "decimate": True, "max_ch_vertex": 16, "seed": 0}
     first = decompose(mesh, params)
-    t0 = time.perf_counter()
+    stored = {f.name: f.stat().st_mtime_ns for f in first.folder.iterdir()}
+
+    def no_coacd(*args, **kwargs):
+        raise AssertionError("a cache hit ran CoACD again")
+
+    monkeypatch.setattr(decompose_module, "run_coacd", no_coacd)
     again = decompose(mesh, params)
-    hit_s = time.perf_counter() - t0
-    assert again.folder == first.folder and len(again.hulls) == len(first.hulls)
-    assert hit_s < 0.5, f"a cache hit took {hit_s:.2f} s"
+    assert again.folder == first.folder and len(again.hulls) == len(first.hulls) > 0
+    assert {f.name: f.stat().st_mtime_ns for f in again.folder.iterdir()} == stored, "a cache hit rewrote the cache"
+    for (v1, f1), (v2, f2) in zip(first.hulls, again.hulls, strict=True):
+        # the same triangles, corner by corner (STL stores float32: 1e-6 m on a 3 m box)
+        assert np.allclose(np.asarray(v1)[f1], np.asarray(v2)[f2], rtol=0, atol=1e-6), "the cached hulls are not the computed ones"
     from netsim.targets.decompose import mesh_bytes
 
     assert cache_key(mesh_bytes(mesh), {**params, "seed": 1}) != first.manifest["key"]

@@ -21,9 +21,29 @@ def test_hanging_cable_exact_for_any_segment_count(segments):
     assert abs(t_winch - 2 * G) / (2 * G) < 1e-3, f"{segments} segments: tension {t_winch:.4f} N, expected 19.62 N"
 
 
+def _measured(r) -> dict:
+    return {c.quantity: c.measured for c in r.checks}
+
+
+def _rel(measured: float, expected: float) -> float:
+    return abs(measured - expected) / abs(expected)
+
+
 def test_B1_B2_B4_pass():
-    for case in (cable_B1(), cable_B2(), winch_B4()):
-        assert case.passed, "; ".join(c.line() for c in case.checks)
+    """B1: 1 kg on a 10 g/m cable (EA = 100 N, L0 = 1 m) from a locked winch stretches
+    (m g L0 + rho g L0^2 / 2) / EA = 0.09859 m and pulls the winch with (m + rho L0) g = 9.908 N, to 1 %;
+    B2: the same on 1 kg/m, 0.14715 m and 19.62 N, to 2 %; B4: a cord reeled in at 0.1 m/s through two
+    rings shortens at that rate to 2 %."""
+    b1, b2, b4 = _measured(cable_B1()), _measured(cable_B2()), winch_B4()
+    B1_TOL, B2_TOL, B4_TOL = 0.01, 0.02, 0.02  # relative
+    for name, got, expected, tol in (
+            ("B1 elongation [m]", b1["elongation_m"], (1.0 * G + 0.01 * G / 2) / 100.0, B1_TOL),
+            ("B1 winch tension [N]", b1["tension_N"], (1.0 + 0.01) * G, B1_TOL),
+            ("B2 tip elongation [m]", b2["tip_elongation_m"], (1.0 * G + 1.0 * G / 2) / 100.0, B2_TOL),
+            ("B2 winch tension [N]", b2["max_tension_N"], (1.0 + 1.0) * G, B2_TOL),
+            ("B4 length rate [m/s]", b4.extra["length_rate_achieved_m_s"], -0.1, B4_TOL)):
+        assert _rel(got, expected) <= tol, f"{name}: {got:.6g} vs {expected:.6g} ({100 * _rel(got, expected):.3g} %)"
+    assert b4.passed, "; ".join(c.line() for c in b4.checks)
 
 
 def _run(tmp_path, name, overrides, duration=4.0):
@@ -133,8 +153,16 @@ def test_cantilever_bending_B3_10N():
 @pytest.mark.slow
 @pytest.mark.parametrize("segments", [10, 20])
 def test_cantilever_B3_all_variants(segments):
-    r = cable_B3(segments)
-    assert r.passed, "; ".join(c.line() for c in r.checks)
+    """B3 on 10 and 20 segments: F L^3 / (3 EI) with EI = 50 N m^2 for 10 N and 4 N on 1 m and 10 N on
+    0.8 m, to 2 % (linear theory; the 30 N case, 20 % of the length, is reported only)."""
+    B3_TOL = 0.02  # relative
+    c = _measured(cable_B3(segments))
+    for quantity, F, L in (("tip_deflection_m", 10.0, 1.0), ("tip_deflection_4N_m", 4.0, 1.0),
+                           ("tip_deflection_L0.8m_m", 10.0, 0.8)):
+        expected = F * L**3 / (3 * 50.0)
+        assert _rel(c[quantity], expected) <= B3_TOL, (
+            f"{segments} segments, {F:g} N on {L:g} m: tip deflection {c[quantity]:.6g} m vs {expected:.6g} m "
+            f"({100 * _rel(c[quantity], expected):.3g} %)")
 
 
 RELEASE_ENERGY_TOL = 1e-6  # of E0: the kinetic energy all releases and stows on a turning drum add together
@@ -199,10 +227,28 @@ def test_static_spool_pickup_matches_quadrature():
     (m + m_d + rho_l L) dv/dt = F - rho_l v^2 within 1 %, with the loss rho_l/2 int v^3 dt booked;
     off a turning drum it follows the drum's own equation. The check resolves the pick-up force: the
     paid-out length without it differs by far more than the tolerance."""
+    from scipy.integrate import solve_ivp
+
     from netsim.verify.cable import spool_pickup
 
+    SPOOL_TOL = 0.01  # relative, on the paid-out length, speed and loss after 2 s
     r = spool_pickup()
-    assert r.passed, "; ".join(c.line() for c in r.checks)
+    c = _measured(r)
+    # static spool: 1 kg pulled by 10 N off a spool of 0.1 kg (m_d = m_w / 2 = 0.05 kg), rho_l = 0.1 kg/m, 0.5 m
+    # out at rest: (m + m_d + rho_l L) v' = F - rho_l v^2, the loss rho_l / 2 int v^3 dt
+    F, m, m_d, rho = 10.0, 1.0, 0.05, 0.1
+    sol = solve_ivp(lambda t, y: [y[1], (F - rho * y[1] ** 2) / (m + m_d + rho * y[0]), 0.5 * rho * y[1] ** 3],
+                    (0.0, 2.0), [0.5, 0.0, 0.0], method="DOP853", rtol=1e-11, atol=1e-12)
+    L_exp, v_exp, loss_exp = sol.y[:, -1]
+    # turning drum: its equation's quadrature (spool_payout_ode's docstring; DOP853 at rtol 1e-11) for the
+    # default 0.1 kg drum with the cable wound on it: 7.7116 m and 7.0625 m/s at 2 s, no loss
+    for quantity, expected in (("static_paid_out_length_m", L_exp), ("static_payout_speed_m_s", v_exp),
+                               ("static_pickup_loss_J", loss_exp), ("drum_paid_out_length_m", 7.711625),
+                               ("drum_payout_speed_m_s", 7.062513)):
+        assert _rel(c[quantity], expected) <= SPOOL_TOL, (
+            f"{quantity}: {c[quantity]:.6g} vs {expected:.6g} ({100 * _rel(c[quantity], expected):.3g} %)")
+    assert c["drum_release_energy_abs_J"] <= SPOOL_TOL * loss_exp, (
+        f"bead releases off the drum booked {c['drum_release_energy_abs_J']:.3g} J (the static loss is {loss_exp:.3g} J)")
     L = r.values["static_paid_out_length_m"]
     assert r.values["static_paid_out_length_ode_without_pickup_force_m"] > 1.1 * L
 
@@ -288,7 +334,7 @@ def test_s3_d6_books(s3_d6_run):
 def test_pd_on_tension_settles_at_the_analytic_rate():
     """PD on the line tension, dL/dt = K_P (T - T_set), with a load pulled away by a constant F: the
     steady state has no acceleration, so T = F and the drum pays out at K_P (F - T_set). With a
-    tension limit below F the winch locks while the tension exceeds it (model.md §8) and pays out only
+    tension limit below F the winch locks while the tension exceeds it (docs/models/chaser_tether_winch.md#chaser) and pays out only
     in the dips of the load's bounce on the stiff cord: far less."""
     from netsim.config import WinchPhase
 

@@ -1,4 +1,4 @@
-"""The threads' collision skin (net.thread_contact: skin, docs/cable_net.md): a lumped net shot at a thin
+"""The threads' collision skin (net.thread_contact: skin, docs/notes/cable_net.md): a lumped net shot at a thin
 blade that lies between two columns of knots. With the knots alone the threads cut through it; with the
 skin they are caught, no deeper than the contact law lets a knot in, and the books stay closed."""
 from __future__ import annotations
@@ -127,7 +127,7 @@ def test_a_bare_skin_on_a_mesh_face_gets_one_contact():
     """Why a thread's ends must carry the load on a face: MuJoCo collides a flex capsule with a mesh through its
     general convex collider, one contact per pair, at one end of a capsule lying flat (a box primitive's
     collider gives two). A bare skin pressed on a mesh face then rocks from end to end; netsim's threads always
-    end in spheres (knots, section points). If MuJoCo starts making more contacts, docs/cable_net.md's account
+    end in spheres (knots, section points). If MuJoCo starts making more contacts, docs/notes/cable_net.md's account
     of the skin's seam energy needs re-reading."""
     import mujoco
 

@@ -1,20 +1,64 @@
-"""One thread in MuJoCo against analytic values and an ODE solution (netsim verify cases)."""
+"""One thread in MuJoCo against analytic values (netsim verify cases)."""
+import numpy as np
 import pytest
 
 from netsim.verify.threads import hanging_mass, thread_pair
 
+G = 9.81
+STATIC_TOL = 0.01  # relative, on the static elongation and tension of the hanging mass
+PAIR_MOTION_TOL = 0.02  # relative, on the pair's peak stretch and rebound velocity (the step's O(h) error)
+TENSION_MAPPING_TOL = 1e-9  # of the peak tension: the engine's tension against k dl + c v (an exact mapping)
+
+
+def _measured(r) -> dict:
+    return {c.quantity: c.measured for c in r.checks}
+
 
 @pytest.mark.parametrize("law,h", [("implicit", 1e-3), ("implicit", 1e-4), ("predictive", 1e-3), ("explicit", 1e-4)])
 def test_hanging_mass_static_elongation(law, h):
+    """1 kg on EA = 100 N, L0 = 1 m: Hooke's elongation m g L0 / EA = 0.0981 m, tension m g = 9.81 N."""
     r = hanging_mass(law, h)
-    assert r.passed, "; ".join(c.line() for c in r.checks)  # 1 % on 0.0981 m and 9.81 N
+    c = _measured(r)
+    elongation, tension = 1.0 * G * 1.0 / 100.0, 1.0 * G
+    err = abs(c["elongation_m"] - elongation) / elongation
+    assert err <= STATIC_TOL, f"{law}, h = {h:g}: elongation {c['elongation_m']:.6g} m vs {elongation:.6g} m ({100 * err:.3g} %)"
+    err = abs(c["tension_N"] - tension) / tension
+    assert err <= STATIC_TOL, f"{law}, h = {h:g}: tension {c['tension_N']:.6g} N vs {tension:.6g} N ({100 * err:.3g} %)"
+    assert r.passed, "; ".join(c.line() for c in r.checks)
+
+
+def _kelvin_voigt_snap(m1, m2, k, c, v0):
+    """(peak stretch [m], rebound relative velocity [m/s]) of two free masses separating at v0 when their
+    thread (k, c) goes taut: the damped oscillator x = (v0 / w_d) e^(-s t) sin(w_d t) of the relative
+    coordinate (reduced mass mu, s = c / (2 mu)) until its tension k x + c x' falls to zero, after which the
+    masses fly apart freely. Closed form: the peak at tan(w_d t) = w_d / s, the release at
+    tan(w_d t) = -c w_d / (k - c s) in (pi/2, pi)."""
+    mu = m1 * m2 / (m1 + m2)
+    s = c / (2 * mu)
+    wd = np.sqrt(k / mu - s * s)
+    x = lambda t: v0 / wd * np.exp(-s * t) * np.sin(wd * t)  # noqa: E731
+    xdot = lambda t: v0 / wd * np.exp(-s * t) * (wd * np.cos(wd * t) - s * np.sin(wd * t))  # noqa: E731
+    t_peak = np.arctan2(wd, s) / wd
+    t_release = (np.pi - np.arctan2(c * wd, k - c * s)) / wd
+    return float(x(t_peak)), float(xdot(t_release))
 
 
 @pytest.mark.parametrize("law,h", [("implicit", 1e-4), ("predictive", 1e-4), ("explicit", 1e-4)])
 def test_thread_pair_tension_law_and_motion(law, h):
+    """1 kg and 2 kg separating at 1 m/s on a slack thread (k = 100 N/m, c = 2 N s/m): the peak stretch and
+    the rebound velocity are the closed-form Kelvin-Voigt snap's (0.06829 m, -0.6995 m/s), and the tension
+    is k dl + c v where the law evaluates it."""
     r = thread_pair(law, h)
-    assert r.passed, "; ".join(c.line() for c in r.checks)  # law and motion within 2 %
-    assert r.values["tension_law_max_rel_error"] < 1e-9, "the mapping is exact, not approximate"
+    c = _measured(r)
+    x_peak, v_rebound = _kelvin_voigt_snap(1.0, 2.0, 100.0, 2.0, 1.0)
+    err = abs(c["max_elongation_m"] - x_peak) / x_peak
+    assert err <= PAIR_MOTION_TOL, f"{law}: peak stretch {c['max_elongation_m']:.6g} m vs {x_peak:.6g} m ({100 * err:.3g} %)"
+    err = abs(c["rebound_velocity_m_s"] - v_rebound) / abs(v_rebound)
+    assert err <= PAIR_MOTION_TOL, (f"{law}: rebound {c['rebound_velocity_m_s']:.6g} m/s vs {v_rebound:.6g} m/s "
+                                    f"({100 * err:.3g} %)")
+    assert c["tension_law_max_rel_error"] <= TENSION_MAPPING_TOL, (
+        f"{law}: the tension departs from k dl + c v by {c['tension_law_max_rel_error']:.3g} of its peak")
+    assert r.passed, "; ".join(c.line() for c in r.checks)
 
 
 @pytest.mark.parametrize("x0,v0", [(-1e-4, -0.01), (-1e-4, 0.0), (-1e-4, 0.02)],

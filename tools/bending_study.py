@@ -1,13 +1,16 @@
-"""The bending study of issue #18 (model.md §6): S1c with and without bending threads, and the
-sensitivity of the difference to the mesh length and the braid model.
+"""Usage:
 
     python tools/bending_study.py --s1c runs/bending_s1c          # runs S1c twice, writes the figure
     python tools/bending_study.py --sweep runs/sweeps/bending_sensitivity   # RMSE table of a kept-log sweep
+    python tools/bending_study.py ... [--img docs/img]            # where the figures go
+
+The bending study of issue #18 (docs/models/bending.md#augmented-model): S1c with and without bending threads,
+and the sensitivity of the difference to the mesh length and the braid model.
 
 ``--s1c``: S1c (configs/deploy_5m_fine.yaml at 5e-4 s) with the standard net and with solid-rod
 threads; the figure (docs/img/bending_s1c.png) shows the mouth's outline from above and the net's
 side view at six times, and the mouth area, height and diagonal over time; the position RMSE between
-the two runs (netsim.metrics.compare) is printed.
+the two runs (netsim.metrics.compare) is printed as JSON; the two runs' folders stay under the given one.
 ``--sweep``: every point of configs/sweeps/bending_sensitivity.yaml against the standard run of the
 same mesh (the sweep has no cross-point metric): max-over-nodes and mean position RMSE, as a Markdown
 table and a figure (docs/img/bending_sensitivity.png).
@@ -150,7 +153,7 @@ def sweep_outputs(rows: list[dict], figure: Path) -> str:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--s1c", type=Path, help="run S1c with and without bending into this folder")
     ap.add_argument("--sweep", type=Path, help="a kept-log run of configs/sweeps/bending_sensitivity.yaml")
     ap.add_argument("--img", type=Path, default=ROOT / "docs/img")

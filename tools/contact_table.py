@@ -1,7 +1,10 @@
-"""The contact-pair table of a scenario (issue #10): per pair type, the material law's numbers and the
-MuJoCo rows they become at the config's step (netsim/contact/pairs.py owns every formula used here).
+"""Usage:
 
-    python tools/contact_table.py configs/apollo_tumbling.yaml [--set ...] [--markdown]
+    python tools/contact_table.py CONFIG [--set KEY=VALUE ...]     # e.g. configs/apollo_tumbling.yaml
+
+The contact-pair table of a scenario (issue #10): per pair type, the material law's numbers and the
+MuJoCo rows they become at the config's step (netsim/contact/pairs.py owns every formula used here).
+Prints one line (the step, v_ref, the Hertz divisor, the MuJoCo law) and a Markdown table; writes nothing.
 
 Pair types: the target against a net knot and against a corner mass (from the target's material), and
 knot-knot / corner-corner for node-node contacts. Columns: Hertz k_bar (after the source's divisor),
@@ -55,9 +58,9 @@ def rows(cfg) -> list[dict]:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser()
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("config")
-    ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--set", action="append", default=[], help="a config override, KEY=VALUE (repeatable)")
     args = ap.parse_args()
     cfg = load_config(args.config, args.set)
     c = cfg.contact

@@ -1,10 +1,13 @@
-"""The post-capture report of a resumed run (issue #20, S12): the target's angular rate over time and its
-decay time constant, the cords' tension peaks, the net's hold, the chaser's station error and its
-propellant, as a Markdown table and a figure. A run with a burn (S13) also gets the towing assessment
-(netsim.metrics.tow) and a second figure, tow.png: the thrust and the line's tension against the rigid
-tow's share, the chaser-target and net-target distances, the net's contacts with the target.
+"""Usage:
 
     python tools/post_capture_report.py RUN_DIR
+
+The post-capture report of a resumed run (issue #20, S12): the target's angular rate over time and its
+decay time constant, the cords' tension peaks, the net's hold, the chaser's station error and its
+propellant. Prints a Markdown table and the figure's path; writes the figure RUN_DIR/post_capture.png.
+A run with a burn (S13) also gets the towing assessment (netsim.metrics.tow) as a second table and a
+second figure, RUN_DIR/tow.png: the thrust and the line's tension against the rigid tow's share, the
+chaser-target and net-target distances, the net's contacts with the target.
 
 The decay time constant is the least-squares fit of ln |w(t)| = ln |w0| - t / tau over the run (a
 constant rate gives tau = inf, printed as "none")."""
@@ -118,8 +121,8 @@ def _figure(run: Path, t, w, log, cords) -> None:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser()
-    ap.add_argument("run", type=Path)
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run", type=Path, help="a run's folder (run.mcap, metrics.json)")
     args = ap.parse_args()
     table, out = report(args.run)
     print(table)

@@ -1,7 +1,9 @@
-"""Screenshot of the Rerun viewer showing a netsim log, headless.
+"""Usage:
 
     python tools/screenshot.py RUN.mcap OUT.png [--time amax|SECONDS] [--size 1600x900] [--view all|3d]
                                [--eye-dir X Y Z] [--eye-scale S]
+
+Screenshot of the Rerun viewer showing a netsim log, headless: writes OUT.png and prints its path.
 
 Builds the replay (netsim.replay.rerun_replay) into a temporary .rrd, starts ``rerun --headless`` on
 a free port, opens the file, puts the time cursor at ``--time`` (default: the time of maximum mouth
@@ -166,7 +168,7 @@ def screenshot(log_path: Path, out: Path, when: str = "amax", size: str = "1600x
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("log", type=Path)
     p.add_argument("out", type=Path)
     p.add_argument("--time", default="amax", help="sim time [s] of the picture, or 'amax' (default)")

@@ -1,7 +1,9 @@
-"""3D matplotlib pictures of the net (knots, corner masses, threads) at chosen times of a netsim log.
+"""Usage:
 
     python tools/snapshot.py RUN.mcap OUT.png [--times 0 amax 6] [--elev 25 --azim -60]
 
+3D matplotlib pictures of the net (knots, corner masses, threads; a rigid target's mesh and the closing
+cords where the log has them) at chosen times of a netsim log. Writes OUT.png and prints its path.
 The fallback of tools/screenshot.py where the Rerun viewer cannot render (no Vulkan driver): pure
 matplotlib (Agg), one 3D panel per time, with a common scale. ``amax`` is the time of the largest
 mouth area.
@@ -84,7 +86,7 @@ def snapshot(log_path: Path, out: Path, times: list[str] | None = None, elev: fl
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("log", type=Path)
     p.add_argument("out", type=Path)
     p.add_argument("--times", nargs="+", default=None, help="sim times [s] or 'amax' (default: 0 amax end)")

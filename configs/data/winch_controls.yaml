@@ -1,4 +1,4 @@
-# The named winch controls of model.md §8 (config key winch.control), read by netsim.config.
+# The named winch controls of docs/models/chaser_tether_winch.md#chaser (config key winch.control), read by netsim.config.
 # Deployment controls D1-D6 start free spooling and switch at t_w (winch.switch_time, written "t_w");
 # the capture controls C1-C6 are free except in a window at absolute times [s]. Rates in m/s (> 0 pays out).
 D1: [{start: 0, mode: free}]

@@ -1,4 +1,4 @@
-# Issue #18 / model.md §6: how much the threads' bending changes S1c's deployment, against the mesh
+# Issue #18 / docs/models/bending.md#augmented-model: how much the threads' bending changes S1c's deployment, against the mesh
 # length (0.25, 0.5, 1 m: Ns 21, 11, 6) and the braid model: the standard net (none), the two rope
 # limits (solid rod; independent fibres at packing 0.2, 0.3, 0.4) and the measured Technora braid
 # (given EI = 1.34e-6 N m^2). Every run keeps its log: tools/bending_study.py pairs each with the
@@ -7,7 +7,7 @@
 #   netsim sweep-plot runs/sweeps/bending_sensitivity
 #   python tools/bending_study.py --sweep runs/sweeps/bending_sensitivity   # RMSE table and figure
 # Step 5e-4 s: the stiffest rotor mode (solid rod, 0.25 m mesh, ~1000 rad/s) needs h omega < 2; the
-# areas agree with 2.5e-4 s to 1e-3 (docs/bending.md).
+# areas agree with 2.5e-4 s to 1e-3 (docs/notes/bending.md).
 name: bending_sensitivity
 description: "S1c: the threads' bending against the mesh length and the braid model"
 base: ../deploy_5m_fine.yaml

@@ -2,7 +2,7 @@
 # against 0.623 without bending (S1c, 4 sections, 5e-4 s), but the same net moves by 0.035 between two
 # steps. The S4 study's 0.1 % corner-speed jitter, 8 draws each, the same draws in both groups.
 #   netsim sweep configs/sweeps/cable_bending_mc.yaml --out runs/sweeps/cable_bending_mc --workers 2
-#   netsim sweep-plot runs/sweeps/cable_bending_mc --into docs/cable_net.md
+#   netsim sweep-plot runs/sweeps/cable_bending_mc --into docs/notes/cable_net.md
 name: cable_bending_mc
 description: "S1c cable net (4 sections) with and without the braid's bending: A_max over 8 jittered draws"
 base: ../deploy_5m_fine.yaml

@@ -3,7 +3,7 @@
 # step carries taut gets its row in the step) and the turning term (sim.thread_turning_stretch, a section's row
 # built for the turning chord's second-order lengthening; netsim/laws/tendon_limit.py, "Turning").
 #   netsim sweep configs/sweeps/cable_books.yaml --out runs/sweeps/cable_books --workers 2
-#   netsim sweep-plot runs/sweeps/cable_books --into docs/cable_net.md
+#   netsim sweep-plot runs/sweeps/cable_books --into docs/notes/cable_net.md
 name: cable_books
 description: "S1c cable net (4 sections): the books' rise with the reach and the turning term, three steps"
 base: ../deploy_5m_fine.yaml

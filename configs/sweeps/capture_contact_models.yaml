@@ -1,4 +1,4 @@
-# S4 (scenarios.md S4): the S1 net thrown onto the fixed cylinder, every normal-force model with and
+# S4 (docs/models/scenarios.md S4): the S1 net thrown onto the fixed cylinder, every normal-force model with and
 # without friction on the reference engine, and MuJoCo's linear contact with and without friction.
 #   netsim sweep configs/sweeps/capture_contact_models.yaml --out runs/sweeps/s4_models --workers 2 --keep-logs
 #   netsim sweep-plot runs/sweeps/s4_models          # -> plots/capture_contact_models.md and .png

@@ -2,7 +2,7 @@
 # 20 draws of the S4 study's 0.1 % corner-speed jitter, beside nothing: the outcome is a frequency, and every
 # draw's books (the mechanical energy's largest rise, the momentum) and divergence are in the table.
 #   netsim sweep configs/sweeps/headline_mc.yaml --out runs/sweeps/headline_mc --workers 2
-#   netsim sweep-plot runs/sweeps/headline_mc --into docs/validation.md
+#   netsim sweep-plot runs/sweeps/headline_mc --into docs/notes/validation.md
 name: headline_mc
 description: "S7 headline as shipped (skin on reachable hulls): capture over 20 draws of the corner-speed jitter"
 base: ../zenit.yaml

@@ -2,11 +2,11 @@
 # one run (enclosed 100.6 s; the lumped net 7.4 s). The S4 study's 0.1 % corner-speed jitter, 10 draws,
 # both criteria, so the outcome is a frequency.
 #   netsim sweep configs/sweeps/headline_skin_mc.yaml --out runs/sweeps/headline_skin_mc --workers 2
-#   netsim sweep-plot runs/sweeps/headline_skin_mc --into docs/cable_net.md
+#   netsim sweep-plot runs/sweeps/headline_skin_mc --into docs/notes/cable_net.md
 name: headline_skin_mc
 description: "S7 headline with the threads' collision skin: capture over 10 draws of the corner-speed jitter"
 base: ../zenit.yaml
-# contact.skin_law resolved: the skin law this table ran with (implicit is the default, docs/cable_net.md), hence
+# contact.skin_law resolved: the skin law this table ran with (implicit is the default, docs/notes/cable_net.md), hence
 # no speculative skin contacts (they need the implicit law), and the predictive law without its retry, as it ran
 set: [net.thread_contact=skin, contact.skin_law=resolved, contact.skin_reach_speed=0.0, sim.thread_retries=0,
       sim.thread_retry_energy=0.0]

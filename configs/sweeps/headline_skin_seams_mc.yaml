@@ -3,7 +3,7 @@
 # captured under the quality index in its one run (enclosed 100.6 s). The S4 study's 0.1 % corner-speed jitter,
 # 10 draws (the same as headline_skin_mc.yaml's), both criteria, so the outcome is a frequency.
 #   netsim sweep configs/sweeps/headline_skin_seams_mc.yaml --out runs/sweeps/headline_skin_seams_mc --workers 2
-#   netsim sweep-plot runs/sweeps/headline_skin_seams_mc --into docs/cable_net.md
+#   netsim sweep-plot runs/sweeps/headline_skin_seams_mc --into docs/notes/cable_net.md
 name: headline_skin_seams_mc
 description: "S7 headline with the threads' skin on overlapped hulls (-V skin -V seams): capture over 10 draws of the corner-speed jitter"
 base: ../zenit.yaml

@@ -8,7 +8,7 @@
 #   netsim run configs/zenit.yaml --out runs/zenit                       (the captures, once)
 #   netsim run configs/zenit.yaml -V knots --out runs/zenit_knots
 #   netsim sweep configs/sweeps/s13_tow.yaml --out runs/sweeps/s13_tow --workers 2
-#   netsim sweep-plot runs/sweeps/s13_tow --into docs/post_capture.md
+#   netsim sweep-plot runs/sweeps/s13_tow --into docs/notes/post_capture.md
 name: s13_tow
 description: "S13: tow the captured stage, thrust and ramp"
 base: ../zenit.yaml

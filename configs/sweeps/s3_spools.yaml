@@ -1,4 +1,4 @@
-# S3 (scenarios.md S3): the 22 m net with chaser, tether and winch under the winch controls D1-D6,
+# S3 (docs/models/scenarios.md S3): the 22 m net with chaser, tether and winch under the winch controls D1-D6,
 # and the net without a tether, with each spool model (winch.spool: static, the source's; drum,
 # netsim's turning drum: -V drum_spool), at the shipped 1e-3 s step and at 2e-4 s.
 #   netsim sweep configs/sweeps/s3_spools.yaml --out runs/sweeps/s3_spools --workers 2

@@ -1,8 +1,8 @@
 # Issue #18: S5 scenario 2 with solid-rod threads flew away where the standard net never did in 20
-# draws (docs/validation.md, s5_nominal_mc: fly_away 0/20 under both criteria). The same 0.1 % corner-
+# draws (docs/notes/validation.md, s5_nominal_mc: fly_away 0/20 under both criteria). The same 0.1 % corner-
 # speed jitter, 10 draws, so the outcome is a frequency, not a sample.
 #   netsim sweep configs/sweeps/s5_bending_mc.yaml --out runs/sweeps/s5_bending_mc --workers 2
-#   netsim sweep-plot runs/sweeps/s5_bending_mc --into docs/bending.md
+#   netsim sweep-plot runs/sweeps/s5_bending_mc --into docs/notes/bending.md
 name: s5_bending_mc
 description: "S5 scenario 2 with solid-rod threads: capture outcome over 10 draws of the corner-speed jitter"
 base: ../apollo_tumbling.yaml

@@ -1,5 +1,5 @@
-# S6 (scenarios.md S6): the tethered 22 m net against the non-rotating Zenit-2 stage under the capture
-# controls C1-C6 (model.md §8), with each spool model (static, the source's; drum: -V drum_spool).
+# S6 (docs/models/scenarios.md S6): the tethered 22 m net against the non-rotating Zenit-2 stage under the capture
+# controls C1-C6 (docs/models/chaser_tether_winch.md#chaser), with each spool model (static, the source's; drum: -V drum_spool).
 #   netsim sweep configs/sweeps/s6_spools.yaml --out runs/sweeps/s6_spools --workers 2
 #   netsim sweep-plot runs/sweeps/s6_spools          # -> plots/s6_spools.md and .png
 name: s6_spools

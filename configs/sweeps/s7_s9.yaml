@@ -1,5 +1,5 @@
 # S7 (the headline's tether-actuated closure at three steps, and with a ring at every side knot) and S9
-# (Envisat, perimeter closure) (scenarios.md). S8 and S10, with both closure models: closures.yaml.
+# (Envisat, perimeter closure) (docs/models/scenarios.md). S8 and S10, with both closure models: closures.yaml.
 #   netsim sweep configs/sweeps/s7_s9.yaml --out runs/sweeps/s7_s9 --workers 2
 #   netsim sweep-plot runs/sweeps/s7_s9              # -> plots/s7_s9.md and .png
 name: s7_s9

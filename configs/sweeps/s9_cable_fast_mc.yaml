@@ -2,7 +2,7 @@
 # of 10 m/s), the configuration that runs at >= 0.25x real time on one core. The S4 study's 0.1 % corner-speed
 # jitter, 4 draws, so that its books and its outcome are read over more than one path of a chaotic capture.
 #   netsim sweep configs/sweeps/s9_cable_fast_mc.yaml --out runs/sweeps/s9_cable_fast_mc --workers 2
-#   netsim sweep-plot runs/sweeps/s9_cable_fast_mc --into docs/cable_net.md
+#   netsim sweep-plot runs/sweeps/s9_cable_fast_mc --into docs/notes/cable_net.md
 name: s9_cable_fast_mc
 description: "S9 Envisat with the fast cable net (-V cable_net_fast): books and outcome over 4 draws of the corner-speed jitter"
 base: ../envisat.yaml

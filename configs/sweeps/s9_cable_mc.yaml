@@ -2,7 +2,7 @@
 # variant's reach of 1 m/s and turning term), whose books closed to 1.2e-2 E0 on its one path: the same 4 draws of
 # the 0.1 % corner-speed jitter as s9_cable_fast_mc.yaml (the same seed), so the two nets are read over the same draws.
 #   netsim sweep configs/sweeps/s9_cable_mc.yaml --out runs/sweeps/s9_cable_mc --workers 2
-#   netsim sweep-plot runs/sweeps/s9_cable_mc --into docs/cable_net.md
+#   netsim sweep-plot runs/sweeps/s9_cable_mc --into docs/notes/cable_net.md
 name: s9_cable_mc
 description: "S9 Envisat with the 4-section cable net at 1 ms: books and outcome over 4 draws of the corner-speed jitter"
 base: ../envisat.yaml

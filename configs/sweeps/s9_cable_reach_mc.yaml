@@ -2,7 +2,7 @@
 # sim.timestep=1e-3 --set sim.thread_reach_speed=10): at the variant's 1 m/s its books rose by 0.05-20 E0 over the
 # same 4 draws (s9_cable_mc.yaml, one draw diverged at the cinch). The same seed, the same draws.
 #   netsim sweep configs/sweeps/s9_cable_reach_mc.yaml --out runs/sweeps/s9_cable_reach_mc --workers 2
-#   netsim sweep-plot runs/sweeps/s9_cable_reach_mc --into docs/cable_net.md
+#   netsim sweep-plot runs/sweeps/s9_cable_reach_mc --into docs/notes/cable_net.md
 name: s9_cable_reach_mc
 description: "S9 Envisat with the 4-section cable net at 1 ms and a 10 m/s reach: books and outcome over 4 draws of the corner-speed jitter"
 base: ../envisat.yaml

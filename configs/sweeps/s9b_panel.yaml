@@ -1,4 +1,4 @@
-# S9b (scenarios.md): the 9 m net dropped flat on the fixed 4.9 x 7.2 x 0.12 m solar array, corner-only
+# S9b (docs/models/scenarios.md): the 9 m net dropped flat on the fixed 4.9 x 7.2 x 0.12 m solar array, corner-only
 # closure at 1.5 s, 20 s; the lumped net, the lumped net with the threads' skin at both skin contact laws,
 # and the cable net (issue #19): its section points at the threads' contact law and at the knots' (before
 # 2026-12-23), and the fast cable net.

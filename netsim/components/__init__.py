@@ -58,7 +58,7 @@ def _target(cfg: Config, net: LumpedNet) -> list[Component]:
     from netsim.components.target import CylinderTarget
     from netsim.contact.geometry import Cylinder
 
-    cyl = Cylinder(tuple(cfg.target.centre), cfg.target.radius, cfg.target.height)
+    cyl = Cylinder(cfg.target.centre, cfg.target.radius, cfg.target.height)
     return [CylinderTarget(cyl, pairs, twins, cfg.sim.timestep, cfg.contact.mujoco_law, cfg.contact.resolved_omega_h)]
 
 
@@ -105,7 +105,7 @@ def _orbit(cfg: Config, net: LumpedNet) -> list[Component]:
 def tethered_system(chaser_cfg, winch_cfg, tether_cfg, net: LumpedNet, law: str, timestep: float,
                     rings=(), clamped: bool = False, with_tether: bool = True,
                     extra_line: float = 0.0) -> list[Component]:
-    """Chaser, winch and tether (model.md §8), in build order. ``rings``: world points the massless
+    """Chaser, winch and tether (docs/models/chaser_tether_winch.md#chaser), in build order. ``rings``: world points the massless
     reel cord passes through while no bead is out; ``clamped``: a cantilever root at the port;
     ``with_tether``: False leaves the bead tether out (the closing cords are the line);
     ``extra_line``: line paid out at t = 0 beyond the port-net stretch (the cords folded in the net) [m]."""

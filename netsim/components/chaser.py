@@ -1,4 +1,4 @@
-"""The chaser spacecraft as a component (model.md §8): a free-floating cube above the stowed net, with
+"""The chaser spacecraft as a component (docs/models/chaser_tether_winch.md#chaser): a free-floating cube above the stowed net, with
 the tether port at the centre of its bottom face.
 
 The chaser's body mass at run time includes the cable still on the winch drum (the tether component

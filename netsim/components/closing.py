@@ -1,4 +1,4 @@
-"""Closing mechanisms (model.md §10): cords through rings on net nodes, reeled by winches.
+"""Closing mechanisms (docs/models/closing.md#cords-and-rings): cords through rings on net nodes, reeled by winches.
 
 :func:`closing_system` builds, from the config's ``closing`` section, the cords (netsim.components.cord)
 and, for the standard closures, one winch per corner mass (netsim.components.winch, hosted in the
@@ -36,7 +36,7 @@ def side_nodes(topology) -> list[np.ndarray]:
 
 def attachment_positions(ns: int, rings: str) -> list[int]:
     """0-based positions along a side (0 and ns-1 are the corners) of the rings between the corners:
-    model.md §10's two attachment nodes i = floor((Ns-1)/3), j = Ns - i (1-based), or every node."""
+    docs/models/closing.md#cords-and-rings's two attachment nodes i = floor((Ns-1)/3), j = Ns - i (1-based), or every node."""
     if rings == "every_node":
         return list(range(1, ns - 1))
     i = (ns - 1) // 3
@@ -242,7 +242,7 @@ class CordLine(Component):
 
 
 class SourceClosure(ClosingActivation):
-    """The source's standard closure (``closing.model: source``, model.md §10): from activation a constant
+    """The source's standard closure (``closing.model: source``, docs/models/closing.md#cords-and-rings): from activation a constant
     force F pulls each pair of adjacent nodes along the closing path (the corner masses, and for the
     perimeter closure the attachment knots between them) towards each other, equal and opposite, so
     momentum is untouched; its work is booked (``closing_pull_work_J``). A pair that comes within the
@@ -319,8 +319,8 @@ class SourceClosure(ClosingActivation):
         fade = self.PULL_FADE_FRACTION * self.cfg.source_latch_distance
         self.latched |= dist <= self.cfg.source_latch_distance
         upper = self.model.tendon_range[:, 1]
-        k = self.ids[self.latched]
-        upper[k] = np.minimum(upper[k], np.maximum(dist[self.latched], fade))
+        latched_ids = self.ids[self.latched]
+        upper[latched_ids] = np.minimum(upper[latched_ids], np.maximum(dist[self.latched], fade))
         # on the pair's first node, towards the second: F along d, fading to 0 at d = 0 (a spring F/fade)
         self._force = self.cfg.source_force * d / np.maximum(dist, fade)[:, None]
         qfrc, qvel = self.data.qfrc_applied, self.data.qvel

@@ -1,4 +1,4 @@
-"""A cord through rings (model.md §10), a component: a tension-only elastic line through an ordered list
+"""A cord through rings (docs/models/closing.md#cords-and-rings), a component: a tension-only elastic line through an ordered list
 of ring points on bodies, ending on a winch's drum site or a fixed point.
 
 Design. A MuJoCo spatial tendon routed through sites is exactly a frictionless cord through eyelets:

@@ -23,7 +23,7 @@ NET_RGBA = (0.9, 0.75, 0.2, 1.0)
 CORNER_RGBA = (0.7, 0.7, 0.75, 1.0)
 
 
-def rotor_name(index0: int) -> str:
+def rotor_name(index0: int | np.integer) -> str:
     """The rotor body and ball joint of node ``index0`` (bending threads only)."""
     return f"{names.node_body(index0)}/rotor"
 
@@ -56,7 +56,7 @@ class NetComponent(NetReadout, Component):
         self._predictor: PointTendonPredictor | None = None
         self._bending_design()
 
-    # ------------------------------------------------------------------ bending (model.md §6)
+    # ------------------------------------------------------------------ bending (docs/models/bending.md#augmented-model)
     def _bending_design(self) -> None:
         """Per thread 2 EI / l0 and the damping factor 2 xi_b / omega_b (netsim.slender.beam); the knots
         that carry a rotor (an end of a bending thread that is not pinned)."""
@@ -100,7 +100,7 @@ class NetComponent(NetReadout, Component):
         """The cable net's bending (net.bending with net.model 'cable'): the chain law of the bead tether
         (netsim.slender.chain_bending) at every section point, k_b = EI / l_s with the thread's EI and
         its section length l_s, straight at rest; none across a knot (a knot is a free pivot between
-        threads) and no rotors. So the stowed zig-zag stores bending energy (docs/cable_net.md), and the
+        threads) and no rotors. So the stowed zig-zag stores bending energy (docs/notes/cable_net.md), and the
         law has no bending damping (net.bending_damping_ratio does not apply)."""
         cfg, net = self.config, self.net
         self.bending = False
@@ -142,8 +142,8 @@ class NetComponent(NetReadout, Component):
                           mass=float(net.masses[i]), contype=0, conaffinity=0, default=node,
                           rgba=CORNER_RGBA if net.is_corner_mass[i] else NET_RGBA)
             body.add_site(name=names.node_site(i))
-        for i in self.rotor_nodes:  # after every node body: the nodes' qpos rows stay their dof rows
-            add_rotor(spec.worldbody, rotor_name(i), net.positions[i], float(self.spin_inertia[i]), float(net.masses[i]))
+        for r in self.rotor_nodes:  # after every node body: the nodes' qpos rows stay their dof rows
+            add_rotor(spec.worldbody, rotor_name(r), net.positions[r], float(self.spin_inertia[r]), float(net.masses[r]))
         if self.config.thread_contact == "skin":
             self._add_skin(spec)
         for k, (i, j) in enumerate(net.links):
@@ -154,7 +154,7 @@ class NetComponent(NetReadout, Component):
             tendon.wrap_site(names.node_site(int(j)))
 
     def _add_skin(self, spec: mujoco.MjSpec) -> None:
-        """The threads' collision skin (docs/cable_net.md): a 1D flex whose vertices are the knots'
+        """The threads' collision skin (docs/notes/cable_net.md): a 1D flex whose vertices are the knots'
         bodies and whose edges are the threads, capsules of the inner threads' radius. No elasticity:
         the tendon limits stay the threads' law. It meets the targets' hulls (collision class NET)."""
         net = self.net
@@ -248,6 +248,7 @@ class NetComponent(NetReadout, Component):
         return self._predictor is not None and self._predictor.writes_references
 
     def mid_step(self, engine) -> None:
+        assert self._predictor is not None, "the engine calls mid_step only if needs_mid_step (a predictor)"
         self._predictor.mid_step(engine.data)
 
     def missed_rows(self, engine) -> int:

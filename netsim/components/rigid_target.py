@@ -1,4 +1,4 @@
-"""A rigid target from a mesh (model.md §11): a free (tumbling) or fixed body whose collision geometry
+"""A rigid target from a mesh (docs/models/targets.md#target-bodies): a free (tumbling) or fixed body whose collision geometry
 is the convex decomposition of its mesh (netsim.targets.decompose), with the published mass
 properties (netsim.targets.assets), and the contact of every net node with every hull.
 
@@ -15,6 +15,8 @@ properties (netsim.targets.assets), and the contact of every net node with every
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, cast
+
 import mujoco
 import numpy as np
 
@@ -25,6 +27,9 @@ from netsim.laws.rigid_body import torque_free_step
 from netsim.contact.pairs import pair_solver_parameters
 from netsim.contact.speculative import rows_at_true_separation
 from netsim.scene import collision, names
+
+if TYPE_CHECKING:  # pragma: no cover
+    from netsim.components.net import NetComponent
 
 VISUAL_RGBA = (0.62, 0.66, 0.74, 1.0)
 HULL_RGBA = (0.3, 0.7, 0.9, 0.35)
@@ -65,7 +70,7 @@ class RigidTarget(Component):
 
     # ------------------------------------------------------------------ build
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
-        net_part = parts.require("net", "the target")
+        net_part = cast("NetComponent", parts.require("net", "the target"))  # the kind "net" is this class
         self.net = net = net_part.net
         # the threads' collision skin, if the net has one: the contact readout shares its forces
         self.skin = net_part if net_part.config.thread_contact == "skin" else None

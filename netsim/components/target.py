@@ -1,6 +1,6 @@
 """The capture target as a component: a fixed cylinder and one explicit contact pair per node.
 
-Contact law (the MuJoCo engine runs the linear model of model.md §9 only). Each node-target contact
+Contact law (the MuJoCo engine runs the linear model of docs/models/contact.md#normal-force only). Each node-target contact
 is an explicit ``<pair>`` (so its stiffness, damping and friction are exactly the pair's, not a mix
 of two geoms' values) with condim 3, an elliptic friction cone and mu = mu_k (MuJoCo has one
 Coulomb coefficient; the nodes slide for most of a capture). The normal row is a linear
@@ -17,6 +17,7 @@ engine has exact per-pair parameters).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, cast
 
 import mujoco
 import numpy as np
@@ -26,6 +27,9 @@ from netsim.contact.observables import contact_observables
 from netsim.contact.pairs import pair_solver_parameters
 from netsim.laws.tendon_limit import elastic_energy, spring_energy_at_force
 from netsim.scene import collision, names
+
+if TYPE_CHECKING:  # pragma: no cover
+    from netsim.net.readout import NetReadout
 
 TARGET_GEOM = "target"
 TARGET_RGBA = (0.55, 0.6, 0.7, 1.0)
@@ -250,7 +254,7 @@ class CylinderTarget(Component):
         self.law, self.omega_h = law, omega_h
 
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
-        self.net = parts.require("net", "the target").net
+        self.net = cast("NetReadout", parts.require("net", "the target")).net  # the kind "net" reads out a LumpedNet
         add_target(spec, self.cylinder, self.net, node_node=self.twin_pairs is not None,
                    frictional=bool(np.any(self.pairs.mu_k > 0)))
 

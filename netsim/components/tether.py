@@ -1,4 +1,4 @@
-"""The main tether as a component (model.md §8): a bead chain paid out from the winch's drum.
+"""The main tether as a component (docs/models/chaser_tether_winch.md#chaser): a bead chain paid out from the winch's drum.
 
 Design (why a bead chain and not a 1D flexcomp): the net needs Euler with tension-only tendon limits;
 a flexcomp's rod elasticity needs the `discrete` integrator, and one model has one integrator. The
@@ -32,13 +32,14 @@ kinetic energy. Stowing does the reverse. Elements (names are data):
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, cast
 
 import mujoco
 import numpy as np
 
 from netsim.lifecycle import Component, SceneParts
-from netsim.components.chaser import PORT
-from netsim.components.winch import DRUM_SITE
+from netsim.components.chaser import PORT, ChaserComponent
+from netsim.components.winch import DRUM_SITE, WinchComponent
 from netsim.config import ChaserConfig, TetherConfig
 from netsim.components.rows import LIMIT_TENDON as _LIMIT_TENDON, peak_limit_force
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
@@ -47,6 +48,9 @@ from netsim.scene.inertia import make_inertia_editable
 from netsim.slender import section as tp
 from netsim.slender.point_body import add_point_body
 from netsim.tether.kernels import line_piece, reel_row, tether_bending
+
+if TYPE_CHECKING:  # pragma: no cover
+    from netsim.components.net import NetComponent
 
 UNREACHABLE_M = 1e6  # a tendon range no length reaches: the limit row never appears
 TETHER_RGBA = (0.3, 0.8, 1.0, 1.0)
@@ -138,6 +142,8 @@ class TetherComponent(Component):
 
     kind = "tether"
     applies_forces = True  # bending and the pick-up, through qfrc_applied
+    chaser: ChaserComponent  # set at bind (add_to_spec has required both)
+    winch: WinchComponent
 
     def __init__(self, design: TetherDesign, law: str, timestep: float, prefix: str = ""):
         self.prefix = prefix  # MJCF names "<prefix>tether/...", and the winch with the same prefix reels it
@@ -161,8 +167,9 @@ class TetherComponent(Component):
     # ------------------------------------------------------------------ build
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
         self.parts = parts
-        chaser = parts.require("chaser", "the tether")
-        winch = parts.get("winch", self.prefix)
+        # the kinds "chaser" and "winch" are these classes (netsim.components)
+        chaser = cast(ChaserComponent, parts.require("chaser", "the tether"))
+        winch = cast("WinchComponent | None", parts.get("winch", self.prefix))
         if winch is None:
             raise ValueError(f"the tether {self.prefix!r} needs a winch with the same prefix")
         d = self.design
@@ -207,8 +214,10 @@ class TetherComponent(Component):
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         self.model, self.data = model, data
         d = self.design
-        self.chaser, self.winch = self.parts.get("chaser"), self.parts.get("winch", self.prefix)
-        net = self.parts.require("net", "the tether")
+        # both found at add_to_spec (it raises without them), of these classes (netsim.components)
+        self.chaser = cast(ChaserComponent, self.parts.get("chaser"))
+        self.winch = cast(WinchComponent, self.parts.get("winch", self.prefix))
+        net = cast("NetComponent", self.parts.require("net", "the tether"))
         n = d.n_beads
         self.bead_body = np.array([model.body(bead(i, self.prefix)).id for i in range(1, n + 1)], dtype=np.int64)
         make_inertia_editable(model, self.bead_body)  # a bead's mass moves between the store and the bead

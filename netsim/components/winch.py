@@ -1,4 +1,4 @@
-"""The winch as a slider actuator with a drum (model.md §8), a component.
+"""The winch as a slider actuator with a drum (docs/models/chaser_tether_winch.md#chaser), a component.
 
 Design. The paid-out length L_t is a MuJoCo degree of freedom: a slide joint ``winch/drum`` in the
 chaser, along the chaser's -z axis through the port. Its inertia, put on the joint as *armature*
@@ -47,16 +47,24 @@ the drum's kinetic energy is part of the system's (the armature is in the mass m
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, cast
+
 import mujoco
 import numpy as np
 
 from netsim.lifecycle import Component, SceneParts
-from netsim.components.chaser import CHASER
+from netsim.components.chaser import CHASER, ChaserComponent
 from netsim.components.rows import EQUALITY as _EQUALITY, row_force
 from netsim.config import WinchConfig
 from netsim.laws.tendon_limit import thread_solver_parameters
 from netsim.scene.inertia import make_inertia_editable
 from netsim.tether import spool as spool_law
+
+if TYPE_CHECKING:  # pragma: no cover
+    from netsim.components.closing import CordLine
+    from netsim.components.cord import CordComponent
+    from netsim.components.net import NetComponent
+    from netsim.components.tether import TetherComponent
 
 SPOOL, DRUM_JOINT, DRUM_SITE, SERVO, MOTOR = "winch/spool", "winch/drum", "winch/drum", "winch/servo", "winch/motor"
 SPOOL_MASS_KG = 1e-6  # the slider body: negligible (the drum's inertia is the joint's armature)
@@ -126,7 +134,7 @@ class WinchComponent(Component):
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
         self.parts = parts
         if self.host_node is None:
-            chaser = parts.require("chaser", "the winch")
+            chaser = cast(ChaserComponent, parts.require("chaser", "the winch"))  # the kind "chaser" is this class
             host, exit_local = spec.body(CHASER), chaser.port_local
         else:
             from netsim.scene import names
@@ -160,11 +168,14 @@ class WinchComponent(Component):
         model.body_mass[self.spool_body] = SPOOL_MASS_KG
         self.set_stored_cable_mass(0.0)
         # the line it reels and watches: the bead tether, or the closing cords standing in for it
-        self.tether = (self.parts.get("tether", self.prefix) or self.parts.get("cord_line", self.prefix)) \
-            if self.host_node is None else None
-        self.net = self.parts.get("net")
+        # (the kinds "tether", "cord_line", "net" and "cord" are these classes: netsim.components)
+        self.tether = cast("TetherComponent | CordLine | None",
+                           (self.parts.get("tether", self.prefix) or self.parts.get("cord_line", self.prefix))
+                           if self.host_node is None else None)
+        self.net = cast("NetComponent | None", self.parts.get("net"))
         # the lines this winch reels (cords on its drum): their tensions feed the tension lock
-        self.lines = [c for c in self.parts.components if c.kind == "cord" and getattr(c, "winch", None) is self]
+        self.lines = cast("list[CordComponent]", [c for c in self.parts.components
+                                                  if c.kind == "cord" and getattr(c, "winch", None) is self])
 
     def initialize(self, engine) -> None:
         self.data.qpos[self.qadr] = self.initial_length
@@ -227,7 +238,7 @@ class WinchComponent(Component):
         d = self.data
         dv = v - float(d.qvel[self.dadr])
         d.qvel[self.dadr] = v
-        chaser = self.parts.get("chaser") if self.host_node is None else None
+        chaser = cast("ChaserComponent | None", self.parts.get("chaser") if self.host_node is None else None)
         if chaser is None or chaser.fixed or dv == 0.0:
             return
         axis = -chaser.up()  # the slider runs along the chaser's -z
@@ -364,7 +375,7 @@ class WinchComponent(Component):
 
     def max_line_tension(self) -> float:
         """The tension the lock watches [N]: the largest closing cord's on this drum if it reels any
-        (model.md §10: "whenever any cord tension exceeds" the limit), else the tether's."""
+        (docs/models/closing.md#cords-and-rings: "whenever any cord tension exceeds" the limit), else the tether's."""
         if self.lines:
             return max(c.tension() for c in self.lines)
         return self.tether.max_tension() if self.tether is not None else 0.0
@@ -372,9 +383,10 @@ class WinchComponent(Component):
     def _measure(self) -> float:
         if self.law.pd_quantity == "tether_tension":
             return self.tether.winch_tension() if self.tether is not None else 0.0
-        if self.law.pd_quantity == "cord_perimeter":  # model.md §10: the cords' length along the mouth
+        if self.law.pd_quantity == "cord_perimeter":  # docs/models/closing.md#cords-and-rings: the cords' length along the mouth
             return sum(c.perimeter_length() for c in self.lines) / len(self.lines) if self.lines else 0.0
-        chaser = self.parts.get("chaser")
+        chaser = cast("ChaserComponent | None", self.parts.get("chaser"))
+        assert chaser is not None and self.net is not None, "pd_quantity 'net_distance' reads the chaser and the net"
         pos = self.net.positions()
         n = self.net.net.topology.n_net_nodes if self.net.net.topology is not None else pos.shape[0]
         return float(np.linalg.norm(pos[:n].mean(axis=0) - chaser.state()[0]))

@@ -1,4 +1,4 @@
-"""Materials of targets and the parameters of each contact-pair type (model.md §9, §11).
+"""Materials of targets and the parameters of each contact-pair type (docs/models/contact.md#normal-force, §11).
 
 One place owns the mapping from a target's material to the numbers the pair law needs
 (netsim.contact.pairs): the target's E and nu, and per node type (net knot, aluminium corner mass) the
@@ -18,7 +18,7 @@ class Material:
     poisson_ratio: float  # [-]
 
 
-#: model.md §11: aluminium E = 69 GPa, nu = 0.33; rock E = 50 GPa, nu = 0.25
+#: docs/models/targets.md#target-bodies: aluminium E = 69 GPa, nu = 0.33; rock E = 50 GPa, nu = 0.25
 MATERIALS: dict[str, Material] = {
     "aluminium": Material(69e9, 0.33),
     "rock": Material(50e9, 0.25),

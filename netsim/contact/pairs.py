@@ -1,4 +1,4 @@
-"""Per-pair contact parameters from the materials of model.md §9 and a scenario's config.
+"""Per-pair contact parameters from the materials of docs/models/contact.md#normal-force and a scenario's config.
 
 One place owns these numbers; both engines read them. Materials: net knots (E_net of ``net``,
 ``contact.net_poisson_ratio``), aluminium corner masses (``contact.corner_mass_*``) and the target
@@ -14,7 +14,7 @@ its material density). Pair quantities:
 - Johnson's G* [Pa] (node-target);
 - the linear model's k_c [N/m] and c_c [N s/m]: k_c = k_bar (2 delta_max / 3)^(1/2) with delta_max the
   maximum penetration of an undamped Hertz impact at ``contact.linear_reference_speed`` v_ref
-  (model.md §9 leaves delta_max open), and c_c = 2 xi sqrt(m_c k_c) with xi the damping ratio whose
+  (docs/models/contact.md#normal-force leaves delta_max open), and c_c = 2 xi sqrt(m_c k_c) with xi the damping ratio whose
   half-cycle restitution is e = 1 - alpha_c v_ref (netsim's choice, so that the linear model and the
   Hunt-Crossley family dissipate alike at the reference speed).
 """

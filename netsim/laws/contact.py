@@ -1,4 +1,4 @@
-"""Compliant normal-contact force models of model.md §9, pure numpy/scipy (no MuJoCo).
+"""Compliant normal-contact force models of docs/models/contact.md#normal-force, pure numpy/scipy (no MuJoCo).
 
 Everything is SI: lengths [m], speeds [m/s], forces [N], moduli [Pa], stiffness ``k_bar`` of a
 Hertz law [N/m^n] (n = 1.5: N/m^1.5), hysteresis factor ``lambda`` [N s/m^(n+1)], restitution
@@ -93,7 +93,7 @@ def hertz_stiffness(R_eq, E_star, lumping_divisor=1.0):
 
     R_eq [m]: equivalent radius (the sphere radius for sphere-plane); E_star [Pa]: effective
     modulus. ``lumping_divisor``: the source divides Hertz stiffnesses by 10 to compensate the
-    lumping of mass at the nodes (model.md §9); default 1 (pure Hertz).
+    lumping of mass at the nodes (docs/models/contact.md#normal-force); default 1 (pure Hertz).
     """
     return 4.0 / 3.0 * np.sqrt(np.asarray(R_eq, dtype=float)) * np.asarray(E_star, dtype=float) / lumping_divisor
 
@@ -289,7 +289,7 @@ def normal_force(model: str, delta, delta_dot, v0, params: ContactParams):
 
 
 def intended_restitution(alpha_c, v0):
-    """The restitution law of model.md §9: e = 1 - alpha_c v0 [-]."""
+    """The restitution law of docs/models/contact.md#normal-force: e = 1 - alpha_c v0 [-]."""
     return 1.0 - np.asarray(alpha_c, float) * np.asarray(v0, float)
 
 
@@ -315,7 +315,8 @@ def simulate_impact(model: str, params: ContactParams, m: float, v0: float, rtol
     def separation(t, y):
         return y[0]
 
-    separation.terminal, separation.direction = True, -1
+    # scipy's solve_ivp reads its event options as attributes set on the function
+    separation.terminal, separation.direction = True, -1  # type: ignore[attr-defined]
     from scipy.integrate import solve_ivp
 
     sol = solve_ivp(rhs, (0.0, 100.0 * t_scale), [0.0, v0], method="DOP853", rtol=rtol,

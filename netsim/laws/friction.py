@@ -1,4 +1,4 @@
-"""Tangential contact friction of model.md §9, pure numpy (no MuJoCo).
+"""Tangential contact friction of docs/models/contact.md#normal-force, pure numpy (no MuJoCo).
 
 SI units throughout: forces [N], velocities [m/s], bristle deflection ``s`` [m], stiffness [N/m],
 damping [N s/m], moduli [Pa], lengths [m]. Tangent vectors have their components on the last axis
@@ -17,7 +17,7 @@ Models
   friction ``-mu_k F_n v_hat_t`` (:func:`coulomb_sliding_force`).
 * Bristle (damped, or undamped with c_br = 0): a tangential spring-dashpot ``s`` between the body and
   an anchor on the surface, ``F_t = -k_br s - c_br s_dot``, with the corrected sticking/sliding switch
-  of model.md §9 (:func:`bristle_law`):
+  of docs/models/contact.md#normal-force (:func:`bristle_law`):
 
   - trial (sticking) force ``F* = -k_br s - c_br v_t``; mu from |v_t| as above;
   - |F*| <= mu F_n: sticking, ``F_t = F*``, ``s_dot = v_t`` (the bristle integrates the slip velocity);
@@ -78,11 +78,11 @@ class BristleParams:
     mu_s, mu_k [-] static and kinetic friction coefficients; v_d [m/s] stick/slip velocity threshold.
     Fields may be arrays broadcasting against the contact axes."""
 
-    k_br: float
-    c_br: float
-    mu_s: float
-    mu_k: float
-    v_d: float
+    k_br: float | np.ndarray
+    c_br: float | np.ndarray
+    mu_s: float | np.ndarray
+    mu_k: float | np.ndarray
+    v_d: float | np.ndarray
 
 
 class BristleOutput(NamedTuple):
@@ -214,7 +214,7 @@ def bristle_law(s, v_t, F_n, p: BristleParams) -> BristleOutput:
 
 
 def bristle_initial_state(v_t, F_n, p: BristleParams, direction=None):
-    """(s0 [m], s_dot0 [m/s], sticking) at contact start (model.md §9): sliding where |v_t| > v_d or
+    """(s0 [m], s_dot0 [m/s], sticking) at contact start (docs/models/contact.md#normal-force): sliding where |v_t| > v_d or
     where the trial force of an unloaded bristle, c_br |v_t|, exceeds the static limit mu_s F_n, with
     s0 = (mu F_n / k_br) d (mu = mu_k if |v_t| > v_d, else mu_s), s_dot0 = 0 (the friction force is the
     Coulomb one from the first instant); sticking otherwise, with s0 = 0, s_dot0 = v_t (an unloaded

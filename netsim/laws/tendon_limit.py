@@ -2,7 +2,7 @@
 
 A spatial tendon between two node sites with ``range = [0, L0]`` is a one-sided limit row that exists
 only while its length exceeds L0 and can only pull: the shape of a thread. What remains is to make
-the row's *force* the physical law T = K (l - L0) + C v (model.md §3) with K = EA/L0, C = c_k.
+the row's *force* the physical law T = K (l - L0) + C v (docs/models/net.md#thread-tension) with K = EA/L0, C = c_k.
 
 MuJoCo's soft constraint (modeling.rst, "Solver parameters"; computation/index.rst) solves, per row,
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from foxglove_schemas_protobuf.PointCloud_pb2 import PointCloud
@@ -200,7 +201,7 @@ def read_log(path: str | Path) -> RunLog:
                        "or read it with the netsim that wrote it (its git_sha is in the log's metadata)")
     parts = topology["parts"]
     decoders = _decoders(parts)
-    decoded: dict[str, dict[int, object]] = {
+    decoded: dict[str, dict[int, Any]] = {  # topic -> sample time [ns] -> its decoded message
         topic: {ns: decoders[topic][2](data) for ns, data in msgs.items()} for topic, msgs in raw.items() if topic in decoders}
     # keep only the sample times every topic has (a cut can split a sample)
     times_sets = [set(v) for v in decoded.values()]
@@ -236,8 +237,8 @@ def export_npz(log: RunLog, out: str | Path) -> None:
     """The export contract: t [T], pos [T,N,3], vel [T,N,3], mass [N], links [K,2] (0-based, thesis
     order), rest_length [K], tension [T,K]; plus every other component's observables as
     ``<key>__<name>`` (key with '/' as '_'): [T] or [T, *shape]; 'points' NaN-padded to [T, P_max, F]."""
-    arrays = dict(t=log.t, pos=log.pos, vel=log.vel, mass=log.masses, links=log.links,
-                  rest_length=log.rest_length, tension=log.tension)
+    arrays: dict[str, Any] = dict(t=log.t, pos=log.pos, vel=log.vel, mass=log.masses, links=log.links,
+                                  rest_length=log.rest_length, tension=log.tension)
     for key, ch in log.channels.items():
         prefix = key.replace("/", "_")
         for name, values in ch.items():

@@ -9,7 +9,7 @@ component's energies with their roles (netsim.observe.Role). From them:
   a component failed to book;
 - mechanical energy: E = KE + sum(potential_energy) - sum(supplied_work) - sum(loss_work)
   - sum(transfer_energy). Damping only takes energy out, so E never rises: its largest rise measures
-  energy created by the numerics (the contacts' springs are a potential: docs/validation.md);
+  energy created by the numerics (the contacts' springs are a potential: docs/notes/validation.md);
 - momentum: p(t) - p(0), when nothing anchors the system to the world and there is no gravity.
 """
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Capture assessment of a run with a target (metrics.md "Capture"; model.md §12), from its log.
+"""Capture assessment of a run with a target (docs/models/metrics.md "Capture"; docs/models/capture.md#capture-events), from its log.
 
 Works for the fixed analytic cylinder (S4) and any rigid target (its pose over time is logged). Event
 times are sample times (resolution: ``output.period``); None where the event does not happen.
@@ -7,7 +7,7 @@ times are sample times (resolution: ``output.period``); None where the event doe
 - Envelopment (per sample), while the net is in contact with the target (it touched it within the last
   ``capture.contact_loss_time``: knots bounce, a wrapped net's contacts come and go from step to step),
   by ``capture.envelopment``: 'quality_index' (default), the capture-quality index is at least
-  ``capture.envelopment_threshold`` (0.8, from the S5 study in docs/validation.md); the index is the
+  ``capture.envelopment_threshold`` (0.8, from the S5 study in docs/notes/validation.md); the index is the
   area-weighted share of the target's surface samples (its hulls' facets) inside the convex hull of all
   nodes *and* on the bag's side of the mouth (the plane through the perimeter knots, oriented towards
   the central knot), so a target beside the bag does not count; 'com_in_hull', the target's centre of
@@ -43,6 +43,8 @@ times are sample times (resolution: ``output.period``); None where the event doe
 """
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import yaml
 
@@ -69,6 +71,7 @@ def _intervals(t: np.ndarray, mask: np.ndarray) -> list[list[float]]:
         if m and start is None:
             start = float(ti)
         elif not m and start is not None:
+            assert prev is not None, "set in the sample that set start"
             out.append([start, float(prev)])
             start = None
         prev = ti
@@ -81,8 +84,12 @@ class TargetTrack:
     """The target's pose at every sample: centre of mass c [T, 3] and rotation R [T, 3, 3] (body to
     world), with its body-frame shape (support points, hull planes, bounding cylinder)."""
 
+    cylinder: dict[str, Any] | None  # the bounding cylinder: axis, centre_m, radius_m, length_m (body frame)
+    hull_planes: list[np.ndarray] | None  # per hull [F, 4] facet planes (body frame); None for the analytic cylinder
+
     def __init__(self, log: RunLog):
         tg = log.part("target")
+        assert tg is not None, "a target's track needs a log with a target"
         T = len(log.t)
         if tg["kind"] == "cylinder":
             self.c = np.tile(np.asarray(tg["centre_m"], float), (T, 1))
@@ -109,7 +116,7 @@ class TargetTrack:
         self.n = len(self.c)
         self.surface_points, self.surface_weights = surface_samples(hulls)
 
-    def world(self, k: int, points: np.ndarray) -> np.ndarray:
+    def world(self, k: int | np.integer, points: np.ndarray) -> np.ndarray:
         """[S, 3] body-frame points in the world at sample k [m]."""
         return points @ self.R[k].T + self.c[k]
 
@@ -195,10 +202,11 @@ def capture_quality(pos: np.ndarray, eq: np.ndarray | None, surface_world: np.nd
                     perimeter: np.ndarray | None, bottom: int | None, margin: float = 0.0) -> float:
     """The capture-quality index at one sample: the area-weighted share of the target's surface samples
     inside the nodes' convex hull (within ``margin`` [m] of it, netsim.metrics.capture.hull_margin) and
-    on the bag's side of the mouth (metrics.md's "capture quality index built from the target volume
+    on the bag's side of the mouth (docs/models/metrics.md's "capture quality index built from the target volume
     inside the net's convex hull") [-]."""
     inside = _inside(eq, surface_world, margin)
     if perimeter is not None and inside.any():
+        assert bottom is not None, "the mouth's side needs the bag's bottom with the perimeter"
         inside &= mouth_side(pos, perimeter, bottom, surface_world)
     return float(weights[inside].sum())
 
@@ -329,30 +337,33 @@ THREAD_CHECK_PERIOD_S = 0.25  # the thread-through-target check runs on samples 
 
 def thread_crossings(log: RunLog, track: TargetTrack, T: int) -> dict:
     """Threads that pass through the target between two knots outside it (the lumped net's threads do
-    not collide, model.md §9): per checked sample, the threads whose segment crosses a hull with both
+    not collide, docs/models/contact.md#normal-force): per checked sample, the threads whose segment crosses a hull with both
     ends outside it (Cyrus-Beck clipping against the hull's planes), and how deep the deepest one
     cuts (the depth of its clipped part's midpoint below the hull's surface)."""
     links = np.ascontiguousarray(log.links, dtype=np.int64)
     t = log.t[:T]
     step = max(1, int(round(THREAD_CHECK_PERIOD_S / max(float(np.median(np.diff(t))) if T > 1 else 1.0, 1e-12))))
+    assert track.hull_planes is not None, "a mesh target's hulls (the caller checks)"
     planes = np.ascontiguousarray(np.concatenate(track.hull_planes), dtype=float)  # [F, 4], hull after hull
     plane_start = np.concatenate([[0], np.cumsum([len(eq) for eq in track.hull_planes])]).astype(np.int64)
-    centres, radii = [], []
-    for v in log.part("target")["hull_vertices_m"]:
+    target = log.part("target")
+    assert target is not None, "a mesh target's record (its hulls)"
+    centre_list, radius_list = [], []
+    for v in target["hull_vertices_m"]:
         v = np.asarray(v, float)
         c = v.mean(axis=0)
-        centres.append(c)
-        radii.append(float(np.linalg.norm(v - c, axis=1).max()))
-    centres, radii = np.asarray(centres), np.asarray(radii)
+        centre_list.append(c)
+        radius_list.append(float(np.linalg.norm(v - c, axis=1).max()))
+    centres, radii = np.asarray(centre_list), np.asarray(radius_list)
     reach = float(np.linalg.norm(track.support, axis=1).max())  # the whole target's bounding radius
-    counts, depth_max, worst_t = [], 0.0, None
+    count_list, depth_max, worst_t = [], 0.0, None
     for k in range(0, T, step):
         local = np.ascontiguousarray((log.pos[k] - track.c[k]) @ track.R[k])  # R^T (p - c) for every node
         n, depth = _crossings(local, links, planes, plane_start, centres, radii, reach)
-        counts.append(n)
+        count_list.append(n)
         if depth > depth_max:
             depth_max, worst_t = depth, float(t[k])
-    counts = np.array(counts)
+    counts = np.array(count_list)
     return {"threads_through_target_max": int(counts.max(initial=0)),
             "threads_through_target_fraction": float(np.mean(counts > 0)) if counts.size else 0.0,
             "thread_penetration_max_m": depth_max, "thread_penetration_max_at_s": worst_t}
@@ -425,7 +436,7 @@ SUFFIXED = ("envelopment_s", "envelopment_duration_s", "sufficient_for_closure",
 
 def _classification(t: np.ndarray, enveloped: np.ndarray, in_contact: np.ndarray, dist: np.ndarray, th: dict,
                     first_contact) -> dict:
-    """scenarios.md S5's classification of one envelopment verdict series: envelopment, its longest
+    """docs/models/scenarios.md S5's classification of one envelopment verdict series: envelopment, its longest
     interval and whether it suffices for closure, slip-off, fly-away and the outcome."""
     env_iv = _intervals(t, enveloped)
     longest = max((b - a for a, b in env_iv), default=0.0)
@@ -509,6 +520,7 @@ def _closing_loads(log: RunLog, ratio: np.ndarray | None) -> dict:
 def _cylinder_axes(track: TargetTrack, T: int, d: np.ndarray):
     """(unit axis pointing along the shot [T, 3], centre [T, 3], aligned [T]) of the bounding cylinder."""
     cyl = track.cylinder
+    assert cyl is not None, "the callers check for a cylinder"
     axis = np.einsum("tij,j->ti", track.R[:T], np.asarray(cyl["axis"], float))
     axis /= np.linalg.norm(axis, axis=1, keepdims=True)
     centre = np.einsum("tij,j->ti", track.R[:T], np.asarray(cyl["centre_m"], float)) + track.c[:T]

@@ -1,4 +1,4 @@
-"""Comparing two runs (metrics.md "Comparing two runs"): RMSE of positions and velocities per node
+"""Comparing two runs (docs/models/metrics.md "Comparing two runs"): RMSE of positions and velocities per node
 and over time, at the output times the two logs have in common."""
 from __future__ import annotations
 
@@ -34,7 +34,7 @@ def compare_runs(log_a, log_b) -> dict:
     """RMSE of positions [m] and velocities [m/s], mouth-area and height differences, for two RunLogs
     of the same net (same knots in the same order). Every node when both nets have the same nodes; the
     knots and bullets alone when one is a cable net and the other is not (or has other sections):
-    model.md §7's lumped-against-cable check ("same deployment": the knots sit where they do)."""
+    docs/models/cable_net.md#cable-model's lumped-against-cable check ("same deployment": the knots sit where they do)."""
     if log_a.n_knots != log_b.n_knots:
         raise ValueError(f"the runs have different nets ({log_a.n_knots} vs {log_b.n_knots} knots and bullets)")
     ia, ib = common_times(log_a.t, log_b.t)

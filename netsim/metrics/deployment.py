@@ -1,6 +1,6 @@
-"""Deployment metrics of metrics.md, computed from logged node states only (any run, any engine).
+"""Deployment metrics of docs/models/metrics.md, computed from logged node states only (any run, any engine).
 
-Shapes: T samples, N nodes. Node indices follow model.md §1 (0-based here).
+Shapes: T samples, N nodes. Node indices follow docs/models/net.md#topology (0-based here).
 """
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from netsim.metrics.energy import kinetic_energy, linear_momentum
 from netsim.net.cable import net_proper_nodes
 from netsim.net.topology import SquareNetTopology
 
-EFFECTIVE_AREA_FRACTION = 0.8  # metrics.md: effective period = time with A > 0.8 L^2
+EFFECTIVE_AREA_FRACTION = 0.8  # docs/models/metrics.md: effective period = time with A > 0.8 L^2
 
 
 def shoelace_area(xy: np.ndarray) -> np.ndarray:
@@ -66,7 +66,7 @@ def centroid_velocities(vel: np.ndarray, masses: np.ndarray, topo: SquareNetTopo
 
 
 def centroid_bounds(vel0: np.ndarray, masses: np.ndarray, topo: SquareNetTopology, axis: int = 2) -> dict:
-    """Analytic bounds of metrics.md on the centroid velocities along the deployment axis.
+    """Analytic bounds of docs/models/metrics.md on the centroid velocities along the deployment axis.
 
     Returns p0/M, the [lo, hi] intervals of v_c and v_net, eps0 and eps_max [J].
     """

@@ -19,6 +19,8 @@ def metrics_from_log(log: RunLog) -> dict:
     cfg = yaml.safe_load(log.config_yaml) if log.config_yaml else {}
     gravity = (cfg.get("sim") or {}).get("gravity", [0.0, 0.0, 0.0])
     gravity_free = not any(gravity)
+    if log.nodes_per_side is None:  # (SquareNetTopology(None) raised a TypeError)
+        raise ValueError("metrics_from_log: the log's net has no square topology (no nodes_per_side)")
     topo = SquareNetTopology(log.nodes_per_side)
     mesh_length = log.mesh_length
     m = deployment_metrics(log.t, log.pos, log.vel, log.masses, topo, mesh_length)
@@ -27,7 +29,8 @@ def metrics_from_log(log: RunLog) -> dict:
     m["max_tension_N"] = float(np.max(log.scalars["peak_tension_since_last_N"]))
     if log.part("winch") is not None:
         m.update(line_metrics(log))
-    if log.part("target") is not None:
+    target = log.part("target")
+    if target is not None:
         from netsim.metrics.capture import capture_metrics
 
         m.update(capture_metrics(log))
@@ -35,11 +38,11 @@ def metrics_from_log(log: RunLog) -> dict:
 
         m.update(tow_metrics(log, m))  # only a run with a scheduled burn has them
         # the threads' skin's contact spring (net.thread_contact 'skin'): how deep a taut thread may sink
-        m["skin_contact_stiffness_N_per_m"] = log.part("target").get("skin_stiffness_N_per_m")
+        m["skin_contact_stiffness_N_per_m"] = target.get("skin_stiffness_N_per_m")
         # a target takes momentum out of the net: the net's own free-flight bounds do not apply
         m["centroid_bound_violation_m_s"] = None
         tr = log.channel("target")
-        if "angular_momentum_Nms" in tr and not log.part("target").get("fixed", True) and log.part("winch") is None:
+        if "angular_momentum_Nms" in tr and not target.get("fixed", True) and log.part("winch") is None:
             L = tr["angular_momentum_Nms"]
             m["target_angular_momentum_drift_rel"] = float(np.linalg.norm(L - L[0], axis=1).max()
                                                            / max(np.linalg.norm(L[0]), 1e-300))
@@ -62,7 +65,7 @@ def line_metrics(log: RunLog) -> dict:
     w = log.channel("winch")
     line_key, line = log.reeled_line()
     ke = log.channel("net")["kinetic_energy_J"]  # E0: the net's initial kinetic energy (netsim.metrics.books)
-    out = {
+    out: dict[str, float | None] = {
         "motor_work_J": float(w["motor_work_J"][-1]),
         "pickup_work_J": float(w["pickup_work_J"][-1]),
         "max_tether_tension_N": float(line["max_tension_N"].max()),
@@ -86,7 +89,9 @@ def line_metrics(log: RunLog) -> dict:
         out["closing_pull_work_J"] = float(closing["pull_work_J"][-1])
         out["closing_latched_pairs"] = int(closing["latched_pairs"][-1])
     # what a control changes comes after its first switch (D1-D5 share the free-spooling phase before t_w)
-    switch = log.part("winch").get("winch_first_switch_s")
+    winch = log.part("winch")
+    assert winch is not None, "line metrics are those of a log with a winch (the caller checks)"
+    switch = winch.get("winch_first_switch_s")
     tension = line["max_tension_N"]
     late = log.t[: len(tension)] >= switch if switch is not None else np.zeros(len(tension), bool)
     out["max_tether_tension_after_switch_N"] = float(tension[late].max()) if late.any() else None

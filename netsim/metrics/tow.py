@@ -66,7 +66,8 @@ def tow_metrics(log: RunLog, capture: dict | None = None) -> dict:
     t = log.t
     window = burn_window(cfg or {}, float(t[-1]))
     line_key, line = log.reeled_line()
-    if window is None or log.part("target") is None or line_key is None or log.part("chaser") is None:
+    target_part, chaser_part = log.part("target"), log.part("chaser")
+    if window is None or target_part is None or line_key is None or chaser_part is None:
         return {}
     t0, t1, phase = window
     th = thresholds(log)
@@ -108,9 +109,9 @@ def tow_metrics(log: RunLog, capture: dict | None = None) -> dict:
     out["tow_thread_strength_margin"] = thread_break / thread_max if thread_max else None
 
     # the rigid tow: the line pulls the net and the target at the whole system's acceleration
-    m_target = float(log.part("target")["mass_kg"])
+    m_target = float(target_part["mass_kg"])
     m_net = float(np.sum(log.masses))
-    m_chaser = float(log.part("chaser")["chaser_mass_kg"])
+    m_chaser = float(chaser_part["chaser_mass_kg"])
     m_total = m_target + m_net + m_chaser
     late = burn & (t >= t0 + 0.5 * (t1 - t0))
     prop = log.channel("propulsion")

@@ -1,6 +1,6 @@
-"""The cable-based net (model.md §7): every thread a chain of ``sections`` slender sections, with the
+"""The cable-based net (docs/models/cable_net.md#cable-model): every thread a chain of ``sections`` slender sections, with the
 thread's mass distributed along it, so that contact is found along the threads (with the collision
-skin, ``net.thread_contact: skin``, docs/cable_net.md).
+skin, ``net.thread_contact: skin``, docs/notes/cable_net.md).
 
 :func:`subdivide` turns a lumped net into its cable net, the same scene for every engine:
 
@@ -9,7 +9,7 @@ skin, ``net.thread_contact: skin``, docs/cable_net.md).
   sphere has the thread's radius. The thread's mass rho pi r^2 l_k0 is placed by ``mass``
   (``net.cable_mass``), and the net's total mass is the lumped net's either way:
 
-  - ``'source'`` (model.md §7): the knots carry only their own mass, m_knot and m_CM, and each section
+  - ``'source'`` (docs/models/cable_net.md#cable-model): the knots carry only their own mass, m_knot and m_CM, and each section
     point 1 / (n - 1) of its thread's. A knot of l_knot = 5 mm weighs 22 mg against a section's
     ~10^6 N/m: its axial mode needs steps of ~1e-5 s (the implicit thread law's impedance limit);
   - ``'lumped_chain'`` (netsim's default): each section's mass at its two ends, as the lumped net does
@@ -22,7 +22,7 @@ skin, ``net.thread_contact: skin``, docs/cable_net.md).
   in series stretch and damp as the lumped thread did (c_k = 2 xi k_k / omega_n1 with the lumped
   net's omega_n1: the net's first mode is the same net).
 - **Stowing.** A thread whose knots are stowed closer than its rest length zig-zags between them
-  (model.md §7: "a zig-zag through way points so that knots sit where the lumped model puts them"):
+  (docs/models/cable_net.md#cable-model: "a zig-zag through way points so that knots sit where the lumped model puts them"):
   the section points alternate between the straight line and a way point offset along +z (behind the
   net, away from the shot), so each section has exactly its rest length. An odd section count leaves
   the last section on the line, slack by the zig-zag's projection. A thread at or beyond its rest
@@ -36,7 +36,7 @@ from dataclasses import replace
 
 import numpy as np
 
-#: direction of the zig-zag's way points: +z, behind the stowed net (the shot goes to -z, model.md §4)
+#: direction of the zig-zag's way points: +z, behind the stowed net (the shot goes to -z, docs/models/net.md#stowed-state-and-ejection)
 ZIGZAG_DIRECTION = np.array([0.0, 0.0, 1.0])
 
 
@@ -117,5 +117,5 @@ def zigzag_points(positions: np.ndarray, links: np.ndarray, rest_length: np.ndar
 def net_proper_nodes(n_knots_and_bullets: int, n_net_knots: int, n_nodes: int) -> np.ndarray:
     """The net proper's node indices: its knots (0 .. n_net_knots-1) and, in a cable net, the
     section points after the knots and bullets (n_knots_and_bullets .. n_nodes-1); the corner
-    bullets are not the net proper (model.md §2)."""
+    bullets are not the net proper (docs/models/net.md#lumped-masses)."""
     return np.concatenate([np.arange(n_net_knots), np.arange(n_knots_and_bullets, n_nodes)])

@@ -1,5 +1,5 @@
 """The lumped-parameter model both engines simulate: nodes (point masses) joined by tension-only
-Kelvin-Voigt threads. :func:`build_square_net` makes it from a config (model.md §1-4)."""
+Kelvin-Voigt threads. :func:`build_square_net` makes it from a config (docs/models/net.md#topology)."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -74,7 +74,7 @@ class LumpedNet:
 
 
 def stowed_positions(topo: SquareNetTopology, net: NetConfig, ej: EjectionConfig) -> np.ndarray:
-    """[N, 3] stowed positions (model.md §4): knots on a square grid of pitch alpha*l0 in z = 0,
+    """[N, 3] stowed positions (docs/models/net.md#stowed-state-and-ejection): knots on a square grid of pitch alpha*l0 in z = 0,
     centred on the net axis; corner masses on the outward diagonal of their corner knot at
     distance alpha*l_CT0. (The source gives no placement for the bullets; this is the project's.)"""
     ns = topo.nodes_per_side
@@ -98,7 +98,7 @@ def corner_outward_directions() -> np.ndarray:
 
 
 def ejection_velocities(topo: SquareNetTopology, ej: EjectionConfig) -> np.ndarray:
-    """[N, 3] ejection velocities (model.md §4): knots (0, 0, -v_e,net); corner masses at speed v_e,
+    """[N, 3] ejection velocities (docs/models/net.md#stowed-state-and-ejection): knots (0, 0, -v_e,net); corner masses at speed v_e,
     angle theta from -z, outward along their diagonal, each scaled by its corner_speed_factor; a failed corner
     flies at a fraction of that."""
     vel = np.zeros((topo.n_nodes, 3))

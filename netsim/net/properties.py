@@ -1,4 +1,4 @@
-"""Material formulas of the lumped net (model.md §2-3). The one place that owns them.
+"""Material formulas of the lumped net (docs/models/net.md#lumped-masses). The one place that owns them.
 
 All inputs and outputs are SI. Pure numpy/scipy: no MuJoCo here.
 """
@@ -22,7 +22,7 @@ def axial_stiffness(young_modulus: float, radius: np.ndarray, rest_length: np.nd
 
 
 def axial_damping(stiffness: np.ndarray, damping_ratio: float, omega_n1: float) -> np.ndarray:
-    """c_k = 2 xi_a k_k / omega_n1 [N s/m] (model.md §3)."""
+    """c_k = 2 xi_a k_k / omega_n1 [N s/m] (docs/models/net.md#thread-tension)."""
     return 2.0 * damping_ratio * np.asarray(stiffness) / omega_n1
 
 

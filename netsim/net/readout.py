@@ -2,10 +2,15 @@
 net component and the reference engine's view of its nodes. No MuJoCo here."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Callable, ClassVar
+
 import numpy as np
 
 from netsim.observe import Observable, PerSample, Role, scalar
 from netsim.metrics.energy import kinetic_energy, linear_momentum, strain_energy
+
+if TYPE_CHECKING:  # pragma: no cover
+    from netsim.net.model import LumpedNet
 
 
 class NetReadout:
@@ -15,7 +20,13 @@ class NetReadout:
     The net's own kinetic energy and momentum are readings (the whole system's are the engine's books);
     its threads' strain energy is a potential energy of the system."""
 
-    kind = "net"
+    kind: ClassVar[str] = "net"
+    # what the holder provides (methods of the MuJoCo net component, the reference engine's bound methods)
+    net: LumpedNet
+    positions: Callable[[], np.ndarray]  # [N, 3] node positions [m]
+    velocities: Callable[[], np.ndarray]  # [N, 3] node velocities [m/s]
+    tensions: Callable[[], np.ndarray]  # [K] thread tensions applied in the last step [N]
+    take_peak_tension: Callable[[], float]  # largest thread tension since the last take [N], and reset
 
     def observables(self) -> list[Observable]:
         net = self.net

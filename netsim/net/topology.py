@@ -1,4 +1,4 @@
-"""Square-net topology of model.md §1: thesis node numbering and the connectivity table.
+"""Square-net topology of docs/models/net.md#topology: thesis node numbering and the connectivity table.
 
 Everything here is pure integer bookkeeping (no physics, no MuJoCo). Indices are 0-based in code;
 the thesis numbers nodes and threads from 1, so thesis node ``i`` is index ``i - 1``.
@@ -88,7 +88,7 @@ class SquareNetTopology:
 
     @cached_property
     def perimeter(self) -> np.ndarray:
-        """0-based perimeter knots in order around the square (metrics.md "mouth polygon").
+        """0-based perimeter knots in order around the square (docs/models/metrics.md "mouth polygon").
 
         1..Ns along the first row, up the right edge, back along the top row, down the left edge.
         """
@@ -102,10 +102,13 @@ class SquareNetTopology:
 
     @cached_property
     def centre_nodes(self) -> np.ndarray:
-        """0-based knots whose mean z defines the net's inner point for the net height (metrics.md)."""
+        """0-based knots whose mean z defines the net's inner point for the net height (docs/models/metrics.md):
+        the centre knot (Ns^2 + 1)/2 for odd Ns, the four central knots for even Ns. The reference's odd-Ns
+        formula c = Ns(Ns + 1)/2 names the last knot of the middle row, the midpoint of an edge, not the
+        centre (a slip in the source's definition; its even-Ns knots are the central four)."""
         ns = self.nodes_per_side
         if ns % 2 == 1:
-            return np.array([ns * (ns + 1) // 2 - 1])
+            return np.array([(ns * ns + 1) // 2 - 1])
         d = ns * (ns - 1) // 2
         c = ns * (ns + 1) // 2
         return np.array([d, d + 1, c, c + 1]) - 1

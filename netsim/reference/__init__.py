@@ -1,4 +1,4 @@
-"""Independent reference integrator of the lumped net (model.md §3): pure numpy/scipy, no MuJoCo.
+"""Independent reference integrator of the lumped net (docs/models/net.md#thread-tension): pure numpy/scipy, no MuJoCo.
 
 :class:`ReferenceEngine` has the interface of netsim.sim.engine.MujocoEngine that
 netsim.sim.runner.Runner drives, so any run can be repeated with an adaptive high-order ODE solver.

@@ -1,5 +1,5 @@
 """Net contacts in the reference engine: every node against a fixed cylinder (with friction) and,
-optionally, node against node (frictionless), with the laws of model.md §9.
+optionally, node against node (frictionless), with the laws of docs/models/contact.md#normal-force.
 
 Like the thread law (netsim.reference.engine), contact is integrated as a *switched system*: a
 :class:`ContactMode` is frozen during a solver step, so that the right-hand side is smooth there,
@@ -9,7 +9,7 @@ switching functions of :meth:`NetContacts.switching` (a sign change to the "post
 
 - contact onset (penetration delta rises through 0): the pair enters contact; its impact speed
   v0 = d delta/dt there is kept, and with it the hysteresis factor lambda(v0) of the
-  Hunt-Crossley-family models for the whole impact; the bristle starts as model.md §9 says
+  Hunt-Crossley-family models for the whole impact; the bristle starts as docs/models/contact.md#normal-force says
   (sliding if |v_t| > v_d or if the trial force c_br |v_t| exceeds mu F_n, else sticking, s0 = 0);
 - separation (delta falls through 0): the pair leaves contact (the linear model's pull, c_c d delta/dt
   < 0 near separation, acts up to that instant: it is not clipped);
@@ -46,6 +46,7 @@ work-energy balance closes to the solver tolerance with contacts too.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -55,6 +56,9 @@ from netsim.laws.contact import hysteresis_factor
 from netsim.laws.friction import (BristleParams, bristle_initial_state, bristle_mode_force, bristle_slide_deflection,
                                   bristle_stick_margin, bristle_sticks, bristle_trial_force,
                                   johnson_tangential_stiffness, regime_coefficient)
+
+if TYPE_CHECKING:  # pragma: no cover
+    from netsim.reference.dynamics import NetDynamics
 
 #: friction models of ``contact.friction``
 FRICTION_MODELS = ("none", "bristle", "bristle_undamped", "johnson")
@@ -127,7 +131,7 @@ class NetContacts:
         self.n_target = n
         self.n_extra = 1 + (3 * n if self.has_friction else 0)
         self.n_switch = n * (3 if self.has_friction else 1) + (self.np_.size if self.np_ is not None else 0)
-        self.dyn = None
+        self.dyn: NetDynamics | None = None  # set by bind
         self.regularised = 0  # how many times a chattering contact was regularised
 
     # ------------------------------------------------------------------ binding to the state layout
@@ -193,7 +197,8 @@ class NetContacts:
     def add_rhs(self, y: np.ndarray, mode: ContactMode, out: np.ndarray) -> None:
         """Add the contact accelerations, the contact power and ds/dt to ``out`` = dy/dt (1-D y)."""
         d = self.dyn
-        x, v = self.dyn.node_states(y)
+        assert d is not None, "bind() first"
+        x, v = d.node_states(y)
         F = np.zeros((self.n_ext, 3))
         if mode.t_in.any():
             delta, ddot, n, v_t = self._target_kinematics(x, v)
@@ -210,6 +215,7 @@ class NetContacts:
         if mode.nn_active.size:
             a = mode.nn_active
             p = self.np_
+            assert p is not None, "node-node pairs are active only where there are some"
             ri, rj = self.nn_ri[a], self.nn_rj[a]
             dx = x[rj] - x[ri]
             dist = np.linalg.norm(dx, axis=-1)
@@ -227,6 +233,7 @@ class NetContacts:
     # ------------------------------------------------------------------ switching
     def switching(self, y: np.ndarray, mode: ContactMode) -> np.ndarray:
         """[..., M] switching functions (see :meth:`expected`) for a state or a stack of states."""
+        assert self.dyn is not None, "bind() first"
         x, v = self.dyn.node_states(y)
         delta, ddot, n, v_t = self._target_kinematics(x, v)
         parts = [delta]
@@ -284,6 +291,7 @@ class NetContacts:
         """Apply the physical law at a mode boundary: (new mode, state with the bristles reset)."""
         new = mode.copy()
         y = y.copy()
+        assert self.dyn is not None, "bind() first"
         x, v = self.dyn.node_states(y)
         delta, ddot, n, v_t = self._target_kinematics(x, v)
         G_old = None if initial else self.switching(y, mode)
@@ -402,6 +410,7 @@ class NetContacts:
     # ------------------------------------------------------------------ readout
     def readout(self, y: np.ndarray, mode: ContactMode) -> dict:
         """Current contact state: counts, per-node normal force and friction magnitude [N]."""
+        assert self.dyn is not None, "bind() first"
         x, v = self.dyn.node_states(y)
         delta, ddot, n, v_t = self._target_kinematics(x, v)
         F_n = self._normal(delta, ddot, mode.t_in, mode.t_lam, self.tp)

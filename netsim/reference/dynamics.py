@@ -1,4 +1,4 @@
-"""Vectorised equations of motion of a :class:`~netsim.net.model.LumpedNet` (model.md §3), pure numpy.
+"""Vectorised equations of motion of a :class:`~netsim.net.model.LumpedNet` (docs/models/net.md#thread-tension), pure numpy.
 
 State vector ``y`` (length ``6 F + 2 + n_extra``, F = number of free nodes)::
 

@@ -1,4 +1,4 @@
-"""Reference engine: an independent adaptive integrator of the LumpedNet equations (model.md §3).
+"""Reference engine: an independent adaptive integrator of the LumpedNet equations (docs/models/net.md#thread-tension).
 
 No MuJoCo anywhere here. It integrates, for every free node i,
 
@@ -48,7 +48,7 @@ on a 0.05 s window of the taut net DOP853 took 0.44 s wall (1725 steps, 20.8k ev
 step), BDF 4.7 s (and 2.5e-10 m less accurate); on 0-1.5 s Radau 3.8 s vs DOP853 4.1 s, LSODA
 (dense Jacobian) 31 s, BDF 6.3 s, RK45 5.3 s; the full 6 s with Radau did not finish in 5 min where
 DOP853 took ~90-120 s. Default: DOP853. Its cost is ~12 RHS evaluations of ~20-30 us per ~2e-5 s
-step: S1 (6 s) ~2.8e6 evaluations, S1c more; see tools/reference_speed.py.
+step: S1 (6 s) ~2.8e6 evaluations, S1c more; see `python tools/bench.py --case reference`.
 
 Compiled stepper (default for DOP853 without contacts): netsim.reference.kernels runs the same DOP853
 steps in numba and locates thread switches on the step's exact dense output there; only the
@@ -61,7 +61,7 @@ on scipy's stepper.
 """
 from __future__ import annotations
 
-from typing import Sequence
+from typing import Any, Sequence
 
 import numpy as np
 from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
@@ -102,6 +102,7 @@ class ReferenceContacts(Component):
 
         def read(engine) -> dict:
             c = self.engine.contact_state()
+            assert c is not None, "published only when the engine has contacts"
             return {**c, "normal_force_N": np.asarray(c["normal_force_N"], float),
                     "friction_force_N": np.asarray(c["friction_force_N"], float)}
 
@@ -208,7 +209,7 @@ class ReferenceEngine:
         """The net (and the cylinder target's contacts), then the system's books (netsim.observe.system)."""
         from netsim.observe.system import SystemBooks
 
-        out = [ReferenceNet(self)]
+        out: list[Component] = [ReferenceNet(self)]
         if self.contacts is not None:
             out.append(ReferenceContacts(self))
         return out + [SystemBooks(self, anchored=self.contacts is not None or bool(self.net.fixed.any()))]
@@ -313,7 +314,7 @@ class ReferenceEngine:
     def _new_solver(self, t_bound: float):
         mode = self._mode.copy() if self.events else None
         cmode = self._cmode
-        kw = dict(rtol=self.rtol, atol=self.atol, max_step=self.max_step)
+        kw: dict[str, Any] = dict(rtol=self.rtol, atol=self.atol, max_step=self.max_step)
         if self._first_step is not None:
             kw["first_step"] = min(self._first_step, t_bound - self._t)
         if self.method in ("Radau", "BDF"):

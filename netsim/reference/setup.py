@@ -11,7 +11,7 @@ def target_geometry(cfg: Config):
     if cfg.target.kind == "cylinder":
         from netsim.contact.geometry import Cylinder
 
-        return Cylinder(tuple(cfg.target.centre), cfg.target.radius, cfg.target.height)
+        return Cylinder(cfg.target.centre, cfg.target.radius, cfg.target.height)
     return None
 
 

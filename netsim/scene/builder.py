@@ -13,7 +13,7 @@ from netsim.lifecycle import Component, SceneParts
 from netsim.net.model import LumpedNet
 
 # the threads' collision skin (net.thread_contact: skin) is a flex without elasticity on purpose: the tendon
-# limits are the threads' law (docs/cable_net.md); MuJoCo's warning about it says nothing to a user
+# limits are the threads' law (docs/notes/cable_net.md); MuJoCo's warning about it says nothing to a user
 _SKIN_WARNING = r".*is not rigid and has no equality constraints or passive forces"
 
 

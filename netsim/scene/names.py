@@ -1,7 +1,13 @@
 """MJCF element names, generated in one place. Thesis numbering: nodes and threads count from 1."""
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # pragma: no cover
+    import numpy as np
 
 
-def node_body(index0: int) -> str:
+def node_body(index0: int | np.integer) -> str:
     """Body of node with 0-based index ``index0`` (thesis node index0 + 1)."""
     return f"node_{index0 + 1}"
 

@@ -12,8 +12,8 @@ go:
 - they keep their own memory: a winch's phase, servo reference and PD error, a closure's activation
   time, the released beads, the books' running works, peak trackers.
 
-So a checkpoint holds the whole ``MjData`` (MuJoCo pickles it with its arena: constraint rows and
-contacts), every numeric array of the ``MjModel`` with its option struct, and each component's and the
+So a checkpoint holds the whole ``MjData`` (MuJoCo's own serialisation of it, with its arena: constraint
+rows and contacts), every numeric array of the ``MjModel`` with its option struct, and each component's and the
 engine's *value state*: the numbers, owned arrays, immutable inputs (config sections, designs, winch
 phases: a closure's activation rewrites a winch's schedule) and the plain netsim objects they hold (found
 by walking their attributes, :func:`value_state`); never the views into the model and data, which the
@@ -23,12 +23,19 @@ Resuming rebuilds the scene from the config, lets the components bind and initia
 copies all of the above over it, in place: the components hold views into the model and data, so those
 arrays must stay where they are.
 
-The file is a pickle (protocol 5) of a dict: only resume from checkpoints you wrote yourself.
+The file is a NumPy ``.npz`` archive read with ``allow_pickle=False``: every array under its own name, the
+MjData as MuJoCo's bytes, and one JSON document for the rest (the times, the config, the sizes and the value
+states, whose arrays it names). Loading one runs no code from the file: a value object is rebuilt only as
+a netsim config model or frozen dataclass named in it, from its fields.
 """
 from __future__ import annotations
 
+import base64
 import dataclasses
-import pickle
+import enum
+import importlib
+import json
+import zipfile
 from pathlib import Path
 
 import mujoco
@@ -36,7 +43,7 @@ import numpy as np
 
 import netsim
 
-FORMAT = 1
+FORMAT = 2  # 1: a pickle (refused now: loading a pickle runs whatever code it names)
 CHECKPOINT_DIR = "checkpoints"
 _SKIP = object()
 _PLAIN = (bool, int, float, complex, str, bytes, type(None), np.generic)
@@ -84,7 +91,7 @@ def _capture(v, roots: set[int], seen: set[int]):
 
 
 def _is_value_object(v) -> bool:
-    """A pydantic config or a frozen dataclass: an immutable value, pickled as it is."""
+    """A pydantic config or a frozen dataclass: an immutable value, stored as it is."""
     return hasattr(type(v), "model_fields") or (dataclasses.is_dataclass(v) and not isinstance(v, type)
                                                 and type(v).__dataclass_params__.frozen)
 
@@ -175,11 +182,116 @@ def _sizes(model: mujoco.MjModel) -> dict[str, int]:
 
 
 def _serialised_data(engine) -> bytes:
-    """The engine's MjData, pickled with the model as compiled (engine.compiled_model): the data's arrays
-    and arena are the run's; the model's run-time fields travel in the checkpoint's ``model``."""
+    """The engine's MjData in MuJoCo's own serialisation, with the model as compiled (engine.compiled_model):
+    the data's arrays and arena are the run's; the model's run-time fields travel in the checkpoint's ``model``."""
     carrier = mujoco.MjData(engine.compiled_model)
     mujoco.mj_copyData(carrier, engine.compiled_model, engine.data)
-    return pickle.dumps(carrier, protocol=5)
+    return carrier.__getstate__()
+
+
+def _deserialised_data(blob: bytes) -> mujoco.MjData:
+    data = mujoco.MjData.__new__(mujoco.MjData)
+    data.__setstate__(blob)
+    return data
+
+
+# ------------------------------------------------------------------ the file: arrays in npz, the rest in JSON
+def _class_path(cls: type) -> str:
+    return f"{cls.__module__}:{cls.__qualname__}"
+
+
+def _netsim_class(path: str, where: str) -> type:
+    """The netsim class a checkpoint names (a config model, a frozen dataclass or an enum), and nothing else."""
+    module, _, name = path.partition(":")
+    if not (module == "netsim" or module.startswith("netsim.")) or not name:
+        raise CheckpointError(f"{where}: names {path!r}, not a netsim value class")
+    try:
+        obj: object = importlib.import_module(module)
+        for part in name.split("."):
+            obj = getattr(obj, part)
+    except (ImportError, AttributeError):
+        raise CheckpointError(f"{where}: names {path!r}, which this netsim does not have") from None
+    if not isinstance(obj, type) or not (hasattr(obj, "model_fields") or dataclasses.is_dataclass(obj)
+                                         or issubclass(obj, enum.Enum)):
+        raise CheckpointError(f"{where}: names {path!r}, not a netsim value class")
+    return obj
+
+
+def _encode(v, arrays: dict[str, np.ndarray], where: str):
+    """``v`` as JSON, its arrays moved into ``arrays`` under generated names."""
+    if v is None or isinstance(v, bool):
+        return v
+    if isinstance(v, enum.Enum):
+        return {"__enum__": _class_path(type(v)), "value": _encode(v.value, arrays, where)}
+    if isinstance(v, np.ndarray) or isinstance(v, np.generic):  # before float: np.float64 is a float
+        a = np.asarray(v)
+        if a.dtype.hasobject:
+            raise CheckpointError(f"{where}: an object array cannot be stored")
+        key = f"value_{len(arrays)}"
+        arrays[key] = a
+        return {"__array__": key, "scalar": isinstance(v, np.generic)}
+    if isinstance(v, (str, int, float)):
+        return v
+    if isinstance(v, complex):
+        return {"__complex__": [v.real, v.imag]}
+    if isinstance(v, bytes):
+        return {"__bytes__": base64.b64encode(v).decode("ascii")}
+    if isinstance(v, Path):
+        return {"__path__": str(v)}
+    if isinstance(v, list):
+        return [_encode(x, arrays, f"{where}[{k}]") for k, x in enumerate(v)]
+    if isinstance(v, tuple):
+        return {"__tuple__": [_encode(x, arrays, f"{where}[{k}]") for k, x in enumerate(v)]}
+    if isinstance(v, (set, frozenset)):
+        return {"__set__": [_encode(x, arrays, where) for x in sorted(v, key=repr)], "frozen": isinstance(v, frozenset)}
+    if isinstance(v, dict):
+        return {"__dict__": [[_encode(k, arrays, where), _encode(x, arrays, f"{where}[{k!r}]")] for k, x in v.items()]}
+    if isinstance(v, _ObjectState):
+        return {"__object__": {k: _encode(x, arrays, f"{where}.{k}") for k, x in v.attributes.items()}}
+    if hasattr(type(v), "model_fields"):  # a pydantic config section
+        return {"__config__": _class_path(type(v)), "fields": v.model_dump(mode="json")}
+    if dataclasses.is_dataclass(v) and not isinstance(v, type):
+        # every attribute, not only the declared fields: a frozen design may cache what it derives
+        attrs = vars(v) if hasattr(v, "__dict__") else {f.name: getattr(v, f.name) for f in dataclasses.fields(v)}
+        return {"__dataclass__": _class_path(type(v)),
+                "fields": {k: _encode(x, arrays, f"{where}.{k}") for k, x in attrs.items()}}
+    raise CheckpointError(f"{where}: a {type(v).__name__} cannot be stored in a checkpoint")
+
+
+def _decode(v, arrays, where: str):
+    if isinstance(v, list):
+        return [_decode(x, arrays, where) for x in v]
+    if not isinstance(v, dict):
+        return v
+    if "__array__" in v:
+        a = np.array(arrays[v["__array__"]])
+        return a[()] if v.get("scalar") else a
+    if "__complex__" in v:
+        return complex(*v["__complex__"])
+    if "__bytes__" in v:
+        return base64.b64decode(v["__bytes__"])
+    if "__path__" in v:
+        return Path(v["__path__"])
+    if "__tuple__" in v:
+        return tuple(_decode(x, arrays, where) for x in v["__tuple__"])
+    if "__set__" in v:
+        items = [_decode(x, arrays, where) for x in v["__set__"]]
+        return frozenset(items) if v.get("frozen") else set(items)
+    if "__dict__" in v:
+        return {_decode(k, arrays, where): _decode(x, arrays, where) for k, x in v["__dict__"]}
+    if "__object__" in v:
+        return _ObjectState({k: _decode(x, arrays, f"{where}.{k}") for k, x in v["__object__"].items()})
+    if "__enum__" in v:
+        return _netsim_class(v["__enum__"], where)(_decode(v["value"], arrays, where))
+    if "__config__" in v:
+        return _netsim_class(v["__config__"], where).model_validate(v["fields"])
+    if "__dataclass__" in v:
+        cls = _netsim_class(v["__dataclass__"], where)
+        obj = cls.__new__(cls)  # the fields as saved, without running __init__ or __post_init__ again
+        for name, x in v["fields"].items():
+            object.__setattr__(obj, name, _decode(x, arrays, f"{where}.{name}"))
+        return obj
+    raise CheckpointError(f"{where}: an entry of unknown kind ({sorted(v)[:3]})")
 
 
 # ------------------------------------------------------------------ save / load
@@ -203,23 +315,59 @@ def save(path: str | Path, checkpoint: dict) -> Path:
     """Write ``checkpoint`` atomically (a killed write leaves the previous file, never half of one)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    arrays: dict[str, np.ndarray] = {}
+    meta = {k: v for k, v in checkpoint.items() if k not in ("model", "data", "engine", "components", "opt")}
+    meta["opt"] = _encode(checkpoint["opt"], arrays, "opt")
+    meta["engine"] = _encode(checkpoint["engine"], arrays, "engine")
+    meta["components"] = {k: _encode(v, arrays, k) for k, v in checkpoint["components"].items()}
+    meta["model_fields"] = sorted(checkpoint["model"])
+    entries = {f"model_{k}": v for k, v in checkpoint["model"].items()}
+    entries.update(arrays)
+    entries["mjdata"] = np.frombuffer(checkpoint["data"], dtype=np.uint8)
+    entries["meta"] = np.frombuffer(json.dumps(meta).encode("utf-8"), dtype=np.uint8)
     tmp = path.with_suffix(path.suffix + ".tmp")
     with open(tmp, "wb") as f:
-        pickle.dump(checkpoint, f, protocol=5)
+        np.savez(f, **entries)
     tmp.replace(path)
     return path
 
 
 def load(path: str | Path) -> dict:
+    """Read a checkpoint (no code in the file runs: module docstring); one-line CheckpointError otherwise."""
     path = Path(path)
     try:
-        with open(path, "rb") as f:
-            ckpt = pickle.load(f)
-    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError) as err:
-        raise CheckpointError(f"{path}: not a readable checkpoint ({err})") from None
-    if not isinstance(ckpt, dict) or ckpt.get("format") != FORMAT:
+        with np.load(path, allow_pickle=False) as z:
+            if "meta" not in z.files or "mjdata" not in z.files:
+                raise CheckpointError(f"{path}: not a netsim checkpoint of format {FORMAT}")
+            meta = json.loads(z["meta"].tobytes().decode("utf-8"))
+            arrays = {k: z[k] for k in z.files}
+    except CheckpointError:
+        raise
+    except (OSError, ValueError, zipfile.BadZipFile, UnicodeDecodeError, KeyError, EOFError) as err:
+        old = _is_pickle(path)
+        raise CheckpointError(f"{path}: " + ("a checkpoint of the old pickle format, which netsim no longer loads "
+                                             "(it would run the code it names): run the scenario again"
+                                             if old else f"not a readable checkpoint ({err})")) from None
+    if not isinstance(meta, dict) or meta.get("format") != FORMAT:
         raise CheckpointError(f"{path}: not a netsim checkpoint of format {FORMAT}")
+    if meta.get("mujoco") != mujoco.__version__:
+        raise CheckpointError(f"{path}: written by MuJoCo {meta.get('mujoco')}, this is MuJoCo {mujoco.__version__}: "
+                              "its data does not carry over between versions")
+    ckpt = {k: v for k, v in meta.items() if k not in ("model_fields", "opt", "engine", "components")}
+    ckpt["model"] = {k: arrays[f"model_{k}"] for k in meta["model_fields"]}
+    ckpt["opt"] = _decode(meta["opt"], arrays, "opt")
+    ckpt["engine"] = _decode(meta["engine"], arrays, "engine")
+    ckpt["components"] = {k: _decode(v, arrays, k) for k, v in meta["components"].items()}
+    ckpt["data"] = arrays["mjdata"].tobytes()
     return ckpt
+
+
+def _is_pickle(path: Path) -> bool:
+    try:
+        with open(path, "rb") as f:
+            return f.read(2) == b"\x80\x05"
+    except OSError:
+        return False
 
 
 def find(source: str | Path) -> Path:
@@ -269,7 +417,7 @@ def restore(engine, ckpt: dict) -> None:
             np.copyto(getattr(m.opt, name), v)
         else:
             setattr(m.opt, name, v)
-    src = pickle.loads(ckpt["data"])
+    src = _deserialised_data(ckpt["data"])
     mujoco.mj_copyData(d, m, src)
     components = {f"{c.kind}/{c.prefix}": c for c in engine.parts}
     lost = sorted(set(ckpt["components"]) - set(components))

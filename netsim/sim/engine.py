@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import copy
 import os
-from typing import Sequence
+from typing import TYPE_CHECKING, Sequence, cast
 
 import mujoco
 import numpy as np
@@ -19,6 +19,9 @@ from netsim.jit import njit
 from netsim.scene.builder import Scene
 from netsim.observe.system import SystemBooks
 from netsim.sim.protocol import Controller, EngineStopped
+
+if TYPE_CHECKING:  # pragma: no cover
+    from netsim.net.readout import NetReadout
 
 #: the most worker threads a run gets by default: MuJoCo threads collision detection and the constraint
 #: solve across islands, and a net on a target is one large island with a few small ones, so more
@@ -88,9 +91,10 @@ class MujocoEngine:
         if self.threads > 1:
             mujoco.mju_threadpool(d, self.threads)
         self.parts = scene.parts
-        self.net_part = self.parts.get("net")
-        if self.net_part is None:
+        net_part = self.parts.get("net")
+        if net_part is None:
             raise ValueError("a scene needs a net component")
+        self.net_part = cast("NetReadout", net_part)  # the kind "net" reads out a LumpedNet (netsim.net.readout)
         self.n_nodes = scene.net.n_nodes
         self.n_threads = scene.net.n_threads
         self.thread_work = 0.0  # J, work of all constraint forces since t = 0 (threads, tether, winch servo, brake)

@@ -1,5 +1,5 @@
 """Bending of a thread between two rotating knots: the co-rotational Euler-Bernoulli beam element
-(model.md §6, the augmented lumped model).
+(docs/models/bending.md#augmented-model, the augmented lumped model).
 
 Each knot carries an orientation R (a rotor: a ball joint). Thread k from knot i to knot j keeps, in
 each knot's frame, the direction it left that knot in at rest: a_i in i's frame, b_j in j's (both
@@ -16,7 +16,7 @@ the free end turned by 3 delta / (2 l0): the Euler-Bernoulli tip slope P l^2 / 2
 on dot products of vectors that turn with the element, so it is blind to rigid motions: the forces
 and torques sum to zero force and zero moment (momentum and angular momentum are kept).
 
-Damping (model.md §6, c = 2 xi_b k / omega_b): the same stiffness times beta = 2 xi_b / omega_b,
+Damping (docs/models/bending.md#augmented-model, c = 2 xi_b k / omega_b): the same stiffness times beta = 2 xi_b / omega_b,
 acting on the co-rotated rates theta_dot - omega_ref x theta, where omega_ref is the element's rigid
 spin (the chord's rotation rate plus the ends' mean spin about the chord). A rigid motion of a bent
 element therefore dissipates nothing, and the damping power is -beta theta_dot' K theta_dot <= 0.

@@ -1,10 +1,15 @@
-"""Section and segment formulas of slender elements (model.md §6, §8): the tether's cable, the net's
+"""Section and segment formulas of slender elements (docs/models/bending.md#augmented-model, §8): the tether's cable, the net's
 threads and, later, the cable net's sections. One place for them. SI units, pure numpy."""
 from __future__ import annotations
 
+from typing import TypeVar
+
 import numpy as np
 
-def linear_density(density: float, radius: float) -> float:
+_FloatOrArray = TypeVar("_FloatOrArray", float, np.ndarray)
+
+
+def linear_density(density: float, radius: _FloatOrArray) -> _FloatOrArray:
     """rho_l = rho pi r^2 [kg/m]."""
     return density * np.pi * radius**2
 
@@ -27,7 +32,7 @@ def segment_axial_damping(EA: float, segment_length: float, bead_mass: float, da
     return damping_ratio * np.sqrt(2.0 * k * bead_mass)
 
 
-def joint_bending_stiffness(EI: float, segment_length: float) -> float:
+def joint_bending_stiffness(EI: float | np.ndarray, segment_length: float | np.ndarray) -> float | np.ndarray:
     """k_b = EI / l [N m/rad] of a rotational spring whose share of the cable is l: the mean of the
     two segments at an interior joint, half the first segment at a clamped root.
 
@@ -38,7 +43,7 @@ def joint_bending_stiffness(EI: float, segment_length: float) -> float:
 
 def braid_bending_rigidity(model: str, radius, fibre_modulus: float, packing: float, fibre_radius: float,
                            given_EI: float, reference_radius: float):
-    """EI [N m^2] of braided threads of ``radius`` (scalar or array) under a bending model (model.md §6):
+    """EI [N m^2] of braided threads of ``radius`` (scalar or array) under a bending model (docs/models/bending.md#augmented-model):
 
     - 'solid_rod': the braid as one rod, E_f pi r^4 / 4;
     - 'independent_fibres': fibres bending on their own, beta E_f pi r^2 r_f^2 / 4;

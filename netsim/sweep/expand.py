@@ -219,7 +219,8 @@ def _check_axis(ax: Any, src: str, where: str) -> None:
     if "distribution" in ax:
         d = ax["distribution"]
         kind = d.get("kind") if isinstance(d, dict) else None
-        need = {"uniform": {"low", "high"}, "normal": {"mean", "std"}, "choice": {"values"}}.get(kind)
+        need = ({"uniform": {"low", "high"}, "normal": {"mean", "std"}, "choice": {"values"}}.get(kind)
+                if isinstance(kind, str) else None)
         if need is None or not need <= set(d):
             raise _err(src, where + ".distribution", "expected kind uniform {low, high}, normal {mean, std} or "
                        "choice {values}")
@@ -263,7 +264,7 @@ def expand(sweep: Sweep, corner_mass_for_ratio=None, base_values: dict | None = 
     # sample by sample, every distribution axis once: the first k samples do not depend on
     # ``samples``, so growing a study keeps (and skips) the points already run
     draws = [{p["path"]: _values(p, rng, 1)[0] for parts in dist_axes for p in parts} for _ in range(n_samples)]
-    points = []
+    points: list[Point] = []
     for combo in itertools.product(*grid_choices) if grid_choices else [()]:
         base_params = {k: v for d in combo for k, v in d.items()}
         for s in range(n_samples) if n_samples else [None]:

@@ -7,7 +7,7 @@
   and the 2.5-97.5 % range of the samples.
 - **Capture classification** (the results carry ``capture_outcome``): the robustness table,
   ``robustness_table.md`` and ``.png``: per case envelopment / envelopment >= 10 s / slip-off /
-  fly-away (scenarios.md S5's classification) with the event times.
+  fly-away (docs/models/scenarios.md S5's classification) with the event times.
 - **Grids**: per metric a heatmap over two swept axes (the published sensitivity figures' form,
   values written in the cells) or a line plot over one.
 
@@ -18,6 +18,7 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
+from typing import TypeGuard
 
 import numpy as np
 
@@ -48,7 +49,7 @@ def swept_columns(rows: list[dict]) -> list[str]:
     return [c for c in rows[0] if ("." in c or c == "variants") and c not in _FIXED] if rows else []
 
 
-def _is_value(x) -> bool:
+def _is_value(x) -> TypeGuard[float]:
     """A finite number (not a flag, not a missing event)."""
     return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
 
@@ -115,7 +116,7 @@ def monte_carlo_summary(rows: list[dict], grid: list[str], metric: str) -> list[
     return out
 
 
-def _fmt(x: float, digits: int = 3) -> str:
+def _fmt(x: float | None, digits: int = 3) -> str:
     """Fixed decimals for ordinary magnitudes, significant digits for small ones (an error of 1e-9)."""
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
         return "—"
@@ -229,7 +230,8 @@ def _monte_carlo(rows, grid, metrics, out_dir: Path) -> list[Path]:
                       f"{_fmt(s['mean'])} | {_fmt(s['std'])} | "
                       f"± {_fmt(s['ci95_half'])} | [{_fmt(s['p2_5'])}, {_fmt(s['p97_5'])}] |")
             if s["values"].size:
-                ax.hist(s["values"], bins=bins, histtype="step", linewidth=1.4,
+                # (matplotlib's stub wants bins as a Sequence; it takes the edges as an array)
+                ax.hist(s["values"], bins=bins, histtype="step", linewidth=1.4,  # type: ignore[arg-type]
                         label=f"{s['group']}: {_fmt(s['mean'])} ± {_fmt(s['ci95_half'])} ({s['events']}/{s['runs']})")
         ax.set_xlabel(name)
         ax.set_ylabel("runs")
@@ -294,7 +296,9 @@ def _grid(rows, metrics, x, y, out_dir: Path) -> list[Path]:
             im = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis")
             for (i, j), v in np.ndenumerate(grid):
                 if np.isfinite(v):
-                    bright = im.norm(v) > 0.6  # dark text on viridis' light end
+                    # dark text on viridis' light end (matplotlib's stub types Normalize's result as ArrayLike;
+                    # a scalar in gives a scalar out)
+                    bright = im.norm(v) > 0.6  # type: ignore[operator]
                     ax.text(j, i, f"{v:.3g}", ha="center", va="center", fontsize=6, color="k" if bright else "w")
             ax.set_xticks(range(len(xs)), [f"{v:g}" for v in xs])
             ax.set_yticks(range(len(ys)), [f"{v:g}" for v in ys])

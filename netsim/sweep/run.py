@@ -19,6 +19,7 @@ import time
 import traceback
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from pathlib import Path
+from typing import Any
 
 from netsim.config import ConfigError
 
@@ -77,7 +78,7 @@ def point_identity(base, variants, overrides, resume_from: str | None = None) ->
 def point_folders(sweep: Sweep, planned, out: Path) -> list[Path]:
     """Each planned point's folder: the one named by its key, or, where that has no result, a finished
     folder whose point.json is the same point (run before a default changed the key)."""
-    by_identity = {}
+    by_identity: dict[str, Path] = {}  # point.json text -> its finished folder
     for f in (out / "points").glob("*/point.json"):
         if (f.parent / "result.json").is_file():
             by_identity.setdefault(f.read_text(), f.parent)
@@ -96,7 +97,7 @@ def plan(sweep: Sweep) -> list[tuple[Point, str, dict | None]]:
     """(point, key, resolved config or None when invalid) for every point."""
     base_cfg = load_config(sweep.base, list(sweep.overrides), list(sweep.variants))
     points = expand(sweep, corner_mass_for_ratio_of(base_cfg), base_cfg.model_dump(mode="json"))
-    out = []
+    out: list[tuple[Point, str, dict | None]] = []
     for p in points:
         try:
             cfg = load_config(p.base or sweep.base, list(p.overrides), [*sweep.variants, *p.variants])
@@ -258,7 +259,7 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int = 1, executor: str
             "rows": rows}
 
 
-def _remeasure_point(folder: str) -> bool:
+def _remeasure_point(folder: str | Path) -> bool:
     """Recompute one finished point's metrics from its kept log (a worker's job); False without a log."""
     from netsim.log.reader import read_log
     from netsim.metrics.summary import metrics_from_log
@@ -294,7 +295,8 @@ def remeasure(sweep: Sweep, out_dir: str | Path, workers: int = 1) -> dict:
 
 def axis_paths(sweep: Sweep) -> tuple[list[str], list[str]]:
     """(grid columns, Monte-Carlo distribution columns) of the results table, in axis order."""
-    grid, drawn = [], []
+    grid: list[str] = []
+    drawn: list[str] = []
     for part in axis_parts(sweep.axes):
         (drawn if "distribution" in part else grid).append(str(part["path"]))
     return grid, drawn
@@ -320,7 +322,8 @@ def write_results(sweep: Sweep, planned, out: Path) -> int:
     rows = []
     for (p, key, _), folder in zip(planned, point_folders(sweep, planned, out)):
         f = folder / "result.json"
-        res = json.loads(f.read_text()) if f.is_file() else {"status": "pending", "message": "", "metrics": {}}
+        res: dict[str, Any] = (json.loads(f.read_text()) if f.is_file()
+                               else {"status": "pending", "message": "", "metrics": {}})
         row = {**{path: _cell(p.params[path]) for path in p.params}, "sample": p.sample, "status": res["status"],
                "message": res.get("message", ""), "wall_time_s": res.get("wall_time_s"), "seed": res.get("seed"),
                "key": folder.name}

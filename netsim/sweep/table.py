@@ -189,7 +189,7 @@ def render_markdown(spec: dict, rows: list[dict], header: list[str]) -> str:
                 cells.append(text)
             lines.append("| " + " | ".join(cells) + " |")
         lines.append("")
-    prob = spec.get("probabilities")
+    prob = spec.get("probabilities") or {}
     for outcome in outcome_columns(prob) if prob else []:
         group_by = list(prob.get("group_by") or [])
         table = outcome_probabilities(rows, group_by, outcome, prob.get("order"))

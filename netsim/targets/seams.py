@@ -5,7 +5,7 @@ meet face to face on a cut plane (or leave a crack of a fraction of a millimetre
 pressed into the surface at such a seam, each hull's shortest way out is sideways through the cut
 face as soon as the node or thread is deeper than it is far from the seam: the two hulls push it
 sideways in opposite directions, nothing pushes it out, and it is squeezed in the seam. On the skinned
-headline (docs/cable_net.md) a thread lay along the Zenit-2's x = 0 cut at the engine end, pressed by
+headline (docs/notes/cable_net.md) a thread lay along the Zenit-2's x = 0 cut at the engine end, pressed by
 hull 36 towards -x and hull 38 towards +x with 265 N each, its knot chattering at 5 m/s from step to
 step.
 

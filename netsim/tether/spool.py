@@ -1,4 +1,4 @@
-"""Where the tether is stored (model.md §8): the formulas of the two spool models, in one place. SI.
+"""Where the tether is stored (docs/models/chaser_tether_winch.md#chaser): the formulas of the two spool models, in one place. SI.
 
 ``static`` (the source's model, and how space-tether deployers are built): the stored cable lies still
 in the chaser and comes off the end of a non-rotating spool. The winch's inertia is the drum's own,

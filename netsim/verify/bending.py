@@ -1,4 +1,4 @@
-"""Verification of the threads' bending (model.md §6, netsim.slender.beam): the spec's cantilever, and
+"""Verification of the threads' bending (docs/models/bending.md#augmented-model, netsim.slender.beam): the spec's cantilever, and
 the augmented model at zero bending against the standard one."""
 from __future__ import annotations
 
@@ -33,7 +33,7 @@ class _TipLoad:
 def cantilever(length: float = 0.5, radius: float = 0.01, young_modulus: float = 69e9, density: float = 2700.0,
                tip_load: float = 262.0, timestep: float = 2e-5, duration: float = 0.6,
                damping_ratio: float = 0.5) -> CaseResult:
-    """model.md §6: a 0.5 m aluminium rod clamped at one end, under its own weight and a 262 N
+    """docs/models/bending.md#augmented-model: a 0.5 m aluminium rod clamped at one end, under its own weight and a 262 N
     transverse tip load, as two lumped masses (the root pinned and clamped, the tip carrying half
     the rod's mass) and one bending element, settles at the Euler-Bernoulli deflection
     delta = P L^3 / (3 EI) + w L^4 / (8 EI).
@@ -67,7 +67,7 @@ def cantilever(length: float = 0.5, radius: float = 0.01, young_modulus: float =
     expected = tip_load * length**3 / (3 * EI) + w * length**4 / (8 * EI)
     energy = sink.series("net", "bending_energy_J")
     return CaseResult(
-        "aluminium cantilever (model.md §6): two lumped masses, one bending element, own weight + 262 N at the tip",
+        "aluminium cantilever (docs/models/bending.md#augmented-model): two lumped masses, one bending element, own weight + 262 N at the tip",
         [Check("tip_deflection_m", delta, expected, rel_tol=0.01, unit="m")],
         extra={"tip_deflection_lumped_theory_m": (tip_load + m_tip * G) * length**3 / (3 * EI),
                "tip_sway_last_0.1s_m": float(np.ptp(z[t >= duration - 0.1])),
@@ -75,7 +75,7 @@ def cantilever(length: float = 0.5, radius: float = 0.01, young_modulus: float =
 
 
 def bending_zero_equivalence(duration: float = 1.5, timestep: float = 2e-4) -> CaseResult:
-    """model.md §6: the augmented model with its bending stiffness set to zero reproduces the standard
+    """docs/models/bending.md#augmented-model: the augmented model with its bending stiffness set to zero reproduces the standard
     model. S1 runs twice: as the standard net, and with every knot carrying a rotor and the beam kernel
     running every step at EI = 0. The largest position RMSE over the nodes and samples must be at
     round-off (<= 1e-9 m): the rotors' extra dofs change nothing the threads see."""

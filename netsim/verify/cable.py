@@ -1,4 +1,4 @@
-"""Cable and winch benchmarks B1, B2, B4 of model.md §8 on the real tether/winch model (bead chain,
+"""Cable and winch benchmarks B1, B2, B4 of docs/models/chaser_tether_winch.md#chaser on the real tether/winch model (bead chain,
 reel segment, winch controller), with the chaser as a fixed test stand."""
 from __future__ import annotations
 

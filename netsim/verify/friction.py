@@ -1,4 +1,4 @@
-"""Friction verification cases F1 and F2 of model.md §9 (pure numpy/scipy, no MuJoCo).
+"""Friction verification cases F1 and F2 of docs/models/contact.md#normal-force (pure numpy/scipy, no MuJoCo).
 
 A point mass on a plane with one friction contact, integrated in the plane (2-D tangential motion,
 constant normal force) by an event-driven adaptive integrator: the friction law is frozen in a mode
@@ -12,7 +12,7 @@ Friction models (``model``):
 * ``bristle_undamped``: the same with c_br = 0.
 * ``johnson``: Johnson micro-slip (undamped tangential spring k_t = 8 sqrt(R_eq delta) G*) of a
   Hertzian sphere-on-plane contact: an aluminium sphere of radius R = 0.0353 m (the corner-mass
-  radius of model.md §9) on an aluminium plane, E = 69 GPa, nu = 0.33, G = 25 GPa (model.md §11), no
+  radius of docs/models/contact.md#normal-force) on an aluminium plane, E = 69 GPa, nu = 0.33, G = 25 GPa (docs/models/targets.md#target-bodies), no
   lumping divisor; the penetration is the static Hertz one under the case's normal force,
   delta = (F_n / k_bar)^(2/3). The point mass does not roll (only its contact tip is a sphere).
 """
@@ -30,7 +30,7 @@ from netsim.laws.friction import (BristleParams, bristle_decide, bristle_initial
 from netsim.verify.checks import CaseResult, Check
 
 G = 9.81
-# Johnson set-up: aluminium sphere tip on an aluminium plane (model.md §9, §11)
+# Johnson set-up: aluminium sphere tip on an aluminium plane (docs/models/contact.md#normal-force, §11)
 JOHNSON_R = 0.0353
 AL_E, AL_NU, AL_G = 69e9, 0.33, 25e9
 FRICTION_MODELS = ("bristle", "bristle_undamped", "johnson")
@@ -81,7 +81,8 @@ def simulate_planar_contact(m, F_n, p: BristleParams, x0, v0, t_end, g_t=(0.0, 0
         evs = []
         for i in range(2):
             ev = (lambda i: lambda t, y, st, fa: bristle_switching(y[4:6], y[2:4], F_n, st, fa, p)[i])(i)
-            ev.terminal, ev.direction = True, float(dirs[i])
+            # scipy's solve_ivp reads its event options as attributes set on the function
+            ev.terminal, ev.direction = True, float(dirs[i])  # type: ignore[attr-defined]
             evs.append(ev)
         sol = solve_ivp(rhs, (t, t_end), y, method="DOP853", rtol=rtol, atol=atol, events=evs,
                         dense_output=True, args=(sticking, fast))
@@ -140,7 +141,7 @@ def _stick_limit_tie(t, xv, s, F_n, p: BristleParams, fast, m, g_t, f_ext, rel=1
 
 def sample(segments, F_n, p: BristleParams, n_per_segment=400):
     """Dense samples of every segment: dict of t [N], x, v, s [N, 2], force [N, 2], sticking, fast [N]."""
-    out = {k: [] for k in ("t", "x", "v", "s", "force", "sticking", "fast")}
+    out: dict[str, list[np.ndarray]] = {k: [] for k in ("t", "x", "v", "s", "force", "sticking", "fast")}
     for sol, t0, t1, st, fa in segments:
         if t1 <= t0:
             continue

@@ -1,5 +1,5 @@
 """One thread of the collision skin on bare boxes: is the skin's contact row passive at a face, an edge, a seam?
-(issue #19, docs/cable_net.md). Used by tests/test_thread_skin.py and tools/skin_edge_probe.py.
+(issue #19, docs/notes/cable_net.md). Used by tests/test_thread_skin.py.
 
 The scene: a 1 m thread between two point knots (3 slides each), a 1D flex of the skin's radius with the
 given contact row (solref, solimp), no tendon, frictionless, on boxes fixed in the world. It is built as
