@@ -49,7 +49,7 @@ contact:
   bristle_damping: 206.0       # c_br [N s/m]
   stick_velocity: 1.0e-3       # v_d [m/s]
   linear_reference_speed: 2.0  # netsim's choice: the net's axial speed v_z0 sizes the linear model
-  # MuJoCo engine: k_c as a backward-Euler row, the published S4 comparison (README); 'resolved' keeps
+  # MuJoCo engine: k_c as a backward-Euler row, the published S4 comparison (docs/scenarios/s04.md); 'resolved' keeps
   # the restitution at large steps (netsim/contact/pairs.py)
   mujoco_law: implicit
 sim:

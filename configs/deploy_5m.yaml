@@ -27,11 +27,11 @@ sim:
   duration: 6.0                # t_f [s]
   # netsim's choice: the predictive thread law at 2e-4 s keeps the sampled mechanical energy from rising
   # (measured rise < 4e-7 E0; the plain implicit law gains 0.4 % E0 at 2e-4 s and 36 % at 1e-3 s on S1b:
-  # README "Results").
+  # docs/scenarios/s01.md).
   timestep: 2.0e-4
   thread_law: predictive
   integrator: euler
-  solver: cg                   # the setting of the README's S1/S1b results (docs/notes/solver_study.md: newton is as
+  solver: cg                   # the setting of the S1/S1b results (docs/scenarios/s01.md) (docs/notes/solver_study.md: newton is as
   solver_tolerance: 1.0e-12    # accurate and ~10 % cheaper at 2e-4 s)
   solver_iterations: 200
   gravity: [0.0, 0.0, 0.0]     # space: no gravity

@@ -25,7 +25,7 @@ ejection:
   net_speed: 0.0               # v_e,net [m/s]
 sim:
   duration: 3.0                # t_f [s]
-  # netsim's recommendation for accuracy (issue #3 cross-verification, README "Results"): the predictive
+  # netsim's recommendation for accuracy (the S1c cross-verification, docs/verification.md): the predictive
   # thread law at 2e-5 s, position RMSE against the converged reference max 6.5 / mean 2.6 mm (17 s).
   # For studies, --set sim.timestep=1e-3 runs ~15x faster at max 15.8 / mean 5.4 mm.
   timestep: 2.0e-5

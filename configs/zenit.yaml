@@ -93,7 +93,7 @@ closing:
 sim:
   duration: 120.0              # t_f [s] (S7)
   # netsim's choice: 2 ms (the source's step was 1 ms). The capture does not depend on it: closure at
-  # 19.54 / 19.44 / 19.46 s and enclosed to the end at 2e-3 / 1e-3 / 5e-4 s (README, S7), and 2 ms
+  # 19.54 / 19.44 / 19.46 s and enclosed to the end at 2e-3 / 1e-3 / 5e-4 s (docs/scenarios/s07.md), and 2 ms
   # keeps the 120 s run within the quick start's two minutes; -V step_1e-3, -V step_5e-4
   timestep: 2.0e-3
   thread_law: predictive
@@ -146,8 +146,7 @@ variants:
   seams: {target.seam_overlap: 0.02}
   # the predictive law without its reach (every table of docs/notes/results.md ran so)
   no_reach: {sim.thread_reach_speed: 0.0, sim.thread_retries: 0, sim.thread_retry_energy: 0.0}
-  # a reach of 3 m/s (before 2026-12-22 a kick of 3 m/s within 2 ms, and only where a solref could express the row:
-  # with the skin on overlapped hulls, rise 7.6e-2 -> 9.2e-3 E0 at no cost, docs/notes/cable_net.md)
+  # a reach of 3 m/s: threads closing faster than the default 1 m/s within a step get their rows too
   reach: {sim.thread_reach_speed: 3.0}
   # instead of the reach, the step checked and taken again when it carried threads taut without their rows and
   # their springs hold more than 1 mJ (netsim/laws/tendon_limit.py, "Retry"): rise 2.0e-4 E0, 138 s, 6335 steps again
@@ -157,7 +156,7 @@ variants:
   # the 1 N lock's sliding mode: reel per step no more than takes each cord to the limit, instead of the per-step
   # relay that jerks a cord to tens of N and back every few steps (docs/notes/validation.md, "the headline's energy")
   take_up_lock: {winch.tension_lock: take_up}
-  # S12 (issue #20, after the capture): resume the shipped run's end state, spin the stage up to 5 deg/s about its
+  # S12 (after the capture): resume the shipped run's end state, spin the stage up to 5 deg/s about its
   # long axis, take it into an 800 km orbit (radial +z: the chaser above the stage) with the chaser holding station
   # (thrusters, reaction wheels), 600 s more. The winch takes the towing law of s13_tow: the line tensioned to 5 N
   # for 30 s, then locked. A tension law left on reels the stage in whatever its set point (a constant pull on a
@@ -169,7 +168,7 @@ variants:
                  chaser.propulsion.enabled: true, takeover.target_angular_velocity_body_deg_s: [0.0, 0.0, 5.0],
                  takeover.winch: {mode: pd, pd_quantity: tether_tension, pd_setpoint: 5.0, pd_kp: 2.0e-2,
                                   tension_limit: 2.5, max_rate: 0.1, later: [{start: 150.0, mode: locked}]}}
-  # S13 (issue #20): tow the captured stage. Resume the shipped run's end state at 120 s, in an 800 km orbit with
+  # S13: tow the captured stage. Resume the shipped run's end state at 120 s, in an 800 km orbit with
   # the chaser leading the stage along the retrograde direction (radial +x, normal +y: along-track is -z, so a
   # retrograde burn thrusts along +z, the line's direction). The winch takes a towing law: the PD on the line's
   # tension (the four cords' sum) to 5 N before the burn, reeling 0.02 m/s per N of error (the captured stage

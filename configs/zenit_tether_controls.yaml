@@ -65,7 +65,7 @@ contact:
 sim:
   duration: 60.0               # t_f [s] (S6)
   # the source's step. The winch drum has inertia and beads leave at the reel's speed, so releases
-  # are not pick-up snaps any more (README, S3); compare with --set sim.timestep=2e-4.
+  # are not pick-up snaps (docs/scenarios/s03.md); compare with --set sim.timestep=2e-4.
   timestep: 1.0e-3
   thread_law: predictive
   integrator: euler

@@ -5,6 +5,7 @@
 docs/tutorial.md walks through it. Everything here is public API: netsim.load_config, netsim.simulate,
 netsim.read_log, netsim.metrics_from_log and the metric functions of netsim.metrics.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -30,18 +31,24 @@ print(f"{cfg.name}: {cfg.net.nodes_per_side}^2 + 4 nodes, {cfg.sim.duration} s a
 nominal = netsim.simulate(cfg, OUT / "nominal")
 print(nominal.log)  # one line: samples, span, sizes, parts, how the run ended
 m = nominal.metrics
-print(f"A_max = {m['mouth_area_max_ratio']:.3f} L^2 at {m['time_of_max_area_s']:.2f} s; "
-      f"momentum drift {m['momentum_drift_rel']:.1e}, work-energy balance {m['energy_balance_rel_error']:.1e}")
+print(
+    f"A_max = {m['mouth_area_max_ratio']:.3f} L^2 at {m['time_of_max_area_s']:.2f} s; "
+    f"momentum drift {m['momentum_drift_rel']:.1e}, work-energy balance {m['energy_balance_rel_error']:.1e}"
+)
 
 # 3. Change one thing: the corner masses shot 20 % faster.
-faster_cfg = netsim.load_config(REPO / "configs" / "deploy_5m.yaml",
-                                ["output.progress=false", f"ejection.corner_speed={1.2 * cfg.ejection.corner_speed}"])
+faster_cfg = netsim.load_config(
+    REPO / "configs" / "deploy_5m.yaml",
+    ["output.progress=false", f"ejection.corner_speed={1.2 * cfg.ejection.corner_speed}"],
+)
 faster = netsim.simulate(faster_cfg)  # in memory only
 
 # 4. Compare: RMSE of every node's position at the output times the runs share, and the mouth side by side.
 diff = compare_runs(nominal.log, faster.log)
-print(f"position RMSE: {diff['max_rmse_pos_m']:.3f} m (worst node), {diff['mean_rmse_pos_m']:.3f} m (mean); "
-      f"A_max {diff['mouth_area_max_ratio_a']:.3f} vs {diff['mouth_area_max_ratio_b']:.3f} L^2")
+print(
+    f"position RMSE: {diff['max_rmse_pos_m']:.3f} m (worst node), {diff['mean_rmse_pos_m']:.3f} m (mean); "
+    f"A_max {diff['mouth_area_max_ratio_a']:.3f} vs {diff['mouth_area_max_ratio_b']:.3f} L^2"
+)
 
 # 5. Plot the mouth area A(t) / L^2 of both runs from their logged node positions.
 topo = SquareNetTopology(cfg.net.nodes_per_side)

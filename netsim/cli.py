@@ -1,20 +1,23 @@
 """The ``netsim`` command line. Every user error is one line on stderr and a non-zero exit."""
+
 from __future__ import annotations
 
 import json
 import sys
 from pathlib import Path
-from typing import List, Optional
 
 import typer
 
 from netsim.config import ConfigError
-
 from netsim.config_io import config_reference, load_config
 from netsim.sim.runner import progress_wanted
 
-app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
-                  help="netsim: tether-net deployment and capture simulation on MuJoCo.")
+app = typer.Typer(
+    add_completion=False,
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    help="netsim: tether-net deployment and capture simulation on MuJoCo.",
+)
 
 EXIT_USAGE, EXIT_DIVERGED, EXIT_INTERRUPTED = 2, 3, 130
 
@@ -28,8 +31,15 @@ def _print_version(value: bool) -> None:
 
 
 @app.callback()
-def _root(version: bool = typer.Option(False, "--version", callback=_print_version, is_eager=True,
-                                       help="print the versions of netsim and of what its results depend on, and exit")) -> None:
+def _root(
+    version: bool = typer.Option(
+        False,
+        "--version",
+        callback=_print_version,
+        is_eager=True,
+        help="print the versions of netsim and of what its results depend on, and exit",
+    ),
+) -> None:
     """netsim: tether-net deployment and capture simulation on MuJoCo."""
 
 
@@ -44,8 +54,11 @@ def _output_file(path: Path, option: str) -> Path:
     if path.is_dir():
         fail(f"{option} {path}: is a folder; give a file name")
     if not parent.is_dir():
-        fail(f"{option} {path}: the folder {parent} does not exist" if not parent.exists()
-             else f"{option} {path}: {parent} is not a folder")
+        fail(
+            f"{option} {path}: the folder {parent} does not exist"
+            if not parent.exists()
+            else f"{option} {path}: {parent} is not a folder"
+        )
     return path
 
 
@@ -71,8 +84,12 @@ def _load(config: Path, overrides: list[str] | None, variants: list[str] | None 
 
 
 SetOption = typer.Option(None, "--set", help="override a config key: a.b.c=value (repeatable)")
-VariantOption = typer.Option(None, "--variant", "-V", help="apply a named variant of the config's `variants:` "
-                             "(repeatable, in order, before --set)")
+VariantOption = typer.Option(
+    None,
+    "--variant",
+    "-V",
+    help="apply a named variant of the config's `variants:` (repeatable, in order, before --set)",
+)
 
 METRICS_SHOWN = [
     ("mouth_area_max_ratio", "A_max / L^2", "{:.4f}"),
@@ -124,21 +141,28 @@ REFERENCE_WALL_PER_SIM_S_PER_NODE = 79.0 / 2.5 / 40
 
 def reference_engine_estimate(cfg) -> str:
     """What a run on the reference engine is in for: a rough wall time from S4's measured rate."""
-    nodes = cfg.net.nodes_per_side ** 2 + 4
+    nodes = cfg.net.nodes_per_side**2 + 4
     minutes = REFERENCE_WALL_PER_SIM_S_PER_NODE * nodes * cfg.sim.duration / 60.0
-    return (f"engine: reference, the independent adaptive integrator (for verification), is slow: S4's rate "
-            f"(32 s of wall per simulated second for 40 nodes, 2-core VM) puts these {nodes} nodes over "
-            f"{cfg.sim.duration:g} s at about {minutes:.0f} min; --engine mujoco runs the scenario in MuJoCo")
+    return (
+        f"engine: reference, the independent adaptive integrator (for verification), is slow: S4's rate "
+        f"(32 s of wall per simulated second for 40 nodes, 2-core VM) puts these {nodes} nodes over "
+        f"{cfg.sim.duration:g} s at about {minutes:.0f} min; --engine mujoco runs the scenario in MuJoCo"
+    )
 
 
 @app.command()
-def run(config: Path = typer.Argument(..., help="scenario YAML"),
-        set_: Optional[List[str]] = SetOption,
-        variant: Optional[List[str]] = VariantOption,
-        out: Optional[Path] = typer.Option(None, "--out", help="output folder (default runs/<name>[-<variant>])"),
-        engine: Optional[str] = typer.Option(None, "--engine", help="mujoco or reference (same as --set engine=...)"),
-        from_: Optional[str] = typer.Option(None, "--from", help="continue from a checkpoint: RUN_DIR (its last), "
-                                            "RUN_DIR@t (the one at t [s]) or a .ckpt file")):
+def run(
+    config: Path = typer.Argument(..., help="scenario YAML"),
+    set_: list[str] | None = SetOption,
+    variant: list[str] | None = VariantOption,
+    out: Path | None = typer.Option(None, "--out", help="output folder (default runs/<name>[-<variant>])"),
+    engine: str | None = typer.Option(None, "--engine", help="mujoco or reference (same as --set engine=...)"),
+    from_: str | None = typer.Option(
+        None,
+        "--from",
+        help="continue from a checkpoint: RUN_DIR (its last), RUN_DIR@t (the one at t [s]) or a .ckpt file",
+    ),
+):
     """Run a scenario: writes run.mcap, metrics.json, config.yaml and scene.xml (and checkpoints/)."""
     cfg = _load(config, (set_ or []) + ([f"engine={engine}"] if engine else []), variant)
     from netsim.laws.tendon_limit import ThreadMappingError
@@ -151,12 +175,13 @@ def run(config: Path = typer.Argument(..., help="scenario YAML"),
         result = simulate(cfg, out_dir, resume_from=from_)
     except (ThreadMappingError, ConfigError, ValueError) as exc:
         fail(str(exc))
-    typer.echo(f"{cfg.name}: {result.result.status}, {result.result.t_end:.3f} s simulated in "
-               f"{result.result.wall_time_s:.2f} s -> {out_dir}/")
+    typer.echo(
+        f"{cfg.name}: {result.result.status}, {result.result.t_end:.3f} s simulated in "
+        f"{result.result.wall_time_s:.2f} s -> {out_dir}/"
+    )
     print_metrics(result.metrics)
     if result.result.status == "diverged":
-        fail(f"simulation diverged: {result.result.message} (log kept up to the last good sample)",
-             EXIT_DIVERGED)
+        fail(f"simulation diverged: {result.result.message} (log kept up to the last good sample)", EXIT_DIVERGED)
     if result.result.status == "interrupted":
         fail(result.result.message + " (log kept)", EXIT_INTERRUPTED)
     if result.result.status == "failed":
@@ -164,10 +189,12 @@ def run(config: Path = typer.Argument(..., help="scenario YAML"),
 
 
 @app.command()
-def scene(config: Path = typer.Argument(..., help="scenario YAML"),
-          set_: Optional[List[str]] = SetOption,
-          variant: Optional[List[str]] = VariantOption,
-          output: Path = typer.Option(..., "-o", "--output", help="MJCF file to write")):
+def scene(
+    config: Path = typer.Argument(..., help="scenario YAML"),
+    set_: list[str] | None = SetOption,
+    variant: list[str] | None = VariantOption,
+    output: Path = typer.Option(..., "-o", "--output", help="MJCF file to write"),
+):
     """Write the generated MuJoCo scene (MJCF) of a scenario."""
     cfg = _load(config, set_, variant)
     from netsim.sim.simulate import build
@@ -189,8 +216,10 @@ def export(log: Path = typer.Argument(..., help="run.mcap"), output: Path = type
     except LogError as exc:
         fail(str(exc))
     export_npz(data, output)
-    typer.echo(f"wrote {output}: {len(data.t)} samples, {data.pos.shape[1]} nodes, {data.links.shape[0]} threads"
-               + (" (log was truncated)" if data.truncated else ""))
+    typer.echo(
+        f"wrote {output}: {len(data.t)} samples, {data.pos.shape[1]} nodes, {data.links.shape[0]} threads"
+        + (" (log was truncated)" if data.truncated else "")
+    )
 
 
 @app.command()
@@ -206,9 +235,11 @@ def metrics(log: Path = typer.Argument(..., help="run.mcap")):
 
 
 @app.command()
-def compare(run_a: Path = typer.Argument(..., help="first run.mcap (or its folder)"),
-            run_b: Path = typer.Argument(..., help="second run.mcap (or its folder)"),
-            as_json: bool = typer.Option(False, "--json", help="print the comparison as JSON")):
+def compare(
+    run_a: Path = typer.Argument(..., help="first run.mcap (or its folder)"),
+    run_b: Path = typer.Argument(..., help="second run.mcap (or its folder)"),
+    as_json: bool = typer.Option(False, "--json", help="print the comparison as JSON"),
+):
     """Compare two runs of the same net: RMSE of positions and velocities at common output times."""
     from netsim.log.reader import LogError, read_log
     from netsim.metrics.compare import compare_runs
@@ -227,60 +258,89 @@ def compare(run_a: Path = typer.Argument(..., help="first run.mcap (or its folde
         typer.echo(json.dumps(result, indent=2))
         return
     typer.echo(f"{result['common_samples']} common samples up to t = {result['t_end_s']:.3f} s")
-    typer.echo(f"  position RMSE: max over nodes {1000 * result['max_rmse_pos_m']:.3f} mm "
-               f"(node {result['worst_node_pos']}), mean {1000 * result['mean_rmse_pos_m']:.3f} mm")
-    typer.echo(f"  velocity RMSE: max over nodes {result['max_rmse_vel_m_s']:.4f} m/s, "
-               f"mean {result['mean_rmse_vel_m_s']:.4f} m/s")
+    typer.echo(
+        f"  position RMSE: max over nodes {1000 * result['max_rmse_pos_m']:.3f} mm "
+        f"(node {result['worst_node_pos']}), mean {1000 * result['mean_rmse_pos_m']:.3f} mm"
+    )
+    typer.echo(
+        f"  velocity RMSE: max over nodes {result['max_rmse_vel_m_s']:.4f} m/s, "
+        f"mean {result['mean_rmse_vel_m_s']:.4f} m/s"
+    )
     if "mouth_area_max_ratio_a" in result:
-        typer.echo(f"  A_max/L^2: {result['mouth_area_max_ratio_a']:.4f} vs {result['mouth_area_max_ratio_b']:.4f}; "
-                   f"largest difference in A/L^2 {result['max_mouth_area_ratio_difference']:.4f}, "
-                   f"in net height {1000 * result['max_net_height_difference_m']:.1f} mm")
+        typer.echo(
+            f"  A_max/L^2: {result['mouth_area_max_ratio_a']:.4f} vs {result['mouth_area_max_ratio_b']:.4f}; "
+            f"largest difference in A/L^2 {result['max_mouth_area_ratio_difference']:.4f}, "
+            f"in net height {1000 * result['max_net_height_difference_m']:.1f} mm"
+        )
 
 
 @app.command()
-def sweep(sweep_file: Path = typer.Argument(..., help="sweep YAML (configs/sweeps/)"),
-          out: Path = typer.Option(..., "--out", help="output folder (points/, results.parquet, results.csv)"),
-          workers: int = typer.Option(1, "--workers", help="parallel runs"),
-          executor: str = typer.Option("process", "--executor", help="process (a local pool) or dask"),
-          address: Optional[str] = typer.Option(None, "--address", help="a Dask scheduler's address (default: a local cluster)"),
-          keep_logs: bool = typer.Option(False, "--keep-logs", help="keep every point's run.mcap"),
-          dry_run: bool = typer.Option(False, "--dry-run", help="list the points and exit"),
-          remeasure: bool = typer.Option(False, "--remeasure", help="recompute the finished points' metrics "
-                                         "from their kept logs with the current code (runs nothing)")):
+def sweep(
+    sweep_file: Path = typer.Argument(..., help="sweep YAML (configs/sweeps/)"),
+    out: Path = typer.Option(..., "--out", help="output folder (points/, results.parquet, results.csv)"),
+    workers: int = typer.Option(1, "--workers", help="parallel runs"),
+    executor: str = typer.Option("process", "--executor", help="process (a local pool) or dask"),
+    address: str | None = typer.Option(None, "--address", help="a Dask scheduler's address (default: a local cluster)"),
+    keep_logs: bool = typer.Option(False, "--keep-logs", help="keep every point's run.mcap"),
+    dry_run: bool = typer.Option(False, "--dry-run", help="list the points and exit"),
+    remeasure: bool = typer.Option(
+        False,
+        "--remeasure",
+        help="recompute the finished points' metrics from their kept logs with the current code (runs nothing)",
+    ),
+):
     """Run a parameter sweep or Monte-Carlo study; resumable (finished points are skipped)."""
     from netsim.sweep.expand import load_sweep
-    from netsim.sweep.run import SweepInterrupted, plan, remeasure as remeasure_points, run_sweep
+    from netsim.sweep.run import SweepInterrupted, plan, run_sweep
+    from netsim.sweep.run import remeasure as remeasure_points
 
     try:
         sw = load_sweep(sweep_file)
         if remeasure:
             c = remeasure_points(sw, out, workers)
-            typer.echo(f"{sw.name}: {c['remeasured']} of {c['points']} points remeasured from their logs, "
-                       f"{c['without_log']} finished without a kept log -> {out}/results.parquet")
+            typer.echo(
+                f"{sw.name}: {c['remeasured']} of {c['points']} points remeasured from their logs, "
+                f"{c['without_log']} finished without a kept log -> {out}/results.parquet"
+            )
             return
         if dry_run:
             for p, key, resolved in plan(sw):
                 typer.echo(f"{p.index:4d} {key} {'invalid ' if resolved is None else ''}{p.params}")
             return
-        counts = run_sweep(sw, out, workers=workers, executor=executor, address=address, keep_logs=keep_logs,
-                           progress=progress_wanted("auto"))
+        counts = run_sweep(
+            sw,
+            out,
+            workers=workers,
+            executor=executor,
+            address=address,
+            keep_logs=keep_logs,
+            progress=progress_wanted("auto"),
+        )
     except ConfigError as exc:
         fail(str(exc))
     except SweepInterrupted as exc:
         typer.echo(str(exc), err=True)
-        raise typer.Exit(130)
-    typer.echo(f"{sw.name}: {counts['points']} points, {counts['run']} run now ({counts['failed_now']} failed), "
-               f"{counts['skipped']} already done -> {out}/results.parquet, results.csv")
+        raise typer.Exit(130) from None
+    typer.echo(
+        f"{sw.name}: {counts['points']} points, {counts['run']} run now ({counts['failed_now']} failed), "
+        f"{counts['skipped']} already done -> {out}/results.parquet, results.csv"
+    )
 
 
 @app.command("sweep-plot")
-def sweep_plot(folder: Path = typer.Argument(..., help="a sweep's output folder (with results.parquet)"),
-               metric: Optional[List[str]] = typer.Option(None, "--metric", help="metrics to plot (default: all numeric)"),
-               x: Optional[str] = typer.Option(None, "--x", help="swept path on the x axis"),
-               y: Optional[str] = typer.Option(None, "--y", help="swept path on the y axis"),
-               into: Optional[Path] = typer.Option(None, "--into", help="a Markdown page whose block "
-                                                   "<!-- sweep-table: NAME --> ... <!-- /sweep-table --> gets the "
-                                                   "sweep's declared table")):
+def sweep_plot(
+    folder: Path = typer.Argument(..., help="a sweep's output folder (with results.parquet)"),
+    metric: list[str] | None = typer.Option(None, "--metric", help="metrics to plot (default: all numeric)"),
+    x: str | None = typer.Option(None, "--x", help="swept path on the x axis"),
+    y: str | None = typer.Option(None, "--y", help="swept path on the y axis"),
+    into: Path | None = typer.Option(
+        None,
+        "--into",
+        help="a Markdown page whose block "
+        "<!-- sweep-table: NAME --> ... <!-- /sweep-table --> gets the "
+        "sweep's declared table",
+    ),
+):
     """The sweep's declared table (DIR/plots/<name>.md, .png), and heatmaps, line plots or Monte-Carlo
     histograms of its metrics (PNG, DIR/plots/)."""
     from netsim.sweep.plots import embed_table, sweep_plots
@@ -299,11 +359,17 @@ def sweep_plot(folder: Path = typer.Argument(..., help="a sweep's output folder 
 
 
 @app.command()
-def decompose(assets: Optional[List[str]] = typer.Argument(None, help="asset names or folders (default: every shipped asset)"),
-              solid: Optional[str] = typer.Option(None, "--solid", help="'reachable' (the solid a net can reach, into "
-                                                  "hulls/) or 'mesh' (the mesh as drawn, into hulls_mesh/); default "
-                                                  "the asset's decomposition block"),
-              force: bool = typer.Option(False, "--force", help="recompute even when the shipped hulls match")):
+def decompose(
+    assets: list[str] | None = typer.Argument(None, help="asset names or folders (default: every shipped asset)"),
+    solid: str | None = typer.Option(
+        None,
+        "--solid",
+        help="'reachable' (the solid a net can reach, into "
+        "hulls/) or 'mesh' (the mesh as drawn, into hulls_mesh/); default "
+        "the asset's decomposition block",
+    ),
+    force: bool = typer.Option(False, "--force", help="recompute even when the shipped hulls match"),
+):
     """Convex-decompose target assets with CoACD into their hulls/ folders (manifest with coverage)."""
     import dataclasses
     import time
@@ -326,10 +392,12 @@ def decompose(assets: Optional[List[str]] = typer.Argument(None, help="asset nam
         t0 = time.perf_counter()
         hs = asset_hulls(asset, write_shipped=True)
         cov = hs.manifest["coverage"]
-        typer.echo(f"{asset.name}: {len(hs.hulls)} hulls (longest {cov.get('longest_hull_m', float('nan')):.2f} m, "
-                   f"{cov.get('seam_faces', 0)} seam faces), hull/mesh volume {cov['volume_ratio']:.3f}, "
-                   f"{cov.get('surface', 'whole')} surface covered {100 * cov['surface_covered_fraction']:.2f} % "
-                   f"(largest gap {cov['largest_gap_m']:.3f} m), {time.perf_counter() - t0:.1f} s -> {hs.folder}")
+        typer.echo(
+            f"{asset.name}: {len(hs.hulls)} hulls (longest {cov.get('longest_hull_m', float('nan')):.2f} m, "
+            f"{cov.get('seam_faces', 0)} seam faces), hull/mesh volume {cov['volume_ratio']:.3f}, "
+            f"{cov.get('surface', 'whole')} surface covered {100 * cov['surface_covered_fraction']:.2f} % "
+            f"(largest gap {cov['largest_gap_m']:.3f} m), {time.perf_counter() - t0:.1f} s -> {hs.folder}"
+        )
 
 
 def _verify_case_names() -> str:
@@ -339,10 +407,16 @@ def _verify_case_names() -> str:
 
 
 @app.command()
-def verify(cases: Optional[List[str]] = typer.Argument(None, help="case names (default: all but crossverify_S1c, "
-                                                       "which takes minutes): " + _verify_case_names()),
-           as_json: bool = typer.Option(False, "--json", help="print each case's pass/fail and its checks' measured "
-                                        "and expected values and tolerances as JSON")):
+def verify(
+    cases: list[str] | None = typer.Argument(
+        None, help="case names (default: all but crossverify_S1c, which takes minutes): " + _verify_case_names()
+    ),
+    as_json: bool = typer.Option(
+        False,
+        "--json",
+        help="print each case's pass/fail and its checks' measured and expected values and tolerances as JSON",
+    ),
+):
     """Run named verification cases and print measured against expected values (exit 1 if one fails)."""
     from netsim.verify import CASES, run_cases
 
@@ -370,17 +444,21 @@ def _has_display() -> bool:
 
 
 @app.command()
-def replay(log: Path = typer.Argument(..., help="run.mcap"),
-           save: Optional[Path] = typer.Option(None, "--save", help="write a Rerun .rrd instead of opening a viewer"),
-           spawn: Optional[bool] = typer.Option(None, "--spawn/--no-spawn", help="open a viewer (default: unless --save)")):
+def replay(
+    log: Path = typer.Argument(..., help="run.mcap"),
+    save: Path | None = typer.Option(None, "--save", help="write a Rerun .rrd instead of opening a viewer"),
+    spawn: bool | None = typer.Option(None, "--spawn/--no-spawn", help="open a viewer (default: unless --save)"),
+):
     """Replay a log in Rerun: 3D net, mouth area, height, tensions, energies, config."""
     from netsim.log.reader import LogError
     from netsim.replay.rerun_replay import build_recording
 
     spawn = (save is None) if spawn is None else spawn
     if spawn and not _has_display():
-        fail("no display to open the Rerun viewer on: write a recording with --save RUN.rrd and open it where "
-             "there is one (rerun RUN.rrd)")
+        fail(
+            "no display to open the Rerun viewer on: write a recording with --save RUN.rrd and open it where "
+            "there is one (rerun RUN.rrd)"
+        )
     if save is not None:
         _output_file(save, "--save")
     try:
@@ -391,8 +469,10 @@ def replay(log: Path = typer.Argument(..., help="run.mcap"),
 
 
 @app.command()
-def plot(log: Path = typer.Argument(..., help="run.mcap"),
-         out: Optional[Path] = typer.Option(None, "--out", help="output folder (default: <log folder>/plots)")):
+def plot(
+    log: Path = typer.Argument(..., help="run.mcap"),
+    out: Path | None = typer.Option(None, "--out", help="output folder (default: <log folder>/plots)"),
+):
     """PNG figures of a log: mouth area and shape, net height, centroid velocities, tensions, energy."""
     from netsim.log.reader import LogError
     from netsim.replay.plots import make_plots
@@ -408,10 +488,30 @@ def plot(log: Path = typer.Argument(..., help="run.mcap"),
         typer.echo(str(p))
 
 
+#: the line of docs/configuration.md below which the page is `netsim config-reference`'s table
+CONFIG_REFERENCE_MARKER = "Every key (generated by `netsim config-reference`):\n\n"
+
+
 @app.command("config-reference")
-def config_reference_cmd():
+def config_reference_cmd(
+    into: Path | None = typer.Option(
+        None, "--into", help="rewrite this page below its marker line (docs/configuration.md) instead of printing"
+    ),
+):
     """Print every config key with its default and unit (Markdown)."""
-    typer.echo(config_reference())
+    if into is None:
+        typer.echo(config_reference())
+        return
+    if not into.is_file():
+        fail(f"--into {into}: no such page")
+    page = into.read_text(encoding="utf-8")
+    if CONFIG_REFERENCE_MARKER not in page:
+        fail(f"--into {into}: the page has no line {CONFIG_REFERENCE_MARKER.strip()!r} to write below")
+    into.write_text(
+        page.split(CONFIG_REFERENCE_MARKER, 1)[0] + CONFIG_REFERENCE_MARKER + config_reference().rstrip("\n") + "\n",
+        encoding="utf-8",
+    )
+    typer.echo(f"wrote {into}")
 
 
 def main() -> None:

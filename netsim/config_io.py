@@ -1,6 +1,7 @@
 """Reading scenario files into a :class:`~netsim.config.Config`: YAML with duplicate keys refused,
 named variants, ``--set`` overrides, one-line errors ``file:line: a.b.c: reason``; the resolved-config
 dump and the generated config reference (docs/configuration.md)."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -12,14 +13,14 @@ from pydantic import BaseModel, ValidationError
 from netsim.config import Config, ConfigError
 
 
-
 def refuse_duplicate_keys(root: yaml.Node | None, source: str) -> None:
     """ConfigError naming the first key set twice in one mapping (YAML would silently keep the last)."""
     found = duplicate_key(root)
     if found is not None:
         line, key, first = found
-        raise ConfigError(f"{source}:{line}: {key}: duplicate key (first set on line {first}; YAML would "
-                          "silently keep the last)")
+        raise ConfigError(
+            f"{source}:{line}: {key}: duplicate key (first set on line {first}; YAML would silently keep the last)"
+        )
 
 
 def duplicate_key(node: yaml.Node | None, prefix: str = "") -> tuple[int, str, int] | None:
@@ -61,14 +62,13 @@ def _yaml_line(root: yaml.Node | None, path: tuple[Any, ...]) -> int | None:
     return line
 
 
-def _format_validation_error(err: ValidationError, source: str, root: yaml.Node | None,
-                             overridden: set[str]) -> str:
+def _format_validation_error(err: ValidationError, source: str, root: yaml.Node | None, overridden: set[str]) -> str:
     first = err.errors()[0]
     loc = tuple(x for x in first["loc"] if not (isinstance(x, str) and x.startswith("function-")))
     dotted = ".".join(str(x) for x in loc) or "<root>"
     msg = first["msg"]
     if msg.startswith("Value error, "):
-        msg = msg[len("Value error, "):]
+        msg = msg[len("Value error, ") :]
     if first["type"] == "extra_forbidden":
         msg = "unknown key"
     elif "input" in first and first["type"] not in ("missing",) and not isinstance(first["input"], dict):
@@ -140,8 +140,9 @@ def apply_variants(data: dict, names: list[str], source: str) -> set[str]:
     return touched
 
 
-def load_config(path: str | Path | None, overrides: list[str] | None = None,
-                variants: list[str] | None = None) -> Config:
+def load_config(
+    path: str | Path | None, overrides: list[str] | None = None, variants: list[str] | None = None
+) -> Config:
     """Read, apply the named ``variants`` and the ``--set`` overrides, and validate a scenario. Raises
     :class:`ConfigError` with a one-line message."""
     overrides = overrides or []
@@ -152,7 +153,9 @@ def load_config(path: str | Path | None, overrides: list[str] | None = None,
         source = str(path)
         p = Path(path)
         if p.is_dir():
-            raise ConfigError(f"{source}: is a folder, not a config file (give a scenario's .yaml, e.g. configs/zenit.yaml)")
+            raise ConfigError(
+                f"{source}: is a folder, not a config file (give a scenario's .yaml, e.g. configs/zenit.yaml)"
+            )
         if not p.is_file():
             raise ConfigError(f"{source}: no such config file")
         try:
@@ -171,8 +174,9 @@ def load_config(path: str | Path | None, overrides: list[str] | None = None,
             raise ConfigError(f"{source}{line}: invalid YAML: {problem}") from None
         refuse_duplicate_keys(root, source)
         if data is None:  # an empty file would otherwise run the schema's default 6 s scenario unasked
-            raise ConfigError(f"{source}: the config file is empty (a scenario needs at least one section, "
-                              "e.g. net: or sim:)")
+            raise ConfigError(
+                f"{source}: the config file is empty (a scenario needs at least one section, e.g. net: or sim:)"
+            )
         if not isinstance(data, dict):
             raise ConfigError(f"{source}:1: <root>: expected a mapping of sections, got {type(data).__name__}")
     from_variants = apply_variants(data, list(variants or []), source)

@@ -28,6 +28,7 @@ Lifecycle, in the order the scene builder and the engine call it:
 Components find each other through the :class:`SceneParts` they are built into (``parts.get(kind)``),
 never by importing each other's modules' internals; the engine imports no component at all.
 """
+
 from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any, ClassVar
@@ -53,16 +54,17 @@ class Component(Publisher):
 
     @property
     def needs_mid_step(self) -> bool:
-        """True (known at bind) if this scene needs the component's ``mid_step``: the engine then splits MuJoCo's step."""
+        """True (known at bind) if this scene needs the component's ``mid_step``: the engine then splits
+        MuJoCo's step."""
         return False
 
-    def add_to_spec(self, spec: "mujoco.MjSpec", parts: "SceneParts") -> None:
+    def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
         pass
 
-    def after_compile(self, model: "mujoco.MjModel") -> None:
+    def after_compile(self, model: mujoco.MjModel) -> None:
         pass
 
-    def bind(self, model: "mujoco.MjModel", data: "mujoco.MjData") -> None:
+    def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         pass
 
     def initialize(self, engine: Any) -> None:
@@ -99,8 +101,9 @@ class SceneParts:
         for k in set(kinds):
             prefixes = [c.prefix for c in self.components if c.kind == k]
             if len(set(prefixes)) < len(prefixes):
-                raise ValueError(f"{len(prefixes)} components of kind {k!r}: each needs its own prefix "
-                                 "(one may have none)")
+                raise ValueError(
+                    f"{len(prefixes)} components of kind {k!r}: each needs its own prefix (one may have none)"
+                )
 
     def get(self, kind: str, prefix: str | None = None) -> Component | None:
         """The component of this kind (and prefix), or None."""

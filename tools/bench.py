@@ -71,6 +71,7 @@ Run it on an idle machine: a table is only as good as the other cores are quiet.
   broadphase alone). The element-hull candidate pairs are counted as MuJoCo's midphase passes them: a thread's
   world AABB (with the skin's radius) against a hull's oriented box.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -125,8 +126,11 @@ THREAD_CASES = [
     ("S3 D1 (default), 30 s", "configs/deploy_tether_22m.yaml", []),
 ]
 #: the headline's contact models side by side (issue #32): label, variants
-CONTACT_CASES = [("threads' skin, speculative contacts (default)", []), ("knots only (-V knots)", ["knots"]),
-                 ("skin, late contacts (-V skin_late_contacts)", ["skin_late_contacts"])]
+CONTACT_CASES = [
+    ("threads' skin, speculative contacts (default)", []),
+    ("knots only (-V knots)", ["knots"]),
+    ("skin, late contacts (-V skin_late_contacts)", ["skin_late_contacts"]),
+]
 #: the sweep case's executors: (executor, workers)
 SWEEP_EXECUTORS = (("process", 1), ("process", 2), ("dask", 2))
 #: the cable-net case's scenarios
@@ -151,8 +155,10 @@ def cpu_name() -> str:
 
 
 def machine_line() -> str:
-    return (f"machine: {cpu_name()}, {os.cpu_count()} cores; MuJoCo {mujoco.__version__}, "
-            f"Python {platform.python_version()}; {time.strftime('%Y-%m-%d')}")
+    return (
+        f"machine: {cpu_name()}, {os.cpu_count()} cores; MuJoCo {mujoco.__version__}, "
+        f"Python {platform.python_version()}; {time.strftime('%Y-%m-%d')}"
+    )
 
 
 def bare_loop_seconds(cfg) -> float:
@@ -207,8 +213,10 @@ def variants_of(args, case: str) -> list[str]:
 # ------------------------------------------------------------------ run, bending, contact, threads
 def run_table(repeats: int, only, quick: bool) -> None:
     """The whole run against a bare mj_step loop, each case side by side, best of ``repeats``."""
-    print("| case | thread law | solver | nodes | threads | timestep [s] | simulated [s] | bare mj_step [s] | netsim run [s] "
-          "| real-time factor | run / bare | mj_step inside the run [s] | run / its mj_step |")
+    print(
+        "| case | thread law | solver | nodes | threads | timestep [s] | simulated [s] | bare mj_step [s] | netsim run [s] "
+        "| real-time factor | run / bare | mj_step inside the run [s] | run / its mj_step |"
+    )
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for label, path, overrides in CASES:
         if (quick and label not in QUICK) or (only and label not in only):
@@ -217,15 +225,20 @@ def run_table(repeats: int, only, quick: bool) -> None:
         bare = min(bare_loop_seconds(cfg) for _ in range(repeats))
         full, inside = min(full_run_seconds(cfg) for _ in range(repeats))
         ns = cfg.net.nodes_per_side
-        print(f"| {label} | {cfg.sim.thread_law} | {cfg.sim.solver} | {ns * ns + 4} | {2 * ns * (ns - 1) + 4} | {cfg.sim.timestep:g} "
-              f"| {cfg.sim.duration:g} | {bare:.2f} | {full:.2f} | {cfg.sim.duration / full:.2f} | {full / bare:.2f} "
-              f"| {inside:.2f} | {full / inside:.2f} |", flush=True)
+        print(
+            f"| {label} | {cfg.sim.thread_law} | {cfg.sim.solver} | {ns * ns + 4} | {2 * ns * (ns - 1) + 4} | {cfg.sim.timestep:g} "
+            f"| {cfg.sim.duration:g} | {bare:.2f} | {full:.2f} | {cfg.sim.duration / full:.2f} | {full / bare:.2f} "
+            f"| {inside:.2f} | {full / inside:.2f} |",
+            flush=True,
+        )
 
 
 def bending_table(repeats: int, only) -> None:
     """Standard net against solid-rod threads (net.bending), whole runs, best of ``repeats``."""
-    print("| case | nodes | dofs standard / bending | timestep [s] | simulated [s] | standard [s] | bending [s] "
-          "| bending / standard |")
+    print(
+        "| case | nodes | dofs standard / bending | timestep [s] | simulated [s] | standard [s] | bending [s] "
+        "| bending / standard |"
+    )
     print("|---|---|---|---|---|---|---|---|")
     for label, path, overrides in BENDING_CASES:
         if only and label not in only:
@@ -236,15 +249,20 @@ def bending_table(repeats: int, only) -> None:
             walls.append(min(full_run_seconds(cfg)[0] for _ in range(repeats)))
             dofs.append(build(cfg)[1].model.nv)
         ns = cfg.net.nodes_per_side
-        print(f"| {label} | {ns * ns + 4} | {dofs[0]} / {dofs[1]} | {cfg.sim.timestep:g} | {cfg.sim.duration:g} "
-              f"| {walls[0]:.2f} | {walls[1]:.2f} | {walls[1] / walls[0]:.2f} |", flush=True)
+        print(
+            f"| {label} | {ns * ns + 4} | {dofs[0]} / {dofs[1]} | {cfg.sim.timestep:g} | {cfg.sim.duration:g} "
+            f"| {walls[0]:.2f} | {walls[1]:.2f} | {walls[1] / walls[0]:.2f} |",
+            flush=True,
+        )
 
 
 def contact_table(repeats: int) -> None:
     """The headline with each contact model, whole runs, best of ``repeats``, with what each run measured."""
-    print("| model | nodes | simulated [s] | run wall time [s] | / the first row | captured (quality index) | enclosed [s] "
-          "| threads through, most at once | deepest thread in the stage [mm] | most target contacts "
-          "| mechanical-energy rise [E0] | balance [E0] |")
+    print(
+        "| model | nodes | simulated [s] | run wall time [s] | / the first row | captured (quality index) | enclosed [s] "
+        "| threads through, most at once | deepest thread in the stage [mm] | most target contacts "
+        "| mechanical-energy rise [E0] | balance [E0] |"
+    )
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     first = None
     for label, variants in CONTACT_CASES:
@@ -253,11 +271,14 @@ def contact_table(repeats: int) -> None:
         wall, m = min(runs, key=lambda r: r[0])
         first = first or wall
         ns = cfg.net.nodes_per_side
-        print(f"| {label} | {ns * ns + 4} | {cfg.sim.duration:g} | {wall:.1f} | {wall / first:.2f} "
-              f"| {m.get('captured_quality_index')} | {m.get('enclosed_duration_s_quality_index') or 0.0:.1f} "
-              f"| {m.get('threads_through_target_max')} | {1e3 * (m.get('thread_penetration_max_m') or 0.0):.2f} "
-              f"| {m.get('max_target_contacts')} | {m.get('mechanical_energy_max_rise_rel', float('nan')):.2g} "
-              f"| {m.get('energy_balance_rel_error', float('nan')):.2g} |", flush=True)
+        print(
+            f"| {label} | {ns * ns + 4} | {cfg.sim.duration:g} | {wall:.1f} | {wall / first:.2f} "
+            f"| {m.get('captured_quality_index')} | {m.get('enclosed_duration_s_quality_index') or 0.0:.1f} "
+            f"| {m.get('threads_through_target_max')} | {1e3 * (m.get('thread_penetration_max_m') or 0.0):.2f} "
+            f"| {m.get('max_target_contacts')} | {m.get('mechanical_energy_max_rise_rel', float('nan')):.2g} "
+            f"| {m.get('energy_balance_rel_error', float('nan')):.2g} |",
+            flush=True,
+        )
 
 
 def threads_table(repeats: int, only) -> None:
@@ -272,8 +293,11 @@ def threads_table(repeats: int, only) -> None:
             cfg = load_config(path, overrides + ["output.progress=false", f"sim.threads={n}"])
             walls.append(min(full_run(cfg)[0] for _ in range(repeats)))
         ns = cfg.net.nodes_per_side
-        print(f"| {label} | {ns * ns + 4} | {cfg.sim.duration:g} | {walls[0]:.1f} | {walls[1]:.1f} "
-              f"| {walls[0] / walls[1]:.2f} |", flush=True)
+        print(
+            f"| {label} | {ns * ns + 4} | {cfg.sim.duration:g} | {walls[0]:.1f} | {walls[1]:.1f} "
+            f"| {walls[0] / walls[1]:.2f} |",
+            flush=True,
+        )
 
 
 # ------------------------------------------------------------------ sweep
@@ -281,8 +305,10 @@ def sweep_results(folder: Path) -> list[dict]:
     """A finished sweep's results table, every column but the points' own wall times."""
     import pyarrow.parquet as pq
 
-    return [{k: v for k, v in r.items() if k != "wall_time_s"}
-            for r in pq.read_table(folder / "results.parquet").to_pylist()]
+    return [
+        {k: v for k, v in r.items() if k != "wall_time_s"}
+        for r in pq.read_table(folder / "results.parquet").to_pylist()
+    ]
 
 
 def sweep_table(sweep_file: str, keep: str | None) -> None:
@@ -326,8 +352,12 @@ def timed_process_run(config: str, variants: list[str], out: Path) -> dict:
         raise SystemExit(f"{' '.join(cmd)} failed:\n{proc.stderr[-2000:]}")
     rss_kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", proc.stderr).group(1))
     metrics = json.loads((out / "metrics.json").read_text())
-    return {"wall": float(metrics["wall_time_s"]), "process": process_s, "rss_gb": rss_kb / 1e6,
-            "rise": float(metrics.get("mechanical_energy_max_rise_rel", float("nan")))}
+    return {
+        "wall": float(metrics["wall_time_s"]),
+        "process": process_s,
+        "rss_gb": rss_kb / 1e6,
+        "rise": float(metrics.get("mechanical_energy_max_rise_rel", float("nan"))),
+    }
 
 
 def cable_net_table(cases: list[str], variants: list[str]) -> None:
@@ -337,8 +367,10 @@ def cable_net_table(cases: list[str], variants: list[str]) -> None:
     unknown = [c for c in cases if c not in CABLE_NET_CASES]
     if unknown:
         raise SystemExit(f"--case cable-net: unknown --only {unknown}; one of {', '.join(CABLE_NET_CASES)}")
-    print("| scenario | net | nodes | step [s] | simulated [s] | run wall [s] | process wall [s] | wall / lumped "
-          "| real-time factor | peak RSS [GB] | rise / E0 |")
+    print(
+        "| scenario | net | nodes | step [s] | simulated [s] | run wall [s] | process wall [s] | wall / lumped "
+        "| real-time factor | peak RSS [GB] | rise / E0 |"
+    )
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
         for case in cases:
@@ -349,9 +381,12 @@ def cable_net_table(cases: list[str], variants: list[str]) -> None:
                 r = timed_process_run(config, [v] if v else [], Path(tmp) / f"{case}_{v or 'lumped'}")
                 lumped = lumped or r["wall"]
                 n = build_square_net(cfg).n_nodes  # knots, corner masses and a cable net's section points
-                print(f"| {case} | {v or 'lumped'} | {n} | {cfg.sim.timestep:g} | {cfg.sim.duration:g} | {r['wall']:.1f} "
-                      f"| {r['process']:.1f} | {r['wall'] / lumped:.2f} | {cfg.sim.duration / r['wall']:.3f}x "
-                      f"| {r['rss_gb']:.2f} | {r['rise']:.1e} |", flush=True)
+                print(
+                    f"| {case} | {v or 'lumped'} | {n} | {cfg.sim.timestep:g} | {cfg.sim.duration:g} | {r['wall']:.1f} "
+                    f"| {r['process']:.1f} | {r['wall'] / lumped:.2f} | {cfg.sim.duration / r['wall']:.3f}x "
+                    f"| {r['rss_gb']:.2f} | {r['rise']:.1e} |",
+                    flush=True,
+                )
 
 
 # ------------------------------------------------------------------ hulls
@@ -382,23 +417,35 @@ def hull_window(overrides: list[str], window: tuple[float, float]) -> dict:
     hulls = len(target.hulls.hulls) if target is not None else 0
     verts = int(np.mean([len(v) for v, _ in target.hulls.hulls])) if hulls else 0
     steps = chunk * (n_steps // chunk)
-    return {"hulls": hulls, "mean_hull_vertices": verts, "mean_contacts": float(np.mean(contacts)) if contacts else 0.0,
-            "wall_s": wall, "ms_per_step": 1e3 * wall / max(steps, 1), "collision_ms": collision_ms,
-            "real_time_factor": steps * h / wall if wall else float("nan")}
+    return {
+        "hulls": hulls,
+        "mean_hull_vertices": verts,
+        "mean_contacts": float(np.mean(contacts)) if contacts else 0.0,
+        "wall_s": wall,
+        "ms_per_step": 1e3 * wall / max(steps, 1),
+        "collision_ms": collision_ms,
+        "real_time_factor": steps * h / wall if wall else float("nan"),
+    }
 
 
 def hulls_table(thresholds: list[float], window: tuple[float, float]) -> None:
     """No target, then the stage at each CoACD threshold, in one process."""
     print("one process")
-    print("| target | hulls | vertices per hull (mean) | mean contacts | window [s] | wall [s] | ms / step | collision stage [ms] | × real time |")
+    print(
+        "| target | hulls | vertices per hull (mean) | mean contacts | window [s] | wall [s] | ms / step | collision stage [ms] | × real time |"
+    )
     print("|---|---|---|---|---|---|---|---|---|")
     cases = [("none", ["target.kind=none"])] + [
-        (f"Apollo-like stage, CoACD threshold {t}", [f"target.decomposition.threshold={t}"]) for t in thresholds]
+        (f"Apollo-like stage, CoACD threshold {t}", [f"target.decomposition.threshold={t}"]) for t in thresholds
+    ]
     for label, overrides in cases:
         r = hull_window(overrides, window)
-        print(f"| {label} | {r['hulls']} | {r['mean_hull_vertices']} | {r['mean_contacts']:.1f} | "
-              f"{window[0]:g}–{window[1]:g} | {r['wall_s']:.2f} | {r['ms_per_step']:.3f} | "
-              f"{r['collision_ms']:.3f} | {r['real_time_factor']:.2f} |", flush=True)
+        print(
+            f"| {label} | {r['hulls']} | {r['mean_hull_vertices']} | {r['mean_contacts']:.1f} | "
+            f"{window[0]:g}–{window[1]:g} | {r['wall_s']:.2f} | {r['ms_per_step']:.3f} | "
+            f"{r['collision_ms']:.3f} | {r['real_time_factor']:.2f} |",
+            flush=True,
+        )
 
 
 # ------------------------------------------------------------------ orbit
@@ -419,14 +466,17 @@ def orbit_cost(config: str, seconds: float) -> None:
     alone = time.perf_counter() - t0
     engine.data.qfrc_applied[:] = saved
     m = engine.model
-    print(f"{cfg.name}: {len(orbit.point_bodies)} point bodies, {len(orbit.rigid_bodies)} rigid, {steps} steps of "
-          f"{cfg.sim.timestep:g} s: step (with the orbit) {1e6 * whole / steps:.1f} us, orbit field "
-          f"{1e6 * alone / steps:.2f} us = {100 * alone / whole:.2f} % of a step (nq {m.nq})")
+    print(
+        f"{cfg.name}: {len(orbit.point_bodies)} point bodies, {len(orbit.rigid_bodies)} rigid, {steps} steps of "
+        f"{cfg.sim.timestep:g} s: step (with the orbit) {1e6 * whole / steps:.1f} us, orbit field "
+        f"{1e6 * alone / steps:.2f} us = {100 * alone / whole:.2f} % of a step (nq {m.nq})"
+    )
 
 
 # ------------------------------------------------------------------ reference
-def reference_run(name: str, method: str, rtol: float, atol: float, duration: float | None = None,
-                  compiled: bool = True) -> dict:
+def reference_run(
+    name: str, method: str, rtol: float, atol: float, duration: float | None = None, compiled: bool = True
+) -> dict:
     """One S1 deployment by the reference integrator: its cost and its work-energy closure."""
     from netsim.metrics.energy import kinetic_energy
     from netsim.net import build_square_net
@@ -443,25 +493,40 @@ def reference_run(name: str, method: str, rtol: float, atol: float, duration: fl
     engine.advance(max(1, int(round(t_end / engine.timestep))))
     wall = time.perf_counter() - wall0
     ke = float(kinetic_energy(net.masses, engine.velocities()))
-    return {"case": name, "nodes": net.n_nodes, "threads": net.n_threads, "sim_s": engine.time, "wall_s": wall,
-            "rhs": engine.rhs_evaluations, "steps": engine.accepted_steps, "events": engine.switch_events,
-            "balance": abs(ke - ke0 - engine.thread_work) / ke0, "problem": engine.problems() or ""}
+    return {
+        "case": name,
+        "nodes": net.n_nodes,
+        "threads": net.n_threads,
+        "sim_s": engine.time,
+        "wall_s": wall,
+        "rhs": engine.rhs_evaluations,
+        "steps": engine.accepted_steps,
+        "events": engine.switch_events,
+        "balance": abs(ke - ke0 - engine.thread_work) / ke0,
+        "problem": engine.problems() or "",
+    }
 
 
-def reference_table(names: list[str], method: str, rtol: float, atol: float, duration: float | None,
-                    scipy: bool) -> None:
+def reference_table(
+    names: list[str], method: str, rtol: float, atol: float, duration: float | None, scipy: bool
+) -> None:
     unknown = [n for n in names if n not in REFERENCE_CASES]
     if unknown:
         raise SystemExit(f"--case reference: unknown --only {unknown}; one of {', '.join(REFERENCE_CASES)}")
     print(f"method {method}, rtol {rtol:g}, atol {atol:g}")
-    print(f"{'case':<5} {'stepper':<9} {'nodes':>5} {'threads':>7} {'sim s':>6} {'wall s':>8} {'RHS evals':>10} {'steps':>8} "
-          f"{'events':>7} {'|dKE-W|/KE0':>12}")
+    print(
+        f"{'case':<5} {'stepper':<9} {'nodes':>5} {'threads':>7} {'sim s':>6} {'wall s':>8} {'RHS evals':>10} {'steps':>8} "
+        f"{'events':>7} {'|dKE-W|/KE0':>12}"
+    )
     runs = [(name, compiled) for name in names for compiled in ((True, False) if scipy else (True,))]
     for name, compiled in runs:
         r = reference_run(name, method, rtol, atol, duration, compiled=compiled and method == "DOP853")
-        print(f"{r['case']:<5} {'compiled' if compiled else 'scipy':<9} {r['nodes']:>5} {r['threads']:>7} "
-              f"{r['sim_s']:>6.2f} {r['wall_s']:>8.1f} {r['rhs']:>10} "
-              f"{r['steps']:>8} {r['events']:>7} {r['balance']:>12.2e} {r['problem']}", flush=True)
+        print(
+            f"{r['case']:<5} {'compiled' if compiled else 'scipy':<9} {r['nodes']:>5} {r['threads']:>7} "
+            f"{r['sim_s']:>6.2f} {r['wall_s']:>8.1f} {r['rhs']:>10} "
+            f"{r['steps']:>8} {r['events']:>7} {r['balance']:>12.2e} {r['problem']}",
+            flush=True,
+        )
 
 
 # ------------------------------------------------------------------ skin
@@ -495,12 +560,14 @@ def stage_costs(engine, steps: int) -> dict[str, float]:
     """[ms] per step of each stage, timed on a copy of the data after each engine step."""
     m = engine.model
     s = mujoco.MjData(m)
-    stages = {"kinematics": lambda: (mujoco.mj_kinematics(m, s), mujoco.mj_comPos(m, s)),
-              "flex + tendons": lambda: (mujoco.mj_flex(m, s), mujoco.mj_tendon(m, s)),
-              "collision": lambda: mujoco.mj_collision(m, s),
-              "constraint build": lambda: mujoco.mj_makeConstraint(m, s),
-              "mj_step1 (all of the above and more)": lambda: mujoco.mj_step1(m, s),
-              "mj_step2 (solve, integrate)": lambda: mujoco.mj_step2(m, s)}
+    stages = {
+        "kinematics": lambda: (mujoco.mj_kinematics(m, s), mujoco.mj_comPos(m, s)),
+        "flex + tendons": lambda: (mujoco.mj_flex(m, s), mujoco.mj_tendon(m, s)),
+        "collision": lambda: mujoco.mj_collision(m, s),
+        "constraint build": lambda: mujoco.mj_makeConstraint(m, s),
+        "mj_step1 (all of the above and more)": lambda: mujoco.mj_step1(m, s),
+        "mj_step2 (solve, integrate)": lambda: mujoco.mj_step2(m, s),
+    }
     total = dict.fromkeys(stages, 0.0)
     for _ in range(steps):
         engine.advance(1)
@@ -516,8 +583,11 @@ def candidate_pairs(net, engine) -> int:
     """Thread-hull pairs whose boxes overlap: the thread's world AABB (skin radius included) against the
     hull's oriented bounding box (MuJoCo's mj_collideOBB at the leaves of the body-flex tree)."""
     m, d = engine.model, engine.data
-    hulls = [g for g in range(m.ngeom) if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH
-             and (m.geom_contype[g] or m.geom_conaffinity[g])]
+    hulls = [
+        g
+        for g in range(m.ngeom)
+        if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH and (m.geom_contype[g] or m.geom_conaffinity[g])
+    ]
     x = d.xpos[engine.net_part.body_ids]
     a, b = x[net.links[:, 0]], x[net.links[:, 1]]
     r = float(m.flex_radius[0])
@@ -574,8 +644,10 @@ def skin_tables(sources: list[str], config: str, sets: list[str], variants: list
         levers = collision_levers(engine, xml_path.read_text())
         pairs = candidate_pairs(net, engine)
         skin_ms = levers[0][1] - levers[1][1]
-        print(f"\n{pairs} thread-hull candidate pairs: the skin's {skin_ms:.3f} ms of collision is "
-              f"{1e3 * skin_ms / max(pairs, 1):.2f} µs a pair\n")
+        print(
+            f"\n{pairs} thread-hull candidate pairs: the skin's {skin_ms:.3f} ms of collision is "
+            f"{1e3 * skin_ms / max(pairs, 1):.2f} µs a pair\n"
+        )
         print("| collision at this state | ms | contacts |\n|---|---|---|")
         for label, ms, ncon in levers:
             print(f"| {label} | {ms:.3f} | {ncon} |", flush=True)
@@ -588,11 +660,18 @@ CASE_NAMES = ("run", "bending", "contact", "threads", "sweep", "cable-net", "hul
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--case", choices=CASE_NAMES, default=None, help="what to measure (default: run)")
-    ap.add_argument("inputs", nargs="*", help="sweep: the sweep file (default configs/sweeps/deploy_ve_theta.yaml); "
-                                              "skin: the checkpoints, RUN_DIR@t of a run of --config")
-    ap.add_argument("--only", nargs="*", default=None,
-                    help="the rows to run: run/bending/threads: case labels (default: all); cable-net: s9b s9; "
-                         "reference: S1 S1c")
+    ap.add_argument(
+        "inputs",
+        nargs="*",
+        help="sweep: the sweep file (default configs/sweeps/deploy_ve_theta.yaml); "
+        "skin: the checkpoints, RUN_DIR@t of a run of --config",
+    )
+    ap.add_argument(
+        "--only",
+        nargs="*",
+        default=None,
+        help="the rows to run: run/bending/threads: case labels (default: all); cable-net: s9b s9; reference: S1 S1c",
+    )
     ap.add_argument("--repeats", type=int, default=3, help="run/bending/contact/threads: best of this many")
     g = ap.add_argument_group("shorthands")
     g.add_argument("--quick", action="store_true", help="--case run with two S1c rows only (a smoke test)")
@@ -602,8 +681,12 @@ def main(argv=None) -> None:
     g = ap.add_argument_group("sweep")
     g.add_argument("--keep", default=None, help="copy the 2-worker process-pool results here")
     g = ap.add_argument_group("cable-net, skin, orbit")
-    g.add_argument("--variants", default=None, help="comma-separated; cable-net: the cable-net variants (default "
-                   f"{DEFAULT_VARIANTS['cable-net']}); skin: the run's variants (default {DEFAULT_VARIANTS['skin']})")
+    g.add_argument(
+        "--variants",
+        default=None,
+        help="comma-separated; cable-net: the cable-net variants (default "
+        f"{DEFAULT_VARIANTS['cable-net']}); skin: the run's variants (default {DEFAULT_VARIANTS['skin']})",
+    )
     g.add_argument("--config", default=None, help="orbit, skin: the scene (default configs/zenit.yaml)")
     g.add_argument("--set", dest="sets", action="append", default=[], help="skin: the run's --set overrides, KEY=VALUE")
     g.add_argument("--steps", type=int, default=200, help="skin: steps each stage is timed over")
@@ -649,8 +732,9 @@ def main(argv=None) -> None:
     elif case == "orbit":
         orbit_cost(config, args.seconds)
     elif case == "reference":
-        reference_table(args.only or list(REFERENCE_CASES), args.method, args.rtol, args.atol, args.duration,
-                        args.scipy)
+        reference_table(
+            args.only or list(REFERENCE_CASES), args.method, args.rtol, args.atol, args.duration, args.scipy
+        )
     elif case == "skin":
         skin_tables(args.inputs, config, args.sets, variants_of(args, case), args.steps)
 

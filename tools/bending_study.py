@@ -15,6 +15,7 @@ the two runs (netsim.metrics.compare) is printed as JSON; the two runs' folders 
 same mesh (the sweep has no cross-point metric): max-over-nodes and mean position RMSE, as a Markdown
 table and a figure (docs/img/bending_sensitivity.png).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -34,8 +35,9 @@ def run_s1c(out: Path) -> dict:
 
     logs = {}
     for model in ("none", "solid_rod"):
-        cfg = load_config(ROOT / "configs/deploy_5m_fine.yaml", ["sim.timestep=5e-4", f"net.bending={model}",
-                                                                 "output.progress=false"])
+        cfg = load_config(
+            ROOT / "configs/deploy_5m_fine.yaml", ["sim.timestep=5e-4", f"net.bending={model}", "output.progress=false"]
+        )
         run = simulate(cfg, out / model, progress=False)
         assert run.result.status == "completed", run.result.message
         logs[model] = read_log(out / model / "run.mcap")
@@ -76,20 +78,24 @@ def s1c_figure(logs: dict, path: Path) -> dict:
             top.set_ylabel("mouth from above: y [m]")
             side.set_ylabel("side view: z [m]")
             top.legend(fontsize="x-small", loc="lower left")
-    series = [("mouth area / L²", lambda log: mouth_area(log.pos, topo) / L**2),
-              ("net height [m]", lambda log: np.array([net_height(p, topo) for p in log.pos])),
-              ("mouth diagonal [m]", lambda log: mouth_diagonal(log.pos, topo))]
+    series = [
+        ("mouth area / L²", lambda log: mouth_area(log.pos, topo) / L**2),
+        ("net height [m]", lambda log: np.array([net_height(p, topo) for p in log.pos])),
+        ("mouth diagonal [m]", lambda log: mouth_diagonal(log.pos, topo)),
+    ]
     span = len(SNAP_TIMES) // 3
     for c, (label, fn) in enumerate(series):
-        ax = fig.add_subplot(grid[2, c * span:(c + 1) * span])
+        ax = fig.add_subplot(grid[2, c * span : (c + 1) * span])
         for key, log in logs.items():
             ax.plot(log.t, fn(log), color=style[key][0], lw=1.4, label=style[key][1])
         ax.set_xlabel("time [s]")
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
     cmp = compare_runs(a, b)
-    fig.suptitle(f"S1c (5 m net, l0 0.5 m, 5e-4 s): bending threads (solid rod) against the standard net; "
-                 f"position RMSE max over nodes {cmp['max_rmse_pos_m']:.3f} m")
+    fig.suptitle(
+        f"S1c (5 m net, l0 0.5 m, 5e-4 s): bending threads (solid rod) against the standard net; "
+        f"position RMSE max over nodes {cmp['max_rmse_pos_m']:.3f} m"
+    )
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
     return cmp
@@ -118,13 +124,21 @@ def sweep_rmse(sweep_dir: Path) -> list[dict]:
         runs[(float(net["mesh_length"]), _braid(net))] = folder
     rows = []
     order = ["solid rod", "fibres 0.2", "fibres 0.3", "fibres 0.4", "measured"]
-    for (mesh, braid), folder in sorted(runs.items(), key=lambda kv: (kv[0][0], order.index(kv[0][1]) if kv[0][1] in order else -1)):
+    for (mesh, braid), folder in sorted(
+        runs.items(), key=lambda kv: (kv[0][0], order.index(kv[0][1]) if kv[0][1] in order else -1)
+    ):
         base = runs.get((mesh, "none"))
         if base is None or braid == "none":
             continue
         c = compare_runs(read_log(base / "run.mcap"), read_log(folder / "run.mcap"))
-        rows.append({"mesh_length_m": mesh, "braid": braid, "max_rmse_pos_m": c["max_rmse_pos_m"],
-                     "mean_rmse_pos_m": c["mean_rmse_pos_m"]})
+        rows.append(
+            {
+                "mesh_length_m": mesh,
+                "braid": braid,
+                "max_rmse_pos_m": c["max_rmse_pos_m"],
+                "mean_rmse_pos_m": c["mean_rmse_pos_m"],
+            }
+        )
     return rows
 
 
@@ -135,8 +149,10 @@ def sweep_outputs(rows: list[dict], figure: Path) -> str:
     import matplotlib.pyplot as plt
 
     lines = ["| l0 [m] | braid | max RMSE over nodes [m] | mean RMSE [m] |", "|---|---|---|---|"]
-    lines += [f"| {r['mesh_length_m']:.2f} | {r['braid']} | {r['max_rmse_pos_m']:.4f} | {r['mean_rmse_pos_m']:.4f} |"
-              for r in rows]
+    lines += [
+        f"| {r['mesh_length_m']:.2f} | {r['braid']} | {r['max_rmse_pos_m']:.4f} | {r['mean_rmse_pos_m']:.4f} |"
+        for r in rows
+    ]
     fig, ax = plt.subplots(figsize=(7, 4), layout="constrained")
     for braid in dict.fromkeys(r["braid"] for r in rows):
         sel = [r for r in rows if r["braid"] == braid]

@@ -23,6 +23,7 @@ its cable net against its lumped net. ``--quick`` skips the 2e-5 s source-mass c
 Markdown table (docs/notes/cable_net.md quotes it); every run's folder stays under --out
 (default runs/cable_deployment).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -44,12 +45,26 @@ CONVERGED = ["sim.solver=pgs", "sim.solver_tolerance=1e-10", "sim.solver_iterati
 CABLE_CASES = [
     ("lumped, reference engine (yardstick)", ["engine=reference"]),
     ("lumped, MuJoCo 1e-3 s", ["sim.timestep=1e-3"]),
-    ("cable 2 sections, lumped chain, 5e-4 s", ["net.model=cable", "net.cable_sections=2", "sim.timestep=5e-4", *CONVERGED]),
-    ("cable 4 sections, lumped chain, 5e-4 s", ["net.model=cable", "net.cable_sections=4", "sim.timestep=5e-4", *CONVERGED]),
-    ("cable 4 sections, lumped chain, 2e-4 s", ["net.model=cable", "net.cable_sections=4", "sim.timestep=2e-4", *CONVERGED]),
-    ("cable 8 sections, lumped chain, 2e-4 s", ["net.model=cable", "net.cable_sections=8", "sim.timestep=2e-4", *CONVERGED]),
-    ("cable 4 sections, source mass, 2e-5 s", ["net.model=cable", "net.cable_sections=4", "net.cable_mass=source",
-                                               "sim.timestep=2e-5", *CONVERGED]),
+    (
+        "cable 2 sections, lumped chain, 5e-4 s",
+        ["net.model=cable", "net.cable_sections=2", "sim.timestep=5e-4", *CONVERGED],
+    ),
+    (
+        "cable 4 sections, lumped chain, 5e-4 s",
+        ["net.model=cable", "net.cable_sections=4", "sim.timestep=5e-4", *CONVERGED],
+    ),
+    (
+        "cable 4 sections, lumped chain, 2e-4 s",
+        ["net.model=cable", "net.cable_sections=4", "sim.timestep=2e-4", *CONVERGED],
+    ),
+    (
+        "cable 8 sections, lumped chain, 2e-4 s",
+        ["net.model=cable", "net.cable_sections=8", "sim.timestep=2e-4", *CONVERGED],
+    ),
+    (
+        "cable 4 sections, source mass, 2e-5 s",
+        ["net.model=cable", "net.cable_sections=4", "net.cable_mass=source", "sim.timestep=2e-5", *CONVERGED],
+    ),
 ]
 
 
@@ -62,18 +77,26 @@ def row(label: str, metrics: dict, cmp: dict | None) -> str:
     if cmp is None:
         cells = ["—"] * 4
     else:
-        cells = [f"{1000 * cmp['max_rmse_pos_m']:.2f}", f"{1000 * cmp['mean_rmse_pos_m']:.2f}",
-                 f"{cmp['max_rmse_vel_m_s']:.3f}", f"{cmp['mean_rmse_vel_m_s']:.3f}"]
+        cells = [
+            f"{1000 * cmp['max_rmse_pos_m']:.2f}",
+            f"{1000 * cmp['mean_rmse_pos_m']:.2f}",
+            f"{cmp['max_rmse_vel_m_s']:.3f}",
+            f"{cmp['mean_rmse_vel_m_s']:.3f}",
+        ]
     status = "" if metrics["status"] == "completed" else f" ({metrics['status']})"
-    return (f"| {label}{status} | " + " | ".join(cells) + f" | {metrics.get('mouth_area_max_ratio', float('nan')):.4f} "
-            f"| {metrics.get('effective_period_s', float('nan')):.3f} | {metrics['wall_time_s']:.1f} |")
+    return (
+        f"| {label}{status} | " + " | ".join(cells) + f" | {metrics.get('mouth_area_max_ratio', float('nan')):.4f} "
+        f"| {metrics.get('effective_period_s', float('nan')):.3f} | {metrics['wall_time_s']:.1f} |"
+    )
 
 
 def mujoco_study(args, out: Path) -> None:
     """The reference yardstick, the looser reference, then MuJoCo at each law and timestep."""
     results = {}
-    print("| run | max RMSE pos [mm] | mean RMSE pos [mm] | max RMSE vel [m/s] | mean RMSE vel [m/s] "
-          "| A_max/L^2 | eff. period [s] | wall [s] |")
+    print(
+        "| run | max RMSE pos [mm] | mean RMSE pos [mm] | max RMSE vel [m/s] | mean RMSE vel [m/s] "
+        "| A_max/L^2 | eff. period [s] | wall [s] |"
+    )
     print("|---|---|---|---|---|---|---|---|")
     ref_m, ref = run(args.config, ["engine=reference", f"reference.rtol={args.tight_rtol}"], out / "reference_tight")
     print(row(f"reference rtol {args.tight_rtol} (yardstick)", ref_m, None), flush=True)
@@ -131,16 +154,33 @@ def cable_study(out: Path, quick: bool, cases=CABLE_CASES, extra: list[str] | No
         p = log.pos[-1]
         spacing = np.linalg.norm(p[inner[:, 1]] - p[inner[:, 0]], axis=1) / 0.5
         area = mouth_area(log.pos, topo) / 25.0
-        rows.append((label, log.pos.shape[1], m["status"], float(area.max()), spacing.mean(), spacing.min(),
-                     transverse_energy(log, 3.0), c["max_rmse_pos_m"] if c else 0.0, c["mean_rmse_pos_m"] if c else 0.0,
-                     m.get("energy_balance_rel_error"), m.get("mechanical_energy_max_rise_rel"), wall))
-    print("| case | nodes | status | A_max / L² | knot spacing / l0 at 3 s, mean / min | section points' KE "
-          "relative to their knots at 3 s [J] | RMSE vs the reference lumped net, max / mean [m] | balance / E0 | "
-          "mechanical-energy rise / E0 | wall [s] |")
+        rows.append(
+            (
+                label,
+                log.pos.shape[1],
+                m["status"],
+                float(area.max()),
+                spacing.mean(),
+                spacing.min(),
+                transverse_energy(log, 3.0),
+                c["max_rmse_pos_m"] if c else 0.0,
+                c["mean_rmse_pos_m"] if c else 0.0,
+                m.get("energy_balance_rel_error"),
+                m.get("mechanical_energy_max_rise_rel"),
+                wall,
+            )
+        )
+    print(
+        "| case | nodes | status | A_max / L² | knot spacing / l0 at 3 s, mean / min | section points' KE "
+        "relative to their knots at 3 s [J] | RMSE vs the reference lumped net, max / mean [m] | balance / E0 | "
+        "mechanical-energy rise / E0 | wall [s] |"
+    )
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r[0]} | {r[1]} | {r[2]} | {r[3]:.3f} | {r[4]:.3f} / {r[5]:.3f} | {r[6]:.3f} | {r[7]:.3f} / {r[8]:.3f} "
-              f"| {r[9]:.1e} | {r[10]:.1e} | {r[11]:.1f} |")
+        print(
+            f"| {r[0]} | {r[1]} | {r[2]} | {r[3]:.3f} | {r[4]:.3f} / {r[5]:.3f} | {r[6]:.3f} | {r[7]:.3f} / {r[8]:.3f} "
+            f"| {r[9]:.1e} | {r[10]:.1e} | {r[11]:.1f} |"
+        )
 
 
 def main() -> None:

@@ -18,6 +18,7 @@ whole, that no part's sample points lie inside or touch another part, and that t
 same. Sources of the numbers: docs/models/targets.md and the sources each scene README lists
 and docs/models/scenarios.md; every choice of netsim's own is said so in the target's README.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -36,18 +37,28 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENES = ROOT / "scenes"
-SECTIONS = 48          # segments around every solid of revolution (chord sag 4 mm at r = 1.95 m)
+SECTIONS = 48  # segments around every solid of revolution (chord sag 4 mm at r = 1.95 m)
 ASTEROID_SEED = 20261215
-MAX_FACES = 5200       # "below about 5000" (the asteroid's subdivision-4 icosphere has 5120)
+MAX_FACES = 5200  # "below about 5000" (the asteroid's subdivision-4 icosphere has 5120)
 
-DECOMP_DEFAULTS = dict(threshold=0.05, max_convex_hull=-1, preprocess_mode="auto",
-                       preprocess_resolution=50, resolution=2000, mcts_nodes=20,
-                       mcts_iterations=150, mcts_max_depth=3, max_ch_vertex=48, seed=0)
+DECOMP_DEFAULTS = dict(
+    threshold=0.05,
+    max_convex_hull=-1,
+    preprocess_mode="auto",
+    preprocess_resolution=50,
+    resolution=2000,
+    mcts_nodes=20,
+    mcts_iterations=150,
+    mcts_max_depth=3,
+    max_ch_vertex=48,
+    seed=0,
+)
 
 
 # ----------------------------------------------------------------------------------------------
 # geometry helpers
 # ----------------------------------------------------------------------------------------------
+
 
 def revolve(profile, sections: int = SECTIONS) -> trimesh.Trimesh:
     """A solid of revolution about z from an (r, z) profile.
@@ -88,6 +99,7 @@ class Nozzle:
     the wall is ``wall`` thick along the normal and the outer radius stays a function of z (no
     self-intersection).
     """
+
     z_top: float
     r_top_in: float
     l_conv: float
@@ -114,26 +126,33 @@ class Nozzle:
         p1 = np.array([self.r_throat_in + tn * d_ctrl, z_t - d_ctrl])
         p2 = np.array([r_e, self.z_exit])
         t = np.linspace(0.0, 1.0, self.n_div + 1)[1:, None]
-        bez = (1 - t) ** 2 * p0 + 2 * (1 - t) * t * p1 + t ** 2 * p2
+        bez = (1 - t) ** 2 * p0 + 2 * (1 - t) * t * p1 + t**2 * p2
         r_in = np.concatenate([r_c, bez[:, 0]])
         z = np.concatenate([z_c, bez[:, 1]])
         slope = np.gradient(r_in, z)
-        slope[0] = 0.0                                   # the cosine blend is flat at the top
-        slope[-1] = -te                                  # dr/dz at the exit (r grows as z falls)
-        r_out = r_in + self.wall * np.sqrt(1.0 + slope ** 2)
+        slope[0] = 0.0  # the cosine blend is flat at the top
+        slope[-1] = -te  # dr/dz at the exit (r grows as z falls)
+        r_out = r_in + self.wall * np.sqrt(1.0 + slope**2)
         assert np.all(np.diff(z) < 0) and np.all(r_in > 0)
-        self.info = dict(z_throat=z_t, r_exit_in=r_e, initial_deg=math.degrees(math.atan(tn)),
-                         r_top_out=float(r_out[0]), r_throat_out=float(r_out[self.n_conv]),
-                         r_exit_out=float(r_out[-1]))
+        self.info = dict(
+            z_throat=z_t,
+            r_exit_in=r_e,
+            initial_deg=math.degrees(math.atan(tn)),
+            r_top_out=float(r_out[0]),
+            r_throat_out=float(r_out[self.n_conv]),
+            r_exit_out=float(r_out[-1]),
+        )
         return r_in, r_out, z
 
     def mesh(self) -> trimesh.Trimesh:
         r_in, r_out, z = self.contour()
         # counter-clockwise in (r, z): exit inner -> exit outer -> up the outer side -> top inner
         # -> down the inner side
-        loop = ([(r_in[-1], z[-1]), (r_out[-1], z[-1])]
-                + [(r_out[i], z[i]) for i in range(len(z) - 2, -1, -1)]
-                + [(r_in[i], z[i]) for i in range(len(z))])
+        loop = (
+            [(r_in[-1], z[-1]), (r_out[-1], z[-1])]
+            + [(r_out[i], z[i]) for i in range(len(z) - 2, -1, -1)]
+            + [(r_in[i], z[i]) for i in range(len(z))]
+        )
         return revolve(loop)
 
 
@@ -141,18 +160,23 @@ class Nozzle:
 # checks
 # ----------------------------------------------------------------------------------------------
 
+
 def _winding(points: np.ndarray, tris: np.ndarray) -> np.ndarray:
     """Generalised winding number of closed triangle mesh ``tris`` at ``points`` (1 inside, 0 out)."""
     out = np.empty(len(points))
     for k in range(0, len(points), 256):
-        a = tris[None, :, 0, :] - points[k:k + 256, None, :]
-        b = tris[None, :, 1, :] - points[k:k + 256, None, :]
-        c = tris[None, :, 2, :] - points[k:k + 256, None, :]
+        a = tris[None, :, 0, :] - points[k : k + 256, None, :]
+        b = tris[None, :, 1, :] - points[k : k + 256, None, :]
+        c = tris[None, :, 2, :] - points[k : k + 256, None, :]
         la, lb, lc = (np.linalg.norm(v, axis=2) for v in (a, b, c))
         det = np.einsum("pti,pti->pt", a, np.cross(b, c))
-        den = (la * lb * lc + np.einsum("pti,pti->pt", a, b) * lc
-               + np.einsum("pti,pti->pt", a, c) * lb + np.einsum("pti,pti->pt", b, c) * la)
-        out[k:k + 256] = (2.0 * np.arctan2(det, den)).sum(axis=1) / (4.0 * np.pi)
+        den = (
+            la * lb * lc
+            + np.einsum("pti,pti->pt", a, b) * lc
+            + np.einsum("pti,pti->pt", a, c) * lb
+            + np.einsum("pti,pti->pt", b, c) * la
+        )
+        out[k : k + 256] = (2.0 * np.arctan2(det, den)).sum(axis=1) / (4.0 * np.pi)
     return out
 
 
@@ -164,7 +188,7 @@ def _min_distance(points: np.ndarray, m: trimesh.Trimesh) -> float:
     tris = m.triangles
     best = np.inf
     for k in range(0, len(points), 64):
-        p = points[k:k + 64]
+        p = points[k : k + 64]
         tt = np.repeat(tris[None], len(p), axis=0).reshape(-1, 3, 3)
         pp = np.repeat(p, len(tris), axis=0)
         cp = trimesh.triangles.closest_point(tt, pp)
@@ -226,13 +250,14 @@ def uniform_props(mesh: trimesh.Trimesh, mass: float):
 # formatting
 # ----------------------------------------------------------------------------------------------
 
+
 def num(x) -> str:
     if isinstance(x, (bool, str)):
         return str(x)
     if isinstance(x, (int, np.integer)):
         return str(int(x))
     s = repr(float(x))
-    assert "e" not in s and "n" not in s, s   # PyYAML reads 5.45e7 as a string: keep plain decimals
+    assert "e" not in s and "n" not in s, s  # PyYAML reads 5.45e7 as a string: keep plain decimals
     return s
 
 
@@ -306,10 +331,15 @@ class Target:
         lines.append(f"coverage_tolerance_m: {num(self.coverage_tolerance)}")
         text = "\n".join(lines) + "\n"
         back = yaml.safe_load(text)
-        want = dict(name=self.name, description=self.description, mesh="visual.stl",
-                    mass_kg=float(self.mass), com_m=[float(x) for x in self.com],
-                    inertia_kg_m2=[[float(x) for x in r] for r in self.inertia],
-                    material=self.material)
+        want = dict(
+            name=self.name,
+            description=self.description,
+            mesh="visual.stl",
+            mass_kg=float(self.mass),
+            com_m=[float(x) for x in self.com],
+            inertia_kg_m2=[[float(x) for x in r] for r in self.inertia],
+            material=self.material,
+        )
         if self.cylinder is not None:
             want["cylinder"] = self.cylinder
         want["decomposition"] = self.decomposition()
@@ -332,15 +362,19 @@ def mesh_facts(t: Target) -> str:
     return (
         f"- Faces {len(m.faces)}, vertices {len(m.vertices)}; watertight {m.is_watertight}, winding "
         f"consistent {m.is_winding_consistent}; {len(t.parts)} disjoint part(s): "
-        + ", ".join(n for n, _ in t.parts) + ".\n"
+        + ", ".join(n for n, _ in t.parts)
+        + ".\n"
         f"- Bounds: x [{f(m.bounds[0][0])}, {f(m.bounds[1][0])}], y [{f(m.bounds[0][1])}, "
         f"{f(m.bounds[1][1])}], z [{f(m.bounds[0][2])}, {f(m.bounds[1][2])}] m; extents "
         f"{f(ext[0])} × {f(ext[1])} × {f(ext[2])} m.\n"
         f"- Volume {f(m.volume, 4)} m³; convex-hull volume {f(hull, 2)} m³ (ratio {f(m.volume / hull, 4)}).\n"
-        + ("" if len(t.parts) == 1 else
-           "- Smallest sampled gap between neighbouring parts (vertices and face centres to the other "
-           f"part's triangles), for parts closer than 10 cm:\n{gap_lines}") +
-        f"- Plausibility only (NOT used): the mesh filled uniformly with the published mass "
+        + (
+            ""
+            if len(t.parts) == 1
+            else "- Smallest sampled gap between neighbouring parts (vertices and face centres to the other "
+            f"part's triangles), for parts closer than 10 cm:\n{gap_lines}"
+        )
+        + f"- Plausibility only (NOT used): the mesh filled uniformly with the published mass "
         f"({f(t.mass / m.volume, 2)} kg/m³) has its CoM at {vec3(com_u)} m and inertia about that "
         f"CoM {mat3(inertia_u)} kg m².\n"
     )
@@ -378,12 +412,14 @@ def manifest_section(t: Target) -> str:
         f"| largest gap |\n|---|---|---|---|---|\n"
         f"| {len(v)} | {min(v)}–{max(v)} | {cov['volume_ratio']:.3f} | {100 * cov['surface_covered_fraction']:.2f} % "
         f"({cov['surface_samples']} area-weighted samples) | {cov['largest_gap_m']:.3f} m |\n\n"
-        "The hulls carry no mass; the body's mass properties are the published ones above.\n")
+        "The hulls carry no mass; the body's mass properties are the published ones above.\n"
+    )
 
 
 # ----------------------------------------------------------------------------------------------
 # the targets
 # ----------------------------------------------------------------------------------------------
+
 
 def zenit2() -> Target:
     r_o, wall, length = 1.95, 0.03, 10.2
@@ -395,28 +431,64 @@ def zenit2() -> Target:
     ch_top = bh0 - 0.015
     ch_len, ch_r = 0.80, 0.30
     ch_bot = ch_top - ch_len
-    noz = Nozzle(z_top=ch_bot - 0.01, r_top_in=0.26, l_conv=0.20, r_throat_in=0.15, z_exit=-5.9,
-                 r_exit_out=0.95, wall=0.02, exit_deg=8.0, n_conv=5, n_div=14)
-    parts = [("tube", tube(r_i, r_o, -length / 2, length / 2)),
-             ("forward bulkhead", cylinder(r_bh, fb0, fb1)),
-             ("aft bulkhead", cylinder(r_bh, bh0, bh1)),
-             ("combustion chamber", cylinder(ch_r, ch_bot, ch_top)),
-             ("nozzle", noz.mesh())]
+    noz = Nozzle(
+        z_top=ch_bot - 0.01,
+        r_top_in=0.26,
+        l_conv=0.20,
+        r_throat_in=0.15,
+        z_exit=-5.9,
+        r_exit_out=0.95,
+        wall=0.02,
+        exit_deg=8.0,
+        n_conv=5,
+        n_div=14,
+    )
+    parts = [
+        ("tube", tube(r_i, r_o, -length / 2, length / 2)),
+        ("forward bulkhead", cylinder(r_bh, fb0, fb1)),
+        ("aft bulkhead", cylinder(r_bh, bh0, bh1)),
+        ("combustion chamber", cylinder(ch_r, ch_bot, ch_top)),
+        ("nozzle", noz.mesh()),
+    ]
     mass = 9000.0
-    ixx_tube = mass * (3 * (r_o ** 2 + r_i ** 2) + length ** 2) / 12
-    izz_tube = mass * (r_o ** 2 + r_i ** 2) / 2
+    ixx_tube = mass * (3 * (r_o**2 + r_i**2) + length**2) / 12
+    izz_tube = mass * (r_o**2 + r_i**2) / 2
     t = Target(
-        name="zenit2", title="Zenit-2 stage 2 (SL-16 rocket body)",
+        name="zenit2",
+        title="Zenit-2 stage 2 (SL-16 rocket body)",
         description="Zenit-2 second stage, a 10.2 m x 3.9 m aluminium tube with forward and aft bulkheads and the RD-120 engine bell",
-        mass=mass, com=[0.0, 0.0, -1.183],
+        mass=mass,
+        com=[0.0, 0.0, -1.183],
         inertia=[[94880.0, 0.0, 0.0], [0.0, 94880.0, 0.0], [0.0, 0.0, 46295.5]],
-        material="aluminium", parts=parts,
+        material="aluminium",
+        parts=parts,
         cylinder=dict(axis=[0.0, 0.0, 1.0], centre_m=[0.0, 0.0, 0.0], radius_m=r_o, length_m=length),
-        threshold=0.04, slab_threshold=0.1, readme=None, size="11.0 m long (tube 10.2 m), 3.9 m diameter",
-        max_ch_vertex=128, coverage_tolerance=0.01)
-    t.extra.update(z_fb=z_fb, fb0=fb0, fb1=fb1, r_o=r_o, r_i=r_i, length=length, z_bh=z_bh, t_bh=t_bh, r_bh=r_bh, bh0=bh0,
-                   bh1=bh1, ch_top=ch_top, ch_bot=ch_bot, ch_r=ch_r, noz=noz,
-                   ixx_tube=ixx_tube, izz_tube=izz_tube)
+        threshold=0.04,
+        slab_threshold=0.1,
+        readme=None,
+        size="11.0 m long (tube 10.2 m), 3.9 m diameter",
+        max_ch_vertex=128,
+        coverage_tolerance=0.01,
+    )
+    t.extra.update(
+        z_fb=z_fb,
+        fb0=fb0,
+        fb1=fb1,
+        r_o=r_o,
+        r_i=r_i,
+        length=length,
+        z_bh=z_bh,
+        t_bh=t_bh,
+        r_bh=r_bh,
+        bh0=bh0,
+        bh1=bh1,
+        ch_top=ch_top,
+        ch_bot=ch_bot,
+        ch_r=ch_r,
+        noz=noz,
+        ixx_tube=ixx_tube,
+        izz_tube=izz_tube,
+    )
     t.extra["decomp_note"] = (
         "Measured with CoACD 1.0.14 and decimation on (`--check`), before the forward bulkhead was "
         "added (the shipped decomposition's numbers are in the next section): "
@@ -432,7 +504,8 @@ def zenit2() -> Target:
         "At 48 vertices per hull the decimated wall arcs no longer met: gaps of a few centimetres "
         "between neighbouring hulls let a 1 cm sphere through the wall (tests/test_targets.py, "
         "69 of 142 spheres); at 128 vertices the surface lies at most 2 mm outside the hulls and "
-        "no sphere passes.")
+        "no sphere passes."
+    )
     t.readme = readme_zenit2
     return t
 
@@ -444,7 +517,7 @@ def readme_zenit2(t: Target) -> str:
     m = t.mesh
     mass = t.mass
     s6_top = 20.0 - e["length"] / 2
-    shift = mass * 1.183 ** 2
+    shift = mass * 1.183**2
     return f"""# Zenit-2 stage 2 (`zenit2`)
 
 The second stage of the Zenit-2 launcher (SL-16 rocket body), a large aluminium stage left in low
@@ -462,11 +535,11 @@ vertex lies on +x).
 
 | part | numbers | source |
 |---|---|---|
-| tube | open thick-walled tube, outer radius {e['r_o']} m, wall {e['r_o'] - e['r_i']:.2f} m (inner radius {e['r_i']:.2f} m), length {e['length']} m, z ∈ [{-e['length'] / 2}, {e['length'] / 2}]; open at both ends (annulus cross-section) | docs/models/targets.md#target-bodies (the source's inertia model: "thick-walled open tube 10.2 m × 3.9 m, 3 cm wall") |
-| forward bulkhead | flat disc, radius {e['r_bh']} m, thickness {e['t_bh']} m, z ∈ [{e['fb0']:.3f}, {e['fb1']:.3f}], 0.5 m below the forward rim; 2 cm radial gap to the tube wall | netsim's choice (the top of the propellant tank, flattened): with only an aft bulkhead the tethered S6 net flew 8.6 m down the open tube onto it (measured), which a real stage's tank dome forbids |
-| aft bulkhead | flat disc, radius {e['r_bh']} m, thickness {e['t_bh']} m, z ∈ [{e['bh0']:.3f}, {e['bh1']:.3f}] (centre z = {e['z_bh']}); 2 cm radial gap to the tube wall | netsim's choice: the engine mount; without the bulkheads the stage is an open pipe that a net could pass through |
-| combustion chamber | solid cylinder, radius {e['ch_r']} m, z ∈ [{e['ch_bot']:.3f}, {e['ch_top']:.3f}] ({e['ch_top'] - e['ch_bot']:.2f} m long); 1.5 cm below the bulkhead | netsim's choice (RD-120 layout, simplified) |
-| nozzle | revolved thin shell, wall {noz.wall} m along the normal; gas side: {noz.r_top_in} m radius at the top (z = {noz.z_top:.3f}), cosine blend over {noz.l_conv} m to a throat of radius {noz.r_throat_in} m (0.3 m diameter) at z = {ni['z_throat']:.3f}, then a quadratic-Bezier bell (initial angle {ni['initial_deg']:.1f}°, exit angle {noz.exit_deg:.0f}°) to the exit at z = {noz.z_exit}; exit outer diameter {2 * noz.r_exit_out:.2f} m; 1 cm below the chamber | exit diameter and throat: netsim's choice; the notes give the RD-120 envelope diameter 1.95 m as an upper bound (its nozzle exit diameter was not found); the exit plane at z = -5.9 makes the overall length 11.0 m (docs/models/targets.md#target-bodies: "11 m long, 3.9 m wide") |
+| tube | open thick-walled tube, outer radius {e["r_o"]} m, wall {e["r_o"] - e["r_i"]:.2f} m (inner radius {e["r_i"]:.2f} m), length {e["length"]} m, z ∈ [{-e["length"] / 2}, {e["length"] / 2}]; open at both ends (annulus cross-section) | docs/models/targets.md#target-bodies (the source's inertia model: "thick-walled open tube 10.2 m × 3.9 m, 3 cm wall") |
+| forward bulkhead | flat disc, radius {e["r_bh"]} m, thickness {e["t_bh"]} m, z ∈ [{e["fb0"]:.3f}, {e["fb1"]:.3f}], 0.5 m below the forward rim; 2 cm radial gap to the tube wall | netsim's choice (the top of the propellant tank, flattened): with only an aft bulkhead the tethered S6 net flew 8.6 m down the open tube onto it (measured), which a real stage's tank dome forbids |
+| aft bulkhead | flat disc, radius {e["r_bh"]} m, thickness {e["t_bh"]} m, z ∈ [{e["bh0"]:.3f}, {e["bh1"]:.3f}] (centre z = {e["z_bh"]}); 2 cm radial gap to the tube wall | netsim's choice: the engine mount; without the bulkheads the stage is an open pipe that a net could pass through |
+| combustion chamber | solid cylinder, radius {e["ch_r"]} m, z ∈ [{e["ch_bot"]:.3f}, {e["ch_top"]:.3f}] ({e["ch_top"] - e["ch_bot"]:.2f} m long); 1.5 cm below the bulkhead | netsim's choice (RD-120 layout, simplified) |
+| nozzle | revolved thin shell, wall {noz.wall} m along the normal; gas side: {noz.r_top_in} m radius at the top (z = {noz.z_top:.3f}), cosine blend over {noz.l_conv} m to a throat of radius {noz.r_throat_in} m (0.3 m diameter) at z = {ni["z_throat"]:.3f}, then a quadratic-Bezier bell (initial angle {ni["initial_deg"]:.1f}°, exit angle {noz.exit_deg:.0f}°) to the exit at z = {noz.z_exit}; exit outer diameter {2 * noz.r_exit_out:.2f} m; 1 cm below the chamber | exit diameter and throat: netsim's choice; the notes give the RD-120 envelope diameter 1.95 m as an upper bound (its nozzle exit diameter was not found); the exit plane at z = -5.9 makes the overall length 11.0 m (docs/models/targets.md#target-bodies: "11 m long, 3.9 m wide") |
 
 Overall: z from {m.bounds[0][2]:.3f} (nozzle exit) to {m.bounds[1][2]:.3f} (forward rim): 11.0 m long,
 3.9 m in diameter. {SECTIONS} segments around every part.
@@ -481,29 +554,29 @@ From docs/models/targets.md#target-bodies (the source's values), used as publish
 - inertia about the CoM, body axes: diag(94 880, 94 880, 46 295.5) kg m².
 
 `cylinder` (the bounding cylinder used by closure metrics): axis +z, centre at the origin, radius
-{e['r_o']} m, length {e['length']} m (the tube; the nozzle's 0.8 m below it is not part of it).
+{e["r_o"]} m, length {e["length"]} m (the tube; the nozzle's 0.8 m below it is not part of it).
 
 Material: aluminium (docs/models/targets.md#target-bodies).
 
 Context (notes, not used): the satobs.org tumble pages give about 10.4 m × 3.9 m and 8300 kg after
 burnout; the RD-120 is 3.87 m long (turbopumps and lines are not modelled; the chamber and nozzle
-here span {e['bh0'] - noz.z_exit:.2f} m below the bulkhead).
+here span {e["bh0"] - noz.z_exit:.2f} m below the bulkhead).
 
 ## Inconsistencies found
 
-1. **I_zz.** The thick-walled open tube (R_o = {e['r_o']}, R_i = {e['r_i']:.2f}, L = {e['length']} m,
-   m = {f(mass, 0)} kg) gives I_xx = I_yy = m(3(R_o²+R_i²)+L²)/12 = {f(e['ixx_tube'], 1)} kg m², which
-   matches the published 94 880, but I_zz = m(R_o²+R_i²)/2 = {f(e['izz_tube'], 1)} kg m², not the
+1. **I_zz.** The thick-walled open tube (R_o = {e["r_o"]}, R_i = {e["r_i"]:.2f}, L = {e["length"]} m,
+   m = {f(mass, 0)} kg) gives I_xx = I_yy = m(3(R_o²+R_i²)+L²)/12 = {f(e["ixx_tube"], 1)} kg m², which
+   matches the published 94 880, but I_zz = m(R_o²+R_i²)/2 = {f(e["izz_tube"], 1)} kg m², not the
    published 46 295.5. The published I_zz is not reachable by any mass distribution inside the
-   1.95 m radius: even a thin ring at R_o gives m R_o² = {f(mass * e['r_o'] ** 2, 1)} kg m². netsim
+   1.95 m radius: even a thin ring at R_o gives m R_o² = {f(mass * e["r_o"] ** 2, 1)} kg m². netsim
    uses the published value (the tensor is still physical: it satisfies the triangle inequality).
 2. **CoM vs inertia.** A uniform tube has its CoM at its centre, and the published I_xx is the tube
    formula about that centre; about a CoM 1.183 m away the same tube would have
-   I_xx = {f(e['ixx_tube'], 0)} + m·1.183² = {f(e['ixx_tube'] + shift, 0)} kg m². The published CoM and
+   I_xx = {f(e["ixx_tube"], 0)} + m·1.183² = {f(e["ixx_tube"] + shift, 0)} kg m². The published CoM and
    inertia do not come from one mass distribution; netsim uses both as published.
 3. **S6 distances.** docs/models/scenarios.md S6 puts the target centred 20 m from the net plane with its top
    face 15.9 m away, which implies a half-length of 4.1 m (an 8.2 m body). The 10.2 m tube's top face
-   is {e['length'] / 2} m from its centre, so it would be {s6_top:.1f} m from the net plane. netsim keeps
+   is {e["length"] / 2} m from its centre, so it would be {s6_top:.1f} m from the net plane. netsim keeps
    the tube centred at 20 m (the published CoM at 21.183 m): its top rim is 14.9 m away
    (`configs/zenit_tether_controls.yaml`).
 
@@ -523,20 +596,47 @@ def apollo_stage() -> Target:
     cone_bot = cone_top - 0.5
     cone = revolve([(0.0, cone_bot), (0.5, cone_bot), (1.2, cone_top), (0.0, cone_top)])
     z_exit = z_fwd + dome_h - 11.0
-    noz = Nozzle(z_top=cone_bot - gap, r_top_in=0.28, l_conv=0.15, r_throat_in=0.17, z_exit=z_exit,
-                 r_exit_out=0.90, wall=0.02, exit_deg=8.0, n_conv=4, n_div=12)
+    noz = Nozzle(
+        z_top=cone_bot - gap,
+        r_top_in=0.28,
+        l_conv=0.15,
+        r_throat_in=0.17,
+        z_exit=z_exit,
+        r_exit_out=0.90,
+        wall=0.02,
+        exit_deg=8.0,
+        n_conv=4,
+        n_div=12,
+    )
     parts = [("tank", tank), ("thrust cone", cone), ("engine bell", noz.mesh())]
     t = Target(
-        name="apollo_stage", title="Apollo-like upper stage",
+        name="apollo_stage",
+        title="Apollo-like upper stage",
         description="Apollo-like (S-IVB-like) upper stage, 11 m x 3.9 m closed aluminium tank with forward dome, aft thrust cone and J-2-like bell",
-        mass=11900.0, com=[-0.604, -0.115, -0.339],
+        mass=11900.0,
+        com=[-0.604, -0.115, -0.339],
         inertia=[[63371.5, 108.328, 464.155], [108.328, 63384.9, -825.275], [464.155, -825.275, 16523.1]],
-        material="aluminium", parts=parts,
+        material="aluminium",
+        parts=parts,
         cylinder=dict(axis=[0.0, 0.0, 1.0], centre_m=[0.0, 0.0, 0.0], radius_m=r, length_m=l_cyl),
-        threshold=0.05, readme=None, size="11.0 m long, 3.9 m diameter",
-        max_ch_vertex=128, coverage_tolerance=0.07)
-    t.extra.update(r=r, l_cyl=l_cyl, z_aft=z_aft, z_fwd=z_fwd, dome_h=dome_h, n_dome=n_dome,
-                   cone_top=cone_top, cone_bot=cone_bot, noz=noz, gap=gap)
+        threshold=0.05,
+        readme=None,
+        size="11.0 m long, 3.9 m diameter",
+        max_ch_vertex=128,
+        coverage_tolerance=0.07,
+    )
+    t.extra.update(
+        r=r,
+        l_cyl=l_cyl,
+        z_aft=z_aft,
+        z_fwd=z_fwd,
+        dome_h=dome_h,
+        n_dome=n_dome,
+        cone_top=cone_top,
+        cone_bot=cone_bot,
+        noz=noz,
+        gap=gap,
+    )
     t.extra["decomp_note"] = (
         "Measured with CoACD 1.0.14 and decimation on (`--check`): "
         "6 hulls of at most 128 vertices, hull volume 0.985 × the mesh volume, mesh vertices at most "
@@ -545,7 +645,8 @@ def apollo_stage() -> Target:
         "decimation of the 529-vertex tank hull to netsim's 48 loses 8 % of the volume and leaves the "
         "mesh up to 23 cm outside the hulls (96: 0.961 ×, 12 cm). Other thresholds at 128: 0.03 gives "
         "16 hulls at 0.982 × (4.8 cm; it also cuts slabs off the convex tank); 0.02 gives 27 hulls at "
-        "0.959 × (3.7 cm).")
+        "0.959 × (3.7 cm)."
+    )
     t.readme = readme_apollo
     return t
 
@@ -576,9 +677,9 @@ right-handed frame; the geometry is axisymmetric (48 segments, the first vertex 
 
 | part | numbers | source |
 |---|---|---|
-| tank | closed cylinder, radius {e['r']} m, z ∈ [{e['z_aft']}, {e['z_fwd']}] ({e['l_cyl']} m), flat aft end, forward dome = half an ellipsoid of revolution (semi-axes {e['r']} m radial, {e['dome_h']} m axial, {e['n_dome']} profile segments), tip at z = {e['z_fwd'] + e['dome_h']:.1f}; one solid | diameter: docs/models/targets.md#target-bodies (3.9 m); the split of the 11 m into cylinder and dome: netsim's choice |
-| thrust cone | solid frustum, radius 1.2 m at z = {e['cone_top']:.2f} to 0.5 m at z = {e['cone_bot']:.2f} (0.5 m tall); {e['gap'] * 100:.0f} cm below the tank | netsim's choice |
-| engine bell | revolved thin shell, wall {noz.wall} m along the normal; gas side: {noz.r_top_in} m radius at the top (z = {noz.z_top:.2f}), cosine blend over {noz.l_conv} m to a throat of radius {noz.r_throat_in} m at z = {ni['z_throat']:.2f}, quadratic-Bezier bell (initial angle {ni['initial_deg']:.1f}°, exit angle {noz.exit_deg:.0f}°) to the exit at z = {noz.z_exit:.2f}, exit outer radius {noz.r_exit_out} m; {noz.z_top - noz.z_exit:.2f} m long; {e['gap'] * 100:.0f} cm below the cone | netsim's choice (J-2-like, throat/exit ratio close to the J-2's; its length set by the 11 m total) |
+| tank | closed cylinder, radius {e["r"]} m, z ∈ [{e["z_aft"]}, {e["z_fwd"]}] ({e["l_cyl"]} m), flat aft end, forward dome = half an ellipsoid of revolution (semi-axes {e["r"]} m radial, {e["dome_h"]} m axial, {e["n_dome"]} profile segments), tip at z = {e["z_fwd"] + e["dome_h"]:.1f}; one solid | diameter: docs/models/targets.md#target-bodies (3.9 m); the split of the 11 m into cylinder and dome: netsim's choice |
+| thrust cone | solid frustum, radius 1.2 m at z = {e["cone_top"]:.2f} to 0.5 m at z = {e["cone_bot"]:.2f} (0.5 m tall); {e["gap"] * 100:.0f} cm below the tank | netsim's choice |
+| engine bell | revolved thin shell, wall {noz.wall} m along the normal; gas side: {noz.r_top_in} m radius at the top (z = {noz.z_top:.2f}), cosine blend over {noz.l_conv} m to a throat of radius {noz.r_throat_in} m at z = {ni["z_throat"]:.2f}, quadratic-Bezier bell (initial angle {ni["initial_deg"]:.1f}°, exit angle {noz.exit_deg:.0f}°) to the exit at z = {noz.z_exit:.2f}, exit outer radius {noz.r_exit_out} m; {noz.z_top - noz.z_exit:.2f} m long; {e["gap"] * 100:.0f} cm below the cone | netsim's choice (J-2-like, throat/exit ratio close to the J-2's; its length set by the 11 m total) |
 
 Overall: z from {m.bounds[0][2]:.3f} (bell exit) to {m.bounds[1][2]:.3f} (dome tip): 11.0 m long
 (docs/models/targets.md#target-bodies), 3.9 m in diameter.
@@ -594,7 +695,7 @@ From docs/models/targets.md#target-bodies, used as published:
   [464.155, -825.275, 16 523.1]] kg m².
 
 `cylinder` (the bounding cylinder used by closure metrics): axis +z, centre at the origin (the
-centre of the cylindrical section), radius {e['r']} m, length {e['l_cyl']} m (the cylindrical
+centre of the cylindrical section), radius {e["r"]} m, length {e["l_cyl"]} m (the cylindrical
 section only; the dome, cone and bell are outside it).
 
 Material: aluminium (docs/models/targets.md#target-bodies).
@@ -606,8 +707,8 @@ Material: aluminium (docs/models/targets.md#target-bodies).
   axisymmetric (internal equipment, presumably). netsim's geometry is axisymmetric and is not
   meant to reproduce them; the published values are used.
 - The published moments are small for the envelope: a uniform solid cylinder of 11 900 kg,
-  radius 1.95 m, length 11 m has I_zz = m R²/2 = {f(t.mass * 1.95 ** 2 / 2, 0)} and
-  I_xx = m(3R² + L²)/12 = {f(t.mass * (3 * 1.95 ** 2 + 11 ** 2) / 12, 0)} kg m², against the published
+  radius 1.95 m, length 11 m has I_zz = m R²/2 = {f(t.mass * 1.95**2 / 2, 0)} and
+  I_xx = m(3R² + L²)/12 = {f(t.mass * (3 * 1.95**2 + 11**2) / 12, 0)} kg m², against the published
   16 523 and 63 372 (radii of gyration {math.sqrt(16523.1 / t.mass):.2f} m and
   {math.sqrt(63371.5 / t.mass):.2f} m): the source's mass sits closer to the centre than a uniform
   body or a thin shell would put it. Used as published.
@@ -622,19 +723,27 @@ def envisat() -> Target:
     array = box([-1.25 - 2.45, -12.2, -1.25 - 0.06], [-1.25 + 2.45, -5.0, -1.25 + 0.06])
     parts = [("main body", body), ("ASAR antenna", asar), ("array boom", boom), ("solar array", array)]
     t = Target(
-        name="envisat", title="Envisat",
+        name="envisat",
+        title="Envisat",
         description="Envisat (simplified) - 10 x 2.5 x 2.5 m main body, 10 x 1.3 m ASAR plate, 4.9 x 7.2 m solar array on a boom",
-        mass=8000.0, com=[-1.220, 3.509, -1.464],
+        mass=8000.0,
+        com=[-1.220, 3.509, -1.464],
         inertia=[[96977.9, 680.194, 205.104], [680.194, 14015.2, -7999.64], [205.104, -7999.64, 94688.4]],
-        material="aluminium", parts=parts, cylinder=None, threshold=0.02, readme=None,
-        size="22.2 × 4.9 × 2.75 m (body 10 × 2.5 × 2.5 m)")
+        material="aluminium",
+        parts=parts,
+        cylinder=None,
+        threshold=0.02,
+        readme=None,
+        size="22.2 × 4.9 × 2.75 m (body 10 × 2.5 × 2.5 m)",
+    )
     t.extra["decomp_note"] = (
         "Measured with CoACD 1.0.14 and decimation on (`--check`): "
         "5 hulls (boxes, 8-16 vertices), hull volume 1.001 × the mesh volume, mesh vertices at most "
         "0.1 cm outside: the main body, the antenna, and the solar array in three pieces whose middle "
         "strip shares a hull with the boom. At 0.03 and above CoACD merges the main body and the ASAR "
         "antenna into one hull (4 hulls, 1.062 ×), which fills the 0.2 m stand-off under the body that "
-        "the net's threads should wrap (S9); 0.005 gives 8 hulls at 1.000 ×.")
+        "the net's threads should wrap (S9); 0.005 gives 8 hulls at 1.000 ×."
+    )
     t.readme = readme_envisat
     return t
 
@@ -750,7 +859,7 @@ def asteroid_bennu_like(rms: float = 0.03, slope: float = 2.0) -> Target:
     coef = []
     for l in range(2, 5):
         for m in range(-l, l + 1):
-            coef.append((l, m, float(rng.standard_normal()) / l ** slope))
+            coef.append((l, m, float(rng.standard_normal()) / l**slope))
     scale = rms / math.sqrt(sum(x * x for _, _, x in coef) / (4 * math.pi))
     coef = [(l, m, x * scale) for l, m, x in coef]
     delta = np.zeros(len(u))
@@ -779,14 +888,34 @@ def asteroid_bennu_like(rms: float = 0.03, slope: float = 2.0) -> Target:
     assert np.linalg.norm(mesh.center_mass) < 1e-9
     parts = [("asteroid", mesh)]
     t = Target(
-        name="asteroid_bennu_like", title="Small Bennu-like asteroid",
+        name="asteroid_bennu_like",
+        title="Small Bennu-like asteroid",
         description="small Bennu-like asteroid, an irregular convex 25 x 20 x 20 m rock (seeded low-order surface noise on an ellipsoid)",
-        mass=54500000.0, com=[0.0, 0.0, 0.0],
+        mass=54500000.0,
+        com=[0.0, 0.0, 0.0],
         inertia=[[8710000000.0, 0.0, 0.0], [0.0, 11160000000.0, 0.0], [0.0, 0.0, 11160000000.0]],
-        material="rock", parts=parts, cylinder=None, threshold=0.1, max_ch_vertex=512, coverage_tolerance=0.15, readme=None,
-        size="about 25 × 20 × 20 m (semi-axes 12.5 × 10 × 10 m)")
-    t.extra.update(a=a, b=b, c=c, rms=rms, coef=coef, delta=delta, com_raw=com, tilt=tilt, tilt_axis=tilt_axis,
-                   w_raw=w, rms_nodes=float(np.sqrt(np.mean(delta ** 2))))
+        material="rock",
+        parts=parts,
+        cylinder=None,
+        threshold=0.1,
+        max_ch_vertex=512,
+        coverage_tolerance=0.15,
+        readme=None,
+        size="about 25 × 20 × 20 m (semi-axes 12.5 × 10 × 10 m)",
+    )
+    t.extra.update(
+        a=a,
+        b=b,
+        c=c,
+        rms=rms,
+        coef=coef,
+        delta=delta,
+        com_raw=com,
+        tilt=tilt,
+        tilt_axis=tilt_axis,
+        w_raw=w,
+        rms_nodes=float(np.sqrt(np.mean(delta**2))),
+    )
     t.extra["decomp_note"] = (
         "Measured with CoACD 1.0.14 and decimation on (`--check`): "
         "1 hull at every threshold (the body is strictly convex), of at most 512 vertices: hull "
@@ -794,7 +923,8 @@ def asteroid_bennu_like(rms: float = 0.03, slope: float = 2.0) -> Target:
         "`max_ch_vertex` is 512 here because CoACD's decimation of the 2562-vertex hull is coarse: at "
         "netsim's 48 the hull holds 0.807 × the volume and the surface lies up to 1.65 m (mean 0.72 m) "
         "outside it; 128: 0.928 ×, 0.61 m; 256: 0.965 ×, 0.29 m. Without decimation the one hull keeps "
-        "all 2562 vertices (1.000 ×, 0.3 cm).")
+        "all 2562 vertices (1.000 ×, 0.3 cm)."
+    )
     t.readme = readme_asteroid
     return t
 
@@ -840,11 +970,11 @@ axes of the uniform-density mesh, x the long axis (smallest moment).
    cos mφ or sin |m|φ, i.e. products of cosines and sines of the direction angles). No l = 0 or 1
    terms, so the noise neither inflates nor shifts the body to first order. a_lm =
    N(0,1)/l² from `numpy.random.default_rng({ASTEROID_SEED})`, drawn in the order l = 2..4,
-   m = -l..l, then scaled together so that the RMS of δ over the sphere is {e['rms'] * 100:.0f} %
-   (at the mesh vertices: {e['rms_nodes'] * 100:.2f} %; δ from {d.min() * 100:+.2f} % to
+   m = -l..l, then scaled together so that the RMS of δ over the sphere is {e["rms"] * 100:.0f} %
+   (at the mesh vertices: {e["rms_nodes"] * 100:.2f} %; δ from {d.min() * 100:+.2f} % to
    {d.max() * 100:+.2f} %).
-4. Shifted by the centroid of the noisy body ({vec3(e['com_raw'], 4)} m) and turned onto its
-   principal axes (a rotation of {e['tilt']:.2f}° about {vec3(e['tilt_axis'])}, mostly about x because the ellipsoid's y and z axes are equal and the noise picks the pair), so the CoM is at the origin and the
+4. Shifted by the centroid of the noisy body ({vec3(e["com_raw"], 4)} m) and turned onto its
+   principal axes (a rotation of {e["tilt"]:.2f}° about {vec3(e["tilt_axis"])}, mostly about x because the ellipsoid's y and z axes are equal and the noise picks the pair), so the CoM is at the origin and the
    uniform-density inertia is diagonal.
 
 The coefficients (after scaling):
@@ -890,13 +1020,18 @@ override them. With the published values the body is 8× as massive as its shape
 {decomposition_section(t)}"""
 
 
-TARGETS = {"zenit2": zenit2, "apollo_stage": apollo_stage, "envisat": envisat,
-           "asteroid_bennu_like": asteroid_bennu_like}
+TARGETS = {
+    "zenit2": zenit2,
+    "apollo_stage": apollo_stage,
+    "envisat": envisat,
+    "asteroid_bennu_like": asteroid_bennu_like,
+}
 
 
 # ----------------------------------------------------------------------------------------------
 # driver
 # ----------------------------------------------------------------------------------------------
+
 
 def build(name: str) -> Target:
     t = TARGETS[name]()
@@ -907,8 +1042,7 @@ def build(name: str) -> Target:
 def write(t: Target) -> dict[str, bytes]:
     folder = SCENES / t.name
     folder.mkdir(parents=True, exist_ok=True)
-    files = {"visual.stl": stl_bytes(t.mesh), "target.yaml": t.yaml_text().encode(),
-             "README.md": t.readme(t).encode()}
+    files = {"visual.stl": stl_bytes(t.mesh), "target.yaml": t.yaml_text().encode(), "README.md": t.readme(t).encode()}
     for fname, data in files.items():
         (folder / fname).write_bytes(data)
     return files
@@ -917,11 +1051,15 @@ def write(t: Target) -> dict[str, bytes]:
 def scenes_readme(targets: list[Target]) -> str:
     def mass(x: float) -> str:
         return f(x, 0) if x < 1e6 else f"{x:.3g}"
+
     def hulls(t: Target) -> str:
         mf = SCENES / t.name / "hulls" / "manifest.json"
         return str(len(json.loads(mf.read_text())["hulls"])) if mf.is_file() else "not decomposed yet"
-    rows = "\n".join(f"| [`{t.name}/`]({t.name}/README.md) | {t.title} | {t.size} | {mass(t.mass)} kg "
-                     f"| {hulls(t)} |" for t in targets)
+
+    rows = "\n".join(
+        f"| [`{t.name}/`]({t.name}/README.md) | {t.title} | {t.size} | {mass(t.mass)} kg | {hulls(t)} |"
+        for t in targets
+    )
     return f"""# Debris targets
 
 Each folder holds a target's watertight surface mesh in its body frame (`visual.stl`, metres), its
@@ -942,6 +1080,7 @@ def netsim_coacd_defaults() -> dict:
     try:
         sys.path.insert(0, str(ROOT))
         from netsim.targets.assets import COACD_DEFAULTS
+
         return dict(COACD_DEFAULTS)
     except Exception:  # noqa: BLE001 - netsim not importable: its values as of this writing
         return {**DECOMP_DEFAULTS, "decimate": True}
@@ -954,6 +1093,7 @@ def coacd_check(t: Target) -> dict:
     violation of the nearest hull: the depth the net can sink into the visual surface).
     """
     import coacd
+
     coacd.set_log_level("warn")
     p = {**netsim_coacd_defaults(), **t.decomposition()}
     mesh = t.mesh
@@ -968,13 +1108,21 @@ def coacd_check(t: Target) -> dict:
         d = np.einsum("ij,ij->i", h.face_normals, h.triangles[:, 0])
         outside = np.minimum(outside, (mesh.vertices @ h.face_normals.T - d).max(axis=1))
     outside = np.clip(outside, 0.0, None)
-    res = dict(hulls=len(parts), ratio=vol / mesh.volume, max_vertices=max(len(v) for v, _ in parts),
-               outside_mean=float(outside.mean()), outside_max=float(outside.max()), seconds=dt)
-    print(f"{t.name}: CoACD threshold {p['threshold']}, max_ch_vertex {p['max_ch_vertex']}, decimate "
-          f"{p.get('decimate', False)}: {res['hulls']} hulls, hull volume / mesh volume {res['ratio']:.3f}, "
-          f"largest hull {res['max_vertices']} vertices, mesh vertices outside the hulls by "
-          f"{res['outside_mean'] * 100:.1f} cm mean / {res['outside_max'] * 100:.1f} cm max, {dt:.1f} s",
-          flush=True)
+    res = dict(
+        hulls=len(parts),
+        ratio=vol / mesh.volume,
+        max_vertices=max(len(v) for v, _ in parts),
+        outside_mean=float(outside.mean()),
+        outside_max=float(outside.max()),
+        seconds=dt,
+    )
+    print(
+        f"{t.name}: CoACD threshold {p['threshold']}, max_ch_vertex {p['max_ch_vertex']}, decimate "
+        f"{p.get('decimate', False)}: {res['hulls']} hulls, hull volume / mesh volume {res['ratio']:.3f}, "
+        f"largest hull {res['max_vertices']} vertices, mesh vertices outside the hulls by "
+        f"{res['outside_mean'] * 100:.1f} cm mean / {res['outside_max'] * 100:.1f} cm max, {dt:.1f} s",
+        flush=True,
+    )
     return res
 
 
@@ -988,9 +1136,11 @@ def main(argv=None) -> int:
     for name in names:
         t = build(name)
         files = write(t)
-        print(f"{name}: {len(t.mesh.faces)} faces, volume {t.mesh.volume:.4f} m^3, watertight "
-              f"{t.mesh.is_watertight}, visual.stl sha256 {hashlib.sha256(files['visual.stl']).hexdigest()}",
-              flush=True)
+        print(
+            f"{name}: {len(t.mesh.faces)} faces, volume {t.mesh.volume:.4f} m^3, watertight "
+            f"{t.mesh.is_watertight}, visual.stl sha256 {hashlib.sha256(files['visual.stl']).hexdigest()}",
+            flush=True,
+        )
         built.append(t)
     if not args.only:
         (SCENES / "README.md").write_text(scenes_readme(built))

@@ -11,6 +11,7 @@ chaser-target and net-target distances, the net's contacts with the target.
 
 The decay time constant is the least-squares fit of ln |w(t)| = ln |w0| - t / tau over the run (a
 constant rate gives tau = inf, printed as "none")."""
+
 from __future__ import annotations
 
 import argparse
@@ -35,14 +36,17 @@ def report(run: Path) -> tuple[str, dict]:
     station_error = float(np.linalg.norm(chaser - chaser[0], axis=1).max())
     prop = log.channel("propulsion") if "propulsion" in log.parts else None
     out = {
-        "resumed_at_s": float(t[0]), "end_s": float(t[-1]),
-        "target_rate_start_deg_s": float(np.degrees(w[0])), "target_rate_end_deg_s": float(np.degrees(w[-1])),
+        "resumed_at_s": float(t[0]),
+        "end_s": float(t[-1]),
+        "target_rate_start_deg_s": float(np.degrees(w[0])),
+        "target_rate_end_deg_s": float(np.degrees(w[-1])),
         "target_rate_decay_time_constant_s": tau,
         "max_cord_peak_tension_N": max(peaks.values()) if peaks else float("nan"),
         "chaser_station_error_max_m": station_error,
         "chaser_delta_v_m_s": float(prop["delta_v_m_s"][-1] - prop["delta_v_m_s"][0]) if prop else 0.0,
         "propellant_kg": float(prop["propellant_kg"][-1] - prop["propellant_kg"][0]) if prop else 0.0,
-        "enclosed_s": metrics.get("enclosed_duration_s"), "captured": metrics.get("captured"),
+        "enclosed_s": metrics.get("enclosed_duration_s"),
+        "captured": metrics.get("captured"),
         "captured_com_in_hull": metrics.get("captured_com_in_hull"),
         "energy_balance_rel_error": metrics.get("energy_balance_rel_error"),
         "wall_time_s": metrics.get("wall_time_s"),
@@ -81,8 +85,14 @@ def _tow_figure(run: Path, log, tow: dict) -> None:
     ax[0].plot(t, thrust, color="0.5", lw=0.8, label="thrust (mean over a control period)")
     ax[0].plot(t, line["winch_tension_N"], lw=0.8, label="line tension at the winch")
     if tow.get("tow_line_tension_rigid_tow_N"):
-        ax[0].hlines(tow["tow_line_tension_rigid_tow_N"], tow["tow_burn_start_s"], tow["tow_cut_off_s"], colors="k",
-                     linestyles="--", label="rigid tow's share")
+        ax[0].hlines(
+            tow["tow_line_tension_rigid_tow_N"],
+            tow["tow_burn_start_s"],
+            tow["tow_cut_off_s"],
+            colors="k",
+            linestyles="--",
+            label="rigid tow's share",
+        )
     ax[0].set_ylabel("force [N]")
     ax[0].legend(fontsize=7)
     ax[1].plot(t, np.linalg.norm(chaser - target, axis=1), label="chaser - target CoM")

@@ -15,6 +15,7 @@ software rendering, a few seconds per picture). Without one the viewer exits wit
 adapter was found" and this script says so (exit 2). ``tools/snapshot.py`` draws a matplotlib
 picture instead where no Vulkan driver can be installed.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -105,12 +106,21 @@ def _eye(log, d, t: float, direction=None, scale: float | None = None):
     target = 0.5 * (lo + hi) if d.has_tether else log.pos[i].mean(axis=0)
     span = float((hi - lo).max()) or 1.0
     offset = np.asarray(direction, dtype=float) * scale * span
-    return rrb.EyeControls3D(kind=rrb.Eye3DKind.Orbital, position=target + offset, look_target=target,
-                             eye_up=(0.0, 0.0, 1.0))
+    return rrb.EyeControls3D(
+        kind=rrb.Eye3DKind.Orbital, position=target + offset, look_target=target, eye_up=(0.0, 0.0, 1.0)
+    )
 
 
-def screenshot(log_path: Path, out: Path, when: str = "amax", size: str = "1600x900", view: str = "all",
-               timeout_s: float = 60.0, eye_direction=None, eye_scale: float | None = None) -> Path:
+def screenshot(
+    log_path: Path,
+    out: Path,
+    when: str = "amax",
+    size: str = "1600x900",
+    view: str = "all",
+    timeout_s: float = 60.0,
+    eye_direction=None,
+    eye_scale: float | None = None,
+) -> Path:
     """Write a PNG screenshot of the viewer at sim time ``when`` ("amax", or seconds)."""
     from rerun.experimental import ViewerClient
 
@@ -120,8 +130,13 @@ def screenshot(log_path: Path, out: Path, when: str = "amax", size: str = "1600x
 
     log = netsim.read_log(log_path)
     d = Derived(log)
-    t = float(log.t[d.i_max_area]) if when == "amax" and d.i_max_area is not None else \
-        float(log.t[-1]) if when == "amax" else float(when)
+    t = (
+        float(log.t[d.i_max_area])
+        if when == "amax" and d.i_max_area is not None
+        else float(log.t[-1])
+        if when == "amax"
+        else float(when)
+    )
     out = out.resolve()
     out.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
@@ -130,9 +145,14 @@ def screenshot(log_path: Path, out: Path, when: str = "amax", size: str = "1600x
         port = _free_port()
         env = dict(os.environ, RERUN_ANALYTICS="0")
         env.setdefault("XDG_RUNTIME_DIR", tmp)
-        viewer = subprocess.Popen([_rerun_exe(), "--headless", "--window-size", size, "--port", str(port),
-                                   "--hide-welcome-screen"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                  env=env, text=True, start_new_session=True)
+        viewer = subprocess.Popen(
+            [_rerun_exe(), "--headless", "--window-size", size, "--port", str(port), "--hide-welcome-screen"],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            env=env,
+            text=True,
+            start_new_session=True,
+        )
         # the venv's `rerun` is a launcher that starts the real binary as a child: end the whole
         # (new, ours only) process group afterwards
         try:
@@ -141,8 +161,11 @@ def screenshot(log_path: Path, out: Path, when: str = "amax", size: str = "1600x
             while client is None:
                 if viewer.poll() is not None:
                     log_text = viewer.stdout.read() if viewer.stdout else ""
-                    hint = " (no Vulkan driver? apt-get install mesa-vulkan-drivers)" \
-                        if "adapter" in log_text.lower() else ""
+                    hint = (
+                        " (no Vulkan driver? apt-get install mesa-vulkan-drivers)"
+                        if "adapter" in log_text.lower()
+                        else ""
+                    )
                     raise RuntimeError(f"the headless viewer exited{hint}:\n{log_text[-2000:]}")
                 try:
                     client = ViewerClient.connect(f"rerun+http://127.0.0.1:{port}/proxy")
@@ -174,12 +197,21 @@ def main(argv=None) -> int:
     p.add_argument("--time", default="amax", help="sim time [s] of the picture, or 'amax' (default)")
     p.add_argument("--size", default="1600x900", help="viewer size in logical points, e.g. 1600x900")
     p.add_argument("--view", choices=["all", "3d"], default="all", help="whole viewer, or the 3D view only")
-    p.add_argument("--eye-dir", type=float, nargs=3, default=None, metavar=("X", "Y", "Z"),
-                   help=f"direction from the scene's middle to the eye (default {EYE_DIRECTION}, "
-                        f"with a tether {TETHER_EYE_DIRECTION})")
-    p.add_argument("--eye-scale", type=float, default=None,
-                   help=f"eye distance per scene size along --eye-dir (default {EYE_SCALE}, "
-                        f"with a tether {TETHER_EYE_SCALE})")
+    p.add_argument(
+        "--eye-dir",
+        type=float,
+        nargs=3,
+        default=None,
+        metavar=("X", "Y", "Z"),
+        help=f"direction from the scene's middle to the eye (default {EYE_DIRECTION}, "
+        f"with a tether {TETHER_EYE_DIRECTION})",
+    )
+    p.add_argument(
+        "--eye-scale",
+        type=float,
+        default=None,
+        help=f"eye distance per scene size along --eye-dir (default {EYE_SCALE}, with a tether {TETHER_EYE_SCALE})",
+    )
     a = p.parse_args(argv)
     try:
         path = screenshot(a.log, a.out, a.time, a.size, a.view, eye_direction=a.eye_dir, eye_scale=a.eye_scale)

@@ -8,6 +8,7 @@ The fallback of tools/screenshot.py where the Rerun viewer cannot render (no Vul
 matplotlib (Agg), one 3D panel per time, with a common scale. ``amax`` is the time of the largest
 mouth area.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -20,8 +21,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 
-def snapshot(log_path: Path, out: Path, times: list[str] | None = None, elev: float = 25.0,
-             azim: float = -60.0, dpi: int = 120) -> Path:
+def snapshot(
+    log_path: Path, out: Path, times: list[str] | None = None, elev: float = 25.0, azim: float = -60.0, dpi: int = 120
+) -> Path:
     from matplotlib.figure import Figure
     from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
@@ -31,8 +33,10 @@ def snapshot(log_path: Path, out: Path, times: list[str] | None = None, elev: fl
     log = netsim.read_log(log_path)
     d = Derived(log)
     times = times or ["0", "amax", str(float(log.t[-1]))]
-    idx = [d.i_max_area if w == "amax" and d.i_max_area is not None else int(np.argmin(np.abs(log.t - float(w))))
-           for w in times]
+    idx = [
+        d.i_max_area if w == "amax" and d.i_max_area is not None else int(np.argmin(np.abs(log.t - float(w))))
+        for w in times
+    ]
     cm = d.is_corner_mass
     links = log.links
     corner_thread = cm[links].any(axis=1)

@@ -1,4 +1,4 @@
-# S4 Monte-Carlo (issue #12): the fixed-cylinder capture under millimetre-scale ejection errors, per
+# S4 Monte-Carlo: the fixed-cylinder capture under millimetre-scale ejection errors, per
 # MuJoCo contact model. A single S4 run is one sample of a chaotic process (README, S4); this gives the
 # distribution of the first-contact, closure and re-opening times instead.
 #   netsim sweep configs/sweeps/capture_cylinder_mc.yaml --out runs/sweeps/s4_mc --workers 2

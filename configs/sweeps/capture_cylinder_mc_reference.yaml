@@ -1,4 +1,4 @@
-# S4 Monte-Carlo on the reference engine (issue #12): the same perturbations as capture_cylinder_mc.yaml
+# S4 Monte-Carlo on the reference engine: the same perturbations as capture_cylinder_mc.yaml
 # (same seed and axes: its first samples), for two normal-force models without friction. A reference
 # S4 run takes 7-15 min on this machine (scipy's stepper with numpy contact functions), so the sample is
 # small: it shows whether the reference's spread is of the MuJoCo spread's size, not its shape.

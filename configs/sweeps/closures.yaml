@@ -1,4 +1,4 @@
-# S8 and S10 (docs/models/scenarios.md) with both closure models (issue #17): closing.model cords (netsim's reeled
+# S8 and S10 (docs/models/scenarios.md) with both closure models: closing.model cords (netsim's reeled
 # cords through rings, the default) and source (the source's constant pull between adjacent closing-path
 # nodes, latched within 1 m: -V source_closure), and the source model's sensitivity to its unpublished
 # pull over 0.3, 1 and 3 N. Every run uses the static spool (the source's).

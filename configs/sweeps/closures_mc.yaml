@@ -1,7 +1,7 @@
-# Outcome probabilities of S8 (both closures) and S10 with each closure model (issue #17), under the S4
+# Outcome probabilities of S8 (both closures) and S10 with each closure model, under the S4
 # study's jitter: each corner mass's speed times a factor drawn normal(1, 0.001), independently per
-# corner, 20 draws, the same draws in every group. The shipped S8 perimeter table once read "escapes at
-# 48.6 s" and the same config, run again after a 1.4e-12 change, stayed captured: a single run is a sample.
+# corner, 20 draws, the same draws in every group. A single run is a sample: a 1.4e-12 relative change in
+# the net's damping frequency turns an S8 escape at 48.6 s into a capture.
 #   netsim sweep configs/sweeps/closures_mc.yaml --out runs/sweeps/closures_mc --workers 2
 #   netsim sweep-plot runs/sweeps/closures_mc        # -> plots/closures_mc.md and .png
 # Cost: 120 runs of 1-3 min of wall time each on 2 cores; points run draw by draw across the groups,

@@ -1,4 +1,4 @@
-# S5 robustness study (issue #12, docs/models/scenarios.md S5): the 20 m net thrown at the tumbling Apollo-like
+# S5 robustness study (docs/models/scenarios.md S5): the 20 m net thrown at the tumbling Apollo-like
 # stage, both scenarios, nominal and every perturbation of the published list, classified by
 # netsim.metrics.capture: envelopment / envelopment >= 10 s / slip-off / fly-away. Each point is
 # `netsim run configs/apollo_tumbling.yaml -V <variants>`; scenario 2 is the `scenario2` variant, and

@@ -1,4 +1,4 @@
-# S13 (issue #20): towing the captured Zenit-2 stage. Every point resumes a capture's end state at 120 s with the
+# S13: towing the captured Zenit-2 stage. Every point resumes a capture's end state at 120 s with the
 # s13_tow variant: an 800 km orbit, station keeping to 150 s while the winch tensions the line to 5 N, a
 # retrograde burn from 150 s cut off at 210 s, coasting to 300 s. Two captured states: the shipped run's
 # (runs/zenit: the threads' skin with speculative contacts, a bag) and the source's knots-only net's

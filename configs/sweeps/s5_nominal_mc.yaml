@@ -1,4 +1,4 @@
-# Outcome probabilities of S5 nominal (issue #17): a capture outcome from one run is a sample (a
+# Outcome probabilities of S5 nominal: a capture outcome from one run is a sample (a
 # 1.4e-12 change of the damping frequency flipped an S5 case). Both scenarios' nominal cases under the
 # S4 study's jitter: each corner mass's speed times a factor drawn normal(1, 0.001), independently per
 # corner, 20 draws. Both envelopment criteria are read from the same runs (capture_outcome_com_in_hull,

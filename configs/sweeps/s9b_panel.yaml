@@ -1,7 +1,7 @@
 # S9b (docs/models/scenarios.md): the 9 m net dropped flat on the fixed 4.9 x 7.2 x 0.12 m solar array, corner-only
 # closure at 1.5 s, 20 s; the lumped net, the lumped net with the threads' skin at both skin contact laws,
-# and the cable net (issue #19): its section points at the threads' contact law and at the knots' (before
-# 2026-12-23), and the fast cable net.
+# and the cable net: its section points at the threads' contact law (the default) and at the knots', and the
+# fast cable net.
 #   netsim sweep configs/sweeps/s9b_panel.yaml --out runs/sweeps/s9b_panel --workers 2
 #   netsim sweep-plot runs/sweeps/s9b_panel          # -> plots/s9b_panel.md and .png
 name: s9b_panel
@@ -13,7 +13,7 @@ axes:
                                    "cable, 4 sections + skin, section points at the knots' law",
                                    "cable, 2 sections, 1 ms, reach 10 m/s (-V cable_net_fast)"]}
       - {path: variants, values: [[], [lumped_skin], [resolved_skin], [cable_net], [cable_net], [cable_net_fast]]}
-      # a cable net's section points with the threads' law (the default since 2026-12-23) or the knots' (before)
+      # a cable net's section points with the threads' law (the default) or the knots'
       - {path: contact.section_point_law, values: [skin, skin, skin, skin, knots, skin]}
 base: ../solar_panel.yaml
 metrics: [captured_quality_index, captured_com_in_hull, closure_time_s, enclosed_duration_s, enclosed_duration_s_com_in_hull,

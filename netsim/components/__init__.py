@@ -4,22 +4,31 @@ Each entry of :data:`REGISTRY` reads its config section(s) and returns the compo
 (or none). Adding a physical part means: its module here, its config section, and one entry below.
 The scene builder and the engine only see :class:`~netsim.lifecycle.Component` objects.
 """
+
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
-
-from netsim.lifecycle import Component, SceneParts
 from netsim.config import Config
+from netsim.lifecycle import Component, SceneParts
 from netsim.net.model import LumpedNet
 
 
 def _net(cfg: Config, net: LumpedNet) -> list[Component]:
     from netsim.components.net import NetComponent
 
-    return [NetComponent(net, cfg.sim.thread_law, cfg.sim.timestep, config=cfg.net,
-                         reach_speed=cfg.sim.thread_reach_speed, retries=cfg.sim.thread_retries,
-                         retry_energy=cfg.sim.thread_retry_energy, turning=cfg.sim.thread_turning_stretch)]
+    return [
+        NetComponent(
+            net,
+            cfg.sim.thread_law,
+            cfg.sim.timestep,
+            config=cfg.net,
+            reach_speed=cfg.sim.thread_reach_speed,
+            retries=cfg.sim.thread_retries,
+            retry_energy=cfg.sim.thread_retry_energy,
+            turning=cfg.sim.thread_turning_stretch,
+        )
+    ]
 
 
 def _target(cfg: Config, net: LumpedNet) -> list[Component]:
@@ -52,9 +61,21 @@ def _target(cfg: Config, net: LumpedNet) -> list[Component]:
 
             extruded, report = overlap_seams(hulls.hulls, cfg.target.seam_overlap)
             hulls = dataclasses.replace(hulls, hulls=extruded, manifest={**hulls.manifest, "seam_overlap": report})
-        return [RigidTarget(asset, hulls, cfg.target, pairs, twins, cfg.sim.timestep,
-                            cfg.contact.mujoco_law, cfg.contact.resolved_omega_h, cfg.contact.skin_law,
-                            cfg.contact.section_point_law, cfg.contact.skin_reach_speed)]
+        return [
+            RigidTarget(
+                asset,
+                hulls,
+                cfg.target,
+                pairs,
+                twins,
+                cfg.sim.timestep,
+                cfg.contact.mujoco_law,
+                cfg.contact.resolved_omega_h,
+                cfg.contact.skin_law,
+                cfg.contact.section_point_law,
+                cfg.contact.skin_reach_speed,
+            )
+        ]
     from netsim.components.target import CylinderTarget
     from netsim.contact.geometry import Cylinder
 
@@ -73,8 +94,16 @@ def _tethered(cfg: Config, net: LumpedNet) -> list[Component]:
         from netsim.components.closing import tether_cord_perimeter
 
         extra = tether_cord_perimeter(cfg, net)
-    parts = tethered_system(cfg.chaser, cfg.winch, cfg.tether, net, cfg.sim.thread_law, cfg.sim.timestep,
-                            with_tether=not cords_are_the_line, extra_line=extra)
+    parts = tethered_system(
+        cfg.chaser,
+        cfg.winch,
+        cfg.tether,
+        net,
+        cfg.sim.thread_law,
+        cfg.sim.timestep,
+        with_tether=not cords_are_the_line,
+        extra_line=extra,
+    )
     if cfg.chaser.propulsion.enabled:
         from netsim.components.propulsion import PropulsionComponent
 
@@ -102,9 +131,18 @@ def _orbit(cfg: Config, net: LumpedNet) -> list[Component]:
     return [OrbitComponent(cfg.orbit, cfg.sim.timestep)]
 
 
-def tethered_system(chaser_cfg, winch_cfg, tether_cfg, net: LumpedNet, law: str, timestep: float,
-                    rings=(), clamped: bool = False, with_tether: bool = True,
-                    extra_line: float = 0.0) -> list[Component]:
+def tethered_system(
+    chaser_cfg,
+    winch_cfg,
+    tether_cfg,
+    net: LumpedNet,
+    law: str,
+    timestep: float,
+    rings=(),
+    clamped: bool = False,
+    with_tether: bool = True,
+    extra_line: float = 0.0,
+) -> list[Component]:
     """Chaser, winch and tether (docs/models/chaser_tether_winch.md#chaser), in build order. ``rings``: world points the massless
     reel cord passes through while no bead is out; ``clamped``: a cantilever root at the port;
     ``with_tether``: False leaves the bead tether out (the closing cords are the line);
@@ -119,8 +157,13 @@ def tethered_system(chaser_cfg, winch_cfg, tether_cfg, net: LumpedNet, law: str,
     chaser = ChaserComponent(chaser_cfg, chaser_centre(chaser_cfg, net), extra_mass=winch_cfg.mass)
     L0 = initial_line_length(d, chaser.port_position0, net.positions[d.attach_node])
     # reel-in stops with the attach node half a segment from the port (or where it started, if closer)
-    winch = WinchComponent(winch_cfg, capacity=max(d.capacity, L0 + d.segment_length) + extra_line,
-                           initial_length=L0 + extra_line, timestep=timestep, min_length=min(L0, 0.5 * d.segment_length))
+    winch = WinchComponent(
+        winch_cfg,
+        capacity=max(d.capacity, L0 + d.segment_length) + extra_line,
+        initial_length=L0 + extra_line,
+        timestep=timestep,
+        min_length=min(L0, 0.5 * d.segment_length),
+    )
     return [chaser, winch, TetherComponent(d, law, timestep)] if with_tether else [chaser, winch]
 
 

@@ -5,13 +5,14 @@ The chaser's body mass at run time includes the cable still on the winch drum (t
 moves a bead's mass between the chaser and the bead when it leaves or returns to the drum), so the
 system's linear momentum is that of the bodies: sum of m v.
 """
+
 from __future__ import annotations
 
 import mujoco
 import numpy as np
 
-from netsim.lifecycle import Component, SceneParts
 from netsim.config import ChaserConfig
+from netsim.lifecycle import Component, SceneParts
 from netsim.tether.kernels import body_point_state
 
 CHASER, PORT = "chaser", "chaser/port"
@@ -39,8 +40,14 @@ class ChaserComponent(Component):
         if not self.fixed:
             body.add_freejoint(name=CHASER)
         half = self.cfg.side / 2.0
-        body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[half, half, half], mass=self.dry_mass,
-                      contype=0, conaffinity=0, rgba=(0.55, 0.55, 0.6, 1.0))
+        body.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[half, half, half],
+            mass=self.dry_mass,
+            contype=0,
+            conaffinity=0,
+            rgba=(0.55, 0.55, 0.6, 1.0),
+        )
         body.add_site(name=PORT, pos=self.port_local)
 
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
@@ -55,7 +62,7 @@ class ChaserComponent(Component):
 
     def initialize(self, engine) -> None:
         if not self.fixed:
-            self.data.qvel[self.dadr: self.dadr + 3] = self.cfg.velocity
+            self.data.qvel[self.dadr : self.dadr + 3] = self.cfg.velocity
 
     # ------------------------------------------------------------------ state
     @property
@@ -70,8 +77,17 @@ class ChaserComponent(Component):
 
     def port_state(self) -> tuple[np.ndarray, np.ndarray]:
         """(world position [3] m, velocity [3] m/s) of the port now (new arrays)."""
-        body_point_state(self.data.qpos, self.data.qvel, self.qadr, self.dadr, self.centre, self.port_local,
-                           self._R, self._p, self._v)
+        body_point_state(
+            self.data.qpos,
+            self.data.qvel,
+            self.qadr,
+            self.dadr,
+            self.centre,
+            self.port_local,
+            self._R,
+            self._p,
+            self._v,
+        )
         return self._p.copy(), self._v.copy()
 
     def port_position(self) -> np.ndarray:
@@ -86,7 +102,7 @@ class ChaserComponent(Component):
         """(position [3] m, quaternion wxyz [4], linear velocity [3] m/s, angular velocity (body) [3] rad/s)."""
         if self.fixed:
             return self.centre.copy(), np.array([1.0, 0, 0, 0]), np.zeros(3), np.zeros(3)
-        q, v = self.data.qpos[self.qadr: self.qadr + 7], self.data.qvel[self.dadr: self.dadr + 6]
+        q, v = self.data.qpos[self.qadr : self.qadr + 7], self.data.qvel[self.dadr : self.dadr + 6]
         return q[:3].copy(), q[3:].copy(), v[:3].copy(), v[3:].copy()
 
     @property
@@ -98,10 +114,18 @@ class ChaserComponent(Component):
         from netsim.observe import Observable, PerSample
 
         now = PerSample(lambda engine: self.state())
-        return [Observable("pose", "m, 1", lambda e: np.concatenate(now(e)[:2]), shape=(7,), encoding="pose",
-                           doc="centre of mass and attitude [x y z qw qx qy qz]"),
-                Observable("velocity_m_s", "m/s", lambda e: now(e)[2], shape=(3,)),
-                Observable("angular_velocity_rad_s", "rad/s", lambda e: now(e)[3], shape=(3,), doc="world frame")]
+        return [
+            Observable(
+                "pose",
+                "m, 1",
+                lambda e: np.concatenate(now(e)[:2]),
+                shape=(7,),
+                encoding="pose",
+                doc="centre of mass and attitude [x y z qw qx qy qz]",
+            ),
+            Observable("velocity_m_s", "m/s", lambda e: now(e)[2], shape=(3,)),
+            Observable("angular_velocity_rad_s", "rad/s", lambda e: now(e)[3], shape=(3,), doc="world frame"),
+        ]
 
     def topology(self) -> dict:
         return {"chaser_mass_kg": self.dry_mass, "chaser_side_m": self.cfg.side}

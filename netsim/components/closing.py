@@ -10,13 +10,14 @@ top-left; side k joins perimeter corner k to k+1; corner masses sit beyond the n
 cord's rest length is its route's length in the flat, fully deployed net (times ``closing.slack``),
 so the cords are slack while the net is stowed and opening.
 """
+
 from __future__ import annotations
 
 import numpy as np
 
-from netsim.lifecycle import Component
 from netsim.components.cord import CordComponent, CordDesign
 from netsim.config import WinchConfig, WinchPhase
+from netsim.lifecycle import Component
 from netsim.scene import names
 
 #: corner-mass order (topology.corner_mass_nodes) of the perimeter's corners, in perimeter order
@@ -115,8 +116,14 @@ class ClosingActivation(Component):
     def observables(self) -> list:
         from netsim.observe import scalar
 
-        return [scalar("activated_s", "s", lambda e: float("nan") if self.activated_at is None else self.activated_at,
-                       doc="when the closure was activated (NaN: not yet)")]
+        return [
+            scalar(
+                "activated_s",
+                "s",
+                lambda e: float("nan") if self.activated_at is None else self.activated_at,
+                doc="when the closure was activated (NaN: not yet)",
+            )
+        ]
 
     def topology(self) -> dict:
         return {"kind": self.cfg.kind, "rings": self.cfg.rings, "activation": self.cfg.activation}
@@ -155,13 +162,34 @@ def closing_system(cfg, net, law: str, timestep: float, chaser_winch=None) -> li
             via = [int(sides[k][p]) for p in rings] if c.kind == "perimeter" else []
             route_nodes = [cm_from, *via, cm_to]
             rest = c.slack * _path_length(flat[route_nodes])
-            wcfg = WinchConfig(schedule=(WinchPhase(start=0.0, mode="locked"),), mass=c.winch_mass,
-                               radius=c.winch_radius, motor_force_limit=c.tension_limit, max_rate=max(c.reel_rate, 0.1))
-            w = WinchComponent(wcfg, capacity=rest, initial_length=rest, timestep=timestep,
-                               min_length=0.05 * rest, prefix=f"closing_{k + 1}/", host_node=cm_from)
-            cord = CordComponent(CordDesign(route=tuple(names.node_site(i) for i in route_nodes[1:]), rest_length=rest,
-                                            axial_stiffness=EA, damping_ratio=c.cord_damping_ratio),
-                                 law, timestep, prefix=f"closing_{k + 1}/", winch=w)
+            wcfg = WinchConfig(
+                schedule=(WinchPhase(start=0.0, mode="locked"),),
+                mass=c.winch_mass,
+                radius=c.winch_radius,
+                motor_force_limit=c.tension_limit,
+                max_rate=max(c.reel_rate, 0.1),
+            )
+            w = WinchComponent(
+                wcfg,
+                capacity=rest,
+                initial_length=rest,
+                timestep=timestep,
+                min_length=0.05 * rest,
+                prefix=f"closing_{k + 1}/",
+                host_node=cm_from,
+            )
+            cord = CordComponent(
+                CordDesign(
+                    route=tuple(names.node_site(i) for i in route_nodes[1:]),
+                    rest_length=rest,
+                    axial_stiffness=EA,
+                    damping_ratio=c.cord_damping_ratio,
+                ),
+                law,
+                timestep,
+                prefix=f"closing_{k + 1}/",
+                winch=w,
+            )
             # the winch's exit is the host corner mass's site: the cord's own route starts after it
             winches.append(w)
             cords.append(cord)
@@ -187,9 +215,22 @@ def closing_system(cfg, net, law: str, timestep: float, chaser_winch=None) -> li
     for k, route_nodes in enumerate(tether_cord_routes(cfg, net)):
         slack = min(c.tether_slack, L_w0) if c.tether_line == "beads" else 0.0
         rest = L_w0 - P - slack + c.slack * _path_length(flat[route_nodes])
-        cords.append(CordComponent(CordDesign(route=tuple(names.node_site(i) for i in route_nodes), rest_length=rest,
-                                              axial_stiffness=EA, damping_ratio=c.cord_damping_ratio, perimeter_from=1),
-                                   law, timestep, prefix=f"closing_{k + 1}/", winch=chaser_winch))
+        cords.append(
+            CordComponent(
+                CordDesign(
+                    route=tuple(names.node_site(i) for i in route_nodes),
+                    rest_length=rest,
+                    axial_stiffness=EA,
+                    damping_ratio=c.cord_damping_ratio,
+                    perimeter_from=1,
+                ),
+                law,
+                timestep,
+                prefix=f"closing_{k + 1}/",
+                winch=chaser_winch,
+            )
+        )
+
     # the reel-in starts by the closing activation: the chaser's winch switches to its PD law (the
     # config's winch.pd_* fields) at activation_time or at first contact + activation_delay
     def reel_pd(t0):
@@ -237,8 +278,15 @@ class CordLine(Component):
         return line_observables(self)
 
     def topology(self) -> dict:
-        return {"n_beads": 0, "segment_length_m": 0.0, "bead_mass_kg": 0.0, "EA_N": self.EA, "EI_Nm2": 0.0,
-                "attach_node": self.centre, "line": "closing cords"}
+        return {
+            "n_beads": 0,
+            "segment_length_m": 0.0,
+            "bead_mass_kg": 0.0,
+            "EA_N": self.EA,
+            "EI_Nm2": 0.0,
+            "attach_node": self.centre,
+            "line": "closing cords",
+        }
 
 
 class SourceClosure(ClosingActivation):
@@ -279,8 +327,9 @@ class SourceClosure(ClosingActivation):
     def add_to_spec(self, spec, parts) -> None:
         self.parts = parts
         for k, (a, b) in enumerate(self.pairs):
-            t = spec.add_tendon(name=self.latch_name(k), limited=1, range=[0.0, 1e6], width=0.004,
-                                rgba=(1.0, 0.6, 0.1, 1.0))
+            t = spec.add_tendon(
+                name=self.latch_name(k), limited=1, range=[0.0, 1e6], width=0.004, rgba=(1.0, 0.6, 0.1, 1.0)
+            )
             t.wrap_site(names.node_site(a))
             t.wrap_site(names.node_site(b))
 
@@ -325,10 +374,10 @@ class SourceClosure(ClosingActivation):
         self._force = self.cfg.source_force * d / np.maximum(dist, fade)[:, None]
         qfrc, qvel = self.data.qfrc_applied, self.data.qvel
         for k, (da, db) in enumerate(self._dadr):
-            qfrc[da: da + 3] += self._force[k]
-            qfrc[db: db + 3] -= self._force[k]
-            self._v_before[k, 0] = qvel[da: da + 3]
-            self._v_before[k, 1] = qvel[db: db + 3]
+            qfrc[da : da + 3] += self._force[k]
+            qfrc[db : db + 3] -= self._force[k]
+            self._v_before[k, 0] = qvel[da : da + 3]
+            self._v_before[k, 1] = qvel[db : db + 3]
 
     def after_step(self, engine) -> None:
         if self.activated_at is None:
@@ -337,18 +386,25 @@ class SourceClosure(ClosingActivation):
         w = 0.0
         for k, (da, db) in enumerate(self._dadr):
             f = self._force[k]
-            w += f @ (self._v_before[k, 0] + qvel[da: da + 3]) - f @ (self._v_before[k, 1] + qvel[db: db + 3])
+            w += f @ (self._v_before[k, 0] + qvel[da : da + 3]) - f @ (self._v_before[k, 1] + qvel[db : db + 3])
         self.pull_work += 0.5 * self.h * w
 
     def observables(self) -> list:
         from netsim.observe import Role, scalar
 
         return super().observables() + [
-            scalar("pull_work_J", "J", lambda e: self.pull_work, Role.SUPPLIED_WORK,
-                   "the constant pull's work since t = 0"),
-            scalar("latched_pairs", "1", lambda e: float(self.latched.sum()))]
+            scalar(
+                "pull_work_J", "J", lambda e: self.pull_work, Role.SUPPLIED_WORK, "the constant pull's work since t = 0"
+            ),
+            scalar("latched_pairs", "1", lambda e: float(self.latched.sum())),
+        ]
 
     def topology(self) -> dict:
-        return {"kind": self.cfg.kind, "rings": self.cfg.rings, "activation": self.cfg.activation,
-                "model": "source", "source_force_N": self.cfg.source_force,
-                "pairs": [[int(a), int(b)] for a, b in self.pairs]}
+        return {
+            "kind": self.cfg.kind,
+            "rings": self.cfg.rings,
+            "activation": self.cfg.activation,
+            "model": "source",
+            "source_force_N": self.cfg.source_force,
+            "pairs": [[int(a), int(b)] for a, b in self.pairs],
+        }

@@ -15,6 +15,7 @@ the limit l <= D + L_rest - L_w(0) holds the rest of the cord to L_rest + (L_w -
 the drum in shortens the cord by the same length. Without a winch, :meth:`CordComponent.set_rest_length`
 moves the limit directly (a programmed reel, for stands and tests).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -22,11 +23,10 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from netsim.lifecycle import Component, SceneParts
-from netsim.components.rows import (LIMIT_TENDON as _LIMIT_TENDON, peak_limit_force, polyline_length, row_force,
-                                    tendon_length_and_rate)
+from netsim.components.rows import LIMIT_TENDON as _LIMIT_TENDON
+from netsim.components.rows import peak_limit_force, polyline_length, row_force, tendon_length_and_rate
 from netsim.laws.tendon_limit import elastic_energy, spring_energy_at_force, thread_solver_parameters
-
+from netsim.lifecycle import Component, SceneParts
 
 
 @dataclass(frozen=True)
@@ -83,8 +83,13 @@ class CordComponent(Component):
     # ------------------------------------------------------------------ build
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
         d = self.design
-        t = spec.add_tendon(name=self.tendon_name, limited=mujoco.mjtLimited.mjLIMITED_TRUE,
-                            range=[0.0, d.rest_length + self._offset], width=d.width, rgba=(0.85, 0.2, 0.2, 1.0))
+        t = spec.add_tendon(
+            name=self.tendon_name,
+            limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+            range=[0.0, d.rest_length + self._offset],
+            width=d.width,
+            rgba=(0.85, 0.2, 0.2, 1.0),
+        )
         for site in self.route:
             t.wrap_site(site)
 
@@ -144,8 +149,17 @@ class CordComponent(Component):
         rings keep their speed). A cord on a winch only (the drum segment is in the tendon: reeling in
         by dL lengthens it by dL)."""
         m, d = self.model, self.data
-        length, own_rate = tendon_length_and_rate(d.ten_length, d.ten_J, m.ten_J_rowadr, m.ten_J_rownnz,
-                                                  m.ten_J_colind, self.tendon, d.qvel, self.h, self.winch.dadr)
+        length, own_rate = tendon_length_and_rate(
+            d.ten_length,
+            d.ten_J,
+            m.ten_J_rowadr,
+            m.ten_J_rownnz,
+            m.ten_J_colind,
+            self.tendon,
+            d.qvel,
+            self.h,
+            self.winch.dadr,
+        )
         stiffness = self.design.axial_stiffness / self.current_rest_length()
         return float(m.tendon_range[self.tendon, 1]) + tension / stiffness - (length + self.h * own_rate)
 
@@ -158,8 +172,9 @@ class CordComponent(Component):
 
     def after_step(self, engine) -> None:
         d = self.data  # one limit row per cord: its force is the tension (the net's compiled peak kernel)
-        self.peak_tension = peak_limit_force(d.efc_force, d.efc_type, d.efc_id, _LIMIT_TENDON, self.tendon,
-                                             self.tendon + 1, self.peak_tension)
+        self.peak_tension = peak_limit_force(
+            d.efc_force, d.efc_type, d.efc_id, _LIMIT_TENDON, self.tendon, self.tendon + 1, self.peak_tension
+        )
 
     def before_sample(self, engine) -> None:
         if self.winch is not None:  # the cord's stiffness EA / L follows the reeled length (once a sample)
@@ -199,15 +214,26 @@ class CordComponent(Component):
     def observables(self) -> list:
         from netsim.observe import Observable, Role, scalar
 
-        return [scalar("length_m", "m", lambda e: self.length(), doc="from its exit to its end"),
-                scalar("rest_length_m", "m", lambda e: self.current_rest_length()),
-                scalar("tension_N", "N", lambda e: self.tension()),
-                scalar("peak_tension_N", "N", lambda e: self.take_peak_tension(), doc="largest since the last sample"),
-                scalar("strain_energy_J", "J", lambda e: self.strain_energy(e), Role.POTENTIAL_ENERGY),
-                Observable("points", "m", lambda e: self.data.site_xpos[self.site_ids].copy(), shape=("points", 3),
-                           encoding="points", doc="the cord's route points, exit to end")]
+        return [
+            scalar("length_m", "m", lambda e: self.length(), doc="from its exit to its end"),
+            scalar("rest_length_m", "m", lambda e: self.current_rest_length()),
+            scalar("tension_N", "N", lambda e: self.tension()),
+            scalar("peak_tension_N", "N", lambda e: self.take_peak_tension(), doc="largest since the last sample"),
+            scalar("strain_energy_J", "J", lambda e: self.strain_energy(e), Role.POTENTIAL_ENERGY),
+            Observable(
+                "points",
+                "m",
+                lambda e: self.data.site_xpos[self.site_ids].copy(),
+                shape=("points", 3),
+                encoding="points",
+                doc="the cord's route points, exit to end",
+            ),
+        ]
 
     def topology(self) -> dict:
-        return {"route": list(self.design.route), "rest_length_m": self.design.rest_length,
-                "axial_stiffness_N": self.design.axial_stiffness,
-                "winch": self.winch.prefix if self.winch is not None else None}
+        return {
+            "route": list(self.design.route),
+            "rest_length_m": self.design.rest_length,
+            "axial_stiffness_N": self.design.axial_stiffness,
+            "winch": self.winch.prefix if self.winch is not None else None,
+        }

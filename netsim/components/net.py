@@ -4,17 +4,19 @@ spatial tendons whose solver parameters come from the tendon-limit law (netsim.l
 Per step it runs the predictive law's activation (compiled, :class:`PointTendonPredictor`) and tracks
 the peak thread tension (compiled); everything else it reads out once per output sample.
 """
+
 from __future__ import annotations
 
 import mujoco
 import numpy as np
 
-from netsim.lifecycle import Component, SceneParts
-from netsim.net.readout import NetReadout
-from netsim.components.rows import LIMIT_TENDON as _LIMIT_TENDON, peak_limit_force
+from netsim.components.rows import LIMIT_TENDON as _LIMIT_TENDON
+from netsim.components.rows import peak_limit_force
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
+from netsim.lifecycle import Component, SceneParts
 from netsim.metrics.energy import kinetic_energy
 from netsim.net.model import LumpedNet
+from netsim.net.readout import NetReadout
 from netsim.scene import collision, names
 from netsim.slender import beam, chain_bending, section
 from netsim.slender.point_body import add_point_body, add_rotor
@@ -42,8 +44,17 @@ class NetComponent(NetReadout, Component):
     #: set from resumable config keys: a resumed run's own, not the checkpoint's (netsim.sim.checkpoint)
     kept_on_restore = ("reach_speed", "retries", "retry_energy", "turning")
 
-    def __init__(self, net: LumpedNet, thread_law: str, timestep: float, config=None, reach_speed: float = 0.0,
-                 retries: int = 0, retry_energy: float = 0.0, turning: bool = False):
+    def __init__(
+        self,
+        net: LumpedNet,
+        thread_law: str,
+        timestep: float,
+        config=None,
+        reach_speed: float = 0.0,
+        retries: int = 0,
+        retry_energy: float = 0.0,
+        turning: bool = False,
+    ):
         from netsim.config import NetConfig
 
         self.net, self.law, self.h = net, thread_law, timestep
@@ -70,8 +81,9 @@ class NetComponent(NetReadout, Component):
         self.applies_forces = self.bending  # the engine then books the beam forces' work
         self._k2 = 2.0 * EI / net.rest_length
         mu = section.linear_density(cfg.density, radius)
-        omega_b = np.array([beam.cantilever_frequency(ei, m, l) if ei > 0 else 1.0
-                            for ei, m, l in zip(EI, mu, net.rest_length)])
+        omega_b = np.array(
+            [beam.cantilever_frequency(ei, m, l) if ei > 0 else 1.0 for ei, m, l in zip(EI, mu, net.rest_length)]
+        )
         self._beta = 2.0 * cfg.bending_damping_ratio / omega_b
         self._fade = cfg.bending_fade_ratio * net.rest_length
         ends = np.zeros(net.n_nodes, bool)
@@ -90,8 +102,15 @@ class NetComponent(NetReadout, Component):
         model of the braid, and none for the corner threads unless net.corner_thread_bending."""
         cfg = self.config
         radius = np.where(corner, cfg.corner_thread_radius, cfg.thread_radius)
-        EI = section.braid_bending_rigidity(cfg.bending, radius, cfg.fibre_modulus, cfg.packing, cfg.fibre_radius,
-                                            cfg.bending_rigidity, cfg.thread_radius)
+        EI = section.braid_bending_rigidity(
+            cfg.bending,
+            radius,
+            cfg.fibre_modulus,
+            cfg.packing,
+            cfg.fibre_radius,
+            cfg.bending_rigidity,
+            cfg.thread_radius,
+        )
         if not cfg.corner_thread_bending:
             EI = np.where(corner, 0.0, EI)
         return radius, EI
@@ -121,14 +140,16 @@ class NetComponent(NetReadout, Component):
             # folded ~150 deg holds far more than the shot (a solid rod on S1c: 684 J against 6.3 J), which
             # the explicit law releases within a few steps and the books show created (1155 J at 0.01 s)
             x = net.positions
-            stowed = chain_bending.bending_forces(x[joints[:, 0]], x[joints[:, 1]], x[joints[:, 2]], self._chain_k,
-                                                  self._chain_ref, self._chain_ref)[3]
+            stowed = chain_bending.bending_forces(
+                x[joints[:, 0]], x[joints[:, 1]], x[joints[:, 2]], self._chain_k, self._chain_ref, self._chain_ref
+            )[3]
             shot = float(kinetic_energy(net.masses, net.velocities))
             if stowed > shot:
                 raise ValueError(
                     f"net.bending = {cfg.bending!r}: the cable net's stowed zig-zag holds {stowed:.4g} J of bending "
                     f"energy, more than the shot's {shot:.4g} J of kinetic energy (the chain law is straight at rest); "
-                    "use a braid's bending ('given' or 'independent_fibres') or the lumped net")
+                    "use a braid's bending ('given' or 'independent_fibres') or the lumped net"
+                )
         self.rotor_nodes = np.zeros(0, dtype=np.int64)
 
     # ------------------------------------------------------------------ build
@@ -136,20 +157,38 @@ class NetComponent(NetReadout, Component):
         net = self.net
         node = collision.node_class(spec)
         for i in range(net.n_nodes):
-            body = add_point_body(spec.worldbody, names.node_body(i), net.positions[i],
-                                  lambda axis, i=i: names.node_joint(i, axis), fixed=bool(net.fixed[i]))
-            body.add_geom(name=names.node_body(i), type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[net.radii[i], 0, 0],
-                          mass=float(net.masses[i]), contype=0, conaffinity=0, default=node,
-                          rgba=CORNER_RGBA if net.is_corner_mass[i] else NET_RGBA)
+            body = add_point_body(
+                spec.worldbody,
+                names.node_body(i),
+                net.positions[i],
+                lambda axis, i=i: names.node_joint(i, axis),
+                fixed=bool(net.fixed[i]),
+            )
+            body.add_geom(
+                name=names.node_body(i),
+                type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                size=[net.radii[i], 0, 0],
+                mass=float(net.masses[i]),
+                contype=0,
+                conaffinity=0,
+                default=node,
+                rgba=CORNER_RGBA if net.is_corner_mass[i] else NET_RGBA,
+            )
             body.add_site(name=names.node_site(i))
         for r in self.rotor_nodes:  # after every node body: the nodes' qpos rows stay their dof rows
-            add_rotor(spec.worldbody, rotor_name(r), net.positions[r], float(self.spin_inertia[r]), float(net.masses[r]))
+            add_rotor(
+                spec.worldbody, rotor_name(r), net.positions[r], float(self.spin_inertia[r]), float(net.masses[r])
+            )
         if self.config.thread_contact == "skin":
             self._add_skin(spec)
         for k, (i, j) in enumerate(net.links):
-            tendon = spec.add_tendon(name=names.thread_tendon(k), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
-                                     range=[0.0, float(net.rest_length[k])], width=0.002,
-                                     rgba=(0.95, 0.95, 0.95, 1.0))
+            tendon = spec.add_tendon(
+                name=names.thread_tendon(k),
+                limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+                range=[0.0, float(net.rest_length[k])],
+                width=0.002,
+                rgba=(0.95, 0.95, 0.95, 1.0),
+            )
             tendon.wrap_site(names.node_site(int(i)))
             tendon.wrap_site(names.node_site(int(j)))
 
@@ -169,8 +208,11 @@ class NetComponent(NetReadout, Component):
         flex.contype, flex.conaffinity = collision.NET | self_contact, self_contact
         flex.condim = 3
         # thread-thread contact (net.thread_self_contact): MuJoCo's sweep-and-prune midphase for a 1D flex
-        flex.selfcollide = (mujoco.mjtFlexSelf.mjFLEXSELF_AUTO if self.config.thread_self_contact
-                            else mujoco.mjtFlexSelf.mjFLEXSELF_NONE)
+        flex.selfcollide = (
+            mujoco.mjtFlexSelf.mjFLEXSELF_AUTO
+            if self.config.thread_self_contact
+            else mujoco.mjtFlexSelf.mjFLEXSELF_NONE
+        )
         flex.priority = collision.NODE_PRIORITY
         flex.rgba = [0.95, 0.95, 0.95, 0.3]
         if self.config.thread_self_contact:
@@ -180,8 +222,9 @@ class NetComponent(NetReadout, Component):
 
     def after_compile(self, model: mujoco.MjModel) -> None:
         ids = self._tendon_ids(model)
-        solref, solimp = thread_solver_parameters(self.law, self.net.stiffness, self.net.damping,
-                                                  model.tendon_invweight0[ids], self.h)
+        solref, solimp = thread_solver_parameters(
+            self.law, self.net.stiffness, self.net.damping, model.tendon_invweight0[ids], self.h
+        )
         model.tendon_solref_lim[ids] = solref
         model.tendon_solimp_lim[ids] = solimp
 
@@ -224,11 +267,23 @@ class NetComponent(NetReadout, Component):
         if self.law == "predictive":
             links = net.links
             self._predictor = PointTendonPredictor(
-                model, tendon_ids, self.qadr[links[:, 0]], self.qadr[links[:, 1]], self.qadr[links[:, 0]],
-                self.qadr[links[:, 1]], net.positions[links[:, 0]],
-                net.positions[links[:, 1]], net.rest_length, net.stiffness, net.damping, self.h,
-                reach_speed=self.reach_speed, retries=self.retries, retry_energy=self.retry_energy,
-                turning=self.turning)
+                model,
+                tendon_ids,
+                self.qadr[links[:, 0]],
+                self.qadr[links[:, 1]],
+                self.qadr[links[:, 0]],
+                self.qadr[links[:, 1]],
+                net.positions[links[:, 0]],
+                net.positions[links[:, 1]],
+                net.rest_length,
+                net.stiffness,
+                net.damping,
+                self.h,
+                reach_speed=self.reach_speed,
+                retries=self.retries,
+                retry_energy=self.retry_energy,
+                turning=self.turning,
+            )
 
     def initialize(self, engine) -> None:
         self._qvel[self._rows] = self.net.velocities[self._free]
@@ -257,14 +312,28 @@ class NetComponent(NetReadout, Component):
 
     def _chain(self, qfrc: np.ndarray) -> float:
         """Add the cable net's bending forces at the current state to ``qfrc``; the energy [J]."""
-        return chain_bending.point_chain_bending(self._qpos, qfrc, self._pos0, self.qadr, self._chain_joints,
-                                                 self._chain_k, self._chain_ref)
+        return chain_bending.point_chain_bending(
+            self._qpos, qfrc, self._pos0, self.qadr, self._chain_joints, self._chain_k, self._chain_ref
+        )
 
     def _beam(self, qfrc: np.ndarray, beta: np.ndarray) -> float:
         """Add the beam forces at the current state to ``qfrc``; the elastic energy [J]."""
-        return beam.beam_forces(self._qpos, self._qvel, qfrc, self.net.links, self.qadr, self.qadr, self._pos0,
-                                self._rot_qadr, self._rot_dadr, self._tangent, self._tangent, self._k2, beta,
-                                self._fade)
+        return beam.beam_forces(
+            self._qpos,
+            self._qvel,
+            qfrc,
+            self.net.links,
+            self.qadr,
+            self.qadr,
+            self._pos0,
+            self._rot_qadr,
+            self._rot_dadr,
+            self._tangent,
+            self._tangent,
+            self._k2,
+            beta,
+            self._fade,
+        )
 
     def bending_energy_now(self) -> float:
         """The threads' bending energy at the current state [J] (0 without bending)."""
@@ -278,15 +347,23 @@ class NetComponent(NetReadout, Component):
         if self.bending or self.chain_bending:
             from netsim.observe import Role, scalar
 
-            out.append(scalar("bending_energy_J", "J", lambda e: self.bending_energy_now(), Role.POTENTIAL_ENERGY,
-                              "the threads' bending energy (netsim.slender.beam)"))
+            out.append(
+                scalar(
+                    "bending_energy_J",
+                    "J",
+                    lambda e: self.bending_energy_now(),
+                    Role.POTENTIAL_ENERGY,
+                    "the threads' bending energy (netsim.slender.beam)",
+                )
+            )
         return out
 
     def after_step(self, engine) -> None:
         d = self.data
         if d.nefc:
-            self.peak_tension = peak_limit_force(d.efc_force, d.efc_type, d.efc_id, _LIMIT_TENDON, 0,
-                                                 self.net.n_threads, self.peak_tension)
+            self.peak_tension = peak_limit_force(
+                d.efc_force, d.efc_type, d.efc_id, _LIMIT_TENDON, 0, self.net.n_threads, self.peak_tension
+            )
 
     # ------------------------------------------------------------------ readout
     @property

@@ -11,14 +11,15 @@ its forces are external to the system, so it declares the system anchored (no mo
 Bodies it does not cover: one with mass and other joints (a slider inside the chaser) is refused unless
 its mass is negligible (the winch's spool body, 1e-6 kg: its mass is the chaser's).
 """
+
 from __future__ import annotations
 
 import mujoco
 import numpy as np
 
-from netsim.lifecycle import Component
 from netsim.config import OrbitConfig
 from netsim.laws import orbit as law
+from netsim.lifecycle import Component
 
 _NEGLIGIBLE_KG = 1e-3  # a body lighter than this may be left out of the field (the winch's slider)
 
@@ -53,8 +54,10 @@ class OrbitComponent(Component):
             elif world_child and types == [free]:
                 rigid.append(b)
             elif model.body_mass[b] > _NEGLIGIBLE_KG:
-                raise ValueError(f"orbit: body {model.body(b).name!r} ({model.body_mass[b]:.3g} kg) has joints the "
-                                 "orbit field does not cover (only point bodies on three world slides and free bodies)")
+                raise ValueError(
+                    f"orbit: body {model.body(b).name!r} ({model.body_mass[b]:.3g} kg) has joints the "
+                    "orbit field does not cover (only point bodies on three world slides and free bodies)"
+                )
         pts = np.array(points, dtype=np.int64)
         self.point_bodies = pts
         self.point_qadr = np.ascontiguousarray(model.jnt_qposadr[model.body_jntadr[pts]], dtype=np.int64)
@@ -69,16 +72,36 @@ class OrbitComponent(Component):
         """The rigid bodies' addresses and the model's inertial fields, read as they are now (a component may
         edit a mass at run time)."""
         m = self.model
-        return (self.rigid_qadr, self.rigid_dadr, self.rigid_bodies, m.body_ipos, m.body_iquat, m.body_inertia,
-                m.body_mass)
+        return (
+            self.rigid_qadr,
+            self.rigid_dadr,
+            self.rigid_bodies,
+            m.body_ipos,
+            m.body_iquat,
+            m.body_inertia,
+            m.body_mass,
+        )
 
     def before_step(self, engine) -> None:
         d = self.data
-        law.point_forces(d.qpos, d.qvel, self.point_qadr, self.point_dadr, self.point_pos0, self.point_bodies,
-                         self.model.body_mass, self.n, self.radial, self.normal, self.h, d.qfrc_applied)
+        law.point_forces(
+            d.qpos,
+            d.qvel,
+            self.point_qadr,
+            self.point_dadr,
+            self.point_pos0,
+            self.point_bodies,
+            self.model.body_mass,
+            self.n,
+            self.radial,
+            self.normal,
+            self.h,
+            d.qfrc_applied,
+        )
         if self.rigid_bodies.size:
-            law.rigid_forces(d.qpos, d.qvel, *self._rigid_args(), self.n, self.radial, self.normal, self.h,
-                             d.qfrc_applied)
+            law.rigid_forces(
+                d.qpos, d.qvel, *self._rigid_args(), self.n, self.radial, self.normal, self.h, d.qfrc_applied
+            )
 
     def potential_now(self) -> float:
         """The orbit field's potential at the current state [J] (tidal and centrifugal, the rigid bodies'
@@ -87,16 +110,24 @@ class OrbitComponent(Component):
         x = self.point_pos0 + np.stack([d.qpos[self.point_qadr + k] for k in range(3)], axis=1)
         U = law.point_potential(x, self.model.body_mass[self.point_bodies], self.n, self.radial, self.normal)
         if self.rigid_bodies.size:  # the kernel's potential, its forces into a scratch array
-            U += law.rigid_forces(d.qpos, d.qvel, *self._rigid_args(), self.n, self.radial, self.normal, self.h,
-                                  np.zeros(self.model.nv))
+            U += law.rigid_forces(
+                d.qpos, d.qvel, *self._rigid_args(), self.n, self.radial, self.normal, self.h, np.zeros(self.model.nv)
+            )
         return U
 
     def observables(self) -> list:
         from netsim.observe import Role, scalar
 
-        return [scalar("potential_J", "J", lambda e: self.potential_now(), Role.POTENTIAL_ENERGY,
-                       "the orbit field's potential: KE + this is the Jacobi integral"),
-                scalar("mean_motion_rad_s", "rad/s", lambda e: self.n)]
+        return [
+            scalar(
+                "potential_J",
+                "J",
+                lambda e: self.potential_now(),
+                Role.POTENTIAL_ENERGY,
+                "the orbit field's potential: KE + this is the Jacobi integral",
+            ),
+            scalar("mean_motion_rad_s", "rad/s", lambda e: self.n),
+        ]
 
     def topology(self) -> dict:
         return {"mean_motion_rad_s": self.n, "radial_axis": list(self.radial), "normal_axis": list(self.normal)}

@@ -20,13 +20,14 @@ momentum check) and books the work of both, h F.(v + v+)/2 per step, as supplied
 delta-v (the thrusters' impulse over the chaser's mass), the total impulse and the propellant, impulse
 / (Isp g0).
 """
+
 from __future__ import annotations
 
 import mujoco
 import numpy as np
 
-from netsim.lifecycle import Component
 from netsim.config import PropulsionConfig
+from netsim.lifecycle import Component
 
 G0_M_S2 = 9.80665  # standard gravity, the specific impulse's unit [m/s^2]
 
@@ -43,8 +44,10 @@ class PropulsionComponent(Component):
         self.h = float(timestep)
         self.period_steps = int(round(cfg.control_period / self.h))
         if self.period_steps < 1 or abs(self.period_steps * self.h - cfg.control_period) > 1e-9 * cfg.control_period:
-            raise ValueError(f"chaser.propulsion.control_period: {cfg.control_period:g} s is not a whole number of "
-                             f"{self.h:g} s steps")
+            raise ValueError(
+                f"chaser.propulsion.control_period: {cfg.control_period:g} s is not a whole number of "
+                f"{self.h:g} s steps"
+            )
         self.phases = cfg.schedule
         self._phase_index = -1
         self._step = 0  # steps since t = 0
@@ -128,10 +131,10 @@ class PropulsionComponent(Component):
         firing = (k < self._on_steps).astype(float)
         thrust_body = cfg.max_thrust * firing * self._sign
         self.thrust_world = R @ thrust_body
-        d.qfrc_applied[self.dadr:self.dadr + 3] += self.thrust_world
+        d.qfrc_applied[self.dadr : self.dadr + 3] += self.thrust_world
         if phase.mode != "free":
             self.wheel_torque = self._attitude_torque(quat, omega)
-            d.qfrc_applied[self.dadr + 3:self.dadr + 6] += self.wheel_torque
+            d.qfrc_applied[self.dadr + 3 : self.dadr + 6] += self.wheel_torque
         else:
             self.wheel_torque = np.zeros(3)
 
@@ -148,7 +151,7 @@ class PropulsionComponent(Component):
 
     def after_step(self, engine) -> None:
         d, h = self.data, self.h
-        v_after = d.qvel[self.dadr:self.dadr + 6]
+        v_after = d.qvel[self.dadr : self.dadr + 6]
         v_sum = self._v_before + v_after
         self.thrust_work += 0.5 * h * float(self.thrust_world @ v_sum[:3])
         self.wheel_work += 0.5 * h * float(self.wheel_torque @ v_sum[3:])
@@ -169,19 +172,39 @@ class PropulsionComponent(Component):
     def observables(self) -> list:
         from netsim.observe import Observable, Role, scalar
 
-        return [Observable("thrust_N", "N", lambda e: self.thrust_world.copy(), shape=(3,),
-                           doc="the thrusters' force in the last step, scene frame"),
-                Observable("thrust_mean_N", "N", lambda e: self.thrust_mean.copy(), shape=(3,),
-                           doc="the thrusters' mean force over the last complete control period, scene frame "
-                           "(the pulses' average: what a sample of thrust_N aliases)"),
-                Observable("wheel_torque_Nm", "N m", lambda e: self.wheel_torque.copy(), shape=(3,),
-                           doc="the reaction wheels' torque in the last step, chaser frame"),
-                scalar("delta_v_m_s", "m/s", lambda e: self.delta_v, doc="the thrusters' impulse over the mass, summed"),
-                scalar("impulse_Ns", "N s", lambda e: self.impulse, doc="the thrusters' total impulse"),
-                scalar("propellant_kg", "kg", lambda e: self.propellant, doc="impulse / (Isp g0)"),
-                scalar("thrust_work_J", "J", lambda e: self.thrust_work, Role.SUPPLIED_WORK),
-                scalar("wheel_work_J", "J", lambda e: self.wheel_work, Role.SUPPLIED_WORK)]
+        return [
+            Observable(
+                "thrust_N",
+                "N",
+                lambda e: self.thrust_world.copy(),
+                shape=(3,),
+                doc="the thrusters' force in the last step, scene frame",
+            ),
+            Observable(
+                "thrust_mean_N",
+                "N",
+                lambda e: self.thrust_mean.copy(),
+                shape=(3,),
+                doc="the thrusters' mean force over the last complete control period, scene frame "
+                "(the pulses' average: what a sample of thrust_N aliases)",
+            ),
+            Observable(
+                "wheel_torque_Nm",
+                "N m",
+                lambda e: self.wheel_torque.copy(),
+                shape=(3,),
+                doc="the reaction wheels' torque in the last step, chaser frame",
+            ),
+            scalar("delta_v_m_s", "m/s", lambda e: self.delta_v, doc="the thrusters' impulse over the mass, summed"),
+            scalar("impulse_Ns", "N s", lambda e: self.impulse, doc="the thrusters' total impulse"),
+            scalar("propellant_kg", "kg", lambda e: self.propellant, doc="impulse / (Isp g0)"),
+            scalar("thrust_work_J", "J", lambda e: self.thrust_work, Role.SUPPLIED_WORK),
+            scalar("wheel_work_J", "J", lambda e: self.wheel_work, Role.SUPPLIED_WORK),
+        ]
 
     def topology(self) -> dict:
-        return {"max_thrust_N": self.cfg.max_thrust, "min_impulse_bit_Ns": self.cfg.min_impulse_bit,
-                "isp_s": self.cfg.isp}
+        return {
+            "max_thrust_N": self.cfg.max_thrust,
+            "min_impulse_bit_Ns": self.cfg.min_impulse_bit,
+            "isp_s": self.cfg.isp,
+        }

@@ -13,6 +13,7 @@ properties (netsim.targets.assets), and the contact of every net node with every
   target's invweight0; the node sphere's priority makes MuJoCo use them. Node-node contacts (``contact.node_node``) go through a second sphere per node with
   the knot-knot parameters (netsim.contact.pairs.twin_pairs).
 """
+
 from __future__ import annotations
 
 from typing import TYPE_CHECKING, cast
@@ -20,12 +21,12 @@ from typing import TYPE_CHECKING, cast
 import mujoco
 import numpy as np
 
-from netsim.lifecycle import Component, SceneParts
 from netsim.components.target import ContactStiffness, node_geom_table
-from netsim.laws.quaternion import euler_xyz_to_quat
-from netsim.laws.rigid_body import torque_free_step
 from netsim.contact.pairs import pair_solver_parameters
 from netsim.contact.speculative import rows_at_true_separation
+from netsim.laws.quaternion import euler_xyz_to_quat
+from netsim.laws.rigid_body import torque_free_step
+from netsim.lifecycle import Component, SceneParts
 from netsim.scene import collision, names
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -55,9 +56,20 @@ class RigidTarget(Component):
     kind = "target"
     skin = None  # set at build: the net component, when its threads carry a collision skin
 
-    def __init__(self, asset, hulls, target_cfg, pairs, twin_pairs, timestep: float, law: str = "resolved",
-                 omega_h: float = 0.3, skin_law: str = "resolved", section_point_law: str = "knots",
-                 skin_reach_speed: float = 0.0):
+    def __init__(
+        self,
+        asset,
+        hulls,
+        target_cfg,
+        pairs,
+        twin_pairs,
+        timestep: float,
+        law: str = "resolved",
+        omega_h: float = 0.3,
+        skin_law: str = "resolved",
+        section_point_law: str = "knots",
+        skin_reach_speed: float = 0.0,
+    ):
         self.asset, self.hulls, self.cfg = asset, hulls, target_cfg
         self.pairs, self.twin_pairs, self.h = pairs, twin_pairs, timestep
         self.law, self.omega_h, self.skin_law = law, omega_h, skin_law
@@ -77,7 +89,9 @@ class RigidTarget(Component):
         spec.option.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
         spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
         a = self.asset
-        body = spec.worldbody.add_body(name=names.TARGET_BODY, pos=np.asarray(self.cfg.position, float), quat=self.quat0)
+        body = spec.worldbody.add_body(
+            name=names.TARGET_BODY, pos=np.asarray(self.cfg.position, float), quat=self.quat0
+        )
         if not self.fixed:
             body.add_freejoint(name=names.TARGET_JOINT)
         I = a.inertia
@@ -86,19 +100,42 @@ class RigidTarget(Component):
         body.ipos = np.zeros(3)
         body.fullinertia = [I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2]]
         mesh = a.load_mesh()
-        spec.add_mesh(name=names.TARGET_VISUAL, uservert=(np.asarray(mesh.vertices) - a.com).ravel().tolist(),
-                      userface=np.asarray(mesh.faces).ravel().tolist())
-        body.add_geom(name=names.TARGET_VISUAL, type=mujoco.mjtGeom.mjGEOM_MESH, meshname=names.TARGET_VISUAL,
-                      contype=0, conaffinity=0, group=VISUAL_GROUP, rgba=VISUAL_RGBA, mass=0.0)
+        spec.add_mesh(
+            name=names.TARGET_VISUAL,
+            uservert=(np.asarray(mesh.vertices) - a.com).ravel().tolist(),
+            userface=np.asarray(mesh.faces).ravel().tolist(),
+        )
+        body.add_geom(
+            name=names.TARGET_VISUAL,
+            type=mujoco.mjtGeom.mjGEOM_MESH,
+            meshname=names.TARGET_VISUAL,
+            contype=0,
+            conaffinity=0,
+            group=VISUAL_GROUP,
+            rgba=VISUAL_RGBA,
+            mass=0.0,
+        )
         for k, (v, f) in enumerate(self.hulls.hulls):
-            spec.add_mesh(name=names.target_hull(k), uservert=(v - a.com).ravel().tolist(),
-                          userface=np.asarray(f).ravel().tolist(),
-                          # a hull overlapped across its seams may hold more vertices than CoACD's cap
-                          maxhullvert=max(self.max_hull_vertices, len(v)),
-                          inertia=mujoco.mjtMeshInertia.mjMESH_INERTIA_CONVEX)
-            body.add_geom(name=names.target_hull(k), type=mujoco.mjtGeom.mjGEOM_MESH, meshname=names.target_hull(k),
-                          contype=collision.TARGET, conaffinity=collision.NET, condim=3,
-                          priority=collision.TARGET_PRIORITY, group=HULL_GROUP, rgba=HULL_RGBA, mass=0.0)
+            spec.add_mesh(
+                name=names.target_hull(k),
+                uservert=(v - a.com).ravel().tolist(),
+                userface=np.asarray(f).ravel().tolist(),
+                # a hull overlapped across its seams may hold more vertices than CoACD's cap
+                maxhullvert=max(self.max_hull_vertices, len(v)),
+                inertia=mujoco.mjtMeshInertia.mjMESH_INERTIA_CONVEX,
+            )
+            body.add_geom(
+                name=names.target_hull(k),
+                type=mujoco.mjtGeom.mjGEOM_MESH,
+                meshname=names.target_hull(k),
+                contype=collision.TARGET,
+                conaffinity=collision.NET,
+                condim=3,
+                priority=collision.TARGET_PRIORITY,
+                group=HULL_GROUP,
+                rgba=HULL_RGBA,
+                mass=0.0,
+            )
         frictional = bool(np.any(self.pairs.mu_k > 0))
         for g in collision.node_geoms(spec):
             g.contype, g.conaffinity = collision.NET, collision.TARGET
@@ -107,9 +144,16 @@ class RigidTarget(Component):
         if self.twin_pairs is not None:
             for i in range(net.n_nodes):
                 nb = spec.body(names.node_body(i))
-                nb.add_geom(name=names.node_node_geom(i), type=mujoco.mjtGeom.mjGEOM_SPHERE,
-                            size=[float(net.radii[i]), 0, 0], mass=0.0, contype=collision.NODE_NODE,
-                            conaffinity=collision.NODE_NODE, condim=1, group=4)
+                nb.add_geom(
+                    name=names.node_node_geom(i),
+                    type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                    size=[float(net.radii[i]), 0, 0],
+                    mass=0.0,
+                    contype=collision.NODE_NODE,
+                    conaffinity=collision.NODE_NODE,
+                    condim=1,
+                    group=4,
+                )
 
     def after_compile(self, model: mujoco.MjModel) -> None:
         n = self.net.n_nodes
@@ -124,7 +168,8 @@ class RigidTarget(Component):
         if self.skin is not None and self.section_point_law == "skin" and self.skin_law != self.law:
             points = np.arange(self.net.n_knots, n)
             solref[points], solimp[points], self.k_eff[points], self.c_eff[points] = pair_solver_parameters(
-                self.pairs.subset(points), w[points], self.h, self.skin_law, self.omega_h)
+                self.pairs.subset(points), w[points], self.h, self.skin_law, self.omega_h
+            )
             self._implicit_nodes[points] = self.skin_law == "implicit"
         gids = np.array([model.geom(names.node_body(i)).id for i in range(n)])
         model.geom_solref[gids] = solref
@@ -141,8 +186,9 @@ class RigidTarget(Component):
             fid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, "net/threads")
             sr, si, k = solref[mid], solimp[mid], float(self.k_eff[mid])
             if self.skin_law != self.law:  # contact.skin_law: the skin's own mapping of the same k_c, c_c
-                s1, i1, k1, _ = pair_solver_parameters(self.pairs.subset(slice(mid, mid + 1)), w[mid:mid + 1], self.h,
-                                                       self.skin_law, self.omega_h)
+                s1, i1, k1, _ = pair_solver_parameters(
+                    self.pairs.subset(slice(mid, mid + 1)), w[mid : mid + 1], self.h, self.skin_law, self.omega_h
+                )
                 sr, si, k = s1[0], i1[0], float(k1[0])
             model.flex_solref[fid] = sr
             k_skin = k
@@ -153,15 +199,20 @@ class RigidTarget(Component):
             model.flex_friction[fid] = [float(np.median(self.pairs.mu_k[knots])), 0.0, 0.0]
         if self.twin_pairs is not None:
             nn = np.array([model.geom(names.node_node_geom(i)).id for i in range(n)])
-            sr, si, k_twin, _ = pair_solver_parameters(self.twin_pairs, 2.0 * model.body_invweight0[node_bodies, 0],
-                                                       self.h, self.law, self.omega_h)
+            sr, si, k_twin, _ = pair_solver_parameters(
+                self.twin_pairs, 2.0 * model.body_invweight0[node_bodies, 0], self.h, self.law, self.omega_h
+            )
             model.geom_solref[nn] = sr
             model.geom_solimp[nn] = si
             model.geom_friction[nn] = 0.0
-        self.contact_stiffness = ContactStiffness(target=self.k_eff, twin=k_twin, skin=k_skin,
-                                                  implicit_knots=self.law == "implicit",
-                                                  implicit_nodes=self._implicit_nodes,
-                                                  implicit_skin=self.skin_law == "implicit")
+        self.contact_stiffness = ContactStiffness(
+            target=self.k_eff,
+            twin=k_twin,
+            skin=k_skin,
+            implicit_knots=self.law == "implicit",
+            implicit_nodes=self._implicit_nodes,
+            implicit_skin=self.skin_law == "implicit",
+        )
 
     @property
     def needs_mid_step(self) -> bool:
@@ -194,9 +245,9 @@ class RigidTarget(Component):
         if self.fixed:
             return
         d = self.data
-        d.qvel[self._vadr:self._vadr + 3] = np.asarray(self.cfg.velocity, float)
+        d.qvel[self._vadr : self._vadr + 3] = np.asarray(self.cfg.velocity, float)
         w_world = np.deg2rad(np.asarray(self.cfg.angular_velocity_deg_s, float))
-        d.qvel[self._vadr + 3:self._vadr + 6] = _mj_quat_to_mat(d.qpos[self._qadr + 3:self._qadr + 7]).T @ w_world
+        d.qvel[self._vadr + 3 : self._vadr + 6] = _mj_quat_to_mat(d.qpos[self._qadr + 3 : self._qadr + 7]).T @ w_world
 
     def spin_about_com(self, omega_body_rad_s) -> None:
         """Set the body's angular velocity [rad/s, body frame] about its centre of mass, its CoM velocity kept
@@ -205,28 +256,29 @@ class RigidTarget(Component):
             raise ValueError("the target is fixed: it cannot be spun")
         m, d = self.model, self.data
         qa, va = self._qadr, self._vadr
-        R = _mj_quat_to_mat(d.qpos[qa + 3:qa + 7])
+        R = _mj_quat_to_mat(d.qpos[qa + 3 : qa + 7])
         lever = R @ m.body_ipos[self.body_id]  # body origin -> CoM, world
-        v_com = d.qvel[va:va + 3] + np.cross(R @ d.qvel[va + 3:va + 6], lever)
+        v_com = d.qvel[va : va + 3] + np.cross(R @ d.qvel[va + 3 : va + 6], lever)
         w = np.asarray(omega_body_rad_s, float)
-        d.qvel[va + 3:va + 6] = w  # a free joint's angular velocity is in the body frame
-        d.qvel[va:va + 3] = v_com - np.cross(R @ w, lever)
+        d.qvel[va + 3 : va + 6] = w  # a free joint's angular velocity is in the body frame
+        d.qvel[va : va + 3] = v_com - np.cross(R @ w, lever)
 
     def before_step(self, engine) -> None:
         if not self.fixed:
             d = self.data
-            self._q0[:] = d.qpos[self._qadr + 3:self._qadr + 7]
-            self._w0[:] = d.qvel[self._vadr + 3:self._vadr + 6]
+            self._q0[:] = d.qpos[self._qadr + 3 : self._qadr + 7]
+            self._w0[:] = d.qvel[self._vadr + 3 : self._vadr + 6]
 
     def after_step(self, engine) -> None:
         if not self.fixed:
             d = self.data
             rot = slice(self._vadr + 3, self._vadr + 6)
             w_plus = d.qvel[rot].copy()
-            q, w, w_start = torque_free_step(self._q0, self._w0, w_plus, self.inertia_body, self._I_inv, self.h,
-                                             ROTATION_SUBSTEPS)
+            q, w, w_start = torque_free_step(
+                self._q0, self._w0, w_plus, self.inertia_body, self._I_inv, self.h, ROTATION_SUBSTEPS
+            )
             self._correct_books(engine, w_plus, w_start, d.qfrc_constraint[rot], d.qfrc_smooth[rot])
-            d.qpos[self._qadr + 3:self._qadr + 7] = q
+            d.qpos[self._qadr + 3 : self._qadr + 7] = q
             d.qvel[rot] = w
 
     def _correct_books(self, engine, w_plus, w_start, torque_constraint, torque_smooth) -> None:
@@ -254,13 +306,18 @@ class RigidTarget(Component):
             pos, quat = np.asarray(self.cfg.position, float), self.quat0.copy()
             vel, w_body = np.zeros(3), np.zeros(3)
         else:
-            pos = d.qpos[self._qadr:self._qadr + 3].copy()
-            quat = d.qpos[self._qadr + 3:self._qadr + 7].copy()
-            vel = d.qvel[self._vadr:self._vadr + 3].copy()
-            w_body = d.qvel[self._vadr + 3:self._vadr + 6].copy()
+            pos = d.qpos[self._qadr : self._qadr + 3].copy()
+            quat = d.qpos[self._qadr + 3 : self._qadr + 7].copy()
+            vel = d.qvel[self._vadr : self._vadr + 3].copy()
+            w_body = d.qvel[self._vadr + 3 : self._vadr + 6].copy()
         R = _mj_quat_to_mat(quat)
-        return {"position_m": pos, "quat": quat / np.linalg.norm(quat), "velocity_m_s": vel,
-                "angular_velocity_rad_s": R @ w_body, "angular_momentum_Nms": R @ (self.inertia_body @ w_body)}
+        return {
+            "position_m": pos,
+            "quat": quat / np.linalg.norm(quat),
+            "velocity_m_s": vel,
+            "angular_velocity_rad_s": R @ w_body,
+            "angular_momentum_Nms": R @ (self.inertia_body @ w_body),
+        }
 
     @property
     def anchored(self) -> bool:
@@ -272,32 +329,59 @@ class RigidTarget(Component):
 
         now = PerSample(lambda engine: self.state())
         return target_contact_observables(self) + [
-            Observable("pose", "m, 1", lambda e: np.concatenate([now(e)["position_m"], now(e)["quat"]]), shape=(7,),
-                       encoding="pose", doc="centre of mass and attitude [x y z qw qx qy qz]"),
+            Observable(
+                "pose",
+                "m, 1",
+                lambda e: np.concatenate([now(e)["position_m"], now(e)["quat"]]),
+                shape=(7,),
+                encoding="pose",
+                doc="centre of mass and attitude [x y z qw qx qy qz]",
+            ),
             Observable("position_m", "m", lambda e: now(e)["position_m"], shape=(3,), doc="centre of mass"),
             Observable("quat", "1", lambda e: now(e)["quat"], shape=(4,), doc="attitude, qw qx qy qz"),
             Observable("velocity_m_s", "m/s", lambda e: now(e)["velocity_m_s"], shape=(3,)),
-            Observable("angular_velocity_rad_s", "rad/s", lambda e: now(e)["angular_velocity_rad_s"], shape=(3,),
-                       doc="world frame"),
-            Observable("angular_momentum_Nms", "N m s", lambda e: now(e)["angular_momentum_Nms"], shape=(3,),
-                       doc="about the centre of mass, world frame")]
+            Observable(
+                "angular_velocity_rad_s",
+                "rad/s",
+                lambda e: now(e)["angular_velocity_rad_s"],
+                shape=(3,),
+                doc="world frame",
+            ),
+            Observable(
+                "angular_momentum_Nms",
+                "N m s",
+                lambda e: now(e)["angular_momentum_Nms"],
+                shape=(3,),
+                doc="about the centre of mass, world frame",
+            ),
+        ]
 
     def topology(self) -> dict:
         """What the log keeps of the target: mass properties, the visual mesh and the hulls' vertices in
         the centre-of-mass frame (replay, capture metrics), and the bounding cylinder if any."""
         a = self.asset
         mesh = a.load_mesh()
-        out = {"kind": "rigid", "name": a.name, "material": a.material, "fixed": self.fixed,
-               "mass_kg": a.mass, "com_body_m": a.com.tolist(), "inertia_kg_m2": a.inertia.tolist(),
-               "mesh_vertices_m": np.round(np.asarray(mesh.vertices) - a.com, 6).tolist(),
-               "mesh_faces": np.asarray(mesh.faces).tolist(),
-               "hull_vertices_m": [np.round(v - a.com, 6).tolist() for v, _ in self.hulls.hulls],
-               "hull_count": len(self.hulls.hulls),
-               "seam_overlap": self.hulls.manifest.get("seam_overlap"),
-               "skin_stiffness_N_per_m": self.contact_stiffness.skin}
+        out = {
+            "kind": "rigid",
+            "name": a.name,
+            "material": a.material,
+            "fixed": self.fixed,
+            "mass_kg": a.mass,
+            "com_body_m": a.com.tolist(),
+            "inertia_kg_m2": a.inertia.tolist(),
+            "mesh_vertices_m": np.round(np.asarray(mesh.vertices) - a.com, 6).tolist(),
+            "mesh_faces": np.asarray(mesh.faces).tolist(),
+            "hull_vertices_m": [np.round(v - a.com, 6).tolist() for v, _ in self.hulls.hulls],
+            "hull_count": len(self.hulls.hulls),
+            "seam_overlap": self.hulls.manifest.get("seam_overlap"),
+            "skin_stiffness_N_per_m": self.contact_stiffness.skin,
+        }
         if a.cylinder:
             c = a.cylinder
-            out["cylinder"] = {"axis": list(map(float, c["axis"])),
-                               "centre_m": (np.asarray(c["centre_m"], float) - a.com).tolist(),
-                               "radius_m": float(c["radius_m"]), "length_m": float(c["length_m"])}
+            out["cylinder"] = {
+                "axis": list(map(float, c["axis"])),
+                "centre_m": (np.asarray(c["centre_m"], float) - a.com).tolist(),
+                "radius_m": float(c["radius_m"]),
+                "length_m": float(c["length_m"]),
+            }
         return out

@@ -1,6 +1,7 @@
 """Compiled readers of MuJoCo's constraint rows and sites, called every step by the components (one
 place; a numpy expression on a handful of rows costs more in call overhead than the step's own work:
 the S7 headline's four closing cords read through numpy took ~7 s of its 140 s)."""
+
 from __future__ import annotations
 
 import mujoco

@@ -14,6 +14,7 @@ Node-node contacts (``contact.node_node``) go through contype/conaffinity, frict
 knot-knot (or bullet) parameters of each geom mixed by MuJoCo (an approximation: the reference
 engine has exact per-pair parameters).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -22,10 +23,10 @@ from typing import TYPE_CHECKING, cast
 import mujoco
 import numpy as np
 
-from netsim.lifecycle import Component, SceneParts
 from netsim.contact.observables import contact_observables
 from netsim.contact.pairs import pair_solver_parameters
 from netsim.laws.tendon_limit import elastic_energy, spring_energy_at_force
+from netsim.lifecycle import Component, SceneParts
 from netsim.scene import collision, names
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -44,9 +45,15 @@ def add_target(spec: mujoco.MjSpec, cylinder, net, node_node: bool, frictional: 
     with friction, 1 without)."""
     spec.option.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
     spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
-    spec.worldbody.add_geom(name=TARGET_GEOM, type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-                            size=[cylinder.radius, 0.5 * cylinder.height, 0], pos=np.asarray(cylinder.centre, float),
-                            contype=0, conaffinity=0, rgba=TARGET_RGBA)
+    spec.worldbody.add_geom(
+        name=TARGET_GEOM,
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        size=[cylinder.radius, 0.5 * cylinder.height, 0],
+        pos=np.asarray(cylinder.centre, float),
+        contype=0,
+        conaffinity=0,
+        rgba=TARGET_RGBA,
+    )
     for g in collision.node_geoms(spec):
         g.contype = 1 if node_node else 0
         g.conaffinity = 1 if node_node else 0
@@ -60,8 +67,15 @@ def _node_geom(i: int) -> str:
     return f"node_{i + 1}"
 
 
-def set_contact_parameters(model: mujoco.MjModel, pairs, twin_pairs, node_body_ids: np.ndarray, timestep: float,
-                           law: str = "implicit", omega_h: float = 0.3) -> ContactStiffness:
+def set_contact_parameters(
+    model: mujoco.MjModel,
+    pairs,
+    twin_pairs,
+    node_body_ids: np.ndarray,
+    timestep: float,
+    law: str = "implicit",
+    omega_h: float = 0.3,
+) -> ContactStiffness:
     """Write the pair solref/solimp/friction from the physical k_c, c_c, mu_k (after compiling), by
     netsim.contact.pairs.pair_solver_parameters; returns the rows' stiffnesses."""
     w = model.body_invweight0[node_body_ids, 0]
@@ -77,8 +91,9 @@ def set_contact_parameters(model: mujoco.MjModel, pairs, twin_pairs, node_body_i
     if twin_pairs is not None:
         # node-node: per-geom parameters of each node against its twin (netsim.contact.pairs.twin_pairs;
         # the w of two equal nodes is 2/m); MuJoCo mixes the two geoms' solrefs
-        geom_ids = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, _node_geom(i))
-                             for i in range(node_body_ids.size)])
+        geom_ids = np.array(
+            [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, _node_geom(i)) for i in range(node_body_ids.size)]
+        )
         sr, si, k_twin, _ = pair_solver_parameters(twin_pairs, 2.0 * w, timestep, law, omega_h)
         model.geom_solref[geom_ids] = sr
         model.geom_solimp[geom_ids] = si
@@ -96,7 +111,7 @@ class ContactStiffness:
     twin: np.ndarray | None = None
     skin: float | None = None
     implicit_knots: bool = False  # the nodes' rows follow the 'implicit' law (contact.mujoco_law)
-    implicit_skin: bool = False   # the skin's rows do (contact.skin_law)
+    implicit_skin: bool = False  # the skin's rows do (contact.skin_law)
     #: [N] each node's row against the target follows the 'implicit' law (a cable net's section points may take
     #: the skin's, contact.section_point_law); None: every node's is the knots' (``implicit_knots``)
     implicit_nodes: np.ndarray | None = None
@@ -141,8 +156,15 @@ def contact_kind(c, is_target: np.ndarray, geom_to_node: np.ndarray) -> tuple[st
     return None, -1, -1
 
 
-def contact_readout(model: mujoco.MjModel, data: mujoco.MjData, is_target: np.ndarray, geom_to_node: np.ndarray,
-                    n_nodes: int, f6: np.ndarray, skin=None) -> dict:
+def contact_readout(
+    model: mujoco.MjModel,
+    data: mujoco.MjData,
+    is_target: np.ndarray,
+    geom_to_node: np.ndarray,
+    n_nodes: int,
+    f6: np.ndarray,
+    skin=None,
+) -> dict:
     """The contacts of the last step: node-target contacts pressing (f_n > 0) and node-node ones, and
     per node the normal force and the friction magnitude against the target [N] (summed over its
     contact points). ``skin``: (links [K, 2], node positions [N, 3]) of the threads' collision skin
@@ -179,8 +201,15 @@ def contact_readout(model: mujoco.MjModel, data: mujoco.MjData, is_target: np.nd
     return {"target_contacts": n_target, "node_contacts": n_node, "normal_force_N": F_n, "friction_force_N": F_t}
 
 
-def contact_elastic_energy(model: mujoco.MjModel, contacts: mujoco.MjData, data: mujoco.MjData, is_target: np.ndarray,
-                           geom_to_node: np.ndarray, stiffness: ContactStiffness, f6: np.ndarray) -> float:
+def contact_elastic_energy(
+    model: mujoco.MjModel,
+    contacts: mujoco.MjData,
+    data: mujoco.MjData,
+    is_target: np.ndarray,
+    geom_to_node: np.ndarray,
+    stiffness: ContactStiffness,
+    f6: np.ndarray,
+) -> float:
     """The contact springs' stored energy [J]: node-target, thread-target (the skin) and node-node
     contacts, each by its row's law (``stiffness.implicit_knots``, ``stiffness.implicit_skin``):
 
@@ -231,11 +260,18 @@ def target_contact_observables(target) -> list:
 
     def read(engine):
         threads = (skin.net.links, skin.positions()) if skin is not None else None
-        out = contact_readout(target.model, target.data, target._is_target, target._geom_to_node,
-                              target.net.n_nodes, target._f6, threads)
-        out["contact_elastic_energy_J"] = contact_elastic_energy(target.model, engine.contacts_now(), target.data,
-                                                                 target._is_target, target._geom_to_node,
-                                                                 target.contact_stiffness, target._f6)
+        out = contact_readout(
+            target.model, target.data, target._is_target, target._geom_to_node, target.net.n_nodes, target._f6, threads
+        )
+        out["contact_elastic_energy_J"] = contact_elastic_energy(
+            target.model,
+            engine.contacts_now(),
+            target.data,
+            target._is_target,
+            target._geom_to_node,
+            target.contact_stiffness,
+            target._f6,
+        )
         return out
 
     return contact_observables(read, elastic=True)
@@ -255,13 +291,19 @@ class CylinderTarget(Component):
 
     def add_to_spec(self, spec: mujoco.MjSpec, parts: SceneParts) -> None:
         self.net = cast("NetReadout", parts.require("net", "the target")).net  # the kind "net" reads out a LumpedNet
-        add_target(spec, self.cylinder, self.net, node_node=self.twin_pairs is not None,
-                   frictional=bool(np.any(self.pairs.mu_k > 0)))
+        add_target(
+            spec,
+            self.cylinder,
+            self.net,
+            node_node=self.twin_pairs is not None,
+            frictional=bool(np.any(self.pairs.mu_k > 0)),
+        )
 
     def after_compile(self, model: mujoco.MjModel) -> None:
         body_ids = np.array([model.body(names.node_body(i)).id for i in range(self.net.n_nodes)])
-        self.contact_stiffness = set_contact_parameters(model, self.pairs, self.twin_pairs, body_ids, self.h, self.law,
-                                                        self.omega_h)
+        self.contact_stiffness = set_contact_parameters(
+            model, self.pairs, self.twin_pairs, body_ids, self.h, self.law, self.omega_h
+        )
 
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         self.model, self.data = model, data

@@ -29,6 +29,7 @@ kinetic energy. Stowing does the reverse. Elements (names are data):
 - ``tether/reel_i``: tendon drum site -> port -> bead i (reel_0: -> rings -> attach node); one is
   active at a time; inactive segments and reels get an unreachable range (no constraint row).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -37,12 +38,13 @@ from typing import TYPE_CHECKING, cast
 import mujoco
 import numpy as np
 
-from netsim.lifecycle import Component, SceneParts
 from netsim.components.chaser import PORT, ChaserComponent
+from netsim.components.rows import LIMIT_TENDON as _LIMIT_TENDON
+from netsim.components.rows import peak_limit_force
 from netsim.components.winch import DRUM_SITE, WinchComponent
 from netsim.config import ChaserConfig, TetherConfig
-from netsim.components.rows import LIMIT_TENDON as _LIMIT_TENDON, peak_limit_force
 from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
+from netsim.lifecycle import Component, SceneParts
 from netsim.scene import names
 from netsim.scene.inertia import make_inertia_editable
 from netsim.slender import section as tp
@@ -115,10 +117,16 @@ def design(tether: TetherConfig, net) -> TetherDesign:
     m_bead = tp.linear_density(tether.density, tether.radius) * l_s
     EA = tp.axial_rigidity(tether.young_modulus, tether.radius)
     return TetherDesign(
-        n_beads=int(np.ceil(tether.max_length / l_s - 1e-9)), segment_length=l_s, bead_mass=m_bead, EA=EA,
+        n_beads=int(np.ceil(tether.max_length / l_s - 1e-9)),
+        segment_length=l_s,
+        bead_mass=m_bead,
+        EA=EA,
         EI=tp.bending_rigidity(tether.young_modulus, tether.radius),
         segment_damping=tp.segment_axial_damping(EA, l_s, m_bead, tether.axial_damping_ratio),
-        attach_node=int(attach), bending=tether.bending, area=float(np.pi * tether.radius**2))
+        attach_node=int(attach),
+        bending=tether.bending,
+        area=float(np.pi * tether.radius**2),
+    )
 
 
 def chaser_centre(chaser: ChaserConfig, net) -> np.ndarray:
@@ -131,8 +139,13 @@ def chaser_centre(chaser: ChaserConfig, net) -> np.ndarray:
 
 def initial_line_length(d: TetherDesign, port, node_position) -> float:
     """The line from the port (through the rings) to the attach node at t = 0 [m]: L_t(0)."""
-    path = np.vstack([np.asarray(port, float)[None], np.asarray(d.rings, float).reshape(-1, 3),
-                      np.asarray(node_position, float)[None]])
+    path = np.vstack(
+        [
+            np.asarray(port, float)[None],
+            np.asarray(d.rings, float).reshape(-1, 3),
+            np.asarray(node_position, float)[None],
+        ]
+    )
     return float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1)))
 
 
@@ -159,8 +172,11 @@ class TetherComponent(Component):
         self.event_energy_gained = 0.0
         # rotational spring EI / l at each bead, l the mean of its two segments (joint k-1 sits at bead k)
         n = design.n_beads
-        self.k_b = (tp.joint_bending_stiffness(design.EI, 0.5 * (self.rest[:-1] + self.rest[1:]))
-                    if design.bending and n > 1 else np.zeros(max(n - 1, 1)))
+        self.k_b = (
+            tp.joint_bending_stiffness(design.EI, 0.5 * (self.rest[:-1] + self.rest[1:]))
+            if design.bending and n > 1
+            else np.zeros(max(n - 1, 1))
+        )
         # the segments' material: damping = relaxation time x stiffness, shared by the reel piece
         self.relaxation_time = design.segment_damping / (design.EA / design.segment_length)
 
@@ -175,24 +191,41 @@ class TetherComponent(Component):
         d = self.design
         port0 = chaser.port_position0
         for i in range(1, d.n_beads + 1):
-            b = add_point_body(spec.worldbody, bead(i, self.prefix), port0,
-                               lambda axis, i=i: f"{bead(i, self.prefix)}_{axis}")
+            b = add_point_body(
+                spec.worldbody, bead(i, self.prefix), port0, lambda axis, i=i: f"{bead(i, self.prefix)}_{axis}"
+            )
             # compiled with the real mass (the rows' invweight0 are those of a released bead); a
             # stowed bead's mass is set negligible at run time
-            b.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.01, 0, 0], mass=d.bead_mass,
-                       contype=0, conaffinity=0, rgba=TETHER_RGBA)
+            b.add_geom(
+                type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                size=[0.01, 0, 0],
+                mass=d.bead_mass,
+                contype=0,
+                conaffinity=0,
+                rgba=TETHER_RGBA,
+            )
             b.add_site(name=bead(i, self.prefix))
         ends = [names.node_site(d.attach_node)] + [bead(i, self.prefix) for i in range(1, d.n_beads + 1)]
         for i in range(1, d.n_beads + 1):
-            t = spec.add_tendon(name=segment(i, self.prefix), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
-                                range=[0.0, UNREACHABLE_M], width=0.003, rgba=TETHER_RGBA)
+            t = spec.add_tendon(
+                name=segment(i, self.prefix),
+                limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+                range=[0.0, UNREACHABLE_M],
+                width=0.003,
+                rgba=TETHER_RGBA,
+            )
             t.wrap_site(ends[i - 1])
             t.wrap_site(ends[i])
         for k, ring in enumerate(d.rings):
             spec.worldbody.add_site(name=f"{self.prefix}tether/ring_{k + 1}", pos=np.asarray(ring, float))
         for i in range(0, d.n_beads + 1):
-            t = spec.add_tendon(name=reel(i, self.prefix), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
-                                range=[0.0, UNREACHABLE_M], width=0.003, rgba=TETHER_RGBA)
+            t = spec.add_tendon(
+                name=reel(i, self.prefix),
+                limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+                range=[0.0, UNREACHABLE_M],
+                width=0.003,
+                rgba=TETHER_RGBA,
+            )
             t.wrap_site(winch.name(DRUM_SITE))
             t.wrap_site(PORT)
             if i == 0:  # a frictionless cord through rings: its length is the sum of the pieces
@@ -205,8 +238,9 @@ class TetherComponent(Component):
         if not d.n_beads:
             return
         seg = np.array([model.tendon(segment(i, self.prefix)).id for i in range(1, d.n_beads + 1)], dtype=np.int64)
-        solref, solimp = thread_solver_parameters(self.row_law, d.EA / self.rest, np.full(seg.size, d.segment_damping),
-                                                  model.tendon_invweight0[seg], self.h)
+        solref, solimp = thread_solver_parameters(
+            self.row_law, d.EA / self.rest, np.full(seg.size, d.segment_damping), model.tendon_invweight0[seg], self.h
+        )
         model.tendon_solref_lim[seg] = solref
         model.tendon_solimp_lim[seg] = solimp
 
@@ -229,7 +263,11 @@ class TetherComponent(Component):
         self.node_qadr, self.node_dadr, self.node_pos0 = net.node_point(d.attach_node)
         self.rings = np.asarray(d.rings, float).reshape(-1, 3)
         self._pts = np.zeros((n + 2, 3))
-        self._tendon_range, self._solref, self._solimp = model.tendon_range, model.tendon_solref_lim, model.tendon_solimp_lim
+        self._tendon_range, self._solref, self._solimp = (
+            model.tendon_range,
+            model.tendon_solref_lim,
+            model.tendon_solimp_lim,
+        )
         self.reel_invweight = model.tendon_invweight0[self.reel_ids].copy()
         self._qpos, self._qvel, self._qfrc = data.qpos, data.qvel, data.qfrc_applied
         self._predictor = None
@@ -237,10 +275,20 @@ class TetherComponent(Component):
             qadr_a = np.concatenate([[self.node_qadr], self.bead_qadr[:-1]])
             dadr_a = np.concatenate([[self.node_dadr], self.bead_dadr[:-1]])
             pos_a = np.vstack([self.node_pos0[None], self.bead_pos0[:-1]])
-            self._predictor = PointTendonPredictor(model, self.segment_ids, qadr_a, self.bead_qadr, dadr_a,
-                                                   self.bead_dadr, pos_a,
-                                                   self.bead_pos0, self.rest, d.EA / self.rest,
-                                                   np.full(n, d.segment_damping), self.h)
+            self._predictor = PointTendonPredictor(
+                model,
+                self.segment_ids,
+                qadr_a,
+                self.bead_qadr,
+                dadr_a,
+                self.bead_dadr,
+                pos_a,
+                self.bead_pos0,
+                self.rest,
+                d.EA / self.rest,
+                np.full(n, d.segment_damping),
+                self.h,
+            )
             self._predictor.eligible[:] = False
             self._predictor.normal_range[:] = UNREACHABLE_M
 
@@ -250,7 +298,7 @@ class TetherComponent(Component):
         m.body_mass[self.bead_body] = STOWED_BEAD_MASS_KG
         v_port = self.chaser.port_state()[1]
         for i in range(d.n_beads):
-            self._qvel[self.bead_dadr[i]: self.bead_dadr[i] + 3] = v_port
+            self._qvel[self.bead_dadr[i] : self.bead_dadr[i] + 3] = v_port
         m.body_mass[self.chaser.body] += d.n_beads * d.bead_mass  # (each tether on the chaser adds its own)
         self.winch.set_cable(d.bead_mass / d.segment_length, d.area, d.n_beads * d.bead_mass)
         self._set_reel_range(0)
@@ -260,19 +308,19 @@ class TetherComponent(Component):
     # ------------------------------------------------------------------ geometry
     def _bead_position(self, i: int) -> np.ndarray:
         a = self.bead_qadr[i]
-        return self.bead_pos0[i] + self._qpos[a: a + 3]
+        return self.bead_pos0[i] + self._qpos[a : a + 3]
 
     def _bead_velocity(self, i: int) -> np.ndarray:
         a = self.bead_dadr[i]
-        return self._qvel[a: a + 3].copy()
+        return self._qvel[a : a + 3].copy()
 
     def node_position(self) -> np.ndarray:
         a = self.node_qadr
-        return self.node_pos0 + (self._qpos[a: a + 3] if a >= 0 else 0.0)
+        return self.node_pos0 + (self._qpos[a : a + 3] if a >= 0 else 0.0)
 
     def node_velocity(self) -> np.ndarray:
         a = self.node_dadr
-        return self._qvel[a: a + 3].copy() if a >= 0 else np.zeros(3)
+        return self._qvel[a : a + 3].copy() if a >= 0 else np.zeros(3)
 
     def bead_positions(self) -> np.ndarray:
         """[k, 3] positions of the released beads (bead 1, nearest the net, first) [m]."""
@@ -332,12 +380,12 @@ class TetherComponent(Component):
         ch = self.chaser
         mb, eps = d.bead_mass, STOWED_BEAD_MASS_KG
         a = self.bead_dadr[bead_index]
-        v_old = self._qvel[a: a + 3].copy()
+        v_old = self._qvel[a : a + 3].copy()
         m_spool = ch.carried_mass()  # every slider in the chaser (several winches) moves with its velocity change
         if ch.fixed:
             v_c = np.zeros(3)
         else:
-            v_c = self._qvel[ch.dadr: ch.dadr + 3].copy()
+            v_c = self._qvel[ch.dadr : ch.dadr + 3].copy()
         M_c = float(m.body_mass[ch.body])
         if to_bead:  # momentum before: (M_c + m_s) v_c + eps v_old; after: (M_c - mb + m_s) v_c' + mb v_bead
             M_new = M_c - mb
@@ -355,8 +403,8 @@ class TetherComponent(Component):
             m.body_mass[self.bead_body[bead_index]] = eps
         m.body_mass[ch.body] = M_new
         if not ch.fixed:
-            self._qvel[ch.dadr: ch.dadr + 3] = v_c_new
-        self._qvel[a: a + 3] = v_bead
+            self._qvel[ch.dadr : ch.dadr + 3] = v_c_new
+        self._qvel[a : a + 3] = v_bead
         winch_event()  # the store's own change (a drum's spin), momentum-neutral by itself
 
     def _line_out(self, bead_index: int, port: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
@@ -394,7 +442,7 @@ class TetherComponent(Component):
         prev, span, dist, e = self._line_out(i, port)
         at = prev - span * (rest / dist) if dist > rest else port
         a = self.bead_qadr[i]
-        self._qpos[a: a + 3] = at - self.bead_pos0[i]
+        self._qpos[a : a + 3] = at - self.bead_pos0[i]
         self._move_mass(i, True, v_port + self.winch.exit_speed(self.design.bead_mass) * e)
         self._tendon_range[self.segment_ids[i], 1] = rest
         self._tendon_range[self.reel_ids[i], 1] = UNREACHABLE_M
@@ -413,7 +461,7 @@ class TetherComponent(Component):
             self._predictor.normal_range[i] = UNREACHABLE_M
         self._move_mass(i, False, np.zeros(3))
         a = self.bead_qadr[i]
-        self._qpos[a: a + 3] = self.chaser.port_position() - self.bead_pos0[i]
+        self._qpos[a : a + 3] = self.chaser.port_position() - self.bead_pos0[i]
         self.released -= 1
         self._set_reel_range(self.released)
 
@@ -437,27 +485,63 @@ class TetherComponent(Component):
             piece, piece_rate = self._reel_piece(port, v_port)
         else:
             end = k - 1
-            qa, da, p0 = ((self.bead_qadr[end], self.bead_dadr[end], self.bead_pos0[end]) if k
-                          else (self.node_qadr, self.node_dadr, self.node_pos0))
-            piece, piece_rate = line_piece(self._qpos, self._qvel, ch.qadr, ch.dadr, ch.centre, ch.port_local, ch._R,
-                                           port, v_port, qa, da, p0)
+            qa, da, p0 = (
+                (self.bead_qadr[end], self.bead_dadr[end], self.bead_pos0[end])
+                if k
+                else (self.node_qadr, self.node_dadr, self.node_pos0)
+            )
+            piece, piece_rate = line_piece(
+                self._qpos, self._qvel, ch.qadr, ch.dadr, ch.centre, ch.port_local, ch._R, port, v_port, qa, da, p0
+            )
         tid = self.reel_ids[k]
         # the reel tendon's length is (D - L_t) + piece: its rate subtracts the drum speed
-        self._reel_stiffness = reel_row(tid, self._reel_upper, max(reel_rest, 0.0), w.drum_offset - L + piece,
-                 piece_rate - float(self._qvel[w.dadr]), MIN_REEL_FRACTION * d.segment_length, d.EA,
-                 self.relaxation_time, float(self.reel_invweight[k]), self.h, self._predictor is not None,
-                 self._tendon_range, self._solref, self._solimp)
+        self._reel_stiffness = reel_row(
+            tid,
+            self._reel_upper,
+            max(reel_rest, 0.0),
+            w.drum_offset - L + piece,
+            piece_rate - float(self._qvel[w.dadr]),
+            MIN_REEL_FRACTION * d.segment_length,
+            d.EA,
+            self.relaxation_time,
+            float(self.reel_invweight[k]),
+            self.h,
+            self._predictor is not None,
+            self._tendon_range,
+            self._solref,
+            self._solimp,
+        )
         if self._predictor is not None and k:
             self._predictor.before_step(self._qpos, self._qvel)
         if d.bending and k:
             l_s = d.segment_length
-            k_reel = (tp.joint_bending_stiffness(d.EI, 0.5 * (self.rest[k - 1] + max(reel_rest, 0.5 * l_s)))
-                      if k else 0.0)
+            k_reel = (
+                tp.joint_bending_stiffness(d.EI, 0.5 * (self.rest[k - 1] + max(reel_rest, 0.5 * l_s))) if k else 0.0
+            )
             k_clamp = tp.joint_bending_stiffness(d.EI, 0.5 * max(reel_rest, 0.5 * l_s)) if d.clamped else 0.0
             self.bending_energy = tether_bending(
-                self._qpos, self._qfrc, self.node_qadr, self.node_dadr, self.node_pos0, self.bead_qadr,
-                self.bead_dadr, self.bead_pos0, k, port, ch._R, ch.qadr, ch.dadr, ch.centre, self.k_b,
-                k_reel, self.rest, l_s, d.clamped, k_clamp, self._pts)
+                self._qpos,
+                self._qfrc,
+                self.node_qadr,
+                self.node_dadr,
+                self.node_pos0,
+                self.bead_qadr,
+                self.bead_dadr,
+                self.bead_pos0,
+                k,
+                port,
+                ch._R,
+                ch.qadr,
+                ch.dadr,
+                ch.centre,
+                self.k_b,
+                k_reel,
+                self.rest,
+                l_s,
+                d.clamped,
+                k_clamp,
+                self._pts,
+            )
         else:
             self.bending_energy = 0.0
 
@@ -469,8 +553,15 @@ class TetherComponent(Component):
         d = self.data
         if not d.nefc:
             return 0.0
-        return peak_limit_force(d.efc_force, d.efc_type, d.efc_id, _LIMIT_TENDON, int(self.reel_ids[self.released]),
-                                int(self.reel_ids[self.released]) + 1, 0.0)
+        return peak_limit_force(
+            d.efc_force,
+            d.efc_type,
+            d.efc_id,
+            _LIMIT_TENDON,
+            int(self.reel_ids[self.released]),
+            int(self.reel_ids[self.released]) + 1,
+            0.0,
+        )
 
     def max_tension(self) -> float:
         """Largest tension of any released segment and of the reel piece in the last step [N]."""
@@ -478,8 +569,9 @@ class TetherComponent(Component):
         if not d.nefc:
             return 0.0
         first = int(self.segment_ids[0]) if self.design.n_beads else int(self.reel_ids[0])
-        return peak_limit_force(d.efc_force, d.efc_type, d.efc_id, _LIMIT_TENDON, first,
-                                int(self.reel_ids[-1]) + 1, 0.0)
+        return peak_limit_force(
+            d.efc_force, d.efc_type, d.efc_id, _LIMIT_TENDON, first, int(self.reel_ids[-1]) + 1, 0.0
+        )
 
     def strain_energy(self) -> float:
         """Elastic energy of the released segments and of the paid-out piece [J]."""
@@ -507,12 +599,26 @@ class TetherComponent(Component):
         return line_observables(self) + [
             scalar("released_beads", "1", lambda e: float(self.released)),
             scalar("bending_energy_J", "J", lambda e: self.bending_energy, Role.POTENTIAL_ENERGY),
-            scalar("strain_energy_J", "J", lambda e: self.strain_energy(), Role.POTENTIAL_ENERGY,
-                   "the released segments' and the reel piece's elastic energy"),
-            scalar("release_energy_J", "J", lambda e: self.event_energy, Role.TRANSFER_ENERGY,
-                   "kinetic energy the bead releases and stows made since t = 0"),
-            scalar("release_energy_gained_J", "J", lambda e: self.event_energy_gained,
-                   doc="the gains alone among release_energy_J"),
+            scalar(
+                "strain_energy_J",
+                "J",
+                lambda e: self.strain_energy(),
+                Role.POTENTIAL_ENERGY,
+                "the released segments' and the reel piece's elastic energy",
+            ),
+            scalar(
+                "release_energy_J",
+                "J",
+                lambda e: self.event_energy,
+                Role.TRANSFER_ENERGY,
+                "kinetic energy the bead releases and stows made since t = 0",
+            ),
+            scalar(
+                "release_energy_gained_J",
+                "J",
+                lambda e: self.event_energy_gained,
+                doc="the gains alone among release_energy_J",
+            ),
         ]
 
     def problems(self, engine) -> str | None:
@@ -522,5 +628,11 @@ class TetherComponent(Component):
 
     def topology(self) -> dict:
         d = self.design
-        return {"n_beads": d.n_beads, "segment_length_m": d.segment_length, "bead_mass_kg": d.bead_mass,
-                "EA_N": d.EA, "EI_Nm2": d.EI, "attach_node": d.attach_node}
+        return {
+            "n_beads": d.n_beads,
+            "segment_length_m": d.segment_length,
+            "bead_mass_kg": d.bead_mass,
+            "EA_N": d.EA,
+            "EI_Nm2": d.EI,
+            "attach_node": d.attach_node,
+        }

@@ -45,6 +45,7 @@ The motor. Modes of the schedule (config ``winch``):
 The motor's work, h f (v + v+)/2 per step, is logged (``motor_work_J``), so the energy books close:
 the drum's kinetic energy is part of the system's (the armature is in the mass matrix).
 """
+
 from __future__ import annotations
 
 from typing import TYPE_CHECKING, cast
@@ -52,11 +53,12 @@ from typing import TYPE_CHECKING, cast
 import mujoco
 import numpy as np
 
-from netsim.lifecycle import Component, SceneParts
 from netsim.components.chaser import CHASER, ChaserComponent
-from netsim.components.rows import EQUALITY as _EQUALITY, row_force
+from netsim.components.rows import EQUALITY as _EQUALITY
+from netsim.components.rows import row_force
 from netsim.config import WinchConfig
 from netsim.laws.tendon_limit import thread_solver_parameters
+from netsim.lifecycle import Component, SceneParts
 from netsim.scene.inertia import make_inertia_editable
 from netsim.tether import spool as spool_law
 
@@ -86,8 +88,16 @@ class WinchComponent(Component):
     kind = "winch"
     applies_forces = True  # the pick-up force and the motor
 
-    def __init__(self, cfg: WinchConfig, capacity: float, initial_length: float, timestep: float,
-                 min_length: float = 0.0, prefix: str = "", host_node: int | None = None):
+    def __init__(
+        self,
+        cfg: WinchConfig,
+        capacity: float,
+        initial_length: float,
+        timestep: float,
+        min_length: float = 0.0,
+        prefix: str = "",
+        host_node: int | None = None,
+    ):
         self.prefix = prefix  # MJCF names: "<prefix>winch/drum" etc., so that a scene can hold several
         # where the winch sits: the chaser (its port is the line's exit), or a net node's body (a corner
         # mass: the node's site is the exit); the slider runs along the host's -z through the exit
@@ -141,20 +151,36 @@ class WinchComponent(Component):
 
             host, exit_local = spec.body(names.node_body(self.host_node)), np.zeros(3)
         body = host.add_body(name=self.name(SPOOL), pos=exit_local + np.array([0.0, 0.0, self.drum_offset]))
-        body.add_joint(name=self.name(DRUM_JOINT), type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, -1.0],
-                       range=[self.min_length, self.capacity], limited=mujoco.mjtLimited.mjLIMITED_TRUE)
+        body.add_joint(
+            name=self.name(DRUM_JOINT),
+            type=mujoco.mjtJoint.mjJNT_SLIDE,
+            axis=[0.0, 0.0, -1.0],
+            range=[self.min_length, self.capacity],
+            limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+        )
         # compiled with the drum's inertia as the slider's mass, so that the compiler's invweight0 of
         # the dof and of the reel tendons are those of the drum; at bind the inertia moves to the
         # armature and the body keeps a negligible mass
-        body.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.01, 0, 0], mass=drum_inertia(self.cfg),
-                      contype=0, conaffinity=0, group=3)
+        body.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_SPHERE,
+            size=[0.01, 0, 0],
+            mass=drum_inertia(self.cfg),
+            contype=0,
+            conaffinity=0,
+            group=3,
+        )
         body.add_site(name=self.name(DRUM_SITE))
         # the motor at its force limit while slipping (ctrl = force on the drum [N], > 0 pays out)
         spec.add_actuator(name=self.name(MOTOR), trntype=mujoco.mjtTrn.mjTRN_JOINT, target=self.name(DRUM_JOINT))
         # the servo: L_t = L_ref (eq_data[0]), a spring-damper (servo_stiffness, critically damped on the
         # drum's inertia) realised by the tendon-limit law's backward-Euler row (set at bind)
-        spec.add_equality(name=self.name(SERVO), type=mujoco.mjtEq.mjEQ_JOINT, name1=self.name(DRUM_JOINT), active=False,
-                          data=np.zeros(12))
+        spec.add_equality(
+            name=self.name(SERVO),
+            type=mujoco.mjtEq.mjEQ_JOINT,
+            name1=self.name(DRUM_JOINT),
+            active=False,
+            data=np.zeros(12),
+        )
 
     def bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         self.model, self.data = model, data
@@ -169,13 +195,18 @@ class WinchComponent(Component):
         self.set_stored_cable_mass(0.0)
         # the line it reels and watches: the bead tether, or the closing cords standing in for it
         # (the kinds "tether", "cord_line", "net" and "cord" are these classes: netsim.components)
-        self.tether = cast("TetherComponent | CordLine | None",
-                           (self.parts.get("tether", self.prefix) or self.parts.get("cord_line", self.prefix))
-                           if self.host_node is None else None)
+        self.tether = cast(
+            "TetherComponent | CordLine | None",
+            (self.parts.get("tether", self.prefix) or self.parts.get("cord_line", self.prefix))
+            if self.host_node is None
+            else None,
+        )
         self.net = cast("NetComponent | None", self.parts.get("net"))
         # the lines this winch reels (cords on its drum): their tensions feed the tension lock
-        self.lines = cast("list[CordComponent]", [c for c in self.parts.components
-                                                  if c.kind == "cord" and getattr(c, "winch", None) is self])
+        self.lines = cast(
+            "list[CordComponent]",
+            [c for c in self.parts.components if c.kind == "cord" and getattr(c, "winch", None) is self],
+        )
 
     def initialize(self, engine) -> None:
         self.data.qpos[self.qadr] = self.initial_length
@@ -243,7 +274,7 @@ class WinchComponent(Component):
             return
         axis = -chaser.up()  # the slider runs along the chaser's -z
         total = chaser.mass + chaser.carried_mass()
-        d.qvel[chaser.dadr: chaser.dadr + 3] -= self.model.body_mass[self.spool_body] * dv * axis / total
+        d.qvel[chaser.dadr : chaser.dadr + 3] -= self.model.body_mass[self.spool_body] * dv * axis / total
 
     def wind(self, mass: float, outward_speed: float) -> None:
         """A piece of ``mass`` [kg] at the port, moving along the line at ``outward_speed`` [m/s] relative to
@@ -306,8 +337,11 @@ class WinchComponent(Component):
         d, cfg, law = self.data, self.cfg, self.law
         self._v_before = float(d.qvel[self.dadr])
         # the static spool's pick-up: the line brings the cable it takes from the store to its speed
-        self._pickup_force = (spool_law.pickup_force(self.cable_linear_density, self._v_before)
-                              if cfg.spool == "static" and self.stored_cable_mass > 0.0 else 0.0)
+        self._pickup_force = (
+            spool_law.pickup_force(self.cable_linear_density, self._v_before)
+            if cfg.spool == "static" and self.stored_cable_mass > 0.0
+            else 0.0
+        )
         if self._pickup_force:
             d.qfrc_applied[self.dadr] += self._pickup_force
         if phase.mode == "free":
@@ -383,7 +417,9 @@ class WinchComponent(Component):
     def _measure(self) -> float:
         if self.law.pd_quantity == "tether_tension":
             return self.tether.winch_tension() if self.tether is not None else 0.0
-        if self.law.pd_quantity == "cord_perimeter":  # docs/models/closing.md#cords-and-rings: the cords' length along the mouth
+        if (
+            self.law.pd_quantity == "cord_perimeter"
+        ):  # docs/models/closing.md#cords-and-rings: the cords' length along the mouth
             return sum(c.perimeter_length() for c in self.lines) / len(self.lines) if self.lines else 0.0
         chaser = cast("ChaserComponent | None", self.parts.get("chaser"))
         assert chaser is not None and self.net is not None, "pd_quantity 'net_distance' reads the chaser and the net"
@@ -401,13 +437,21 @@ class WinchComponent(Component):
             scalar("motor_force_N", "N", lambda e: self.motor_force),
             scalar("motor_work_J", "J", lambda e: self.motor_work, Role.SUPPLIED_WORK, "the motor's work since t = 0"),
             scalar("slipping", "1", lambda e: float(self.slipping), doc="1 while the slip lock is open"),
-            scalar("pickup_work_J", "J", lambda e: self.pickup_work, Role.LOSS_WORK,
-                   "the static spool's pick-up force's work on the line since t = 0 (<= 0)"),
+            scalar(
+                "pickup_work_J",
+                "J",
+                lambda e: self.pickup_work,
+                Role.LOSS_WORK,
+                "the static spool's pick-up force's work on the line since t = 0 (<= 0)",
+            ),
             scalar("drum_radius_m", "m", lambda e: self.drum_radius, doc="where the line leaves the drum"),
         ]
 
     def topology(self) -> dict:
-        return {"winch_drum_inertia_kg": drum_inertia(self.cfg), "winch_capacity_m": self.capacity,
-                "winch_spool": self.cfg.spool,
-                # when the schedule first leaves its opening phase (t_w of D2-D5) [s]; None for one phase
-                "winch_first_switch_s": self.phases[1].start if len(self.phases) > 1 else None}
+        return {
+            "winch_drum_inertia_kg": drum_inertia(self.cfg),
+            "winch_capacity_m": self.capacity,
+            "winch_spool": self.cfg.spool,
+            # when the schedule first leaves its opening phase (t_w of D2-D5) [s]; None for one phase
+            "winch_first_switch_s": self.phases[1].start if len(self.phases) > 1 else None,
+        }

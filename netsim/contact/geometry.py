@@ -6,6 +6,7 @@ feature gives the outward unit normal n and the distance d from the node centre 
 (negative inside). The penetration of a sphere of radius r is delta = r - d. Outside the cylinder d
 is the exact Euclidean distance (continuous, with a continuous normal across face/rim boundaries).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -33,8 +34,11 @@ class Cylinder:
         rel = x - c
         rho = np.hypot(rel[..., 0], rel[..., 1])
         with np.errstate(invalid="ignore", divide="ignore"):
-            radial = np.where(rho[..., None] > 0.0, np.stack([rel[..., 0], rel[..., 1], np.zeros_like(rho)], -1)
-                              / rho[..., None], np.array([1.0, 0.0, 0.0]))
+            radial = np.where(
+                rho[..., None] > 0.0,
+                np.stack([rel[..., 0], rel[..., 1], np.zeros_like(rho)], -1) / rho[..., None],
+                np.array([1.0, 0.0, 0.0]),
+            )
         side = np.where(rel[..., 2] >= 0.0, 1.0, -1.0)
         dr = rho - self.radius
         dz = np.abs(rel[..., 2]) - 0.5 * self.height

@@ -5,6 +5,7 @@ One place owns the mapping from a target's material to the numbers the pair law 
 static friction coefficient and the restitution slope alpha_c. The pair values themselves are config
 fields (``contact.*``), so a scenario can set the published value it uses (S4: Al-net 0.19, S5: 0.15).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -30,11 +31,11 @@ class TargetSurface:
     """What the pair law needs of a target: its elastic constants and, per node type, mu_s and alpha_c."""
 
     material: str
-    young_modulus: float        # E_T [Pa]
-    poisson_ratio: float        # nu_T [-]
-    static_friction_knot: float   # mu_s, net knot on the target [-]
+    young_modulus: float  # E_T [Pa]
+    poisson_ratio: float  # nu_T [-]
+    static_friction_knot: float  # mu_s, net knot on the target [-]
     static_friction_corner: float  # mu_s, aluminium corner mass on the target [-]
-    restitution_slope_knot: float   # alpha_c [s/m]
+    restitution_slope_knot: float  # alpha_c [s/m]
     restitution_slope_corner: float  # alpha_c [s/m]
 
 

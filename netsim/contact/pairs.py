@@ -18,6 +18,7 @@ its material density). Pair quantities:
   half-cycle restitution is e = 1 - alpha_c v_ref (netsim's choice, so that the linear model and the
   Hunt-Crossley family dissipate alike at the reference speed).
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -25,10 +26,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from netsim.laws.contact import (
+    damping_ratio_for_restitution,
+    effective_modulus,
+    effective_shear_modulus,
+    equivalent_radius,
+    hertz_max_penetration,
+    hertz_stiffness,
+)
 from netsim.laws.tendon_limit import thread_solver_parameters
-from netsim.laws.contact import (damping_ratio_for_restitution, effective_modulus,
-                                 effective_shear_modulus, equivalent_radius, hertz_max_penetration,
-                                 hertz_stiffness)
 
 
 @dataclass(frozen=True)
@@ -37,22 +43,22 @@ class PairSet:
 
     i: np.ndarray
     j: np.ndarray
-    radius_sum: np.ndarray   # r_i (+ r_j) [m]: the surfaces touch when the centre distance equals it
-    R_eq: np.ndarray         # [m]
-    k_bar: np.ndarray        # [N/m^1.5]
-    alpha_c: np.ndarray      # [s/m]
-    m_c: np.ndarray          # [kg]: m_i (node-target) or the reduced mass
-    k_lin: np.ndarray        # [N/m]
-    c_lin: np.ndarray        # [N s/m]
-    mu_s: np.ndarray         # [-] (zero for node-node)
-    mu_k: np.ndarray         # [-]
-    G_star: np.ndarray       # [Pa]
+    radius_sum: np.ndarray  # r_i (+ r_j) [m]: the surfaces touch when the centre distance equals it
+    R_eq: np.ndarray  # [m]
+    k_bar: np.ndarray  # [N/m^1.5]
+    alpha_c: np.ndarray  # [s/m]
+    m_c: np.ndarray  # [kg]: m_i (node-target) or the reduced mass
+    k_lin: np.ndarray  # [N/m]
+    c_lin: np.ndarray  # [N s/m]
+    mu_s: np.ndarray  # [-] (zero for node-node)
+    mu_k: np.ndarray  # [-]
+    G_star: np.ndarray  # [Pa]
 
     @property
     def size(self) -> int:
         return int(self.i.size)
 
-    def subset(self, index) -> "PairSet":
+    def subset(self, index) -> PairSet:
         """The pairs at ``index`` (an index array or a slice), every parameter with them."""
         return dataclasses.replace(self, **{f.name: getattr(self, f.name)[index] for f in dataclasses.fields(self)})
 
@@ -79,8 +85,20 @@ def target_pairs(net, contact, surface, young_modulus_net: float) -> PairSet:
     mu_s = np.where(corner, surface.static_friction_corner, surface.static_friction_knot)
     k_lin, c_lin = _linear(k_bar, m, alpha, contact.linear_reference_speed)
     n = net.n_nodes
-    return PairSet(i=np.arange(n), j=np.full(n, -1), radius_sum=r, R_eq=r, k_bar=k_bar, alpha_c=alpha, m_c=m,
-                   k_lin=k_lin, c_lin=c_lin, mu_s=mu_s, mu_k=mu_s / contact.static_to_kinetic, G_star=G_star)
+    return PairSet(
+        i=np.arange(n),
+        j=np.full(n, -1),
+        radius_sum=r,
+        R_eq=r,
+        k_bar=k_bar,
+        alpha_c=alpha,
+        m_c=m,
+        k_lin=k_lin,
+        c_lin=c_lin,
+        mu_s=mu_s,
+        mu_k=mu_s / contact.static_to_kinetic,
+        G_star=G_star,
+    )
 
 
 def node_pairs(net, contact, young_modulus_net: float) -> PairSet:
@@ -94,13 +112,26 @@ def node_pairs(net, contact, young_modulus_net: float) -> PairSet:
     R_eq = equivalent_radius(r[i], r[j])
     k_bar = hertz_stiffness(R_eq, effective_modulus(E[i], nu[i], E[j], nu[j]), contact.hertz_divisor)
     n_corner = corner[i].astype(int) + corner[j].astype(int)
-    alpha = np.choose(n_corner, [contact.restitution_slope_net_net, contact.restitution_slope_al_net,
-                                 contact.restitution_slope_al_al])
+    alpha = np.choose(
+        n_corner, [contact.restitution_slope_net_net, contact.restitution_slope_al_net, contact.restitution_slope_al_al]
+    )
     m_c = m[i] * m[j] / (m[i] + m[j])
     k_lin, c_lin = _linear(k_bar, m_c, alpha, contact.linear_reference_speed)
     zero = np.zeros(i.size)
-    return PairSet(i=i, j=j, radius_sum=r[i] + r[j], R_eq=R_eq, k_bar=k_bar, alpha_c=alpha, m_c=m_c,
-                   k_lin=k_lin, c_lin=c_lin, mu_s=zero, mu_k=zero, G_star=zero)
+    return PairSet(
+        i=i,
+        j=j,
+        radius_sum=r[i] + r[j],
+        R_eq=R_eq,
+        k_bar=k_bar,
+        alpha_c=alpha,
+        m_c=m_c,
+        k_lin=k_lin,
+        c_lin=c_lin,
+        mu_s=zero,
+        mu_k=zero,
+        G_star=zero,
+    )
 
 
 def twin_pairs(net, contact, young_modulus_net: float) -> PairSet:
@@ -116,12 +147,25 @@ def twin_pairs(net, contact, young_modulus_net: float) -> PairSet:
     k_lin, c_lin = _linear(k_bar, m_c, alpha, contact.linear_reference_speed)
     idx = np.arange(net.n_nodes)
     zero = np.zeros(idx.size)
-    return PairSet(i=idx, j=idx, radius_sum=2 * r, R_eq=0.5 * r, k_bar=k_bar, alpha_c=alpha, m_c=m_c,
-                   k_lin=k_lin, c_lin=c_lin, mu_s=zero, mu_k=zero, G_star=zero)
+    return PairSet(
+        i=idx,
+        j=idx,
+        radius_sum=2 * r,
+        R_eq=0.5 * r,
+        k_bar=k_bar,
+        alpha_c=alpha,
+        m_c=m_c,
+        k_lin=k_lin,
+        c_lin=c_lin,
+        mu_s=zero,
+        mu_k=zero,
+        G_star=zero,
+    )
 
 
-def pair_solver_parameters(pairs: PairSet, invweight: np.ndarray, timestep: float, law: str,
-                           omega_h: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def pair_solver_parameters(
+    pairs: PairSet, invweight: np.ndarray, timestep: float, law: str, omega_h: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(solref [P, 2], solimp [P, 5], k [P] N/m, c [P] N s/m) of MuJoCo contact rows for ``pairs``.
 
     The one place that turns the linear contact law (k_c, c_c) into MuJoCo's solver parameters.

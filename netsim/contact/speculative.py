@@ -13,6 +13,7 @@ speed: a discrete contact's late detection turned into a rebound (tests/test_thr
 The impedance I must not depend on r (solimp's dmin = dmax, as the implicit law sets them), or the row's
 regulariser would still be the margin's.
 """
+
 from __future__ import annotations
 
 import numpy as np

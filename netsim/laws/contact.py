@@ -50,11 +50,12 @@ with Brent's method in the variable w = -ln(1 - e z) (which resolves roots withi
 for small e), bracketed by halving from z = 0.75 (1 - e) until g < 0 and doubling until g > 0. e = 1 gives lambda = 0; e <= 0 (alpha_c v0 >= 1)
 has no finite solution (a plastic impact) and raises ValueError.
 """
+
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Callable
 
 import numpy as np
 from scipy.optimize import brentq
@@ -101,7 +102,9 @@ def hertz_stiffness(R_eq, E_star, lumping_divisor=1.0):
 def hertz_max_penetration(k_bar, m, v0, n=1.5):
     """Maximum penetration [m] of an undamped Hertz impact (F = k_bar delta^n), mass m [kg], speed v0:
     delta_max = ((n + 1) m v0^2 / (2 k_bar))^(1/(n+1)) (= (5 m v0^2 / (4 k_bar))^0.4 for n = 1.5)."""
-    return ((n + 1.0) * np.asarray(m, float) * np.asarray(v0, float) ** 2 / (2.0 * np.asarray(k_bar, float))) ** (1.0 / (n + 1.0))
+    return ((n + 1.0) * np.asarray(m, float) * np.asarray(v0, float) ** 2 / (2.0 * np.asarray(k_bar, float))) ** (
+        1.0 / (n + 1.0)
+    )
 
 
 def hertz_penetration(F_n, k_bar, n=1.5):
@@ -150,6 +153,7 @@ def zhang_sharf_z(e: float) -> float:
         raise ValueError(f"restitution e = {e} outside (0, 1]: alpha_c v0 must be < 1 for Zhang-Sharf")
     if e == 1.0:
         return 0.0
+
     # Solve in w = -ln(1 - e z) in (0, inf): for small e the root lies within ~exp(-1/e) of 1/e,
     # which z cannot resolve in floating point but w can.
     def gw(w):
@@ -179,7 +183,7 @@ def restitution_of_lambda(lam, k_bar, v0):
             out[idx] = 1.0
             continue
         top = min(1.0, 1.0 / z) * (1.0 - 1e-14)
-        f = lambda e: _g(z, e)  # noqa: E731  (increasing in e, < 0 at e = 0, > 0 near the top)
+        f = lambda e: _g(z, e)  # noqa: E731, B023  (used in this iteration only; increasing in e, < 0 at e = 0)
         out[idx] = brentq(f, 0.0, top, xtol=1e-300, rtol=4 * np.finfo(float).eps) if f(top) > 0 else top
     return out if out.ndim else float(out)
 
@@ -212,8 +216,9 @@ def _lam_lankarani_nikravesh(k_bar, alpha_c, v0):
 
 
 def _lam_zhang_sharf(k_bar, alpha_c, v0):
-    k_bar, alpha_c, v0 = np.broadcast_arrays(np.asarray(k_bar, float), np.asarray(alpha_c, float),
-                                             np.asarray(v0, float))
+    k_bar, alpha_c, v0 = np.broadcast_arrays(
+        np.asarray(k_bar, float), np.asarray(alpha_c, float), np.asarray(v0, float)
+    )
     out = np.empty(v0.shape)
     for idx in np.ndindex(v0.shape):
         v = float(v0[idx])
@@ -264,8 +269,10 @@ def _hc_family(model: str) -> Callable:
         return np.maximum(0.0, dn * (params.k_bar + lam * np.asarray(delta_dot, float)))
 
     force.__name__ = f"{model}_force"
-    force.__doc__ = (f"{model} normal force [N]: max(0, k_bar delta^n + lambda delta^n delta_dot), lambda "
-                     f"from v0 [m/s] (see module docstring); 0 where delta <= 0. Never pulls.")
+    force.__doc__ = (
+        f"{model} normal force [N]: max(0, k_bar delta^n + lambda delta^n delta_dot), lambda "
+        f"from v0 [m/s] (see module docstring); 0 where delta <= 0. Never pulls."
+    )
     return force
 
 
@@ -296,8 +303,9 @@ def intended_restitution(alpha_c, v0):
 # ----------------------------------------------------------------------------- 1-D impact
 
 
-def simulate_impact(model: str, params: ContactParams, m: float, v0: float, rtol: float = 1e-11,
-                    n_samples: int = 4001) -> dict:
+def simulate_impact(
+    model: str, params: ContactParams, m: float, v0: float, rtol: float = 1e-11, n_samples: int = 4001
+) -> dict:
     """Integrate one sphere-plane impact in 1-D: m delta_ddot = -F_n(delta, delta_dot, v0), from
     delta = 0, delta_dot = v0 [m/s] > 0 until separation (delta back to 0), mass m [kg].
 
@@ -319,9 +327,17 @@ def simulate_impact(model: str, params: ContactParams, m: float, v0: float, rtol
     separation.terminal, separation.direction = True, -1  # type: ignore[attr-defined]
     from scipy.integrate import solve_ivp
 
-    sol = solve_ivp(rhs, (0.0, 100.0 * t_scale), [0.0, v0], method="DOP853", rtol=rtol,
-                    atol=[1e-3 * rtol * d_scale, 1e-3 * rtol * v0], events=separation, dense_output=True,
-                    max_step=t_scale / 50)
+    sol = solve_ivp(
+        rhs,
+        (0.0, 100.0 * t_scale),
+        [0.0, v0],
+        method="DOP853",
+        rtol=rtol,
+        atol=[1e-3 * rtol * d_scale, 1e-3 * rtol * v0],
+        events=separation,
+        dense_output=True,
+        max_step=t_scale / 50,
+    )
     if not sol.t_events[0].size:
         raise RuntimeError(f"{model}: no separation within {100 * t_scale:g} s")
     t_sep = float(sol.t_events[0][0])
@@ -333,6 +349,14 @@ def simulate_impact(model: str, params: ContactParams, m: float, v0: float, rtol
     force = np.array([float(f(d, dd, v0, params)) for d, dd in zip(Y[0], Y[1])])
     # the force law at the separation instant itself, evaluated just inside the contact
     f_end = float(f(max(y_sep[0], 0.0) + 1e-12 * d_scale, y_sep[1], v0, params))
-    return {"e": float(-y_sep[1] / v0), "contact_time_s": t_sep, "delta_max_m": float(delta.max()),
-            "force_min_N": float(min(force[1:-1].min(), f_end)), "force_max_N": float(force.max()),
-            "t": t, "delta": Y[0], "delta_dot": Y[1], "force": force}
+    return {
+        "e": float(-y_sep[1] / v0),
+        "contact_time_s": t_sep,
+        "delta_max_m": float(delta.max()),
+        "force_min_N": float(min(force[1:-1].min(), f_end)),
+        "force_max_N": float(force.max()),
+        "t": t,
+        "delta": Y[0],
+        "delta_dot": Y[1],
+        "force": force,
+    }

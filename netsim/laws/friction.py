@@ -62,6 +62,7 @@ trial force and sliding deflection (:func:`bristle_sticks`, :func:`bristle_trial
 :func:`bristle_slide_deflection`) in its own mode decisions, which add a slip-stop function, slow
 "creep" starts and a chatter regularisation to the switching of this module (see that module).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -86,10 +87,10 @@ class BristleParams:
 
 
 class BristleOutput(NamedTuple):
-    force: np.ndarray      # [..., d] friction force on the body [N]
-    s_dot: np.ndarray      # [..., d] bristle deflection rate [m/s]
-    s: np.ndarray          # [..., d] consistent bristle state [m] (projected while sliding)
-    sticking: np.ndarray   # [...] bool
+    force: np.ndarray  # [..., d] friction force on the body [N]
+    s_dot: np.ndarray  # [..., d] bristle deflection rate [m/s]
+    s: np.ndarray  # [..., d] consistent bristle state [m] (projected while sliding)
+    sticking: np.ndarray  # [...] bool
 
 
 # ----------------------------------------------------------------------------- Coulomb
@@ -143,15 +144,18 @@ def johnson_tangential_stiffness(R_eq, delta, G_star):
     """Mindlin/Johnson tangential stiffness k_t = 8 sqrt(R_eq delta) G* [N/m] of a Hertz contact with
     equivalent radius R_eq [m], normal penetration delta [m] (>= 0) and effective shear modulus
     G* [Pa] (netsim.laws.contact.effective_shear_modulus)."""
-    return 8.0 * np.sqrt(np.asarray(R_eq, float) * np.maximum(np.asarray(delta, float), 0.0)) * np.asarray(G_star, float)
+    return (
+        8.0 * np.sqrt(np.asarray(R_eq, float) * np.maximum(np.asarray(delta, float), 0.0)) * np.asarray(G_star, float)
+    )
 
 
 def johnson_params(R_eq, delta, G_star, mu_s, mu_k, v_d, c_t=0.0) -> BristleParams:
     """Bristle parameters of the Johnson micro-slip model: k_br = k_t(delta), c_br = c_t (default 0:
     F_t = k_t delta_t exactly while sticking), with the Coulomb cap and switch of the bristle model.
     Recompute when delta changes (k_t depends on the current normal penetration)."""
-    return BristleParams(k_br=johnson_tangential_stiffness(R_eq, delta, G_star), c_br=c_t,
-                         mu_s=mu_s, mu_k=mu_k, v_d=v_d)
+    return BristleParams(
+        k_br=johnson_tangential_stiffness(R_eq, delta, G_star), c_br=c_t, mu_s=mu_s, mu_k=mu_k, v_d=v_d
+    )
 
 
 # ----------------------------------------------------------------------------- bristle: the law's pieces
@@ -294,10 +298,10 @@ def bristle_decide(s, v_t, F_n, p: BristleParams, sticking_before=None, fast_bef
     F_n = np.asarray(F_n, float)
     direction = _slip_direction(v_t, s)
     if sticking_before is not None:
-        mu_before = regime_coefficient(fast_before if fast_before is not None else _norm(v_t) > p.v_d,
-                                       p.mu_s, p.mu_k)
-        s = np.where(np.asarray(sticking_before, bool)[..., None], s,
-                     bristle_slide_deflection(mu_before, F_n, p.k_br, direction))
+        mu_before = regime_coefficient(fast_before if fast_before is not None else _norm(v_t) > p.v_d, p.mu_s, p.mu_k)
+        s = np.where(
+            np.asarray(sticking_before, bool)[..., None], s, bristle_slide_deflection(mu_before, F_n, p.k_br, direction)
+        )
     fast = _norm(v_t) > p.v_d if fast is None else np.asarray(fast, bool)
     mu = regime_coefficient(fast, p.mu_s, p.mu_k)
     sticking = bristle_sticks(s, v_t, F_n, mu, p)

@@ -24,6 +24,7 @@ implicit midpoint of the Coriolis term, solved in closed form): the Coriolis kic
 rotation, norm-preserving, and the whole scheme second order and time-reversible for free bodies
 (netsim.verify.orbit: cw_drift, jacobi).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -84,8 +85,9 @@ def point_forces(qpos, qvel, qadr, dadr, pos0, body, body_mass, n, radial, norma
         tx = 3.0 * n2 * xr * radial[0] - n2 * xn * normal[0]
         ty = 3.0 * n2 * xr * radial[1] - n2 * xn * normal[1]
         tz = 3.0 * n2 * xr * radial[2] - n2 * xn * normal[2]
-        wx, wy, wz = _midpoint_velocity(qvel[j], qvel[j + 1], qvel[j + 2], 0.5 * h * tx, 0.5 * h * ty, 0.5 * h * tz,
-                                        ox, oy, oz)
+        wx, wy, wz = _midpoint_velocity(
+            qvel[j], qvel[j + 1], qvel[j + 2], 0.5 * h * tx, 0.5 * h * ty, 0.5 * h * tz, ox, oy, oz
+        )
         # Coriolis -2 Omega x w
         cx = -2.0 * n * (normal[1] * wz - normal[2] * wy)
         cy = -2.0 * n * (normal[2] * wx - normal[0] * wz)
@@ -114,10 +116,18 @@ def rigid_force_torque(x_com, v_com, omega, inertia_world, m, n, radial, normal,
     w = (u - np.cross(o, u) + (o @ u) * o) / (1.0 + o @ o)
     force = m * (tidal - 2.0 * np.cross(Om, w))
     I = inertia_world
-    torque = (3 * n**2 * np.cross(radial, I @ radial) - n**2 * np.cross(normal, I @ normal)
-              - np.cross(Om, I @ omega) - np.cross(omega, I @ Om) + I @ np.cross(omega, Om))
-    U = (m * (-1.5 * n**2 * (radial @ x_com) ** 2 + 0.5 * n**2 * (normal @ x_com) ** 2)
-         + 1.5 * n**2 * radial @ I @ radial - 0.5 * n**2 * normal @ I @ normal)
+    torque = (
+        3 * n**2 * np.cross(radial, I @ radial)
+        - n**2 * np.cross(normal, I @ normal)
+        - np.cross(Om, I @ omega)
+        - np.cross(omega, I @ Om)
+        + I @ np.cross(omega, Om)
+    )
+    U = (
+        m * (-1.5 * n**2 * (radial @ x_com) ** 2 + 0.5 * n**2 * (normal @ x_com) ** 2)
+        + 1.5 * n**2 * radial @ I @ radial
+        - 0.5 * n**2 * normal @ I @ normal
+    )
     return force, torque, float(U)
 
 
@@ -127,8 +137,9 @@ def _cross(a, b):
 
 
 @njit(cache=True)
-def rigid_forces(qpos, qvel, qadr, dadr, body, body_ipos, body_iquat, body_inertia, body_mass, n, radial, normal,
-                 h, qfrc):
+def rigid_forces(
+    qpos, qvel, qadr, dadr, body, body_ipos, body_iquat, body_inertia, body_mass, n, radial, normal, h, qfrc
+):
     """Adds the orbit force and torques on free-joint bodies to ``qfrc``; returns their potential U [J]
     (the compiled form of :func:`rigid_force_torque`, per body: qadr, dadr its free joint's addresses, body
     its id in the model's inertial fields: body_ipos and body_iquat its inertia frame in the body frame,
@@ -137,15 +148,15 @@ def rigid_forces(qpos, qvel, qadr, dadr, body, body_ipos, body_iquat, body_inert
     Om = n * normal
     for k in range(qadr.shape[0]):
         qa, da, b = qadr[k], dadr[k], body[k]
-        q = qpos[qa + 3:qa + 7]
+        q = qpos[qa + 3 : qa + 7]
         R = np.empty((3, 3))
         quat_to_mat_into(q / np.sqrt(q @ q), R)
         Ri = np.empty((3, 3))
         quat_to_mat_into(body_iquat[b], Ri)
         lever = R @ body_ipos[b]
-        omega = R @ qvel[da + 3:da + 6]
-        x_com = qpos[qa:qa + 3] + lever
-        v_com = qvel[da:da + 3] + _cross(omega, lever)
+        omega = R @ qvel[da + 3 : da + 6]
+        x_com = qpos[qa : qa + 3] + lever
+        v_com = qvel[da : da + 3] + _cross(omega, lever)
         RR = R @ Ri
         I = RR @ np.diag(body_inertia[b]) @ RR.T
         m = body_mass[b]
@@ -156,12 +167,20 @@ def rigid_forces(qpos, qvel, qadr, dadr, body, body_ipos, body_iquat, body_inert
         u = v_com + 0.5 * h * tidal
         w = (u - _cross(o, u) + (o @ u) * o) / (1.0 + o @ o)
         F = m * (tidal - 2.0 * _cross(Om, w))
-        tau = (3 * n * n * _cross(radial, I @ radial) - n * n * _cross(normal, I @ normal)
-               - _cross(Om, I @ omega) - _cross(omega, I @ Om) + I @ _cross(omega, Om))
+        tau = (
+            3 * n * n * _cross(radial, I @ radial)
+            - n * n * _cross(normal, I @ normal)
+            - _cross(Om, I @ omega)
+            - _cross(omega, I @ Om)
+            + I @ _cross(omega, Om)
+        )
         M = R.T @ (tau + _cross(lever, F))  # the free joint's angular dofs are in the body frame
         for c in range(3):
             qfrc[da + c] += F[c]
             qfrc[da + 3 + c] += M[c]
-        energy += (m * (-1.5 * n * n * xr * xr + 0.5 * n * n * xn * xn)
-                   + 1.5 * n * n * (radial @ (I @ radial)) - 0.5 * n * n * (normal @ (I @ normal)))
+        energy += (
+            m * (-1.5 * n * n * xr * xr + 0.5 * n * n * xn * xn)
+            + 1.5 * n * n * (radial @ (I @ radial))
+            - 0.5 * n * n * (normal @ (I @ normal))
+        )
     return energy

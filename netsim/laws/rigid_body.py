@@ -13,6 +13,7 @@ The drift is then the torque-free motion from the start attitude with that momen
 with RK4 sub-steps (|w| h ~ 1e-4 rad: local error ~1e-20), which conserves |L| and the energy.
 The step's position update is replaced by that drift; the translation is untouched.
 """
+
 from __future__ import annotations
 
 import numpy as np

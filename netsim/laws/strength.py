@@ -1,5 +1,6 @@
 """A line's breaking load, the one place it is computed: a solid round line of radius r and tensile
 strength sigma breaks at sigma pi r^2 (the same cross-section as its EA = E pi r^2)."""
+
 from __future__ import annotations
 
 import math

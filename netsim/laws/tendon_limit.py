@@ -100,6 +100,7 @@ of a tendon whose stiffness changes (the reel) are compiled kernels (:func:`acti
 :func:`implicit_row`) that write the model's tendon fields in place; :class:`PointTendonPredictor`
 binds them to a set of tendons once.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -140,8 +141,14 @@ class ThreadMappingError(ValueError):
     """The requested thread law cannot be realised exactly with these parameters."""
 
 
-def predictive_rows(stretch: np.ndarray, stretch_rate: np.ndarray, stiffness: np.ndarray, damping: np.ndarray,
-                    timestep: float, reach_speed: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+def predictive_rows(
+    stretch: np.ndarray,
+    stretch_rate: np.ndarray,
+    stiffness: np.ndarray,
+    damping: np.ndarray,
+    timestep: float,
+    reach_speed: float = 0.0,
+) -> tuple[np.ndarray, np.ndarray]:
     """(offered [K] bool, b [K] 1/s): which slack threads get a row this step under the predictive law
     (module docstring), and the damping gain that makes a row's own solref the law, NaN where none does
     (b < 0, or |v| <= RATE_FLOOR: the still threads), so the reference is written between the half-steps.
@@ -171,16 +178,18 @@ def turning_stretch(chord: np.ndarray, relative_velocity: np.ndarray, timestep: 
     return 0.5 * timestep * timestep * w_perp2 / length
 
 
-def predictive_reference(stretch: np.ndarray, stretch_rate: np.ndarray, stiffness: np.ndarray,
-                         damping: np.ndarray, timestep: float) -> np.ndarray:
+def predictive_reference(
+    stretch: np.ndarray, stretch_rate: np.ndarray, stiffness: np.ndarray, damping: np.ndarray, timestep: float
+) -> np.ndarray:
     """a_ref [m/s^2] of an offered row, v/h + K x / (h (K h + C)) (module docstring): the numpy form of
     :func:`write_reach_references`."""
     h = timestep
     return stretch_rate / h + stiffness * stretch / (h * (stiffness * h + damping))
 
 
-def thread_solver_parameters(law: str, stiffness: np.ndarray, damping: np.ndarray,
-                             invweight: np.ndarray, timestep: float) -> tuple[np.ndarray, np.ndarray]:
+def thread_solver_parameters(
+    law: str, stiffness: np.ndarray, damping: np.ndarray, invweight: np.ndarray, timestep: float
+) -> tuple[np.ndarray, np.ndarray]:
     """solref [K, 2] and solimp [K, 5] for tendon-limit threads.
 
     Args:
@@ -207,7 +216,8 @@ def thread_solver_parameters(law: str, stiffness: np.ndarray, damping: np.ndarra
             raise ThreadMappingError(
                 f"implicit thread law: impedance d = {d[k]:.6g} for thread {k + 1} is above MuJoCo's "
                 f"{MJ_MAXIMP} (K = {K[k]:.4g} N/m, C = {C[k]:.4g} N s/m, h = {h:g} s); "
-                f"reduce sim.timestep")
+                f"reduce sim.timestep"
+            )
         solref = np.stack([-K * d * R, -d / h], axis=1)
         solimp[:, 0] = d
         solimp[:, 1] = d
@@ -241,9 +251,33 @@ def _chord(qpos, qadr_a, qadr_b, pos0_a, pos0_b, k):
 
 
 @njit(cache=True)
-def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, pos0_b, rest, stiffness, damping, h, impedance,
-                           normal_range, normal_solref, eligible, predicted, tendon_ids, tendon_range,
-                           tendon_solref, reach_speed, start_stretch, start_rate, turning, start_turn):
+def activate_point_tendons(
+    qpos,
+    qvel,
+    qadr_a,
+    qadr_b,
+    dadr_a,
+    dadr_b,
+    pos0_a,
+    pos0_b,
+    rest,
+    stiffness,
+    damping,
+    h,
+    impedance,
+    normal_range,
+    normal_solref,
+    eligible,
+    predicted,
+    tendon_ids,
+    tendon_range,
+    tendon_solref,
+    reach_speed,
+    start_stretch,
+    start_rate,
+    turning,
+    start_turn,
+):
     """The per-step part of the predictive law for tendons between two points on 3-slide bodies.
 
     Before each step, a slack tendon whose ends approach fast enough to be taut by the end of the step
@@ -314,8 +348,20 @@ def activate_point_tendons(qpos, qvel, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, p
 
 
 @njit(cache=True)
-def write_reach_references(nefc, efc_type, efc_id, efc_aref, limit_tendon_type, tendon_slot, predicted,
-                           start_stretch, start_rate, stiffness, damping, h):
+def write_reach_references(
+    nefc,
+    efc_type,
+    efc_id,
+    efc_aref,
+    limit_tendon_type,
+    tendon_slot,
+    predicted,
+    start_stretch,
+    start_rate,
+    stiffness,
+    damping,
+    h,
+):
     """The predictive law's reference for every offered row, written into MuJoCo's ``efc_aref`` after
     ``mj_step1`` (rows built, references computed) and before ``mj_step2`` (solved):
 
@@ -342,8 +388,25 @@ def write_reach_references(nefc, efc_type, efc_id, efc_aref, limit_tendon_type, 
 
 
 @njit(cache=True)
-def offer_missed_rows(qpos, qadr_a, qadr_b, pos0_a, pos0_b, rest, stiffness, eligible, predicted, start_stretch,
-                      start_turn, tolerance, energy_tolerance, tendon_ids, tendon_range, tendon_solref, end_stretch):
+def offer_missed_rows(
+    qpos,
+    qadr_a,
+    qadr_b,
+    pos0_a,
+    pos0_b,
+    rest,
+    stiffness,
+    eligible,
+    predicted,
+    start_stretch,
+    start_turn,
+    tolerance,
+    energy_tolerance,
+    tendon_ids,
+    tendon_range,
+    tendon_solref,
+    end_stretch,
+):
     """After a step: every eligible tendon that started it slack, had no row, and ends it stretched by more
     than ``tolerance`` [m] (a missed activation: module docstring, "Retry") gets the predictive row for the
     step's start (range a hair below its start length, no solref term: its reference is written between the
@@ -427,9 +490,25 @@ class PointTendonPredictor:
     #: checkpoint's (netsim.sim.checkpoint)
     kept_on_restore = ("reach_speed", "retries", "retry_energy", "turning")
 
-    def __init__(self, model, tendon_ids, qadr_a, qadr_b, dadr_a, dadr_b, pos0_a, pos0_b, rest, stiffness,
-                 damping, h: float, reach_speed: float = 0.0, retries: int = 0, retry_energy: float = 0.0,
-                 turning: bool = False):
+    def __init__(
+        self,
+        model,
+        tendon_ids,
+        qadr_a,
+        qadr_b,
+        dadr_a,
+        dadr_b,
+        pos0_a,
+        pos0_b,
+        rest,
+        stiffness,
+        damping,
+        h: float,
+        reach_speed: float = 0.0,
+        retries: int = 0,
+        retry_energy: float = 0.0,
+        turning: bool = False,
+    ):
         self.ids = np.ascontiguousarray(tendon_ids, dtype=np.int64)
         self.qadr_a = np.ascontiguousarray(qadr_a, dtype=np.int64)
         self.qadr_b = np.ascontiguousarray(qadr_b, dtype=np.int64)
@@ -459,10 +538,33 @@ class PointTendonPredictor:
         self._range, self._solref = model.tendon_range, model.tendon_solref_lim
 
     def before_step(self, qpos, qvel) -> None:
-        activate_point_tendons(qpos, qvel, self.qadr_a, self.qadr_b, self.dadr_a, self.dadr_b, self.pos0_a, self.pos0_b, self.rest, self.K,
-                               self.C, self.h, self.impedance, self.normal_range, self.normal_solref, self.eligible,
-                               self.predicted, self.ids, self._range, self._solref, self.reach_speed,
-                               self.start_stretch, self.start_rate, self.turning, self.start_turn)
+        activate_point_tendons(
+            qpos,
+            qvel,
+            self.qadr_a,
+            self.qadr_b,
+            self.dadr_a,
+            self.dadr_b,
+            self.pos0_a,
+            self.pos0_b,
+            self.rest,
+            self.K,
+            self.C,
+            self.h,
+            self.impedance,
+            self.normal_range,
+            self.normal_solref,
+            self.eligible,
+            self.predicted,
+            self.ids,
+            self._range,
+            self._solref,
+            self.reach_speed,
+            self.start_stretch,
+            self.start_rate,
+            self.turning,
+            self.start_turn,
+        )
 
     @property
     def writes_references(self) -> bool:
@@ -475,15 +577,42 @@ class PointTendonPredictor:
         them it is skipped. Returns how many references were written."""
         if not self.writes_references:
             return 0
-        return write_reach_references(data.nefc, data.efc_type, data.efc_id, data.efc_aref, LIMIT_TENDON,
-                                      self.tendon_slot, self.predicted, self.start_stretch, self.start_rate,
-                                      self.K, self.C, self.h)
+        return write_reach_references(
+            data.nefc,
+            data.efc_type,
+            data.efc_id,
+            data.efc_aref,
+            LIMIT_TENDON,
+            self.tendon_slot,
+            self.predicted,
+            self.start_stretch,
+            self.start_rate,
+            self.K,
+            self.C,
+            self.h,
+        )
 
     def offer_missed(self, qpos) -> int:
         """After a step, with retries on: offer rows to the threads it carried taut without one
         (:func:`offer_missed_rows`); how many (0: the step stands)."""
         if self.retries <= 0:
             return 0
-        return offer_missed_rows(qpos, self.qadr_a, self.qadr_b, self.pos0_a, self.pos0_b, self.rest, self.K,
-                                 self.eligible, self.predicted, self.start_stretch, self.start_turn, MISSED_STRETCH_TOL_M,
-                                 self.retry_energy, self.ids, self._range, self._solref, self._end_stretch)
+        return offer_missed_rows(
+            qpos,
+            self.qadr_a,
+            self.qadr_b,
+            self.pos0_a,
+            self.pos0_b,
+            self.rest,
+            self.K,
+            self.eligible,
+            self.predicted,
+            self.start_stretch,
+            self.start_turn,
+            MISSED_STRETCH_TOL_M,
+            self.retry_energy,
+            self.ids,
+            self._range,
+            self._solref,
+            self._end_stretch,
+        )

@@ -5,6 +5,7 @@ records (with their declarations) as attachments, versions/seed as metadata.
 Header records go first so that a killed run still leaves a log whose start is readable; chunks are
 kept small and flushed so that little is lost (netsim.log.reader reads truncated files).
 """
+
 from __future__ import annotations
 
 import json
@@ -34,8 +35,9 @@ def encode_points(t: float, columns: np.ndarray, fields) -> bytes:
     _stamp(msg, t)
     msg.pose.position.x = msg.pose.position.y = msg.pose.position.z = 0.0
     msg.pose.orientation.w = 1.0  # Rerun needs an explicit pose (notes/ecosystem.md)
-    msg.fields.extend(PackedElementField(name=n, offset=8 * i, type=PackedElementField.FLOAT64)
-                      for i, n in enumerate(fields))
+    msg.fields.extend(
+        PackedElementField(name=n, offset=8 * i, type=PackedElementField.FLOAT64) for i, n in enumerate(fields)
+    )
     msg.data = np.ascontiguousarray(columns, dtype="<f8").tobytes()
     return msg.SerializeToString()
 
@@ -66,8 +68,9 @@ class McapSink:
         self._open = False
 
     def _register(self, topic: str, descriptor) -> int:
-        sid = self._writer.register_schema(name=descriptor.full_name, encoding="protobuf",
-                                           data=schemas.file_descriptor_set(descriptor))
+        sid = self._writer.register_schema(
+            name=descriptor.full_name, encoding="protobuf", data=schemas.file_descriptor_set(descriptor)
+        )
         return self._writer.register_channel(topic=topic, message_encoding="protobuf", schema_id=sid)
 
     def begin(self, header: RunHeader) -> None:
@@ -86,11 +89,23 @@ class McapSink:
             others = []
             for d in decls:
                 if d["encoding"] == "points":
-                    others.append((d["name"], self._register(schemas.observable_topic(key, d["name"]), PointCloud.DESCRIPTOR),
-                                   "points", tuple(d["fields"])))
+                    others.append(
+                        (
+                            d["name"],
+                            self._register(schemas.observable_topic(key, d["name"]), PointCloud.DESCRIPTOR),
+                            "points",
+                            tuple(d["fields"]),
+                        )
+                    )
                 elif d["encoding"] == "pose":
-                    others.append((d["name"], self._register(schemas.observable_topic(key, d["name"]), PoseInFrame.DESCRIPTOR),
-                                   "pose", ()))
+                    others.append(
+                        (
+                            d["name"],
+                            self._register(schemas.observable_topic(key, d["name"]), PoseInFrame.DESCRIPTOR),
+                            "pose",
+                            (),
+                        )
+                    )
             self._plan.append((key, state_channel, cls, values, others))
         self._file.flush()
         self._open = True
@@ -109,7 +124,11 @@ class McapSink:
                     getattr(msg, name).extend(np.asarray(v, float).ravel().tolist())
             w.add_message(state_channel, ns, msg.SerializeToString(), ns)
             for name, channel, encoding, fields in others:
-                data = encode_points(sample.t, obs[name], fields) if encoding == "points" else encode_pose(sample.t, obs[name])
+                data = (
+                    encode_points(sample.t, obs[name], fields)
+                    if encoding == "points"
+                    else encode_pose(sample.t, obs[name])
+                )
                 w.add_message(channel, ns, data, ns)
 
     def end(self, status: dict[str, str]) -> None:
@@ -119,5 +138,3 @@ class McapSink:
         self._writer.finish()
         self._file.close()
         self._open = False
-
-

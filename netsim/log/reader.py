@@ -1,4 +1,5 @@
 """Read a netsim MCAP log back into numpy, also when the file was cut short by a killed run."""
+
 from __future__ import annotations
 
 import json
@@ -54,9 +55,11 @@ class RunLog:
         """One line (the arrays would fill a notebook cell): samples, span, sizes, parts and how it ended."""
         span = f"{self.t[0]:g}..{self.t[-1]:g} s" if len(self.t) else "no samples"
         ended = self.status.get("status", "truncated" if self.truncated else "unknown")
-        return (f"RunLog({len(self.t)} samples, {span}, {self.pos.shape[1] if self.pos.ndim == 3 else 0} nodes, "
-                f"{self.tension.shape[1] if self.tension.ndim == 2 else 0} threads, parts={sorted(self.parts)}, "
-                f"status={ended!r})")
+        return (
+            f"RunLog({len(self.t)} samples, {span}, {self.pos.shape[1] if self.pos.ndim == 3 else 0} nodes, "
+            f"{self.tension.shape[1] if self.tension.ndim == 2 else 0} threads, parts={sorted(self.parts)}, "
+            f"status={ended!r})"
+        )
 
     # ------------------------------------------------------------------ by component
     def part(self, key: str) -> dict | None:
@@ -158,7 +161,7 @@ def _decoders(parts: dict) -> dict[str, tuple]:
         for d in decls:
             topic = schemas.observable_topic(key, d["name"])
             if d["encoding"] == "points":
-                out[topic] = (key, d["name"], lambda data, n=len(d["fields"]): _decode_points(data, n))
+                out[topic] = (key, d["name"], lambda data, n=len(d["fields"]): _decode_points(data, n))  # noqa: B008 (binds n now)
             elif d["encoding"] == "pose":
                 out[topic] = (key, d["name"], _decode_pose)
     return out
@@ -196,13 +199,19 @@ def read_log(path: str | Path) -> RunLog:
         raise LogError(f"{path}: no topology attachment (not a netsim log)")
     topology = json.loads(attachments["topology.json"])
     if topology.get("layout") != schemas.LAYOUT_VERSION:
-        raise LogError(f"{path}: written with log layout {topology.get('layout', 1)} (hand-wired topics of an "
-                       f"older netsim); this netsim reads layout {schemas.LAYOUT_VERSION}: re-run the scenario "
-                       "or read it with the netsim that wrote it (its git_sha is in the log's metadata)")
+        raise LogError(
+            f"{path}: written with log layout {topology.get('layout', 1)} (hand-wired topics of an "
+            f"older netsim); this netsim reads layout {schemas.LAYOUT_VERSION}: re-run the scenario "
+            "or read it with the netsim that wrote it (its git_sha is in the log's metadata)"
+        )
     parts = topology["parts"]
     decoders = _decoders(parts)
-    decoded: dict[str, dict[int, Any]] = {  # topic -> sample time [ns] -> its decoded message
-        topic: {ns: decoders[topic][2](data) for ns, data in msgs.items()} for topic, msgs in raw.items() if topic in decoders}
+    # topic -> sample time [ns] -> its decoded message
+    decoded: dict[str, dict[int, Any]] = {
+        topic: {ns: decoders[topic][2](data) for ns, data in msgs.items()}
+        for topic, msgs in raw.items()
+        if topic in decoders
+    }
     # keep only the sample times every topic has (a cut can split a sample)
     times_sets = [set(v) for v in decoded.values()]
     times = sorted(set.intersection(*times_sets)) if times_sets else []
@@ -220,25 +229,39 @@ def read_log(path: str | Path) -> RunLog:
             else:
                 per = decoded.get(schemas.observable_topic(key, name), {})
                 values = [per[ns] for ns in times]
-                ch[name] = (np.array(values).reshape(len(times), 7) if d["encoding"] == "pose" else values)
+                ch[name] = np.array(values).reshape(len(times), 7) if d["encoding"] == "pose" else values
         channels[key] = ch
     net = channels["net"]
     n, k = parts["net"]["n_nodes"], parts["net"]["n_threads"]
     states = np.array(net["nodes"]).reshape(len(times), n, 6)
     return RunLog(
-        t=net["t_s"], pos=states[..., :3].copy(), vel=states[..., 3:].copy(),
-        tension=np.asarray(net["tension_N"]).reshape(len(times), k), parts=parts, channels=channels,
+        t=net["t_s"],
+        pos=states[..., :3].copy(),
+        vel=states[..., 3:].copy(),
+        tension=np.asarray(net["tension_N"]).reshape(len(times), k),
+        parts=parts,
+        channels=channels,
         config_yaml=attachments.get("config.yaml", b"").decode(),
-        scene_xml=attachments.get("scene.xml", b"").decode(), metadata=metadata.get("netsim", {}),
-        status=metadata.get("status", {}), truncated=truncated)
+        scene_xml=attachments.get("scene.xml", b"").decode(),
+        metadata=metadata.get("netsim", {}),
+        status=metadata.get("status", {}),
+        truncated=truncated,
+    )
 
 
 def export_npz(log: RunLog, out: str | Path) -> None:
     """The export contract: t [T], pos [T,N,3], vel [T,N,3], mass [N], links [K,2] (0-based, thesis
     order), rest_length [K], tension [T,K]; plus every other component's observables as
     ``<key>__<name>`` (key with '/' as '_'): [T] or [T, *shape]; 'points' NaN-padded to [T, P_max, F]."""
-    arrays: dict[str, Any] = dict(t=log.t, pos=log.pos, vel=log.vel, mass=log.masses, links=log.links,
-                                  rest_length=log.rest_length, tension=log.tension)
+    arrays: dict[str, Any] = dict(
+        t=log.t,
+        pos=log.pos,
+        vel=log.vel,
+        mass=log.masses,
+        links=log.links,
+        rest_length=log.rest_length,
+        tension=log.tension,
+    )
     for key, ch in log.channels.items():
         prefix = key.replace("/", "_")
         for name, values in ch.items():

@@ -12,6 +12,7 @@ The net's node states are ``/net/nodes`` (x y z vx vy vz per node, thesis order)
 schema (MCAP schema records) and the declarations (the topology attachment), so the reader decodes a
 log without knowing which components wrote it.
 """
+
 from __future__ import annotations
 
 import re

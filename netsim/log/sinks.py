@@ -1,4 +1,5 @@
 """Output sinks: the runner hands every output sample to each sink (MCAP file, memory, ...)."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field

@@ -12,12 +12,13 @@ component's energies with their roles (netsim.observe.Role). From them:
   energy created by the numerics (the contacts' springs are a potential: docs/notes/validation.md);
 - momentum: p(t) - p(0), when nothing anchors the system to the world and there is no gravity.
 """
+
 from __future__ import annotations
 
 import numpy as np
 
-from netsim.observe import Role
 from netsim.log.reader import RunLog
+from netsim.observe import Role
 
 
 def _sum_role(log: RunLog, role: Role, n: int) -> np.ndarray:
@@ -31,8 +32,13 @@ def mechanical_energy(log: RunLog) -> np.ndarray:
     """[T] KE + potentials - supplied work - loss work - transfer energy [J] (see the module)."""
     sysb = log.channel("system")
     n = len(sysb["kinetic_energy_J"])
-    return (sysb["kinetic_energy_J"] + _sum_role(log, Role.POTENTIAL_ENERGY, n) - _sum_role(log, Role.SUPPLIED_WORK, n)
-            - _sum_role(log, Role.LOSS_WORK, n) - _sum_role(log, Role.TRANSFER_ENERGY, n))
+    return (
+        sysb["kinetic_energy_J"]
+        + _sum_role(log, Role.POTENTIAL_ENERGY, n)
+        - _sum_role(log, Role.SUPPLIED_WORK, n)
+        - _sum_role(log, Role.LOSS_WORK, n)
+        - _sum_role(log, Role.TRANSFER_ENERGY, n)
+    )
 
 
 def momentum_conserved(log: RunLog, gravity_free: bool) -> bool:

@@ -41,6 +41,7 @@ times are sample times (resolution: ``output.period``); None where the event doe
   and with a tether the chaser's smallest clearance to the target's hulls (a lower bound from the hull
   planes, measured from the chaser's centre).
 """
+
 from __future__ import annotations
 
 from typing import Any
@@ -54,9 +55,17 @@ from netsim.log.reader import RunLog
 
 REPORTED_NODES = (15, 9)  # thesis numbers (S4)
 AXIS_ALIGNMENT_DEG = 10.0  # closure is defined for a cylinder whose axis is this close to the ejection direction
-DEFAULT_THRESHOLDS = {"closure_time_required": 10.0, "contact_loss_time": 1.0, "fly_away_distance": 2.0,
-                      "closed_mouth_radius": 1.0, "envelopment": "quality_index", "envelopment_threshold": 0.8,
-                      "quality_period": 0.1, "tow_strength_factor": 3.0, "tow_keep_out_distance": 2.5}
+DEFAULT_THRESHOLDS = {
+    "closure_time_required": 10.0,
+    "contact_loss_time": 1.0,
+    "fly_away_distance": 2.0,
+    "closed_mouth_radius": 1.0,
+    "envelopment": "quality_index",
+    "envelopment_threshold": 0.8,
+    "quality_period": 0.1,
+    "tow_strength_factor": 3.0,
+    "tow_keep_out_distance": 2.5,
+}
 CYLINDER_SURFACE_RINGS = 9  # a fixed cylinder's surface samples: rings of 64 points along its height, plus caps
 
 
@@ -149,7 +158,7 @@ def surface_samples(hulls: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
             hull = ConvexHull(v)
         except (QhullError, ValueError):
             continue
-        tri = v[hull.simplices]                                           # [F, 3, 3]
+        tri = v[hull.simplices]  # [F, 3, 3]
         area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
         total = float(area.sum())
         verts = v[hull.vertices]
@@ -198,8 +207,15 @@ def hull_margin(mesh_length: float) -> float:
     return mesh_length / 8.0
 
 
-def capture_quality(pos: np.ndarray, eq: np.ndarray | None, surface_world: np.ndarray, weights: np.ndarray,
-                    perimeter: np.ndarray | None, bottom: int | None, margin: float = 0.0) -> float:
+def capture_quality(
+    pos: np.ndarray,
+    eq: np.ndarray | None,
+    surface_world: np.ndarray,
+    weights: np.ndarray,
+    perimeter: np.ndarray | None,
+    bottom: int | None,
+    margin: float = 0.0,
+) -> float:
     """The capture-quality index at one sample: the area-weighted share of the target's surface samples
     inside the nodes' convex hull (within ``margin`` [m] of it, netsim.metrics.capture.hull_margin) and
     on the bag's side of the mouth (docs/models/metrics.md's "capture quality index built from the target volume
@@ -223,9 +239,14 @@ def net_centre_of_mass(log: RunLog) -> np.ndarray:
     return np.einsum("n,tni->ti", m, log.pos) / m.sum()
 
 
-def envelopment_series(log: RunLog, track: TargetTrack, pos: np.ndarray, at: np.ndarray,
-                       quality_period: float = 0.0, mouth_closed: np.ndarray | None = None
-                       ) -> tuple[np.ndarray, np.ndarray]:
+def envelopment_series(
+    log: RunLog,
+    track: TargetTrack,
+    pos: np.ndarray,
+    at: np.ndarray,
+    quality_period: float = 0.0,
+    mouth_closed: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
     """([T] capture-quality index, [T] target CoM inside the nodes' hull) at the samples where ``at``
     [T] is true (0 and False elsewhere); one convex hull of the nodes per sample serves both. The
     index is computed every ``quality_period`` seconds (and at the start of every run of ``at``
@@ -250,8 +271,15 @@ def envelopment_series(log: RunLog, track: TargetTrack, pos: np.ndarray, at: np.
         com_inside[k] = bool(_inside(eq, track.c[k][None])[0])
         if t[k] >= due - 1e-9 or k == 0 or not at[k - 1]:
             open_mouth = perimeter is not None and not (mouth_closed is not None and mouth_closed[k])
-            quality[k] = capture_quality(pos[k], eq, track.world(k, track.surface_points), track.surface_weights,
-                                         perimeter if open_mouth else None, bottom, margin)
+            quality[k] = capture_quality(
+                pos[k],
+                eq,
+                track.world(k, track.surface_points),
+                track.surface_weights,
+                perimeter if open_mouth else None,
+                bottom,
+                margin,
+            )
             due = t[k] + quality_period
         else:
             quality[k] = quality[k - 1]
@@ -269,7 +297,7 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
     pos = log.pos[:T]
     th = thresholds(log)
     corners = np.flatnonzero(np.asarray(log.topology["is_corner_mass"], bool))
-    pc = pos[:, corners]                                           # [T, 4, 3]
+    pc = pos[:, corners]  # [T, 4, 3]
     in_contact = c["target_contacts"] > 0
     # "in contact": touched within the last contact_loss_time (a running window over the samples)
     held = in_contact_window(t, in_contact, th["contact_loss_time"])
@@ -302,19 +330,23 @@ def capture_metrics(log: RunLog, ejection_direction=(0.0, 0.0, -1.0)) -> dict:
         out.update({f"{k}_{name}": x for k, x in v.items() if k in SUFFIXED})
         if name == th["envelopment"]:
             out.update(v)
-    out.update({
-        "first_contact_s": first_contact,
-        "envelopment_criterion": th["envelopment"],
-        "max_capture_quality": float(quality.max(initial=0.0)),
-        "capture_quality_at_first_contact": float(quality[int(np.argmax(in_contact))]) if in_contact.any() else None,
-        "beyond_distal_s": _intervals(t, beyond),
-        "beyond_distal_total_s": float(sum(b - a for a, b in _intervals(t, beyond))),
-        "distal_plane": distal_plane,
-        "final_net_target_distance_m": float(dist[-1]) if T else None,
-        "max_target_contacts": int(c["target_contacts"].max(initial=0)),
-        "max_node_contacts": int(c["node_contacts"].max(initial=0)),
-        "contact_samples": int(np.count_nonzero(in_contact)),
-    })
+    out.update(
+        {
+            "first_contact_s": first_contact,
+            "envelopment_criterion": th["envelopment"],
+            "max_capture_quality": float(quality.max(initial=0.0)),
+            "capture_quality_at_first_contact": float(quality[int(np.argmax(in_contact))])
+            if in_contact.any()
+            else None,
+            "beyond_distal_s": _intervals(t, beyond),
+            "beyond_distal_total_s": float(sum(b - a for a, b in _intervals(t, beyond))),
+            "distal_plane": distal_plane,
+            "final_net_target_distance_m": float(dist[-1]) if T else None,
+            "max_target_contacts": int(c["target_contacts"].max(initial=0)),
+            "max_node_contacts": int(c["node_contacts"].max(initial=0)),
+            "contact_samples": int(np.count_nonzero(in_contact)),
+        }
+    )
     out.update(_closure(track, pc, t, d))
     out.update(_closing_loads(log, ratio))
     if track.hull_planes is not None and log.topology.get("links"):
@@ -364,9 +396,12 @@ def thread_crossings(log: RunLog, track: TargetTrack, T: int) -> dict:
         if depth > depth_max:
             depth_max, worst_t = depth, float(t[k])
     counts = np.array(count_list)
-    return {"threads_through_target_max": int(counts.max(initial=0)),
-            "threads_through_target_fraction": float(np.mean(counts > 0)) if counts.size else 0.0,
-            "thread_penetration_max_m": depth_max, "thread_penetration_max_at_s": worst_t}
+    return {
+        "threads_through_target_max": int(counts.max(initial=0)),
+        "threads_through_target_fraction": float(np.mean(counts > 0)) if counts.size else 0.0,
+        "thread_penetration_max_m": depth_max,
+        "thread_penetration_max_at_s": worst_t,
+    }
 
 
 @njit(cache=True)
@@ -430,12 +465,23 @@ def mouth_radius(pos: np.ndarray, perimeter: np.ndarray) -> np.ndarray:
 
 
 #: the verdicts reported for both envelopment criteria (suffixed _com_in_hull and _quality_index)
-SUFFIXED = ("envelopment_s", "envelopment_duration_s", "sufficient_for_closure", "slip_off_s", "fly_away",
-            "capture_outcome", "closure_time_s", "enclosed_duration_s", "captured", "escape_s")
+SUFFIXED = (
+    "envelopment_s",
+    "envelopment_duration_s",
+    "sufficient_for_closure",
+    "slip_off_s",
+    "fly_away",
+    "capture_outcome",
+    "closure_time_s",
+    "enclosed_duration_s",
+    "captured",
+    "escape_s",
+)
 
 
-def _classification(t: np.ndarray, enveloped: np.ndarray, in_contact: np.ndarray, dist: np.ndarray, th: dict,
-                    first_contact) -> dict:
+def _classification(
+    t: np.ndarray, enveloped: np.ndarray, in_contact: np.ndarray, dist: np.ndarray, th: dict, first_contact
+) -> dict:
     """docs/models/scenarios.md S5's classification of one envelopment verdict series: envelopment, its longest
     interval and whether it suffices for closure, slip-off, fly-away and the outcome."""
     env_iv = _intervals(t, enveloped)
@@ -455,12 +501,29 @@ def _classification(t: np.ndarray, enveloped: np.ndarray, in_contact: np.ndarray
         k_last = int(np.searchsorted(t, t[-1] - 1.0))
         fly_away = bool(dist[-1] - dist[k0] > th["fly_away_distance"] and dist[-1] > dist[min(k_last, len(t) - 1)])
     sufficient = bool(longest >= th["closure_time_required"] - 1e-9)
-    outcome = ("fly_away" if fly_away else "slip_off" if slip_off is not None
-               else "enveloped_sufficient" if sufficient else "enveloped" if envelopment is not None
-               else "contact" if first_contact is not None else "no_contact")
-    return {"envelopment_s": envelopment, "envelopment_duration_s": float(longest), "envelopment_intervals_s": env_iv,
-            "sufficient_for_closure": sufficient, "slip_off": slip_off is not None, "slip_off_s": slip_off,
-            "fly_away": fly_away, "capture_outcome": outcome}
+    outcome = (
+        "fly_away"
+        if fly_away
+        else "slip_off"
+        if slip_off is not None
+        else "enveloped_sufficient"
+        if sufficient
+        else "enveloped"
+        if envelopment is not None
+        else "contact"
+        if first_contact is not None
+        else "no_contact"
+    )
+    return {
+        "envelopment_s": envelopment,
+        "envelopment_duration_s": float(longest),
+        "envelopment_intervals_s": env_iv,
+        "sufficient_for_closure": sufficient,
+        "slip_off": slip_off is not None,
+        "slip_off_s": slip_off,
+        "fly_away": fly_away,
+        "capture_outcome": outcome,
+    }
 
 
 def in_contact_window(t: np.ndarray, in_contact: np.ndarray, loss_time: float) -> np.ndarray:
@@ -537,7 +600,11 @@ def _cylinder_face_distance(track: TargetTrack, t: np.ndarray, d: np.ndarray):
     T = len(t)
     axis, centre, aligned = _cylinder_axes(track, T, d)
     cos = np.clip(axis @ d, -1.0, 1.0)
-    far = centre @ d + 0.5 * float(track.cylinder["length_m"]) * cos + float(track.cylinder["radius_m"]) * np.sqrt(1 - cos**2)
+    far = (
+        centre @ d
+        + 0.5 * float(track.cylinder["length_m"]) * cos
+        + float(track.cylinder["radius_m"]) * np.sqrt(1 - cos**2)
+    )
     return np.where(aligned, far, np.nan)
 
 
@@ -548,7 +615,7 @@ def _closure(track: TargetTrack, pc: np.ndarray, t: np.ndarray, d: np.ndarray) -
         return {"closure_s": None, "reopening_s": None, "closure_applicable": False}
     T = len(t)
     axis, centre, aligned = _cylinder_axes(track, T, d)
-    rel = pc - centre[:, None, :]                                  # [T, 4, 3]
+    rel = pc - centre[:, None, :]  # [T, 4, 3]
     h = np.einsum("tci,ti->tc", rel, axis)
     rho = np.linalg.norm(rel - h[..., None] * axis[:, None, :], axis=2)
     R = float(cyl["radius_m"])

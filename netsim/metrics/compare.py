@@ -1,5 +1,6 @@
 """Comparing two runs (docs/models/metrics.md "Comparing two runs"): RMSE of positions and velocities per node
 and over time, at the output times the two logs have in common."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -26,8 +27,12 @@ def rmse_stats(a: np.ndarray, b: np.ndarray) -> dict[str, float]:
     sq = np.sum((a - b) ** 2, axis=-1)  # [T, N]
     per_node = np.sqrt(sq.mean(axis=0))
     per_time = np.sqrt(sq.mean(axis=1))
-    return {"max_over_nodes": float(per_node.max()), "mean_over_nodes": float(per_node.mean()),
-            "worst_node": int(per_node.argmax()) + 1, "max_over_time": float(per_time.max())}
+    return {
+        "max_over_nodes": float(per_node.max()),
+        "mean_over_nodes": float(per_node.mean()),
+        "worst_node": int(per_node.argmax()) + 1,
+        "max_over_time": float(per_time.max()),
+    }
 
 
 def compare_runs(log_a, log_b) -> dict:
@@ -45,17 +50,27 @@ def compare_runs(log_a, log_b) -> dict:
     va, vb = log_a.vel[ia, :n], log_b.vel[ib, :n]
     pos, vel = rmse_stats(pa, pb), rmse_stats(va, vb)
     out = {
-        "common_samples": len(ia), "t_end_s": float(log_a.t[ia[-1]]), "compared_nodes": n,
-        "max_rmse_pos_m": pos["max_over_nodes"], "mean_rmse_pos_m": pos["mean_over_nodes"],
-        "worst_node_pos": pos["worst_node"], "max_rmse_pos_over_time_m": pos["max_over_time"],
-        "max_rmse_vel_m_s": vel["max_over_nodes"], "mean_rmse_vel_m_s": vel["mean_over_nodes"],
+        "common_samples": len(ia),
+        "t_end_s": float(log_a.t[ia[-1]]),
+        "compared_nodes": n,
+        "max_rmse_pos_m": pos["max_over_nodes"],
+        "mean_rmse_pos_m": pos["mean_over_nodes"],
+        "worst_node_pos": pos["worst_node"],
+        "max_rmse_pos_over_time_m": pos["max_over_time"],
+        "max_rmse_vel_m_s": vel["max_over_nodes"],
+        "mean_rmse_vel_m_s": vel["mean_over_nodes"],
         "max_rmse_vel_over_time_m_s": vel["max_over_time"],
     }
     if log_a.nodes_per_side:
         topo = SquareNetTopology(log_a.nodes_per_side)
         L = (topo.nodes_per_side - 1) * log_a.mesh_length
         aa, ab = mouth_area(pa, topo) / L**2, mouth_area(pb, topo) / L**2
-        out.update({"mouth_area_max_ratio_a": float(aa.max()), "mouth_area_max_ratio_b": float(ab.max()),
-                    "max_mouth_area_ratio_difference": float(np.abs(aa - ab).max()),
-                    "max_net_height_difference_m": float(np.abs(net_height(pa, topo) - net_height(pb, topo)).max())})
+        out.update(
+            {
+                "mouth_area_max_ratio_a": float(aa.max()),
+                "mouth_area_max_ratio_b": float(ab.max()),
+                "max_mouth_area_ratio_difference": float(np.abs(aa - ab).max()),
+                "max_net_height_difference_m": float(np.abs(net_height(pa, topo) - net_height(pb, topo)).max()),
+            }
+        )
     return out

@@ -2,6 +2,7 @@
 
 Shapes: T samples, N nodes. Node indices follow docs/models/net.md#topology (0-based here).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -85,7 +86,10 @@ def centroid_bounds(vel0: np.ndarray, masses: np.ndarray, topo: SquareNetTopolog
         "p0_over_M_m_s": p0 / M,
         "v_corner_bounds_m_s": (p0 / M - Mn / M * S, p0 / M + Mn / M * S),
         "v_net_bounds_m_s": (p0 / M - Mc / M * S, p0 / M + Mc / M * S),
-        "eps0_J": eps0, "eps_max_J": eps_max, "M_c_kg": Mc, "M_net_kg": Mn,
+        "eps0_J": eps0,
+        "eps_max_J": eps_max,
+        "M_c_kg": Mc,
+        "M_net_kg": Mn,
     }
 
 
@@ -99,8 +103,9 @@ def mirror_asymmetry(pos: np.ndarray, topo: SquareNetTopology) -> float:
     return worst
 
 
-def deployment_metrics(t: np.ndarray, pos: np.ndarray, vel: np.ndarray, masses: np.ndarray,
-                       topo: SquareNetTopology, mesh_length: float) -> dict:
+def deployment_metrics(
+    t: np.ndarray, pos: np.ndarray, vel: np.ndarray, masses: np.ndarray, topo: SquareNetTopology, mesh_length: float
+) -> dict:
     """The deployment geometry and the net's free-flight bounds of a run (JSON-able floats). The
     energy and momentum books are the whole system's (netsim.metrics.books)."""
     L = (topo.nodes_per_side - 1) * mesh_length
@@ -122,9 +127,12 @@ def deployment_metrics(t: np.ndarray, pos: np.ndarray, vel: np.ndarray, masses: 
     vc, vn = centroid_velocities(vel, masses, topo)
     lo_c, hi_c = b["v_corner_bounds_m_s"]
     lo_n, hi_n = b["v_net_bounds_m_s"]
-    out.update({
-        "p0_over_M_m_s": float(b["p0_over_M_m_s"]),
-        "centroid_bound_violation_m_s": float(max(
-            np.max(vc[:, 2] - hi_c), np.max(lo_c - vc[:, 2]), np.max(vn[:, 2] - hi_n), np.max(lo_n - vn[:, 2]))),
-    })
+    out.update(
+        {
+            "p0_over_M_m_s": float(b["p0_over_M_m_s"]),
+            "centroid_bound_violation_m_s": float(
+                max(np.max(vc[:, 2] - hi_c), np.max(lo_c - vc[:, 2]), np.max(vn[:, 2] - hi_n), np.max(lo_n - vn[:, 2]))
+            ),
+        }
+    )
     return out

@@ -2,6 +2,7 @@
 
 Arrays may carry leading sample axes: vel [..., N, 3], pos [..., N, 3].
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -22,8 +23,7 @@ def thread_lengths(pos: np.ndarray, links: np.ndarray) -> np.ndarray:
     return np.linalg.norm(pos[..., links[:, 1], :] - pos[..., links[:, 0], :], axis=-1)
 
 
-def strain_energy(pos: np.ndarray, links: np.ndarray, rest_length: np.ndarray,
-                  stiffness: np.ndarray) -> np.ndarray:
+def strain_energy(pos: np.ndarray, links: np.ndarray, rest_length: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
     """Elastic energy of the tension-only springs, sum_k k_k max(0, l_k - l_k0)^2 / 2 [J]."""
     stretch = np.maximum(thread_lengths(pos, links) - rest_length, 0.0)
     return 0.5 * np.sum(stiffness * stretch**2, axis=-1)

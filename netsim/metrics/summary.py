@@ -1,6 +1,7 @@
 """The metrics of a logged run (metrics.json): deployment geometry, the system's books, the line and
 winch, capture, towing. Everything is read from the log, so a kept log can be re-measured (``netsim metrics``,
 ``netsim sweep --remeasure``)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -44,8 +45,9 @@ def metrics_from_log(log: RunLog) -> dict:
         tr = log.channel("target")
         if "angular_momentum_Nms" in tr and not target.get("fixed", True) and log.part("winch") is None:
             L = tr["angular_momentum_Nms"]
-            m["target_angular_momentum_drift_rel"] = float(np.linalg.norm(L - L[0], axis=1).max()
-                                                           / max(np.linalg.norm(L[0]), 1e-300))
+            m["target_angular_momentum_drift_rel"] = float(
+                np.linalg.norm(L - L[0], axis=1).max() / max(np.linalg.norm(L[0]), 1e-300)
+            )
     m["log_truncated"] = log.truncated
     return m
 
@@ -77,13 +79,17 @@ def line_metrics(log: RunLog) -> dict:
         # the static spool's pick-up (netsim.tether.spool): the line's work against rho_l v^2 (<= 0) and the
         # kinetic energy each released bead then carries are booked; together they are the pick-up loss
         release = line["release_energy_J"]
-        out.update({
-            "release_energy_rel": float(release[-1] / ke[0]),
-            "release_energy_gained_rel": float(line["release_energy_gained_J"][-1] / ke[0]),
-            "pickup_loss_rel": float(-(w["pickup_work_J"][-1] + release[-1]) / ke[0]),
-            # the largest gain of the books over a sample interval in which beads left or returned to the store
-            "mechanical_energy_rise_at_releases_rel": _rise_at_events(mechanical_energy(log), line["released_beads"]),
-        })
+        out.update(
+            {
+                "release_energy_rel": float(release[-1] / ke[0]),
+                "release_energy_gained_rel": float(line["release_energy_gained_J"][-1] / ke[0]),
+                "pickup_loss_rel": float(-(w["pickup_work_J"][-1] + release[-1]) / ke[0]),
+                # the largest gain of the books over a sample interval in which beads left or returned to the store
+                "mechanical_energy_rise_at_releases_rel": _rise_at_events(
+                    mechanical_energy(log), line["released_beads"]
+                ),
+            }
+        )
     closing = log.channel("closing")
     if "pull_work_J" in closing:  # the source closure's books (netsim.components.closing.SourceClosure)
         out["closing_pull_work_J"] = float(closing["pull_work_J"][-1])

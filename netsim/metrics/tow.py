@@ -25,6 +25,7 @@ end of the run); "after cut-off" is the rest of the run. Over each of the two wi
 least ``capture.tow_keep_out_distance`` from the target's hulls after the burn starts, and the net still
 holds the target at the end (the CoM criterion: the target's centre of mass inside the nodes' hull).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -33,9 +34,10 @@ import yaml
 from netsim.laws.strength import breaking_load_N
 from netsim.log.reader import RunLog
 
+
 def burn_window(cfg: dict, t_end: float) -> tuple[float, float, dict] | None:
     """(start [s], cut-off [s], phase) of the schedule's first burn, or None."""
-    prop = ((cfg.get("chaser") or {}).get("propulsion") or {})
+    prop = (cfg.get("chaser") or {}).get("propulsion") or {}
     if not prop.get("enabled"):
         return None
     schedule = list(prop.get("schedule") or [])
@@ -78,8 +80,12 @@ def tow_metrics(log: RunLog, capture: dict | None = None) -> dict:
     since = t >= t0
     direction = np.asarray(phase.get("direction", (0.0, 0.0, 1.0)), float)
     direction = direction / np.linalg.norm(direction)
-    out: dict = {"tow_burn_start_s": t0, "tow_cut_off_s": t1, "tow_thrust_N": float(phase.get("thrust", 0.0)),
-                 "tow_ramp_s": float(phase.get("ramp", 0.0))}
+    out: dict = {
+        "tow_burn_start_s": t0,
+        "tow_cut_off_s": t1,
+        "tow_thrust_N": float(phase.get("thrust", 0.0)),
+        "tow_ramp_s": float(phase.get("ramp", 0.0)),
+    }
 
     # tensions and strength margins: the line at the winch, each cord or the tether, the net's threads
     winch_tension = np.asarray(line["winch_tension_N"][:n])
@@ -93,8 +99,9 @@ def tow_metrics(log: RunLog, capture: dict | None = None) -> dict:
         tether = cfg.get("tether") or {}
         line_break = breaking_load_N(tether.get("radius", 2e-3), tether.get("tensile_strength", 3.4e9))
     net = cfg.get("net") or {}
-    thread_radius = min(float(net.get("thread_radius", 1e-3)),
-                        float(net.get("corner_thread_radius") or net.get("thread_radius", 1e-3)))
+    thread_radius = min(
+        float(net.get("thread_radius", 1e-3)), float(net.get("corner_thread_radius") or net.get("thread_radius", 1e-3))
+    )
     thread_break = breaking_load_N(thread_radius, net.get("tensile_strength", 3.4e9))
     thread_peak = np.asarray(log.scalars["peak_tension_since_last_N"][:n])
     for name, mask in (("burn", burn), ("after_cut_off", after)):
@@ -174,6 +181,10 @@ def tow_metrics(log: RunLog, capture: dict | None = None) -> dict:
     clear = [c for c in (out["tow_min_clearance_burn_m"], out["tow_min_clearance_after_cut_off_m"]) if c is not None]
     margins = [m for m in (out["tow_line_strength_margin"], out["tow_thread_strength_margin"]) if m is not None]
     out["tow_net_holds_at_end"] = holds
-    out["tow_safe"] = bool(holds and clear and min(clear) >= th["tow_keep_out_distance"]
-                           and all(m >= th["tow_strength_factor"] for m in margins))
+    out["tow_safe"] = bool(
+        holds
+        and clear
+        and min(clear) >= th["tow_keep_out_distance"]
+        and all(m >= th["tow_strength_factor"] for m in margins)
+    )
     return out

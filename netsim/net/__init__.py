@@ -1,4 +1,5 @@
 """Net topology, lumped masses and materials, initial state (pure numpy; no MuJoCo)."""
+
 from netsim.net.model import LumpedNet, build_square_net
 from netsim.net.topology import SquareNetTopology
 

@@ -30,6 +30,7 @@ skin, ``net.thread_contact: skin``, docs/notes/cable_net.md).
 - **Ejection.** A section point starts with the velocity interpolated linearly along the thread
   between its two ends' (a corner thread's points move between the knot's and the bullet's).
 """
+
 from __future__ import annotations
 
 from dataclasses import replace
@@ -40,8 +41,9 @@ import numpy as np
 ZIGZAG_DIRECTION = np.array([0.0, 0.0, 1.0])
 
 
-def subdivide(net, sections: int, thread_radius: np.ndarray, own_mass: np.ndarray, density: float,
-              mass: str = "lumped_chain"):
+def subdivide(
+    net, sections: int, thread_radius: np.ndarray, own_mass: np.ndarray, density: float, mass: str = "lumped_chain"
+):
     """The cable net of lumped net ``net`` (a netsim.net.model.LumpedNet): ``sections`` >= 2 per thread;
     ``thread_radius`` [K] each thread's radius [m]; ``own_mass`` [N] each node's own mass without
     thread (m_knot, or m_CM for a bullet) [kg]; ``density`` the threads' rho [kg/m^3]; ``mass`` where
@@ -53,16 +55,16 @@ def subdivide(net, sections: int, thread_radius: np.ndarray, own_mass: np.ndarra
     thread_mass = density * np.pi * np.asarray(thread_radius, float) ** 2 * rest  # [K]
     inner = n - 1  # section points per thread
     S = K * inner
-    point_thread = np.repeat(np.arange(K), inner)              # [S] the thread each point lies on
-    point_rank = np.tile(np.arange(1, n), K)                   # [S] 1..n-1 along its thread
-    first = N + np.arange(K) * inner                           # [K] index of each thread's first point
+    point_thread = np.repeat(np.arange(K), inner)  # [S] the thread each point lies on
+    point_rank = np.tile(np.arange(1, n), K)  # [S] 1..n-1 along its thread
+    first = N + np.arange(K) * inner  # [K] index of each thread's first point
 
     # chains: node i -> p1 -> ... -> p_{n-1} -> node j, section after section
     chain = np.empty((K, n + 1), dtype=np.int64)
     chain[:, 0], chain[:, -1] = links[:, 0], links[:, 1]
     chain[:, 1:-1] = first[:, None] + np.arange(inner)[None, :]
     new_links = np.stack([chain[:, :-1].ravel(), chain[:, 1:].ravel()], axis=1)
-    link_thread = np.repeat(np.arange(K), n)                   # [K n] the thread each section belongs to
+    link_thread = np.repeat(np.arange(K), n)  # [K n] the thread each section belongs to
 
     knots = np.asarray(own_mass, float).copy()
     if mass == "source":
@@ -81,13 +83,31 @@ def subdivide(net, sections: int, thread_radius: np.ndarray, own_mass: np.ndarra
     velocities = np.concatenate([net.velocities, (1 - frac) * v_i + frac * v_j])
 
     extra = dict(net.extra)
-    extra.update({"model": "cable", "sections_per_thread": n, "cable_mass": mass, "n_knots": N, "link_thread": link_thread,
-                  "point_thread": point_thread, "thread_rest_length": np.asarray(rest, float).copy()})
-    return replace(net, positions=positions, velocities=velocities, masses=masses, radii=radii,
-                   fixed=np.concatenate([net.fixed, np.zeros(S, bool)]), links=new_links,
-                   rest_length=np.repeat(rest / n, n), stiffness=np.repeat(net.stiffness * n, n),
-                   damping=np.repeat(net.damping * n, n),
-                   is_corner_mass=np.concatenate([net.is_corner_mass, np.zeros(S, bool)]), extra=extra)
+    extra.update(
+        {
+            "model": "cable",
+            "sections_per_thread": n,
+            "cable_mass": mass,
+            "n_knots": N,
+            "link_thread": link_thread,
+            "point_thread": point_thread,
+            "thread_rest_length": np.asarray(rest, float).copy(),
+        }
+    )
+    return replace(
+        net,
+        positions=positions,
+        velocities=velocities,
+        masses=masses,
+        radii=radii,
+        fixed=np.concatenate([net.fixed, np.zeros(S, bool)]),
+        links=new_links,
+        rest_length=np.repeat(rest / n, n),
+        stiffness=np.repeat(net.stiffness * n, n),
+        damping=np.repeat(net.damping * n, n),
+        is_corner_mass=np.concatenate([net.is_corner_mass, np.zeros(S, bool)]),
+        extra=extra,
+    )
 
 
 def zigzag_points(positions: np.ndarray, links: np.ndarray, rest_length: np.ndarray, sections: int) -> np.ndarray:
@@ -97,10 +117,10 @@ def zigzag_points(positions: np.ndarray, links: np.ndarray, rest_length: np.ndar
     n = sections
     a, b = positions[links[:, 0]], positions[links[:, 1]]
     d = b - a
-    span = np.linalg.norm(d, axis=1)                             # [K]
-    step = span / n                                              # each section's projection on the line
+    span = np.linalg.norm(d, axis=1)  # [K]
+    step = span / n  # each section's projection on the line
     seg = rest_length / n
-    offset = np.sqrt(np.maximum(seg**2 - step**2, 0.0))          # way point's distance from the line
+    offset = np.sqrt(np.maximum(seg**2 - step**2, 0.0))  # way point's distance from the line
     # the offset direction: ZIGZAG_DIRECTION less its part along the thread
     u = d / np.maximum(span, 1e-300)[:, None]
     w = ZIGZAG_DIRECTION - (u @ ZIGZAG_DIRECTION)[:, None] * u
@@ -109,8 +129,11 @@ def zigzag_points(positions: np.ndarray, links: np.ndarray, rest_length: np.ndar
     w /= np.linalg.norm(w, axis=1)[:, None]
     ranks = np.arange(1, n)
     odd = (ranks % 2 == 1).astype(float)
-    pts = (a[:, None, :] + (ranks / n)[None, :, None] * d[:, None, :]
-           + (offset[:, None, None] * odd[None, :, None]) * w[:, None, :])
+    pts = (
+        a[:, None, :]
+        + (ranks / n)[None, :, None] * d[:, None, :]
+        + (offset[:, None, None] * odd[None, :, None]) * w[:, None, :]
+    )
     return pts.reshape(-1, 3)
 
 

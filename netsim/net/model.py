@@ -1,5 +1,6 @@
 """The lumped-parameter model both engines simulate: nodes (point masses) joined by tension-only
 Kelvin-Voigt threads. :func:`build_square_net` makes it from a config (docs/models/net.md#topology)."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -85,8 +86,7 @@ def stowed_positions(topo: SquareNetTopology, net: NetConfig, ej: EjectionConfig
     pos[: topo.n_net_nodes, 0] = (col - half) * pitch
     pos[: topo.n_net_nodes, 1] = (row - half) * pitch
     outward = corner_outward_directions()
-    pos[topo.corner_mass_nodes] = (pos[topo.corner_net_nodes]
-                                   + ej.stowing_ratio * net.corner_thread_length_m * outward)
+    pos[topo.corner_mass_nodes] = pos[topo.corner_net_nodes] + ej.stowing_ratio * net.corner_thread_length_m * outward
     pos += np.asarray(ej.perturbation.net_offset)
     return pos
 
@@ -131,20 +131,30 @@ def build_square_net(cfg: Config) -> LumpedNet:
     if net.damping_frequency is not None:
         omega = net.damping_frequency
     else:
-        omega = properties.lowest_elastic_frequency(
-            taut_positions(topo, net), links, stiffness, masses)
+        omega = properties.lowest_elastic_frequency(taut_positions(topo, net), links, stiffness, masses)
     damping = properties.axial_damping(stiffness, net.axial_damping_ratio, omega)
 
     is_cm = np.zeros(topo.n_nodes, dtype=bool)
     is_cm[topo.corner_mass_nodes] = True
-    radii = np.where(is_cm,
-                     properties.sphere_radius(np.maximum(net.corner_mass, 1e-12), net.corner_mass_density),
-                     properties.sphere_radius(masses, net.density))
+    radii = np.where(
+        is_cm,
+        properties.sphere_radius(np.maximum(net.corner_mass, 1e-12), net.corner_mass_density),
+        properties.sphere_radius(masses, net.density),
+    )
     lumped = LumpedNet(
-        positions=stowed_positions(topo, net, ej), velocities=ejection_velocities(topo, ej),
-        masses=masses, radii=radii, fixed=np.zeros(topo.n_nodes, dtype=bool), links=links,
-        rest_length=rest, stiffness=stiffness, damping=damping, is_corner_mass=is_cm,
-        topology=topo, damping_frequency=omega)
+        positions=stowed_positions(topo, net, ej),
+        velocities=ejection_velocities(topo, ej),
+        masses=masses,
+        radii=radii,
+        fixed=np.zeros(topo.n_nodes, dtype=bool),
+        links=links,
+        rest_length=rest,
+        stiffness=stiffness,
+        damping=damping,
+        is_corner_mass=is_cm,
+        topology=topo,
+        damping_frequency=omega,
+    )
     if net.model == "cable":
         from netsim.net.cable import subdivide
 

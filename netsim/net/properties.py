@@ -2,6 +2,7 @@
 
 All inputs and outputs are SI. Pure numpy/scipy: no MuJoCo here.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -11,8 +12,9 @@ from threadpoolctl import threadpool_limits
 from netsim.slender.section import axial_rigidity
 
 
-def thread_mass(density: float, radius: np.ndarray, rest_length: np.ndarray) -> np.ndarray:
-    """m_k = rho pi r_k^2 l_k0 [kg] of each thread (density [kg/m^3], radius [m], rest_length [m])."""
+def thread_mass(density: float, radius: float | np.ndarray, rest_length: float | np.ndarray) -> np.ndarray:
+    """m_k = rho pi r_k^2 l_k0 [kg] of each thread (density [kg/m^3], radius [m], rest_length [m]; scalars
+    or arrays)."""
     return density * np.pi * np.asarray(radius) ** 2 * np.asarray(rest_length)
 
 
@@ -26,8 +28,7 @@ def axial_damping(stiffness: np.ndarray, damping_ratio: float, omega_n1: float) 
     return 2.0 * damping_ratio * np.asarray(stiffness) / omega_n1
 
 
-def node_masses(n_nodes: int, links: np.ndarray, thread_masses: np.ndarray,
-                extra_mass: np.ndarray) -> np.ndarray:
+def node_masses(n_nodes: int, links: np.ndarray, thread_masses: np.ndarray, extra_mass: np.ndarray) -> np.ndarray:
     """Lumped node masses [kg]: half of each thread's mass to each end, plus a per-node extra
     (knot mass for net knots, the bullet for corner masses)."""
     m = np.array(extra_mass, dtype=float, copy=True)
@@ -58,8 +59,9 @@ def stiffness_matrix(positions: np.ndarray, links: np.ndarray, stiffness: np.nda
     return K
 
 
-def lowest_elastic_frequency(positions: np.ndarray, links: np.ndarray, stiffness: np.ndarray,
-                             masses: np.ndarray, zero_tol: float = 1e-9) -> float:
+def lowest_elastic_frequency(
+    positions: np.ndarray, links: np.ndarray, stiffness: np.ndarray, masses: np.ndarray, zero_tol: float = 1e-9
+) -> float:
     """Smallest non-zero omega [rad/s] of K x = omega^2 M x (free-free, axial springs only).
 
     Eigenvalues below ``zero_tol`` times the largest are rigid-body or mechanism modes

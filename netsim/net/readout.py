@@ -1,13 +1,15 @@
 """The net's observables (netsim.observe), shared by every engine's net: the MuJoCo
 net component and the reference engine's view of its nodes. No MuJoCo here."""
+
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Callable, ClassVar
+from collections.abc import Callable
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
-from netsim.observe import Observable, PerSample, Role, scalar
 from netsim.metrics.energy import kinetic_energy, linear_momentum, strain_energy
+from netsim.observe import Observable, PerSample, Role, scalar
 
 if TYPE_CHECKING:  # pragma: no cover
     from netsim.net.model import LumpedNet
@@ -44,17 +46,39 @@ class NetReadout:
             return float(strain_energy(now(engine)[0], net.links, net.rest_length, net.stiffness))
 
         return [
-            Observable("nodes", "m, m/s", nodes, shape=("n_nodes", 6), encoding="points",
-                       fields=("x", "y", "z", "vx", "vy", "vz"), doc="node positions and velocities, thesis order"),
-            Observable("tension_N", "N", lambda e: now(e)[2], shape=("n_threads",), doc="thread tensions applied in the last step"),
+            Observable(
+                "nodes",
+                "m, m/s",
+                nodes,
+                shape=("n_nodes", 6),
+                encoding="points",
+                fields=("x", "y", "z", "vx", "vy", "vz"),
+                doc="node positions and velocities, thesis order",
+            ),
+            Observable(
+                "tension_N",
+                "N",
+                lambda e: now(e)[2],
+                shape=("n_threads",),
+                doc="thread tensions applied in the last step",
+            ),
             scalar("kinetic_energy_J", "J", kinetic, doc="the net's own kinetic energy"),
             scalar("strain_energy_J", "J", strain, Role.POTENTIAL_ENERGY, "the threads' elastic energy"),
             scalar("max_tension_N", "N", lambda e: float(now(e)[2].max(initial=0.0))),
-            scalar("peak_tension_since_last_N", "N", lambda e: self.take_peak_tension(),
-                   doc="largest thread tension in any step since the last sample"),
+            scalar(
+                "peak_tension_since_last_N",
+                "N",
+                lambda e: self.take_peak_tension(),
+                doc="largest thread tension in any step since the last sample",
+            ),
             scalar("taut_threads", "1", lambda e: float(np.count_nonzero(now(e)[2] > 0))),
-            Observable("momentum_Ns", "N s", lambda e: linear_momentum(net.masses[free], now(e)[1][free]),
-                       shape=(3,), doc="the net's own linear momentum"),
+            Observable(
+                "momentum_Ns",
+                "N s",
+                lambda e: linear_momentum(net.masses[free], now(e)[1][free]),
+                shape=(3,),
+                doc="the net's own linear momentum",
+            ),
         ]
 
     @property

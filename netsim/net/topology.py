@@ -3,6 +3,7 @@
 Everything here is pure integer bookkeeping (no physics, no MuJoCo). Indices are 0-based in code;
 the thesis numbers nodes and threads from 1, so thesis node ``i`` is index ``i - 1``.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass

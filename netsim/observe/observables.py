@@ -30,11 +30,13 @@ Encodings: ``value`` (a float, or a fixed-shape float array written as a repeate
 component's state message), ``points`` (a variable number of rows of ``fields``, a foxglove
 PointCloud on its own topic) and ``pose`` ([x y z qw qx qy qz], a foxglove PoseInFrame on its own topic).
 """
+
 from __future__ import annotations
 
 import enum
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Callable, ClassVar
+from typing import Any, ClassVar
 
 
 class Role(str, enum.Enum):
@@ -83,8 +85,14 @@ class Observable:
 
     def declaration(self) -> dict:
         """What the log's topology record keeps of this observable (JSON)."""
-        out = {"name": self.name, "unit": self.unit, "role": self.role.value, "shape": list(self.shape),
-               "encoding": self.encoding, "doc": self.doc}
+        out = {
+            "name": self.name,
+            "unit": self.unit,
+            "role": self.role.value,
+            "shape": list(self.shape),
+            "encoding": self.encoding,
+            "doc": self.doc,
+        }
         if self.encoding == "points":
             out["fields"] = list(self.fields)
         return out

@@ -1,4 +1,5 @@
 """The whole system's books as a publisher: every engine adds one beside its components."""
+
 from __future__ import annotations
 
 from typing import Any
@@ -28,10 +29,23 @@ class SystemBooks(Publisher):
         return [
             scalar("kinetic_energy_J", "J", lambda _: now(e)[0], doc="every body, qvel' M qvel / 2"),
             Observable("momentum_Ns", "N s", lambda _: now(e)[1], shape=(3,), doc="linear momentum of every body"),
-            scalar("gravity_potential_J", "J", lambda _: now(e)[2], Role.POTENTIAL_ENERGY,
-                   "-sum m g . x_com over the bodies"),
-            scalar("constraint_work_J", "J", lambda _: e.thread_work,
-                   doc="work of every constraint force since t = 0 (threads, contacts, servos, brakes)"),
-            scalar("smooth_work_J", "J", lambda _: e.external_work,
-                   doc="work of every smooth force since t = 0 (gravity, applied forces, motors at their limit)"),
+            scalar(
+                "gravity_potential_J",
+                "J",
+                lambda _: now(e)[2],
+                Role.POTENTIAL_ENERGY,
+                "-sum m g . x_com over the bodies",
+            ),
+            scalar(
+                "constraint_work_J",
+                "J",
+                lambda _: e.thread_work,
+                doc="work of every constraint force since t = 0 (threads, contacts, servos, brakes)",
+            ),
+            scalar(
+                "smooth_work_J",
+                "J",
+                lambda _: e.external_work,
+                doc="work of every smooth force since t = 0 (gravity, applied forces, motors at their limit)",
+            ),
         ]

@@ -43,6 +43,7 @@ creep, the re-stick just inside the limit, the chatter regularisation) and the 3
 Extra ODE states: [W_contact, s (3 per node)] — the work of all contact forces on the nodes, so the
 work-energy balance closes to the solver tolerance with contacts too.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
@@ -53,9 +54,17 @@ import numpy as np
 from netsim.contact.geometry import Cylinder
 from netsim.contact.pairs import PairSet
 from netsim.laws.contact import hysteresis_factor
-from netsim.laws.friction import (BristleParams, bristle_initial_state, bristle_mode_force, bristle_slide_deflection,
-                                  bristle_stick_margin, bristle_sticks, bristle_trial_force,
-                                  johnson_tangential_stiffness, regime_coefficient)
+from netsim.laws.friction import (
+    BristleParams,
+    bristle_initial_state,
+    bristle_mode_force,
+    bristle_slide_deflection,
+    bristle_stick_margin,
+    bristle_sticks,
+    bristle_trial_force,
+    johnson_tangential_stiffness,
+    regime_coefficient,
+)
 
 if TYPE_CHECKING:  # pragma: no cover
     from netsim.reference.dynamics import NetDynamics
@@ -66,30 +75,49 @@ _STICK_MARGIN = 1.0 - 1e-9  # a re-stuck bristle starts just inside its limit (s
 _TINY = 1e-300
 _STOP_FRACTION = 1e-3  # a slide whose slip speed falls below this fraction of v_d sticks
 _CHATTER_WINDOW = 1e-9  # [s] stick/slip flips of one contact closer than this count as chatter...
-_CHATTER_FLIPS = 8      # ...and this many in a row switch it to the regularised slow slip
+_CHATTER_FLIPS = 8  # ...and this many in a row switch it to the regularised slow slip
 
 
 @dataclass
 class ContactMode:
     """Frozen contact state between switching instants (arrays copied on every decision)."""
 
-    t_in: np.ndarray            # [N] node i touches the target
-    t_v0: np.ndarray            # [N] impact speed at onset [m/s]
-    t_lam: np.ndarray           # [N] hysteresis factor of the current impact [N s/m^2.5]
-    stick: np.ndarray           # [N] bristle sticking
-    fast: np.ndarray            # [N] |v_t| > v_d at the last decision (mu = mu_k)
-    slip_dir: np.ndarray        # [N, 3] slip direction at the start of the slide
+    t_in: np.ndarray  # [N] node i touches the target
+    t_v0: np.ndarray  # [N] impact speed at onset [m/s]
+    t_lam: np.ndarray  # [N] hysteresis factor of the current impact [N s/m^2.5]
+    stick: np.ndarray  # [N] bristle sticking
+    fast: np.ndarray  # [N] |v_t| > v_d at the last decision (mu = mu_k)
+    slip_dir: np.ndarray  # [N, 3] slip direction at the start of the slide
     creep: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))  # [N] slide starting from rest
-    ramp: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))   # [N] regularised slow slip (chatter)
+    ramp: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))  # [N] regularised slow slip (chatter)
     flips: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # [N] quick stick/slip flips in a row
     last_flip_t: np.ndarray = field(default_factory=lambda: np.zeros(0))  # [N] time of the last flip [s]
-    nn_in: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))   # [P]
-    nn_lam: np.ndarray = field(default_factory=lambda: np.zeros(0))       # [P]
+    nn_in: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))  # [P]
+    nn_lam: np.ndarray = field(default_factory=lambda: np.zeros(0))  # [P]
     nn_active: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # indices of nn_in
 
-    def copy(self) -> "ContactMode":
-        return replace(self, **{k: getattr(self, k).copy() for k in
-                                ("t_in", "t_v0", "t_lam", "stick", "fast", "slip_dir", "creep", "ramp", "flips", "last_flip_t", "nn_in", "nn_lam", "nn_active")})
+    def copy(self) -> ContactMode:
+        return replace(
+            self,
+            **{
+                k: getattr(self, k).copy()
+                for k in (
+                    "t_in",
+                    "t_v0",
+                    "t_lam",
+                    "stick",
+                    "fast",
+                    "slip_dir",
+                    "creep",
+                    "ramp",
+                    "flips",
+                    "last_flip_t",
+                    "nn_in",
+                    "nn_lam",
+                    "nn_active",
+                )
+            },
+        )
 
 
 def _unit(a, fallback):
@@ -111,9 +139,17 @@ class NetContacts:
         stick_velocity: v_d [m/s].
     """
 
-    def __init__(self, cylinder: Cylinder, target_pairs: PairSet, node_pairs: PairSet | None,
-                 normal_model: str, friction: str, bristle_stiffness: float, bristle_damping: float,
-                 stick_velocity: float):
+    def __init__(
+        self,
+        cylinder: Cylinder,
+        target_pairs: PairSet,
+        node_pairs: PairSet | None,
+        normal_model: str,
+        friction: str,
+        bristle_stiffness: float,
+        bristle_damping: float,
+        stick_velocity: float,
+    ):
         if friction not in FRICTION_MODELS:
             raise ValueError(f"unknown friction model {friction!r}; choose from {FRICTION_MODELS}")
         self.cyl = cylinder
@@ -185,8 +221,9 @@ class NetContacts:
         """(friction force on the nodes [..., N, 3], s_dot [..., N, 3]) in a frozen mode."""
         direction = np.where(mode.creep[:, None], mode.slip_dir, _unit(v_t, mode.slip_dir))
         stick = mode.stick & mode.t_in
-        f, s_dot = bristle_mode_force(s, v_t, F_n, stick, mode.fast, self._bristle(self._bristle_k(delta)),
-                                      direction=direction)
+        f, s_dot = bristle_mode_force(
+            s, v_t, F_n, stick, mode.fast, self._bristle(self._bristle_k(delta)), direction=direction
+        )
         # a chattering contact's regularised slow slip replaces the sliding force
         f = np.where((mode.ramp & ~stick)[:, None], -(self.tp.mu_s * F_n / self.v_d)[..., None] * v_t, f)
         f = np.where(mode.t_in[:, None], f, 0.0)
@@ -227,7 +264,7 @@ class NetContacts:
             np.add.at(F, rj, fij)
             np.add.at(F, ri, -fij)
         Ff = F[: d.n_free]
-        out[d.n3: 2 * d.n3] += (Ff / d.m_free[:, None]).ravel()
+        out[d.n3 : 2 * d.n3] += (Ff / d.m_free[:, None]).ravel()
         out[self.i_work] = float(np.einsum("ij,ij->", Ff, v[: d.n_free]))
 
     # ------------------------------------------------------------------ switching
@@ -247,8 +284,9 @@ class NetContacts:
             # the slide ends when the slip reverses or (nearly) stops: Coulomb friction brings |v_t| to 0 in
             # finite time, where the sliding force's direction is singular, so stop just before
             along = np.einsum("...j,...j->...", v_t, mode.slip_dir)
-            g_slide = np.where(mode.creep, along + _STOP_FRACTION * self.v_d,
-                               np.minimum(along, speed - _STOP_FRACTION * self.v_d))
+            g_slide = np.where(
+                mode.creep, along + _STOP_FRACTION * self.v_d, np.minimum(along, speed - _STOP_FRACTION * self.v_d)
+            )
             g_lim = np.where(mode.t_in & ~mode.ramp, np.where(mode.stick, g_stick, g_slide), one)
             parts += [g_reg, g_lim]
         if self.np_ is not None:
@@ -270,10 +308,21 @@ class NetContacts:
     def initial_mode(self, y: np.ndarray) -> tuple[ContactMode, np.ndarray]:
         n = self.n_target
         p = self.np_.size if self.np_ is not None else 0
-        empty = ContactMode(t_in=np.zeros(n, bool), t_v0=np.zeros(n), t_lam=np.zeros(n), stick=np.zeros(n, bool),
-                            fast=np.zeros(n, bool), slip_dir=np.zeros((n, 3)), creep=np.zeros(n, bool),
-                            ramp=np.zeros(n, bool), flips=np.zeros(n, np.int64), last_flip_t=np.full(n, -np.inf), nn_in=np.zeros(p, bool),
-                            nn_lam=np.zeros(p), nn_active=np.zeros(0, np.int64))
+        empty = ContactMode(
+            t_in=np.zeros(n, bool),
+            t_v0=np.zeros(n),
+            t_lam=np.zeros(n),
+            stick=np.zeros(n, bool),
+            fast=np.zeros(n, bool),
+            slip_dir=np.zeros((n, 3)),
+            creep=np.zeros(n, bool),
+            ramp=np.zeros(n, bool),
+            flips=np.zeros(n, np.int64),
+            last_flip_t=np.full(n, -np.inf),
+            nn_in=np.zeros(p, bool),
+            nn_lam=np.zeros(p),
+            nn_active=np.zeros(0, np.int64),
+        )
         return self.decide(y, empty, t=0.0, initial=True)
 
     def _lam(self, pairs: PairSet, idx, v0):
@@ -282,12 +331,15 @@ class NetContacts:
         alpha = pairs.alpha_c[idx]
         if self.normal_model == "zhang_sharf" and np.any(alpha * v0 >= 1.0):
             bad = int(np.argmax(alpha * v0 >= 1.0))
-            raise ContactError(f"zhang_sharf: impact at {v0[bad]:.4g} m/s gives alpha_c v0 = "
-                               f"{alpha[bad] * v0[bad]:.3g} >= 1 (no restitution); lower alpha_c")
+            raise ContactError(
+                f"zhang_sharf: impact at {v0[bad]:.4g} m/s gives alpha_c v0 = "
+                f"{alpha[bad] * v0[bad]:.3g} >= 1 (no restitution); lower alpha_c"
+            )
         return np.asarray(hysteresis_factor(self.normal_model, pairs.k_bar[idx], alpha, v0), float).reshape(-1)
 
-    def decide(self, y: np.ndarray, mode: ContactMode, t: float = 0.0,
-               initial: bool = False) -> tuple[ContactMode, np.ndarray]:
+    def decide(
+        self, y: np.ndarray, mode: ContactMode, t: float = 0.0, initial: bool = False
+    ) -> tuple[ContactMode, np.ndarray]:
         """Apply the physical law at a mode boundary: (new mode, state with the bristles reset)."""
         new = mode.copy()
         y = y.copy()
@@ -325,7 +377,7 @@ class NetContacts:
             if G_old is not None:
                 cont = now_in & mode.t_in
                 n_t = self.n_target
-                g_reg, g_lim = G_old[n_t: 2 * n_t], G_old[2 * n_t: 3 * n_t]
+                g_reg, g_lim = G_old[n_t : 2 * n_t], G_old[2 * n_t : 3 * n_t]
                 reg_x = cont & np.where(mode.fast, g_reg < 0.0, g_reg > 0.0)
                 lim_x = cont & (g_lim < 0.0)
                 ch = np.flatnonzero(reg_x | lim_x)
@@ -335,8 +387,9 @@ class NetContacts:
                         s[i] = bristle_slide_deflection(mu_k[i], F_n[i], k[i], vhat[i])
                         new.slip_dir[i] = vhat[i]
                         continue
-                    self._decide_friction(i, s, v_t[i], speed[i], vhat[i], F_n[i], k[i], mode, new,
-                                          bool(reg_x[i]), bool(lim_x[i]))
+                    self._decide_friction(
+                        i, s, v_t[i], speed[i], vhat[i], F_n[i], k[i], mode, new, bool(reg_x[i]), bool(lim_x[i])
+                    )
                     if new.stick[i] != mode.stick[i]:
                         quick = t - mode.last_flip_t[i] < _CHATTER_WINDOW
                         new.flips[i] = mode.flips[i] + 1 if quick else 0
@@ -371,7 +424,7 @@ class NetContacts:
             if reg_x:  # the slip has picked up speed along the load: an ordinary slow slide
                 s[i] = bristle_slide_deflection(mu_s, F_n, k, vhat)
                 new.slip_dir[i] = vhat
-            else:      # the node moves back against the load: it sticks
+            else:  # the node moves back against the load: it sticks
                 s[i] = (_STICK_MARGIN * mu_s * F_n * mode.slip_dir[i] - self.c_br * v_t) / k
                 new.stick[i] = True
             return
@@ -419,8 +472,13 @@ class NetContacts:
             f_mag = np.linalg.norm(ft, axis=-1)
         else:
             f_mag = np.zeros(self.n_target)
-        return {"target_contacts": int(mode.t_in.sum()), "node_contacts": int(mode.nn_in.sum()),
-                "normal_force_N": F_n, "friction_force_N": f_mag, "contact_work_J": float(y[self.i_work])}
+        return {
+            "target_contacts": int(mode.t_in.sum()),
+            "node_contacts": int(mode.nn_in.sum()),
+            "normal_force_N": F_n,
+            "friction_force_N": f_mag,
+            "contact_work_J": float(y[self.i_work]),
+        }
 
 
 class ContactError(ValueError):

@@ -18,6 +18,7 @@ instants where the physical law switches a thread (see netsim.reference.engine).
 ``mode=None`` the right-hand side applies the physical law directly (active iff ``l > l0`` and
 ``T > 0``), which is what :meth:`NetDynamics.tensions` reports.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -70,8 +71,7 @@ class NetDynamics:
         # flattened [F x 3] array (fixed-node entries land in a dump row past the end and are cut)
         n_ext = n_free + self.fixed_nodes.size
         ax = np.arange(3)
-        self._scatter_idx = np.concatenate([(3 * self.ri[:, None] + ax).ravel(),
-                                            (3 * self.rj[:, None] + ax).ravel()])
+        self._scatter_idx = np.concatenate([(3 * self.ri[:, None] + ax).ravel(), (3 * self.rj[:, None] + ax).ravel()])
         self._scatter_len = 3 * n_ext
         self._inv_m3 = np.repeat(1.0 / self.m_free, 3)
         self._g_acc = np.tile(self.gravity, n_free)
@@ -82,9 +82,14 @@ class NetDynamics:
     # ------------------------------------------------------------------ state packing
     def pack(self, positions: np.ndarray, velocities: np.ndarray, w_thread=0.0, w_ext=0.0) -> np.ndarray:
         """State vector from [N, 3] node positions/velocities (fixed nodes dropped) and the works."""
-        return np.concatenate([np.asarray(positions, float)[self.free].ravel(),
-                               np.asarray(velocities, float)[self.free].ravel(), [w_thread, w_ext],
-                               np.zeros(self.n_extra)])
+        return np.concatenate(
+            [
+                np.asarray(positions, float)[self.free].ravel(),
+                np.asarray(velocities, float)[self.free].ravel(),
+                [w_thread, w_ext],
+                np.zeros(self.n_extra),
+            ]
+        )
 
     def positions(self, y: np.ndarray) -> np.ndarray:
         """[N, 3] positions of all nodes from the state (a new array)."""
@@ -96,7 +101,7 @@ class NetDynamics:
     def velocities(self, y: np.ndarray) -> np.ndarray:
         """[N, 3] velocities of all nodes from the state (fixed nodes at rest; a new array)."""
         out = np.zeros((self.net.n_nodes, 3))
-        out[self.free] = y[self.n3: 2 * self.n3].reshape(-1, 3)
+        out[self.free] = y[self.n3 : 2 * self.n3].reshape(-1, 3)
         return out
 
     def node_states(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -105,11 +110,13 @@ class NetDynamics:
         n3 = self.n3
         lead = y.shape[:-1]
         x = y[..., :n3].reshape(*lead, -1, 3)
-        v = y[..., n3: 2 * n3].reshape(*lead, -1, 3)
+        v = y[..., n3 : 2 * n3].reshape(*lead, -1, 3)
         if not self.has_fixed:
             return x, v
-        return (np.concatenate((x, np.broadcast_to(self.x_fixed, (*lead, *self.x_fixed.shape))), axis=-2),
-                np.concatenate((v, np.zeros((*lead, *self.x_fixed.shape))), axis=-2))
+        return (
+            np.concatenate((x, np.broadcast_to(self.x_fixed, (*lead, *self.x_fixed.shape))), axis=-2),
+            np.concatenate((v, np.zeros((*lead, *self.x_fixed.shape))), axis=-2),
+        )
 
     # ------------------------------------------------------------------ thread kinematics
     def _kinematics(self, y: np.ndarray):
@@ -175,17 +182,17 @@ class NetDynamics:
         acc = np.bincount(self._scatter_idx, np.concatenate((fr, -fr)), self._scatter_len)[:n3]
         acc *= self._inv_m3
         out = np.empty(self.n_state)
-        out[:n3] = y[n3: 2 * n3]
+        out[:n3] = y[n3 : 2 * n3]
         iw = self.i_external_work
         if self.has_gravity:
             acc += self._g_acc
-            out[iw] = np.einsum("ij,ij->", self._mg, y[n3: 2 * n3].reshape(-1, 3))
+            out[iw] = np.einsum("ij,ij->", self._mg, y[n3 : 2 * n3].reshape(-1, 3))
         else:
             out[iw] = 0.0
-        out[n3: 2 * n3] = acc
+        out[n3 : 2 * n3] = acc
         out[self.i_thread_work] = -(T @ vr)
         if self.n_extra:
-            out[iw + 1:] = 0.0
+            out[iw + 1 :] = 0.0
         return out
 
     def jacobian(self, y: np.ndarray, mode: np.ndarray) -> sp.csc_matrix:
@@ -203,15 +210,14 @@ class NetDynamics:
             T = k * (l - self.L0[act]) + c * vr
             e = d / l[:, None]
             n3x = self.n3
-            xe_v = y[n3x: 2 * n3x].reshape(-1, 3)
+            xe_v = y[n3x : 2 * n3x].reshape(-1, 3)
             ve = np.concatenate((xe_v, self.v_fixed)) if self.has_fixed else xe_v
             dv = ve[self.rj[act]] - ve[self.ri[act]]
             eye = np.eye(3)
             P = eye[None] - e[:, :, None] * e[:, None, :]
             dvP = dv - vr[:, None] * e  # dv^T P
             # d(T e)/d(d) = e (k e^T + c dv^T P / l) + T P / l ;  d(T e)/d(dv) = c e e^T
-            A = (e[:, :, None] * (k[:, None] * e + (c / l)[:, None] * dvP)[:, None, :]
-                 + (T / l)[:, None, None] * P)
+            A = e[:, :, None] * (k[:, None] * e + (c / l)[:, None] * dvP)[:, None, :] + (T / l)[:, None, None] * P
             Bv = c[:, None, None] * e[:, :, None] * e[:, None, :]
             ri, rj = self.ri[act], self.rj[act]
             ax = np.arange(3)

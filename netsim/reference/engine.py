@@ -59,17 +59,19 @@ friction regime, stick limit, slip stop) join the threads' in the same location 
 located instant the contact model decides the new mode and may reset its bristle states. Contacts run
 on scipy's stepper.
 """
+
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
 
 from netsim.lifecycle import Component
-from netsim.net.readout import NetReadout
 from netsim.metrics.energy import kinetic_energy, linear_momentum
 from netsim.net.model import LumpedNet
+from netsim.net.readout import NetReadout
 from netsim.reference import kernels
 from netsim.reference.dynamics import NetDynamics
 
@@ -82,7 +84,7 @@ _DENSE_THETA = np.linspace(0.0, 1.0, 9)[1:-1]
 class ReferenceNet(NetReadout, Component):
     """The reference engine's net, as a publisher of the net's observables (netsim.components.net.NetReadout)."""
 
-    def __init__(self, engine: "ReferenceEngine"):
+    def __init__(self, engine: ReferenceEngine):
         self.engine, self.net = engine, engine.net
         self.positions, self.velocities = engine.positions, engine.velocities
         self.tensions, self.take_peak_tension = engine.tensions, engine.take_peak_tension
@@ -94,7 +96,7 @@ class ReferenceContacts(Component):
     kind = "target"
     anchored = True  # the cylinder is fixed
 
-    def __init__(self, engine: "ReferenceEngine"):
+    def __init__(self, engine: ReferenceEngine):
         self.engine = engine
 
     def observables(self) -> list:
@@ -103,8 +105,11 @@ class ReferenceContacts(Component):
         def read(engine) -> dict:
             c = self.engine.contact_state()
             assert c is not None, "published only when the engine has contacts"
-            return {**c, "normal_force_N": np.asarray(c["normal_force_N"], float),
-                    "friction_force_N": np.asarray(c["friction_force_N"], float)}
+            return {
+                **c,
+                "normal_force_N": np.asarray(c["normal_force_N"], float),
+                "friction_force_N": np.asarray(c["friction_force_N"], float),
+            }
 
         return contact_observables(read)
 
@@ -132,9 +137,19 @@ class ReferenceEngine:
 
     name = "reference"
 
-    def __init__(self, net: LumpedNet, timestep: float, rtol: float = 1e-9, atol: float = 1e-12,
-                 method: str = "DOP853", gravity=(0.0, 0.0, 0.0), events: bool = True,
-                 max_step: float = np.inf, contacts=None, compiled: bool = True):
+    def __init__(
+        self,
+        net: LumpedNet,
+        timestep: float,
+        rtol: float = 1e-9,
+        atol: float = 1e-12,
+        method: str = "DOP853",
+        gravity=(0.0, 0.0, 0.0),
+        events: bool = True,
+        max_step: float = np.inf,
+        contacts=None,
+        compiled: bool = True,
+    ):
         if method not in _METHODS:
             raise ValueError(f"unknown method {method!r}; choose one of {sorted(_METHODS)}")
         if not timestep > 0:
@@ -227,12 +242,18 @@ class ReferenceEngine:
         """(kinetic energy [J], momentum [3] [N s], gravity's potential [J]) of the nodes now."""
         free = ~self.net.fixed
         m, v = self.net.masses[free], self.velocities()[free]
-        return (float(kinetic_energy(m, v)), linear_momentum(m, v),
-                -float(m @ (self.positions()[free] @ self._gravity)))
+        return (
+            float(kinetic_energy(m, v)),
+            linear_momentum(m, v),
+            -float(m @ (self.positions()[free] @ self._gravity)),
+        )
 
     def diagnostics(self) -> dict:
-        out = {"mujoco_warnings": 0, "reference_accepted_steps": self.accepted_steps,
-               "reference_switch_events": self.switch_events}
+        out = {
+            "mujoco_warnings": 0,
+            "reference_accepted_steps": self.accepted_steps,
+            "reference_switch_events": self.switch_events,
+        }
         if self.contacts is not None:
             # contacts whose Zeno stick/slip chatter was regularised (netsim.reference.contacts)
             out["friction_regularised"] = self.contacts.regularised
@@ -293,6 +314,7 @@ class ReferenceEngine:
             out = dyn.rhs(y, mode)
             con.add_rhs(y, cmode, out)
             return out
+
         return f
 
     def _switching(self, Y, cmode):
@@ -319,11 +341,14 @@ class ReferenceEngine:
             kw["first_step"] = min(self._first_step, t_bound - self._t)
         if self.method in ("Radau", "BDF"):
             m = mode if mode is not None else None
-            kw["jac"] = (lambda t, y: self.dyn.jacobian(y, m)) if m is not None else \
-                (lambda t, y: self.dyn.jacobian(y, self.dyn.active_set(y)))
+            kw["jac"] = (
+                (lambda t, y: self.dyn.jacobian(y, m))
+                if m is not None
+                else (lambda t, y: self.dyn.jacobian(y, self.dyn.active_set(y)))
+            )
         elif self.method == "LSODA":
             m = mode
-            kw["jac"] = (lambda t, y: self.dyn.jacobian(y, m if m is not None else self.dyn.active_set(y)).toarray())
+            kw["jac"] = lambda t, y: self.dyn.jacobian(y, m if m is not None else self.dyn.active_set(y)).toarray()
         self.restarts += 1
         return _METHODS[self.method](self._rhs_fn(mode, cmode), self._t, self._y.copy(), t_bound, **kw), mode
 
@@ -370,8 +395,21 @@ class ReferenceEngine:
     def _compiled_args(self):
         d = self.dyn
         if getattr(self, "_kargs", None) is None:
-            self._kargs = (d.n_free, d.ri, d.rj, d.k, d.k_l0, d.c, d.L0, 1.0 / d.m_free, d.gravity, d.m_free,
-                           np.ascontiguousarray(d.x_fixed.reshape(-1, 3)), d.i_thread_work, d.i_external_work)
+            self._kargs = (
+                d.n_free,
+                d.ri,
+                d.rj,
+                d.k,
+                d.k_l0,
+                d.c,
+                d.L0,
+                1.0 / d.m_free,
+                d.gravity,
+                d.m_free,
+                np.ascontiguousarray(d.x_fixed.reshape(-1, 3)),
+                d.i_thread_work,
+                d.i_external_work,
+            )
             n = d.n_state
             self._K = np.empty((kernels.N_STAGES + 1, n))
             self._g = np.empty(d.ri.size)
@@ -399,7 +437,8 @@ class ReferenceEngine:
         t = self._t
         while True:
             code, t, h_abs, t_old, steps = kernels.dop853_run(
-                t, y, f, t_end, h_abs, self.rtol, self.atol, self.max_step, 100000, mode, *args, K, g, y_old)
+                t, y, f, t_end, h_abs, self.rtol, self.atol, self.max_step, 100000, mode, *args, K, g, y_old
+            )
             self.accepted_steps += steps
             self.dyn.evaluations += 12 * steps
             if code == kernels.TOO_SMALL:
@@ -469,8 +508,9 @@ class ReferenceEngine:
             # switches that keep coming without time advancing (a mode the law cannot leave)
             self._stalls = self._stalls + 1 if self._t - t_prev <= 1e-12 * max(1.0, abs(t)) else 0
             if self._stalls > 200:
-                self._problem = (f"reference: mode switching stalls at t = {t:.9g} s "
-                                 "(200 switches without time advancing)")
+                self._problem = (
+                    f"reference: mode switching stalls at t = {t:.9g} s (200 switches without time advancing)"
+                )
                 return False
         return True
 
@@ -492,12 +532,12 @@ class ReferenceEngine:
         else:
             # cubic Hermite of the positions (and its derivative for the velocities)
             n3 = dyn.n3
-            x0, v0, x1, v1 = y0[:n3], y0[n3:2 * n3], y1[:n3], y1[n3:2 * n3]
+            x0, v0, x1, v1 = y0[:n3], y0[n3 : 2 * n3], y1[:n3], y1[n3 : 2 * n3]
             th = _HERMITE_THETA[:, None]
             h00, h10, h01, h11, d00, d10, d01, d11 = kernels.hermite_weights(th, h)
             Yh = (1.0 - th) * y0 + th * y1  # works and contact states: linear
             Yh[:, :n3] = h00 * x0 + h10 * h * v0 + h01 * x1 + h11 * h * v1
-            Yh[:, n3:2 * n3] = d00 * x0 + d10 * v0 + d01 * x1 + d11 * v1
+            Yh[:, n3 : 2 * n3] = d00 * x0 + d10 * v0 + d01 * x1 + d11 * v1
             suspect |= self._post(self._switching(Yh, cm), mode, cm).any(axis=0)
         if not suspect.any():
             return None
@@ -580,7 +620,7 @@ class _StepDense:
         n = self.y0.size
         Kx = np.empty((dc.N_STAGES_EXTENDED, n))
         Kx[: dc.N_STAGES + 1] = self._K
-        for s, (a, c) in enumerate(zip(dc.A[dc.N_STAGES + 1:], dc.C[dc.N_STAGES + 1:]), start=dc.N_STAGES + 1):
+        for s, (a, _c) in enumerate(zip(dc.A[dc.N_STAGES + 1 :], dc.C[dc.N_STAGES + 1 :]), start=dc.N_STAGES + 1):
             dy = Kx[:s].T @ a[:s] * h
             Kx[s] = self._engine._rhs_compiled(self.y0 + dy, self._mode)
         self._engine.dyn.evaluations += 3

@@ -15,6 +15,7 @@ so that the engine builds the exact dense output and locates the switch (netsim.
 
 ``NETSIM_NO_JIT=1`` in the environment runs these kernels as plain Python (slow; for debugging).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -64,8 +65,9 @@ def _thread_kinematics(y, a, b, n_free, x_fixed):
 
 
 @njit(cache=True)
-def thread_rhs(y, out, n_free, ri, rj, k, kl0, c, L0, mode, physical, inv_m, gravity, m_free, x_fixed,
-               i_wthread, i_wext):
+def thread_rhs(
+    y, out, n_free, ri, rj, k, kl0, c, L0, mode, physical, inv_m, gravity, m_free, x_fixed, i_wthread, i_wext
+):
     """dy/dt of the net (thread tensions, gravity, the two works) into ``out``; ``physical``: apply the
     law (active iff l > l0 and T > 0) instead of the frozen ``mode``. Extra states' rates are zeroed."""
     n3 = 3 * n_free
@@ -126,8 +128,16 @@ def hermite_weights(th, h):
     """Cubic Hermite basis at theta = (t - t0)/h of a step of length h [s]: (h00, h10, h01, h11) for
     x(t) = h00 x0 + h10 h v0 + h01 x1 + h11 h v1, and (d00, d10, d01, d11) for its derivative
     v(t) = d00 x0 + d10 v0 + d01 x1 + d11 v1. theta may be a scalar or an array."""
-    return (2 * th**3 - 3 * th**2 + 1, th**3 - 2 * th**2 + th, -2 * th**3 + 3 * th**2, th**3 - th**2,
-            (6 * th**2 - 6 * th) / h, 3 * th**2 - 4 * th + 1, (-6 * th**2 + 6 * th) / h, 3 * th**2 - 2 * th)
+    return (
+        2 * th**3 - 3 * th**2 + 1,
+        th**3 - 2 * th**2 + th,
+        -2 * th**3 + 3 * th**2,
+        th**3 - th**2,
+        (6 * th**2 - 6 * th) / h,
+        3 * th**2 - 4 * th + 1,
+        (-6 * th**2 + 6 * th) / h,
+        3 * th**2 - 2 * th,
+    )
 
 
 @njit(cache=True)
@@ -139,8 +149,34 @@ def _any_post(g, mode):
 
 
 @njit(cache=True)
-def dop853_run(t, y, f, t_end, h_abs, rtol, atol, max_step, max_steps, mode,
-               n_free, ri, rj, k, kl0, c, L0, inv_m, gravity, m_free, x_fixed, i_wthread, i_wext, K, g, y_old):
+def dop853_run(
+    t,
+    y,
+    f,
+    t_end,
+    h_abs,
+    rtol,
+    atol,
+    max_step,
+    max_steps,
+    mode,
+    n_free,
+    ri,
+    rj,
+    k,
+    kl0,
+    c,
+    L0,
+    inv_m,
+    gravity,
+    m_free,
+    x_fixed,
+    i_wthread,
+    i_wext,
+    K,
+    g,
+    y_old,
+):
     """Step DOP853 in the frozen ``mode`` from (t, y) with f = dy/dt(t, y) towards t_end.
 
     Returns (code, t, h_abs, t_old, steps); y, f hold the state and derivative at the returned t,
@@ -184,15 +220,49 @@ def dop853_run(t, y, f, t_end, h_abs, rtol, atol, max_step, max_steps, mode,
                     for j in range(s):
                         acc += K[j, q] * A[s, j]
                     y_stage[q] = y[q] + h * acc
-                thread_rhs(y_stage, K[s], n_free, ri, rj, k, kl0, c, L0, mode, False, inv_m, gravity, m_free,
-                           x_fixed, i_wthread, i_wext)
+                thread_rhs(
+                    y_stage,
+                    K[s],
+                    n_free,
+                    ri,
+                    rj,
+                    k,
+                    kl0,
+                    c,
+                    L0,
+                    mode,
+                    False,
+                    inv_m,
+                    gravity,
+                    m_free,
+                    x_fixed,
+                    i_wthread,
+                    i_wext,
+                )
             for q in range(n):
                 acc = 0.0
                 for j in range(N_STAGES):
                     acc += K[j, q] * B[j]
                 y_new[q] = y[q] + h * acc
-            thread_rhs(y_new, K[N_STAGES], n_free, ri, rj, k, kl0, c, L0, mode, False, inv_m, gravity, m_free,
-                       x_fixed, i_wthread, i_wext)
+            thread_rhs(
+                y_new,
+                K[N_STAGES],
+                n_free,
+                ri,
+                rj,
+                k,
+                kl0,
+                c,
+                L0,
+                mode,
+                False,
+                inv_m,
+                gravity,
+                m_free,
+                x_fixed,
+                i_wthread,
+                i_wext,
+            )
             # error norm (scipy DOP853._estimate_error_norm)
             e5 = 0.0
             e3 = 0.0
@@ -215,12 +285,12 @@ def dop853_run(t, y, f, t_end, h_abs, rtol, atol, max_step, max_steps, mode,
                 if err == 0.0:
                     factor = MAX_FACTOR
                 else:
-                    factor = min(MAX_FACTOR, SAFETY * err ** ERROR_EXPONENT)
+                    factor = min(MAX_FACTOR, SAFETY * err**ERROR_EXPONENT)
                 if rejected:
                     factor = min(1.0, factor)
                 h_abs *= factor
                 break
-            h_abs *= max(MIN_FACTOR, SAFETY * err ** ERROR_EXPONENT)
+            h_abs *= max(MIN_FACTOR, SAFETY * err**ERROR_EXPONENT)
             rejected = True
         steps += 1
         t_old = t

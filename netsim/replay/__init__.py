@@ -7,6 +7,7 @@
 
 Nothing heavy (rerun, matplotlib) is imported here: ``import netsim.replay`` stays light.
 """
+
 from __future__ import annotations
 
 __all__ = ["build_recording", "make_plots"]

@@ -1,5 +1,6 @@
 """Quantities derived from a :class:`~netsim.log.reader.RunLog` that both the Rerun replay and the
 plots use (computed once per log, lazily). numpy only."""
+
 from __future__ import annotations
 
 from functools import cached_property
@@ -152,6 +153,7 @@ class Derived:
         if not self.has_tether:
             return None
         t, L = self.tether_t, np.asarray(self.log.channel("winch")["length_m"], dtype=float)
+        assert t is not None, "has_tether"
         if len(t) < 2:
             return np.zeros_like(L)
         # rounded to 1 nm/s: float round-off of L_t (~1e-12 m/s) would otherwise set a plot's scale

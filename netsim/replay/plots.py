@@ -16,17 +16,22 @@ panels without touching this module's callers:
 
 ``make_plots(log, out_dir)`` writes ``<name>.png`` for every applicable panel, in ``order``.
 """
+
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Iterable, Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from netsim.log.reader import RunLog
 from netsim.metrics.deployment import EFFECTIVE_AREA_FRACTION
 from netsim.replay.derived import Derived, as_log
+
+if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.figure import Figure
 
 DPI = 120
 FIGSIZE = (7.0, 4.0)
@@ -58,7 +63,7 @@ class PlotContext:
 @dataclass(frozen=True)
 class Panel:
     name: str
-    make: Callable[[PlotContext], object]
+    make: Callable[[PlotContext], Figure | None]
     order: int = 100
 
 
@@ -81,6 +86,7 @@ def registered_panels() -> list[Panel]:
 
 # --- deployment panels -----------------------------------------------------------------------------
 
+
 @panel("mouth_area", order=10)
 def mouth_area(ctx: PlotContext):
     d = ctx.derived
@@ -91,8 +97,13 @@ def mouth_area(ctx: PlotContext):
     ax.plot(t, A, lw=1.5, label="A(t)")
     if d.net_side is not None:
         L2 = d.net_side**2
-        ax.axhline(EFFECTIVE_AREA_FRACTION * L2, color="C3", ls="--", lw=1,
-                   label=f"{EFFECTIVE_AREA_FRACTION} L² = {EFFECTIVE_AREA_FRACTION * L2:.2f} m²")
+        ax.axhline(
+            EFFECTIVE_AREA_FRACTION * L2,
+            color="C3",
+            ls="--",
+            lw=1,
+            label=f"{EFFECTIVE_AREA_FRACTION} L² = {EFFECTIVE_AREA_FRACTION * L2:.2f} m²",
+        )
         ax.axhline(L2, color="0.5", ls=":", lw=1, label=f"L² = {L2:.2f} m²")
     i = d.i_max_area
     ratio = f" = {A[i] / d.net_side**2:.3f} L²" if d.net_side else ""
@@ -203,8 +214,13 @@ def tension(ctx: PlotContext):
     fig, ax = ctx.figure()
     t = log.t
     if "peak_tension_since_last_N" in log.scalars:
-        ax.plot(t, log.scalars["peak_tension_since_last_N"], color="0.6", lw=1.0,
-                label="peak since the previous sample (all steps)")
+        ax.plot(
+            t,
+            log.scalars["peak_tension_since_last_N"],
+            color="0.6",
+            lw=1.0,
+            label="peak since the previous sample (all steps)",
+        )
     if "max_tension_N" in log.scalars:
         ax.plot(t, log.scalars["max_tension_N"], color="k", lw=1.4, label="max over threads (sampled)")
     elif log.tension.size:
@@ -236,6 +252,7 @@ def energy(ctx: PlotContext):
 
 
 # --- tether, winch (runs with a tether only) -------------------------------------------------------
+
 
 def _line(log) -> dict:
     """The observables of the line the chaser's winch reels (netsim.log.reader.RunLog.reeled_line)."""
@@ -299,15 +316,23 @@ def contacts(ctx: PlotContext):
     for k, node in enumerate(REPORTED_NODES):
         if node <= c["normal_force_N"].shape[1]:
             ax_f.plot(c["t"], c["normal_force_N"][:, node - 1], color=f"C{k}", lw=1.2, label=f"node {node} normal")
-            ax_f.plot(c["t"], c["friction_force_N"][:, node - 1], color=f"C{k}", lw=1.0, ls="--",
-                      label=f"node {node} friction")
+            ax_f.plot(
+                c["t"],
+                c["friction_force_N"][:, node - 1],
+                color=f"C{k}",
+                lw=1.0,
+                ls="--",
+                label=f"node {node} friction",
+            )
     return ctx.finish(fig, ax_f, "force [N]", "contact forces (sampled)")
 
 
 # --- driver ----------------------------------------------------------------------------------------
 
-def make_plots(log_path: str | Path | RunLog, out_dir: str | Path,
-               panels: Sequence[str] | None = None, title: str | None = None) -> list[Path]:
+
+def make_plots(
+    log_path: str | Path | RunLog, out_dir: str | Path, panels: Sequence[str] | None = None, title: str | None = None
+) -> list[Path]:
     """Write one PNG per applicable panel into ``out_dir``; returns the paths written.
 
     Args:
@@ -321,8 +346,9 @@ def make_plots(log_path: str | Path | RunLog, out_dir: str | Path,
         return []
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    ctx = PlotContext(log=log, derived=Derived(log),
-                      title=title if title is not None else log.metadata.get("scenario", ""))
+    ctx = PlotContext(
+        log=log, derived=Derived(log), title=title if title is not None else log.metadata.get("scenario", "")
+    )
     chosen: Iterable[Panel]
     if panels is None:
         chosen = registered_panels()

@@ -19,12 +19,14 @@ the blueprint; adding a feature (target meshes, contacts...) is adding a layer (
 
 rerun is imported inside functions only, so ``import netsim`` stays light.
 """
+
 from __future__ import annotations
 
 import enum
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Iterable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -48,8 +50,8 @@ class Slot(str, enum.Enum):
     """Where a layer's view goes in the blueprint."""
 
     SPATIAL = "spatial"  # left column, with the 3D view (e.g. a 2D top view, a camera)
-    PLOTS = "plots"      # right column, stacked time series
-    INFO = "info"        # under the 3D view (text: config, metadata)
+    PLOTS = "plots"  # right column, stacked time series
+    INFO = "info"  # under the 3D view (text: config, metadata)
 
 
 @dataclass
@@ -89,9 +91,15 @@ class ReplayContext:
             sl = slice(start, min(start + self.batch_frames, n))
             rr.send_columns(entity, indexes=[self.time_column(sl, times)], columns=columns_for(sl), recording=self.rec)
 
-    def send_scalar(self, entity: str, values: np.ndarray, name: str | None = None,
-                    color: Sequence[int] | None = None, width: float | None = None,
-                    times: np.ndarray | None = None) -> None:
+    def send_scalar(
+        self,
+        entity: str,
+        values: np.ndarray,
+        name: str | None = None,
+        color: Sequence[int] | None = None,
+        width: float | None = None,
+        times: np.ndarray | None = None,
+    ) -> None:
         """One time series [T] (with its name/colour logged once, static)."""
         import rerun as rr
 
@@ -129,6 +137,7 @@ def time_series_view(origin: str, name: str, **kwargs):
 
 # --- the net: knots, corner masses, threads --------------------------------------------------------
 
+
 def thread_strips(links: np.ndarray, ref_pos: np.ndarray) -> list[np.ndarray]:
     """Cover every link exactly once with polylines (node-index chains), preferring straight
     continuation at each node (rows and columns of a grid come out as single strips).
@@ -162,10 +171,12 @@ def thread_strips(links: np.ndarray, ref_pos: np.ndarray) -> list[np.ndarray]:
             if direction is None:
                 k = cands[0]
             else:
-                def alignment(k: int) -> float:
+
+                def alignment(k: int, node: int = node, direction: np.ndarray = direction) -> float:
                     d = ref_pos[other(k, node)] - ref_pos[node]
                     nrm = np.linalg.norm(d)
                     return float(d @ direction / nrm) if nrm > 0 else -1.0
+
                 k = max(cands, key=alignment)
             used[k] = True
             nxt = other(k, node)
@@ -216,26 +227,38 @@ class NetLayer(Layer):
                 continue
             entity = f"{self.root}/{name}"
             ctx.log_static(entity, rr.Points3D.from_fields(radii=d.radii[idx].astype(np.float32), colors=color))
-            ctx.send_batched(entity, lambda sl, idx=idx: rr.Points3D.columns(
-                positions=log.pos[sl][:, idx, :].reshape(-1, 3).astype(np.float32)).partition(np.full(sl.stop - sl.start, len(idx))))
+
+            def points(sl: slice, idx: np.ndarray = idx) -> Any:  # (a def: mypy cannot type a lambda with defaults)
+                return rr.Points3D.columns(
+                    positions=log.pos[sl][:, idx, :].reshape(-1, 3).astype(np.float32)
+                ).partition(np.full(sl.stop - sl.start, len(idx)))
+
+            ctx.send_batched(entity, points)
 
         links = log.links
         corner_thread = cm[links].any(axis=1)
         ref = log.pos[0] if len(log.t) else np.zeros((log.pos.shape[1], 3))
-        for name, sel, color in (("threads", ~corner_thread, THREAD_COLOR),
-                                 ("corner_threads", corner_thread, CORNER_THREAD_COLOR)):
+        for name, sel, color in (
+            ("threads", ~corner_thread, THREAD_COLOR),
+            ("corner_threads", corner_thread, CORNER_THREAD_COLOR),
+        ):
             if not sel.any():
                 continue
             strips = thread_strips(links[sel], ref)
             entity = f"{self.root}/{name}"
             ctx.log_static(entity, rr.LineStrips3D.from_fields(radii=THREAD_RADIUS_UI, colors=color))
-            ctx.send_batched(entity, lambda sl, strips=strips: _line_strips_column(log.pos[sl], strips))
+
+            def strip_columns(sl: slice, strips: list[np.ndarray] = strips) -> Any:  # (a def, as above)
+                return _line_strips_column(log.pos[sl], strips)
+
+            ctx.send_batched(entity, strip_columns)
 
     def views(self, ctx):
         return []  # drawn by the main 3D view (everything under /world)
 
 
 # --- time series -----------------------------------------------------------------------------------
+
 
 class DeploymentLayer(Layer):
     """Mouth area with the 0.8 L^2 reference, and net height (square nets only)."""
@@ -250,15 +273,27 @@ class DeploymentLayer(Layer):
         ctx.send_scalar("plots/mouth_area/A", d.mouth_area, name="A(t) [m²]", color=(31, 119, 180))
         if d.net_side is not None:
             ref = np.full(ctx.n_frames, EFFECTIVE_AREA_FRACTION * d.net_side**2)
-            ctx.send_scalar("plots/mouth_area/ref_0_8_L2", ref, name=f"{EFFECTIVE_AREA_FRACTION} L² [m²]",
-                            color=(200, 60, 60), width=1.0)
-            ctx.send_scalar("plots/mouth_area/L2", np.full(ctx.n_frames, d.net_side**2), name="L² [m²]",
-                            color=(120, 120, 120), width=0.5)
+            ctx.send_scalar(
+                "plots/mouth_area/ref_0_8_L2",
+                ref,
+                name=f"{EFFECTIVE_AREA_FRACTION} L² [m²]",
+                color=(200, 60, 60),
+                width=1.0,
+            )
+            ctx.send_scalar(
+                "plots/mouth_area/L2",
+                np.full(ctx.n_frames, d.net_side**2),
+                name="L² [m²]",
+                color=(120, 120, 120),
+                width=0.5,
+            )
         ctx.send_scalar("plots/net_height/h", d.net_height, name="h(t) [m]", color=(44, 160, 44))
 
     def views(self, ctx):
-        return [(Slot.PLOTS, time_series_view("plots/mouth_area", "mouth area [m²]")),
-                (Slot.PLOTS, time_series_view("plots/net_height", "net height [m]"))]
+        return [
+            (Slot.PLOTS, time_series_view("plots/mouth_area", "mouth area [m²]")),
+            (Slot.PLOTS, time_series_view("plots/net_height", "net height [m]")),
+        ]
 
 
 class ScalarPanelLayer(Layer):
@@ -295,8 +330,12 @@ class TensionLayer(ScalarPanelLayer):
         cm = ctx.derived.is_corner_mass
         corner = np.flatnonzero(cm[ctx.log.links].any(axis=1))
         if len(corner):
-            ctx.send_scalar("plots/tension/corner_threads_max", ctx.log.tension[:, corner].max(axis=1),
-                            name="max corner-thread tension [N]", color=(255, 150, 40))
+            ctx.send_scalar(
+                "plots/tension/corner_threads_max",
+                ctx.log.tension[:, corner].max(axis=1),
+                name="max corner-thread tension [N]",
+                color=(255, 150, 40),
+            )
 
 
 class EnergyLayer(Layer):
@@ -312,14 +351,19 @@ class EnergyLayer(Layer):
         from netsim.metrics.books import mechanical_energy
 
         log = ctx.log
-        ctx.send_scalar("plots/energy/kinetic", log.channel("system")["kinetic_energy_J"], name="kinetic, system [J]",
-                        color=(31, 119, 180))
+        ctx.send_scalar(
+            "plots/energy/kinetic",
+            log.channel("system")["kinetic_energy_J"],
+            name="kinetic, system [J]",
+            color=(31, 119, 180),
+        )
         for key, name in log.declared("potential_energy"):
             v = log.channel(key)[name]
             if np.any(v):
                 ctx.send_scalar(f"plots/energy/{key}/{name}", v, name=f"{key}: {name.removesuffix('_J')} [J]")
-        ctx.send_scalar("plots/energy/mechanical", mechanical_energy(log), name="mechanical, books [J]",
-                        color=(44, 160, 44))
+        ctx.send_scalar(
+            "plots/energy/mechanical", mechanical_energy(log), name="mechanical, books [J]", color=(44, 160, 44)
+        )
 
     def views(self, ctx):
         return [(Slot.PLOTS, time_series_view("plots/energy", "energy [J]"))]
@@ -342,8 +386,11 @@ def _polyline_column(shapes: Sequence[np.ndarray]):
     import rerun as rr
 
     lengths = np.array([len(s) for s in shapes], dtype=np.int64)
-    pts = np.ascontiguousarray(np.concatenate([np.asarray(s, dtype=np.float32).reshape(-1, 3) for s in shapes])
-                               if len(shapes) else np.zeros((0, 3), np.float32)).reshape(-1)
+    pts = np.ascontiguousarray(
+        np.concatenate([np.asarray(s, dtype=np.float32).reshape(-1, 3) for s in shapes])
+        if len(shapes)
+        else np.zeros((0, 3), np.float32)
+    ).reshape(-1)
     offsets = np.concatenate([[0], np.cumsum(lengths)]).astype(np.int32)
     dtype = rr.components.LineStrip3DBatch._ARROW_DATATYPE
     inner = pa.FixedSizeListArray.from_arrays(pa.array(pts, type=pa.float32()), type=dtype.value_type)
@@ -385,32 +432,60 @@ class TetherLayer(Layer):
         pose = np.asarray(ctx.log.channel("chaser")["pose"], dtype=np.float64).reshape(-1, 7)
         half = 0.5 * d.chaser_side
         entity = f"{self.root}/chaser"
-        ctx.log_static(entity, rr.Boxes3D.from_fields(half_sizes=[(half, half, half)], colors=CHASER_COLOR,
-                                                      fill_mode=rr.components.FillMode.Solid))
+        ctx.log_static(
+            entity,
+            rr.Boxes3D.from_fields(
+                half_sizes=[(half, half, half)], colors=CHASER_COLOR, fill_mode=rr.components.FillMode.Solid
+            ),
+        )
         xyzw = pose[:, [4, 5, 6, 3]].astype(np.float32)  # log: qw qx qy qz; Rerun: x y z w
-        ctx.send_batched(entity, lambda sl: rr.Boxes3D.columns(centers=pose[sl, :3].astype(np.float32),
-                                                               quaternions=xyzw[sl]), times=t)
+        ctx.send_batched(
+            entity,
+            lambda sl: rr.Boxes3D.columns(centers=pose[sl, :3].astype(np.float32), quaternions=xyzw[sl]),
+            times=t,
+        )
 
-        ctx.send_scalar("plots/tether_length/paid_out", w["length_m"], name="paid out L_t [m]",
-                        color=(31, 119, 180), times=t)
-        ctx.send_scalar("plots/tether_length/span", line["span_m"], name="actual (port to net) [m]",
-                        color=(255, 127, 14), times=t)
+        ctx.send_scalar(
+            "plots/tether_length/paid_out", w["length_m"], name="paid out L_t [m]", color=(31, 119, 180), times=t
+        )
+        ctx.send_scalar(
+            "plots/tether_length/span", line["span_m"], name="actual (port to net) [m]", color=(255, 127, 14), times=t
+        )
         cmd = np.asarray(w["rate_cmd_m_s"], dtype=float)
         # NaN while free spooling: one series per commanded stretch, so no line bridges a free phase
         for k, run in enumerate(_contiguous_runs(np.isfinite(cmd))):
-            ctx.send_scalar(f"plots/winch_rate/commanded_{k}", cmd[run], name="commanded [m/s]",
-                            color=(214, 39, 40), times=t[run])
-        ctx.send_scalar("plots/winch_rate/achieved", d.winch_rate_achieved, name="achieved dL_t/dt [m/s]",
-                        color=(31, 119, 180), width=1.0, times=t)
-        ctx.send_scalar("plots/tether_tension/winch", line["winch_tension_N"], name="winch tension [N]",
-                        color=(148, 103, 189), times=t)
-        ctx.send_scalar("plots/tether_tension/max", line["max_tension_N"], name="max tether tension [N]",
-                        color=(214, 39, 40), times=t)
+            ctx.send_scalar(
+                f"plots/winch_rate/commanded_{k}", cmd[run], name="commanded [m/s]", color=(214, 39, 40), times=t[run]
+            )
+        ctx.send_scalar(
+            "plots/winch_rate/achieved",
+            d.winch_rate_achieved,
+            name="achieved dL_t/dt [m/s]",
+            color=(31, 119, 180),
+            width=1.0,
+            times=t,
+        )
+        ctx.send_scalar(
+            "plots/tether_tension/winch",
+            line["winch_tension_N"],
+            name="winch tension [N]",
+            color=(148, 103, 189),
+            times=t,
+        )
+        ctx.send_scalar(
+            "plots/tether_tension/max",
+            line["max_tension_N"],
+            name="max tether tension [N]",
+            color=(214, 39, 40),
+            times=t,
+        )
 
     def views(self, ctx):
-        return [(Slot.PLOTS, time_series_view("plots/tether_length", "tether length [m]")),
-                (Slot.PLOTS, time_series_view("plots/winch_rate", "winch rate [m/s]")),
-                (Slot.PLOTS, time_series_view("plots/tether_tension", "tether tension [N]"))]
+        return [
+            (Slot.PLOTS, time_series_view("plots/tether_length", "tether length [m]")),
+            (Slot.PLOTS, time_series_view("plots/winch_rate", "winch rate [m/s]")),
+            (Slot.PLOTS, time_series_view("plots/tether_tension", "tether tension [N]")),
+        ]
 
 
 class TargetLayer(Layer):
@@ -439,25 +514,45 @@ class TargetLayer(Layer):
         tg = ctx.log.part("target")
         entity = f"{self.root}/target"
         if tg["kind"] == "cylinder":
-            ctx.log_static(entity, rr.Cylinders3D(
-                lengths=[tg["height_m"]], radii=[tg["radius_m"]], centers=[tg["centre_m"]],
-                colors=[(140, 150, 175, 160)], fill_mode=rr.components.FillMode.Solid))
+            ctx.log_static(
+                entity,
+                rr.Cylinders3D(
+                    lengths=[tg["height_m"]],
+                    radii=[tg["radius_m"]],
+                    centers=[tg["centre_m"]],
+                    colors=[(140, 150, 175, 160)],
+                    fill_mode=rr.components.FillMode.Solid,
+                ),
+            )
         else:
-            ctx.log_static(f"{entity}/mesh", rr.Mesh3D(
-                vertex_positions=np.asarray(tg["mesh_vertices_m"], np.float32),
-                triangle_indices=np.asarray(tg["mesh_faces"], np.uint32), albedo_factor=(160, 168, 188, 255)))
+            ctx.log_static(
+                f"{entity}/mesh",
+                rr.Mesh3D(
+                    vertex_positions=np.asarray(tg["mesh_vertices_m"], np.float32),
+                    triangle_indices=np.asarray(tg["mesh_faces"], np.uint32),
+                    albedo_factor=(160, 168, 188, 255),
+                ),
+            )
             from scipy.spatial import ConvexHull
 
             for k, v in enumerate(tg["hull_vertices_m"]):
                 v = np.asarray(v, np.float32)
-                ctx.log_static(f"{entity}/hulls/{k}", rr.Mesh3D(
-                    vertex_positions=v, triangle_indices=ConvexHull(v).simplices.astype(np.uint32),
-                    albedo_factor=(80, 180, 230, 90)))
+                ctx.log_static(
+                    f"{entity}/hulls/{k}",
+                    rr.Mesh3D(
+                        vertex_positions=v,
+                        triangle_indices=ConvexHull(v).simplices.astype(np.uint32),
+                        albedo_factor=(80, 180, 230, 90),
+                    ),
+                )
             pose = np.asarray(ctx.log.channel("target")["pose"], np.float64)
             xyzw = pose[:, [4, 5, 6, 3]].astype(np.float32)  # log: qw qx qy qz; Rerun: x y z w
             times = ctx.log.channel("target")["t_s"]
-            ctx.send_batched(entity, lambda sl: rr.Transform3D.columns(translation=pose[sl, :3].astype(np.float32),
-                                                                         quaternion=xyzw[sl]), times=times)
+            ctx.send_batched(
+                entity,
+                lambda sl: rr.Transform3D.columns(translation=pose[sl, :3].astype(np.float32), quaternion=xyzw[sl]),
+                times=times,
+            )
         c = ctx.log.channel("target")
         c = {**c, "t": c["t_s"]}
         pos = ctx.log.pos[: len(c["t"])]
@@ -465,12 +560,23 @@ class TargetLayer(Layer):
         counts = pressing.sum(axis=1)
         pts = pos[pressing].astype(np.float32)  # frame after frame, only the pressing nodes
         ctx.log_static(f"{self.root}/contacts", rr.Points3D.from_fields(colors=(220, 30, 30), radii=-4.0))
-        ctx.send_batched(f"{self.root}/contacts", lambda sl: rr.Points3D.columns(
-            positions=pts[counts[: sl.start].sum(): counts[: sl.stop].sum()]).partition(counts[sl]), times=c["t"])
-        ctx.send_scalar("plots/contacts/target", c["target_contacts"], name="node-target contacts",
-                        color=(31, 119, 180), times=c["t"])
-        ctx.send_scalar("plots/contacts/nodes", c["node_contacts"], name="node-node contacts",
-                        color=(255, 127, 14), times=c["t"])
+        ctx.send_batched(
+            f"{self.root}/contacts",
+            lambda sl: rr.Points3D.columns(positions=pts[counts[: sl.start].sum() : counts[: sl.stop].sum()]).partition(
+                counts[sl]
+            ),
+            times=c["t"],
+        )
+        ctx.send_scalar(
+            "plots/contacts/target",
+            c["target_contacts"],
+            name="node-target contacts",
+            color=(31, 119, 180),
+            times=c["t"],
+        )
+        ctx.send_scalar(
+            "plots/contacts/nodes", c["node_contacts"], name="node-node contacts", color=(255, 127, 14), times=c["t"]
+        )
 
     def views(self, ctx):
         return [(Slot.PLOTS, time_series_view("plots/contacts", "contacts [-]"))]
@@ -505,8 +611,13 @@ class CordLayer(Layer):
             rings = np.array([s[1:-1] for s in shapes], np.float32)
             if rings.shape[1]:
                 ctx.log_static(f"{entity}/rings", rr.Points3D.from_fields(colors=(250, 200, 40), radii=-5.0))
-                ctx.send_batched(f"{entity}/rings", lambda sl, rings=rings: rr.Points3D.columns(
-                    positions=rings[sl].reshape(-1, 3)).partition(np.full(sl.stop - sl.start, rings.shape[1])), times=t)
+                ctx.send_batched(
+                    f"{entity}/rings",
+                    lambda sl, rings=rings: rr.Points3D.columns(positions=rings[sl].reshape(-1, 3)).partition(
+                        np.full(sl.stop - sl.start, rings.shape[1])
+                    ),
+                    times=t,
+                )
             ctx.send_scalar(f"plots/cord_tension/{name}", cord["tension_N"], name=f"{name} [N]", times=t)
 
     def views(self, ctx):
@@ -536,9 +647,15 @@ class OrbitLayer(Layer):
         radial, normal = np.asarray(o["radial_axis"], float), np.asarray(o["normal_axis"], float)
         along = np.cross(normal, radial)  # the orbital velocity's direction: h x r
         vectors = ORBIT_AXIS_LENGTH_M * np.stack([radial, along, normal])
-        ctx.log_static(f"{self.root}/orbit_frame", rr.Arrows3D(
-            origins=np.zeros((3, 3)), vectors=vectors, colors=[(220, 50, 50), (50, 180, 50), (50, 90, 220)],
-            labels=["radial", "along-track", "orbit normal"]))
+        ctx.log_static(
+            f"{self.root}/orbit_frame",
+            rr.Arrows3D(
+                origins=np.zeros((3, 3)),
+                vectors=vectors,
+                colors=[(220, 50, 50), (50, 180, 50), (50, 90, 220)],
+                labels=["radial", "along-track", "orbit normal"],
+            ),
+        )
 
 
 class PropulsionLayer(Layer):
@@ -564,12 +681,19 @@ class PropulsionLayer(Layer):
         entity = f"{self.root}/chaser_thrust"
         ctx.log_static(entity, rr.Arrows3D.from_fields(colors=(250, 140, 0)))
         vectors = (THRUST_ARROW_M_PER_N * force).astype(np.float32)
-        ctx.send_batched(entity, lambda sl: rr.Arrows3D.columns(origins=chaser[sl].astype(np.float32),
-                                                                vectors=vectors[sl]), times=t)
-        ctx.send_scalar("plots/thrust/mean", mean_thrust_magnitude(log), name="mean thrust [N]",
-                        color=(250, 140, 0), times=t)
-        ctx.send_scalar("plots/delta_v/chaser", log.channel("propulsion")["delta_v_m_s"], name="chaser delta-v [m/s]",
-                        color=(31, 119, 180), times=t)
+        ctx.send_batched(
+            entity, lambda sl: rr.Arrows3D.columns(origins=chaser[sl].astype(np.float32), vectors=vectors[sl]), times=t
+        )
+        ctx.send_scalar(
+            "plots/thrust/mean", mean_thrust_magnitude(log), name="mean thrust [N]", color=(250, 140, 0), times=t
+        )
+        ctx.send_scalar(
+            "plots/delta_v/chaser",
+            log.channel("propulsion")["delta_v_m_s"],
+            name="chaser delta-v [m/s]",
+            color=(31, 119, 180),
+            times=t,
+        )
         target = log.channel("target")
         if "angular_velocity_rad_s" in target:
             tt = np.asarray(target["t_s"], float)
@@ -577,15 +701,24 @@ class PropulsionLayer(Layer):
             rate = np.degrees(np.linalg.norm(np.asarray(target["angular_velocity_rad_s"], float), axis=1))
             ctx.send_scalar("plots/target_rate/rate", rate, name="target |w| [deg/s]", color=(148, 103, 189), times=tt)
             distance = np.linalg.norm(chaser[:n] - np.asarray(target["position_m"], float)[:n], axis=1)
-            ctx.send_scalar("plots/separation/com", distance, name="chaser-target CoM distance [m]",
-                            color=(44, 160, 44), times=tt[:n])
+            ctx.send_scalar(
+                "plots/separation/com",
+                distance,
+                name="chaser-target CoM distance [m]",
+                color=(44, 160, 44),
+                times=tt[:n],
+            )
 
     def views(self, ctx):
-        views = [(Slot.PLOTS, time_series_view("plots/thrust", "thrust [N]")),
-                 (Slot.PLOTS, time_series_view("plots/delta_v", "delta-v [m/s]"))]
+        views = [
+            (Slot.PLOTS, time_series_view("plots/thrust", "thrust [N]")),
+            (Slot.PLOTS, time_series_view("plots/delta_v", "delta-v [m/s]")),
+        ]
         if "angular_velocity_rad_s" in ctx.log.channel("target"):
-            views += [(Slot.PLOTS, time_series_view("plots/target_rate", "target angular rate [deg/s]")),
-                      (Slot.PLOTS, time_series_view("plots/separation", "separation [m]"))]
+            views += [
+                (Slot.PLOTS, time_series_view("plots/target_rate", "target angular rate [deg/s]")),
+                (Slot.PLOTS, time_series_view("plots/separation", "separation [m]")),
+            ]
         return views
 
 
@@ -627,6 +760,7 @@ def default_layers() -> list[Layer]:
 
 # --- assembly --------------------------------------------------------------------------------------
 
+
 def make_blueprint(ctx: ReplayContext, layers: Sequence[Layer]):
     import rerun.blueprint as rrb
 
@@ -636,8 +770,9 @@ def make_blueprint(ctx: ReplayContext, layers: Sequence[Layer]):
             slots[Slot(slot)].append(view)
     eye = ctx.options.get("eye")
     hidden = [h for layer in layers for h in getattr(layer, "hidden", lambda: [])()]
-    main3d = rrb.Spatial3DView(origin="world", name="net", eye_controls=eye,
-                               contents=["+ $origin/**", *(f"- /{h}" for h in hidden)])
+    main3d = rrb.Spatial3DView(
+        origin="world", name="net", eye_controls=eye, contents=["+ $origin/**", *(f"- /{h}" for h in hidden)]
+    )
     ctx.options["spatial_view_id"] = str(main3d.id)
     spatial = [main3d] + slots[Slot.SPATIAL]
     left_parts = [rrb.Tabs(*spatial) if len(spatial) > 1 else spatial[0]]
@@ -649,6 +784,7 @@ def make_blueprint(ctx: ReplayContext, layers: Sequence[Layer]):
     if not slots[Slot.PLOTS]:
         return rrb.Blueprint(left, time_panel, collapse_panels=collapse)
     plots = slots[Slot.PLOTS]
+    right: rrb.Container
     if len(plots) > MAX_STACKED_PLOTS:  # e.g. net + tether panels: two columns of plots, wider
         right = rrb.Grid(*plots, grid_columns=2)
         shares = [1, 1]
@@ -662,17 +798,24 @@ def make_blueprint(ctx: ReplayContext, layers: Sequence[Layer]):
 class Replay:
     """The result of :func:`build_recording`."""
 
-    rec: Any                      # rr.RecordingStream (flushed)
-    blueprint: Any                # rrb.Blueprint
+    rec: Any  # rr.RecordingStream (flushed)
+    blueprint: Any  # rrb.Blueprint
     layers: list[Layer] = field(default_factory=list)
     saved: Path | None = None
     n_frames: int = 0
     spatial_view_id: str | None = None  # the main 3D view (for a screenshot of that view only)
 
 
-def build_recording(log_path: str | Path | RunLog, save: Path | str | None = None, spawn: bool = False,
-                    layers: Sequence[Layer] | None = None, batch_frames: int = BATCH_FRAMES,
-                    recording_id: str | None = None, collapse_panels: bool = False, eye=None) -> Replay:
+def build_recording(
+    log_path: str | Path | RunLog,
+    save: Path | str | None = None,
+    spawn: bool = False,
+    layers: Sequence[Layer] | None = None,
+    batch_frames: int = BATCH_FRAMES,
+    recording_id: str | None = None,
+    collapse_panels: bool = False,
+    eye=None,
+) -> Replay:
     """Convert a netsim log (``run.mcap`` path, or a RunLog) to a Rerun recording.
 
     Args:
@@ -692,14 +835,23 @@ def build_recording(log_path: str | Path | RunLog, save: Path | str | None = Non
     log = as_log(log_path)
     if recording_id is None:
         meta = log.metadata
-        recording_id = None if not meta else f"{meta.get('scenario', 'run')}-{meta.get('git_sha', '')[:8]}-seed{meta.get('seed', '')}"
+        recording_id = (
+            None
+            if not meta
+            else f"{meta.get('scenario', 'run')}-{meta.get('git_sha', '')[:8]}-seed{meta.get('seed', '')}"
+        )
     rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id, send_properties=False)
-    ctx = ReplayContext(log=log, derived=Derived(log), rec=rec, batch_frames=batch_frames,
-                        options={"collapse_panels": collapse_panels, "eye": eye})
+    ctx = ReplayContext(
+        log=log,
+        derived=Derived(log),
+        rec=rec,
+        batch_frames=batch_frames,
+        options={"collapse_panels": collapse_panels, "eye": eye},
+    )
     active = [layer for layer in (default_layers() if layers is None else list(layers)) if layer.applies(ctx)]
     blueprint = make_blueprint(ctx, active)
 
-    sinks = []
+    sinks: list[rr.FileSink | rr.GrpcSink] = []
     if save is not None:
         save = Path(save)
         save.parent.mkdir(parents=True, exist_ok=True)
@@ -717,8 +869,14 @@ def build_recording(log_path: str | Path | RunLog, save: Path | str | None = Non
     rec.flush()
     if save is not None and not spawn:
         rec.disconnect()  # closes the file (footer written)
-    return Replay(rec=rec, blueprint=blueprint, layers=active, saved=save, n_frames=ctx.n_frames,
-                  spatial_view_id=ctx.options.get("spatial_view_id"))
+    return Replay(
+        rec=rec,
+        blueprint=blueprint,
+        layers=active,
+        saved=save,
+        n_frames=ctx.n_frames,
+        spatial_view_id=ctx.options.get("spatial_view_id"),
+    )
 
 
 def main(argv: Sequence[str] | None = None) -> int:

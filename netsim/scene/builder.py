@@ -1,6 +1,7 @@
 """MjSpec scene generation: global options, then every component adds itself (netsim.components),
 compile, let the components set what needs the compiled model, and copy it back into the spec so the
 saved MJCF is the model that runs."""
+
 from __future__ import annotations
 
 import warnings
@@ -23,10 +24,9 @@ def _quiet_skin(call):
         warnings.filterwarnings("ignore", message=_SKIN_WARNING)
         return call()
 
-_INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER,
-                "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST}
-_SOLVERS = {"cg": mujoco.mjtSolver.mjSOL_CG, "newton": mujoco.mjtSolver.mjSOL_NEWTON,
-            "pgs": mujoco.mjtSolver.mjSOL_PGS}
+
+_INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER, "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST}
+_SOLVERS = {"cg": mujoco.mjtSolver.mjSOL_CG, "newton": mujoco.mjtSolver.mjSOL_NEWTON, "pgs": mujoco.mjtSolver.mjSOL_PGS}
 
 
 @dataclass(frozen=True)
@@ -44,11 +44,18 @@ class SceneSettings:
     threads: int | None = None  # MuJoCo's worker threads (None: netsim.sim.engine.default_threads())
 
     @classmethod
-    def from_config(cls, sim) -> "SceneSettings":
-        return cls(timestep=sim.timestep, thread_law=sim.thread_law, integrator=sim.integrator,
-                   solver=sim.solver, solver_iterations=sim.solver_iterations,
-                   solver_tolerance=sim.solver_tolerance, gravity=tuple(sim.gravity),
-                   arena_memory_mb=sim.arena_memory_mb, threads=sim.threads)
+    def from_config(cls, sim) -> SceneSettings:
+        return cls(
+            timestep=sim.timestep,
+            thread_law=sim.thread_law,
+            integrator=sim.integrator,
+            solver=sim.solver,
+            solver_iterations=sim.solver_iterations,
+            solver_tolerance=sim.solver_tolerance,
+            gravity=tuple(sim.gravity),
+            arena_memory_mb=sim.arena_memory_mb,
+            threads=sim.threads,
+        )
 
 
 @dataclass
@@ -85,13 +92,15 @@ def new_spec(settings: SceneSettings, model_name: str = "netsim") -> mujoco.MjSp
     # Islands off: with constraint islands (MuJoCo 4 default) the solution of a chaser held to its
     # stowed tether beads was not M qacc = f to the solver tolerance, and the system momentum drifted
     # by 1e-4 N s in 3 s (measured); without them it is conserved to 1e-15.
-    opt.disableflags |= (mujoco.mjtDisableBit.mjDSBL_CONTACT | mujoco.mjtDisableBit.mjDSBL_AUTORESET
-                         | mujoco.mjtDisableBit.mjDSBL_ISLAND)
+    opt.disableflags |= (
+        mujoco.mjtDisableBit.mjDSBL_CONTACT | mujoco.mjtDisableBit.mjDSBL_AUTORESET | mujoco.mjtDisableBit.mjDSBL_ISLAND
+    )
     return spec
 
 
-def build_scene(net: LumpedNet, settings: SceneSettings, components: list[Component],
-                model_name: str = "netsim") -> Scene:
+def build_scene(
+    net: LumpedNet, settings: SceneSettings, components: list[Component], model_name: str = "netsim"
+) -> Scene:
     """Build every component into one spec, compile, let each set its compiled-model parameters, and
     copy those back into the spec. ``components`` come from netsim.components.components_for (or are
     assembled by hand for a verification stand); the first must be the net."""

@@ -6,13 +6,14 @@ a net node meets a target hull through NET/TARGET without one explicit pair per 
 in their own class, so that each class carries its own contact parameters (MuJoCo takes a contact's
 parameters from the geom of higher ``priority``: the node's sphere, for node-target contacts).
 """
-NET = 1          # net nodes' spheres: meet targets
-TARGET = 2       # target hulls: meet net nodes
-NODE_NODE = 4    # the nodes' second spheres: meet each other
-THREAD_SELF = 8  # the threads' skin meeting itself (net.thread_self_contact): a flex collides with itself only
-                 # where its own contype and conaffinity share a bit
 
-NODE_PRIORITY = 1    # node-target contacts take the node sphere's solref, solimp, friction
+NET = 1  # net nodes' spheres: meet targets
+TARGET = 2  # target hulls: meet net nodes
+NODE_NODE = 4  # the nodes' second spheres: meet each other
+THREAD_SELF = 8  # the threads' skin meeting itself (net.thread_self_contact): a flex collides with itself only
+# where its own contype and conaffinity share a bit
+
+NODE_PRIORITY = 1  # node-target contacts take the node sphere's solref, solimp, friction
 TARGET_PRIORITY = 0
 
 #: the MJCF default class of the net's node spheres: targets find the node geoms by it (not by name)

@@ -8,6 +8,7 @@ and a winch slider on a fixed stand are simple bodies. Bodies whose inertia nets
 are therefore made non-simple: the composite-rigid-body pass then computes their M from the current
 fields. ``dof_simplenum`` counts runs of consecutive simple dofs, so it is recomputed for the whole model.
 """
+
 from __future__ import annotations
 
 import mujoco

@@ -1,4 +1,5 @@
 """MJCF element names, generated in one place. Thesis numbering: nodes and threads count from 1."""
+
 from __future__ import annotations
 
 from typing import TYPE_CHECKING

@@ -28,6 +28,7 @@ MjData as MuJoCo's bytes, and one JSON document for the rest (the times, the con
 states, whose arrays it names). Loading one runs no code from the file: a value object is rebuilt only as
 a netsim config model or frozen dataclass named in it, from its fields.
 """
+
 from __future__ import annotations
 
 import base64
@@ -37,6 +38,7 @@ import importlib
 import json
 import zipfile
 from pathlib import Path
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -78,8 +80,8 @@ def _capture(v, roots: set[int], seen: set[int]):
         items = [_capture(x, roots, seen) for x in v]
         return _SKIP if any(x is _SKIP for x in items) else type(v)(items) if isinstance(v, list) else tuple(items)
     if isinstance(v, dict):
-        items = {k: _capture(x, roots, seen) for k, x in v.items()}
-        return _SKIP if any(x is _SKIP for x in items.values()) else items
+        entries = {k: _capture(x, roots, seen) for k, x in v.items()}
+        return _SKIP if any(x is _SKIP for x in entries.values()) else entries
     if isinstance(v, (set, frozenset)):
         return v.copy() if all(isinstance(x, _PLAIN) for x in v) else _SKIP
     if _is_value_object(v):  # immutable inputs (a config section, a design, a winch phase): kept as they are
@@ -92,8 +94,12 @@ def _capture(v, roots: set[int], seen: set[int]):
 
 def _is_value_object(v) -> bool:
     """A pydantic config or a frozen dataclass: an immutable value, stored as it is."""
-    return hasattr(type(v), "model_fields") or (dataclasses.is_dataclass(v) and not isinstance(v, type)
-                                                and type(v).__dataclass_params__.frozen)
+    # (typeshed's DataclassInstance declares only __dataclass_fields__; every dataclass has __dataclass_params__)
+    if hasattr(type(v), "model_fields"):
+        return True
+    if not dataclasses.is_dataclass(v) or isinstance(v, type):
+        return False
+    return bool(type(v).__dataclass_params__.frozen)  # type: ignore[attr-defined]
 
 
 def _is_plain_object(v) -> bool:
@@ -143,8 +149,13 @@ def _restore_into(obj, state: dict, where: str) -> None:
             if current is None or not _is_plain_object(current):
                 raise CheckpointError(f"{where}.{name}: the rebuilt scene has no such object")
             _restore_into(current, saved.attributes, f"{where}.{name}")
-        elif (isinstance(saved, np.ndarray) and isinstance(current, np.ndarray) and current.shape == saved.shape
-              and current.dtype == saved.dtype and current.flags.writeable):
+        elif (
+            isinstance(saved, np.ndarray)
+            and isinstance(current, np.ndarray)
+            and current.shape == saved.shape
+            and current.dtype == saved.dtype
+            and current.flags.writeable
+        ):
             np.copyto(current, saved)  # in place: other objects may hold views of it
         else:
             setattr(obj, name, saved.copy() if isinstance(saved, np.ndarray) else saved)
@@ -177,8 +188,10 @@ def _option_values(model: mujoco.MjModel) -> dict:
 
 
 def _sizes(model: mujoco.MjModel) -> dict[str, int]:
-    return {k: int(getattr(model, k)) for k in ("nq", "nv", "nu", "na", "nbody", "njnt", "ngeom", "nsite",
-                                                 "ntendon", "neq", "nmesh", "nflex")}
+    return {
+        k: int(getattr(model, k))
+        for k in ("nq", "nv", "nu", "na", "nbody", "njnt", "ngeom", "nsite", "ntendon", "neq", "nmesh", "nflex")
+    }
 
 
 def _serialised_data(engine) -> bytes:
@@ -200,7 +213,7 @@ def _class_path(cls: type) -> str:
     return f"{cls.__module__}:{cls.__qualname__}"
 
 
-def _netsim_class(path: str, where: str) -> type:
+def _netsim_class(path: str, where: str) -> type[Any]:
     """The netsim class a checkpoint names (a config model, a frozen dataclass or an enum), and nothing else."""
     module, _, name = path.partition(":")
     if not (module == "netsim" or module.startswith("netsim.")) or not name:
@@ -211,8 +224,9 @@ def _netsim_class(path: str, where: str) -> type:
             obj = getattr(obj, part)
     except (ImportError, AttributeError):
         raise CheckpointError(f"{where}: names {path!r}, which this netsim does not have") from None
-    if not isinstance(obj, type) or not (hasattr(obj, "model_fields") or dataclasses.is_dataclass(obj)
-                                         or issubclass(obj, enum.Enum)):
+    if not isinstance(obj, type) or not (
+        hasattr(obj, "model_fields") or dataclasses.is_dataclass(obj) or issubclass(obj, enum.Enum)
+    ):
         raise CheckpointError(f"{where}: names {path!r}, not a netsim value class")
     return obj
 
@@ -253,8 +267,10 @@ def _encode(v, arrays: dict[str, np.ndarray], where: str):
     if dataclasses.is_dataclass(v) and not isinstance(v, type):
         # every attribute, not only the declared fields: a frozen design may cache what it derives
         attrs = vars(v) if hasattr(v, "__dict__") else {f.name: getattr(v, f.name) for f in dataclasses.fields(v)}
-        return {"__dataclass__": _class_path(type(v)),
-                "fields": {k: _encode(x, arrays, f"{where}.{k}") for k, x in attrs.items()}}
+        return {
+            "__dataclass__": _class_path(type(v)),
+            "fields": {k: _encode(x, arrays, f"{where}.{k}") for k, x in attrs.items()},
+        }
     raise CheckpointError(f"{where}: a {type(v).__name__} cannot be stored in a checkpoint")
 
 
@@ -286,7 +302,7 @@ def _decode(v, arrays, where: str):
     if "__config__" in v:
         return _netsim_class(v["__config__"], where).model_validate(v["fields"])
     if "__dataclass__" in v:
-        cls = _netsim_class(v["__dataclass__"], where)
+        cls: Any = _netsim_class(v["__dataclass__"], where)  # (Any: mypy reads cls.__new__ as type.__new__)
         obj = cls.__new__(cls)  # the fields as saved, without running __init__ or __post_init__ again
         for name, x in v["fields"].items():
             object.__setattr__(obj, name, _decode(x, arrays, f"{where}.{name}"))
@@ -300,8 +316,12 @@ def capture(engine, config_yaml: str) -> dict:
     components = list(engine.parts)
     roots = {id(engine), *(id(c) for c in components)}
     return {
-        "format": FORMAT, "netsim": netsim.__version__, "mujoco": mujoco.__version__,
-        "t_s": float(engine.time), "steps": int(engine.steps), "config_yaml": config_yaml,
+        "format": FORMAT,
+        "netsim": netsim.__version__,
+        "mujoco": mujoco.__version__,
+        "t_s": float(engine.time),
+        "steps": int(engine.steps),
+        "config_yaml": config_yaml,
         "sizes": _sizes(engine.model),
         "model": {k: v.copy() for k, v in _model_arrays(engine.model).items()},
         "opt": _option_values(engine.model),
@@ -345,14 +365,22 @@ def load(path: str | Path) -> dict:
         raise
     except (OSError, ValueError, zipfile.BadZipFile, UnicodeDecodeError, KeyError, EOFError) as err:
         old = _is_pickle(path)
-        raise CheckpointError(f"{path}: " + ("a checkpoint of the old pickle format, which netsim no longer loads "
-                                             "(it would run the code it names): run the scenario again"
-                                             if old else f"not a readable checkpoint ({err})")) from None
+        raise CheckpointError(
+            f"{path}: "
+            + (
+                "a checkpoint of the old pickle format, which netsim no longer loads "
+                "(it would run the code it names): run the scenario again"
+                if old
+                else f"not a readable checkpoint ({err})"
+            )
+        ) from None
     if not isinstance(meta, dict) or meta.get("format") != FORMAT:
         raise CheckpointError(f"{path}: not a netsim checkpoint of format {FORMAT}")
     if meta.get("mujoco") != mujoco.__version__:
-        raise CheckpointError(f"{path}: written by MuJoCo {meta.get('mujoco')}, this is MuJoCo {mujoco.__version__}: "
-                              "its data does not carry over between versions")
+        raise CheckpointError(
+            f"{path}: written by MuJoCo {meta.get('mujoco')}, this is MuJoCo {mujoco.__version__}: "
+            "its data does not carry over between versions"
+        )
     ckpt = {k: v for k, v in meta.items() if k not in ("model_fields", "opt", "engine", "components")}
     ckpt["model"] = {k: arrays[f"model_{k}"] for k in meta["model_fields"]}
     ckpt["opt"] = _decode(meta["opt"], arrays, "opt")
@@ -408,8 +436,10 @@ def restore(engine, ckpt: dict) -> None:
     for name, saved in ckpt["model"].items():
         current = arrays.get(name)
         if current is None or current.shape != saved.shape:
-            raise CheckpointError(f"model field {name}: {saved.shape} in the checkpoint, "
-                                  f"{None if current is None else current.shape} in the scene")
+            raise CheckpointError(
+                f"model field {name}: {saved.shape} in the checkpoint, "
+                f"{None if current is None else current.shape} in the scene"
+            )
         if current.flags.writeable:
             np.copyto(current, saved)
     for name, v in ckpt["opt"].items():
@@ -422,7 +452,9 @@ def restore(engine, ckpt: dict) -> None:
     components = {f"{c.kind}/{c.prefix}": c for c in engine.parts}
     lost = sorted(set(ckpt["components"]) - set(components))
     if lost:
-        raise CheckpointError(f"the scene lacks the checkpoint's components {', '.join(lost)}: their state would be lost")
+        raise CheckpointError(
+            f"the scene lacks the checkpoint's components {', '.join(lost)}: their state would be lost"
+        )
     # a component the checkpoint does not have (the orbit field: no body, no state of its own) starts as
     # initialised; one that added bodies or tendons has already been refused by the sizes above
     for key, state in ckpt["components"].items():

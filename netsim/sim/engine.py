@@ -6,18 +6,20 @@ Timing convention: after :meth:`MujocoEngine.advance`, ``time``, node positions 
 the end of the last step; thread tensions are the forces applied during that step (for the implicit
 thread law these are the end-of-step tensions K x+ + C v+, see netsim.laws.tendon_limit).
 """
+
 from __future__ import annotations
 
 import copy
 import os
-from typing import TYPE_CHECKING, Sequence, cast
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, cast
 
 import mujoco
 import numpy as np
 
 from netsim.jit import njit
-from netsim.scene.builder import Scene
 from netsim.observe.system import SystemBooks
+from netsim.scene.builder import Scene
 from netsim.sim.protocol import Controller, EngineStopped
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -53,8 +55,12 @@ def default_threads() -> int:
     return min(available_cores(), THREADS_THAT_PAY)
 
 
-_FATAL_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
-                   mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_CNSTRFULL)
+_FATAL_WARNINGS = (
+    mujoco.mjtWarning.mjWARN_BADQACC,
+    mujoco.mjtWarning.mjWARN_BADQPOS,
+    mujoco.mjtWarning.mjWARN_BADQVEL,
+    mujoco.mjtWarning.mjWARN_CNSTRFULL,
+)
 
 
 @njit(cache=True)
@@ -123,8 +129,12 @@ class MujocoEngine:
         self._after = self.parts.with_hook("after_step")
         # the smooth forces do work only with gravity, passive damping, actuators or a component's
         # applied forces: otherwise their sum is skipped (controllers may add forces: checked per advance)
-        self._smooth_forces_act = (bool(np.any(m.opt.gravity)) or bool(np.any(m.dof_damping)) or m.nu > 0
-                                   or any(c.applies_forces for c in self.parts))
+        self._smooth_forces_act = (
+            bool(np.any(m.opt.gravity))
+            or bool(np.any(m.dof_damping))
+            or m.nu > 0
+            or any(c.applies_forces for c in self.parts)
+        )
         self._books = SystemBooks(self, anchored=any(c.anchored for c in self.parts))
         self._qvel_prev = np.empty(m.nv)
         mujoco.mj_forward(m, d)
@@ -293,8 +303,10 @@ class MujocoEngine:
             info = d.warning[w]
             if info.number:
                 if w == mujoco.mjtWarning.mjWARN_CNSTRFULL:  # a resource, not the physics: say which knob
-                    return (f"MuJoCo's arena is full (mjWARN_CNSTRFULL: the contacts and constraint rows of a step) at "
-                            f"t = {d.time:.6g} s{self._arena_hint()}")
+                    return (
+                        f"MuJoCo's arena is full (mjWARN_CNSTRFULL: the contacts and constraint rows of a step) at "
+                        f"t = {d.time:.6g} s{self._arena_hint()}"
+                    )
                 return f"MuJoCo warning {mujoco.mjtWarning(w).name} (index {info.lastinfo}) at t = {d.time:.6g} s"
         for c in self.parts:
             problem = c.problems(self)

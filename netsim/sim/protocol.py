@@ -5,9 +5,11 @@ controllers' plug-in interface. Each engine publishes the whole system's books b
 The runner, the sinks and the metrics see an engine only through :class:`Engine`; nothing checks an
 engine's name or probes it with ``hasattr``.
 """
+
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Protocol, Sequence, runtime_checkable
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 from netsim.observe.observables import Publisher
 
@@ -24,9 +26,9 @@ class Controller(Protocol):
     """Plug-in acting at the runner's hook points (besides the scene's components). Controllers read
     state and write controls or model fields; they never step or forward the physics themselves."""
 
-    def before_step(self, engine: "Engine") -> None: ...
+    def before_step(self, engine: Engine) -> None: ...
 
-    def after_step(self, engine: "Engine") -> None: ...
+    def after_step(self, engine: Engine) -> None: ...
 
 
 @runtime_checkable
@@ -54,9 +56,9 @@ class Engine(Protocol):
 
     def system_kinetic_energy(self) -> float: ...
 
-    def system_momentum(self) -> "np.ndarray": ...
+    def system_momentum(self) -> np.ndarray: ...
 
-    def system_books(self) -> tuple[float, "np.ndarray", float]:
+    def system_books(self) -> tuple[float, np.ndarray, float]:
         """(kinetic energy, linear momentum, gravity's potential) of the whole system now, in one pass."""
         ...
 

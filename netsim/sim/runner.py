@@ -2,26 +2,26 @@
 controllers at the hook points (before/after every physics step, inside the engine's loop), guards
 against divergence, and hands one :class:`~netsim.log.sinks.Sample` per output period to the sinks.
 """
+
 from __future__ import annotations
 
 import signal
 import sys
 import threading
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 
 from netsim.config import DivergenceConfig
 from netsim.laws.tendon_limit import ThreadMappingError
-from netsim.sim.protocol import EngineStopped
 from netsim.log.schemas import LAYOUT_VERSION
 from netsim.log.sinks import RunHeader, Sample, Sink
 from netsim.metrics.energy import thread_lengths
 from netsim.net.model import LumpedNet
-from netsim.sim.protocol import Controller
+from netsim.sim.protocol import Controller, EngineStopped
 
 
 @dataclass
@@ -38,8 +38,14 @@ class RunResult:
     extra: dict = field(default_factory=dict)
 
     def as_status(self) -> dict[str, str]:
-        return {"status": self.status, "message": self.message, "t_end_s": repr(self.t_end),
-                "samples": str(self.samples), "steps": str(self.steps), "wall_time_s": repr(self.wall_time_s)}
+        return {
+            "status": self.status,
+            "message": self.message,
+            "t_end_s": repr(self.t_end),
+            "samples": str(self.samples),
+            "steps": str(self.steps),
+            "wall_time_s": repr(self.wall_time_s),
+        }
 
 
 @dataclass
@@ -47,7 +53,7 @@ class CheckpointPlan:
     """Where a run writes its checkpoints (``folder``), at which simulated times [s], and whether at its end
     (completed, or stopped by SIGTERM); ``config_yaml`` the run's config, kept in each checkpoint."""
 
-    folder: "Path"
+    folder: Path
     times: Sequence[float] = ()
     at_end: bool = True
     config_yaml: str = ""
@@ -72,10 +78,18 @@ class Runner:
     same end, in the same output intervals, so the two halves of a split run equal the unsplit one.
     """
 
-    def __init__(self, engine, net: LumpedNet, duration: float, output_period: float,
-                 sinks: Sequence[Sink], controllers: Sequence[Controller] = (),
-                 divergence: DivergenceConfig | None = None, progress: bool = False,
-                 checkpoints: "CheckpointPlan | None" = None):
+    def __init__(
+        self,
+        engine,
+        net: LumpedNet,
+        duration: float,
+        output_period: float,
+        sinks: Sequence[Sink],
+        controllers: Sequence[Controller] = (),
+        divergence: DivergenceConfig | None = None,
+        progress: bool = False,
+        checkpoints: CheckpointPlan | None = None,
+    ):
         h = engine.timestep
         self.steps_per_output = int(round(output_period / h))
         if self.steps_per_output < 1 or abs(self.steps_per_output * h - output_period) > 1e-9 * output_period:
@@ -83,8 +97,9 @@ class Runner:
         self.total_steps = int(round(duration / h))
         self.start_step = int(getattr(engine, "steps", 0))
         if self.start_step % self.steps_per_output:
-            raise ValueError(f"the engine resumes at step {self.start_step}, not a sample of the {output_period:g} s "
-                             "output period")
+            raise ValueError(
+                f"the engine resumes at step {self.start_step}, not a sample of the {output_period:g} s output period"
+            )
         self.checkpoints = checkpoints
         self._checkpoint_steps = checkpoints.steps(h, self.steps_per_output) if checkpoints else set()
         self.written_checkpoints: list = []
@@ -121,8 +136,13 @@ class Runner:
                 if o.encoding == "value":
                     d["shape"] = list(np.shape(first.values[key][o.name]))
                 decls.append(d)
-            parts[key] = {"kind": c.kind, "prefix": c.prefix, "anchored": bool(c.anchored), **c.topology(),
-                          "observables": decls}
+            parts[key] = {
+                "kind": c.kind,
+                "prefix": c.prefix,
+                "anchored": bool(c.anchored),
+                **c.topology(),
+                "observables": decls,
+            }
         return {"layout": LAYOUT_VERSION, "parts": parts}
 
     def check(self, sample: Sample) -> str | None:
@@ -140,13 +160,17 @@ class Runner:
         speed = np.linalg.norm(sample.velocities, axis=1)
         if speed.max() > self.divergence.max_speed:
             i = int(speed.argmax())
-            return (f"node {i + 1} moves at {speed[i]:.4g} m/s > sim.divergence.max_speed = "
-                    f"{self.divergence.max_speed:g} m/s at t = {sample.t:.6g} s")
+            return (
+                f"node {i + 1} moves at {speed[i]:.4g} m/s > sim.divergence.max_speed = "
+                f"{self.divergence.max_speed:g} m/s at t = {sample.t:.6g} s"
+            )
         strain = thread_lengths(sample.positions, self.net.links) / self.net.rest_length - 1.0
         if strain.max(initial=0.0) > self.divergence.max_strain:
             k = int(strain.argmax())
-            return (f"thread {k + 1} is stretched {100 * strain[k]:.3g} % > sim.divergence.max_strain = "
-                    f"{100 * self.divergence.max_strain:g} % at t = {sample.t:.6g} s")
+            return (
+                f"thread {k + 1} is stretched {100 * strain[k]:.3g} % > sim.divergence.max_strain = "
+                f"{100 * self.divergence.max_strain:g} % at t = {sample.t:.6g} s"
+            )
         return None
 
     def run(self, header: RunHeader) -> RunResult:
@@ -207,8 +231,14 @@ class Runner:
             wall = time.perf_counter() - wall0
             if bar:
                 bar.close()
-            result = RunResult(status=status, message=message, t_end=self.engine.time, samples=samples,
-                               steps=self.engine.steps, wall_time_s=wall)
+            result = RunResult(
+                status=status,
+                message=message,
+                t_end=self.engine.time,
+                samples=samples,
+                steps=self.engine.steps,
+                wall_time_s=wall,
+            )
             if begun:
                 for s in self.sinks:
                     s.end(result.as_status())
@@ -218,6 +248,7 @@ class Runner:
         from netsim.sim import checkpoint
 
         plan = self.checkpoints
+        assert plan is not None, "checkpoint steps come from a plan"
         state = checkpoint.capture(self.engine, plan.config_yaml)
         path = checkpoint.save(plan.folder / checkpoint.checkpoint_name(self.engine.time), state)
         self.written_checkpoints.append(path)
@@ -262,9 +293,13 @@ class _Progress:
         if sys.stderr.isatty():
             from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 
-            self._p = Progress(TextColumn("simulating"), BarColumn(),
-                               TextColumn("{task.completed:.2f}/{task.total:.2f} s"), TimeRemainingColumn(),
-                               transient=True)
+            self._p = Progress(
+                TextColumn("simulating"),
+                BarColumn(),
+                TextColumn("{task.completed:.2f}/{task.total:.2f} s"),
+                TimeRemainingColumn(),
+                transient=True,
+            )
             self._p.start()
             self._task = self._p.add_task("sim", total=total_s)
         self._t0: float | None = None
@@ -284,8 +319,11 @@ class _Progress:
             elapsed = now - self._wall0
             rate = (t - self._t0) / elapsed if elapsed > 0 else 0.0
             left = f", about {(self._total - t) / rate:.0f} s left" if rate > 0 else ""
-            print(f"simulated {t:.2f}/{self._total:.2f} s ({100 * t / self._total:.0f} %), {elapsed:.0f} s of wall"
-                  f"{left}", file=sys.stderr, flush=True)
+            print(
+                f"simulated {t:.2f}/{self._total:.2f} s ({100 * t / self._total:.0f} %), {elapsed:.0f} s of wall{left}",
+                file=sys.stderr,
+                flush=True,
+            )
 
     def close(self) -> None:
         if self._p is not None:

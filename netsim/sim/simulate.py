@@ -1,4 +1,5 @@
 """One scenario end to end: config -> lumped net -> scene -> engine -> runner -> log -> metrics."""
+
 from __future__ import annotations
 
 import json
@@ -14,14 +15,14 @@ import mujoco
 import numpy as np
 
 import netsim
+from netsim.components import components_for
 from netsim.config import Config, ConfigError
 from netsim.config_io import dump_config
 from netsim.log.mcap_sink import McapSink
-from netsim.log.reader import read_log
+from netsim.log.reader import RunLog, read_log
 from netsim.log.sinks import RunHeader, Sink
 from netsim.metrics.summary import metrics_from_log
 from netsim.net.model import LumpedNet, build_square_net
-from netsim.components import components_for
 from netsim.scene.builder import Scene, SceneSettings, build_scene
 from netsim.sim.engine import MujocoEngine
 from netsim.sim.runner import CheckpointPlan, Runner, RunResult, progress_wanted
@@ -50,8 +51,16 @@ def build(cfg: Config) -> tuple[LumpedNet, Scene]:
 
 def _git_sha() -> str:
     try:
-        return subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, timeout=5,
-                              cwd=Path(__file__).resolve().parent).stdout.strip() or "unknown"
+        return (
+            subprocess.run(
+                ["git", "rev-parse", "HEAD"],
+                capture_output=True,
+                text=True,
+                timeout=5,
+                cwd=Path(__file__).resolve().parent,
+            ).stdout.strip()
+            or "unknown"
+        )
     except (OSError, subprocess.SubprocessError):
         return "unknown"
 
@@ -59,13 +68,16 @@ def _git_sha() -> str:
 def versions() -> dict[str, str]:
     """The versions a result depends on (recorded in every log and metrics.json; ``netsim --version``).
     A chaotic run's details differ between MuJoCo minor versions: a table says which one ran it."""
-    return {"netsim": netsim.__version__, "mujoco": mujoco.__version__, "numpy": np.__version__,
-            "python": platform.python_version()}
+    return {
+        "netsim": netsim.__version__,
+        "mujoco": mujoco.__version__,
+        "numpy": np.__version__,
+        "python": platform.python_version(),
+    }
 
 
 def run_metadata(cfg: Config) -> dict[str, str]:
-    return {**versions(), "engine": cfg.engine, "scenario": cfg.name, "seed": str(cfg.sim.seed),
-            "git_sha": _git_sha()}
+    return {**versions(), "engine": cfg.engine, "scenario": cfg.name, "seed": str(cfg.sim.seed), "git_sha": _git_sha()}
 
 
 @contextmanager
@@ -73,6 +85,7 @@ def sigterm_as_interrupt():
     """While inside, a SIGTERM (a killed job) raises KeyboardInterrupt, as Ctrl-C does, so that the
     caller ends properly (a run closes its log, a sweep stops its workers); outside the main thread it
     does nothing."""
+
     def handler(signum, frame):
         raise KeyboardInterrupt
 
@@ -101,9 +114,14 @@ def make_engine(cfg: Config):
     return net, MujocoEngine(scene), scene.to_xml()
 
 
-def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[Sink, ...] = (),
-             progress: bool | None = None, resume_from: str | Path | None = None,
-             checkpoints: bool = True) -> RunOutput:
+def simulate(
+    cfg: Config,
+    out_dir: str | Path | None = None,
+    extra_sinks: tuple[Sink, ...] = (),
+    progress: bool | None = None,
+    resume_from: str | Path | None = None,
+    checkpoints: bool = True,
+) -> RunOutput:
     """Run a scenario and return its metrics and log (:class:`RunOutput`). With ``out_dir``: writes
     run.mcap, metrics.json, config.yaml (and scene.xml for the MuJoCo engine) there, and the checkpoints
     the config asks for (``checkpoints=False``: none); without it, the log goes to a temporary folder that
@@ -126,12 +144,17 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
         ckpt_io.restore(engine, ckpt)
         _take_over(cfg, engine, _saved_config(ckpt, path).takeover)
         if engine.steps * cfg.sim.timestep > cfg.sim.duration + 0.5 * cfg.sim.timestep:
-            raise ConfigError(f"sim.duration: {cfg.sim.duration:g} s ends before the checkpoint's "
-                              f"t = {engine.time:g} s")
+            raise ConfigError(
+                f"sim.duration: {cfg.sim.duration:g} s ends before the checkpoint's t = {engine.time:g} s"
+            )
     config_yaml = dump_config(cfg)
     sinks: list[Sink] = list(extra_sinks)
-    scratch = tempfile.TemporaryDirectory(prefix="netsim_") if out_dir is None else None
-    out = Path(out_dir) if out_dir is not None else Path(scratch.name)
+    scratch: tempfile.TemporaryDirectory[str] | None = None
+    if out_dir is not None:
+        out = Path(out_dir)
+    else:
+        scratch = tempfile.TemporaryDirectory(prefix="netsim_")
+        out = Path(scratch.name)
     plan = None
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -140,11 +163,22 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
             (out / "scene.xml").write_text(scene_xml)
         sinks.append(McapSink(out / "run.mcap"))
         if checkpoints and cfg.engine == "mujoco" and scratch is None:
-            plan = CheckpointPlan(folder=out / ckpt_io.CHECKPOINT_DIR, times=cfg.output.checkpoints,
-                                  at_end=cfg.output.checkpoint_at_end, config_yaml=config_yaml)
-        runner = Runner(engine, net, cfg.sim.duration, cfg.output.period, sinks, divergence=cfg.sim.divergence,
-                        progress=progress_wanted(cfg.output.progress) if progress is None else progress,
-                        checkpoints=plan)
+            plan = CheckpointPlan(
+                folder=out / ckpt_io.CHECKPOINT_DIR,
+                times=cfg.output.checkpoints,
+                at_end=cfg.output.checkpoint_at_end,
+                config_yaml=config_yaml,
+            )
+        runner = Runner(
+            engine,
+            net,
+            cfg.sim.duration,
+            cfg.output.period,
+            sinks,
+            divergence=cfg.sim.divergence,
+            progress=progress_wanted(cfg.output.progress) if progress is None else progress,
+            checkpoints=plan,
+        )
         metadata = run_metadata(cfg)
         if ckpt is not None:
             metadata["resumed_from"] = str(path)
@@ -170,11 +204,22 @@ def simulate(cfg: Config, out_dir: str | Path | None = None, extra_sinks: tuple[
 #: what a resumed run may change in its config; everything else the state fixes. The orbit and the chaser's
 #: propulsion add no body and start from the state they find: a captured state can be taken into orbit and
 #: flown. ``takeover`` edits the state itself, and hands the winch a new controller (``takeover.winch``).
-RESUMABLE_CHANGES = ("name", "description", "variant", "variants.", "sim.duration", "output.", "orbit.",
-                     "chaser.propulsion.", "takeover.",
-                     # the predictive law's options: how each step's rows are chosen, not the model's structure
-                     "sim.thread_reach_speed", "sim.thread_retries", "sim.thread_retry_energy",
-                     "sim.thread_turning_stretch")
+RESUMABLE_CHANGES = (
+    "name",
+    "description",
+    "variant",
+    "variants.",
+    "sim.duration",
+    "output.",
+    "orbit.",
+    "chaser.propulsion.",
+    "takeover.",
+    # the predictive law's options: how each step's rows are chosen, not the model's structure
+    "sim.thread_reach_speed",
+    "sim.thread_retries",
+    "sim.thread_retry_energy",
+    "sim.thread_turning_stretch",
+)
 
 
 def _take_over(cfg: Config, engine, applied) -> None:
@@ -220,9 +265,15 @@ def _check_resumable(cfg: Config, ckpt: dict, path: Path) -> None:
     """A one-line error if ``cfg`` changes what the checkpoint's state fixes."""
     saved = _saved_config(ckpt, path)
     old, new = _flat(saved.model_dump(mode="json")), _flat(cfg.model_dump(mode="json"))
-    changed = sorted(k for k in set(old) | set(new) if old.get(k) != new.get(k)
-                     and not any(k == p or (p.endswith(".") and k.startswith(p)) for p in RESUMABLE_CHANGES))
+    changed = sorted(
+        k
+        for k in set(old) | set(new)
+        if old.get(k) != new.get(k)
+        and not any(k == p or (p.endswith(".") and k.startswith(p)) for p in RESUMABLE_CHANGES)
+    )
     if changed:
-        raise ConfigError(f"--from {path}: the config changes {', '.join(changed[:4])}"
-                          f"{' ...' if len(changed) > 4 else ''}, which the checkpoint's state fixes; a resumed run "
-                          f"may change only {', '.join(RESUMABLE_CHANGES)}")
+        raise ConfigError(
+            f"--from {path}: the config changes {', '.join(changed[:4])}"
+            f"{' ...' if len(changed) > 4 else ''}, which the checkpoint's state fixes; a resumed run "
+            f"may change only {', '.join(RESUMABLE_CHANGES)}"
+        )

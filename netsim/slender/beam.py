@@ -31,6 +31,7 @@ gradient (the fade's own term is along the chord) and nothing is created or lost
 Forces are explicit (at the start of the step), like the tether's bending: stable while h omega < 2,
 omega the stiffest rotor mode (a knot's spin inertia against 4 EI / l0 per thread).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -53,14 +54,17 @@ def _cross(a0, a1, a2, b0, b1, b2):
 @njit(cache=True, inline="always")
 def _rot(w, x, y, z, v0, v1, v2):
     """R(q) v for a unit quaternion q = (w, x, y, z)."""
-    return ((1 - 2 * (y * y + z * z)) * v0 + 2 * (x * y - w * z) * v1 + 2 * (x * z + w * y) * v2,
-            2 * (x * y + w * z) * v0 + (1 - 2 * (x * x + z * z)) * v1 + 2 * (y * z - w * x) * v2,
-            2 * (x * z - w * y) * v0 + 2 * (y * z + w * x) * v1 + (1 - 2 * (x * x + y * y)) * v2)
+    return (
+        (1 - 2 * (y * y + z * z)) * v0 + 2 * (x * y - w * z) * v1 + 2 * (x * z + w * y) * v2,
+        2 * (x * y + w * z) * v0 + (1 - 2 * (x * x + z * z)) * v1 + 2 * (y * z - w * x) * v2,
+        2 * (x * z - w * y) * v0 + 2 * (y * z + w * x) * v1 + (1 - 2 * (x * x + y * y)) * v2,
+    )
 
 
 @njit(cache=True)
-def beam_forces(qpos, qvel, qfrc, links, node_qadr, node_dadr, node_pos0, rot_qadr, rot_dadr,
-                tan_i, tan_j, k2, beta, fade):
+def beam_forces(
+    qpos, qvel, qfrc, links, node_qadr, node_dadr, node_pos0, rot_qadr, rot_dadr, tan_i, tan_j, k2, beta, fade
+):
     """Add every element's bending forces (on the knots' slides) and torques (on their rotors' ball
     joints, in the rotor's frame as MuJoCo's ball dofs are) to ``qfrc``; returns the elastic energy [J].
 
@@ -106,8 +110,9 @@ def beam_forces(qpos, qvel, qfrc, links, node_qadr, node_dadr, node_pos0, rot_qa
                 for c in range(4):
                     Q[s, c] = qpos[ra + c] / qn
                 rd = rot_dadr[n]
-                Wd[s, 0], Wd[s, 1], Wd[s, 2] = _rot(Q[s, 0], Q[s, 1], Q[s, 2], Q[s, 3],
-                                                    qvel[rd], qvel[rd + 1], qvel[rd + 2])  # body-frame spin
+                Wd[s, 0], Wd[s, 1], Wd[s, 2] = _rot(
+                    Q[s, 0], Q[s, 1], Q[s, 2], Q[s, 3], qvel[rd], qvel[rd + 1], qvel[rd + 2]
+                )  # body-frame spin
             else:
                 Q[s, 0], Q[s, 1], Q[s, 2], Q[s, 3] = 1.0, 0.0, 0.0, 0.0
                 Wd[s, 0] = Wd[s, 1] = Wd[s, 2] = 0.0
@@ -134,7 +139,9 @@ def beam_forces(qpos, qvel, qfrc, links, node_qadr, node_dadr, node_pos0, rot_qa
         W0 = W1 = W2 = 0.0
         for s in range(2):
             o = 1 - s
-            u_beam += TH[s, 0] * (TH[s, 0] + TH[o, 0]) + TH[s, 1] * (TH[s, 1] + TH[o, 1]) + TH[s, 2] * (TH[s, 2] + TH[o, 2])
+            u_beam += (
+                TH[s, 0] * (TH[s, 0] + TH[o, 0]) + TH[s, 1] * (TH[s, 1] + TH[o, 1]) + TH[s, 2] * (TH[s, 2] + TH[o, 2])
+            )
             sd0 = kd * (2.0 * THD[s, 0] + THD[o, 0])
             sd1 = kd * (2.0 * THD[s, 1] + THD[o, 1])
             sd2 = kd * (2.0 * THD[s, 2] + THD[o, 2])

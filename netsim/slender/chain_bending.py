@@ -21,6 +21,7 @@ tether (EI ~ 1e-3..1 N m^2) meets by orders of magnitude.
 Not modelled (yet): bending damping. docs/models/index.md's xi_b = 0.014 is small, and a damper on the
 curvature vector e1 x e2 is not objective (it resists rigid rotation); an objective form is future work.
 """
+
 from __future__ import annotations
 
 import numpy as np

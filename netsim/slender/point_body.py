@@ -1,6 +1,7 @@
 """The point body of slender models: a sphere on three world-axis slides (a net knot, a corner mass, a
 tether bead). Its qpos rows are its position offset from the body's reference point, and equal its
 qvel rows, which the compiled kernels rely on."""
+
 from __future__ import annotations
 
 import mujoco

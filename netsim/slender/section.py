@@ -1,5 +1,6 @@
 """Section and segment formulas of slender elements (docs/models/bending.md#augmented-model, §8): the tether's cable, the net's
 threads and, later, the cable net's sections. One place for them. SI units, pure numpy."""
+
 from __future__ import annotations
 
 from typing import TypeVar
@@ -41,8 +42,15 @@ def joint_bending_stiffness(EI: float | np.ndarray, segment_length: float | np.n
     return EI / segment_length
 
 
-def braid_bending_rigidity(model: str, radius, fibre_modulus: float, packing: float, fibre_radius: float,
-                           given_EI: float, reference_radius: float):
+def braid_bending_rigidity(
+    model: str,
+    radius,
+    fibre_modulus: float,
+    packing: float,
+    fibre_radius: float,
+    given_EI: float,
+    reference_radius: float,
+):
     """EI [N m^2] of braided threads of ``radius`` (scalar or array) under a bending model (docs/models/bending.md#augmented-model):
 
     - 'solid_rod': the braid as one rod, E_f pi r^4 / 4;

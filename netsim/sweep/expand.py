@@ -35,6 +35,7 @@ Axis paths are
 - a derived parameter: ``derived.corner_mass_ratio`` (M_c / M, the corner masses' share of the net's
   total mass) sets ``net.corner_mass`` from the base net's mass.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -49,7 +50,6 @@ import numpy as np
 import yaml
 
 from netsim.config import ConfigError
-
 from netsim.config_io import refuse_duplicate_keys
 
 DERIVED = ("derived.corner_mass_ratio",)
@@ -117,8 +117,10 @@ def load_sweep(path: str | Path) -> Sweep:
     known = {"name", "description", "base", "set", "variants", "from", "seed", "samples", "axes", "metrics", "table"}
     scenario_sections = {"net", "sim", "target", "chaser", "winch", "tether", "closing", "ejection", "output"}
     if "axes" not in data and "base" not in data and scenario_sections & set(data):
-        raise ConfigError(f"{src}: a scenario config, not a sweep file (a sweep file names its base: and axes:); "
-                          "run a scenario with `netsim run`")
+        raise ConfigError(
+            f"{src}: a scenario config, not a sweep file (a sweep file names its base: and axes:); "
+            "run a scenario with `netsim run`"
+        )
     for key in data:
         if key not in known:
             raise _err(src, str(key), "unknown key")
@@ -156,9 +158,19 @@ def load_sweep(path: str | Path) -> Sweep:
 
         swept = {str(p["path"]) for p in axis_parts(axes)}
         table = check_table(data["table"], src, swept | set(metrics) if metrics else None)
-    return Sweep(name=str(data.get("name", path.stem)), base=base, overrides=tuple(data.get("set") or ()),
-                 variants=tuple(data.get("variants") or ()), seed=int(data.get("seed", 0)), samples=samples,
-                 axes=axes, metrics=metrics, source=src, table=table, resume_from=_resume_from(data, src))
+    return Sweep(
+        name=str(data.get("name", path.stem)),
+        base=base,
+        overrides=tuple(data.get("set") or ()),
+        variants=tuple(data.get("variants") or ()),
+        seed=int(data.get("seed", 0)),
+        samples=samples,
+        axes=axes,
+        metrics=metrics,
+        source=src,
+        table=table,
+        resume_from=_resume_from(data, src),
+    )
 
 
 def _resume_from(data: dict, src: str) -> str | None:
@@ -202,8 +214,12 @@ def _check_axis(ax: Any, src: str, where: str) -> None:
         raise _err(src, where, "an axis needs a path")
     path = str(ax["path"])
     if "[" in path and not _INDEXED.match(path):
-        raise _err(src, where + ".path", f"{path!r}: a list element is written key.path[index] (or "
-                   "key.path[index].field, one field of a mapping element)")
+        raise _err(
+            src,
+            where + ".path",
+            f"{path!r}: a list element is written key.path[index] (or "
+            "key.path[index].field, one field of a mapping element)",
+        )
     if path == "variants" and "values" in ax:
         for v in ax["values"]:
             names = [v] if isinstance(v, str) else v
@@ -219,11 +235,15 @@ def _check_axis(ax: Any, src: str, where: str) -> None:
     if "distribution" in ax:
         d = ax["distribution"]
         kind = d.get("kind") if isinstance(d, dict) else None
-        need = ({"uniform": {"low", "high"}, "normal": {"mean", "std"}, "choice": {"values"}}.get(kind)
-                if isinstance(kind, str) else None)
+        need = (
+            {"uniform": {"low", "high"}, "normal": {"mean", "std"}, "choice": {"values"}}.get(kind)
+            if isinstance(kind, str)
+            else None
+        )
         if need is None or not need <= set(d):
-            raise _err(src, where + ".distribution", "expected kind uniform {low, high}, normal {mean, std} or "
-                       "choice {values}")
+            raise _err(
+                src, where + ".distribution", "expected kind uniform {low, high}, normal {mean, std} or choice {values}"
+            )
 
 
 def _values(ax: dict, rng: np.random.Generator, n: int) -> list:
@@ -275,9 +295,17 @@ def expand(sweep: Sweep, corner_mass_for_ratio=None, base_values: dict | None = 
             variants = (variants,) if isinstance(variants, str) else tuple(variants)
             point_base = (Path(sweep.source).parent / params["base"]).resolve() if "base" in params else None
             point_from = _resume_from({"from": params["from"]}, sweep.source) if "from" in params else None
-            points.append(Point(index=len(points), params=params, sample=s, variants=variants, base=point_base,
-                                resume_from=point_from or sweep.resume_from,
-                                overrides=tuple(_overrides(params, sweep, corner_mass_for_ratio, base_values))))
+            points.append(
+                Point(
+                    index=len(points),
+                    params=params,
+                    sample=s,
+                    variants=variants,
+                    base=point_base,
+                    resume_from=point_from or sweep.resume_from,
+                    overrides=tuple(_overrides(params, sweep, corner_mass_for_ratio, base_values)),
+                )
+            )
     return points
 
 

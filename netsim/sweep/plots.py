@@ -13,6 +13,7 @@
 
 Files go to ``DIR/plots``.
 """
+
 from __future__ import annotations
 
 import json
@@ -26,8 +27,12 @@ from netsim.sweep.table import render_figure, render_markdown, wilson
 
 _FIXED = {"sample", "status", "message", "wall_time_s", "seed", "key"}
 #: the capture classification's columns (netsim.metrics.capture), in the published table's order
-CLASSIFICATION = (("envelopment", "envelopment_s"), (">= 10 s", "sufficient_for_closure"),
-                  ("slip-off", "slip_off"), ("fly-away", "fly_away"))
+CLASSIFICATION = (
+    ("envelopment", "envelopment_s"),
+    (">= 10 s", "sufficient_for_closure"),
+    ("slip-off", "slip_off"),
+    ("fly-away", "fly_away"),
+)
 
 
 def load_results(folder: str | Path) -> tuple[list[dict], dict]:
@@ -84,8 +89,15 @@ def paired_differences(rows: list[dict], grid: list[str], metric: str) -> list[d
         other = by_group.get(name, {})
         d = np.array([other[s] - first[s] for s in sorted(set(first) & set(other))])
         std, half = _mean_interval(d)
-        out.append({"group": name, "versus": names[0], "pairs": int(d.size),
-                    "mean": float(d.mean()) if d.size else float("nan"), "ci95_half": half})
+        out.append(
+            {
+                "group": name,
+                "versus": names[0],
+                "pairs": int(d.size),
+                "mean": float(d.mean()) if d.size else float("nan"),
+                "ci95_half": half,
+            }
+        )
     return out
 
 
@@ -109,10 +121,20 @@ def monte_carlo_summary(rows: list[dict], grid: list[str], metric: str) -> list[
         v = np.array([x for x in vals if _is_value(x)], float)
         std, half = _mean_interval(v)
         lo, hi = np.percentile(v, [2.5, 97.5]) if v.size else (np.nan, np.nan)
-        out.append({"group": name, "runs": len(vals), "events": int(v.size),
-                    "event_fraction_ci95": wilson(int(v.size), len(vals)),
-                    "mean": float(v.mean()) if v.size else float("nan"), "std": std, "ci95_half": half,
-                    "p2_5": float(lo), "p97_5": float(hi), "values": v})
+        out.append(
+            {
+                "group": name,
+                "runs": len(vals),
+                "events": int(v.size),
+                "event_fraction_ci95": wilson(int(v.size), len(vals)),
+                "mean": float(v.mean()) if v.size else float("nan"),
+                "std": std,
+                "ci95_half": half,
+                "p2_5": float(lo),
+                "p97_5": float(hi),
+                "values": v,
+            }
+        )
     return out
 
 
@@ -120,27 +142,39 @@ def _fmt(x: float | None, digits: int = 3) -> str:
     """Fixed decimals for ordinary magnitudes, significant digits for small ones (an error of 1e-9)."""
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
         return "—"
-    return f"{x:.{digits}f}" if x == 0 or abs(x) >= 10 ** -digits * 100 else f"{x:.2g}"
+    return f"{x:.{digits}f}" if x == 0 or abs(x) >= 10**-digits * 100 else f"{x:.2g}"
 
 
 def robustness_rows(rows: list[dict], grid: list[str]) -> list[str]:
     """The robustness table as markdown lines, one row per point."""
     names = [c for c in grid if c != "variants"] or grid
-    head = [c.removeprefix("label.") for c in names] + [label for label, _ in CLASSIFICATION] + [
-        "first contact [s]", "envelopment [s]", "longest envelopment [s]", "slip-off [s]", "outcome", "status"]
+    head = (
+        [c.removeprefix("label.") for c in names]
+        + [label for label, _ in CLASSIFICATION]
+        + ["first contact [s]", "envelopment [s]", "longest envelopment [s]", "slip-off [s]", "outcome", "status"]
+    )
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         yes = ["yes" if _classified(r, col) else "no" for _, col in CLASSIFICATION]
-        cells = [str(r.get(c)) for c in names] + yes + [
-            _fmt(r.get("first_contact_s"), 2), _fmt(r.get("envelopment_s"), 2),
-            _fmt(r.get("envelopment_duration_s"), 1), _fmt(r.get("slip_off_s"), 2),
-            str(r.get("capture_outcome") or "—"), f"{r['status']}{': ' + r['message'] if r.get('message') else ''}"]
+        cells = (
+            [str(r.get(c)) for c in names]
+            + yes
+            + [
+                _fmt(r.get("first_contact_s"), 2),
+                _fmt(r.get("envelopment_s"), 2),
+                _fmt(r.get("envelopment_duration_s"), 1),
+                _fmt(r.get("slip_off_s"), 2),
+                str(r.get("capture_outcome") or "—"),
+                f"{r['status']}{': ' + r['message'] if r.get('message') else ''}",
+            ]
+        )
         lines.append("| " + " | ".join(cells) + " |")
     return lines
 
 
-def sweep_plots(folder: str | Path, metrics: list[str] | None = None, x: str | None = None,
-                y: str | None = None) -> list[Path]:
+def sweep_plots(
+    folder: str | Path, metrics: list[str] | None = None, x: str | None = None, y: str | None = None
+) -> list[Path]:
     """Figures (and the summary tables) in ``folder/plots``; returns the files written."""
     folder = Path(folder)
     all_rows, meta = load_results(folder)
@@ -156,8 +190,14 @@ def sweep_plots(folder: str | Path, metrics: list[str] | None = None, x: str | N
     grid = [c for c in meta["grid_columns"] if c in rows[0] or c == "variants"]
     drawn = list(meta.get("distribution_columns") or [])
     skip = set(swept_columns(rows)) | set(grid) | set(drawn) | _FIXED
-    metrics = metrics or [c for c in rows[0] if c not in skip and any(  # an event may be null in some runs
-        _is_value(r.get(c)) for r in rows)]
+    metrics = metrics or [
+        c
+        for c in rows[0]
+        if c not in skip
+        and any(  # an event may be null in some runs
+            _is_value(r.get(c)) for r in rows
+        )
+    ]
     if drawn:
         return files + _monte_carlo(rows, grid, metrics, out_dir)
     if "capture_outcome" in rows[0] and spec is None:
@@ -185,13 +225,18 @@ def declared_table(spec: dict, rows: list[dict], meta: dict, folder: Path, out_d
     """``plots/<name>.md`` (and ``.png`` with a figure) from the sweep's ``table:`` section."""
     done = sum(r["status"] == "completed" for r in rows)
     wall = sum(r.get("wall_time_s") or 0.0 for r in rows)
-    header = [f"`netsim sweep {meta.get('source', '<sweep file>')} --out {folder}` then `netsim sweep-plot {folder}`: "
-              f"{len(rows)} points, {done} completed, {wall / 60:.0f} min of run wall time in all."]
+    header = [
+        f"`netsim sweep {meta.get('source', '<sweep file>')} --out {folder}` then `netsim sweep-plot {folder}`: "
+        f"{len(rows)} points, {done} completed, {wall / 60:.0f} min of run wall time in all."
+    ]
     name = meta.get("name") or folder.name
     md = out_dir / f"{name}.md"
     md.write_text(render_markdown(spec, rows, header))
-    png = render_figure(spec, [r for r in rows if r["status"] == "completed"] if spec.get("figure", {}).get(
-        "kind") == "bars" else rows, out_dir / f"{name}.png")
+    png = render_figure(
+        spec,
+        [r for r in rows if r["status"] == "completed"] if spec.get("figure", {}).get("kind") == "bars" else rows,
+        out_dir / f"{name}.png",
+    )
     return [md] + ([png] if png else [])
 
 
@@ -216,8 +261,14 @@ def embed_table(folder: Path, page: Path) -> None:
 def _monte_carlo(rows, grid, metrics, out_dir: Path) -> list[Path]:
     from matplotlib.figure import Figure
 
-    files, md = [], ["| metric | group | runs | with the event (95 % CI of the fraction) | mean | std | 95 % CI of the mean "
-                     "| 2.5-97.5 % of the runs |", "|---|---|---|---|---|---|---|---|"]
+    files, md = (
+        [],
+        [
+            "| metric | group | runs | with the event (95 % CI of the fraction) | mean | std | 95 % CI of the mean "
+            "| 2.5-97.5 % of the runs |",
+            "|---|---|---|---|---|---|---|---|",
+        ],
+    )
     for name in metrics:
         summary = monte_carlo_summary(rows, grid, name)
         fig = Figure(figsize=(6.0, 4.2), layout="constrained")
@@ -226,13 +277,20 @@ def _monte_carlo(rows, grid, metrics, out_dir: Path) -> list[Path]:
         bins = np.histogram_bin_edges(pooled, bins=min(30, max(5, pooled.size // 8))) if pooled.size else 10
         for s in summary:
             lo, hi = s["event_fraction_ci95"]
-            md.append(f"| {name} | {s['group']} | {s['runs']} | {s['events']} ({100 * lo:.0f}-{100 * hi:.0f} %) | "
-                      f"{_fmt(s['mean'])} | {_fmt(s['std'])} | "
-                      f"± {_fmt(s['ci95_half'])} | [{_fmt(s['p2_5'])}, {_fmt(s['p97_5'])}] |")
+            md.append(
+                f"| {name} | {s['group']} | {s['runs']} | {s['events']} ({100 * lo:.0f}-{100 * hi:.0f} %) | "
+                f"{_fmt(s['mean'])} | {_fmt(s['std'])} | "
+                f"± {_fmt(s['ci95_half'])} | [{_fmt(s['p2_5'])}, {_fmt(s['p97_5'])}] |"
+            )
             if s["values"].size:
                 # (matplotlib's stub wants bins as a Sequence; it takes the edges as an array)
-                ax.hist(s["values"], bins=bins, histtype="step", linewidth=1.4,  # type: ignore[arg-type]
-                        label=f"{s['group']}: {_fmt(s['mean'])} ± {_fmt(s['ci95_half'])} ({s['events']}/{s['runs']})")
+                ax.hist(
+                    s["values"],
+                    bins=bins,  # type: ignore[arg-type]
+                    histtype="step",
+                    linewidth=1.4,
+                    label=f"{s['group']}: {_fmt(s['mean'])} ± {_fmt(s['ci95_half'])} ({s['events']}/{s['runs']})",
+                )
         ax.set_xlabel(name)
         ax.set_ylabel("runs")
         ax.set_title(f"{name}: mean ± 95 % CI of the mean (runs with the event / runs)", fontsize=8)
@@ -241,14 +299,21 @@ def _monte_carlo(rows, grid, metrics, out_dir: Path) -> list[Path]:
         f = out_dir / f"{name}.png"
         fig.savefig(f, dpi=110)
         files.append(f)
-    diffs = ["", "Paired differences (the same draws in every group): mean of (group − first group) over the samples "
-             "where both have the event, with its 95 % interval. A difference whose interval excludes 0 is the "
-             "model's, not the perturbations'.", "",
-             "| metric | group − first group | pairs | mean difference | 95 % CI |", "|---|---|---|---|---|"]
+    diffs = [
+        "",
+        "Paired differences (the same draws in every group): mean of (group − first group) over the samples "
+        "where both have the event, with its 95 % interval. A difference whose interval excludes 0 is the "
+        "model's, not the perturbations'.",
+        "",
+        "| metric | group − first group | pairs | mean difference | 95 % CI |",
+        "|---|---|---|---|---|",
+    ]
     for name in metrics:
         for d in paired_differences(rows, grid, name):
-            diffs.append(f"| {name} | {d['group']} − {d['versus']} | {d['pairs']} | {_fmt(d['mean'])} | "
-                         f"± {_fmt(d['ci95_half'])} |")
+            diffs.append(
+                f"| {name} | {d['group']} − {d['versus']} | {d['pairs']} | {_fmt(d['mean'])} | "
+                f"± {_fmt(d['ci95_half'])} |"
+            )
     summary_file = out_dir / "monte_carlo_summary.md"
     summary_file.write_text("\n".join(md + (diffs if len(diffs) > 5 else [])) + "\n")
     return [summary_file, *files]

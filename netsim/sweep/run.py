@@ -12,6 +12,7 @@ results table assembled from the points' own files.
   parameters as columns under their dotted paths, then status, message, wall time, seed, key, and
   the metrics (``metrics.json`` names; the sweep's ``metrics`` list, or all scalar metrics).
 """
+
 from __future__ import annotations
 
 import json
@@ -22,14 +23,21 @@ from pathlib import Path
 from typing import Any
 
 from netsim.config import ConfigError
-
 from netsim.config_io import dump_config, load_config
-from netsim.sweep.expand import (Point, Sweep, axis_parts, check_resume_states, corner_mass_for_ratio_of, expand,
-                                 point_key)
+from netsim.sweep.expand import (
+    Point,
+    Sweep,
+    axis_parts,
+    check_resume_states,
+    corner_mass_for_ratio_of,
+    expand,
+    point_key,
+)
 
 
-def run_point(base: str, variants: tuple, overrides: tuple, folder: str, keep_log: bool,
-              resume_from: str | None = None) -> dict:
+def run_point(
+    base: str, variants: tuple, overrides: tuple, folder: str, keep_log: bool, resume_from: str | None = None
+) -> dict:
     """Run one point into ``folder`` (a worker's job): writes config.yaml and result.json there and
     returns the result row's fields (never raises). ``resume_from``: the state the point continues."""
     from netsim.sim.simulate import simulate
@@ -45,15 +53,24 @@ def run_point(base: str, variants: tuple, overrides: tuple, folder: str, keep_lo
         (out / "config.yaml").write_text(dump_config(cfg))
         # a point's state is kept with its log
         run = simulate(cfg, out, progress=False, checkpoints=keep_log, resume_from=resume_from)
-        result = {"status": run.result.status, "message": run.result.message, "seed": cfg.sim.seed,
-                  "metrics": {k: v for k, v in run.metrics.items() if k not in ("status", "message")}}
+        result = {
+            "status": run.result.status,
+            "message": run.result.message,
+            "seed": cfg.sim.seed,
+            "metrics": {k: v for k, v in run.metrics.items() if k not in ("status", "message")},
+        }
         if not keep_log:
             (out / "run.mcap").unlink(missing_ok=True)
     except ConfigError as exc:
         result = {"status": "invalid", "message": str(exc), "seed": None, "metrics": {}}
     except Exception as exc:  # a failed point is a row, not a crashed sweep
-        result = {"status": "error", "message": f"{exc.__class__.__name__}: {exc}",
-                  "traceback": traceback.format_exc(limit=5), "seed": None, "metrics": {}}
+        result = {
+            "status": "error",
+            "message": f"{exc.__class__.__name__}: {exc}",
+            "traceback": traceback.format_exc(limit=5),
+            "seed": None,
+            "metrics": {},
+        }
     result["wall_time_s"] = time.perf_counter() - t0
     if result["status"] == "interrupted":
         # the sweep is being stopped (its driver terminated this worker): the point is unfinished,
@@ -86,8 +103,9 @@ def point_folders(sweep: Sweep, planned, out: Path) -> list[Path]:
     for p, key, _ in planned:
         folder = out / "points" / key
         if not (folder / "result.json").is_file():
-            ident = json.dumps(point_identity(p.base or sweep.base, (*sweep.variants, *p.variants), p.overrides,
-                                              p.resume_from))
+            ident = json.dumps(
+                point_identity(p.base or sweep.base, (*sweep.variants, *p.variants), p.overrides, p.resume_from)
+            )
             folder = by_identity.get(ident, folder)
         folders.append(folder)
     return folders
@@ -152,8 +170,12 @@ def make_executor(kind: str, workers: int, address: str | None) -> Executor:
         import multiprocessing as mp
         import os
 
-        return ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
-                                   initializer=_watch_parent, initargs=(os.getpid(), threads_per_worker(workers)))
+        return ProcessPoolExecutor(
+            max_workers=workers,
+            mp_context=mp.get_context("spawn"),
+            initializer=_watch_parent,
+            initargs=(os.getpid(), threads_per_worker(workers)),
+        )
     if kind == "dask":
         try:
             from distributed import Client, LocalCluster
@@ -164,8 +186,13 @@ def make_executor(kind: str, workers: int, address: str | None) -> Executor:
         else:
             from netsim.sim.engine import THREADS_ENV
 
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                                   env={THREADS_ENV: str(threads_per_worker(workers))})
+            cluster = LocalCluster(
+                n_workers=workers,
+                threads_per_worker=1,
+                processes=True,
+                dashboard_address=None,
+                env={THREADS_ENV: str(threads_per_worker(workers))},
+            )
             client = Client(cluster)
         ex = client.get_executor()
         ex._netsim_client = client  # closed with the executor
@@ -200,17 +227,34 @@ def _close(ex: Executor, interrupted: bool) -> None:
 TABLE_PERIOD_S = 10.0
 
 
-def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int = 1, executor: str = "process",
-              address: str | None = None, keep_logs: bool = False, progress: bool = False) -> dict:
+def run_sweep(
+    sweep: Sweep,
+    out_dir: str | Path,
+    workers: int = 1,
+    executor: str = "process",
+    address: str | None = None,
+    keep_logs: bool = False,
+    progress: bool = False,
+) -> dict:
     """Run every point not done yet; write the results table. Returns counts. Raises
     SweepInterrupted (after writing the table) when stopped by SIGTERM or Ctrl-C."""
     out = Path(out_dir)
     (out / "points").mkdir(parents=True, exist_ok=True)
     planned = plan(sweep)
     grid, drawn = axis_paths(sweep)  # what the table's columns are, for sweep-plot
-    (out / "sweep.json").write_text(json.dumps({"name": sweep.name, "source": sweep.source, "grid_columns": grid,
-                                                "distribution_columns": drawn, "samples": sweep.samples,
-                                                "table": sweep.table}, indent=1))
+    (out / "sweep.json").write_text(
+        json.dumps(
+            {
+                "name": sweep.name,
+                "source": sweep.source,
+                "grid_columns": grid,
+                "distribution_columns": drawn,
+                "samples": sweep.samples,
+                "table": sweep.table,
+            },
+            indent=1,
+        )
+    )
     todo = [(p, k) for p, k, _ in planned if not (out / "points" / k / "result.json").is_file()]
     # draw by draw across the groups: a Monte-Carlo study stopped early has the same draws in every
     # group (its paired comparisons stay paired), not all of one group and none of the next
@@ -221,8 +265,14 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int = 1, executor: str
     if progress and todo:
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-        bar = Progress(TextColumn("sweep"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[failed]} failed"),
-                       TimeRemainingColumn(), transient=True)
+        bar = Progress(
+            TextColumn("sweep"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("{task.fields[failed]} failed"),
+            TimeRemainingColumn(),
+            transient=True,
+        )
         bar.start()
         task = bar.add_task("sweep", total=len(todo), failed=0)
     check_resume_states((p.resume_from for p, _ in todo), sweep.source)
@@ -233,8 +283,18 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int = 1, executor: str
         with sigterm_as_interrupt():
             ex = make_executor(executor, workers, address)
             try:
-                futures = {ex.submit(run_point, str(p.base or sweep.base), (*sweep.variants, *p.variants), p.overrides,
-                                     str(out / "points" / k), keep_logs, p.resume_from): p for p, k in todo}
+                futures = {
+                    ex.submit(
+                        run_point,
+                        str(p.base or sweep.base),
+                        (*sweep.variants, *p.variants),
+                        p.overrides,
+                        str(out / "points" / k),
+                        keep_logs,
+                        p.resume_from,
+                    ): p
+                    for p, k in todo
+                }
                 last_table = time.monotonic()
                 for f in as_completed(futures):
                     failures += f.result().get("status") != "completed"
@@ -252,11 +312,12 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int = 1, executor: str
         if interrupted:
             write_results(sweep, planned, out)
             done = sum((out / "points" / k / "result.json").is_file() for _, k, _ in planned)
-            raise SweepInterrupted(f"sweep stopped (SIGTERM or Ctrl-C): {done} of {len(planned)} points done, "
-                                   f"{len(planned) - done} pending; run the same command again to resume")
+            raise SweepInterrupted(
+                f"sweep stopped (SIGTERM or Ctrl-C): {done} of {len(planned)} points done, "
+                f"{len(planned) - done} pending; run the same command again to resume"
+            )
     rows = write_results(sweep, planned, out)
-    return {"points": len(planned), "run": len(todo), "skipped": done_before, "failed_now": failures,
-            "rows": rows}
+    return {"points": len(planned), "run": len(todo), "skipped": done_before, "failed_now": failures, "rows": rows}
 
 
 def _remeasure_point(folder: str | Path) -> bool:
@@ -320,13 +381,20 @@ def write_results(sweep: Sweep, planned, out: Path) -> int:
     import pyarrow.parquet as pq
 
     rows = []
-    for (p, key, _), folder in zip(planned, point_folders(sweep, planned, out)):
+    for (p, _key, _), folder in zip(planned, point_folders(sweep, planned, out)):
         f = folder / "result.json"
-        res: dict[str, Any] = (json.loads(f.read_text()) if f.is_file()
-                               else {"status": "pending", "message": "", "metrics": {}})
-        row = {**{path: _cell(p.params[path]) for path in p.params}, "sample": p.sample, "status": res["status"],
-               "message": res.get("message", ""), "wall_time_s": res.get("wall_time_s"), "seed": res.get("seed"),
-               "key": folder.name}
+        res: dict[str, Any] = (
+            json.loads(f.read_text()) if f.is_file() else {"status": "pending", "message": "", "metrics": {}}
+        )
+        row = {
+            **{path: _cell(p.params[path]) for path in p.params},
+            "sample": p.sample,
+            "status": res["status"],
+            "message": res.get("message", ""),
+            "wall_time_s": res.get("wall_time_s"),
+            "seed": res.get("seed"),
+            "key": folder.name,
+        }
         metrics = res.get("metrics", {})
         for name in sweep.metrics or [k for k, v in metrics.items() if _is_cell(v)]:
             v = metrics.get(name)

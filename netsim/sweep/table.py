@@ -23,6 +23,7 @@ A ``format`` is a Python format (``"{:.2f}"``) or one of ``yesno`` (a flag), ``i
 [start, end] times), ``text`` (as it is, the default). A missing value (an event that did not happen,
 a failed point) reads "—". The probabilities are counts with their 95 % Wilson score intervals.
 """
+
 from __future__ import annotations
 
 import json
@@ -68,8 +69,10 @@ def check_table(spec, src: str, known_columns: set[str] | None) -> dict:
             try:
                 fmt.format(1.5)
             except (ValueError, IndexError, KeyError, AttributeError):
-                raise ConfigError(f"{src}: {at}.format: {fmt!r} is neither a Python format like "
-                                  f"'{{:.2f}}' nor one of {', '.join(NAMED_FORMATS)}") from None
+                raise ConfigError(
+                    f"{src}: {at}.format: {fmt!r} is neither a Python format like "
+                    f"'{{:.2f}}' nor one of {', '.join(NAMED_FORMATS)}"
+                ) from None
     prob = spec.get("probabilities")
     if prob is not None:
         at = f"{where}.probabilities"
@@ -168,8 +171,14 @@ def outcome_probabilities(rows: list[dict], group_by: list[str], outcome: str, o
     for key, outs in groups.items():
         n = len(outs)
         counts = {o: outs.count(o) for o in names}
-        out.append({"group": key, "draws": n, "pending": pending.get(key, 0),
-                    "outcomes": {o: (c, c / n if n else float("nan"), *wilson(c, n)) for o, c in counts.items()}})
+        out.append(
+            {
+                "group": key,
+                "draws": n,
+                "pending": pending.get(key, 0),
+                "outcomes": {o: (c, c / n if n else float("nan"), *wilson(c, n)) for o, c in counts.items()},
+            }
+        )
     return out
 
 
@@ -196,8 +205,11 @@ def render_markdown(spec: dict, rows: list[dict], header: list[str]) -> str:
         names = list(dict.fromkeys(o for g in table for o in g["outcomes"]))
         lines.append(f"How often each `{outcome}` happens: count (fraction, its 95 % Wilson interval) of the draws.")
         lines.append("")
-        lines.append("| " + " | ".join([*(g.removeprefix("label.") for g in group_by), "draws run", *names,
-                                        "not run yet"]) + " |")
+        lines.append(
+            "| "
+            + " | ".join([*(g.removeprefix("label.") for g in group_by), "draws run", *names, "not run yet"])
+            + " |"
+        )
         lines.append("|" + "---|" * (len(group_by) + 2 + len(names)))
         for g in table:
             cells = [*g["group"], str(g["draws"])]
@@ -231,11 +243,18 @@ def render_figure(spec: dict, rows: list[dict], path: Path) -> Path | None:
                 ys = np.full(len(groups), np.nan)
                 for r in rows:
                     v = _parsed(r.get(metric))
-                    if tuple(cell(r.get(s)) for s in series) == kind and isinstance(v, (int, float)) \
-                            and not isinstance(v, bool):
+                    if (
+                        tuple(cell(r.get(s)) for s in series) == kind
+                        and isinstance(v, (int, float))
+                        and not isinstance(v, bool)
+                    ):
                         ys[groups.index(cell(r.get(group)))] = v
-                ax.bar(np.arange(len(groups)) + (j - (len(kinds) - 1) / 2) * width, ys, width,
-                       label=", ".join(kind) or metric)
+                ax.bar(
+                    np.arange(len(groups)) + (j - (len(kinds) - 1) / 2) * width,
+                    ys,
+                    width,
+                    label=", ".join(kind) or metric,
+                )
             ax.set_xticks(range(len(groups)), groups, fontsize=8)
             ax.set_ylabel(metric, fontsize=8)
             if len(kinds) > 1:

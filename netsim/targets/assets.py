@@ -6,6 +6,7 @@ CoACD parameters) and ``hulls/`` (the decomposition, netsim.targets.decompose). 
 (OBJ/STL/PLY) gets the same treatment; its mass properties come from the config, or from the true
 mesh and a density. Collision hulls never carry mass: hull volumes overstate the body's.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -16,12 +17,26 @@ import yaml
 
 #: CoACD's defaults (coacd 1.0.14's run_coacd) except decimate/max_ch_vertex (netsim bounds every hull's
 #: vertex count: the narrow-phase cost), overridden by an asset's and a config's values
-COACD_DEFAULTS = {"threshold": 0.05, "max_convex_hull": -1, "preprocess_mode": "auto", "preprocess_resolution": 50,
-                  "resolution": 2000, "mcts_nodes": 20, "mcts_iterations": 150, "mcts_max_depth": 3,
-                  "decimate": True, "max_ch_vertex": 48, "seed": 0,
-                  # netsim's: decompose the solid a net can reach (netsim.targets.reachable), or the mesh as drawn
-                  "solid": "reachable", "probe_radius": 0.05, "voxel_size": None, "refit_band": None,
-                  "convex_tolerance": None, "slab_threshold": None}
+COACD_DEFAULTS = {
+    "threshold": 0.05,
+    "max_convex_hull": -1,
+    "preprocess_mode": "auto",
+    "preprocess_resolution": 50,
+    "resolution": 2000,
+    "mcts_nodes": 20,
+    "mcts_iterations": 150,
+    "mcts_max_depth": 3,
+    "decimate": True,
+    "max_ch_vertex": 48,
+    "seed": 0,
+    # netsim's: decompose the solid a net can reach (netsim.targets.reachable), or the mesh as drawn
+    "solid": "reachable",
+    "probe_radius": 0.05,
+    "voxel_size": None,
+    "refit_band": None,
+    "convex_tolerance": None,
+    "slab_threshold": None,
+}
 #: the keys of the decomposition block that are netsim's, not CoACD's (netsim.targets.reachable)
 REACHABLE_KEYS = ("solid", "probe_radius", "voxel_size", "refit_band", "convex_tolerance", "slab_threshold")
 SHIPPED = ("zenit2", "apollo_stage", "envisat", "asteroid_bennu_like")
@@ -113,17 +128,25 @@ def load_asset(name_or_folder: str, base: Path | None = None) -> TargetAsset:
                 break
         else:
             known = ", ".join(sorted(p.name for p in scenes_root().iterdir() if (p / "target.yaml").is_file()))
-            raise AssetError(f"target.asset: no asset {name_or_folder!r} (shipped: {known}; or a folder with a target.yaml)")
+            raise AssetError(
+                f"target.asset: no asset {name_or_folder!r} (shipped: {known}; or a folder with a target.yaml)"
+            )
     meta = yaml.safe_load((folder / "target.yaml").read_text())
     where = f"{folder / 'target.yaml'}"
     try:
         inertia = _inertia_matrix(meta["inertia_kg_m2"])
         asset = TargetAsset(
-            name=str(meta.get("name", folder.name)), mesh_path=folder / meta.get("mesh", "visual.stl"),
-            mass=float(meta["mass_kg"]), com=np.asarray(meta["com_m"], float), inertia=inertia,
-            material=str(meta.get("material", "aluminium")), cylinder=meta.get("cylinder"),
-            decomposition={**COACD_DEFAULTS, **(meta.get("decomposition") or {})}, folder=folder,
-            coverage_tolerance=float(meta.get("coverage_tolerance_m", 0.01)))
+            name=str(meta.get("name", folder.name)),
+            mesh_path=folder / meta.get("mesh", "visual.stl"),
+            mass=float(meta["mass_kg"]),
+            com=np.asarray(meta["com_m"], float),
+            inertia=inertia,
+            material=str(meta.get("material", "aluminium")),
+            cylinder=meta.get("cylinder"),
+            decomposition={**COACD_DEFAULTS, **(meta.get("decomposition") or {})},
+            folder=folder,
+            coverage_tolerance=float(meta.get("coverage_tolerance_m", 0.01)),
+        )
     except KeyError as err:
         raise AssetError(f"{where}: missing key {err.args[0]}") from None
     check_inertia(asset.inertia, where)
@@ -133,8 +156,10 @@ def load_asset(name_or_folder: str, base: Path | None = None) -> TargetAsset:
 def mesh_mass_properties(mesh, density: float) -> tuple[float, np.ndarray, np.ndarray]:
     """(mass [kg], centre of mass [3] [m], inertia about it [3, 3] [kg m^2]) of a uniform solid."""
     if not mesh.is_watertight:
-        raise AssetError("target.mesh: the mesh is not watertight, so it has no volume: give target.mass, "
-                         "target.centre_of_mass and target.inertia")
+        raise AssetError(
+            "target.mesh: the mesh is not watertight, so it has no volume: give target.mass, "
+            "target.centre_of_mass and target.inertia"
+        )
     mesh = mesh.copy()
     mesh.density = density
     return float(mesh.mass), np.asarray(mesh.center_mass, float), np.asarray(mesh.moment_inertia, float)
@@ -162,8 +187,15 @@ def resolve_target(target) -> TargetAsset:
                     mesh_mass_properties(mesh, 1.0)  # raises the one-line error
                 density = target.mass / float(mesh.volume)
             mass, com, inertia = mesh_mass_properties(mesh, density)
-        asset = TargetAsset(name=path.stem, mesh_path=path, mass=mass, com=com, inertia=inertia,
-                            material="aluminium", decomposition=dict(COACD_DEFAULTS))
+        asset = TargetAsset(
+            name=path.stem,
+            mesh_path=path,
+            mass=mass,
+            com=com,
+            inertia=inertia,
+            material="aluminium",
+            decomposition=dict(COACD_DEFAULTS),
+        )
     over: dict = {}
     if target.mass is not None and target.asset is not None:
         # a new mass without a new inertia scales the published tensor (same shape, same density pattern)

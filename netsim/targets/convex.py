@@ -3,6 +3,7 @@
 They import nothing of netsim's, so netsim.targets.decompose (which uses the reachable solid and the
 seam check) and those modules (which use these) do not import one another in a cycle.
 """
+
 from __future__ import annotations
 
 import numpy as np

@@ -14,6 +14,7 @@ Coverage check, recorded in the manifest: the hulls' total volume over the mesh'
 the body: mass properties never come from them), and the fraction of points sampled on the mesh
 surface (area-weighted) that lie inside the union of the hulls within ``COVERAGE_TOLERANCE_M``.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -22,6 +23,7 @@ import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 
@@ -50,8 +52,10 @@ def coacd_version() -> str:
 
 def mesh_bytes(mesh) -> bytes:
     """The bytes that identify a mesh made in memory: its vertex and face arrays."""
-    return (np.ascontiguousarray(mesh.vertices, dtype="<f8").tobytes()
-            + np.ascontiguousarray(mesh.faces, dtype="<i8").tobytes())
+    return (
+        np.ascontiguousarray(mesh.vertices, dtype="<f8").tobytes()
+        + np.ascontiguousarray(mesh.faces, dtype="<i8").tobytes()
+    )
 
 
 def split_params(params: dict) -> tuple[dict, dict | None]:
@@ -93,7 +97,8 @@ def _read(folder: Path, key: str) -> HullSet | None:
         return None
     hulls = []
     for name in manifest["hulls"]:
-        m = trimesh.load(str(folder / name), force="mesh", process=True)  # merge the STL's per-face vertices
+        # merge the STL's per-face vertices; (trimesh types load() as any Geometry: force="mesh" gives a Trimesh)
+        m = cast(trimesh.Trimesh, trimesh.load(str(folder / name), force="mesh", process=True))
         hulls.append((np.asarray(m.vertices, float), np.asarray(m.faces, np.int64)))
     return HullSet(hulls, manifest, folder)
 
@@ -127,16 +132,29 @@ def coverage(mesh, hulls: list, tolerance: float = COVERAGE_TOLERANCE_M, exterio
     from netsim.targets.seams import seam_faces
 
     seams = sum(len(x) for x in seam_faces([np.asarray(v, float) for v, _ in hulls]))
-    return {"mesh_volume_m3": float(mesh.volume), "hull_volume_m3": hull_volume,
-            "volume_ratio": hull_volume / float(mesh.volume) if mesh.volume > 0 else None,
-            "surface": "exterior" if exterior_probe is not None else "whole",
-            "surface_samples": int(len(pts)), "surface_covered_fraction": float(covered.mean()),
-            "largest_gap_m": float(max(outside.max(), 0.0)), "tolerance_m": float(tolerance),
-            "hull_count": len(hulls), "longest_hull_m": longest, "seam_faces": int(seams)}
+    return {
+        "mesh_volume_m3": float(mesh.volume),
+        "hull_volume_m3": hull_volume,
+        "volume_ratio": hull_volume / float(mesh.volume) if mesh.volume > 0 else None,
+        "surface": "exterior" if exterior_probe is not None else "whole",
+        "surface_samples": int(len(pts)),
+        "surface_covered_fraction": float(covered.mean()),
+        "largest_gap_m": float(max(outside.max(), 0.0)),
+        "tolerance_m": float(tolerance),
+        "hull_count": len(hulls),
+        "longest_hull_m": longest,
+        "seam_faces": int(seams),
+    }
 
 
-def decompose(mesh, params: dict, shipped_folder: Path | None = None, write_to: Path | None = None,
-              tolerance: float = COVERAGE_TOLERANCE_M, source: bytes | None = None) -> HullSet:
+def decompose(
+    mesh,
+    params: dict,
+    shipped_folder: Path | None = None,
+    write_to: Path | None = None,
+    tolerance: float = COVERAGE_TOLERANCE_M,
+    source: bytes | None = None,
+) -> HullSet:
     """The hulls of ``mesh`` for CoACD ``params``: from ``shipped_folder`` if its manifest matches, else
     from the cache, else computed; stored in ``write_to`` (default the cache) when not already there.
     ``tolerance``: the coverage check's [m]; ``source``: the bytes of the file the mesh was read from
@@ -156,8 +174,11 @@ def decompose(mesh, params: dict, shipped_folder: Path | None = None, write_to: 
     if hulls is None:
         import sys
 
-        print(f"netsim: convex-decomposing the target mesh with CoACD (once; cached under {write_to or cache_dir()})",
-              file=sys.stderr, flush=True)
+        print(
+            f"netsim: convex-decomposing the target mesh with CoACD (once; cached under {write_to or cache_dir()})",
+            file=sys.stderr,
+            flush=True,
+        )
         t0 = time.perf_counter()
         coacd, reach = split_params(params)
         if reach is None:
@@ -176,9 +197,15 @@ def decompose(mesh, params: dict, shipped_folder: Path | None = None, write_to: 
         name = f"hull_{k:03d}.stl"
         trimesh.Trimesh(v, f, process=False).export(str(out / name))
         names.append(name)
-    manifest = {"key": key, "coacd_version": coacd_version(), "parameters": params, "hulls": names,
-                "hull_vertices": [int(len(v)) for v, _ in hulls], "coacd_seconds": seconds,
-                "coverage": coverage(mesh, hulls, tolerance, exterior_probe=exterior_probe(params))}
+    manifest = {
+        "key": key,
+        "coacd_version": coacd_version(),
+        "parameters": params,
+        "hulls": names,
+        "hull_vertices": [int(len(v)) for v, _ in hulls],
+        "coacd_seconds": seconds,
+        "coverage": coverage(mesh, hulls, tolerance, exterior_probe=exterior_probe(params)),
+    }
     if solid_report is not None:
         manifest["reachable_solid"] = solid_report
     (out / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
@@ -206,6 +233,11 @@ def asset_hulls(asset, write_shipped: bool = False) -> HullSet:
     decomposition in the asset's own ``hulls/`` folder, as ``netsim decompose`` does)."""
     mesh = asset.load_mesh()
     shipped = shipped_folder(asset)
-    return decompose(mesh, dict(asset.decomposition), shipped_folder=shipped,
-                     write_to=shipped if write_shipped else None, tolerance=asset.coverage_tolerance,
-                     source=Path(asset.mesh_path).read_bytes())
+    return decompose(
+        mesh,
+        dict(asset.decomposition),
+        shipped_folder=shipped,
+        write_to=shipped if write_shipped else None,
+        tolerance=asset.coverage_tolerance,
+        source=Path(asset.mesh_path).read_bytes(),
+    )

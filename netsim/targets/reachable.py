@@ -31,6 +31,7 @@ radius plus two voxels out along the face's normal lies in F (both sides for a m
 consistent outward winding). The coverage check (netsim.targets.decompose.coverage) runs on those
 points: the exterior surface, not the volume.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -84,8 +85,18 @@ class ReachableGrid:
         self.dist_to_shell = to_shell
         fits = to_shell * h > r + 0.5 * h
         labels, _ = ndimage.label(fits)
-        border = np.unique(np.concatenate([labels[0].ravel(), labels[-1].ravel(), labels[:, 0].ravel(),
-                                           labels[:, -1].ravel(), labels[:, :, 0].ravel(), labels[:, :, -1].ravel()]))
+        border = np.unique(
+            np.concatenate(
+                [
+                    labels[0].ravel(),
+                    labels[-1].ravel(),
+                    labels[:, 0].ravel(),
+                    labels[:, -1].ravel(),
+                    labels[:, :, 0].ravel(),
+                    labels[:, :, -1].ravel(),
+                ]
+            )
+        )
         border = border[border > 0]
         self.free = np.isin(labels, border)
         self.dist_to_free = ndimage.distance_transform_edt(~self.free)
@@ -106,6 +117,7 @@ class ReachableGrid:
         """[P] the distance of each point's voxel to the nearest shell voxel [m] (0 on the surface)."""
         i = self.index(points)
         return self.dist_to_shell[i[:, 0], i[:, 1], i[:, 2]] * self.h
+
 
 def exterior_mask(mesh, points: np.ndarray, face_index: np.ndarray, grid: ReachableGrid) -> np.ndarray:
     """[P] whether each surface point (on face ``face_index``) can be touched by the probe from outside
@@ -212,13 +224,14 @@ class _Intrusion:
         box = np.all((self.points >= lo) & (self.points <= hi), axis=1)
         cand = self.points[box]
         for k in range(0, len(cand), 200_000):
-            if np.any((cand[k:k + 200_000] @ eq[:, :3].T + eq[:, 3]).max(axis=1) <= 0.0):
+            if np.any((cand[k : k + 200_000] @ eq[:, :3].T + eq[:, 3]).max(axis=1) <= 0.0):
                 return True
         return False
 
 
-def slabs(grid: ReachableGrid, tolerance: float) -> tuple[np.ndarray, list[tuple[int, int, bool]], np.ndarray,
-                                                          np.ndarray]:
+def slabs(
+    grid: ReachableGrid, tolerance: float
+) -> tuple[np.ndarray, list[tuple[int, int, bool]], np.ndarray, np.ndarray]:
     """The solid cut across its long axis into slabs: (the solid voxels' layer index [N], the slabs as
     (first layer, end layer, convex), the solid voxels' indices [N, 3], the axis [3]).
 
@@ -236,7 +249,7 @@ def slabs(grid: ReachableGrid, tolerance: float) -> tuple[np.ndarray, list[tuple
     intrusion = _Intrusion(grid, tolerance)
 
     def pts(a: int, b: int) -> np.ndarray:
-        return _with_voxel_faces(centres[order[bounds[a]:bounds[b]]], grid.h, axis)
+        return _with_voxel_faces(centres[order[bounds[a] : bounds[b]]], grid.h, axis)
 
     def convex_run(a: int, b: int) -> bool:
         p = pts(a, b)
@@ -255,7 +268,7 @@ def slabs(grid: ReachableGrid, tolerance: float) -> tuple[np.ndarray, list[tuple
             continue
         # the longest convex run from i: doubling, then bisection (the hull only grows with the run)
         j_ok, step = i + 1, 1
-        while j_ok + step <= n and all(single[j_ok:j_ok + step]) and convex_run(i, j_ok + step):
+        while j_ok + step <= n and all(single[j_ok : j_ok + step]) and convex_run(i, j_ok + step):
             j_ok += step
             step *= 2
         lo, hi = j_ok, min(j_ok + step, n)
@@ -284,7 +297,6 @@ def _slab_surface(grid: ReachableGrid, mask: np.ndarray):
     """The marching-cubes surface of the solid voxels in ``mask`` (a slab), closed at its cut faces."""
     import mcubes
     import trimesh
-
     from scipy import ndimage
 
     # one voxel thicker: a wall one voxel thick (a tube's wall where it runs along the grid) would vanish
@@ -340,7 +352,13 @@ def reachable_hulls(mesh, params: dict, coacd_params: dict) -> tuple[list, dict]
         parts.extend(got)
         slab_report.append({"layers": [a, b], "convex": False, "pieces": int(n_pieces), "parts": len(got)})
     hulls = refit_parts(mesh, parts, grid, band)
-    report = {"voxel_size_m": h, "probe_radius_m": float(params["probe_radius"]), "refit_band_m": band,
-              "convex_tolerance_m": tol, "grid": list(grid.shape), "slabs": slab_report,
-              "solid_volume_m3": float(grid.solid.sum() * h**3)}
+    report = {
+        "voxel_size_m": h,
+        "probe_radius_m": float(params["probe_radius"]),
+        "refit_band_m": band,
+        "convex_tolerance_m": tol,
+        "grid": list(grid.shape),
+        "slabs": slab_report,
+        "solid_volume_m3": float(grid.solid.sum() * h**3),
+    }
     return hulls, report

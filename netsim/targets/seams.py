@@ -17,6 +17,7 @@ largest t <= distance at which it stays inside the union of the original hulls (
 overlap by up to 2 x distance at every seam, and a node or thread pressed less than that deep finds
 its shortest way out through the outer surface.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -24,8 +25,8 @@ from scipy.spatial import ConvexHull
 
 from netsim.targets.convex import outward_hull
 
-GAP_TOLERANCE_M = 2e-3      # two cut faces this far apart (a crack) still make one seam
-ON_PLANE_M = 1e-5           # a vertex this close to a facet's plane lies on it
+GAP_TOLERANCE_M = 2e-3  # two cut faces this far apart (a crack) still make one seam
+ON_PLANE_M = 1e-5  # a vertex this close to a facet's plane lies on it
 SURFACE_TOLERANCE_M = 5e-4  # how far outside the original hulls an extruded vertex may reach
 _BISECTIONS = 20
 
@@ -52,7 +53,9 @@ def _in_plane_box(points: np.ndarray, n: np.ndarray) -> tuple[np.ndarray, np.nda
     return np.array([pa.min(), pa.max(), pb.min(), pb.max()]), a, b
 
 
-def seam_faces(hulls: list[np.ndarray], planes: list[np.ndarray] | None = None) -> list[list[tuple[np.ndarray, np.ndarray]]]:
+def seam_faces(
+    hulls: list[np.ndarray], planes: list[np.ndarray] | None = None
+) -> list[list[tuple[np.ndarray, np.ndarray]]]:
     """Per hull, its faces on a seam: (plane (n, d) [4], the hull's vertex indices on it). ``planes``: each
     hull's :func:`_planes`, when the caller has them already."""
     planes = planes if planes is not None else [_planes(v) for v in hulls]
@@ -113,7 +116,10 @@ def overlap_seams(hulls: list[tuple[np.ndarray, np.ndarray]], distance: float) -
             reach.extend(lo.tolist())
         new.append(outward_hull(np.vstack([v] + extra) if extra else v))
     out_reach = float(max((_outside(v, planes).max() for v, _ in new), default=0.0))
-    report = {"seam_faces": int(sum(len(s) for s in faces)), "vertices_moved": moved,
-              "mean_extrusion_m": float(np.mean(reach)) if reach else 0.0,
-              "outside_original_m": max(out_reach, 0.0)}
+    report = {
+        "seam_faces": int(sum(len(s) for s in faces)),
+        "vertices_moved": moved,
+        "mean_extrusion_m": float(np.mean(reach)) if reach else 0.0,
+        "outside_original_m": max(out_reach, 0.0),
+    }
     return new, report

@@ -2,14 +2,16 @@
 netsim.slender.chain_bending.bending_joint) deposited on the beads, the net and the chaser, and the
 reel segment's row for the coming step. They read MjData state and write model and
 data fields in place; nothing is allocated per step."""
+
 from __future__ import annotations
 
 import numpy as np
 
 from netsim.jit import njit
-from netsim.slender.chain_bending import bending_joint
 from netsim.laws.quaternion import quat_to_mat_into
 from netsim.laws.tendon_limit import implicit_row
+from netsim.slender.chain_bending import bending_joint
+
 
 @njit(cache=True)
 def body_point_state(qpos, qvel, qadr, dadr, fixed_pos, local, R, out_p, out_v):
@@ -22,7 +24,7 @@ def body_point_state(qpos, qvel, qadr, dadr, fixed_pos, local, R, out_p, out_v):
             for b in range(3):
                 R[a, b] = 1.0 if a == b else 0.0
         return
-    quat_to_mat_into(qpos[qadr + 3: qadr + 7], R)
+    quat_to_mat_into(qpos[qadr + 3 : qadr + 7], R)
     # free joint: linear velocity in the world frame, angular velocity in the body frame
     wx, wy, wz = qvel[dadr + 3], qvel[dadr + 4], qvel[dadr + 5]
     cx = wy * local[2] - wz * local[1]
@@ -31,7 +33,6 @@ def body_point_state(qpos, qvel, qadr, dadr, fixed_pos, local, R, out_p, out_v):
     for a in range(3):
         out_p[a] = qpos[qadr + a] + R[a, 0] * local[0] + R[a, 1] * local[1] + R[a, 2] * local[2]
         out_v[a] = qvel[dadr + a] + R[a, 0] * cx + R[a, 1] * cy + R[a, 2] * cz
-
 
 
 @njit(cache=True)
@@ -61,8 +62,29 @@ def _deposit(qfrc, p, f, k, node_dadr, bead_dadr, port_force):
 
 
 @njit(cache=True)
-def tether_bending(qpos, qfrc, node_qadr, node_dadr, node_pos0, bead_qadr, bead_dadr, bead_pos0, n_released, port, R,
-                   chaser_qadr, chaser_dadr, chaser_fixed_centre, k_b, k_reel, rest, segment_length, clamped, k_clamp, pts):
+def tether_bending(
+    qpos,
+    qfrc,
+    node_qadr,
+    node_dadr,
+    node_pos0,
+    bead_qadr,
+    bead_dadr,
+    bead_pos0,
+    n_released,
+    port,
+    R,
+    chaser_qadr,
+    chaser_dadr,
+    chaser_fixed_centre,
+    k_b,
+    k_reel,
+    rest,
+    segment_length,
+    clamped,
+    k_clamp,
+    pts,
+):
     """Bending forces of the released chain (attach node, beads 1..k, port) for the coming step,
     added to ``qfrc`` (qfrc_applied, which the engine clears before every step's hooks, so that
     several components can act on a shared body); returns the bending energy [J]. Fade references: half the rest length for the segments (only a slack chain
@@ -72,7 +94,7 @@ def tether_bending(qpos, qfrc, node_qadr, node_dadr, node_pos0, bead_qadr, bead_
     k = n_released
     if k < 1:
         return 0.0
-    chaser_centre = qpos[chaser_qadr: chaser_qadr + 3] if chaser_qadr >= 0 else chaser_fixed_centre
+    chaser_centre = qpos[chaser_qadr : chaser_qadr + 3] if chaser_qadr >= 0 else chaser_fixed_centre
     # chain points
     for a in range(3):
         pts[0, a] = node_pos0[a] + (qpos[node_qadr + a] if node_qadr >= 0 else 0.0)
@@ -95,8 +117,9 @@ def tether_bending(qpos, qfrc, node_qadr, node_dadr, node_pos0, bead_qadr, bead_
         _deposit(qfrc, j + 2, fc, k, node_dadr, bead_dadr, port_force)
     if clamped:
         virtual = pts[k + 1] + 0.5 * segment_length * R[:, 2]
-        energy += bending_joint(pts[k], pts[k + 1], virtual, k_clamp, 0.25 * segment_length,
-                                0.25 * segment_length, fa, fb, fc)
+        energy += bending_joint(
+            pts[k], pts[k + 1], virtual, k_clamp, 0.25 * segment_length, 0.25 * segment_length, fa, fb, fc
+        )
         for a in range(3):
             qfrc[bead_dadr[k - 1] + a] += fa[a]
         port_force += fb
@@ -108,8 +131,9 @@ def tether_bending(qpos, qfrc, node_qadr, node_dadr, node_pos0, bead_qadr, bead_
 
 
 @njit(cache=True)
-def line_piece(qpos, qvel, chaser_qadr, chaser_dadr, chaser_fixed_centre, port_local, R, port, v_port, end_qadr,
-               end_dadr, end_pos0):
+def line_piece(
+    qpos, qvel, chaser_qadr, chaser_dadr, chaser_fixed_centre, port_local, R, port, v_port, end_qadr, end_dadr, end_pos0
+):
     """Port state (written into R [3, 3], port [3], v_port [3]) and the straight paid-out piece from the
     port to the line's last released point (a 3-slide body: end_qadr/end_dadr, end_pos0): returns its
     (length [m], lengthening rate [m/s])."""
@@ -126,8 +150,22 @@ def line_piece(qpos, qvel, chaser_qadr, chaser_dadr, chaser_fixed_centre, port_l
 
 
 @njit(cache=True)
-def reel_row(tid, upper, reel_rest, length, rate, stiffness_length_floor, EA, relaxation_time, invweight, h,
-             predictive, tendon_range, tendon_solref, tendon_solimp):
+def reel_row(
+    tid,
+    upper,
+    reel_rest,
+    length,
+    rate,
+    stiffness_length_floor,
+    EA,
+    relaxation_time,
+    invweight,
+    h,
+    predictive,
+    tendon_range,
+    tendon_solref,
+    tendon_solimp,
+):
     """Set the reel tendon's limit row for the coming step: a tension-only Kelvin-Voigt piece of rest
     length ``reel_rest`` (stiffness EA / max(reel_rest, floor), damping relaxation_time x stiffness:
     the same material as the segments), implicit law; with ``predictive``, a slack reel whose

@@ -15,6 +15,7 @@ wound cable). Cable leaves the rim at the rim's speed; the drum keeps its angula
 does (the piece takes its own angular momentum away), so the line's speed at the port, omega r,
 falls with the radius.
 """
+
 from __future__ import annotations
 
 import numpy as np

@@ -1,16 +1,17 @@
 """Named verification cases (``netsim verify``): each returns measured against expected values."""
+
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
-from netsim.verify.checks import CaseResult, Check
 from netsim.verify.bending import bending_zero_equivalence, cantilever
 from netsim.verify.cable import cable_B1, cable_B2, cable_B3, spool_pickup, winch_B4, winch_drum
+from netsim.verify.chaser import station_keeping
+from netsim.verify.checks import CaseResult, Check
 from netsim.verify.cords import closing_winch, cord_ring
 from netsim.verify.crossverify import crossverify_S1c
-from netsim.verify.chaser import station_keeping
-from netsim.verify.orbit import cw_drift, gg_libration, jacobi
 from netsim.verify.friction import friction_F1, friction_F1_johnson, friction_F2, friction_F2_johnson
+from netsim.verify.orbit import cw_drift, gg_libration, jacobi
 from netsim.verify.threads import hanging_mass, thread_pair
 
 CASES: dict[str, Callable[[], CaseResult]] = {

@@ -1,5 +1,6 @@
 """Verification of the threads' bending (docs/models/bending.md#augmented-model, netsim.slender.beam): the spec's cantilever, and
 the augmented model at zero bending against the standard one."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -30,9 +31,16 @@ class _TipLoad:
         pass
 
 
-def cantilever(length: float = 0.5, radius: float = 0.01, young_modulus: float = 69e9, density: float = 2700.0,
-               tip_load: float = 262.0, timestep: float = 2e-5, duration: float = 0.6,
-               damping_ratio: float = 0.5) -> CaseResult:
+def cantilever(
+    length: float = 0.5,
+    radius: float = 0.01,
+    young_modulus: float = 69e9,
+    density: float = 2700.0,
+    tip_load: float = 262.0,
+    timestep: float = 2e-5,
+    duration: float = 0.6,
+    damping_ratio: float = 0.5,
+) -> CaseResult:
     """docs/models/bending.md#augmented-model: a 0.5 m aluminium rod clamped at one end, under its own weight and a 262 N
     transverse tip load, as two lumped masses (the root pinned and clamped, the tip carrying half
     the rod's mass) and one bending element, settles at the Euler-Bernoulli deflection
@@ -47,19 +55,28 @@ def cantilever(length: float = 0.5, radius: float = 0.01, young_modulus: float =
     m_rod = density * area * length
     m_tip = 0.5 * m_rod
     EA = float(section.axial_rigidity(young_modulus, radius))
-    net = LumpedNet(positions=np.array([[0.0, 0.0, 0.0], [length, 0.0, 0.0]]), velocities=np.zeros((2, 3)),
-                    masses=np.array([0.5 * m_rod, m_tip]), radii=np.array([radius, radius]),
-                    fixed=np.array([True, False]), links=np.array([[0, 1]], np.int64),
-                    rest_length=np.array([length]), stiffness=np.array([EA / length]),
-                    damping=np.array([2.0 * 0.1 * np.sqrt(EA / length * m_tip)]), is_corner_mass=np.zeros(2, bool))
-    cfg = NetConfig(bending="given", bending_rigidity=EI, thread_radius=radius, density=density,
-                    bending_damping_ratio=damping_ratio)
+    net = LumpedNet(
+        positions=np.array([[0.0, 0.0, 0.0], [length, 0.0, 0.0]]),
+        velocities=np.zeros((2, 3)),
+        masses=np.array([0.5 * m_rod, m_tip]),
+        radii=np.array([radius, radius]),
+        fixed=np.array([True, False]),
+        links=np.array([[0, 1]], np.int64),
+        rest_length=np.array([length]),
+        stiffness=np.array([EA / length]),
+        damping=np.array([2.0 * 0.1 * np.sqrt(EA / length * m_tip)]),
+        is_corner_mass=np.zeros(2, bool),
+    )
+    cfg = NetConfig(
+        bending="given", bending_rigidity=EI, thread_radius=radius, density=density, bending_damping_ratio=damping_ratio
+    )
     settings = SceneSettings(timestep=timestep, thread_law="implicit", gravity=(0.0, 0.0, -G))
     component = NetComponent(net, settings.thread_law, timestep, config=cfg)
     engine = MujocoEngine(build_scene(net, settings, [component]))
     sink = MemorySink()
-    Runner(engine, net, duration, output_period=1e-3, sinks=[sink],
-           controllers=[_TipLoad("node_2", [0.0, 0.0, -tip_load])]).run(RunHeader("", "", {}, {}))
+    Runner(
+        engine, net, duration, output_period=1e-3, sinks=[sink], controllers=[_TipLoad("node_2", [0.0, 0.0, -tip_load])]
+    ).run(RunHeader("", "", {}, {}))
     t = np.array([s.t for s in sink.samples])
     z = np.array([s.positions[1, 2] for s in sink.samples])
     delta = float(-z[t >= duration - 0.1].mean())
@@ -69,9 +86,12 @@ def cantilever(length: float = 0.5, radius: float = 0.01, young_modulus: float =
     return CaseResult(
         "aluminium cantilever (docs/models/bending.md#augmented-model): two lumped masses, one bending element, own weight + 262 N at the tip",
         [Check("tip_deflection_m", delta, expected, rel_tol=0.01, unit="m")],
-        extra={"tip_deflection_lumped_theory_m": (tip_load + m_tip * G) * length**3 / (3 * EI),
-               "tip_sway_last_0.1s_m": float(np.ptp(z[t >= duration - 0.1])),
-               "bending_energy_final_J": float(energy[-1])})
+        extra={
+            "tip_deflection_lumped_theory_m": (tip_load + m_tip * G) * length**3 / (3 * EI),
+            "tip_sway_last_0.1s_m": float(np.ptp(z[t >= duration - 0.1])),
+            "bending_energy_final_J": float(energy[-1]),
+        },
+    )
 
 
 def bending_zero_equivalence(duration: float = 1.5, timestep: float = 2e-4) -> CaseResult:
@@ -82,9 +102,12 @@ def bending_zero_equivalence(duration: float = 1.5, timestep: float = 2e-4) -> C
     from netsim.config_io import load_config
     from netsim.net.model import build_square_net
 
-    def run(augmented: bool) -> np.ndarray:
-        cfg = load_config(None, [f"sim.duration={duration}", f"sim.timestep={timestep}", "output.period=0.01",
-                                 "sim.thread_law=implicit"] + (["net.bending=solid_rod"] if augmented else []))
+    def run(augmented: bool) -> tuple[np.ndarray, int]:
+        cfg = load_config(
+            None,
+            [f"sim.duration={duration}", f"sim.timestep={timestep}", "output.period=0.01", "sim.thread_law=implicit"]
+            + (["net.bending=solid_rod"] if augmented else []),
+        )
         net = build_square_net(cfg)
         settings = SceneSettings.from_config(cfg.sim)
         component = NetComponent(net, cfg.sim.thread_law, cfg.sim.timestep, config=cfg.net)
@@ -102,4 +125,5 @@ def bending_zero_equivalence(duration: float = 1.5, timestep: float = 2e-4) -> C
     return CaseResult(
         "S1: the augmented model at zero bending against the standard model",
         [Check("max_rmse_pos_m", float(rmse.max()), None, abs_tol=1e-9, unit="m")],
-        extra={"dofs_standard": nv_std, "dofs_augmented": nv_aug})
+        extra={"dofs_standard": nv_std, "dofs_augmented": nv_aug},
+    )

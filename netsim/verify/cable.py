@@ -1,5 +1,6 @@
 """Cable and winch benchmarks B1, B2, B4 of docs/models/chaser_tether_winch.md#chaser on the real tether/winch model (bead chain,
 reel segment, winch controller), with the chaser as a fixed test stand."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -20,23 +21,42 @@ STAND = ChaserConfig(side=0.2, mass=1.0, standoff=0.0, fixed=True)
 
 
 def _tip(position, mass) -> LumpedNet:
-    return LumpedNet(positions=np.asarray([position], float), velocities=np.zeros((1, 3)), masses=np.array([mass]),
-                     radii=np.array([0.03]), fixed=np.zeros(1, bool), links=np.zeros((0, 2), np.int64),
-                     rest_length=np.zeros(0), stiffness=np.zeros(0), damping=np.zeros(0),
-                     is_corner_mass=np.zeros(1, bool))
+    return LumpedNet(
+        positions=np.asarray([position], float),
+        velocities=np.zeros((1, 3)),
+        masses=np.array([mass]),
+        radii=np.array([0.03]),
+        fixed=np.zeros(1, bool),
+        links=np.zeros((0, 2), np.int64),
+        rest_length=np.zeros(0),
+        stiffness=np.zeros(0),
+        damping=np.zeros(0),
+        is_corner_mass=np.zeros(1, bool),
+    )
 
 
-def _run(net, tether: TetherConfig, winch: WinchConfig, timestep: float, duration: float, rings=(),
-         gravity=(0.0, 0.0, -G), clamped=False, extra_controllers=()):
+def _run(
+    net,
+    tether: TetherConfig,
+    winch: WinchConfig,
+    timestep: float,
+    duration: float,
+    rings=(),
+    gravity=(0.0, 0.0, -G),
+    clamped=False,
+    extra_controllers=(),
+):
     """Run the real chaser/winch/tether components on the fixed stand with ``net`` as the load."""
     settings = SceneSettings(timestep=timestep, thread_law="implicit", gravity=gravity)
-    components = [NetComponent(net, settings.thread_law, timestep),
-                  *tethered_system(STAND, winch, tether, net, settings.thread_law, timestep, rings=rings,
-                                   clamped=clamped)]
+    components = [
+        NetComponent(net, settings.thread_law, timestep),
+        *tethered_system(STAND, winch, tether, net, settings.thread_law, timestep, rings=rings, clamped=clamped),
+    ]
     engine = MujocoEngine(build_scene(net, settings, components))
     sink = MemorySink()
     Runner(engine, net, duration, output_period=0.01, sinks=[sink], controllers=list(extra_controllers)).run(
-        RunHeader(config_yaml="", scene_xml="", topology={}, metadata={}))
+        RunHeader(config_yaml="", scene_xml="", topology={}, metadata={})
+    )
     return engine, sink, engine.component("tether").design
 
 
@@ -66,13 +86,29 @@ def cantilever_tip_deflection(force: float = 10.0, EI: float = 50.0, L0: float =
     # springs stay well inside their stability limit, omega h <= 0.2 with omega^2 ~ k_b / (m l_s^2)
     k_b = EI / l_s
     rho_l = max(1.0, k_b * h**2 / (0.2**2 * l_s**2) / l_s)
-    tether = TetherConfig(enabled=True, radius=radius, density=rho_l / area, young_modulus=E,
-                          axial_damping_ratio=1.0, bending=True, segment_length=l_s, max_length=L0,
-                          attach_node=1)
+    tether = TetherConfig(
+        enabled=True,
+        radius=radius,
+        density=rho_l / area,
+        young_modulus=E,
+        axial_damping_ratio=1.0,
+        bending=True,
+        segment_length=l_s,
+        max_length=L0,
+        attach_node=1,
+    )
     winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="locked"),))
     net = _tip([0.0, 0.0, -L0], 0.1)
-    _, sink, _ = _run(net, tether, winch, h, 12.0, gravity=(0.0, 0.0, 0.0), clamped=True,
-                      extra_controllers=[_RampedTipForce([force, 0.0, 0.0], 10.0)])
+    _, sink, _ = _run(
+        net,
+        tether,
+        winch,
+        h,
+        12.0,
+        gravity=(0.0, 0.0, 0.0),
+        clamped=True,
+        extra_controllers=[_RampedTipForce([force, 0.0, 0.0], 10.0)],
+    )
     t = np.array([s.t for s in sink.samples])
     x = np.array([s.positions[0, 0] for s in sink.samples])
     return float(x[t >= 10.0].mean())
@@ -90,12 +126,14 @@ def cable_B3(segments: int = 10) -> CaseResult:
         else:  # 20 % of the length: beyond linear theory, reported against it without a pass/fail claim
             extra[f"tip_deflection{label}_m"] = delta
             extra[f"tip_deflection{label}_linear_theory_m"] = expected
-    return CaseResult(description=f"B3: {segments}-segment cantilever tether, EI = 50 N m^2, tip force",
-                      checks=checks, extra=extra)
+    return CaseResult(
+        description=f"B3: {segments}-segment cantilever tether, EI = 50 N m^2, tip force", checks=checks, extra=extra
+    )
 
 
-def hanging_cable(linear_density: float, segments: int = 10, EA: float = 100.0, L0: float = 1.0,
-                  tip_mass: float = 1.0) -> tuple[float, float, float]:
+def hanging_cable(
+    linear_density: float, segments: int = 10, EA: float = 100.0, L0: float = 1.0, tip_mass: float = 1.0
+) -> tuple[float, float, float]:
     """Static elongation [m], tension at the winch [N] and largest segment tension [N] of a cable of
     rest length L0 hanging from a locked winch with a tip mass (critically damped to settle)."""
     radius = 1e-3
@@ -106,8 +144,17 @@ def hanging_cable(linear_density: float, segments: int = 10, EA: float = 100.0, 
     c_total = 2.0 * np.sqrt(EA / L0 * (tip_mass + linear_density * L0))
     k_seg, m_bead = EA / l_s, linear_density * l_s
     xi = segments * c_total / np.sqrt(2.0 * k_seg * m_bead)
-    tether = TetherConfig(enabled=True, radius=radius, density=linear_density / area, young_modulus=EA / area,
-                          axial_damping_ratio=xi, bending=False, segment_length=l_s, max_length=L0, attach_node=1)
+    tether = TetherConfig(
+        enabled=True,
+        radius=radius,
+        density=linear_density / area,
+        young_modulus=EA / area,
+        axial_damping_ratio=xi,
+        bending=False,
+        segment_length=l_s,
+        max_length=L0,
+        attach_node=1,
+    )
     winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="locked"),))
     net = _tip([0.0, 0.0, -L0], tip_mass)  # the stand's port is at the origin
     h = 1e-3 if m_bead >= 1e-3 else 2e-4
@@ -129,9 +176,12 @@ def cable_B1(segments: int = 10) -> CaseResult:
     e, t_winch, _ = hanging_cable(rho, segments)
     return CaseResult(
         description=f"B1: 1 kg on a {segments}-segment cable, EA = 100 N, L0 = 1 m, 10 g/m, locked winch",
-        checks=[Check("elongation_m", e, (1.0 * G + rho * G / 2) / 100.0, rel_tol=0.01, unit="m"),
-                Check("tension_N", t_winch, G * (1.0 + rho), rel_tol=0.01, unit="N")],
-        extra={"massless_elongation_m": 0.0981})
+        checks=[
+            Check("elongation_m", e, (1.0 * G + rho * G / 2) / 100.0, rel_tol=0.01, unit="m"),
+            Check("tension_N", t_winch, G * (1.0 + rho), rel_tol=0.01, unit="N"),
+        ],
+        extra={"massless_elongation_m": 0.0981},
+    )
 
 
 def cable_B2(segments: int = 10) -> CaseResult:
@@ -140,8 +190,11 @@ def cable_B2(segments: int = 10) -> CaseResult:
     e, t_winch, _ = hanging_cable(1.0, segments)
     return CaseResult(
         description=f"B2: 1 kg on a {segments}-segment 1 kg/m cable, EA = 100 N, L0 = 1 m, locked winch",
-        checks=[Check("max_tension_N", t_winch, 2 * G, rel_tol=0.02, unit="N"),
-                Check("tip_elongation_m", e, (G + G / 2) / 100.0, rel_tol=0.02, unit="m")])
+        checks=[
+            Check("max_tension_N", t_winch, 2 * G, rel_tol=0.02, unit="N"),
+            Check("tip_elongation_m", e, (G + G / 2) / 100.0, rel_tol=0.02, unit="m"),
+        ],
+    )
 
 
 def winch_B4(rate: float = -0.1) -> CaseResult:
@@ -149,8 +202,9 @@ def winch_B4(rate: float = -0.1) -> CaseResult:
     hanging from the second ring: the measured cord length follows the command."""
     rings = [(1.0, 0.0, 0.0), (1.0, 0.0, -1.0)]
     net = _tip([1.0, 0.0, -1.5], 1.0)
-    tether = TetherConfig(enabled=True, radius=1e-3, young_modulus=1e9, max_length=0.0, segment_length=0.5,
-                          bending=False, attach_node=1)
+    tether = TetherConfig(
+        enabled=True, radius=1e-3, young_modulus=1e9, max_length=0.0, segment_length=0.5, bending=False, attach_node=1
+    )
     winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="locked"), WinchPhase(start=0.5, mode="rate", rate=rate)))
     engine, sink, d = _run(net, tether, winch, 1e-3, 5.5, rings=rings)
     # measured cord length: port -> rings -> load, from the logged positions
@@ -164,8 +218,13 @@ def winch_B4(rate: float = -0.1) -> CaseResult:
     return CaseResult(
         description="B4: 1 kg load reeled in at 0.1 m/s through two rings",
         checks=[Check("length_rate_error_rel", abs(achieved - rate) / abs(rate), None, abs_tol=0.02)],
-        extra={"length_rate_achieved_m_s": achieved, "length_rate_commanded_m_s": rate,
-               "length_start_m": float(length[0]), "length_end_m": float(length[-1])})
+        extra={
+            "length_rate_achieved_m_s": achieved,
+            "length_rate_commanded_m_s": rate,
+            "length_start_m": float(length[0]),
+            "length_end_m": float(length[-1]),
+        },
+    )
 
 
 class _ConstantPull:
@@ -181,8 +240,14 @@ class _ConstantPull:
         pass
 
 
-def winch_drum(pull: float = 10.0, load_mass: float = 0.2, drum_mass: float = 2.0, drum_radius: float = 0.1,
-               brake: float = 2.0, hold_at: float = 0.5) -> CaseResult:
+def winch_drum(
+    pull: float = 10.0,
+    load_mass: float = 0.2,
+    drum_mass: float = 2.0,
+    drum_radius: float = 0.1,
+    brake: float = 2.0,
+    hold_at: float = 0.5,
+) -> CaseResult:
     """A drum of inertia I = m_w r^2 / 2 on a fixed stand, free spooling against a dry brake B, is
     unwound by a load of mass m pulled away with a constant force F (no gravity, massless cord): the
     line pays out at the constant acceleration a = (F - B) / (I / r^2 + m), with line tension
@@ -192,13 +257,25 @@ def winch_drum(pull: float = 10.0, load_mass: float = 0.2, drum_mass: float = 2.
     a = (pull - brake) / (I_over_r2 + load_mass)
     T = pull - load_mass * a
     # a massless cord (no beads); the drum's capacity, L(0) + one segment length, is not reached
-    tether = TetherConfig(enabled=True, radius=1e-3, young_modulus=1e10, max_length=0.0, segment_length=2.0,
-                          bending=False, attach_node=1)
-    winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="free"), WinchPhase(start=hold_at, mode="locked")),
-                        brake_force=brake, mass=drum_mass, radius=drum_radius)
+    tether = TetherConfig(
+        enabled=True, radius=1e-3, young_modulus=1e10, max_length=0.0, segment_length=2.0, bending=False, attach_node=1
+    )
+    winch = WinchConfig(
+        schedule=(WinchPhase(start=0.0, mode="free"), WinchPhase(start=hold_at, mode="locked")),
+        brake_force=brake,
+        mass=drum_mass,
+        radius=drum_radius,
+    )
     net = _tip([0.0, 0.0, -0.5], load_mass)
-    engine, sink, _ = _run(net, tether, winch, 1e-3, hold_at + 0.75, gravity=(0.0, 0.0, 0.0),
-                           extra_controllers=[_ConstantPull([0.0, 0.0, -pull])])
+    engine, sink, _ = _run(
+        net,
+        tether,
+        winch,
+        1e-3,
+        hold_at + 0.75,
+        gravity=(0.0, 0.0, 0.0),
+        extra_controllers=[_ConstantPull([0.0, 0.0, -pull])],
+    )
     t = np.array([s.t for s in sink.samples])
     L = sink.series("winch", "length_m")
     tension = sink.series("tether", "winch_tension_N")
@@ -211,15 +288,26 @@ def winch_drum(pull: float = 10.0, load_mass: float = 0.2, drum_mass: float = 2.
     compliance = 2.0 * pull / winch.servo_stiffness  # a suddenly applied load F moves a servo K_s by <= 2 F/K_s
     return CaseResult(
         description=f"winch drum: I/r^2 = {I_over_r2:g} kg, brake {brake:g} N, {load_mass:g} kg load pulled by {pull:g} N",
-        checks=[Check("payout_acceleration_m_s2", a_meas, a, rel_tol=1e-3, unit="m/s^2"),
-                Check("line_tension_N", float(np.mean(tension[free])), T, rel_tol=1e-3, unit="N"),
-                Check("held_length_excursion_m", excursion, None, abs_tol=compliance, unit="m")],
-        extra={"drum_inertia_over_r2_kg": I_over_r2})
+        checks=[
+            Check("payout_acceleration_m_s2", a_meas, a, rel_tol=1e-3, unit="m/s^2"),
+            Check("line_tension_N", float(np.mean(tension[free])), T, rel_tol=1e-3, unit="N"),
+            Check("held_length_excursion_m", excursion, None, abs_tol=compliance, unit="m"),
+        ],
+        extra={"drum_inertia_over_r2_kg": I_over_r2},
+    )
 
 
-def spool_payout_ode(pull: float, load_mass: float, winch: WinchConfig, linear_density: float, area: float,
-                     stored_length: float, L0: float, times: np.ndarray,
-                     pickup_force: bool = True) -> tuple[np.ndarray, np.ndarray]:
+def spool_payout_ode(
+    pull: float,
+    load_mass: float,
+    winch: WinchConfig,
+    linear_density: float,
+    area: float,
+    stored_length: float,
+    L0: float,
+    times: np.ndarray,
+    pickup_force: bool = True,
+) -> tuple[np.ndarray, np.ndarray]:
     """(L [m], v [m/s]) at ``times`` of a load of mass m pulled by a constant force F from rest at L0,
     paying a cable out of the winch (quadrature, DOP853).
 
@@ -247,20 +335,36 @@ def spool_payout_ode(pull: float, load_mass: float, winch: WinchConfig, linear_d
     return sol.y[0], sol.y[1]
 
 
-def _pulled_off_spool(spool: str, pull: float, load_mass: float, linear_density: float, segment_length: float,
-                      duration: float):
+def _pulled_off_spool(
+    spool: str, pull: float, load_mass: float, linear_density: float, segment_length: float, duration: float
+):
     """The fixed-stand run of :func:`spool_pickup` with one spool model: (t, L, v, booked pick-up loss,
     the ODE's L and v at the samples, the winch config)."""
     radius = 1e-3
     area = np.pi * radius**2
     L0, max_length = 0.5, 20.0
     EA = 1e4  # stiff against the 10 N pull (strain 1e-3); the implicit law holds it at any step
-    tether = TetherConfig(enabled=True, radius=radius, density=linear_density / area, young_modulus=EA / area,
-                          axial_damping_ratio=0.5, bending=False, segment_length=segment_length,
-                          max_length=max_length, attach_node=1)
+    tether = TetherConfig(
+        enabled=True,
+        radius=radius,
+        density=linear_density / area,
+        young_modulus=EA / area,
+        axial_damping_ratio=0.5,
+        bending=False,
+        segment_length=segment_length,
+        max_length=max_length,
+        attach_node=1,
+    )
     winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="free"),), spool=spool)
-    engine, sink, d = _run(_tip([0.0, 0.0, -L0], load_mass), tether, winch, 2e-4, duration, gravity=(0.0, 0.0, 0.0),
-                           extra_controllers=[_ConstantPull([0.0, 0.0, -pull])])
+    engine, sink, d = _run(
+        _tip([0.0, 0.0, -L0], load_mass),
+        tether,
+        winch,
+        2e-4,
+        duration,
+        gravity=(0.0, 0.0, 0.0),
+        extra_controllers=[_ConstantPull([0.0, 0.0, -pull])],
+    )
     t = np.array([s.t for s in sink.samples])
     L = sink.series("winch", "length_m")
     v = sink.series("winch", "speed_m_s")
@@ -271,30 +375,44 @@ def _pulled_off_spool(spool: str, pull: float, load_mass: float, linear_density:
     return t, L, v, loss, L_exp, v_exp, winch
 
 
-def spool_pickup(pull: float = 10.0, load_mass: float = 1.0, linear_density: float = 0.1, segment_length: float = 0.1,
-                 duration: float = 2.0) -> CaseResult:
+def spool_pickup(
+    pull: float = 10.0,
+    load_mass: float = 1.0,
+    linear_density: float = 0.1,
+    segment_length: float = 0.1,
+    duration: float = 2.0,
+) -> CaseResult:
     """A load of mass m pulled away by a constant force F pays a cable of linear density rho_l out of
     the winch on a fixed stand (no gravity, free winch without brake), with either spool model
     (netsim.tether.spool). Static: (m + m_d + rho_l L) dv/dt = F - rho_l v^2, and the booked pick-up
     loss is rho_l/2 * integral of v^3 dt. Drum: the cable wound on the turning drum, its radius and
     inertia shrinking as it unwinds, and no loss. The bead chain must follow each quadrature within 1 %."""
-    t, L, v, loss, L_exp, v_exp, winch = _pulled_off_spool("static", pull, load_mass, linear_density,
-                                                           segment_length, duration)
+    t, L, v, loss, L_exp, v_exp, winch = _pulled_off_spool(
+        "static", pull, load_mass, linear_density, segment_length, duration
+    )
     t_fine = np.linspace(0.0, duration, 20001)
     _, v_fine = spool_payout_ode(pull, load_mass, winch, linear_density, 0.0, 0.0, 0.5, t_fine)
     loss_exp = float(np.trapezoid(0.5 * linear_density * v_fine**3, t_fine))
-    _, Ld, vd, lossd, Ld_exp, vd_exp, _ = _pulled_off_spool("drum", pull, load_mass, linear_density,
-                                                            segment_length, duration)
+    _, Ld, vd, lossd, Ld_exp, vd_exp, _ = _pulled_off_spool(
+        "drum", pull, load_mass, linear_density, segment_length, duration
+    )
     return CaseResult(
-        description=(f"spools: {load_mass:g} kg pulled by {pull:g} N, rho_l = {linear_density:g} kg/m, "
-                     f"{segment_length:g} m segments, {duration:g} s"),
-        checks=[Check("static_paid_out_length_m", float(L[-1]), float(L_exp[-1]), rel_tol=0.01, unit="m"),
-                Check("static_payout_speed_m_s", float(v[-1]), float(v_exp[-1]), rel_tol=0.01, unit="m/s"),
-                Check("static_pickup_loss_J", float(loss[-1]), loss_exp, rel_tol=0.01, unit="J"),
-                Check("drum_paid_out_length_m", float(Ld[-1]), float(Ld_exp[-1]), rel_tol=0.01, unit="m"),
-                Check("drum_payout_speed_m_s", float(vd[-1]), float(vd_exp[-1]), rel_tol=0.01, unit="m/s"),
-                Check("drum_release_energy_abs_J", float(abs(lossd[-1])), None, abs_tol=0.01 * loss_exp, unit="J")],
-        extra={"terminal_speed_m_s": float(np.sqrt(pull / linear_density)),
-               "static_paid_out_length_ode_without_pickup_force_m": float(spool_payout_ode(
-                   pull, load_mass, winch, linear_density, 0.0, 0.0, 0.5, t, pickup_force=False)[0][-1])})
-
+        description=(
+            f"spools: {load_mass:g} kg pulled by {pull:g} N, rho_l = {linear_density:g} kg/m, "
+            f"{segment_length:g} m segments, {duration:g} s"
+        ),
+        checks=[
+            Check("static_paid_out_length_m", float(L[-1]), float(L_exp[-1]), rel_tol=0.01, unit="m"),
+            Check("static_payout_speed_m_s", float(v[-1]), float(v_exp[-1]), rel_tol=0.01, unit="m/s"),
+            Check("static_pickup_loss_J", float(loss[-1]), loss_exp, rel_tol=0.01, unit="J"),
+            Check("drum_paid_out_length_m", float(Ld[-1]), float(Ld_exp[-1]), rel_tol=0.01, unit="m"),
+            Check("drum_payout_speed_m_s", float(vd[-1]), float(vd_exp[-1]), rel_tol=0.01, unit="m/s"),
+            Check("drum_release_energy_abs_J", float(abs(lossd[-1])), None, abs_tol=0.01 * loss_exp, unit="J"),
+        ],
+        extra={
+            "terminal_speed_m_s": float(np.sqrt(pull / linear_density)),
+            "static_paid_out_length_ode_without_pickup_force_m": float(
+                spool_payout_ode(pull, load_mass, winch, linear_density, 0.0, 0.0, 0.5, t, pickup_force=False)[0][-1]
+            ),
+        },
+    )

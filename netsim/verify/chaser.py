@@ -1,4 +1,5 @@
 """Chaser verification: station keeping with real thrusters (netsim.components.propulsion)."""
+
 from __future__ import annotations
 
 import mujoco
@@ -8,16 +9,17 @@ from netsim.config import ChaserConfig, PropulsionConfig
 from netsim.verify.checks import CaseResult, Check
 
 
-def station_keeping(disturbance_N: float = 0.5, duration_s: float = 600.0, settle_s: float = 200.0,
-                    timestep: float = 0.01) -> CaseResult:
+def station_keeping(
+    disturbance_N: float = 0.5, duration_s: float = 600.0, settle_s: float = 200.0, timestep: float = 0.01
+) -> CaseResult:
     """A free 1600 kg chaser holds station against a constant disturbance force along x: after it settles,
     its offset stays in the box the law allows, (d + F_db) / (m w^2) along the disturbance and F_db / (m w^2)
     across it (F_db = bit / period, the dead band of the smallest pulse: the minimum impulse bit, or one step at
     full thrust if that is more), and the thrusters' delta-v
     over the settled window equals the disturbance's impulse over the mass to 2 %."""
-    from netsim.lifecycle import SceneParts
     from netsim.components.chaser import ChaserComponent
     from netsim.components.propulsion import PropulsionComponent
+    from netsim.lifecycle import SceneParts
 
     prop_cfg = PropulsionConfig(enabled=True)
     chaser = ChaserComponent(ChaserConfig(propulsion=prop_cfg), centre=(0.0, 0.0, 0.0))
@@ -55,8 +57,11 @@ def station_keeping(disturbance_N: float = 0.5, duration_s: float = 600.0, settl
     expected_dv = disturbance_N * (duration_s - settle_s) / m
     return CaseResult(
         description=f"free {m:g} kg chaser holding station against {disturbance_N:g} N for {duration_s:g} s "
-                    f"(thrust {prop_cfg.max_thrust:g} N, bit {prop_cfg.min_impulse_bit:g} N s)",
-        checks=[Check("offset_along_disturbance_m", float(offsets[:, 0].max()), None, abs_tol=along_box, unit="m"),
-                Check("offset_across_m", float(offsets[:, 1:].max()), None, abs_tol=across_box, unit="m"),
-                Check("settled_delta_v_m_s", prop.delta_v - dv_at_settle, expected_dv, rel_tol=0.02, unit="m/s")],
-        extra={"propellant_kg": prop.propellant, "impulse_Ns": prop.impulse})
+        f"(thrust {prop_cfg.max_thrust:g} N, bit {prop_cfg.min_impulse_bit:g} N s)",
+        checks=[
+            Check("offset_along_disturbance_m", float(offsets[:, 0].max()), None, abs_tol=along_box, unit="m"),
+            Check("offset_across_m", float(offsets[:, 1:].max()), None, abs_tol=across_box, unit="m"),
+            Check("settled_delta_v_m_s", prop.delta_v - dv_at_settle, expected_dv, rel_tol=0.02, unit="m/s"),
+        ],
+        extra={"propellant_kg": prop.propellant, "impulse_Ns": prop.impulse},
+    )

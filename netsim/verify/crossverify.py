@@ -5,6 +5,7 @@ reference engine at rtol 1e-10 (a converged yardstick: it agrees with rtol 1e-12
 compares node positions at the common output times. Takes several minutes (the reference).
 The targets are the published two-engine cross-check on this case: max 6.84 mm, mean 2.94 mm.
 """
+
 from __future__ import annotations
 
 import tempfile
@@ -32,7 +33,14 @@ def crossverify_S1c() -> CaseResult:
     c = compare_runs(*logs)
     return CaseResult(
         description="S1c: MuJoCo (configs/deploy_5m_fine.yaml) against the reference at rtol 1e-10",
-        checks=[Check("max_rmse_pos_m", c["max_rmse_pos_m"], None, abs_tol=PUBLISHED_MAX_RMSE_POS_M, unit="m"),
-                Check("mean_rmse_pos_m", c["mean_rmse_pos_m"], None, abs_tol=PUBLISHED_MEAN_RMSE_POS_M, unit="m")],
-        extra={"max_rmse_vel_m_s": c["max_rmse_vel_m_s"], "mean_rmse_vel_m_s": c["mean_rmse_vel_m_s"],
-               "mujoco_wall_s": walls[0], "reference_wall_s": walls[1]})
+        checks=[
+            Check("max_rmse_pos_m", c["max_rmse_pos_m"], None, abs_tol=PUBLISHED_MAX_RMSE_POS_M, unit="m"),
+            Check("mean_rmse_pos_m", c["mean_rmse_pos_m"], None, abs_tol=PUBLISHED_MEAN_RMSE_POS_M, unit="m"),
+        ],
+        extra={
+            "max_rmse_vel_m_s": c["max_rmse_vel_m_s"],
+            "mean_rmse_vel_m_s": c["mean_rmse_vel_m_s"],
+            "mujoco_wall_s": walls[0],
+            "reference_wall_s": walls[1],
+        },
+    )

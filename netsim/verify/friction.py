@@ -16,6 +16,7 @@ Friction models (``model``):
   lumping divisor; the penetration is the static Hertz one under the case's normal force,
   delta = (F_n / k_bar)^(2/3). The point mass does not roll (only its contact tip is a sphere).
 """
+
 from __future__ import annotations
 
 from dataclasses import replace
@@ -24,9 +25,18 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from netsim.laws.contact import effective_modulus, effective_shear_modulus, hertz_penetration, hertz_stiffness
-from netsim.laws.friction import (BristleParams, bristle_decide, bristle_initial_state, bristle_mode_force,
-                                  bristle_slide_deflection, bristle_switching, bristle_switching_directions,
-                                  bristle_trial_force, johnson_params, regime_coefficient)
+from netsim.laws.friction import (
+    BristleParams,
+    bristle_decide,
+    bristle_initial_state,
+    bristle_mode_force,
+    bristle_slide_deflection,
+    bristle_switching,
+    bristle_switching_directions,
+    bristle_trial_force,
+    johnson_params,
+    regime_coefficient,
+)
 from netsim.verify.checks import CaseResult, Check
 
 G = 9.81
@@ -47,13 +57,19 @@ def _params(model: str, k_br, c_br, mu_s, mu_k, v_d, F_n) -> tuple[BristleParams
         delta = float(hertz_penetration(F_n, k_bar))
         G_star = float(effective_shear_modulus(AL_G, AL_NU, AL_G, AL_NU))
         p = johnson_params(JOHNSON_R, delta, G_star, mu_s, mu_k, v_d)
-        return p, {"johnson_R_m": JOHNSON_R, "johnson_k_bar_N_m1.5": k_bar, "johnson_delta_m": delta,
-                   "johnson_G_star_Pa": G_star, "johnson_k_t_N_m": float(p.k_br)}
+        return p, {
+            "johnson_R_m": JOHNSON_R,
+            "johnson_k_bar_N_m1.5": k_bar,
+            "johnson_delta_m": delta,
+            "johnson_G_star_Pa": G_star,
+            "johnson_k_t_N_m": float(p.k_br),
+        }
     raise KeyError(f"unknown friction model {model!r}; choose from {FRICTION_MODELS}")
 
 
-def simulate_planar_contact(m, F_n, p: BristleParams, x0, v0, t_end, g_t=(0.0, 0.0), f_ext=None,
-                            rtol=1e-10, atol=1e-13, max_events=20000):
+def simulate_planar_contact(
+    m, F_n, p: BristleParams, x0, v0, t_end, g_t=(0.0, 0.0), f_ext=None, rtol=1e-10, atol=1e-13, max_events=20000
+):
     """Point mass m [kg] sliding on a plane: m a = F_friction + f_ext(t) + m g_t, constant F_n [N].
 
     x0, v0: [2] initial in-plane position [m] and velocity [m/s]; g_t: [2] in-plane gravity [m/s^2];
@@ -80,12 +96,21 @@ def simulate_planar_contact(m, F_n, p: BristleParams, x0, v0, t_end, g_t=(0.0, 0
         dirs = bristle_switching_directions(sticking, fast)
         evs = []
         for i in range(2):
-            ev = (lambda i: lambda t, y, st, fa: bristle_switching(y[4:6], y[2:4], F_n, st, fa, p)[i])(i)
+            ev = (lambda i: lambda t, y, st, fa: bristle_switching(y[4:6], y[2:4], F_n, st, fa, p)[i])(i)  # noqa: B023
             # scipy's solve_ivp reads its event options as attributes set on the function
             ev.terminal, ev.direction = True, float(dirs[i])  # type: ignore[attr-defined]
             evs.append(ev)
-        sol = solve_ivp(rhs, (t, t_end), y, method="DOP853", rtol=rtol, atol=atol, events=evs,
-                        dense_output=True, args=(sticking, fast))
+        sol = solve_ivp(
+            rhs,
+            (t, t_end),
+            y,
+            method="DOP853",
+            rtol=rtol,
+            atol=atol,
+            events=evs,
+            dense_output=True,
+            args=(sticking, fast),
+        )
         if sol.status < 0:
             raise RuntimeError(sol.message)
         t_new = float(sol.t[-1])
@@ -104,8 +129,7 @@ def simulate_planar_contact(m, F_n, p: BristleParams, x0, v0, t_end, g_t=(0.0, 0
             y[2:4] = 0.0
         s, v = y[4:6], y[2:4]
         new_fast = (not fast) if kind == 0 else None
-        s_new, st_new, fa_new = bristle_decide(s, v, F_n, p, sticking_before=sticking, fast_before=fast,
-                                               fast=new_fast)
+        s_new, st_new, fa_new = bristle_decide(s, v, F_n, p, sticking_before=sticking, fast_before=fast, fast=new_fast)
         st_new = bool(st_new)
         tie = _stick_limit_tie(t_new, y[0:4], s_new, F_n, p, bool(fa_new), m, g_t, f_ext)
         if tie is not None:
@@ -114,8 +138,9 @@ def simulate_planar_contact(m, F_n, p: BristleParams, x0, v0, t_end, g_t=(0.0, 0
             st_new = not tie
             if not st_new:
                 d = v if np.linalg.norm(v) > 0 else s_new
-                s_new = bristle_slide_deflection(regime_coefficient(fa_new, p.mu_s, p.mu_k), F_n, p.k_br,
-                                                 d / np.linalg.norm(d))
+                s_new = bristle_slide_deflection(
+                    regime_coefficient(fa_new, p.mu_s, p.mu_k), F_n, p.k_br, d / np.linalg.norm(d)
+                )
         y[4:6] = s_new
         t, sticking, fast = t_new, st_new, bool(fa_new)
         events.append((t, kind, sticking, fast))
@@ -147,10 +172,18 @@ def sample(segments, F_n, p: BristleParams, n_per_segment=400):
             continue
         tt = np.linspace(t0, t1, n_per_segment)
         Y = sol(tt).T
-        F, _ = bristle_mode_force(Y[:, 4:6], Y[:, 2:4], np.full(tt.size, F_n), np.full(tt.size, st),
-                                  np.full(tt.size, fa), p)
-        for k, val in (("t", tt), ("x", Y[:, 0:2]), ("v", Y[:, 2:4]), ("s", Y[:, 4:6]), ("force", F),
-                       ("sticking", np.full(tt.size, st)), ("fast", np.full(tt.size, fa))):
+        F, _ = bristle_mode_force(
+            Y[:, 4:6], Y[:, 2:4], np.full(tt.size, F_n), np.full(tt.size, st), np.full(tt.size, fa), p
+        )
+        for k, val in (
+            ("t", tt),
+            ("x", Y[:, 0:2]),
+            ("v", Y[:, 2:4]),
+            ("s", Y[:, 4:6]),
+            ("force", F),
+            ("sticking", np.full(tt.size, st)),
+            ("fast", np.full(tt.size, fa)),
+        ):
             out[k].append(val)
     return {k: np.concatenate(v) for k, v in out.items()}
 
@@ -185,8 +218,8 @@ def coulomb_slope_analytic(V0, a, b, V_end=0.0):
         raise ValueError("the block does not stop (mu_k <= tan(theta))")
     if V_end > 0.0:
         from scipy.optimize import brentq
-        u = brentq(lambda u: V0 * u**k * (1 + u * u) / (2 * u) - V_end, 1e-300 ** (1 / k), 1.0, xtol=1e-300,
-                   rtol=1e-15)
+
+        u = brentq(lambda u: V0 * u**k * (1 + u * u) / (2 * u) - V_end, 1e-300 ** (1 / k), 1.0, xtol=1e-300, rtol=1e-15)
     else:
         u = 0.0
     t = V0 / (2 * a) * ((1 - u ** (k - 1)) / (k - 1) + (1 - u ** (k + 1)) / (k + 1))
@@ -197,14 +230,14 @@ def coulomb_slope_analytic(V0, a, b, V_end=0.0):
 
 def coulomb_slope_ode(V0, a, b, V_end, rtol=1e-12):
     """The same ideal Coulomb sliding by solve_ivp (independent of the closed form): (t, x, y)."""
+
     def rhs(t, y):
         v = y[2:4]
         return [v[0], v[1], -b * v[0] / np.hypot(*v), a - b * v[1] / np.hypot(*v)]
 
     stop = lambda t, y: np.hypot(y[2], y[3]) - V_end  # noqa: E731
     stop.terminal, stop.direction = True, -1
-    sol = solve_ivp(rhs, (0, 100 * V0 / (b - a)), [0, 0, V0, 0], method="DOP853", rtol=rtol, atol=1e-15,
-                    events=stop)
+    sol = solve_ivp(rhs, (0, 100 * V0 / (b - a)), [0, 0, V0, 0], method="DOP853", rtol=rtol, atol=1e-15, events=stop)
     return float(sol.t_events[0][0]), float(sol.y_events[0][0][0]), float(sol.y_events[0][0][1])
 
 
@@ -252,28 +285,52 @@ def friction_F1(model: str = "bristle", t_end: float = 0.6) -> CaseResult:
     sliding = (np.linalg.norm(smp["v"], axis=1) > v_d) & ~smp["sticking"]
     dir_err = _angle_deg(smp["force"][sliding], -smp["v"][sliding])
     k_t = float(p.k_br)
-    extra.update({"model": model, "coulomb_full_stop_time_s": T_full, "coulomb_stop_x_m": X_full,
-                  "coulomb_stop_y_m": Y_full, "rest_x_m": float(rest[0]), "rest_y_m": float(rest[1]),
-                  "stop_x_m": float(x_stop[0]), "stop_y_m": float(x_stop[1]),
-                  "slip_direction_at_stop_deg_from_fall_line": float(np.degrees(phi_ref)),
-                  "mode_switches": len(events) - 1, "final_x_m": float(y_end[0]), "final_y_m": float(y_end[1]),
-                  "final_speed_m_s": float(np.linalg.norm(y_end[2:4])),
-                  "max_speed_while_sticking_m_s": float(np.linalg.norm(smp["v"][smp["sticking"]], axis=1).max()),
-                  "final_friction_N": float(np.linalg.norm(smp["force"][-1])), "expected_rest_friction_N": m * a})
+    extra.update(
+        {
+            "model": model,
+            "coulomb_full_stop_time_s": T_full,
+            "coulomb_stop_x_m": X_full,
+            "coulomb_stop_y_m": Y_full,
+            "rest_x_m": float(rest[0]),
+            "rest_y_m": float(rest[1]),
+            "stop_x_m": float(x_stop[0]),
+            "stop_y_m": float(x_stop[1]),
+            "slip_direction_at_stop_deg_from_fall_line": float(np.degrees(phi_ref)),
+            "mode_switches": len(events) - 1,
+            "final_x_m": float(y_end[0]),
+            "final_y_m": float(y_end[1]),
+            "final_speed_m_s": float(np.linalg.norm(y_end[2:4])),
+            "max_speed_while_sticking_m_s": float(np.linalg.norm(smp["v"][smp["sticking"]], axis=1).max()),
+            "final_friction_N": float(np.linalg.norm(smp["force"][-1])),
+            "expected_rest_friction_N": m * a,
+        }
+    )
     return CaseResult(
         description=f"F1: 1 kg on a 15 deg slope, 0.4 m/s across it, mu_s 0.6 / mu_k 0.5 ({model}, "
-                    f"k = {k_t:.4g} N/m, c = {float(p.c_br):g} N s/m)",
+        f"k = {k_t:.4g} N/m, c = {float(p.c_br):g} N s/m)",
         checks=[
             Check("stop_time_s", t_stop, t_ref, rel_tol=1e-3, unit="s"),
-            Check("slide_end_point_error_m", float(np.hypot(x_stop[0] - x_ref, x_stop[1] - y_ref)), None,
-                  abs_tol=1e-6, unit="m"),
-            Check("end_point_error_m", float(np.hypot(rest[0] - X_full, rest[1] - Y_full)), None,
-                  abs_tol=2 * mu_s * F_n / k_t, unit="m"),
-            Check("max_direction_error_deg", float(dir_err.max()) if dir_err.size else 0.0, None, abs_tol=1.0,
-                  unit="deg"),
+            Check(
+                "slide_end_point_error_m",
+                float(np.hypot(x_stop[0] - x_ref, x_stop[1] - y_ref)),
+                None,
+                abs_tol=1e-6,
+                unit="m",
+            ),
+            Check(
+                "end_point_error_m",
+                float(np.hypot(rest[0] - X_full, rest[1] - Y_full)),
+                None,
+                abs_tol=2 * mu_s * F_n / k_t,
+                unit="m",
+            ),
+            Check(
+                "max_direction_error_deg", float(dir_err.max()) if dir_err.size else 0.0, None, abs_tol=1.0, unit="deg"
+            ),
             Check("sticking_at_end", float(sticking_end), 1.0, abs_tol=0.0),
         ],
-        extra=extra)
+        extra=extra,
+    )
 
 
 def friction_F2(model: str = "bristle", t_end: float = 0.5) -> CaseResult:
@@ -288,8 +345,9 @@ def friction_F2(model: str = "bristle", t_end: float = 0.5) -> CaseResult:
     k_br, c_br, v_d, mu_s, mu_k = 5e5, 80.0, 1e-3, 0.5, 0.4
     F_n = m * G
     p, extra = _params(model, k_br, c_br, mu_s, mu_k, v_d, F_n)
-    segments, events = simulate_planar_contact(m, F_n, p, [0.0, 0.0], [0.0, 0.0], t_end,
-                                               f_ext=lambda t: np.array([ramp * t, 0.0]))
+    segments, events = simulate_planar_contact(
+        m, F_n, p, [0.0, 0.0], [0.0, 0.0], t_end, f_ext=lambda t: np.array([ramp * t, 0.0])
+    )
     smp = sample(segments, F_n, p)
     onset = next(t for t, kind, st, fa in events if kind == 1 and not st)
     est = (smp["t"] >= onset + 0.05) & (np.linalg.norm(smp["v"], axis=1) > v_d) & ~smp["sticking"]
@@ -297,22 +355,36 @@ def friction_F2(model: str = "bristle", t_end: float = 0.5) -> CaseResult:
     worst = float(ratio[np.argmax(np.abs(ratio - 1.0))]) if ratio.size else np.nan
     dir_err = _angle_deg(smp["force"][est], -smp["v"][est])
     before = smp["t"] < onset
-    extra.update({"model": model, "peak_static_friction_over_mu_s_Fn":
-                  float(np.linalg.norm(smp["force"][before], axis=1).max() / (mu_s * F_n)),
-                  "mean_sliding_friction_over_mu_k_Fn": float(ratio.mean()) if ratio.size else np.nan,
-                  "displacement_at_onset_m": float(next(sol(onset)[0] for sol, t0, t1, st, fa in segments
-                                                        if t0 <= onset <= t1)),
-                  "mode_switches": len(events) - 1, "final_speed_m_s": float(smp["v"][-1, 0])})
+    extra.update(
+        {
+            "model": model,
+            "peak_static_friction_over_mu_s_Fn": float(
+                np.linalg.norm(smp["force"][before], axis=1).max() / (mu_s * F_n)
+            ),
+            "mean_sliding_friction_over_mu_k_Fn": float(ratio.mean()) if ratio.size else np.nan,
+            "displacement_at_onset_m": float(
+                next(sol(onset)[0] for sol, t0, t1, st, fa in segments if t0 <= onset <= t1)
+            ),
+            "mode_switches": len(events) - 1,
+            "final_speed_m_s": float(smp["v"][-1, 0]),
+        }
+    )
     return CaseResult(
         description=f"F2: 2 kg on a plane pulled by 39.24 t N, mu_s 0.5 / mu_k 0.4 ({model}, "
-                    f"k = {float(p.k_br):.4g} N/m, c = {float(p.c_br):g} N s/m)",
+        f"k = {float(p.k_br):.4g} N/m, c = {float(p.c_br):g} N s/m)",
         checks=[
             Check("slip_onset_s", onset, mu_s * m * G / ramp, rel_tol=0.04, unit="s"),
             Check("sliding_friction_over_mu_k_Fn", worst, 1.0, rel_tol=0.02),
-            Check("sliding_direction_error_deg", float(dir_err.max()) if dir_err.size else np.nan, None,
-                  abs_tol=1.0, unit="deg"),
+            Check(
+                "sliding_direction_error_deg",
+                float(dir_err.max()) if dir_err.size else np.nan,
+                None,
+                abs_tol=1.0,
+                unit="deg",
+            ),
         ],
-        extra=extra)
+        extra=extra,
+    )
 
 
 def friction_F1_johnson() -> CaseResult:

@@ -11,6 +11,7 @@ MuJoCo's qvel is a half step behind its qpos (semi-implicit Euler is the leapfro
 so each case starts qvel at v(-h/2) of the closed form and measures kinetic energy with the step's
 synchronised velocity (v_{n-1/2} + v_{n+1/2}) / 2.
 """
+
 from __future__ import annotations
 
 import mujoco
@@ -45,8 +46,9 @@ def _scene(points: list[float], rigid: list[dict], h: float):
             b.add_geom(**g)
     model = spec.compile()
     data = mujoco.MjData(model)
-    orbit = OrbitComponent(OrbitConfig(enabled=True, altitude=ALTITUDE_M, radial_axis=tuple(RADIAL),
-                                       normal_axis=tuple(NORMAL)), h)
+    orbit = OrbitComponent(
+        OrbitConfig(enabled=True, altitude=ALTITUDE_M, radial_axis=tuple(RADIAL), normal_axis=tuple(NORMAL)), h
+    )
     orbit.bind(model, data)
     return model, data, orbit
 
@@ -69,13 +71,15 @@ def cw_drift(timestep: float = 0.1) -> CaseResult:
     n = mean_motion(ALTITUDE_M)
     T = 2 * np.pi / n
     h = timestep
-    starts = [(np.array([10.0, 0.0, 0.0]), np.array([0.0, -2 * n * 10.0 * 0.9, 0.0])),  # near the drift-free ellipse
-              (np.array([0.0, 5.0, 0.0]), np.array([0.01, 0.0, 0.0])),
-              (np.array([2.0, -3.0, 4.0]), np.array([0.0, 0.0, 0.005]))]
+    starts = [
+        (np.array([10.0, 0.0, 0.0]), np.array([0.0, -2 * n * 10.0 * 0.9, 0.0])),  # near the drift-free ellipse
+        (np.array([0.0, 5.0, 0.0]), np.array([0.01, 0.0, 0.0])),
+        (np.array([2.0, -3.0, 4.0]), np.array([0.0, 0.0, 0.005])),
+    ]
     model, data, orbit = _scene([1.0, 2.0, 5.0], [], h)
     for k, (x0, v0) in enumerate(starts):
-        data.qpos[3 * k:3 * k + 3] = x0
-        data.qvel[3 * k:3 * k + 3] = cw_state(-0.5 * h, x0, v0, n)[1]  # qvel is v_{-1/2}
+        data.qpos[3 * k : 3 * k + 3] = x0
+        data.qvel[3 * k : 3 * k + 3] = cw_state(-0.5 * h, x0, v0, n)[1]  # qvel is v_{-1/2}
     steps = int(round(T / h))
     for _ in range(steps):
         _step(model, data, orbit)
@@ -84,11 +88,12 @@ def cw_drift(timestep: float = 0.1) -> CaseResult:
         exact = cw_state(steps * h, x0, v0, n)[0]
         ts = np.linspace(0.0, T, 400)
         scale = max(np.linalg.norm(cw_state(t, x0, v0, n)[0]) for t in ts)
-        worst = max(worst, float(np.linalg.norm(data.qpos[3 * k:3 * k + 3] - exact) / scale))
+        worst = max(worst, float(np.linalg.norm(data.qpos[3 * k : 3 * k + 3] - exact) / scale))
     return CaseResult(
         description=f"free points over one orbit (800 km, n = {n:.4e} rad/s, {steps} steps of {h:g} s) vs the CW closed form",
         checks=[Check("position_error_rel", worst, None, abs_tol=1e-6)],
-        extra={"mean_motion_rad_s": n, "orbit_period_s": T})
+        extra={"mean_motion_rad_s": n, "orbit_period_s": T},
+    )
 
 
 def _jacobi_drift(points, rigid, init, h: float, steps: int) -> tuple[float, float, float]:
@@ -97,7 +102,7 @@ def _jacobi_drift(points, rigid, init, h: float, steps: int) -> tuple[float, flo
     matrix (mj_step's forward pass leaves M(q_n) in the data)."""
     model, data, orbit = _scene(points, rigid, h)
     init(data)
-    J, KE, U = [], [], []
+    J_list, KE, U = [], [], []
     for k in range(steps):
         sample = k % 50 == 0
         if sample:
@@ -106,8 +111,8 @@ def _jacobi_drift(points, rigid, init, h: float, steps: int) -> tuple[float, flo
         if sample:
             KE.append(_kinetic_energy(model, data, 0.5 * (prev + data.qvel)))
             U.append(U0)
-            J.append(KE[-1] + U0)
-    J = np.array(J)
+            J_list.append(KE[-1] + U0)
+    J = np.array(J_list)
     return float(np.abs(J - J[0]).max()), float(J[0]), float(max(KE) + np.abs(U).max())
 
 
@@ -140,11 +145,22 @@ def jacobi(timestep: float = 0.1) -> CaseResult:
     drift_box, J_box, _ = _jacobi_drift([], [box], tumbling_box, h, steps)
     return CaseResult(
         description=f"free, undamped bodies over one orbit ({steps} steps of {h:g} s)",
-        checks=[Check("points_jacobi_change_per_energy_scale", drift_points / scale_points, None, abs_tol=1e-8),
-                Check("tumbling_box_jacobi_change_rel", drift_box / abs(J_box), None,
-                      abs_tol=10 * h * float(np.linalg.norm(omega)))],
-        extra={"points_jacobi_J": J_points, "points_energy_scale_J": scale_points,
-               "points_jacobi_change_rel_J0": drift_points / abs(J_points), "box_jacobi_J": J_box})
+        checks=[
+            Check("points_jacobi_change_per_energy_scale", drift_points / scale_points, None, abs_tol=1e-8),
+            Check(
+                "tumbling_box_jacobi_change_rel",
+                drift_box / abs(J_box),
+                None,
+                abs_tol=10 * h * float(np.linalg.norm(omega)),
+            ),
+        ],
+        extra={
+            "points_jacobi_J": J_points,
+            "points_energy_scale_J": scale_points,
+            "points_jacobi_change_rel_J0": drift_points / abs(J_points),
+            "box_jacobi_J": J_box,
+        },
+    )
 
 
 def gg_libration(timestep: float = 0.5, pitch_deg: float = 2.0) -> CaseResult:
@@ -165,18 +181,22 @@ def gg_libration(timestep: float = 0.5, pitch_deg: float = 2.0) -> CaseResult:
     w0 = np.sqrt(3.0 * (Izz - Ixx) / Iyy) * n
     expected = 4.0 / w0 * ellipk(np.sin(th0) ** 2)  # pendulum of amplitude phi0 = 2 th0: T = 4 K(sin^2(phi0/2)) / w0
     R = np.empty(9)
-    pitch, times = [], []
+    pitch_list, time_list = [], []
     for k in range(int(3.2 * expected / h)):
         _step(model, data, orbit)
         mujoco.mju_quat2Mat(R, data.qpos[3:7])
         axis = R.reshape(3, 3)[:, 0]
-        pitch.append(np.arctan2(axis @ ALONG, axis @ RADIAL))
-        times.append((k + 1) * h)
-    pitch, times = np.array(pitch), np.array(times)
+        pitch_list.append(np.arctan2(axis @ ALONG, axis @ RADIAL))
+        time_list.append((k + 1) * h)
+    pitch, times = np.array(pitch_list), np.array(time_list)
     down = np.flatnonzero((pitch[:-1] > 0) & (pitch[1:] <= 0))
     crossings = times[down] + h * pitch[down] / (pitch[down] - pitch[down + 1])
     period = float(np.diff(crossings).mean()) if crossings.size >= 2 else float("nan")
     return CaseResult(
         description=f"rigid dumbbell pitching {pitch_deg:g} deg in the orbital plane (800 km, {h:g} s steps)",
         checks=[Check("libration_period_s", period, float(expected), rel_tol=1e-4, unit="s")],
-        extra={"ideal_dumbbell_period_s": float(2 * np.pi / (np.sqrt(3) * n)), "periods_measured": int(crossings.size - 1)})
+        extra={
+            "ideal_dumbbell_period_s": float(2 * np.pi / (np.sqrt(3) * n)),
+            "periods_measured": int(crossings.size - 1),
+        },
+    )

@@ -17,6 +17,7 @@ netsim builds a net on a target, so that the contact MuJoCo makes is the one a r
   has the knots' contact law (netsim.contact.pairs, 'resolved' by default: a softer spring than the skin's
   implicit row).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -44,16 +45,22 @@ def _hull_xml(index: int, box, hull: str) -> tuple[str, str]:
     """(asset, geom) of one fixed box: half sizes and centre, 6 numbers [m]."""
     sx, sy, sz, px, py, pz = box
     if hull == "box":
-        return "", f'<geom type="box" size="{sx} {sy} {sz}" pos="{px} {py} {pz}" condim="1" priority="{TARGET_PRIORITY}"/>'
+        return (
+            "",
+            f'<geom type="box" size="{sx} {sy} {sz}" pos="{px} {py} {pz}" condim="1" priority="{TARGET_PRIORITY}"/>',
+        )
     if hull == "ridge":  # a prism whose top is a ridge along y over the box's centre (a chord on a convex hull)
-        vertices = " ".join([f"{a * sx} {b * sy} {-sz}" for a in (-1, 1) for b in (-1, 1)]
-                            + [f"0 {b * sy} {sz}" for b in (-1, 1)])
+        vertices = " ".join(
+            [f"{a * sx} {b * sy} {-sz}" for a in (-1, 1) for b in (-1, 1)] + [f"0 {b * sy} {sz}" for b in (-1, 1)]
+        )
     elif hull == "mesh":
         vertices = " ".join(f"{a * sx} {b * sy} {c * sz}" for a in (-1, 1) for b in (-1, 1) for c in (-1, 1))
     else:
         raise ValueError(f"hull: 'mesh', 'ridge' or 'box', not {hull!r}")
-    return (f'<mesh name="hull{index}" vertex="{vertices}"/>',
-            f'<geom type="mesh" mesh="hull{index}" pos="{px} {py} {pz}" condim="1" priority="{TARGET_PRIORITY}"/>')
+    return (
+        f'<mesh name="hull{index}" vertex="{vertices}"/>',
+        f'<geom type="mesh" mesh="hull{index}" pos="{px} {py} {pz}" condim="1" priority="{TARGET_PRIORITY}"/>',
+    )
 
 
 def _row_xml(solref, solimp) -> str:
@@ -62,9 +69,17 @@ def _row_xml(solref, solimp) -> str:
     return f'condim="1" priority="{NODE_PRIORITY}" solref="{sr}" solimp="{si}"'
 
 
-def thread_on_boxes(skin: SkinRow, boxes, timestep: float, gravity: float, angle_deg: float = 0.0,
-                    shift_x: float = 0.0, hull: str = "mesh",
-                    end_sphere_radius: float | None = None, end_row=None) -> tuple[mujoco.MjModel, mujoco.MjData]:
+def thread_on_boxes(
+    skin: SkinRow,
+    boxes,
+    timestep: float,
+    gravity: float,
+    angle_deg: float = 0.0,
+    shift_x: float = 0.0,
+    hull: str = "mesh",
+    end_sphere_radius: float | None = None,
+    end_row=None,
+) -> tuple[mujoco.MjModel, mujoco.MjData]:
     """The scene above: ``boxes`` (half sizes and centre, 6 numbers each [m]), gravity along z [m/s^2], the
     thread at ``angle_deg`` to x, centred at x = ``shift_x``, resting on z = 0 (its skin, or its knots'
     spheres of ``end_sphere_radius`` [m] when they are the larger, touching it)."""
@@ -79,21 +94,34 @@ def thread_on_boxes(skin: SkinRow, boxes, timestep: float, gravity: float, angle
         height = max(skin.radius, end_sphere_radius)
     a = np.deg2rad(angle_deg)
     ends = [(shift_x + s * 0.5 * np.cos(a), s * 0.5 * np.sin(a)) for s in (-1.0, 1.0)]
-    bodies = "".join(f'<body name="{n}" pos="{x} {y} {height}"><joint type="slide" axis="1 0 0"/>'
-                     f'<joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/>'
-                     f'<geom type="sphere" mass="{skin.knot_mass}" {sphere}/></body>'
-                     for n, (x, y) in zip("ab", ends))
-    xml = (f'<mujoco><option timestep="{timestep}" gravity="0 0 {gravity}" integrator="Euler" solver="Newton" '
-           f'tolerance="1e-12" iterations="100"/><asset>{assets}</asset><worldbody>{geoms}{bodies}</worldbody>'
-           f'<deformable><flex name="skin" dim="1" body="a b" vertex="0 0 0 0 0 0" element="0 1" '
-           f'radius="{skin.radius}"><contact {row}/></flex></deformable></mujoco>')
+    bodies = "".join(
+        f'<body name="{n}" pos="{x} {y} {height}"><joint type="slide" axis="1 0 0"/>'
+        f'<joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/>'
+        f'<geom type="sphere" mass="{skin.knot_mass}" {sphere}/></body>'
+        for n, (x, y) in zip("ab", ends)
+    )
+    xml = (
+        f'<mujoco><option timestep="{timestep}" gravity="0 0 {gravity}" integrator="Euler" solver="Newton" '
+        f'tolerance="1e-12" iterations="100"/><asset>{assets}</asset><worldbody>{geoms}{bodies}</worldbody>'
+        f'<deformable><flex name="skin" dim="1" body="a b" vertex="0 0 0 0 0 0" element="0 1" '
+        f'radius="{skin.radius}"><contact {row}/></flex></deformable></mujoco>'
+    )
     model = mujoco.MjModel.from_xml_string(xml)
     return model, mujoco.MjData(model)
 
 
-def slide_energy_gain(skin: SkinRow, boxes, timestep: float, gravity: float, slide_s: float,
-                      angle_deg: float = 0.0, shift_x: float = 0.0, hull: str = "mesh",
-                      end_sphere_radius: float | None = None, end_row=None) -> tuple[float, float]:
+def slide_energy_gain(
+    skin: SkinRow,
+    boxes,
+    timestep: float,
+    gravity: float,
+    slide_s: float,
+    angle_deg: float = 0.0,
+    shift_x: float = 0.0,
+    hull: str = "mesh",
+    end_sphere_radius: float | None = None,
+    end_row=None,
+) -> tuple[float, float]:
     """(largest rise, largest gain in one step) of KE + m g z, over the slide's kinetic energy: the thread
     settles on the boxes for SETTLE_S, is given 1 m/s along x and slides for ``slide_s``. A passive row gains
     nothing beyond the solver's residual."""
@@ -115,13 +143,26 @@ def slide_energy_gain(skin: SkinRow, boxes, timestep: float, gravity: float, sli
     return rise / slide_energy, gain / slide_energy
 
 
-def pressed_elastic_energy(skin: SkinRow, timestep: float, gravity: float, hull: str = "mesh",
-                           end_sphere_radius: float | None = None, end_row=None) -> float:
+def pressed_elastic_energy(
+    skin: SkinRow,
+    timestep: float,
+    gravity: float,
+    hull: str = "mesh",
+    end_sphere_radius: float | None = None,
+    end_row=None,
+) -> float:
     """The elastic energy the pressed thread's contacts hold at rest on one face, over the slide's kinetic
     energy: sum over contacts of f |dist| / 2 (a linear spring's f x / 2) after SETTLE_S. A contact that appears
     or vanishes at full depth (another hull taking the load at a seam) can release at most about this."""
-    model, data = thread_on_boxes(skin, ((3.0, 3.0, 0.5, 0.0, 0.0, -0.5),), timestep, gravity, hull=hull,
-                                  end_sphere_radius=end_sphere_radius, end_row=end_row)
+    model, data = thread_on_boxes(
+        skin,
+        ((3.0, 3.0, 0.5, 0.0, 0.0, -0.5),),
+        timestep,
+        gravity,
+        hull=hull,
+        end_sphere_radius=end_sphere_radius,
+        end_row=end_row,
+    )
     for _ in range(int(SETTLE_S / timestep)):
         mujoco.mj_step(model, data)
     f6 = np.zeros(6)
@@ -132,8 +173,9 @@ def pressed_elastic_energy(skin: SkinRow, timestep: float, gravity: float, hull:
     return energy / skin.knot_mass
 
 
-def drop_on_ridge(skin: SkinRow, timestep: float, speed: float, margin: float, start_gap: float,
-                  fall_s: float = 0.05) -> tuple[float, float]:
+def drop_on_ridge(
+    skin: SkinRow, timestep: float, speed: float, margin: float, start_gap: float, fall_s: float = 0.05
+) -> tuple[float, float]:
     """(deepest sink of the skin into the hull [m], rebound speed over the approach speed) of a bare thread
     dropped at ``speed`` [m/s], no gravity, across the ridge of a mesh prism under its middle: one contact,
     as a taut chord meets a convex hull (the headline's threads across the stage). Its skin starts
