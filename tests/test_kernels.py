@@ -2,9 +2,10 @@
 import numpy as np
 import pytest
 
-from netsim.laws.tendon_limit import (LIMIT_TENDON, MISSED_STRETCH_TOL_M, MJ_MAXIMP, activate_point_tendons,
-                                      implicit_row, offer_missed_rows, predictive_reference, predictive_rows,
-                                      thread_solver_parameters, turning_stretch, write_reach_references)
+from netsim.components.thread_rows import (LIMIT_TENDON, MISSED_STRETCH_TOL_M, activate_point_tendons,
+                                           offer_missed_rows, write_reach_references)
+from netsim.laws.tendon_limit import (MJ_MAXIMP, implicit_row, predictive_reference, predictive_rows,
+                                      thread_solver_parameters, turning_stretch)
 from netsim.slender.chain_bending import bending_forces
 from netsim.slender.chain_bending import bending_joint
 

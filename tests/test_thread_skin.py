@@ -61,7 +61,7 @@ def test_the_skin_catches_the_threads(blade_runs):
     assert m["energy_balance_rel_error"] <= ENERGY_BALANCE_TOL, m["energy_balance_rel_error"]
 
 
-# The headline's skin row (`python tools/skin_edge_probe.py` prints them from configs/zenit.yaml -V skin -V seams):
+# The headline's skin row (`python tools/contact_table.py configs/zenit.yaml -V skin -V seams` prints them):
 # the implicit law's solref and impedance for its median 2.18 g knot at 2 ms, the skin's 0.5 mm radius; its knots'
 # spheres (7.21 mm) with the knots' 'resolved' row
 HEADLINE_SKIN_SOLREF = (-249669.06517492, -499.90939744)

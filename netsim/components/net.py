@@ -12,7 +12,8 @@ import numpy as np
 
 from netsim.components.rows import LIMIT_TENDON as _LIMIT_TENDON
 from netsim.components.rows import peak_limit_force
-from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
+from netsim.components.thread_rows import PointTendonPredictor
+from netsim.laws.tendon_limit import thread_solver_parameters
 from netsim.lifecycle import Component, SceneParts
 from netsim.metrics.energy import kinetic_energy
 from netsim.net.model import LumpedNet

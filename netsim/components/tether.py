@@ -41,9 +41,10 @@ import numpy as np
 from netsim.components.chaser import PORT, ChaserComponent
 from netsim.components.rows import LIMIT_TENDON as _LIMIT_TENDON
 from netsim.components.rows import peak_limit_force
+from netsim.components.thread_rows import PointTendonPredictor
 from netsim.components.winch import DRUM_SITE, WinchComponent
 from netsim.config import ChaserConfig, TetherConfig
-from netsim.laws.tendon_limit import PointTendonPredictor, thread_solver_parameters
+from netsim.laws.tendon_limit import thread_solver_parameters
 from netsim.lifecycle import Component, SceneParts
 from netsim.scene import names
 from netsim.scene.inertia import make_inertia_editable
