@@ -1,4 +1,5 @@
 """The Python API a notebook user meets: simulate() returns metrics and the log, short reprs, versions."""
+
 import json
 import subprocess
 import sys
@@ -47,7 +48,12 @@ def test_cli_version():
 @pytest.mark.slow
 def test_the_tutorial_runs(tmp_path):
     """examples/tutorial.py is the API page's script: it must run as the page shows it."""
-    r = subprocess.run([sys.executable, "examples/tutorial.py"], capture_output=True, text=True, timeout=300,
-                       cwd=Path(__file__).resolve().parent.parent)
+    r = subprocess.run(
+        [sys.executable, "examples/tutorial.py"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=Path(__file__).resolve().parent.parent,
+    )
     assert r.returncode == 0, r.stderr[-2000:]
     assert "A_max = 0.99" in r.stdout, r.stdout

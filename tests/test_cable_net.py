@@ -1,6 +1,7 @@
 """The cable-based net (docs/models/cable_net.md#cable-model, netsim/net/cable.py): threads as chains of sections with their mass
 along them. Its construction (mass, stowing, axial law per unit length), MuJoCo against the reference
 integrator on the same cable net, and the config's refusals."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -26,13 +27,15 @@ def test_cable_net_is_the_lumped_net_cut_into_sections(sections, mass):
     section of an odd count); n sections of n k in series are the lumped thread's k, with n c its c."""
     over = ["net.knot_length=0.005"]
     lumped = build_square_net(load_config(S1C, over))
-    cable = build_square_net(load_config(S1C, over + ["net.model=cable", f"net.cable_sections={sections}",
-                                                      f"net.cable_mass={mass}"]))
+    cable = build_square_net(
+        load_config(S1C, over + ["net.model=cable", f"net.cable_sections={sections}", f"net.cable_mass={mass}"])
+    )
     K, N = lumped.n_threads, lumped.n_nodes
     assert cable.n_threads == sections * K and cable.n_nodes == N + (sections - 1) * K
     assert cable.n_knots == N
-    assert abs(cable.masses.sum() - lumped.masses.sum()) <= MASS_RTOL * lumped.masses.sum(), \
+    assert abs(cable.masses.sum() - lumped.masses.sum()) <= MASS_RTOL * lumped.masses.sum(), (
         f"cable net {cable.masses.sum()} kg against the lumped {lumped.masses.sum()} kg"
+    )
     own = np.where(lumped.is_corner_mass, load_config(S1C, over).net.corner_mass, 0.0)
     own[: lumped.topology.n_net_nodes] = 1390.0 * np.pi * 1e-3**2 * 0.005
     if mass == "source":  # docs/models/cable_net.md#cable-model: the knots carry only m_knot, the bullets only m_CM
@@ -53,8 +56,9 @@ def test_cable_net_is_the_lumped_net_cut_into_sections(sections, mass):
     np.testing.assert_array_equal(chains[:, 1:, 0], chains[:, :-1, 1])
     series = 1.0 / (1.0 / cable.stiffness.reshape(K, sections)).sum(axis=1)
     np.testing.assert_allclose(series, lumped.stiffness, rtol=1e-12)
-    np.testing.assert_allclose(cable.damping.reshape(K, sections) / sections,
-                               np.repeat(lumped.damping[:, None], sections, axis=1), rtol=1e-12)
+    np.testing.assert_allclose(
+        cable.damping.reshape(K, sections) / sections, np.repeat(lumped.damping[:, None], sections, axis=1), rtol=1e-12
+    )
     np.testing.assert_allclose(cable.rest_length.reshape(K, sections).sum(axis=1), lumped.rest_length, rtol=1e-12)
 
 
@@ -65,25 +69,37 @@ def test_cable_net_in_mujoco_follows_the_reference_integrator(tmp_path):
     from netsim import simulate
     from netsim.log.reader import read_log
 
-    over = ["net.nodes_per_side=4", "net.model=cable", "net.cable_sections=2", "net.knot_length=0.005",
-            "sim.duration=1.0", "output.progress=false"]
+    over = [
+        "net.nodes_per_side=4",
+        "net.model=cable",
+        "net.cable_sections=2",
+        "net.knot_length=0.005",
+        "sim.duration=1.0",
+        "output.progress=false",
+    ]
     runs = {}
-    for engine, extra in (("reference", []), ("mujoco", ["sim.timestep=2e-4", "sim.solver=pgs",
-                                                         "sim.solver_tolerance=1e-10"])):
+    for engine, extra in (
+        ("reference", []),
+        ("mujoco", ["sim.timestep=2e-4", "sim.solver=pgs", "sim.solver_tolerance=1e-10"]),
+    ):
         out = simulate(load_config(S1C, over + [f"engine={engine}"] + extra), tmp_path / engine, progress=False)
         assert out.metrics["status"] == "completed", out.metrics["message"]
         runs[engine] = read_log(tmp_path / engine / "run.mcap")
     c = compare_runs(runs["reference"], runs["mujoco"])
     assert c["compared_nodes"] == runs["mujoco"].pos.shape[1] > runs["mujoco"].n_knots
-    assert c["max_rmse_pos_m"] <= CABLE_REFERENCE_RMSE_M, \
+    assert c["max_rmse_pos_m"] <= CABLE_REFERENCE_RMSE_M, (
         f"MuJoCo's cable net is {1e3 * c['max_rmse_pos_m']:.2f} mm from the reference (tol {1e3 * CABLE_REFERENCE_RMSE_M} mm)"
+    )
 
 
-@pytest.mark.parametrize("overrides, words", [
-    (["net.model=cable", "net.cable_mass=source", "net.knot_length=0"], "net.knot_length"),
-    (["net.model=cable", "net.cable_sections=1"], "cable_sections"),
-    (["net.thread_self_contact=true"], "net.thread_self_contact"),
-])
+@pytest.mark.parametrize(
+    "overrides, words",
+    [
+        (["net.model=cable", "net.cable_mass=source", "net.knot_length=0"], "net.knot_length"),
+        (["net.model=cable", "net.cable_sections=1"], "cable_sections"),
+        (["net.thread_self_contact=true"], "net.thread_self_contact"),
+    ],
+)
 def test_cable_net_refusals_are_one_line(overrides, words):
     with pytest.raises(ConfigError) as err:
         load_config(S1C, overrides)
@@ -99,8 +115,9 @@ def panel_runs(tmp_path_factory):
     root = tmp_path_factory.mktemp("panel")
     out = {}
     for variant in ("", "lumped_skin", "resolved_skin", "cable_net"):
-        cfg = load_config("configs/solar_panel.yaml", ["sim.duration=2.0", "output.progress=false"],
-                          [variant] if variant else None)
+        cfg = load_config(
+            "configs/solar_panel.yaml", ["sim.duration=2.0", "output.progress=false"], [variant] if variant else None
+        )
         out[variant or "lumped"] = simulate(cfg, root / (variant or "lumped"), progress=False)
     return out
 
@@ -142,7 +159,8 @@ def test_s9b_skin_wraps_the_panel_edges_within_the_contact_law(panel_runs, varia
     allowed = _allowed_depth(run)
     assert allowed < 0.1 * PANEL_HALF_THICKNESS_M, f"the law allows {allowed:.3g} m"
     assert m["thread_penetration_max_m"] <= allowed, (
-        f"{variant}: a thread sank {1e3 * m['thread_penetration_max_m']:.2f} mm, the contact law allows {1e3 * allowed:.2f} mm")
+        f"{variant}: a thread sank {1e3 * m['thread_penetration_max_m']:.2f} mm, the contact law allows {1e3 * allowed:.2f} mm"
+    )
     assert m["energy_balance_rel_error"] <= 1e-9, m["energy_balance_rel_error"]
     # at the knots' capped stiffness the law itself lets a taut thread through the panel: 2 T / k beyond its
     # half thickness, and the threads sink by centimetres
@@ -168,7 +186,7 @@ def test_point_chain_bending_kernel_is_the_chain_law():
     x = pos0.copy()
     for i in range(n):
         if qadr[i] >= 0:
-            x[i] += qpos[qadr[i]:qadr[i] + 3]
+            x[i] += qpos[qadr[i] : qadr[i] + 3]
     fa, fb, fc, e = bending_forces(x[joints[:, 0]], x[joints[:, 1]], x[joints[:, 2]], k_b, ref, ref)
     expected = np.zeros((n, 3))
     for j, (a, b, c) in enumerate(joints):
@@ -178,7 +196,7 @@ def test_point_chain_bending_kernel_is_the_chain_law():
     assert abs(energy - e) <= 1e-12 * max(1.0, e)
     for i in range(n):
         if qadr[i] >= 0:
-            np.testing.assert_allclose(qfrc[qadr[i]:qadr[i] + 3], expected[i], rtol=1e-12, atol=1e-12)
+            np.testing.assert_allclose(qfrc[qadr[i] : qadr[i] + 3], expected[i], rtol=1e-12, atol=1e-12)
 
 
 def test_cable_net_bending_is_booked_and_a_stiff_fold_refused(tmp_path):
@@ -188,9 +206,17 @@ def test_cable_net_bending_is_booked_and_a_stiff_fold_refused(tmp_path):
     from netsim import simulate
     from netsim.log.reader import read_log
 
-    over = ["net.nodes_per_side=4", "net.model=cable", "net.cable_sections=2", "net.knot_length=0.005",
-            "sim.duration=0.5", "sim.timestep=2e-4", "sim.solver=pgs", "sim.solver_tolerance=1e-10",
-            "output.progress=false"]
+    over = [
+        "net.nodes_per_side=4",
+        "net.model=cable",
+        "net.cable_sections=2",
+        "net.knot_length=0.005",
+        "sim.duration=0.5",
+        "sim.timestep=2e-4",
+        "sim.solver=pgs",
+        "sim.solver_tolerance=1e-10",
+        "output.progress=false",
+    ]
     out = simulate(load_config(S1C, over + ["net.bending=given"]), tmp_path / "braid", progress=False)
     m = out.metrics
     assert m["status"] == "completed", m["message"]
@@ -209,7 +235,6 @@ def test_thread_self_contact_stops_a_thread_crossing_another():
     thread comes to rest on the other, its axis within the two skins' radii plus the contact's penetration;
     without, it passes through. (MuJoCo's default contact law here: the skin's law comes from a target's material, and this is
     a test of the thread-thread collision itself: its collision bits, the flex midphase, the readout.)"""
-    import mujoco
 
     from netsim.components.net import NetComponent
     from netsim.components.target import contact_kind
@@ -223,13 +248,24 @@ def test_thread_self_contact_stops_a_thread_crossing_another():
     velocities = np.array([[0, 0, 0], [0, 0, 0], [0, 0, -speed], [0, 0, -speed]], float)
     lowest, self_contacts = {}, {}
     for on in (True, False):
-        net = LumpedNet(positions=positions, velocities=velocities, masses=np.array([100.0, 100.0, 0.01, 0.01]), radii=np.full(4, 0.004),
-                        fixed=np.zeros(4, bool), links=np.array([[0, 1], [2, 3]]),
-                        rest_length=np.array([1.0, 1.0]), stiffness=np.full(2, 1e4), damping=np.full(2, 1.0),
-                        is_corner_mass=np.zeros(4, bool))
+        net = LumpedNet(
+            positions=positions,
+            velocities=velocities,
+            masses=np.array([100.0, 100.0, 0.01, 0.01]),
+            radii=np.full(4, 0.004),
+            fixed=np.zeros(4, bool),
+            links=np.array([[0, 1], [2, 3]]),
+            rest_length=np.array([1.0, 1.0]),
+            stiffness=np.full(2, 1e4),
+            damping=np.full(2, 1.0),
+            is_corner_mass=np.zeros(4, bool),
+        )
         cfg = NetConfig(thread_contact="skin", thread_self_contact=on, thread_radius=r)
-        engine = MujocoEngine(build_scene(net, SceneSettings(timestep=h, thread_law="implicit"),
-                                          [NetComponent(net, "implicit", h, config=cfg)]))
+        engine = MujocoEngine(
+            build_scene(
+                net, SceneSettings(timestep=h, thread_law="implicit"), [NetComponent(net, "implicit", h, config=cfg)]
+            )
+        )
         is_target = np.zeros(engine.model.ngeom, bool)
         no_node = np.full(engine.model.ngeom, -1)
         z, seen = [], 0
@@ -241,8 +277,9 @@ def test_thread_self_contact_stops_a_thread_crossing_another():
         lowest[on], self_contacts[on] = min(z), seen
     assert self_contacts[True] >= 1 and self_contacts[False] == 0, self_contacts
     allowance = 2 * r + 0.5e-3  # the skins touch at 2 r; MuJoCo's default soft contact sinks ~v tau / e = 0.4 mm
-    assert lowest[True] >= 2 * r - 0.5e-3, \
+    assert lowest[True] >= 2 * r - 0.5e-3, (
         f"with thread-thread contact the falling thread sank to z = {lowest[True] * 1e3:.3f} mm (skins touch at {2e3 * r:.1f} mm)"
+    )
     assert lowest[True] <= allowance, f"it did not reach the other thread: z = {lowest[True] * 1e3:.3f} mm"
     assert lowest[False] < -gap, f"without it the thread should pass through: z = {lowest[False] * 1e3:.3f} mm"
 
@@ -266,7 +303,9 @@ def test_section_points_take_the_threads_contact_law(law):
     from netsim.scene import names
     from netsim.sim.simulate import make_engine
 
-    cfg = load_config("configs/solar_panel.yaml", ["sim.duration=0.01", f"contact.section_point_law={law}"], ["cable_net"])
+    cfg = load_config(
+        "configs/solar_panel.yaml", ["sim.duration=0.01", f"contact.section_point_law={law}"], ["cable_net"]
+    )
     net, engine, _ = make_engine(cfg)
     m, target = engine.model, engine.parts.get("target")
     assert cfg.contact.skin_law == "implicit" and cfg.contact.mujoco_law == "resolved"
@@ -291,19 +330,30 @@ def test_section_points_take_the_threads_contact_law(law):
             X = k * h + c
             d = wn * h * X / (1 + wn * h * X)
             assert np.all(d > 1e-4), "the rows are stiff enough for the implicit law (not its explicit fallback)"
-            for name, got, want in (("d", solimp[:, 0], d), ("dmax", solimp[:, 1], d),
-                                    ("-solref[0]", -solref[:, 0], k * wn * (1 - d)),
-                                    ("-solref[1]", -solref[:, 1], wn * X * (1 - d)), ("k", k_row, k)):
-                assert rel(got, want) <= ROW_REL_TOL, f"{law}: implicit rows' {name} off backward Euler's by {rel(got, want):.3g}"
+            for name, got, want in (
+                ("d", solimp[:, 0], d),
+                ("dmax", solimp[:, 1], d),
+                ("-solref[0]", -solref[:, 0], k * wn * (1 - d)),
+                ("-solref[1]", -solref[:, 1], wn * X * (1 - d)),
+                ("k", k_row, k),
+            ):
+                assert rel(got, want) <= ROW_REL_TOL, (
+                    f"{law}: implicit rows' {name} off backward Euler's by {rel(got, want):.3g}"
+                )
         else:
             assert np.all(solimp[:, :2] == 0.0), f"{law}: resolved rows must be explicit (solimp {solimp[:2, :2]})"
             k_e, c_e = -solref[:, 0] / wn, -solref[:, 1] / wn
-            assert np.all(np.sqrt(k_e / m_c) * h <= omega_h * (1 + ROW_REL_TOL)), f"{law}: a resolved impact is shorter than pi / omega_h steps"
+            assert np.all(np.sqrt(k_e / m_c) * h <= omega_h * (1 + ROW_REL_TOL)), (
+                f"{law}: a resolved impact is shorter than pi / omega_h steps"
+            )
             assert np.all(k_e <= k * (1 + ROW_REL_TOL)), f"{law}: a resolved row is stiffer than the pair's law"
             capped = k_e < k * (1 - ROW_REL_TOL)
             assert capped.any() and rel(np.sqrt(k_e[capped] / m_c[capped]) * h, omega_h) <= ROW_REL_TOL, (
-                f"{law}: a capped row's omega h is not omega_h = {omega_h}")
+                f"{law}: a capped row's omega h is not omega_h = {omega_h}"
+            )
             zeta_row, zeta_pair = c_e / (2 * np.sqrt(m_c * k_e)), c / (2 * np.sqrt(m_c * k))
-            assert rel(zeta_row, zeta_pair) <= ROW_REL_TOL, f"{law}: resolved rows' damping ratio off the pair's by {rel(zeta_row, zeta_pair):.3g}"
+            assert rel(zeta_row, zeta_pair) <= ROW_REL_TOL, (
+                f"{law}: resolved rows' damping ratio off the pair's by {rel(zeta_row, zeta_pair):.3g}"
+            )
             assert rel(k_row, k_e) <= ROW_REL_TOL, f"{law}: the books' contact stiffness is not the row's"
         assert np.all(target.contact_stiffness.implicit_nodes[nodes] == (expected == "implicit"))

@@ -1,6 +1,7 @@
 """The capture assessment (netsim/metrics/capture.py) on constructed logs whose answers are known by
 design: envelopment and its duration, slip-off, fly-away, the distal-plane intervals of a rotating
 target, closure about a cylinder's axis."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -17,23 +18,46 @@ def _log(pos: np.ndarray, contacts: np.ndarray, pose: np.ndarray | None = None, 
     t = np.arange(T) * DT
     if pose is None:
         pose = np.tile([0, 0, 0, 1.0, 0, 0, 0], (T, 1))
-    net = {"kind": "net", "n_nodes": N, "n_threads": 0, "mass_kg": [1.0] * N,
-           "is_corner_mass": [False] * (N - 4) + [True] * 4, "observables": []}
+    net = {
+        "kind": "net",
+        "n_nodes": N,
+        "n_threads": 0,
+        "mass_kg": [1.0] * N,
+        "is_corner_mass": [False] * (N - 4) + [True] * 4,
+        "observables": [],
+    }
     target = {"kind": "rigid", "fixed": False, "mass_kg": 1.0, "hull_vertices_m": [CUBE], "observables": []}
     if cylinder:
         target["cylinder"] = cylinder
-    channels = {"net": {"t_s": t},
-                "target": {"t_s": t, "pose": pose, "target_contacts": contacts.astype(float), "node_contacts": np.zeros(T),
-                           "normal_force_N": np.zeros((T, N)), "friction_force_N": np.zeros((T, N))}}
-    return RunLog(t=t, pos=pos, vel=np.zeros_like(pos), tension=np.zeros((T, 0)),
-                  parts={"net": net, "target": target}, channels=channels)
+    channels = {
+        "net": {"t_s": t},
+        "target": {
+            "t_s": t,
+            "pose": pose,
+            "target_contacts": contacts.astype(float),
+            "node_contacts": np.zeros(T),
+            "normal_force_N": np.zeros((T, N)),
+            "friction_force_N": np.zeros((T, N)),
+        },
+    }
+    return RunLog(
+        t=t,
+        pos=pos,
+        vel=np.zeros_like(pos),
+        tension=np.zeros((T, 0)),
+        parts={"net": net, "target": target},
+        channels=channels,
+    )
 
 
 def _around(scale: float) -> np.ndarray:
     """Eight nodes on the corners of a cube of half-side ``scale`` about the origin (the last four
     are the 'corner masses', on the far side z = -scale)."""
-    return np.array([[x, y, scale] for x in (-scale, scale) for y in (-scale, scale)]
-                    + [[x, y, -scale] for x in (-scale, scale) for y in (-scale, scale)], float)
+    return np.array(
+        [[x, y, scale] for x in (-scale, scale) for y in (-scale, scale)]
+        + [[x, y, -scale] for x in (-scale, scale) for y in (-scale, scale)],
+        float,
+    )
 
 
 def test_envelopment_then_slip_off_then_fly_away():
@@ -93,8 +117,8 @@ def test_closure_about_an_axis_aligned_cylinder():
     cyl = {"axis": [0, 0, 1], "centre_m": [0, 0, 0], "radius_m": 1.0, "length_m": 2.0}
     T = 30
     pos = np.tile(_around(2.0), (T, 1, 1))
-    pos[10:20, 4:, :2] *= 0.1   # corners at 0.28 m from the axis, z = -2 (beyond the face at -1)
-    pos[20:, 4:, :2] *= 1.0     # back out at 2.8 m
+    pos[10:20, 4:, :2] *= 0.1  # corners at 0.28 m from the axis, z = -2 (beyond the face at -1)
+    pos[20:, 4:, :2] *= 1.0  # back out at 2.8 m
     m = capture_metrics(_log(pos, np.ones(T), cylinder=cyl))
     assert abs(m["closure_s"] - 1.0) < 1e-9 and abs(m["reopening_s"] - 2.0) < 1e-9 and m["closure_applicable"], m
     lying = np.tile([0, 0, 0, np.cos(np.pi / 4), np.sin(np.pi / 4), 0, 0], (T, 1))

@@ -1,4 +1,5 @@
 """Checkpoint and resume (netsim.sim.checkpoint): a run split in two equals the unsplit run bit for bit."""
+
 from __future__ import annotations
 
 import os
@@ -21,8 +22,15 @@ ROOT = Path(__file__).resolve().parents[1]
 BASE = ROOT / "configs/deploy_tether_22m.yaml"
 # a 6 m tethered net paying out at 2 m/s from t = 0 (D6: beads leave the spool), its four corner winches
 # reeling the closing cords in from 0.3 s: every kind of run-time state is live at the split
-SPLIT_RUN = ["net.nodes_per_side=7", "closing.kind=corner", "closing.activation=time", "closing.activation_time=0.3",
-             "winch.control=D6", "sim.duration=1.0", "output.progress=false"]
+SPLIT_RUN = [
+    "net.nodes_per_side=7",
+    "closing.kind=corner",
+    "closing.activation=time",
+    "closing.activation_time=0.3",
+    "winch.control=D6",
+    "sim.duration=1.0",
+    "output.progress=false",
+]
 
 
 def _differences(a, b, k: int) -> list[str]:
@@ -33,8 +41,9 @@ def _differences(a, b, k: int) -> list[str]:
         ca, cb = a.channel(key), b.channel(key)
         for name in ca:
             xa, xb = list(ca[name])[k:], list(cb[name])
-            if len(xa) != len(xb) or not all(np.array_equal(np.asarray(p), np.asarray(q), equal_nan=True)
-                                             for p, q in zip(xa, xb)):
+            if len(xa) != len(xb) or not all(
+                np.array_equal(np.asarray(p), np.asarray(q), equal_nan=True) for p, q in zip(xa, xb)
+            ):
                 out.append(f"{key}.{name}")
     return out
 
@@ -83,26 +92,48 @@ def test_a_resume_takes_the_predictive_laws_reach_and_retries_from_its_own_confi
     assert saved["engine"]["max_retries"] == 0  # the checkpoint's run had neither
     ckpt_io.restore(engine, saved)
     net = engine.parts.get("net")
-    kept = {"net.reach_speed": net.reach_speed, "predictor.reach_speed": net._predictor.reach_speed,
-            "net.retries": net.retries, "predictor.retries": net._predictor.retries,
-            "predictor.retry_energy": net._predictor.retry_energy, "net.needs_mid_step": net.needs_mid_step,
-            "engine.max_retries": engine.max_retries}
-    assert kept == {"net.reach_speed": 1.5, "predictor.reach_speed": 1.5, "net.retries": 2, "predictor.retries": 2,
-                    "predictor.retry_energy": 1e-6, "net.needs_mid_step": True, "engine.max_retries": 2}, kept
+    kept = {
+        "net.reach_speed": net.reach_speed,
+        "predictor.reach_speed": net._predictor.reach_speed,
+        "net.retries": net.retries,
+        "predictor.retries": net._predictor.retries,
+        "predictor.retry_energy": net._predictor.retry_energy,
+        "net.needs_mid_step": net.needs_mid_step,
+        "engine.max_retries": engine.max_retries,
+    }
+    assert kept == {
+        "net.reach_speed": 1.5,
+        "predictor.reach_speed": 1.5,
+        "net.retries": 2,
+        "predictor.retries": 2,
+        "predictor.retry_energy": 1e-6,
+        "net.needs_mid_step": True,
+        "engine.max_retries": 2,
+    }, kept
     # the engine's hooks are the resumed scene's: the checkpoint's run had none to split the step or retry it
     assert len(engine._mid) == 1 and len(engine._retry) == 1, (engine._mid, engine._retry)
-    resumed = simulate(load_config(BASE, SPLIT_RUN + ["sim.duration=0.4"] + law), tmp_path / "b",
-                       resume_from=tmp_path / "a")
+    resumed = simulate(
+        load_config(BASE, SPLIT_RUN + ["sim.duration=0.4"] + law), tmp_path / "b", resume_from=tmp_path / "a"
+    )
     assert resumed.result.status == "completed", resumed.result.message
 
 
 def test_a_sigtermed_run_leaves_a_resumable_checkpoint(tmp_path):
     """SIGTERM stops a run at the end of its output interval with a checkpoint there and a readable log;
     resumed, it reaches the end with the unsplit run's final state."""
-    args = [sys.executable, "-m", "netsim.cli", "run", str(BASE), "--out", str(tmp_path / "killed"),
-            *[a for s in SPLIT_RUN + ["sim.duration=30"] for a in ("--set", s)]]
-    proc = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            env={**os.environ, "PYTHONUNBUFFERED": "1"})
+    args = [
+        sys.executable,
+        "-m",
+        "netsim.cli",
+        "run",
+        str(BASE),
+        "--out",
+        str(tmp_path / "killed"),
+        *[a for s in SPLIT_RUN + ["sim.duration=30"] for a in ("--set", s)],
+    ]
+    proc = subprocess.Popen(
+        args, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env={**os.environ, "PYTHONUNBUFFERED": "1"}
+    )
     log = tmp_path / "killed" / "run.mcap"
     deadline = time.time() + 120
     while time.time() < deadline and not (log.is_file() and log.stat().st_size > 200_000):
@@ -116,12 +147,15 @@ def test_a_sigtermed_run_leaves_a_resumable_checkpoint(tmp_path):
     t_stop = read_log(log).t[-1]
     assert abs(float(stopped[0].stem[1:]) - t_stop) < 1e-6, (stopped[0].name, t_stop)
     end = min(round(t_stop + 0.2, 6), 30.0)
-    resumed = simulate(load_config(BASE, SPLIT_RUN + [f"sim.duration={end}"]), tmp_path / "resumed",
-                       resume_from=tmp_path / "killed")
+    resumed = simulate(
+        load_config(BASE, SPLIT_RUN + [f"sim.duration={end}"]), tmp_path / "resumed", resume_from=tmp_path / "killed"
+    )
     whole = simulate(load_config(BASE, SPLIT_RUN + [f"sim.duration={end}"]), tmp_path / "whole")
+    assert whole.result.status == "completed", whole.result.message
     a, b = read_log(tmp_path / "whole/run.mcap"), read_log(tmp_path / "resumed/run.mcap")
-    assert resumed.result.status == "completed" and np.array_equal(a.pos[-1], b.pos[-1]), \
+    assert resumed.result.status == "completed" and np.array_equal(a.pos[-1], b.pos[-1]), (
         f"resumed end state differs by {np.abs(a.pos[-1] - b.pos[-1]).max():.3g} m"
+    )
 
 
 def test_a_captured_state_can_be_taken_into_orbit(tmp_path):
@@ -129,8 +163,11 @@ def test_a_captured_state_can_be_taken_into_orbit(tmp_path):
     (no bodies, no state), and the run diverges from the unsplit one only by the field: the first resumed
     samples agree to within what the tidal acceleration moves a node in that time."""
     simulate(load_config(BASE, SPLIT_RUN + ["output.checkpoints=[0.5]"]), tmp_path / "free")
-    orbit = simulate(load_config(BASE, SPLIT_RUN + ["orbit.enabled=true", "orbit.altitude=400e3"]), tmp_path / "orbit",
-                     resume_from=f"{tmp_path / 'free'}@0.5")
+    orbit = simulate(
+        load_config(BASE, SPLIT_RUN + ["orbit.enabled=true", "orbit.altitude=400e3"]),
+        tmp_path / "orbit",
+        resume_from=f"{tmp_path / 'free'}@0.5",
+    )
     assert orbit.result.status == "completed", orbit.result.message
     a, b = read_log(tmp_path / "free/run.mcap"), read_log(tmp_path / "orbit/run.mcap")
     assert "orbit" in b.parts and "orbit" not in a.parts
@@ -161,7 +198,9 @@ def test_a_take_over_hands_the_winch_a_new_law_that_its_checkpoints_carry(tmp_pa
     compliance = 2000.0 / 1e6  # m: winch.motor_force_limit / winch.servo_stiffness
     drift = float(np.abs(held_length - held_length[0]).max())
     assert drift <= compliance, f"the locked winch moved {drift:.3g} m (compliance {compliance:.3g} m)"
-    later = simulate(load_config(BASE, SPLIT_RUN + ["sim.duration=1.2"]), tmp_path / "later", resume_from=tmp_path / "held")
+    later = simulate(
+        load_config(BASE, SPLIT_RUN + ["sim.duration=1.2"]), tmp_path / "later", resume_from=tmp_path / "held"
+    )
     assert later.result.status == "completed", later.result.message
     again = np.asarray(read_log(tmp_path / "later/run.mcap").channel("winch")["length_m"])
     drift = float(np.abs(again - held_length[0]).max())
@@ -184,8 +223,10 @@ def test_a_take_over_can_change_the_winch_law_again_later(tmp_path):
     paid = float(length[-1] - held[-1])
     assert paid == pytest.approx(1.0 * (1.0 - 0.8), abs=1.0 * 2e-3 + compliance), f"paid out {paid:.4g} m in 0.2 s"
     with pytest.raises(ConfigError, match="later"):
-        load_config(BASE, SPLIT_RUN + ["takeover.winch={mode: locked, later: [{start: 0.9, mode: free}, "
-                                       "{start: 0.8, mode: free}]}"])
+        load_config(
+            BASE,
+            SPLIT_RUN + ["takeover.winch={mode: locked, later: [{start: 0.9, mode: free}, {start: 0.8, mode: free}]}"],
+        )
 
 
 def _small_checkpoint(tmp_path) -> Path:
@@ -242,7 +283,23 @@ def test_a_checkpoint_of_another_mujoco_version_is_refused(tmp_path):
 def test_cli_from_a_file_that_is_no_checkpoint_is_one_line(tmp_path):
     bogus = tmp_path / "bogus.ckpt"
     bogus.write_text("not a checkpoint")
-    r = subprocess.run([sys.executable, "-m", "netsim.cli", "run", str(BASE), "--set", "sim.duration=0.2",
-                        "--out", str(tmp_path / "r"), "--from", str(bogus)], capture_output=True, text=True, timeout=120)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "netsim.cli",
+            "run",
+            str(BASE),
+            "--set",
+            "sim.duration=0.2",
+            "--out",
+            str(tmp_path / "r"),
+            "--from",
+            str(bogus),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     lines = r.stderr.strip().splitlines()
     assert r.returncode == 2 and len(lines) == 1 and "not a readable checkpoint" in lines[0], r.stderr

@@ -1,4 +1,5 @@
 """Run comparison: RMSE definitions on synthetic data with known answers, and two real runs."""
+
 import numpy as np
 
 from netsim import load_config, read_log, simulate

@@ -1,19 +1,20 @@
 """The component lifecycle: hooks that do nothing are skipped, outputs are declared observables, several
 instances of a part live in one scene under prefixes."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from netsim import load_config
-from netsim.lifecycle import Component, SceneParts
 from netsim.components.chaser import ChaserComponent
 from netsim.components.net import NetComponent
 from netsim.components.tether import TetherComponent, chaser_centre, design, initial_line_length
 from netsim.components.winch import DRUM_JOINT, WinchComponent
+from netsim.lifecycle import Component, SceneParts
 from netsim.net.model import build_square_net
 from netsim.scene.builder import SceneSettings, build_scene
 from netsim.sim.engine import MujocoEngine
-from pathlib import Path
 
 CONFIGS = Path(__file__).resolve().parents[1] / "configs"
 
@@ -45,8 +46,10 @@ def test_tethered_scene_hooks_and_declared_observables(tmp_path):
     assert {h.__self__.kind for h in engine._before} == {"net", "winch", "tether"}
     assert "chaser" not in {h.__self__.kind for h in engine._before + engine._after}
 
-    cfg = load_config(CONFIGS / "deploy_tether_22m.yaml", ["net.nodes_per_side=7", "tether.max_length=10",
-                                                           "sim.duration=0.05", "output.period=0.01"])
+    cfg = load_config(
+        CONFIGS / "deploy_tether_22m.yaml",
+        ["net.nodes_per_side=7", "tether.max_length=10", "sim.duration=0.05", "output.period=0.01"],
+    )
     simulate(cfg, tmp_path, progress=False)
     log = read_log(tmp_path / "run.mcap")
     declared = set()
@@ -61,8 +64,12 @@ def test_tethered_scene_hooks_and_declared_observables(tmp_path):
     assert topics == declared, f"undeclared topics {sorted(topics - declared)}, missing {sorted(declared - topics)}"
     assert set(log.parts) == {"net", "chaser", "winch", "tether", "system"}
     roles = {(k, n) for k, n in log.declared("potential_energy")}
-    assert roles == {("net", "strain_energy_J"), ("tether", "strain_energy_J"), ("tether", "bending_energy_J"),
-                     ("system", "gravity_potential_J")}, roles
+    assert roles == {
+        ("net", "strain_energy_J"),
+        ("tether", "strain_energy_J"),
+        ("tether", "bending_energy_J"),
+        ("system", "gravity_potential_J"),
+    }, roles
     assert log.declared("supplied_work") == [("winch", "motor_work_J")]
     assert log.declared("loss_work") == [("winch", "pickup_work_J")]
 
@@ -87,8 +94,10 @@ def test_same_kind_twice_needs_prefixes():
 def test_two_tethers_on_two_winches():
     """Two prefixed winch + tether pairs on one chaser (the layout of corner-mass winches to come):
     distinct elements, each drum pays out its own line, and the bodies' momentum is conserved."""
-    cfg = load_config(CONFIGS / "deploy_5m.yaml", ["tether.enabled=true", "sim.timestep=1e-3",
-                                                    "tether.segment_length=0.5", "tether.max_length=5"])
+    cfg = load_config(
+        CONFIGS / "deploy_5m.yaml",
+        ["tether.enabled=true", "sim.timestep=1e-3", "tether.segment_length=0.5", "tether.max_length=5"],
+    )
     net = build_square_net(cfg)
     settings = SceneSettings.from_config(cfg.sim)
     chaser = ChaserComponent(cfg.chaser, chaser_centre(cfg.chaser, net), extra_mass=cfg.winch.mass)
@@ -96,8 +105,10 @@ def test_two_tethers_on_two_winches():
     for prefix, node in (("a/", 1), ("b/", 6)):  # tied to two corners of the net proper
         d = design(cfg.tether.model_copy(update={"attach_node": node}), net)
         L0 = initial_line_length(d, chaser.port_position0, net.positions[d.attach_node])
-        parts += [WinchComponent(cfg.winch, d.capacity, L0, settings.timestep, min_length=min(L0, 0.25), prefix=prefix),
-                  TetherComponent(d, settings.thread_law, settings.timestep, prefix=prefix)]
+        parts += [
+            WinchComponent(cfg.winch, d.capacity, L0, settings.timestep, min_length=min(L0, 0.25), prefix=prefix),
+            TetherComponent(d, settings.thread_law, settings.timestep, prefix=prefix),
+        ]
     engine = MujocoEngine(build_scene(net, settings, parts))
     m = engine.model
     assert m.joint("a/" + DRUM_JOINT).id != m.joint("b/" + DRUM_JOINT).id
@@ -109,7 +120,13 @@ def test_two_tethers_on_two_winches():
     assert all(t.released > 0 for t in tethers), [t.released for t in tethers]
     assert winches[0].dadr != winches[1].dadr, "the two winches share a drum dof"
     for w, t in zip(winches, tethers):  # each drum paid out its own line: its tether's released beads need it
-        assert w.length - w.initial_length > 0.5, f"{w.prefix}: the drum paid out only {w.length - w.initial_length:.3f} m"
-        assert t.released * t.design.segment_length <= w.length + t.design.segment_length, (w.prefix, t.released, w.length)
+        assert w.length - w.initial_length > 0.5, (
+            f"{w.prefix}: the drum paid out only {w.length - w.initial_length:.3f} m"
+        )
+        assert t.released * t.design.segment_length <= w.length + t.design.segment_length, (
+            w.prefix,
+            t.released,
+            w.length,
+        )
     drift = float(np.linalg.norm(engine.system_momentum() - p0))
     assert drift <= 1e-9 * float(np.linalg.norm(p0) + 1.0), f"momentum drifted by {drift:.3g} N s"

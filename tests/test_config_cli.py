@@ -1,4 +1,5 @@
 """Config validation and the CLI's one-line errors."""
+
 import subprocess
 import sys
 
@@ -6,7 +7,6 @@ import pytest
 import yaml
 
 from netsim.config import ConfigError
-
 from netsim.config_io import dump_config, load_config
 
 NETSIM = [sys.executable, "-m", "netsim.cli"]
@@ -25,23 +25,42 @@ def write(tmp_path, text, name="bad.yaml"):
 BAD = [
     ("unknown key", "net:\n  nodes_per_side: 6\n  mesh_lenght: 1.0\n", "bad.yaml:3: net.mesh_lenght: unknown key"),
     ("wrong type", "sim:\n  duration: six\n", "bad.yaml:2: sim.duration: Input should be a valid number"),
-    ("out of range", "net:\n  nodes_per_side: 1\n", "bad.yaml:2: net.nodes_per_side: Input should be greater than or equal to 2"),
+    (
+        "out of range",
+        "net:\n  nodes_per_side: 1\n",
+        "bad.yaml:2: net.nodes_per_side: Input should be greater than or equal to 2",
+    ),
     ("negative timestep", "sim:\n  timestep: -1e-3\n", "bad.yaml:2: sim.timestep: Input should be greater than 0"),
     ("invalid yaml", "sim:\n  duration: [1, 2\n", "bad.yaml:3: invalid YAML"),
     ("not a mapping", "- a\n- b\n", "bad.yaml:1: <root>: expected a mapping"),
     # YAML keeps the last of two equal keys without a word: three shipped configs once locked their
     # winch at 17 s instead of the 15 s / 22 s their first line said
-    ("duplicate key", "winch:\n  switch_time: 22.0\n  switch_time: 17.0\n",
-     "bad.yaml:3: winch.switch_time: duplicate key (first set on line 2"),
-    ("period not whole steps", "sim:\n  timestep: 3e-3\noutput:\n  period: 0.01\n",
-     "output.period (0.01 s) must be a whole multiple of sim.timestep"),
+    (
+        "duplicate key",
+        "winch:\n  switch_time: 22.0\n  switch_time: 17.0\n",
+        "bad.yaml:3: winch.switch_time: duplicate key (first set on line 2",
+    ),
+    (
+        "period not whole steps",
+        "sim:\n  timestep: 3e-3\noutput:\n  period: 0.01\n",
+        "output.period (0.01 s) must be a whole multiple of sim.timestep",
+    ),
     # the predictive law's options on another law were ignored without a word
-    ("reach without its law", "sim:\n  thread_law: implicit\n  thread_reach_speed: 1.0\n",
-     "sim.thread_reach_speed is an option of sim.thread_law 'predictive', not of 'implicit'"),
-    ("retry energy without retries", "sim:\n  thread_law: predictive\n  thread_retry_energy: 1.0e-3\n",
-     "sim.thread_retry_energy needs sim.thread_retries > 0"),
-    ("skin reach on the resolved skin", "contact:\n  skin_law: resolved\n  skin_reach_speed: 1.0\n",
-     "contact.skin_reach_speed: a contact found before it touches needs the implicit skin law"),
+    (
+        "reach without its law",
+        "sim:\n  thread_law: implicit\n  thread_reach_speed: 1.0\n",
+        "sim.thread_reach_speed is an option of sim.thread_law 'predictive', not of 'implicit'",
+    ),
+    (
+        "retry energy without retries",
+        "sim:\n  thread_law: predictive\n  thread_retry_energy: 1.0e-3\n",
+        "sim.thread_retry_energy needs sim.thread_retries > 0",
+    ),
+    (
+        "skin reach on the resolved skin",
+        "contact:\n  skin_law: resolved\n  skin_reach_speed: 1.0\n",
+        "contact.skin_reach_speed: a contact found before it touches needs the implicit skin law",
+    ),
 ]
 
 
@@ -82,14 +101,26 @@ def _bad_inputs(tmp_path, configs_dir):
         ("config not text", ["run", str(tmp_path / "picture.png")], "not a YAML text file (it is not UTF-8 text)"),
         ("empty config", ["run", str(tmp_path / "empty.yaml")], "the config file is empty"),
         ("folder as config", ["run", str(tmp_path)], "is a folder, not a config file"),
-        ("scenario as sweep", ["sweep", str(configs_dir / "zenit.yaml"), "--out", str(tmp_path / "sw")],
-         "a scenario config, not a sweep file"),
-        ("sweep not text", ["sweep", str(tmp_path / "picture.png"), "--out", str(tmp_path / "sw")],
-         "not a YAML text file"),
-        ("export into a missing folder", ["export", str(log), str(tmp_path / "nope" / "out.npz")],
-         "the folder " + str(tmp_path / "nope") + " does not exist"),
-        ("scene into a missing folder", ["scene", str(configs_dir / "deploy_5m.yaml"), "-o",
-                                         str(tmp_path / "nope" / "s.xml")], "does not exist"),
+        (
+            "scenario as sweep",
+            ["sweep", str(configs_dir / "zenit.yaml"), "--out", str(tmp_path / "sw")],
+            "a scenario config, not a sweep file",
+        ),
+        (
+            "sweep not text",
+            ["sweep", str(tmp_path / "picture.png"), "--out", str(tmp_path / "sw")],
+            "not a YAML text file",
+        ),
+        (
+            "export into a missing folder",
+            ["export", str(log), str(tmp_path / "nope" / "out.npz")],
+            "the folder " + str(tmp_path / "nope") + " does not exist",
+        ),
+        (
+            "scene into a missing folder",
+            ["scene", str(configs_dir / "deploy_5m.yaml"), "-o", str(tmp_path / "nope" / "s.xml")],
+            "does not exist",
+        ),
         ("plot into a file", ["plot", str(log), "--out", str(tmp_path / "a_file" / "plots")], "no such log file"),
     ]
 
@@ -106,27 +137,35 @@ def test_cli_bad_input_is_one_line_exit_2(tmp_path, configs_dir, case):
 
 def test_cli_plot_into_a_file_names_the_file(tmp_path, configs_dir):
     run = tmp_path / "run"
-    assert netsim("run", str(configs_dir / "deploy_5m.yaml"), "--set", "sim.duration=0.02", "--out", str(run)).returncode == 0
+    assert (
+        netsim("run", str(configs_dir / "deploy_5m.yaml"), "--set", "sim.duration=0.02", "--out", str(run)).returncode
+        == 0
+    )
     (tmp_path / "a_file").write_text("x")
     r = netsim("plot", str(run / "run.mcap"), "--out", str(tmp_path / "a_file" / "plots"))
-    assert r.returncode == 2 and r.stderr.strip() == (f"error: --out {tmp_path / 'a_file' / 'plots'}: "
-                                                     f"{tmp_path / 'a_file'} is a file, not a folder"), r.stderr
+    assert r.returncode == 2 and r.stderr.strip() == (
+        f"error: --out {tmp_path / 'a_file' / 'plots'}: {tmp_path / 'a_file'} is a file, not a folder"
+    ), r.stderr
 
 
 def test_cli_replay_without_display_says_how(tmp_path, configs_dir):
     import os
 
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    r = subprocess.run([*NETSIM, "replay", str(tmp_path / "run.mcap")], capture_output=True, text=True, env=env,
-                       timeout=120)
+    r = subprocess.run(
+        [*NETSIM, "replay", str(tmp_path / "run.mcap")], capture_output=True, text=True, env=env, timeout=120
+    )
     if sys.platform.startswith("linux"):
-        assert r.returncode == 2 and r.stderr.strip().startswith("error: no display to open the Rerun viewer on"), r.stderr
+        assert r.returncode == 2 and r.stderr.strip().startswith("error: no display to open the Rerun viewer on"), (
+            r.stderr
+        )
         assert "--save" in r.stderr
 
 
 def test_cli_reference_engine_warns_how_long(configs_dir, tmp_path):
-    r = netsim("run", str(configs_dir / "capture_cylinder.yaml"), "--set", "sim.duration=0.002", "--out",
-               str(tmp_path / "ref"))
+    r = netsim(
+        "run", str(configs_dir / "capture_cylinder.yaml"), "--set", "sim.duration=0.002", "--out", str(tmp_path / "ref")
+    )
     assert r.returncode == 0, r.stderr
     assert "warning: engine: reference" in r.stderr and "--engine mujoco" in r.stderr, r.stderr
 
@@ -139,8 +178,9 @@ def test_cli_bad_override(configs_dir, tmp_path):
 
 
 def test_overrides_and_resolved_config_round_trip(configs_dir, tmp_path):
-    cfg = load_config(configs_dir / "deploy_5m.yaml", ["sim.timestep=1e-4", "net.nodes_per_side=7",
-                                                         "sim.gravity=[0, 0, -9.81]"])
+    cfg = load_config(
+        configs_dir / "deploy_5m.yaml", ["sim.timestep=1e-4", "net.nodes_per_side=7", "sim.gravity=[0, 0, -9.81]"]
+    )
     assert cfg.sim.timestep == 1e-4 and cfg.net.nodes_per_side == 7 and cfg.sim.gravity == (0, 0, -9.81)
     resolved = write(tmp_path, dump_config(cfg), "resolved.yaml")
     assert load_config(resolved) == cfg
@@ -150,7 +190,9 @@ def test_overrides_and_resolved_config_round_trip(configs_dir, tmp_path):
 def test_defaults_are_the_specs_S1_values():
     """A config with no file is the spec's S1 (docs/models/scenarios.md: Ns 6, l0 1 m, m_CM 0.5 kg, t_f 6 s)."""
     cfg = load_config(None)
-    assert (cfg.net.nodes_per_side, cfg.net.mesh_length, cfg.net.corner_mass, cfg.sim.duration) == (6, 1.0, 0.5, 6.0), cfg.net
+    assert (cfg.net.nodes_per_side, cfg.net.mesh_length, cfg.net.corner_mass, cfg.sim.duration) == (6, 1.0, 0.5, 6.0), (
+        cfg.net
+    )
 
 
 def test_named_winch_controls_are_model_md_section_8():

@@ -1,13 +1,31 @@
 """Compliant contact (docs/models/contact.md#normal-force) and friction (F1, F2) of the reference integrator: physical facts."""
+
 import numpy as np
 import pytest
 
-from netsim.laws.contact import (NORMAL_FORCE_MODELS, ContactParams, damping_ratio_for_restitution,
-                                 effective_modulus, effective_shear_modulus, equivalent_radius,
-                                 hertz_max_penetration, hertz_stiffness, hysteresis_factor, intended_restitution,
-                                 normal_force, restitution_of_lambda, simulate_impact, zhang_sharf_z)
-from netsim.laws.friction import (BristleParams, bristle_initial_state, bristle_law, coulomb_sliding_force,
-                                  johnson_tangential_stiffness)
+from netsim.laws.contact import (
+    NORMAL_FORCE_MODELS,
+    ContactParams,
+    damping_ratio_for_restitution,
+    effective_modulus,
+    effective_shear_modulus,
+    equivalent_radius,
+    hertz_max_penetration,
+    hertz_stiffness,
+    hysteresis_factor,
+    intended_restitution,
+    normal_force,
+    restitution_of_lambda,
+    simulate_impact,
+    zhang_sharf_z,
+)
+from netsim.laws.friction import (
+    BristleParams,
+    bristle_initial_state,
+    bristle_law,
+    coulomb_sliding_force,
+    johnson_tangential_stiffness,
+)
 from netsim.verify.friction import coulomb_slope_analytic, coulomb_slope_ode, friction_F1, friction_F2
 
 AL_E, AL_NU, AL_G = 69e9, 0.33, 25e9
@@ -17,6 +35,7 @@ HC_FAMILY = ["hunt_crossley", "herbert_mcwhannell", "lee_wang", "lankarani_nikra
 
 
 # ----------------------------------------------------------------------------- Hertz / materials
+
 
 def test_published_pair_stiffness_follows_standard_hertz_form():
     published, tol = 9.71e9, 0.005  # 0.5 %: the spec gives R only as "about 0.0353 m"
@@ -35,13 +54,18 @@ def test_material_helpers():
     assert float(equivalent_radius(0.1)) == pytest.approx(0.1, rel=1e-15), "sphere-plane R_eq = R"
     assert float(equivalent_radius(0.1, 0.1)) == pytest.approx(0.05, rel=1e-15), "equal spheres R_eq = R/2"
     assert float(effective_modulus(AL_E, AL_NU, AL_E, AL_NU)) == pytest.approx(AL_E / (2 * (1 - AL_NU**2)), rel=1e-14)
-    assert float(effective_shear_modulus(AL_G, AL_NU, AL_G, AL_NU)) == pytest.approx(AL_G / (2 * (2 - AL_NU)), rel=1e-14)
-    assert float(hertz_stiffness(R_CM, 1e9, lumping_divisor=10)) == pytest.approx(4 / 30 * np.sqrt(R_CM) * 1e9, rel=1e-14)
+    assert float(effective_shear_modulus(AL_G, AL_NU, AL_G, AL_NU)) == pytest.approx(
+        AL_G / (2 * (2 - AL_NU)), rel=1e-14
+    )
+    assert float(hertz_stiffness(R_CM, 1e9, lumping_divisor=10)) == pytest.approx(
+        4 / 30 * np.sqrt(R_CM) * 1e9, rel=1e-14
+    )
     k_t = float(johnson_tangential_stiffness(R_CM, 1e-6, 7.5e9))
     assert k_t == pytest.approx(8 * np.sqrt(R_CM * 1e-6) * 7.5e9, rel=1e-14), f"k_t = {k_t}"
 
 
 # ----------------------------------------------------------------------------- restitution
+
 
 @pytest.mark.parametrize("e", [0.999, 0.95, 0.75, 0.5, 0.2, 0.05, 0.01])
 def test_zhang_sharf_root_reproduces_restitution(e):
@@ -81,8 +105,13 @@ M_IMPACT, ALPHA_AL = 0.5, 0.25  # ~ a corner mass on an aluminium target (docs/m
 @pytest.mark.parametrize("model", list(NORMAL_FORCE_MODELS))
 def test_single_impact_restitution(model, v0):
     e_int = float(intended_restitution(ALPHA_AL, v0))
-    p = ContactParams(k_bar=K_AL, alpha_c=ALPHA_AL, delta_max=float(hertz_max_penetration(K_AL, M_IMPACT, v0)),
-                      xi=float(damping_ratio_for_restitution(e_int)), m_c=M_IMPACT)
+    p = ContactParams(
+        k_bar=K_AL,
+        alpha_c=ALPHA_AL,
+        delta_max=float(hertz_max_penetration(K_AL, M_IMPACT, v0)),
+        xi=float(damping_ratio_for_restitution(e_int)),
+        m_c=M_IMPACT,
+    )
     r = simulate_impact(model, p, M_IMPACT, v0)
     e = r["e"]
     msg = f"{model} v0 = {v0}: e = {e:.6f}, intended 1 - alpha v0 = {e_int:.4f}"
@@ -152,6 +181,7 @@ def test_fixed_step_bristle_law_reproduces_F2_onset():
 
 # ----------------------------------------------------------------------------- F1 / F2
 
+
 def test_F1_closed_form_matches_ode():
     a, b = 9.81 * np.sin(np.radians(15)), 0.5 * 9.81 * np.cos(np.radians(15))
     t, x, y, _ = coulomb_slope_analytic(0.4, a, b, 1e-3)
@@ -166,10 +196,10 @@ def test_F1_closed_form_matches_ode():
 F1_SLOW_TIME_S = 0.117986102
 F1_SLOW_POINT_M = (0.0181913155, 0.0063470004)
 F1_STOP_POINT_M = (0.0181913162, 0.0063472278)
-STOP_TIME_TOL = 1e-3      # relative: the friction law slides as Coulomb, only event/solver error remains
+STOP_TIME_TOL = 1e-3  # relative: the friction law slides as Coulomb, only event/solver error remains
 SLIDE_POINT_TOL_M = 1e-6  # the position when the speed falls to v_d (5e-5 of the 19 mm path)
-DIRECTION_TOL_DEG = 1.0   # friction against -v while sliding: a lateral error of sin 1 deg = 1.7 % of mu_k F_n
-ONSET_TOL = 0.04          # relative: F2's slip onset against mu_s m g / ramp
+DIRECTION_TOL_DEG = 1.0  # friction against -v while sliding: a lateral error of sin 1 deg = 1.7 % of mu_k F_n
+ONSET_TOL = 0.04  # relative: F2's slip onset against mu_s m g / ramp
 SLIDING_FORCE_TOL = 0.02  # relative: F2's sliding friction against mu_k F_n
 
 
@@ -198,7 +228,8 @@ def test_friction_F1(model):
     off = np.hypot(r.extra["rest_x_m"] - F1_STOP_POINT_M[0], r.extra["rest_y_m"] - F1_STOP_POINT_M[1])
     assert off <= rest_tol, f"{model}: rests {off:.3g} m from Coulomb's stop point (tolerance {rest_tol:.3g} m)"
     assert c["max_direction_error_deg"] <= DIRECTION_TOL_DEG, (
-        f"{model}: friction {c['max_direction_error_deg']:.3g} deg off -v while sliding")
+        f"{model}: friction {c['max_direction_error_deg']:.3g} deg off -v while sliding"
+    )
     assert c["sticking_at_end"] == 1.0, f"{model}: the mass does not stick at the end (tan 15 deg < mu_s = 0.6)"
     assert r.passed, "; ".join(c.line() for c in r.checks)
 
@@ -214,7 +245,9 @@ def test_friction_F2(model):
     assert err <= ONSET_TOL, f"{model}: slip onset {c['slip_onset_s']:.6g} s vs {onset:.6g} s ({100 * err:.3g} %)"
     err = abs(c["sliding_friction_over_mu_k_Fn"] - 1.0)
     assert err <= SLIDING_FORCE_TOL, (
-        f"{model}: sliding friction {c['sliding_friction_over_mu_k_Fn']:.6g} mu_k F_n at its furthest from mu_k F_n")
+        f"{model}: sliding friction {c['sliding_friction_over_mu_k_Fn']:.6g} mu_k F_n at its furthest from mu_k F_n"
+    )
     assert c["sliding_direction_error_deg"] <= DIRECTION_TOL_DEG, (
-        f"{model}: friction {c['sliding_direction_error_deg']:.3g} deg off -v while sliding")
+        f"{model}: friction {c['sliding_direction_error_deg']:.3g} deg off -v while sliding"
+    )
     assert r.passed, "; ".join(c.line() for c in r.checks)

@@ -1,14 +1,15 @@
 """Cords through rings (netsim.components.cord, docs/models/closing.md#cords-and-rings)."""
+
 from __future__ import annotations
+
+from pathlib import Path
 
 import mujoco
 import numpy as np
 
-from pathlib import Path
-
-from netsim.lifecycle import SceneParts
-from netsim.config_io import load_config
 from netsim.components.cord import CordComponent, CordDesign
+from netsim.config_io import load_config
+from netsim.lifecycle import SceneParts
 from netsim.verify.cords import cord_ring
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -40,12 +41,15 @@ def test_cord_ring_case():
     r = cord_ring()
     c = {k.quantity: k.measured for k in r.checks}
     assert c["ring_force_vs_segment_resultant_rel"] <= RESULTANT_TOL, (
-        f"the ring's force departs from T (u_A + u_B) by {c['ring_force_vs_segment_resultant_rel']:.3g} T")
+        f"the ring's force departs from T (u_A + u_B) by {c['ring_force_vs_segment_resultant_rel']:.3g} T"
+    )
     assert c["length_vs_winch_rel"] <= WINCH_LENGTH_TOL, (
-        f"the cord's length departs from the winch's by {c['length_vs_winch_rel']:.3g} of it")
+        f"the cord's length departs from the winch's by {c['length_vs_winch_rel']:.3g} of it"
+    )
     assert c["ring_x_at_rest_m"] <= RING_CENTRE_TOL_M, f"the ring rests {c['ring_x_at_rest_m']:.3g} m off centre"
     assert c["segment_difference_at_rest_m"] <= SEGMENT_EQUAL_TOL_M, (
-        f"the segments differ by {c['segment_difference_at_rest_m']:.3g} m at rest")
+        f"the segments differ by {c['segment_difference_at_rest_m']:.3g} m at rest"
+    )
     depth, T = _pulley_statics()
     err = abs(c["ring_depth_m"] - depth) / depth
     assert err <= PULLEY_STATICS_TOL, f"ring depth {c['ring_depth_m']:.6g} m vs {depth:.6g} m ({err:.2e})"
@@ -109,7 +113,8 @@ def test_closing_winch_case():
     assert err <= rate_tol, f"reel rate {c['reel_rate_m_s']:.6g} m/s against the commanded 0.5 m/s ({100 * err:.3g} %)"
     assert c["corner_mass_momentum_vs_cord_impulse_rel"] <= momentum_tol, (
         f"the corner mass's momentum change departs from the cord's impulse by "
-        f"{c['corner_mass_momentum_vs_cord_impulse_rel']:.3g} of it")
+        f"{c['corner_mass_momentum_vs_cord_impulse_rel']:.3g} of it"
+    )
     # the cord pulls (0.38 N s measured), so the momentum check above weighs something
     assert r.extra["cord_impulse_Ns"] > 0.1, f"the cord pulled with only {r.extra['cord_impulse_Ns']:.3g} N s"
     assert r.passed, "\n".join(c.line() for c in r.checks if not c.passed)
@@ -124,8 +129,16 @@ def test_standard_closures_close_the_mouth(tmp_path):
     from netsim.log.reader import read_log
 
     for kind in ("corner", "perimeter"):
-        cfg = load_config(ROOT / "configs/deploy_5m.yaml", [f"closing.kind={kind}", "closing.activation_time=2.0",
-                                                           "sim.duration=4.5", "sim.timestep=1e-3", "output.progress=false"])
+        cfg = load_config(
+            ROOT / "configs/deploy_5m.yaml",
+            [
+                f"closing.kind={kind}",
+                "closing.activation_time=2.0",
+                "sim.duration=4.5",
+                "sim.timestep=1e-3",
+                "output.progress=false",
+            ],
+        )
         out = simulate(cfg, tmp_path / kind, progress=False)
         assert out.result.status == "completed", out.result.message
         log = read_log(tmp_path / kind / "run.mcap")
@@ -150,10 +163,21 @@ def test_closure_activates_on_first_contact_plus_delay(tmp_path):
 
     box = tmp_path / "box.stl"
     trimesh.creation.box((3.0, 3.0, 1.0)).export(str(box))
-    cfg = load_config(ROOT / "configs/deploy_5m.yaml", [
-        "closing.kind=corner", "closing.activation=contact", "closing.activation_delay=0.2", "target.kind=rigid",
-        f"target.mesh={box}", "target.density=100", "target.fixed=true", "target.position=[0,0,-2.5]",
-        "sim.timestep=1e-3", "output.progress=false"])
+    cfg = load_config(
+        ROOT / "configs/deploy_5m.yaml",
+        [
+            "closing.kind=corner",
+            "closing.activation=contact",
+            "closing.activation_delay=0.2",
+            "target.kind=rigid",
+            f"target.mesh={box}",
+            "target.density=100",
+            "target.fixed=true",
+            "target.position=[0,0,-2.5]",
+            "sim.timestep=1e-3",
+            "output.progress=false",
+        ],
+    )
     _, engine, _ = make_engine(cfg)
     act = engine.parts.get("closing")
     first = None
@@ -180,16 +204,39 @@ def _reel_against_anchor(tension_lock: str, timestep: float, limit: float = 1.0,
     from netsim.sim.engine import MujocoEngine
 
     L0, h = 3.0, timestep
-    net = LumpedNet(positions=np.array([[0.0, 0.0, 0.0], [L0, 0.0, 0.0]]), velocities=np.zeros((2, 3)),
-                    masses=np.array([1e4, 1.0]), radii=np.array([0.03, 0.03]), fixed=np.array([False, True]),
-                    links=np.zeros((0, 2), np.int64), rest_length=np.zeros(0), stiffness=np.zeros(0),
-                    damping=np.zeros(0), is_corner_mass=np.array([True, False]))
-    wcfg = WinchConfig(schedule=(WinchPhase(start=0.0, mode="pd"),), pd_quantity="cord_perimeter", pd_setpoint=0.0,
-                       pd_kp=-1.0, pd_kd=0.0, tension_limit=limit, tension_lock=tension_lock, mass=0.1, radius=0.02,
-                       motor_force_limit=1e4, max_rate=2.0)
+    net = LumpedNet(
+        positions=np.array([[0.0, 0.0, 0.0], [L0, 0.0, 0.0]]),
+        velocities=np.zeros((2, 3)),
+        masses=np.array([1e4, 1.0]),
+        radii=np.array([0.03, 0.03]),
+        fixed=np.array([False, True]),
+        links=np.zeros((0, 2), np.int64),
+        rest_length=np.zeros(0),
+        stiffness=np.zeros(0),
+        damping=np.zeros(0),
+        is_corner_mass=np.array([True, False]),
+    )
+    wcfg = WinchConfig(
+        schedule=(WinchPhase(start=0.0, mode="pd"),),
+        pd_quantity="cord_perimeter",
+        pd_setpoint=0.0,
+        pd_kp=-1.0,
+        pd_kd=0.0,
+        tension_limit=limit,
+        tension_lock=tension_lock,
+        mass=0.1,
+        radius=0.02,
+        motor_force_limit=1e4,
+        max_rate=2.0,
+    )
     winch = WinchComponent(wcfg, capacity=L0, initial_length=L0, timestep=h, min_length=0.2, prefix="cw/", host_node=0)
-    cord = CordComponent(CordDesign(route=(names.node_site(1),), rest_length=L0 + 0.2, axial_stiffness=2.2e5),
-                         "implicit", h, prefix="cw/", winch=winch)
+    cord = CordComponent(
+        CordDesign(route=(names.node_site(1),), rest_length=L0 + 0.2, axial_stiffness=2.2e5),
+        "implicit",
+        h,
+        prefix="cw/",
+        winch=winch,
+    )
     settings = SceneSettings(timestep=h, thread_law="implicit", gravity=(0.0, 0.0, 0.0))
     engine = MujocoEngine(build_scene(net, settings, [NetComponent(net, "implicit", h), winch, cord]))
     tension = []
@@ -207,6 +254,6 @@ def test_take_up_tension_lock_holds_a_reeled_cord_at_its_limit_at_any_step():
     limit = 1.0
     for h in (2e-3, 5e-4):
         tension = _reel_against_anchor("take_up", h, limit)
-        held = tension[int(round(1.0 / h)):]
+        held = tension[int(round(1.0 / h)) :]
         assert held.max() <= limit, f"h {h:g} s: the cord reached {held.max():.3f} N against the {limit} N lock"
         assert held.min() >= 0.85 * limit, f"h {h:g} s: the cord fell to {held.min():.3f} N: the winch stopped reeling"

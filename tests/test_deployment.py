@@ -1,4 +1,5 @@
 """Free deployment of S1 and S1b: conservation laws, analytic bounds and symmetry (docs/models/metrics.md)."""
+
 import numpy as np
 import pytest
 
@@ -34,9 +35,11 @@ def test_conservation(case, request):
     assert m["mujoco_warnings"] == 0
     assert m["momentum_drift_rel"] <= MOMENTUM_DRIFT_TOL, f"momentum drift {m['momentum_drift_rel']:.3g}"
     assert m["energy_balance_rel_error"] <= ENERGY_BALANCE_TOL, (
-        f"work-energy balance off by {m['energy_balance_rel_error']:.3g} E0")
+        f"work-energy balance off by {m['energy_balance_rel_error']:.3g} E0"
+    )
     assert m["mechanical_energy_max_rise_rel"] <= ENERGY_RISE_TOL, (
-        f"mechanical energy rose by {m['mechanical_energy_max_rise_rel']:.3g} E0")
+        f"mechanical energy rose by {m['mechanical_energy_max_rise_rel']:.3g} E0"
+    )
     assert m["energy_dissipated_rel"] > 0.05, "the damped threads must dissipate part of E0"
 
 
@@ -48,8 +51,10 @@ def test_centroid_velocities_within_analytic_bounds(case, request):
     topo = SquareNetTopology(log.nodes_per_side)
     b = centroid_bounds(log.vel[0], log.masses, topo)
     vc, vn = centroid_velocities(log.vel, log.masses, topo)
-    for name, v, (lo, hi) in (("corner masses", vc[:, 2], b["v_corner_bounds_m_s"]),
-                              ("net proper", vn[:, 2], b["v_net_bounds_m_s"])):
+    for name, v, (lo, hi) in (
+        ("corner masses", vc[:, 2], b["v_corner_bounds_m_s"]),
+        ("net proper", vn[:, 2], b["v_net_bounds_m_s"]),
+    ):
         assert v.min() >= lo - BOUND_TOL_M_S, f"{name}: v_z min {v.min():.6f} below bound {lo:.6f} m/s"
         assert v.max() <= hi + BOUND_TOL_M_S, f"{name}: v_z max {v.max():.6f} above bound {hi:.6f} m/s"
 
@@ -84,8 +89,11 @@ def test_predictive_law_removes_the_snap_energy_gain(configs_dir, tmp_path):
     (measured ~36 % E0 on S1b); the predictive law must cut that by at least 10x."""
     rises = {}
     for law in ("implicit", "predictive"):
-        run = simulate(load_config(configs_dir / "deploy_5m_netvel.yaml", [f"sim.thread_law={law}", "sim.timestep=1e-3"]),
-                       tmp_path / law, progress=False)
+        run = simulate(
+            load_config(configs_dir / "deploy_5m_netvel.yaml", [f"sim.thread_law={law}", "sim.timestep=1e-3"]),
+            tmp_path / law,
+            progress=False,
+        )
         rises[law] = run.metrics["mechanical_energy_max_rise_rel"]
     assert rises["predictive"] < rises["implicit"] / 10, f"energy rise at 1 ms: {rises}"
     assert rises["predictive"] < 0.05, f"predictive law gains {100 * rises['predictive']:.2f} % E0 at 1 ms"

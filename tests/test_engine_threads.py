@@ -1,5 +1,6 @@
 """MuJoCo's worker threads (sim.threads, mju_threadpool): a run is bit-identical at 1 and 2 threads,
 a restored run keeps its own thread count, and a sweep divides the cores between its workers."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -34,9 +35,15 @@ def test_a_run_with_contacts_is_bit_identical_at_one_and_two_threads(tmp_path):
     """The S1 net thrown onto a free, spinning box (collisions, friction, threads going taut): every
     state of 1.2 s (600 steps, the net on the box from ~0.6 s) is the same to the bit with 1 and 2
     MuJoCo threads. If MuJoCo ever makes them differ, sim.threads' description must say so."""
-    base = ["target.kind=rigid", f"target.mesh={_box(tmp_path)}", "target.density=100",
-            "target.position=[0,0,-1.2]", "target.angular_velocity_deg_s=[0,0,5]", "sim.timestep=2e-3",
-            "output.progress=false"]
+    base = [
+        "target.kind=rigid",
+        f"target.mesh={_box(tmp_path)}",
+        "target.density=100",
+        "target.position=[0,0,-1.2]",
+        "target.angular_velocity_deg_s=[0,0,5]",
+        "sim.timestep=2e-3",
+        "output.progress=false",
+    ]
     one, a = _states(load_config(None, [*base, "sim.threads=1"]), 600)
     two, b = _states(load_config(None, [*base, "sim.threads=2"]), 600)
     assert one.threads == 1 and two.threads == 2

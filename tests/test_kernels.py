@@ -1,13 +1,24 @@
 """The compiled per-step kernels against their readable numpy forms (the test oracles)."""
+
 import numpy as np
 import pytest
 
-from netsim.components.thread_rows import (LIMIT_TENDON, MISSED_STRETCH_TOL_M, activate_point_tendons,
-                                           offer_missed_rows, write_reach_references)
-from netsim.laws.tendon_limit import (MJ_MAXIMP, implicit_row, predictive_reference, predictive_rows,
-                                      thread_solver_parameters, turning_stretch)
-from netsim.slender.chain_bending import bending_forces
-from netsim.slender.chain_bending import bending_joint
+from netsim.components.thread_rows import (
+    LIMIT_TENDON,
+    MISSED_STRETCH_TOL_M,
+    activate_point_tendons,
+    offer_missed_rows,
+    write_reach_references,
+)
+from netsim.laws.tendon_limit import (
+    MJ_MAXIMP,
+    implicit_row,
+    predictive_reference,
+    predictive_rows,
+    thread_solver_parameters,
+    turning_stretch,
+)
+from netsim.slender.chain_bending import bending_forces, bending_joint
 
 KERNEL_REL_TOL = 1e-12  # same formulas in another order: round-off only
 
@@ -72,9 +83,33 @@ def test_predictive_kernel_matches_the_law(reach_speed, turning):
     predicted[::7] = True  # some were predicted last step
     was = predicted.copy()
     x0, v0, turn = np.zeros(K), np.zeros(K), np.full(K, -1.0)
-    activate_point_tendons(qpos, qvel, qadr_a, qadr_b, qadr_a, qadr_b, pos0_a, pos0_b, rest, stiffness, damping, h,
-                           impedance, normal_range, normal_solref, np.ones(K, bool), predicted, np.arange(K),
-                           tendon_range, tendon_solref, reach_speed, x0, v0, turning, turn)
+    activate_point_tendons(
+        qpos,
+        qvel,
+        qadr_a,
+        qadr_b,
+        qadr_a,
+        qadr_b,
+        pos0_a,
+        pos0_b,
+        rest,
+        stiffness,
+        damping,
+        h,
+        impedance,
+        normal_range,
+        normal_solref,
+        np.ones(K, bool),
+        predicted,
+        np.arange(K),
+        tendon_range,
+        tendon_solref,
+        reach_speed,
+        x0,
+        v0,
+        turning,
+        turn,
+    )
     q = turning_stretch(pos0_b, w, h) if turning else np.zeros(K)
     np.testing.assert_allclose(turn, q, rtol=KERNEL_REL_TOL, atol=1e-18)
     if turning:
@@ -112,16 +147,19 @@ def test_predictive_kernel_matches_the_law(reach_speed, turning):
     order = rng.permutation(ids.size)
     ids, types = ids[order], types[order]
     aref = np.full(ids.size, -7.0)
-    written = write_reach_references(ids.size, types, ids, aref, LIMIT_TENDON, np.arange(K), predicted, x0, v0,
-                                     stiffness, damping, h)
+    written = write_reach_references(
+        ids.size, types, ids, aref, LIMIT_TENDON, np.arange(K), predicted, x0, v0, stiffness, damping, h
+    )
     assert written == now.sum()
     rows = types == LIMIT_TENDON
-    np.testing.assert_allclose(aref[rows], predictive_reference(x, rate, stiffness, damping, h)[ids[rows]],
-                               rtol=KERNEL_REL_TOL)
+    np.testing.assert_allclose(
+        aref[rows], predictive_reference(x, rate, stiffness, damping, h)[ids[rows]], rtol=KERNEL_REL_TOL
+    )
     assert np.all(aref[~rows] == -7.0), "a row of another kind was written"
     # where b >= 0 the reference is the one the row's own solref gives: a_ref = b v
-    np.testing.assert_allclose(predictive_reference(x, rate, stiffness, damping, h)[folded], (b * rate)[folded],
-                               rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(
+        predictive_reference(x, rate, stiffness, damping, h)[folded], (b * rate)[folded], rtol=1e-9, atol=1e-9
+    )
 
 
 def test_limit_tendon_row_type_is_mujocos():
@@ -161,18 +199,23 @@ def test_missed_rows_are_the_slack_started_unrowed_threads_ending_taut():
     miss = eligible & ~predicted & (start_stretch <= 0) & (end_stretch > MISSED_STRETCH_TOL_M)
     was = predicted.copy()
     stiffness = rng.uniform(1e4, 1e5, K)
-    missed_energy = float((0.5 * stiffness * end_stretch ** 2)[miss].sum())
+    missed_energy = float((0.5 * stiffness * end_stretch**2)[miss].sum())
     args = (qpos, qadr_a, qadr_b, np.zeros((K, 3)), np.zeros((K, 3)), rest, stiffness, eligible)
     fields = (np.arange(K), tendon_range, tendon_solref, np.zeros(K))
     # springs holding no more than the energy tolerance let the step stand: nothing is offered or written
-    n = offer_missed_rows(*args, predicted, start_stretch, start_turn, MISSED_STRETCH_TOL_M, 1.001 * missed_energy, *fields)
+    n = offer_missed_rows(
+        *args, predicted, start_stretch, start_turn, MISSED_STRETCH_TOL_M, 1.001 * missed_energy, *fields
+    )
     assert n == 0 and np.array_equal(predicted, was)
     assert np.all(tendon_range == 7.0) and np.all(tendon_solref == -3.0)
-    n = offer_missed_rows(*args, predicted, start_stretch, start_turn, MISSED_STRETCH_TOL_M, 0.999 * missed_energy, *fields)
+    n = offer_missed_rows(
+        *args, predicted, start_stretch, start_turn, MISSED_STRETCH_TOL_M, 0.999 * missed_energy, *fields
+    )
     assert n == miss.sum() and n > 0
     np.testing.assert_array_equal(predicted, was | miss)
-    np.testing.assert_allclose(tendon_range[miss, 1], (rest + start_stretch - start_turn)[miss] * (1 - 1e-13),
-                               rtol=KERNEL_REL_TOL)
+    np.testing.assert_allclose(
+        tendon_range[miss, 1], (rest + start_stretch - start_turn)[miss] * (1 - 1e-13), rtol=KERNEL_REL_TOL
+    )
     np.testing.assert_array_equal(tendon_solref[miss], 0.0)
     np.testing.assert_array_equal(tendon_range[~miss], 7.0)
     np.testing.assert_array_equal(tendon_solref[~miss], -3.0)
@@ -221,7 +264,8 @@ def test_implicit_row_caps_a_spring_too_stiff_for_the_step():
     mujoco.mj_forward(m, data)
     stretch, expected = data.ten_length[0] - 1.0, (1 - 0.9999) * (x0 + h * v0)
     assert abs(stretch - expected) <= CAPPED_ROW_TOL * expected, (
-        f"the capped row leaves a stretch of {stretch:.6g} m, backward Euler at d = 0.9999 leaves {expected:.6g} m")
+        f"the capped row leaves a stretch of {stretch:.6g} m, backward Euler at d = 0.9999 leaves {expected:.6g} m"
+    )
 
 
 def test_quaternion_helpers_match_mujoco():

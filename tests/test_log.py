@@ -1,4 +1,5 @@
 """The MCAP log: contents, export contract, divergence, interrupted and killed runs."""
+
 import json
 import os
 import signal
@@ -28,8 +29,16 @@ def test_run_writes_its_files(short_run):
     for name in ("run.mcap", "metrics.json", "config.yaml", "scene.xml"):
         assert (out / name).is_file(), name
     metrics = json.loads((out / "metrics.json").read_text())
-    for key in ("mouth_area_max_ratio", "time_of_max_area_s", "distance_travelled_m", "effective_period_s",
-                "momentum_drift_rel", "energy_balance_rel_error", "sim_duration_s", "wall_time_s"):
+    for key in (
+        "mouth_area_max_ratio",
+        "time_of_max_area_s",
+        "distance_travelled_m",
+        "effective_period_s",
+        "momentum_drift_rel",
+        "energy_balance_rel_error",
+        "sim_duration_s",
+        "wall_time_s",
+    ):
         assert key in metrics, key
 
 
@@ -48,8 +57,12 @@ def test_log_is_self_contained_and_exact(short_run):
 
 def test_export_contract(short_run, tmp_path):
     out, _, mem = short_run
-    r = subprocess.run([sys.executable, "-m", "netsim.cli", "export", str(out / "run.mcap"), str(tmp_path / "x.npz")],
-                       capture_output=True, text=True, timeout=60)
+    r = subprocess.run(
+        [sys.executable, "-m", "netsim.cli", "export", str(out / "run.mcap"), str(tmp_path / "x.npz")],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert r.returncode == 0, r.stderr
     z = np.load(tmp_path / "x.npz")
     T = len(mem.samples)
@@ -94,9 +107,24 @@ def test_not_a_log(tmp_path):
 def test_divergence_is_detected_and_reported(configs_dir, tmp_path):
     """The explicit thread law at 1 ms is far beyond its stability limit on S1: the run must stop,
     say why, keep the log up to the last good sample, and exit with status 3."""
-    r = subprocess.run([sys.executable, "-m", "netsim.cli", "run", str(configs_dir / "deploy_5m.yaml"),
-                        "--set", "sim.thread_law=explicit", "--set", "sim.timestep=1e-3", "--out", str(tmp_path)],
-                       capture_output=True, text=True, timeout=120)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "netsim.cli",
+            "run",
+            str(configs_dir / "deploy_5m.yaml"),
+            "--set",
+            "sim.thread_law=explicit",
+            "--set",
+            "sim.timestep=1e-3",
+            "--out",
+            str(tmp_path),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert r.returncode == 3, r.stdout + r.stderr
     assert "diverged" in r.stderr and "Traceback" not in r.stderr
     metrics = json.loads((tmp_path / "metrics.json").read_text())
@@ -107,8 +135,17 @@ def test_divergence_is_detected_and_reported(configs_dir, tmp_path):
 
 
 def test_killed_run_leaves_a_readable_log(configs_dir, tmp_path):
-    cmd = [sys.executable, "-m", "netsim.cli", "run", str(configs_dir / "deploy_5m_fine.yaml"),
-           "--set", "sim.duration=100", "--out", str(tmp_path)]
+    cmd = [
+        sys.executable,
+        "-m",
+        "netsim.cli",
+        "run",
+        str(configs_dir / "deploy_5m_fine.yaml"),
+        "--set",
+        "sim.duration=100",
+        "--out",
+        str(tmp_path),
+    ]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     mcap = tmp_path / "run.mcap"
     deadline = time.time() + 60
@@ -147,8 +184,9 @@ def test_a_force_law_that_fails_mid_run_ends_it_as_failed_with_a_readable_log(co
         original(self, engine)
 
     monkeypatch.setattr(WinchComponent, "before_step", failing)
-    cfg = load_config(configs_dir / "deploy_tether_22m.yaml", ["net.nodes_per_side=5", "sim.duration=1.0",
-                                                               "output.progress=false"])
+    cfg = load_config(
+        configs_dir / "deploy_tether_22m.yaml", ["net.nodes_per_side=5", "sim.duration=1.0", "output.progress=false"]
+    )
     run = simulate(cfg, tmp_path, progress=False)
     assert run.result.status == "failed", run.result.status
     assert "impedance" in run.result.message and "t = 0.3" in run.result.message, run.result.message
@@ -162,8 +200,9 @@ def test_a_step_that_outgrows_mujocos_arena_ends_the_run_as_failed_naming_the_se
     """MuJoCo aborts a step whose stack outgrows the arena with a FatalError; the run ends as 'failed' with
     a one-line message naming sim.arena_memory_mb, the log readable up to the last good sample (it was a
     traceback, with the log's footer lost). A 20 kB arena holds the 5 m net until its threads go taut."""
-    cfg = load_config(configs_dir / "deploy_5m.yaml", ["sim.arena_memory_mb=0.02", "sim.duration=4.0",
-                                                       "output.progress=false"])
+    cfg = load_config(
+        configs_dir / "deploy_5m.yaml", ["sim.arena_memory_mb=0.02", "sim.duration=4.0", "output.progress=false"]
+    )
     run = simulate(cfg, tmp_path, progress=False)
     assert run.result.status == "failed", (run.result.status, run.result.message)
     assert "sim.arena_memory_mb" in run.result.message and "\n" not in run.result.message, run.result.message

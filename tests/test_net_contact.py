@@ -3,20 +3,20 @@ cylinder and between nodes, friction on a face, and the capture metrics of the s
 
 Each test asserts a physical fact against an independent expectation with a named tolerance.
 """
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
 from netsim.config import ContactConfig, TargetConfig
-
 from netsim.config_io import load_config
 from netsim.contact.geometry import BOTTOM, LATERAL, RIM, TOP, Cylinder
 from netsim.contact.materials import target_surface
 from netsim.contact.pairs import node_pairs, target_pairs
+from netsim.laws.contact import restitution_of_lambda, zhang_sharf_z
 from netsim.net.model import LumpedNet
 from netsim.reference import ReferenceEngine
-from netsim.laws.contact import restitution_of_lambda, zhang_sharf_z
 from netsim.reference.contacts import NetContacts
 
 MODELS = ("kelvin_voigt", "hunt_crossley", "herbert_mcwhannell", "lee_wang", "lankarani_nikravesh", "zhang_sharf")
@@ -41,17 +41,32 @@ def test_cylinder_closest_feature():
 def _pair_net(positions, velocities, mass, radius, slack=10.0) -> LumpedNet:
     """Two nodes joined by a very slack thread (it never goes taut): two free spheres."""
     p = np.asarray(positions, float)
-    return LumpedNet(positions=p, velocities=np.asarray(velocities, float), masses=np.full(2, mass),
-                     radii=np.full(2, radius), fixed=np.zeros(2, bool), links=np.array([[0, 1]]),
-                     rest_length=np.array([np.linalg.norm(p[1] - p[0]) + slack]), stiffness=np.array([1e5]),
-                     damping=np.array([10.0]), is_corner_mass=np.zeros(2, bool))
+    return LumpedNet(
+        positions=p,
+        velocities=np.asarray(velocities, float),
+        masses=np.full(2, mass),
+        radii=np.full(2, radius),
+        fixed=np.zeros(2, bool),
+        links=np.array([[0, 1]]),
+        rest_length=np.array([np.linalg.norm(p[1] - p[0]) + slack]),
+        stiffness=np.array([1e5]),
+        damping=np.array([10.0]),
+        is_corner_mass=np.zeros(2, bool),
+    )
 
 
 def _engine(net, model, friction="none", node_node=False, gravity=(0, 0, 0), h=1e-4, **contact):
     c = ContactConfig(normal_model=model, friction=friction, node_node=node_node, **contact)
-    con = NetContacts(CYL, target_pairs(net, c, target_surface(c, TargetConfig(kind="cylinder")), E_NET),
-                      node_pairs(net, c, E_NET) if node_node else None, model, friction,
-                      c.bristle_stiffness, c.bristle_damping, c.stick_velocity)
+    con = NetContacts(
+        CYL,
+        target_pairs(net, c, target_surface(c, TargetConfig(kind="cylinder")), E_NET),
+        node_pairs(net, c, E_NET) if node_node else None,
+        model,
+        friction,
+        c.bristle_stiffness,
+        c.bristle_damping,
+        c.stick_velocity,
+    )
     return ReferenceEngine(net, timestep=h, rtol=1e-10, atol=1e-13, gravity=gravity, contacts=con), con
 
 
@@ -77,10 +92,12 @@ def test_impact_on_top_face_restitution(model):
         e_expect = 1.0 - alpha * v0
         tol = 1e-6
     else:
-        lam = {"hunt_crossley": 1.5 * alpha * k_bar,
-               "herbert_mcwhannell": 1.5 * alpha * k_bar / (1 - alpha * v0 + (alpha * v0) ** 2),
-               "lee_wang": 0.75 * alpha * k_bar,
-               "lankarani_nikravesh": 1.5 * alpha * k_bar * (1 - alpha * v0 / 2)}[model]
+        lam = {
+            "hunt_crossley": 1.5 * alpha * k_bar,
+            "herbert_mcwhannell": 1.5 * alpha * k_bar / (1 - alpha * v0 + (alpha * v0) ** 2),
+            "lee_wang": 0.75 * alpha * k_bar,
+            "lankarani_nikravesh": 1.5 * alpha * k_bar * (1 - alpha * v0 / 2),
+        }[model]
         e_expect = restitution_of_lambda(lam, k_bar, v0)
         tol = 1e-6
     e = v_end / v0
@@ -164,7 +181,9 @@ def test_shipped_s4_config_loads_and_mujoco_runs_a_capture(tmp_path):
     for key in ("first_contact_s", "closure_s", "reopening_s"):
         assert key in m, f"metrics.json lacks {key}"
     # the top face is 1 m below the stowed net; the net centre travels slower than the 2 m/s corners
-    assert m["first_contact_s"] is not None and 0.5 < m["first_contact_s"] < 3.0, f"first contact {m['first_contact_s']}"
+    assert m["first_contact_s"] is not None and 0.5 < m["first_contact_s"] < 3.0, (
+        f"first contact {m['first_contact_s']}"
+    )
     from netsim.log.reader import read_log
 
     log = read_log(tmp_path / "run.mcap")

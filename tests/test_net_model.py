@@ -1,4 +1,5 @@
 """Topology, lumped masses and the damping frequency against docs/models/net.md#topology."""
+
 import numpy as np
 import pytest
 
@@ -19,15 +20,21 @@ def test_s1_counts_and_numbering(s1):
     assert (s1.n_nodes, s1.n_threads) == (40, 64)
     links1 = s1.links + 1  # thesis numbering
     for k, pair in {1: (1, 2), 2: (1, 7), 61: (1, 37), 64: (36, 40)}.items():
-        assert tuple(links1[k - 1]) == pair, f"link {k} is {tuple(links1[k - 1])}, docs/models/net.md#topology says {pair}"
+        assert tuple(links1[k - 1]) == pair, (
+            f"link {k} is {tuple(links1[k - 1])}, docs/models/net.md#topology says {pair}"
+        )
     assert topo.n_inner_threads == 2 * 6 * 5
 
 
 @pytest.mark.parametrize("ns", [2, 3, 6, 11, 23])
 def test_inner_links_follow_the_scan_rule(ns):
     topo = SquareNetTopology(ns)
-    expected = [(i, j) for i in range(1, ns * ns + 1) for j in range(i + 1, ns * ns + 1)
-                if (j == i + 1 and i % ns != 0) or j == i + ns]
+    expected = [
+        (i, j)
+        for i in range(1, ns * ns + 1)
+        for j in range(i + 1, ns * ns + 1)
+        if (j == i + 1 and i % ns != 0) or j == i + ns
+    ]
     got = [tuple(p) for p in (topo.links[: topo.n_inner_threads] + 1)]
     assert got == expected
     assert topo.n_threads == 2 * ns * (ns - 1) + 4
@@ -55,7 +62,7 @@ def _axial_matrix(positions, links, coefficients):
         e /= np.linalg.norm(e)
         block = kk * np.outer(e, e)
         for a, b, sign in ((i, i, 1), (j, j, 1), (i, j, -1), (j, i, -1)):
-            A[3 * a:3 * a + 3, 3 * b:3 * b + 3] += sign * block
+            A[3 * a : 3 * a + 3, 3 * b : 3 * b + 3] += sign * block
     return A
 
 
@@ -69,7 +76,8 @@ def test_damping_frequency_is_the_lowest_elastic_mode(configs_dir):
         cfg = load_config(configs_dir / name)
         net = build_square_net(cfg)
         assert abs(net.damping_frequency - expected) / expected < SPEC_FREQUENCY_TOL, (
-            f"{name}: omega_n1 = {net.damping_frequency:.1f} rad/s, spec ~{expected} rad/s")
+            f"{name}: omega_n1 = {net.damping_frequency:.1f} rad/s, spec ~{expected} rad/s"
+        )
         x = taut_positions(net.topology, cfg.net)
         K, C = _axial_matrix(x, net.links, net.stiffness), _axial_matrix(x, net.links, net.damping)
         s = 1.0 / np.sqrt(np.repeat(net.masses, 3))
@@ -78,7 +86,8 @@ def test_damping_frequency_is_the_lowest_elastic_mode(configs_dir):
         omega1, u = np.sqrt(lam[k1]), phi[:, k1]
         zeta = float(u @ (C * s[:, None] * s[None, :]) @ u) / (2 * omega1)
         assert abs(zeta - 0.106) <= MODAL_DAMPING_TOL, (
-            f"{name}: the lowest elastic mode ({omega1:.1f} rad/s) is damped at zeta = {zeta:.6g}, spec xi_a = 0.106")
+            f"{name}: the lowest elastic mode ({omega1:.1f} rad/s) is damped at zeta = {zeta:.6g}, spec xi_a = 0.106"
+        )
 
 
 def test_modal_frequency_of_a_single_spring():
@@ -121,4 +130,5 @@ def test_the_net_height_is_measured_at_the_centre_knot():
         xy = np.stack([col, row], axis=1).astype(float)
         centre = xy[topo.centre_nodes].mean(axis=0)
         assert np.allclose(centre, [(ns - 1) / 2, (ns - 1) / 2], atol=1e-12), (
-            f"Ns = {ns}: the height's inner point sits at {centre}, not the centre {(ns - 1) / 2}")
+            f"Ns = {ns}: the height's inner point sits at {centre}, not the centre {(ns - 1) / 2}"
+        )

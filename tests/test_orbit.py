@@ -1,4 +1,5 @@
 """The circular reference orbit's relative-motion field (netsim.laws.orbit, netsim.components.orbit)."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -36,11 +37,13 @@ def test_orbit_jacobi_case():
     r = jacobi()
     c = {k.quantity: k.measured for k in r.checks}
     assert c["points_jacobi_change_per_energy_scale"] <= JACOBI_POINTS_TOL, (
-        f"the points' Jacobi integral changed by {c['points_jacobi_change_per_energy_scale']:.3g} of their energy scale")
+        f"the points' Jacobi integral changed by {c['points_jacobi_change_per_energy_scale']:.3g} of their energy scale"
+    )
     box_tol = 10 * 0.1 * float(np.linalg.norm([0.002, -0.001, 0.003]))
     assert c["tumbling_box_jacobi_change_rel"] <= box_tol, (
         f"the tumbling box's Jacobi integral changed by {c['tumbling_box_jacobi_change_rel']:.3g} of itself "
-        f"(tolerance {box_tol:.3g})")
+        f"(tolerance {box_tol:.3g})"
+    )
     assert r.passed, "\n".join(c.line() for c in r.checks if not c.passed)
 
 
@@ -76,16 +79,31 @@ def test_compiled_rigid_kernel_equals_the_numpy_law():
     ipos, inertia, m, n, h = rng.normal(size=3) * 0.3, np.array([3.0, 5.0, 7.0]), 40.0, 1.1e-3, 0.01
     radial, normal = np.array([0.0, 0.0, 1.0]), np.array([0.0, 1.0, 0.0])
     qfrc = np.zeros(6)
-    U = law.rigid_forces(qpos, qvel, np.array([0]), np.array([0]), np.array([0]), ipos[None], iq[None], inertia[None],
-                         np.array([m]), n, radial, normal, h, qfrc)
+    U = law.rigid_forces(
+        qpos,
+        qvel,
+        np.array([0]),
+        np.array([0]),
+        np.array([0]),
+        ipos[None],
+        iq[None],
+        inertia[None],
+        np.array([m]),
+        n,
+        radial,
+        normal,
+        h,
+        qfrc,
+    )
     R, Ri = np.empty(9), np.empty(9)
     mujoco.mju_quat2Mat(R, q)
     mujoco.mju_quat2Mat(Ri, iq)
     R, Ri = R.reshape(3, 3), Ri.reshape(3, 3)
     lever, omega = R @ ipos, R @ qvel[3:]
     I = (R @ Ri) @ np.diag(inertia) @ (R @ Ri).T
-    F, tau, U_ref = law.rigid_force_torque(qpos[:3] + lever, qvel[:3] + np.cross(omega, lever), omega, I, m, n,
-                                           radial, normal, h)
+    F, tau, U_ref = law.rigid_force_torque(
+        qpos[:3] + lever, qvel[:3] + np.cross(omega, lever), omega, I, m, n, radial, normal, h
+    )
     assert np.allclose(qfrc[:3], F, rtol=1e-12, atol=1e-18)
     assert np.allclose(qfrc[3:], R.T @ (tau + np.cross(lever, F)), rtol=1e-12, atol=1e-18)
     assert U == pytest.approx(U_ref, rel=1e-12)
@@ -97,9 +115,10 @@ def test_orbit_in_a_tethered_scene_books_the_jacobi_integral(tmp_path):
     potential is in the log."""
     from netsim.sim.simulate import simulate
 
-    cfg = load_config(ROOT / "configs/deploy_tether_22m.yaml", [
-        "net.nodes_per_side=7", "winch.control=D6", "sim.duration=1.0", "orbit.enabled=true",
-        "output.progress=false"])
+    cfg = load_config(
+        ROOT / "configs/deploy_tether_22m.yaml",
+        ["net.nodes_per_side=7", "winch.control=D6", "sim.duration=1.0", "orbit.enabled=true", "output.progress=false"],
+    )
     out = simulate(cfg, tmp_path / "orbit")
     assert out.result.status == "completed", out.result.message
     assert out.metrics["energy_balance_rel_error"] <= 1e-8, out.metrics["energy_balance_rel_error"]

@@ -1,4 +1,5 @@
 """The chaser's thrusters and reaction wheels (netsim.components.propulsion)."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -25,13 +26,17 @@ def test_station_keeping_case():
     m_w2 = 1600.0 * 0.05**2
     along, across = (0.5 + 2.0) / m_w2, 2.0 / m_w2
     assert c["offset_along_disturbance_m"] <= along, (
-        f"offset along the disturbance {c['offset_along_disturbance_m']:.4g} m, the law allows {along:.4g} m")
+        f"offset along the disturbance {c['offset_along_disturbance_m']:.4g} m, the law allows {along:.4g} m"
+    )
     assert c["offset_across_m"] <= across, f"offset across {c['offset_across_m']:.4g} m, the law allows {across:.4g} m"
     expected_dv = 0.5 * (600.0 - 200.0) / 1600.0  # F t / m over the settled 400 s
     err = abs(c["settled_delta_v_m_s"] - expected_dv) / expected_dv
-    assert err <= dv_tol, f"settled delta-v {c['settled_delta_v_m_s']:.6g} m/s vs F t / m = {expected_dv:.6g} m/s ({100 * err:.3g} %)"
+    assert err <= dv_tol, (
+        f"settled delta-v {c['settled_delta_v_m_s']:.6g} m/s vs F t / m = {expected_dv:.6g} m/s ({100 * err:.3g} %)"
+    )
     assert abs(r.extra["impulse_Ns"] - 0.5 * 600.0) <= dv_tol * 0.5 * 600.0, (
-        f"the thrusters' impulse {r.extra['impulse_Ns']:.6g} N s against the disturbance's 300 N s over 600 s")
+        f"the thrusters' impulse {r.extra['impulse_Ns']:.6g} N s against the disturbance's 300 N s over 600 s"
+    )
     assert r.passed, "\n".join(c.line() for c in r.checks if not c.passed)
 
 
@@ -42,11 +47,18 @@ def test_a_burn_gives_the_chaser_its_impulse_and_books_its_work(tmp_path):
     from netsim.log.reader import read_log
     from netsim.sim.simulate import simulate
 
-    cfg = load_config(ROOT / "configs/deploy_tether_22m.yaml", [
-        "net.nodes_per_side=7", "winch.control=D6", "sim.duration=3.0", "output.progress=false",
-        "chaser.propulsion.enabled=true",
-        "chaser.propulsion.schedule=[{start: 0, mode: free}, {start: 0.5, mode: burn, thrust: 10, direction: [1, 0, 0]},"
-        " {start: 2.5, mode: free}]"])
+    cfg = load_config(
+        ROOT / "configs/deploy_tether_22m.yaml",
+        [
+            "net.nodes_per_side=7",
+            "winch.control=D6",
+            "sim.duration=3.0",
+            "output.progress=false",
+            "chaser.propulsion.enabled=true",
+            "chaser.propulsion.schedule=[{start: 0, mode: free}, {start: 0.5, mode: burn, thrust: 10, direction: [1, 0, 0]},"
+            " {start: 2.5, mode: free}]",
+        ],
+    )
     out = simulate(cfg, tmp_path / "burn")
     assert out.result.status == "completed", out.result.message
     log = read_log(tmp_path / "burn/run.mcap")
@@ -62,11 +74,15 @@ def test_a_burn_gives_the_chaser_its_impulse_and_books_its_work(tmp_path):
 
 def test_propulsion_refusals():
     with pytest.raises(ConfigError, match="direction"):
-        load_config(ROOT / "configs/deploy_tether_22m.yaml", [
-            "chaser.propulsion.enabled=true", "chaser.propulsion.schedule=[{start: 0, mode: burn, direction: [1, 1, 0]}]"])
+        load_config(
+            ROOT / "configs/deploy_tether_22m.yaml",
+            [
+                "chaser.propulsion.enabled=true",
+                "chaser.propulsion.schedule=[{start: 0, mode: burn, direction: [1, 1, 0]}]",
+            ],
+        )
     with pytest.raises(ConfigError, match="schedule"):
-        load_config(ROOT / "configs/deploy_tether_22m.yaml", [
-            "chaser.propulsion.schedule=[{start: 1, mode: free}]"])
+        load_config(ROOT / "configs/deploy_tether_22m.yaml", ["chaser.propulsion.schedule=[{start: 1, mode: free}]"])
 
 
 def test_a_resume_that_adds_propulsion_keeps_the_schedule_on_the_runs_clock(tmp_path):
@@ -77,9 +93,14 @@ def test_a_resume_that_adds_propulsion_keeps_the_schedule_on_the_runs_clock(tmp_
 
     base = ["net.nodes_per_side=7", "winch.control=D6", "sim.duration=1.6", "output.progress=false"]
     simulate(load_config(ROOT / "configs/deploy_tether_22m.yaml", base + ["output.checkpoints=[0.5]"]), tmp_path / "a")
-    cfg = load_config(ROOT / "configs/deploy_tether_22m.yaml", base + [
-        "chaser.propulsion.enabled=true",
-        "chaser.propulsion.schedule=[{start: 0, mode: free}, {start: 1.0, mode: burn, thrust: 10, direction: [1, 0, 0]}]"])
+    cfg = load_config(
+        ROOT / "configs/deploy_tether_22m.yaml",
+        base
+        + [
+            "chaser.propulsion.enabled=true",
+            "chaser.propulsion.schedule=[{start: 0, mode: free}, {start: 1.0, mode: burn, thrust: 10, direction: [1, 0, 0]}]",
+        ],
+    )
     out = simulate(cfg, tmp_path / "b", resume_from=f"{tmp_path / 'a'}@0.5")
     assert out.result.status == "completed", out.result.message
     log = read_log(tmp_path / "b/run.mcap")

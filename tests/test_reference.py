@@ -2,6 +2,7 @@
 
 Each test asserts a physical fact against an independent expectation with a named tolerance.
 """
+
 from __future__ import annotations
 
 import ast
@@ -23,10 +24,18 @@ G = 9.81
 
 
 def _two_nodes(positions, velocities, masses, fixed, k, c, rest=1.0) -> LumpedNet:
-    return LumpedNet(positions=np.asarray(positions, float), velocities=np.asarray(velocities, float),
-                     masses=np.asarray(masses, float), radii=np.full(2, 0.02), fixed=np.asarray(fixed, bool),
-                     links=np.array([[0, 1]]), rest_length=np.array([rest]), stiffness=np.array([k]),
-                     damping=np.array([c]), is_corner_mass=np.zeros(2, bool))
+    return LumpedNet(
+        positions=np.asarray(positions, float),
+        velocities=np.asarray(velocities, float),
+        masses=np.asarray(masses, float),
+        radii=np.full(2, 0.02),
+        fixed=np.asarray(fixed, bool),
+        links=np.array([[0, 1]]),
+        rest_length=np.array([rest]),
+        stiffness=np.array([k]),
+        damping=np.array([c]),
+        is_corner_mass=np.zeros(2, bool),
+    )
 
 
 def _header() -> RunHeader:
@@ -48,18 +57,19 @@ def _pair_ode(m1, m2, k, c, gap, v0, t_end):
 
     def goes_taut(t, y):
         return y[0]
+
     goes_taut.terminal, goes_taut.direction = True, 1
 
     def goes_slack(t, y):
         return k * y[0] + c * y[1]
+
     goes_slack.terminal, goes_slack.direction = True, -1
 
     a = solve_ivp(slack, (0, t_end), [-gap, v0], events=goes_taut, **kw)
     t1 = a.t_events[0][0]
     b = solve_ivp(taut, (t1, t_end), [0.0, v0], events=goes_slack, **kw)
     t2, y2 = b.t_events[0][0], b.y_events[0][0]
-    x_max = -minimize_scalar(lambda t: -b.sol(t)[0], bounds=(t1, t2), method="bounded",
-                             options={"xatol": 1e-12}).fun
+    x_max = -minimize_scalar(lambda t: -b.sol(t)[0], bounds=(t1, t2), method="bounded", options={"xatol": 1e-12}).fun
     return float(x_max), float(y2[1])  # after release the relative velocity stays constant
 
 
@@ -120,8 +130,9 @@ def test_hanging_mass_static_elongation():
     assert abs(tension / (m * G) - 1) <= tol, f"tension {tension:.9g} N vs m g = {m * G:.9g} N"
     assert np.allclose(p[0], 0.0), f"the fixed node moved to {p[0]}"
     w_grav = m * G * elongation
-    assert abs(engine.external_work / w_grav - 1) <= 1e-6, \
+    assert abs(engine.external_work / w_grav - 1) <= 1e-6, (
         f"gravity work {engine.external_work:.9g} J vs m g drop {w_grav:.9g} J"
+    )
 
 
 @pytest.fixture(scope="module")
@@ -145,8 +156,9 @@ def test_runner_drives_reference_engine(s1_run):
     assert result.steps == 150 and abs(result.t_end - 1.5) < 1e-12, f"steps {result.steps}, t_end {result.t_end}"
     a = sink.arrays()
     assert a["pos"].shape == (151, net.n_nodes, 3) and a["tension"].shape == (151, net.n_threads)
-    assert np.all(a["peak_tension_since_last_N"][1:] >= a["max_tension_N"][1:] - 1e-9), \
+    assert np.all(a["peak_tension_since_last_N"][1:] >= a["max_tension_N"][1:] - 1e-9), (
         "peak tension since the last sample is below the sampled tension"
+    )
     assert a["max_tension_N"].max() > 0, "no thread ever went taut in 1.5 s of S1"
 
 
@@ -207,8 +219,9 @@ def test_no_mujoco_in_reference_package():
             elif isinstance(node, ast.ImportFrom):
                 names = [node.module or ""]
             for n in names:
-                assert not n.startswith("mujoco") and not n.startswith("netsim.sim") and \
-                    not n.startswith("netsim.scene"), f"{path.name} imports {n}"
+                assert (
+                    not n.startswith("mujoco") and not n.startswith("netsim.sim") and not n.startswith("netsim.scene")
+                ), f"{path.name} imports {n}"
 
 
 def test_compiled_kernels_match_the_numpy_law():
@@ -222,11 +235,19 @@ def test_compiled_kernels_match_the_numpy_law():
     net = build_square_net(load_config(ROOT / "configs" / "deploy_5m.yaml"))
     dyn = NetDynamics(net, gravity=(0.0, 0.0, -G))
     rng = np.random.default_rng(1)
-    y = dyn.pack(net.positions * 3.0 + 0.01 * rng.standard_normal(net.positions.shape),
-                 rng.standard_normal(net.velocities.shape))
+    y = dyn.pack(
+        net.positions * 3.0 + 0.01 * rng.standard_normal(net.positions.shape), rng.standard_normal(net.velocities.shape)
+    )
     mode = rng.random(net.n_threads) > 0.3
     args = (dyn.n_free, dyn.ri, dyn.rj, dyn.k, dyn.k_l0, dyn.c, dyn.L0)
-    tail = (1.0 / dyn.m_free, dyn.gravity, dyn.m_free, dyn.x_fixed.reshape(-1, 3), dyn.i_thread_work, dyn.i_external_work)
+    tail = (
+        1.0 / dyn.m_free,
+        dyn.gravity,
+        dyn.m_free,
+        dyn.x_fixed.reshape(-1, 3),
+        dyn.i_thread_work,
+        dyn.i_external_work,
+    )
     for physical, m in ((False, mode), (True, None)):
         out = np.empty(dyn.n_state)
         kernels.thread_rhs(y, out, *args, mode, physical, *tail)
@@ -269,7 +290,7 @@ def test_compiled_locator_finds_the_earliest_switch_of_a_step():
     L0, t0, h = 1.0, 0.0, 1e-3
     # threads (0, 1) and (2, 3) along x; node 0 and 2 at rest, nodes 1 and 3 move linearly
     x_start = np.array([L0 - 0.6e-3, L0 - 0.55e-3])  # thread lengths at t0
-    dx = np.array([1e-3, 1e-3])                       # length change over the step
+    dx = np.array([1e-3, 1e-3])  # length change over the step
     pos0 = np.array([[0, 0, 0], [x_start[0], 0, 0], [0, 5, 0], [x_start[1], 5, 0]], float)
     vel = np.zeros((4, 3))
     vel[1, 0], vel[3, 0] = dx[0] / h, dx[1] / h

@@ -1,4 +1,5 @@
 """Replay (Rerun) and plots (matplotlib) of a short logged S1 run."""
+
 from __future__ import annotations
 
 import shutil
@@ -8,9 +9,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import assert_drawn
 
 import netsim
-from conftest import assert_drawn
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -55,9 +56,11 @@ def rrd(run_dir) -> Path:
 
 
 def test_import_netsim_stays_light():
-    code = ("import sys, netsim, netsim.replay; "
-            "bad = [m for m in ('rerun', 'matplotlib') if m in sys.modules]; "
-            "assert not bad, bad")
+    code = (
+        "import sys, netsim, netsim.replay; "
+        "bad = [m for m in ('rerun', 'matplotlib') if m in sys.modules]; "
+        "assert not bad, bad"
+    )
     subprocess.run([sys.executable, "-c", code], check=True, timeout=60)
 
 
@@ -70,8 +73,12 @@ def test_saved_rrd_verifies(rrd):
 def test_direct_mcap_import_verifies(run_dir, log):
     """`rerun mcap convert` turns our float64 foxglove.PointCloud into Points3D (float32)."""
     out = run_dir / "direct.rrd"
-    proc = subprocess.run([RERUN, "mcap", "convert", str(run_dir / "run.mcap"), "--timeline-type", "duration",
-                           "-o", str(out)], capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(
+        [RERUN, "mcap", "convert", str(run_dir / "run.mcap"), "--timeline-type", "duration", "-o", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert proc.returncode == 0, proc.stderr
     _verify(out)
     pos = _positions(out, "/net/nodes", "message_log_time")

@@ -1,4 +1,5 @@
 """Replay (Rerun) and plots of a short tethered run: tether polyline, chaser box, winch panels."""
+
 from __future__ import annotations
 
 import shutil
@@ -8,9 +9,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import assert_drawn
 
 import netsim
-from conftest import assert_drawn
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "configs" / "deploy_tether_22m.yaml"
@@ -30,8 +31,9 @@ def run_dir(tmp_path_factory) -> Path:
     """A small tethered run (7x7 net) whose winch pays out 2 m/s (D6): beads get released, so the
     tether polyline's point count changes over the run."""
     out = tmp_path_factory.mktemp("s3_tiny")
-    cfg = netsim.load_config(CONFIG, ["sim.duration=1.0", "net.nodes_per_side=7", "tether.max_length=10",
-                                      "winch.control=D6"])
+    cfg = netsim.load_config(
+        CONFIG, ["sim.duration=1.0", "net.nodes_per_side=7", "tether.max_length=10", "winch.control=D6"]
+    )
     netsim.simulate(cfg, out)
     return out
 
@@ -101,8 +103,9 @@ def test_chaser_box_follows_the_pose(rrd, log):
     _, quats = _column_rows(rrd, "/world/chaser", "Boxes3D:quaternions")
     pose = log.channel("chaser")["pose"]
     np.testing.assert_array_equal(np.array([c[0] for c in centers], dtype=np.float32), pose[:, :3].astype(np.float32))
-    np.testing.assert_array_equal(np.array([q[0] for q in quats], dtype=np.float32),
-                                  pose[:, [4, 5, 6, 3]].astype(np.float32))
+    np.testing.assert_array_equal(
+        np.array([q[0] for q in quats], dtype=np.float32), pose[:, [4, 5, 6, 3]].astype(np.float32)
+    )
     from rerun.chunk import RrdReader
 
     side = yaml.safe_load(log.config_yaml)["chaser"]["side"]
@@ -120,7 +123,7 @@ def test_winch_series(rrd, log):
     from netsim.replay.derived import Derived
 
     d = Derived(log)
-    t, L = d.tether_t, log.channel("winch")["length_m"]
+    t = d.tether_t
     cmd = log.channel("winch")["rate_cmd_m_s"]
     ok = np.isfinite(cmd)
     # the drum is a servo with inertia (netsim.components.winch): each bead release moves mass off the
@@ -129,8 +132,13 @@ def test_winch_series(rrd, log):
     np.testing.assert_allclose(d.winch_rate_achieved[2:-1][ok[2:-1]], cmd[2:-1][ok[2:-1]], rtol=0.01)
     mean = np.mean(d.winch_rate_achieved[2:-1][ok[2:-1]])
     assert abs(mean - 2.0) <= 1e-3, f"mean pay-out rate {mean:.6f} m/s for a 2 m/s command"
-    for entity in ("/plots/tether_length/paid_out", "/plots/tether_length/span", "/plots/winch_rate/achieved",
-                   "/plots/tether_tension/winch", "/plots/tether_tension/max"):
+    for entity in (
+        "/plots/tether_length/paid_out",
+        "/plots/tether_length/span",
+        "/plots/winch_rate/achieved",
+        "/plots/tether_tension/winch",
+        "/plots/tether_tension/max",
+    ):
         times, rows = _column_rows(rrd, entity, "Scalars:scalars")
         assert len(rows) == len(t), entity
     _, rows = _column_rows(rrd, "/plots/winch_rate/commanded_0", "Scalars:scalars")
@@ -169,10 +177,18 @@ def test_orbit_frame_and_thrust_arrows(tmp_path):
 
     from netsim.replay.rerun_replay import ORBIT_AXIS_LENGTH_M, THRUST_ARROW_M_PER_N, build_recording
 
-    cfg = netsim.load_config(CONFIG, [
-        "sim.duration=0.8", "net.nodes_per_side=5", "winch.control=D6", "orbit.enabled=true", "orbit.altitude=800e3",
-        "chaser.propulsion.enabled=true",
-        "chaser.propulsion.schedule=[{start: 0, mode: free}, {start: 0.3, mode: burn, thrust: 10, direction: [1, 0, 0]}]"])
+    cfg = netsim.load_config(
+        CONFIG,
+        [
+            "sim.duration=0.8",
+            "net.nodes_per_side=5",
+            "winch.control=D6",
+            "orbit.enabled=true",
+            "orbit.altitude=800e3",
+            "chaser.propulsion.enabled=true",
+            "chaser.propulsion.schedule=[{start: 0, mode: free}, {start: 0.3, mode: burn, thrust: 10, direction: [1, 0, 0]}]",
+        ],
+    )
     netsim.simulate(cfg, tmp_path / "run")
     log = netsim.read_log(tmp_path / "run/run.mcap")
     replay = build_recording(log, save=tmp_path / "r.rrd")
@@ -191,5 +207,9 @@ def test_orbit_frame_and_thrust_arrows(tmp_path):
     t = times * 1e-9
     assert np.abs(arrows[t < 0.3 - 1e-6]).max() == 0.0, "a thrust arrow before the burn"
     late = arrows[t > 0.45]
-    np.testing.assert_allclose(late, np.tile([10.0 * THRUST_ARROW_M_PER_N, 0.0, 0.0], (len(late), 1)), atol=0.02,
-                               err_msg="the arrow is not the burn's mean thrust")
+    np.testing.assert_allclose(
+        late,
+        np.tile([10.0 * THRUST_ARROW_M_PER_N, 0.0, 0.0], (len(late), 1)),
+        atol=0.02,
+        err_msg="the arrow is not the burn's mean thrust",
+    )

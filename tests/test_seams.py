@@ -1,4 +1,5 @@
 """Hulls overlapped across their seams (netsim.targets.seams, target.seam_overlap)."""
+
 from __future__ import annotations
 
 import mujoco
@@ -55,8 +56,10 @@ def _contact_normals(hulls, centre, radius):
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
     # contact frame's first row is the normal, pointing from the first geom to the second
-    return [np.array(data.contact[k].frame[:3]) * (1 if data.contact[k].geom[1] == model.ngeom - 1 else -1)
-            for k in range(data.ncon)]
+    return [
+        np.array(data.contact[k].frame[:3]) * (1 if data.contact[k].geom[1] == model.ngeom - 1 else -1)
+        for k in range(data.ncon)
+    ]
 
 
 def test_a_knot_pressed_into_a_seam_is_pushed_out_not_sideways():
@@ -67,8 +70,9 @@ def test_a_knot_pressed_into_a_seam_is_pushed_out_not_sideways():
     r = 0.007
     centre = [0.002, 0.0, r - 0.010]
     plain = _contact_normals(_two_boxes(), centre, r)
-    assert len(plain) == 2 and all(abs(n[0]) > 0.99 for n in plain) and plain[0][0] * plain[1][0] < 0, \
+    assert len(plain) == 2 and all(abs(n[0]) > 0.99 for n in plain) and plain[0][0] * plain[1][0] < 0, (
         f"the cut cubes' normals {plain}"
+    )
     new, _ = overlap_seams(_two_boxes(), OVERLAP_M)
     overlapped = _contact_normals(new, centre, r)
     assert overlapped and all(n[2] > 0.99 for n in overlapped), f"the overlapped cubes' normals {overlapped}"

@@ -1,4 +1,5 @@
 """Every shipped config runs; the CLI's scene/verify commands work; the layout keeps its import rules."""
+
 import ast
 import json
 import subprocess
@@ -25,8 +26,12 @@ def test_scene_command(tmp_path):
     import mujoco
 
     out = tmp_path / "scene.xml"
-    r = subprocess.run([sys.executable, "-m", "netsim.cli", "scene", str(ROOT / "configs/deploy_5m.yaml"), "-o", str(out)],
-                       capture_output=True, text=True, timeout=60)
+    r = subprocess.run(
+        [sys.executable, "-m", "netsim.cli", "scene", str(ROOT / "configs/deploy_5m.yaml"), "-o", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert r.returncode == 0, r.stderr
     m = mujoco.MjModel.from_xml_path(str(out))
     assert (m.nbody - 1, m.ntendon, m.nv) == (40, 64, 120)
@@ -34,8 +39,12 @@ def test_scene_command(tmp_path):
 
 
 def test_verify_json():
-    r = subprocess.run([sys.executable, "-m", "netsim.cli", "verify", "--json", "thread_hanging_mass", "thread_pair"],
-                       capture_output=True, text=True, timeout=120)
+    r = subprocess.run(
+        [sys.executable, "-m", "netsim.cli", "verify", "--json", "thread_hanging_mass", "thread_pair"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert r.returncode == 0, r.stdout + r.stderr
     data = json.loads(r.stdout)
     hanging = data["thread_hanging_mass"]["checks"]["elongation_m"]
@@ -50,6 +59,8 @@ def test_verify_json():
 # is named here. The layers, bottom up: observe, jit, laws, net, metrics, log | lifecycle (the components' hooks),
 # contact, slender, tether, targets | scene | components | sim | reference | replay, sweep, verify, cli
 FORBIDDEN = {
+    # the schema is data: it imports no engine and no part of the simulation
+    "netsim/config": {"mujoco", "netsim.sim", "netsim.components", "netsim.scene", "netsim.reference"},
     "netsim/laws": {"mujoco", "netsim.scene", "netsim.sim", "netsim.reference", "netsim.components", "netsim.log"},
     # the engine loop and the runner are generic: they call the hooks of whatever components a scene has
     "netsim/sim/engine.py": {"netsim.components", "netsim.tether", "netsim.contact"},
@@ -123,8 +134,10 @@ def _import_graph() -> dict[str, set[str]]:
             if isinstance(node, ast.Import):
                 targets = [a.name for a in node.names]
             elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-                targets = [f"{node.module}.{a.name}" if f"{node.module}.{a.name}" in modules else node.module
-                           for a in node.names]
+                targets = [
+                    f"{node.module}.{a.name}" if f"{node.module}.{a.name}" in modules else node.module
+                    for a in node.names
+                ]
             for t in targets:
                 while t and t not in modules:
                     t = t.rpartition(".")[0]
@@ -182,7 +195,8 @@ def test_the_configuration_page_is_the_generated_reference():
     page = (ROOT / "docs" / "configuration.md").read_text()
     assert marker in page, "docs/configuration.md lost its marker line"
     assert page.split(marker, 1)[1].rstrip("\n") == config_reference().rstrip("\n"), (
-        "docs/configuration.md is out of date: run `netsim config-reference --into docs/configuration.md`")
+        "docs/configuration.md is out of date: run `netsim config-reference --into docs/configuration.md`"
+    )
 
 
 def test_the_physics_is_cited_inside_the_repository():
@@ -200,8 +214,13 @@ def test_the_physics_is_cited_inside_the_repository():
 def test_the_readme_is_short_and_its_cells_are_sentences():
     lines = (ROOT / "README.md").read_text().splitlines()
     assert len(lines) <= 200, f"README.md has {len(lines)} lines (at most 200: the details live in docs/)"
-    long_cells = [cell.strip()[:60] for line in lines if line.startswith("|")
-                  for cell in line.strip().strip("|").split("|") if len(cell.split()) > 40]
+    long_cells = [
+        cell.strip()[:60]
+        for line in lines
+        if line.startswith("|")
+        for cell in line.strip().strip("|").split("|")
+        if len(cell.split()) > 40
+    ]
     assert not long_cells, f"{len(long_cells)} README table cells over 40 words, e.g. {long_cells[0]!r}"
 
 
@@ -211,6 +230,10 @@ def test_tools_are_few_and_use_only_public_names():
     scripts = sorted((ROOT / "tools").glob("*.py"))
     assert len(scripts) <= 8, f"{len(scripts)} scripts in tools/: {[p.name for p in scripts]}"
     private = re.compile(r"\b(?:engine|net|target|capture|cfg|self\.engine)\._[a-z]\w*|from netsim[\w.]* import _\w+")
-    offenders = [f"{p.name}:{i + 1}" for p in scripts for i, line in enumerate(p.read_text().splitlines())
-                 if private.search(line)]
+    offenders = [
+        f"{p.name}:{i + 1}"
+        for p in scripts
+        for i, line in enumerate(p.read_text().splitlines())
+        if private.search(line)
+    ]
     assert not offenders, f"tools reach into netsim's private names: {offenders[:5]}"

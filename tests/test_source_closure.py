@@ -1,12 +1,12 @@
 """The source's standard closure (closing.model: source) and the capture-quality index."""
+
 from pathlib import Path
 
 import numpy as np
-
-from netsim.components.closing import SourceClosure
 import pytest
 
 from netsim import load_config, read_log, simulate
+from netsim.components.closing import SourceClosure
 from netsim.metrics.capture import _hull_equations, capture_quality, surface_samples
 
 CONFIGS = Path(__file__).resolve().parents[1] / "configs"
@@ -18,9 +18,18 @@ LATCH_SLACK_M = 1e-3  # a latched pair may open by the latch row's elastic give 
 @pytest.fixture(scope="module")
 def source_closure_run(tmp_path_factory):
     """S1's 5 m net, the corner-only source closure from 1.5 s (the net is near its first maximum)."""
-    cfg = load_config(CONFIGS / "deploy_5m.yaml", [
-        "closing.kind=corner", "closing.model=source", "closing.activation_time=1.5", "closing.source_force=1.0",
-        "sim.duration=4", "sim.timestep=2e-4", "output.period=0.01"])
+    cfg = load_config(
+        CONFIGS / "deploy_5m.yaml",
+        [
+            "closing.kind=corner",
+            "closing.model=source",
+            "closing.activation_time=1.5",
+            "closing.source_force=1.0",
+            "sim.duration=4",
+            "sim.timestep=2e-4",
+            "output.period=0.01",
+        ],
+    )
     out = tmp_path_factory.mktemp("source_closure")
     run = simulate(cfg, out, progress=False)
     assert run.result.status == "completed", run.result.message
@@ -33,7 +42,9 @@ def test_source_closure_books_close(source_closure_run):
     run, _, _ = source_closure_run
     m = run.metrics
     assert m["momentum_drift_rel"] <= MOMENTUM_TOL, f"momentum drifted by {m['momentum_drift_rel']:.3g}"
-    assert m["energy_balance_rel_error"] <= BALANCE_TOL, f"work-energy balance off by {m['energy_balance_rel_error']:.3g}"
+    assert m["energy_balance_rel_error"] <= BALANCE_TOL, (
+        f"work-energy balance off by {m['energy_balance_rel_error']:.3g}"
+    )
 
 
 def test_source_closure_draws_the_corners_in_and_latches(source_closure_run):

@@ -1,4 +1,5 @@
 """Sweep files: expansion (pure, no physics) and a small resumable, failure-isolated run."""
+
 from __future__ import annotations
 
 import json
@@ -30,12 +31,17 @@ def test_shipped_grid_sizes_and_order():
 
 
 def test_zipped_and_crossed_axes(tmp_path):
-    sw = load_sweep(_write(tmp_path, """axes:
+    sw = load_sweep(
+        _write(
+            tmp_path,
+            """axes:
   - {path: ejection.corner_speed, values: [1.0, 2.0, 3.0]}
   - zip:
       - {path: net.corner_mass, values: [0.1, 0.5]}
       - {path: ejection.net_speed, values: [0.0, 1.0]}
-"""))
+""",
+        )
+    )
     pts = expand(sw)
     assert len(pts) == 3 * 2
     assert {(p.params["net.corner_mass"], p.params["ejection.net_speed"]) for p in pts} == {(0.1, 0.0), (0.5, 1.0)}
@@ -72,14 +78,20 @@ def test_derived_corner_mass_ratio_sets_the_share():
         assert abs(r - p.params["derived.corner_mass_ratio"]) < 1e-9, (r, p.params)
 
 
-@pytest.mark.parametrize("text, expected", [
-    ("axes: 3\n", "axes: expected a list"),
-    ("axes:\n  - {path: a.b}\n", "exactly one of values, range or distribution"),
-    ("axes:\n  - {path: a.b, distribution: {kind: normal, mean: 1}}\n", "distribution: expected kind"),
-    ("axes:\n  - {path: a.b, distribution: {kind: normal, mean: 1, std: 1}}\n", "samples: axes with a distribution"),
-    ("axes:\n  - zip: [{path: a, values: [1, 2]}, {path: b, values: [1]}]\n", "different lengths"),
-    ("colour: red\n", "colour: unknown key"),
-])
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("axes: 3\n", "axes: expected a list"),
+        ("axes:\n  - {path: a.b}\n", "exactly one of values, range or distribution"),
+        ("axes:\n  - {path: a.b, distribution: {kind: normal, mean: 1}}\n", "distribution: expected kind"),
+        (
+            "axes:\n  - {path: a.b, distribution: {kind: normal, mean: 1, std: 1}}\n",
+            "samples: axes with a distribution",
+        ),
+        ("axes:\n  - zip: [{path: a, values: [1, 2]}, {path: b, values: [1]}]\n", "different lengths"),
+        ("colour: red\n", "colour: unknown key"),
+    ],
+)
 def test_bad_sweep_files_are_one_line_errors(tmp_path, text, expected):
     with pytest.raises(ConfigError, match=expected) as err:
         load_sweep(_write(tmp_path, text))
@@ -93,10 +105,15 @@ def test_small_sweep_runs_resumes_and_isolates_a_bad_point(tmp_path):
 
     from netsim.sweep.run import run_sweep
 
-    sw = load_sweep(_write(tmp_path, """set: [sim.duration=0.2, sim.timestep=1.0e-3, output.period=0.02]
+    sw = load_sweep(
+        _write(
+            tmp_path,
+            """set: [sim.duration=0.2, sim.timestep=1.0e-3, output.period=0.02]
 axes:
   - {path: ejection.corner_speed, values: [1.0, 2.0, 3.0, -1.0]}
-"""))
+""",
+        )
+    )
     out = tmp_path / "out"
     first = run_sweep(sw, out, workers=2)
     assert first["run"] == 4 and first["skipped"] == 0
@@ -117,12 +134,17 @@ def test_sweep_plot_heatmap_from_a_results_table(tmp_path):
     from netsim.sweep.plots import sweep_plots
     from netsim.sweep.run import run_sweep
 
-    sw = load_sweep(_write(tmp_path, """set: [sim.duration=0.2, sim.timestep=1.0e-3, output.period=0.02]
+    sw = load_sweep(
+        _write(
+            tmp_path,
+            """set: [sim.duration=0.2, sim.timestep=1.0e-3, output.period=0.02]
 axes:
   - {path: ejection.corner_speed, values: [1.0, 2.0]}
   - {path: ejection.shooting_angle_deg, values: [30.0, 45.0]}
 metrics: [mouth_area_max_ratio, distance_travelled_m]
-"""))
+""",
+        )
+    )
     run_sweep(sw, tmp_path / "out", workers=1)
     files = sweep_plots(tmp_path / "out")
     assert sorted(f.name for f in files) == ["distance_travelled_m.png", "mouth_area_max_ratio.png"]
@@ -140,8 +162,11 @@ axes:
 def _finished(out: Path) -> dict:
     """{point folder: (result.json mtime, bytes)} of the finished points."""
     pts = out / "points"
-    return {p.name: ((p / "result.json").stat().st_mtime_ns, (p / "result.json").read_bytes())
-            for p in (pts.iterdir() if pts.is_dir() else []) if (p / "result.json").is_file()}
+    return {
+        p.name: ((p / "result.json").stat().st_mtime_ns, (p / "result.json").read_bytes())
+        for p in (pts.iterdir() if pts.is_dir() else [])
+        if (p / "result.json").is_file()
+    }
 
 
 def _children(pid: int) -> list[int]:
@@ -180,8 +205,17 @@ def test_killed_sweep_restarts_without_recomputing_or_losing_rows(tmp_path, how)
 
     sweep = _write(tmp_path, _KILL_SWEEP)
     out = tmp_path / "out"
-    cmd = [sys.executable, "-c", "from netsim.cli import main; main()", "sweep", str(sweep), "--out", str(out),
-           "--workers", "2"]
+    cmd = [
+        sys.executable,
+        "-c",
+        "from netsim.cli import main; main()",
+        "sweep",
+        str(sweep),
+        "--out",
+        str(out),
+        "--workers",
+        "2",
+    ]
     err_file = tmp_path / "stderr.txt"
     with err_file.open("w") as err_out:  # a file, not a pipe: an orphaned worker must not hold the test up
         proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err_out, text=True)
@@ -231,16 +265,26 @@ def test_dask_local_cluster_gives_the_process_pools_results(tmp_path):
 
     from netsim.sweep.run import run_sweep
 
-    sw = load_sweep(_write(tmp_path, """set: [sim.duration=0.3, sim.timestep=1.0e-3, output.period=0.02]
+    sw = load_sweep(
+        _write(
+            tmp_path,
+            """set: [sim.duration=0.3, sim.timestep=1.0e-3, output.period=0.02]
 axes:
   - {path: ejection.corner_speed, values: [1.0, 2.0, -1.0]}
   - {path: ejection.shooting_angle_deg, values: [30.0, 45.0]}
-"""))
+""",
+        )
+    )
     run_sweep(sw, tmp_path / "pool", workers=2, executor="process")
     run_sweep(sw, tmp_path / "dask", workers=2, executor="dask")
     skip = {"wall_time_s"}  # the one column that may differ: the runs' own timing
-    pool, dask = ([{k: v for k, v in r.items() if k not in skip}
-                   for r in pq.read_table(tmp_path / d / "results.parquet").to_pylist()] for d in ("pool", "dask"))
+    pool, dask = (
+        [
+            {k: v for k, v in r.items() if k not in skip}
+            for r in pq.read_table(tmp_path / d / "results.parquet").to_pylist()
+        ]
+        for d in ("pool", "dask")
+    )
     assert [r["status"] for r in pool] == ["completed"] * 4 + ["invalid"] * 2, [r["status"] for r in pool]
     assert all(r["mouth_area_max_ratio"] > 0 for r in pool[:4])
     assert pool == dask, [(a, b) for a, b in zip(pool, dask) if a != b]
@@ -252,8 +296,10 @@ def test_list_elements_variants_and_labels(tmp_path):
     from netsim.sweep.run import plan
 
     base = tmp_path / "base.yaml"
-    base.write_text((ROOT / "configs/deploy_5m.yaml").read_text()
-                    + "\nvariants:\n  fast: {ejection.corner_speed: 4.0}\n  wide: {ejection.shooting_angle_deg: 60.0}\n")
+    base.write_text(
+        (ROOT / "configs/deploy_5m.yaml").read_text()
+        + "\nvariants:\n  fast: {ejection.corner_speed: 4.0}\n  wide: {ejection.shooting_angle_deg: 60.0}\n"
+    )
     sw = tmp_path / "s.yaml"
     sw.write_text(f"""base: {base}
 axes:
@@ -271,10 +317,12 @@ axes:
     assert all(c["ejection"]["perturbation"]["net_offset"] == [0.001, 0.0, 0.0] for c in cfgs)
     assert [p.params["label.case"] for p, _, _ in planned] == ["plain", "fast", "fast_wide"]
     assert len({k for _, k, _ in planned}) == 3
-    for axis, expected in [('{path: "ejection.corner_speed[0]", values: [1.0]}', "not a list"),
-                           ('{path: "ejection.perturbation.net_offset[3]", values: [1.0]}', "beyond the list"),
-                           ('{path: "ejection.net_offset[x]", values: [1.0]}', "key.path[index]"),
-                           ('{path: variants, values: [3]}', "a name or a list of names")]:
+    for axis, expected in [
+        ('{path: "ejection.corner_speed[0]", values: [1.0]}', "not a list"),
+        ('{path: "ejection.perturbation.net_offset[3]", values: [1.0]}', "beyond the list"),
+        ('{path: "ejection.net_offset[x]", values: [1.0]}', "key.path[index]"),
+        ("{path: variants, values: [3]}", "a name or a list of names"),
+    ]:
         sw.write_text(f"base: {base}\naxes:\n  - {axis}\n")
         with pytest.raises(ConfigError, match=expected.replace("[", r"\[")) as err:
             plan(load_sweep(sw))
@@ -308,9 +356,20 @@ def test_monte_carlo_summary_and_robustness_table():
     a, b = monte_carlo_summary(rows, ["label.m"], "closure_s")
     assert (a["runs"], a["events"], b["runs"], b["events"]) == (30, 30, 4, 0)
     assert abs(a["ci95_half"] - t.ppf(0.975, 29) * vals.std(ddof=1) / np.sqrt(30)) < 1e-12
-    lines = robustness_rows([{"label.case": "nominal", "envelopment_s": 9.4, "sufficient_for_closure": True,
-                              "slip_off": False, "fly_away": True, "status": "completed", "message": ""}],
-                            ["label.case"])
+    lines = robustness_rows(
+        [
+            {
+                "label.case": "nominal",
+                "envelopment_s": 9.4,
+                "sufficient_for_closure": True,
+                "slip_off": False,
+                "fly_away": True,
+                "status": "completed",
+                "message": "",
+            }
+        ],
+        ["label.case"],
+    )
     assert lines[2].startswith("| nominal | yes | yes | no | yes | ")
 
 
@@ -323,13 +382,16 @@ def test_the_net_model_does_not_depend_on_the_blas_thread_count():
     import subprocess
     import sys
 
-    code = ("from netsim.config_io import load_config; from netsim.net.model import build_square_net; "
-            "import sys; sys.stdout.write(build_square_net(load_config('configs/deploy_5m_fine.yaml')).damping.tobytes().hex())")
+    code = (
+        "from netsim.config_io import load_config; from netsim.net.model import build_square_net; "
+        "import sys; sys.stdout.write(build_square_net(load_config('configs/deploy_5m_fine.yaml')).damping.tobytes().hex())"
+    )
     outs = {}
     for threads in ("1", "2"):
         env = {**os.environ, "OPENBLAS_NUM_THREADS": threads, "OMP_NUM_THREADS": threads}
-        outs[threads] = subprocess.run([sys.executable, "-c", code], env=env, cwd=ROOT, capture_output=True,
-                                       text=True, check=True).stdout
+        outs[threads] = subprocess.run(
+            [sys.executable, "-c", code], env=env, cwd=ROOT, capture_output=True, text=True, check=True
+        ).stdout
     assert outs["1"] and outs["1"] == outs["2"], "thread damping differs between 1 and 2 BLAS threads"
 
 
@@ -354,14 +416,20 @@ def test_shipped_studies_resolve_and_share_their_draws():
         assert {c: p.params[c] for c in drawn} == {c: mc[p.sample][0].params[c] for c in drawn}
 
 
-@pytest.mark.parametrize("table, expected", [
-    ("table: {columns: [{label: a, value: sample}]}", "table.title: a table needs a title"),
-    ("table: {title: t, columns: [{label: a}]}", r"table.columns\[0\]: expected \{label, value, format\}"),
-    ("table: {title: t, columns: [{label: a, value: nowhere}]}", "'nowhere' is not a results column"),
-    ("table: {title: t, columns: [{label: a, value: sample, format: '{:.2q}'}]}", "neither a Python format"),
-    ("table: {title: t, columns: [{label: a, value: sample}], figure: {kind: pie}}", "table.figure.kind"),
-    ("table: {title: t, columns: [{label: a, value: sample}], figure: {kind: probabilities}}", "needs table.probabilities"),
-])
+@pytest.mark.parametrize(
+    "table, expected",
+    [
+        ("table: {columns: [{label: a, value: sample}]}", "table.title: a table needs a title"),
+        ("table: {title: t, columns: [{label: a}]}", r"table.columns\[0\]: expected \{label, value, format\}"),
+        ("table: {title: t, columns: [{label: a, value: nowhere}]}", "'nowhere' is not a results column"),
+        ("table: {title: t, columns: [{label: a, value: sample, format: '{:.2q}'}]}", "neither a Python format"),
+        ("table: {title: t, columns: [{label: a, value: sample}], figure: {kind: pie}}", "table.figure.kind"),
+        (
+            "table: {title: t, columns: [{label: a, value: sample}], figure: {kind: probabilities}}",
+            "needs table.probabilities",
+        ),
+    ],
+)
 def test_bad_table_sections_are_one_line_errors(tmp_path, table, expected):
     text = "axes:\n  - {path: ejection.corner_speed, values: [1.0]}\nmetrics: [mouth_area_max_ratio]\n" + table + "\n"
     with pytest.raises(ConfigError, match=expected) as err:
@@ -382,11 +450,15 @@ def test_wilson_interval_and_outcome_probabilities():
     centre = (p + z * z / (2 * n)) / (1 + z * z / n)
     half = z * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
     assert abs(lo - (centre - half)) < 1e-12 and abs(hi - (centre + half)) < 1e-12
-    rows = ([{"label.c": "a", "captured": True, "status": "completed"}] * 3
-            + [{"label.c": "a", "captured": False, "status": "completed"}]
-            + [{"label.c": "b", "captured": True, "status": "completed"},
-               {"label.c": "b", "captured": None, "status": "diverged"},
-               {"label.c": "b", "captured": None, "status": "pending"}])
+    rows = (
+        [{"label.c": "a", "captured": True, "status": "completed"}] * 3
+        + [{"label.c": "a", "captured": False, "status": "completed"}]
+        + [
+            {"label.c": "b", "captured": True, "status": "completed"},
+            {"label.c": "b", "captured": None, "status": "diverged"},
+            {"label.c": "b", "captured": None, "status": "pending"},
+        ]
+    )
     a, b = outcome_probabilities(rows, ["label.c"], "captured")
     assert a["draws"] == 4 and a["outcomes"]["yes"][:2] == (3, 0.75) and a["outcomes"]["no"][0] == 1
     assert b["outcomes"]["no"][0] == 0 and b["outcomes"]["run diverged"][0] == 1
@@ -399,7 +471,10 @@ def test_declared_table_renders_every_point_and_a_figure(tmp_path):
     from netsim.sweep.plots import sweep_plots
     from netsim.sweep.run import run_sweep
 
-    sw = load_sweep(_write(tmp_path, """name: tiny
+    sw = load_sweep(
+        _write(
+            tmp_path,
+            """name: tiny
 set: [sim.duration=0.2, sim.timestep=1.0e-3, output.period=0.02]
 axes:
   - zip:
@@ -414,7 +489,9 @@ table:
     - {label: A_max/L², value: mouth_area_max_ratio, format: "{:.4f}"}
     - {label: status, value: status}
   figure: {kind: bars, group: label.case, values: [mouth_area_max_ratio]}
-"""))
+""",
+        )
+    )
     run_sweep(sw, tmp_path / "out", workers=1)
     files = {f.name: f for f in sweep_plots(tmp_path / "out")}
     assert {"tiny.md", "tiny.png"} <= set(files), files
@@ -433,8 +510,11 @@ table:
     page.write_text("intro\n<!-- sweep-table: tiny -->\nold table\n<!-- /sweep-table -->\nafter\n")
     embed_table(tmp_path / "out", page)
     text = page.read_text()
-    assert text.startswith("intro\n<!-- sweep-table: tiny -->\n### tiny: two speeds") and text.endswith(
-        "<!-- /sweep-table -->\nafter\n") and "old table" not in text, text
+    assert (
+        text.startswith("intro\n<!-- sweep-table: tiny -->\n### tiny: two speeds")
+        and text.endswith("<!-- /sweep-table -->\nafter\n")
+        and "old table" not in text
+    ), text
     with pytest.raises(ValueError, match="no block <!-- sweep-table: tiny -->"):
         page.write_text("no block here\n")
         embed_table(tmp_path / "out", page)
@@ -447,10 +527,15 @@ def test_a_base_axis_spans_configs_with_their_own_variants():
 
     pts = plan(load_sweep(ROOT / "configs/sweeps/closures.yaml"))
     assert len(pts) == 16 and all(r is not None for _, _, r in pts)
-    by = {(p.params["label.scenario"], p.params["label.closure"], p.params["closing.source_force"]): r for p, _, r in pts}
+    by = {
+        (p.params["label.scenario"], p.params["label.closure"], p.params["closing.source_force"]): r for p, _, r in pts
+    }
     assert by[("S10 asteroid", "source", 3.0)]["target"]["asset"] == "asteroid_bennu_like"
-    assert by[("S10 asteroid", "source", 3.0)]["closing"] == {**by[("S10 asteroid", "cords", 1.0)]["closing"],
-                                                              "model": "source", "source_force": 3.0}
+    assert by[("S10 asteroid", "source", 3.0)]["closing"] == {
+        **by[("S10 asteroid", "cords", 1.0)]["closing"],
+        "model": "source",
+        "source_force": 3.0,
+    }
     assert by[("S8 corner only", "cords", 1.0)]["closing"]["kind"] == "corner"
     assert by[("S8 safety 1 (300 s)", "source", 1.0)]["sim"]["duration"] == 300.0
 
@@ -474,11 +559,16 @@ def test_remeasure_recomputes_metrics_from_kept_logs(tmp_path):
 
     from netsim.sweep.run import remeasure, run_sweep
 
-    sw = load_sweep(_write(tmp_path, """set: [sim.duration=0.2, sim.timestep=1.0e-3, output.period=0.02]
+    sw = load_sweep(
+        _write(
+            tmp_path,
+            """set: [sim.duration=0.2, sim.timestep=1.0e-3, output.period=0.02]
 axes:
   - {path: ejection.corner_speed, values: [1.0, 2.0]}
 metrics: [mouth_area_max_ratio, distance_travelled_m]
-"""))
+""",
+        )
+    )
     out = tmp_path / "out"
     run_sweep(sw, out, workers=1, keep_logs=True)
     before = pq.read_table(out / "results.parquet").to_pylist()
@@ -512,13 +602,14 @@ def test_a_field_of_a_list_element_and_a_sweep_that_resumes_a_state(tmp_path):
     quick = ["net.nodes_per_side=5", "sim.duration=0.2", "output.progress=false"]
     simulate(load_config(base, quick), tmp_path / "start")
     sched = "[{start: 0.0, mode: station_keeping}, {start: 0.25, mode: burn, thrust: 1.0, ramp: 0.0}]"
+
     def write(body: str) -> Path:
         path = tmp_path / "resumed.yaml"
         path.write_text(body)
         return path
 
     text = f"""base: {base}
-set: [{', '.join(quick[:1])}, sim.duration=0.3, chaser.propulsion.enabled=true, "chaser.propulsion.schedule={sched}"]
+set: [{", ".join(quick[:1])}, sim.duration=0.3, chaser.propulsion.enabled=true, "chaser.propulsion.schedule={sched}"]
 axes:
   - {{path: "chaser.propulsion.schedule[1].thrust", values: [2.0, 5.0]}}
 """
@@ -560,7 +651,7 @@ set: [net.nodes_per_side=5, sim.duration=0.3, output.progress=false]
 axes:
   - zip:
       - {{path: label.state, values: [early, late]}}
-      - {{path: from, values: [{tmp_path / 'early'}, {tmp_path / 'late'}]}}
+      - {{path: from, values: [{tmp_path / "early"}, {tmp_path / "late"}]}}
 """
     path.write_text(body)
     planned = plan(load_sweep(path))
@@ -587,9 +678,12 @@ def test_a_point_key_ignores_the_variants_it_does_not_apply(tmp_path):
     sweep.write_text(f"base: {base}\naxes:\n  - {{path: variants, values: [[], [fast]]}}\n")
 
     def keys(fast_speed: float, unused_spool: str) -> list[str]:
-        base.write_text(text.replace("  drum_spool: {winch.spool: drum}",
-                                     f"  drum_spool: {{winch.spool: {unused_spool}}}\n"
-                                     f"  fast: {{ejection.corner_speed: {fast_speed}}}"))
+        base.write_text(
+            text.replace(
+                "  drum_spool: {winch.spool: drum}",
+                f"  drum_spool: {{winch.spool: {unused_spool}}}\n  fast: {{ejection.corner_speed: {fast_speed}}}",
+            )
+        )
         return [k for _, k, _ in plan(load_sweep(sweep))]
 
     a = keys(3.0, "drum")

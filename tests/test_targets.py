@@ -1,6 +1,7 @@
 """Rigid targets from meshes (docs/models/targets.md#target-bodies): the shipped assets' mass properties and hulls, collision
 from every side, the restitution of a node on a hull, the exact torque-free rotation of a tumbling
 target, and the capture classification."""
+
 from __future__ import annotations
 
 import json
@@ -11,7 +12,6 @@ import numpy as np
 import pytest
 
 from netsim.config import ConfigError
-
 from netsim.config_io import load_config
 from netsim.sim.engine import MujocoEngine
 from netsim.sim.simulate import build
@@ -22,11 +22,17 @@ ROOT = Path(__file__).resolve().parents[1]
 
 #: docs/models/targets.md#target-bodies, copied here so the test does not trust the assets' own target.yaml
 PUBLISHED = {
-    "apollo_stage": (11900.0, (-0.604, -0.115, -0.339),
-                     [[63371.5, 108.328, 464.155], [108.328, 63384.9, -825.275], [464.155, -825.275, 16523.1]]),
+    "apollo_stage": (
+        11900.0,
+        (-0.604, -0.115, -0.339),
+        [[63371.5, 108.328, 464.155], [108.328, 63384.9, -825.275], [464.155, -825.275, 16523.1]],
+    ),
     "zenit2": (9000.0, (0.0, 0.0, -1.183), [[94880.0, 0, 0], [0, 94880.0, 0], [0, 0, 46295.5]]),
-    "envisat": (8000.0, (-1.220, 3.509, -1.464),
-                [[96977.9, 680.194, 205.104], [680.194, 14015.2, -7999.64], [205.104, -7999.64, 94688.4]]),
+    "envisat": (
+        8000.0,
+        (-1.220, 3.509, -1.464),
+        [[96977.9, 680.194, 205.104], [680.194, 14015.2, -7999.64], [205.104, -7999.64, 94688.4]],
+    ),
     "asteroid_bennu_like": (5.45e7, (0.0, 0.0, 0.0), [[8.71e9, 0, 0], [0, 11.16e9, 0], [0, 0, 11.16e9]]),
 }
 MASS_PROPERTY_RTOL = 1e-6
@@ -37,14 +43,23 @@ HULL_VOLUME_RATIO_MIN = 0.98
 HULL_VOLUME_RATIO_MAX = {"apollo_stage": 1.1, "zenit2": 3.8, "envisat": 1.05, "asteroid_bennu_like": 1.05}
 #: the fraction of the visual surface within the asset's stated coverage_tolerance_m of a hull
 SURFACE_COVERED_MIN = 0.995
-RESTITUTION_TOL = 0.01   # the 'resolved' contact law's restitution against the material's (pairs.py)
+RESTITUTION_TOL = 0.01  # the 'resolved' contact law's restitution against the material's (pairs.py)
 ANGULAR_MOMENTUM_RTOL = 1e-9
 
 
 def _target_scene(overrides: list[str]):
     """A scene with the target and a small (2 x 2) net at rest: the net never reaches the target."""
-    cfg = load_config(None, ["net.nodes_per_side=2", "ejection.corner_speed=0", "target.kind=rigid",
-                             "output.period=1e-3", "sim.timestep=1e-3", *overrides])
+    cfg = load_config(
+        None,
+        [
+            "net.nodes_per_side=2",
+            "ejection.corner_speed=0",
+            "target.kind=rigid",
+            "output.period=1e-3",
+            "sim.timestep=1e-3",
+            *overrides,
+        ],
+    )
     return build(cfg)
 
 
@@ -84,20 +99,27 @@ def test_shipped_hulls_are_current_and_cover_the_mesh(name, solid):
     manifest = json.loads((folder / "manifest.json").read_text())
     mesh = asset.load_mesh()
     source = asset.mesh_path.read_bytes()
-    assert manifest["key"] == cache_key(source, dict(asset.decomposition)), \
+    assert manifest["key"] == cache_key(source, dict(asset.decomposition)), (
         f"{name}: the shipped hulls are stale (run `netsim decompose {name} --solid {solid}`)"
+    )
     hs = decompose(mesh, dict(asset.decomposition), shipped_folder=folder, source=source)
     assert hs.folder == folder, f"{name}: the shipped hulls were not used ({hs.folder})"
     # recomputed, not read from the manifest
     cov = coverage(mesh, hs.hulls, asset.coverage_tolerance, exterior_probe=exterior_probe(asset.decomposition))
     if solid == "mesh":  # the reachable solid's hulls fill cavities: their volume is not the mesh's
-        assert HULL_VOLUME_RATIO_MIN <= cov["volume_ratio"] <= HULL_VOLUME_RATIO_MAX[name], \
+        assert HULL_VOLUME_RATIO_MIN <= cov["volume_ratio"] <= HULL_VOLUME_RATIO_MAX[name], (
             f"{name}: hull/mesh volume {cov['volume_ratio']:.3f} outside [{HULL_VOLUME_RATIO_MIN}, {HULL_VOLUME_RATIO_MAX[name]}]"
-    assert cov["surface_covered_fraction"] >= SURFACE_COVERED_MIN, \
-        (f"{name}: only {100 * cov['surface_covered_fraction']:.2f} % of the {cov['surface']} surface inside the hulls "
-         f"(gap {cov['largest_gap_m']:.3f} m)")
-    if solid == "mesh":  # CoACD's hulls are decimated; the reachable solid's are the mesh's own faces, as many as needed
-        assert all(n <= asset.decomposition["max_ch_vertex"] for n in manifest["hull_vertices"]), manifest["hull_vertices"]
+        )
+    assert cov["surface_covered_fraction"] >= SURFACE_COVERED_MIN, (
+        f"{name}: only {100 * cov['surface_covered_fraction']:.2f} % of the {cov['surface']} surface inside the hulls "
+        f"(gap {cov['largest_gap_m']:.3f} m)"
+    )
+    if (
+        solid == "mesh"
+    ):  # CoACD's hulls are decimated; the reachable solid's are the mesh's own faces, as many as needed
+        assert all(n <= asset.decomposition["max_ch_vertex"] for n in manifest["hull_vertices"]), manifest[
+            "hull_vertices"
+        ]
 
 
 #: Zenit-2's reachable solid (issue #32): the closed body between the bulkheads is one hull, at most this many hulls
@@ -121,11 +143,13 @@ def test_zenit_reachable_hulls_are_one_body_with_short_rims():
     assert len(hulls) < ZENIT_MESH_HULLS, f"{len(hulls)} hulls, not fewer than the mesh's {ZENIT_MESH_HULLS}"
     body = [v for v, _ in hulls if np.ptp(v[:, 2]) > 3.0][0]
     r = np.hypot(body[:, 0], body[:, 1])
-    assert r.max() <= 1.95 + REFIT_ROUNDING_M and np.ptp(body[:, 2]) >= 8.0, \
+    assert r.max() <= 1.95 + REFIT_ROUNDING_M and np.ptp(body[:, 2]) >= 8.0, (
         f"the body hull spans {np.ptp(body[:, 2]):.2f} m to radius {r.max():.3f} m (the tube: 8.1 m between bulkheads, 1.95 m)"
+    )
     cov = coverage(asset.load_mesh(), hulls, EXTERIOR_GAP_M, exterior_probe=exterior_probe(asset.decomposition))
-    assert cov["surface_covered_fraction"] >= SURFACE_COVERED_MIN, \
+    assert cov["surface_covered_fraction"] >= SURFACE_COVERED_MIN, (
         f"{100 * cov['surface_covered_fraction']:.2f} % of the exterior within {EXTERIOR_GAP_M} m (gap {cov['largest_gap_m']:.4f} m)"
+    )
 
 
 def _ray_hits(vertices, faces, origins, direction):
@@ -211,13 +235,21 @@ def test_sphere_dropped_on_every_face_collides(name):
     spec.option.gravity = [0, 0, 0]
     for k, (v, f) in enumerate(hulls):
         spec.add_mesh(name=f"h{k}", uservert=v.ravel().tolist(), userface=f.ravel().tolist())
-        spec.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_MESH, meshname=f"h{k}", contype=collision.TARGET,
-                                conaffinity=collision.NET)
-    for o, d in drops:
+        spec.worldbody.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_MESH, meshname=f"h{k}", contype=collision.TARGET, conaffinity=collision.NET
+        )
+    for o, _d in drops:
         body = spec.worldbody.add_body(pos=o)
         body.add_freejoint()
-        body.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[radius, 0, 0], mass=0.01, contype=collision.NET,
-                      conaffinity=collision.TARGET, solref=[0.004, 1.0], friction=[0, 0, 0])
+        body.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_SPHERE,
+            size=[radius, 0, 0],
+            mass=0.01,
+            contype=collision.NET,
+            conaffinity=collision.TARGET,
+            solref=[0.004, 1.0],
+            friction=[0, 0, 0],
+        )
     m = spec.compile()
     data = mujoco.MjData(m)
     start = np.array([o for o, _ in drops])
@@ -234,9 +266,11 @@ def test_sphere_dropped_on_every_face_collides(name):
     back = np.einsum("ki,ki->k", data.qvel.reshape(-1, 6)[:, :3], direction) < 0
     depth = travel - gap  # how far the sphere's front got behind the face
     bad = np.flatnonzero(~touched | ~back | (depth > PASS_DEPTH))
-    assert bad.size == 0, (f"{name}: {bad.size} of {len(drops)} spheres passed or missed, e.g. dropped from "
-                           f"{start[bad[0]].round(3)} along {direction[bad[0]].round(3)}: touched {touched[bad[0]]}, "
-                           f"turned back {back[bad[0]]}, {depth[bad[0]]:.3f} m behind the face")
+    assert bad.size == 0, (
+        f"{name}: {bad.size} of {len(drops)} spheres passed or missed, e.g. dropped from "
+        f"{start[bad[0]].round(3)} along {direction[bad[0]].round(3)}: touched {touched[bad[0]]}, "
+        f"turned back {back[bad[0]]}, {depth[bad[0]]:.3f} m behind the face"
+    )
 
 
 def _box_mesh(tmp_path, size=(3.0, 3.0, 1.0)) -> Path:
@@ -257,10 +291,18 @@ def test_knot_rebounds_from_a_hull_face_with_the_material_restitution(tmp_path, 
     v0 = 2.0
     results = {}
     for law in ("resolved", "implicit"):
-        net, scene = _target_scene([f"target.mesh={box}", "target.density=100", "target.fixed=true",
-                                    "target.position=[0,0,-0.56]", f"sim.timestep={timestep}",
-                                    f"output.period={timestep}", f"contact.mujoco_law={law}",
-                                    f"contact.linear_reference_speed={v0}"])
+        net, scene = _target_scene(
+            [
+                f"target.mesh={box}",
+                "target.density=100",
+                "target.fixed=true",
+                "target.position=[0,0,-0.56]",
+                f"sim.timestep={timestep}",
+                f"output.period={timestep}",
+                f"contact.mujoco_law={law}",
+                f"contact.linear_reference_speed={v0}",
+            ]
+        )
         e = MujocoEngine(scene)
         m, d = e.model, e.data
         dof = m.body_dofadr[m.body("node_1").id]
@@ -275,18 +317,26 @@ def test_knot_rebounds_from_a_hull_face_with_the_material_restitution(tmp_path, 
         results[law] = d.qvel[dof + 2] / v0
         assert f_min >= 0.0, f"{law}: the normal force pulled ({f_min} N)"
     e_material = 1 - 0.05 * v0
-    assert abs(results["resolved"] - e_material) <= RESTITUTION_TOL, \
+    assert abs(results["resolved"] - e_material) <= RESTITUTION_TOL, (
         f"h = {timestep}: restitution {results['resolved']:.4f} vs the material's {e_material} (tol {RESTITUTION_TOL})"
-    assert abs(results["implicit"] - e_material) > 0.3, \
+    )
+    assert abs(results["implicit"] - e_material) > 0.3, (
         f"implicit law at h = {timestep}: e = {results['implicit']:.3f}, documented as far from {e_material}"
+    )
 
 
 def test_tumbling_target_keeps_its_angular_momentum_and_energy():
     """A free Apollo-like stage tumbling about a general axis, no contact, 20 s at 1 ms: the world
     angular momentum and the rotational energy stay constant to ANGULAR_MOMENTUM_RTOL (MuJoCo's own
     Euler step drifts by ~1e-5 here: netsim.laws.rigid_body)."""
-    net, scene = _target_scene(["target.asset=apollo_stage", "target.position=[0,0,-1000]",
-                                "target.angular_velocity_deg_s=[3,-2,4]", "target.velocity=[0.1,0,0]"])
+    net, scene = _target_scene(
+        [
+            "target.asset=apollo_stage",
+            "target.position=[0,0,-1000]",
+            "target.angular_velocity_deg_s=[3,-2,4]",
+            "target.velocity=[0.1,0,0]",
+        ]
+    )
     e = MujocoEngine(scene)
     tgt = scene.parts.get("target")
     s0 = tgt.state()
@@ -294,7 +344,9 @@ def test_tumbling_target_keeps_its_angular_momentum_and_energy():
     e.advance(20000)
     s1 = tgt.state()
     E1 = 0.5 * s1["angular_velocity_rad_s"] @ s1["angular_momentum_Nms"]
-    dL = np.linalg.norm(s1["angular_momentum_Nms"] - s0["angular_momentum_Nms"]) / np.linalg.norm(s0["angular_momentum_Nms"])
+    dL = np.linalg.norm(s1["angular_momentum_Nms"] - s0["angular_momentum_Nms"]) / np.linalg.norm(
+        s0["angular_momentum_Nms"]
+    )
     assert dL <= ANGULAR_MOMENTUM_RTOL, f"angular momentum drifted {dL:.2e} relative in 20 s"
     assert abs(E1 - E0) / E0 <= ANGULAR_MOMENTUM_RTOL, f"rotational energy drifted {(E1 - E0) / E0:.2e}"
     assert np.allclose(s1["position_m"], [2.0, 0.0, -1000.0], atol=1e-9), s1["position_m"]
@@ -310,8 +362,16 @@ def test_user_mesh_with_a_density_gets_the_mesh_mass_properties(tmp_path):
     expect = m / 12 * np.diag([1.0**2 + 0.5**2, 2.0**2 + 0.5**2, 2.0**2 + 1.0**2])
     assert abs(a.mass - m) < 1e-9 * m and np.allclose(a.inertia, expect, rtol=1e-9, atol=1e-9), (a.mass, a.inertia)
     # explicit values win
-    cfg = load_config(None, ["target.kind=rigid", f"target.mesh={box}", "target.mass=10",
-                             "target.inertia=[1,2,2.5,0,0,0]", "target.centre_of_mass=[0.1,0,0]"])
+    cfg = load_config(
+        None,
+        [
+            "target.kind=rigid",
+            f"target.mesh={box}",
+            "target.mass=10",
+            "target.inertia=[1,2,2.5,0,0,0]",
+            "target.centre_of_mass=[0.1,0,0]",
+        ],
+    )
     a = resolve_target(cfg.target)
     assert a.mass == 10 and a.inertia[2, 2] == 2.5 and a.com[0] == 0.1
 
@@ -326,16 +386,18 @@ def test_target_input_errors_are_one_line(tmp_path):
     with pytest.raises(AssetError, match="target.mesh: no such file"):
         resolve_target(load_config(None, ["target.kind=rigid", "target.mesh=/no/such.stl", "target.density=1"]).target)
     with pytest.raises(AssetError, match="triangle inequality"):
-        resolve_target(load_config(None, ["target.kind=rigid", "target.asset=zenit2",
-                                          "target.inertia=[1,1,5,0,0,0]"]).target)
+        resolve_target(
+            load_config(None, ["target.kind=rigid", "target.asset=zenit2", "target.inertia=[1,1,5,0,0,0]"]).target
+        )
     import trimesh
 
     open_mesh = trimesh.creation.box((1, 1, 1))
     open_mesh.update_faces(np.arange(len(open_mesh.faces) - 2))
     open_mesh.export(str(tmp_path / "open.stl"))
     with pytest.raises(AssetError, match="not watertight"):
-        resolve_target(load_config(None, ["target.kind=rigid", f"target.mesh={tmp_path / 'open.stl'}",
-                                          "target.density=1"]).target)
+        resolve_target(
+            load_config(None, ["target.kind=rigid", f"target.mesh={tmp_path / 'open.stl'}", "target.density=1"]).target
+        )
     with pytest.raises(ConfigError, match="reference engine knows only the analytic cylinder"):
         from netsim.sim.simulate import make_engine
 
@@ -351,8 +413,15 @@ def test_decomposition_cache_hits_and_keys(tmp_path, monkeypatch):
     import trimesh
 
     mesh = trimesh.creation.box((1.0, 2.0, 3.0))
-    params = {"threshold": 0.1, "max_convex_hull": -1, "preprocess_mode": "off", "resolution": 500,
-              "decimate": True, "max_ch_vertex": 16, "seed": 0}
+    params = {
+        "threshold": 0.1,
+        "max_convex_hull": -1,
+        "preprocess_mode": "off",
+        "resolution": 500,
+        "decimate": True,
+        "max_ch_vertex": 16,
+        "seed": 0,
+    }
     first = decompose(mesh, params)
     stored = {f.name: f.stat().st_mtime_ns for f in first.folder.iterdir()}
 
@@ -365,7 +434,9 @@ def test_decomposition_cache_hits_and_keys(tmp_path, monkeypatch):
     assert {f.name: f.stat().st_mtime_ns for f in again.folder.iterdir()} == stored, "a cache hit rewrote the cache"
     for (v1, f1), (v2, f2) in zip(first.hulls, again.hulls, strict=True):
         # the same triangles, corner by corner (STL stores float32: 1e-6 m on a 3 m box)
-        assert np.allclose(np.asarray(v1)[f1], np.asarray(v2)[f2], rtol=0, atol=1e-6), "the cached hulls are not the computed ones"
+        assert np.allclose(np.asarray(v1)[f1], np.asarray(v2)[f2], rtol=0, atol=1e-6), (
+            "the cached hulls are not the computed ones"
+        )
     from netsim.targets.decompose import mesh_bytes
 
     assert cache_key(mesh_bytes(mesh), {**params, "seed": 1}) != first.manifest["key"]
@@ -377,7 +448,11 @@ def test_shipped_capture_configs_and_every_variant_load():
         cfg = load_config(ROOT / path)
         assert cfg.target.kind == "rigid"
         for name in cfg.variants:
-            v = load_config(ROOT / path, [], ["scenario2", name] if "scenario2" in cfg.variants and name.startswith("s2") else [name])
+            v = load_config(
+                ROOT / path,
+                [],
+                ["scenario2", name] if "scenario2" in cfg.variants and name.startswith("s2") else [name],
+            )
             assert v.variant
     for control in ("C1", "C2", "C3", "C4", "C5", "C6"):
         phases = load_config(ROOT / "configs/zenit_tether_controls.yaml", [f"winch.control={control}"]).winch.phases()
@@ -400,9 +475,20 @@ def test_net_on_a_free_tumbling_box_closed_system_books_and_replay(tmp_path):
     from netsim.replay.rerun_replay import build_recording
 
     box = _box_mesh(tmp_path)
-    cfg = load_config(None, [f"target.kind=rigid", f"target.mesh={box}", "target.density=100",
-                             "target.position=[0,0,-2.5]", "target.angular_velocity_deg_s=[0,0,5]",
-                             "sim.duration=3", "sim.timestep=1e-3", "output.period=0.01", "output.progress=false"])
+    cfg = load_config(
+        None,
+        [
+            "target.kind=rigid",
+            f"target.mesh={box}",
+            "target.density=100",
+            "target.position=[0,0,-2.5]",
+            "target.angular_velocity_deg_s=[0,0,5]",
+            "sim.duration=3",
+            "sim.timestep=1e-3",
+            "output.period=0.01",
+            "output.progress=false",
+        ],
+    )
     out = simulate(cfg, tmp_path / "run", progress=False)
     m = out.metrics
     assert m["status"] == "completed", m["message"]
@@ -436,13 +522,25 @@ def test_work_energy_books_of_a_target_tumbling_about_a_general_axis(tmp_path):
     from netsim import simulate
 
     box = _box_mesh(tmp_path)
-    cfg = load_config(None, ["target.kind=rigid", f"target.mesh={box}", "target.density=100",
-                             "target.position=[0,0,-2.5]", "target.angular_velocity_deg_s=[20,-10,15]",
-                             "sim.duration=3", "sim.timestep=1e-3", "output.period=0.01", "output.progress=false"])
+    cfg = load_config(
+        None,
+        [
+            "target.kind=rigid",
+            f"target.mesh={box}",
+            "target.density=100",
+            "target.position=[0,0,-2.5]",
+            "target.angular_velocity_deg_s=[20,-10,15]",
+            "sim.duration=3",
+            "sim.timestep=1e-3",
+            "output.period=0.01",
+            "output.progress=false",
+        ],
+    )
     m = simulate(cfg, tmp_path / "run", progress=False).metrics
     assert m["status"] == "completed" and m["max_target_contacts"] > 0, m
-    assert m["energy_balance_rel_error"] <= TUMBLE_ENERGY_RTOL, \
+    assert m["energy_balance_rel_error"] <= TUMBLE_ENERGY_RTOL, (
         f"energy balance {m['energy_balance_rel_error']:.2e} of E0 (tol {TUMBLE_ENERGY_RTOL:.0e})"
+    )
     assert m["momentum_drift_rel"] <= MOMENTUM_RTOL, f"momentum drift {m['momentum_drift_rel']:.2e}"
 
 
@@ -464,9 +562,18 @@ def test_contact_elastic_energy_closes_the_books_of_an_elastic_impact(tmp_path):
 
     box = _box_mesh(tmp_path)
     h, v0 = 1e-3, 2.0
-    net, scene = _target_scene([f"target.mesh={box}", "target.density=100", "target.fixed=true",
-                                "target.position=[0,0,-0.56]", f"sim.timestep={h}", "contact.mujoco_law=resolved",
-                                "contact.restitution_slope_al_net=0", f"contact.linear_reference_speed={v0}"])
+    net, scene = _target_scene(
+        [
+            f"target.mesh={box}",
+            "target.density=100",
+            "target.fixed=true",
+            "target.position=[0,0,-0.56]",
+            f"sim.timestep={h}",
+            "contact.mujoco_law=resolved",
+            "contact.restitution_slope_al_net=0",
+            f"contact.linear_reference_speed={v0}",
+        ]
+    )
     e = MujocoEngine(scene)
     m, d = e.model, e.data
     dof = m.body_dofadr[m.body("node_1").id]
@@ -486,7 +593,9 @@ def test_contact_elastic_energy_closes_the_books_of_an_elastic_impact(tmp_path):
         worst = max(worst, abs(ke + u - ke0 - u0) / ke0)
         deepest = max(deepest, (uc, ke))
     assert deepest[0] > 0.5 * ke0, f"the contact spring stored only {deepest[0]:.3g} J of the {ke0:.3g} J impact"
-    assert worst <= CONTACT_ENERGY_TOL, f"KE + potentials moved by {worst:.3f} of the impact energy (tol {CONTACT_ENERGY_TOL})"
+    assert worst <= CONTACT_ENERGY_TOL, (
+        f"KE + potentials moved by {worst:.3f} of the impact energy (tol {CONTACT_ENERGY_TOL})"
+    )
     assert abs(d.qvel[dof + 2] - v0) <= RESTITUTION_TOL * v0, f"rebound speed {d.qvel[dof + 2]:.4f} m/s against {v0}"
 
 
@@ -505,7 +614,11 @@ def _box_walls(lid: bool):
         parts.append(trimesh.creation.box(ext, trimesh.transformations.translation_matrix(c)))
     if lid:
         inner = s - 2 * t - 0.02
-        parts.append(trimesh.creation.box((inner, inner, t), trimesh.transformations.translation_matrix((0, 0, s / 2 - 0.02 - t / 2))))
+        parts.append(
+            trimesh.creation.box(
+                (inner, inner, t), trimesh.transformations.translation_matrix((0, 0, s / 2 - 0.02 - t / 2))
+            )
+        )
     return trimesh.util.concatenate(parts)
 
 
@@ -526,9 +639,14 @@ def test_reachable_solid_fills_a_sealed_cavity_and_keeps_an_open_one():
     sealed, _ = reachable_hulls(_box_walls(lid=True), REACHABLE_PARAMS, coacd)
     assert len(sealed) == 1, f"the sealed box gave {len(sealed)} hulls, not one"
     v = sealed[0][0]
-    assert np.allclose(v.min(axis=0), [-0.5, -0.5, -0.5], atol=REFIT_TOL_M) and \
-        np.allclose(v.max(axis=0), [0.5, 0.5, 0.5], atol=REFIT_TOL_M), (v.min(axis=0), v.max(axis=0))
+    assert np.allclose(v.min(axis=0), [-0.5, -0.5, -0.5], atol=REFIT_TOL_M) and np.allclose(
+        v.max(axis=0), [0.5, 0.5, 0.5], atol=REFIT_TOL_M
+    ), (v.min(axis=0), v.max(axis=0))
     opened, _ = reachable_hulls(_box_walls(lid=False), REACHABLE_PARAMS, coacd)
     inside = np.array([0.0, 0.0, 0.2])
-    holding = [k for k, (v, _) in enumerate(opened) if np.all(hull_halfspaces(v)[:, :3] @ inside + hull_halfspaces(v)[:, 3] <= 0)]
+    holding = [
+        k
+        for k, (v, _) in enumerate(opened)
+        if np.all(hull_halfspaces(v)[:, :3] @ inside + hull_halfspaces(v)[:, 3] <= 0)
+    ]
     assert not holding, f"hulls {holding} of {len(opened)} fill the open box's inside at {inside}"

@@ -1,5 +1,6 @@
 """Chaser, tether and winch: cable benchmarks, segment-count independence, winch modes,
 conservation of the whole system's momentum."""
+
 from pathlib import Path
 
 import numpy as np
@@ -37,19 +38,30 @@ def test_B1_B2_B4_pass():
     b1, b2, b4 = _measured(cable_B1()), _measured(cable_B2()), winch_B4()
     B1_TOL, B2_TOL, B4_TOL = 0.01, 0.02, 0.02  # relative
     for name, got, expected, tol in (
-            ("B1 elongation [m]", b1["elongation_m"], (1.0 * G + 0.01 * G / 2) / 100.0, B1_TOL),
-            ("B1 winch tension [N]", b1["tension_N"], (1.0 + 0.01) * G, B1_TOL),
-            ("B2 tip elongation [m]", b2["tip_elongation_m"], (1.0 * G + 1.0 * G / 2) / 100.0, B2_TOL),
-            ("B2 winch tension [N]", b2["max_tension_N"], (1.0 + 1.0) * G, B2_TOL),
-            ("B4 length rate [m/s]", b4.extra["length_rate_achieved_m_s"], -0.1, B4_TOL)):
+        ("B1 elongation [m]", b1["elongation_m"], (1.0 * G + 0.01 * G / 2) / 100.0, B1_TOL),
+        ("B1 winch tension [N]", b1["tension_N"], (1.0 + 0.01) * G, B1_TOL),
+        ("B2 tip elongation [m]", b2["tip_elongation_m"], (1.0 * G + 1.0 * G / 2) / 100.0, B2_TOL),
+        ("B2 winch tension [N]", b2["max_tension_N"], (1.0 + 1.0) * G, B2_TOL),
+        ("B4 length rate [m/s]", b4.extra["length_rate_achieved_m_s"], -0.1, B4_TOL),
+    ):
         assert _rel(got, expected) <= tol, f"{name}: {got:.6g} vs {expected:.6g} ({100 * _rel(got, expected):.3g} %)"
     assert b4.passed, "; ".join(c.line() for c in b4.checks)
 
 
 def _run(tmp_path, name, overrides, duration=4.0):
-    cfg = load_config(CONFIGS / "deploy_5m.yaml", [
-        "tether.enabled=true", "sim.thread_law=predictive", "sim.timestep=2e-4", f"sim.duration={duration}",
-        "tether.segment_length=0.5", "tether.max_length=20", "output.period=0.01", *overrides])
+    cfg = load_config(
+        CONFIGS / "deploy_5m.yaml",
+        [
+            "tether.enabled=true",
+            "sim.thread_law=predictive",
+            "sim.timestep=2e-4",
+            f"sim.duration={duration}",
+            "tether.segment_length=0.5",
+            "tether.max_length=20",
+            "output.period=0.01",
+            *overrides,
+        ],
+    )
     run = simulate(cfg, tmp_path / name, progress=False)
     assert run.result.status == "completed", run.result.message
     return run, read_log(tmp_path / name / "run.mcap")
@@ -62,23 +74,30 @@ def free_run(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def locked_run(tmp_path_factory):
-    return _run(tmp_path_factory.mktemp("locked"), "locked",
-                ["winch.control=D2", "winch.switch_time=2.0"])
+    return _run(tmp_path_factory.mktemp("locked"), "locked", ["winch.control=D2", "winch.switch_time=2.0"])
 
 
 @pytest.fixture(scope="module")
 def rate_run(tmp_path_factory):
     """Free spooling, then paying out at 0.2 m/s once the net's centre flies away faster than that
     (from ~2.2 s): the tether is taut, so its length at the winch follows the command."""
-    return _run(tmp_path_factory.mktemp("rate"), "rate",
-                ["winch.schedule=[{start: 0, mode: free}, {start: 2.5, mode: rate, rate: 0.2}]"], duration=5.0)
+    return _run(
+        tmp_path_factory.mktemp("rate"),
+        "rate",
+        ["winch.schedule=[{start: 0, mode: free}, {start: 2.5, mode: rate, rate: 0.2}]"],
+        duration=5.0,
+    )
 
 
 @pytest.fixture(scope="module")
 def reel_in_run(tmp_path_factory):
     """Free spooling, then reeling in at 1 m/s: beads go back onto the drum."""
-    return _run(tmp_path_factory.mktemp("reelin"), "reelin",
-                ["winch.schedule=[{start: 0, mode: free}, {start: 3.0, mode: rate, rate: -1.0}]"], duration=5.0)
+    return _run(
+        tmp_path_factory.mktemp("reelin"),
+        "reelin",
+        ["winch.schedule=[{start: 0, mode: free}, {start: 3.0, mode: rate, rate: -1.0}]"],
+        duration=5.0,
+    )
 
 
 MOMENTUM_TOL = 1e-9
@@ -115,7 +134,8 @@ def test_locked_means_zero_rate(locked_run):
     length = log.channel("winch")["length_m"][after]  # the drum's position: the paid-out length
     compliance = 2.0 * t["winch_tension_N"][after].max() / load_config(CONFIGS / "deploy_5m.yaml").winch.servo_stiffness
     assert np.ptp(length) <= compliance, (
-        f"locked winch length varied by {np.ptp(length):.3g} m > 2 T_max / K_s = {compliance:.3g} m")
+        f"locked winch length varied by {np.ptp(length):.3g} m > 2 T_max / K_s = {compliance:.3g} m"
+    )
     assert t["max_tension_N"][after].max() > 0, "the locked tether holds the net back"
 
 
@@ -127,7 +147,8 @@ def test_commanded_rate_is_followed(rate_run):
     assert gap < 0.01, f"the line must stay (nearly) straight for this check: span differs by {gap:.3g} m"
     assert log.channel("tether")["winch_tension_N"][after].max() > 0
     assert m["winch_rate_error_rel"] <= 0.02, (
-        f"achieved {m['winch_rate_achieved_m_s']:.4f} m/s for a {m['winch_rate_commanded_m_s']} m/s command")
+        f"achieved {m['winch_rate_achieved_m_s']:.4f} m/s for a {m['winch_rate_commanded_m_s']} m/s command"
+    )
 
 
 def test_tether_changes_the_deployment(free_run, locked_run):
@@ -157,12 +178,16 @@ def test_cantilever_B3_all_variants(segments):
     0.8 m, to 2 % (linear theory; the 30 N case, 20 % of the length, is reported only)."""
     B3_TOL = 0.02  # relative
     c = _measured(cable_B3(segments))
-    for quantity, F, L in (("tip_deflection_m", 10.0, 1.0), ("tip_deflection_4N_m", 4.0, 1.0),
-                           ("tip_deflection_L0.8m_m", 10.0, 0.8)):
+    for quantity, F, L in (
+        ("tip_deflection_m", 10.0, 1.0),
+        ("tip_deflection_4N_m", 4.0, 1.0),
+        ("tip_deflection_L0.8m_m", 10.0, 0.8),
+    ):
         expected = F * L**3 / (3 * 50.0)
         assert _rel(c[quantity], expected) <= B3_TOL, (
             f"{segments} segments, {F:g} N on {L:g} m: tip deflection {c[quantity]:.6g} m vs {expected:.6g} m "
-            f"({100 * _rel(c[quantity], expected):.3g} %)")
+            f"({100 * _rel(c[quantity], expected):.3g} %)"
+        )
 
 
 RELEASE_ENERGY_TOL = 1e-6  # of E0: the kinetic energy all releases and stows on a turning drum add together
@@ -175,10 +200,18 @@ def drum_runs(tmp_path_factory):
     base = tmp_path_factory.mktemp("drum")
     return {
         "free_run": _run(base, "free", ["winch.control=D1", "winch.spool=drum"]),
-        "rate_run": _run(base, "rate", ["winch.schedule=[{start: 0, mode: free}, {start: 2.5, mode: rate, rate: 0.2}]",
-                                        "winch.spool=drum"], duration=5.0),
-        "reel_in_run": _run(base, "reelin", ["winch.schedule=[{start: 0, mode: free}, {start: 3.0, mode: rate, rate: -1.0}]",
-                                             "winch.spool=drum"], duration=5.0),
+        "rate_run": _run(
+            base,
+            "rate",
+            ["winch.schedule=[{start: 0, mode: free}, {start: 2.5, mode: rate, rate: 0.2}]", "winch.spool=drum"],
+            duration=5.0,
+        ),
+        "reel_in_run": _run(
+            base,
+            "reelin",
+            ["winch.schedule=[{start: 0, mode: free}, {start: 3.0, mode: rate, rate: -1.0}]", "winch.spool=drum"],
+            duration=5.0,
+        ),
     }
 
 
@@ -195,15 +228,19 @@ def test_energy_books_close(case, spool, request):
     carries are booked, and together they are a loss (>= 0). Drum: a release moves exactly its share
     of the drum's spin energy into the bead, so releases add no energy; a stow can only lose."""
     m = _books(case, spool, request)
-    assert m["energy_balance_rel_error"] <= 1e-5, f"{case}/{spool}: work-energy balance off by {m['energy_balance_rel_error']:.3g}"
+    assert m["energy_balance_rel_error"] <= 1e-5, (
+        f"{case}/{spool}: work-energy balance off by {m['energy_balance_rel_error']:.3g}"
+    )
     assert m["mechanical_energy_rise_at_releases_rel"] <= ENERGY_RISE_TOL, (
-        f"{case}/{spool}: the books gained {m['mechanical_energy_rise_at_releases_rel']:.3g} E0 at bead releases/stows")
+        f"{case}/{spool}: the books gained {m['mechanical_energy_rise_at_releases_rel']:.3g} E0 at bead releases/stows"
+    )
     assert m["momentum_drift_rel"] <= MOMENTUM_TOL, f"{case}/{spool}: momentum drifted by {m['momentum_drift_rel']:.3g}"
     if spool == "static":
         assert m["pickup_loss_rel"] > 0.0, f"{case}: the pick-up booked a gain of {-m['pickup_loss_rel']:.3g} E0"
     else:
         assert m["release_energy_gained_rel"] <= RELEASE_ENERGY_TOL, (
-            f"{case}/drum: bead releases/stows added {m['release_energy_gained_rel']:.3g} E0 of kinetic energy")
+            f"{case}/drum: bead releases/stows added {m['release_energy_gained_rel']:.3g} E0 of kinetic energy"
+        )
 
 
 @pytest.mark.parametrize("spool", ["static", "drum"])
@@ -212,14 +249,21 @@ def test_mechanical_energy_never_rises(case, spool, request):
     """The books (kinetic + strain energy, less the motor's work, plus the booked pick-up loss) never
     rise by more than ENERGY_RISE_TOL E0 over their running minimum: damping only takes energy out."""
     if case == "reel_in_run" and spool == "static":
-        request.applymarker(pytest.mark.xfail(strict=True, reason=(
-            "known: reeling in at 1 m/s the line snaps taut between stows and a released segment's strain "
-            "readout (EA/l delta^2/2) at one sample exceeds what its row delivered (1.1e-3 E0); the drum case "
-            "passes since the reel piece reads F delta/2; the exact balance closes to 3e-6")))
+        request.applymarker(
+            pytest.mark.xfail(
+                strict=True,
+                reason=(
+                    "known: reeling in at 1 m/s the line snaps taut between stows and a released segment's strain "
+                    "readout (EA/l delta^2/2) at one sample exceeds what its row delivered (1.1e-3 E0); the drum case "
+                    "passes since the reel piece reads F delta/2; the exact balance closes to 3e-6"
+                ),
+            )
+        )
     m = _books(case, spool, request)
     assert m["mechanical_energy_max_rise_rel"] <= ENERGY_RISE_TOL, (
         f"{case}/{spool}: mechanical energy (less motor work, plus booked losses) rose by "
-        f"{m['mechanical_energy_max_rise_rel']:.3g} E0")
+        f"{m['mechanical_energy_max_rise_rel']:.3g} E0"
+    )
 
 
 def test_static_spool_pickup_matches_quadrature():
@@ -237,18 +281,30 @@ def test_static_spool_pickup_matches_quadrature():
     # static spool: 1 kg pulled by 10 N off a spool of 0.1 kg (m_d = m_w / 2 = 0.05 kg), rho_l = 0.1 kg/m, 0.5 m
     # out at rest: (m + m_d + rho_l L) v' = F - rho_l v^2, the loss rho_l / 2 int v^3 dt
     F, m, m_d, rho = 10.0, 1.0, 0.05, 0.1
-    sol = solve_ivp(lambda t, y: [y[1], (F - rho * y[1] ** 2) / (m + m_d + rho * y[0]), 0.5 * rho * y[1] ** 3],
-                    (0.0, 2.0), [0.5, 0.0, 0.0], method="DOP853", rtol=1e-11, atol=1e-12)
+    sol = solve_ivp(
+        lambda t, y: [y[1], (F - rho * y[1] ** 2) / (m + m_d + rho * y[0]), 0.5 * rho * y[1] ** 3],
+        (0.0, 2.0),
+        [0.5, 0.0, 0.0],
+        method="DOP853",
+        rtol=1e-11,
+        atol=1e-12,
+    )
     L_exp, v_exp, loss_exp = sol.y[:, -1]
     # turning drum: its equation's quadrature (spool_payout_ode's docstring; DOP853 at rtol 1e-11) for the
     # default 0.1 kg drum with the cable wound on it: 7.7116 m and 7.0625 m/s at 2 s, no loss
-    for quantity, expected in (("static_paid_out_length_m", L_exp), ("static_payout_speed_m_s", v_exp),
-                               ("static_pickup_loss_J", loss_exp), ("drum_paid_out_length_m", 7.711625),
-                               ("drum_payout_speed_m_s", 7.062513)):
+    for quantity, expected in (
+        ("static_paid_out_length_m", L_exp),
+        ("static_payout_speed_m_s", v_exp),
+        ("static_pickup_loss_J", loss_exp),
+        ("drum_paid_out_length_m", 7.711625),
+        ("drum_payout_speed_m_s", 7.062513),
+    ):
         assert _rel(c[quantity], expected) <= SPOOL_TOL, (
-            f"{quantity}: {c[quantity]:.6g} vs {expected:.6g} ({100 * _rel(c[quantity], expected):.3g} %)")
+            f"{quantity}: {c[quantity]:.6g} vs {expected:.6g} ({100 * _rel(c[quantity], expected):.3g} %)"
+        )
     assert c["drum_release_energy_abs_J"] <= SPOOL_TOL * loss_exp, (
-        f"bead releases off the drum booked {c['drum_release_energy_abs_J']:.3g} J (the static loss is {loss_exp:.3g} J)")
+        f"bead releases off the drum booked {c['drum_release_energy_abs_J']:.3g} J (the static loss is {loss_exp:.3g} J)"
+    )
     L = r.values["static_paid_out_length_m"]
     assert r.values["static_paid_out_length_ode_without_pickup_force_m"] > 1.1 * L
 
@@ -259,9 +315,16 @@ def test_released_bead_leaves_at_reel_speed():
     bodies' momentum is unchanged by the release)."""
     from netsim.sim.simulate import make_engine
 
-    cfg = load_config(CONFIGS / "deploy_5m.yaml", [
-        "tether.enabled=true", "sim.timestep=1e-3", "tether.segment_length=0.5", "tether.max_length=20",
-        "winch.control=D6"])
+    cfg = load_config(
+        CONFIGS / "deploy_5m.yaml",
+        [
+            "tether.enabled=true",
+            "sim.timestep=1e-3",
+            "tether.segment_length=0.5",
+            "tether.max_length=20",
+            "winch.control=D6",
+        ],
+    )
     _, engine, _ = make_engine(cfg)
     engine.advance(300)
     tether, winch, chaser = engine.component("tether"), engine.component("winch"), engine.component("chaser")
@@ -275,7 +338,9 @@ def test_released_bead_leaves_at_reel_speed():
     prev = tether.bead_positions()[-2] if k else tether.node_position()
     e = (prev - port) / np.linalg.norm(prev - port)
     v_rel = tether._bead_velocity(k) - v_port
-    assert np.allclose(v_rel, speed * e, rtol=0, atol=1e-12), f"bead left at {v_rel} m/s, drum {speed:.4f} m/s along {e}"
+    assert np.allclose(v_rel, speed * e, rtol=0, atol=1e-12), (
+        f"bead left at {v_rel} m/s, drum {speed:.4f} m/s along {e}"
+    )
     dp = float(np.linalg.norm(engine.system_momentum() - p_before))
     assert dp <= 1e-12 * max(1.0, float(np.linalg.norm(p_before))), f"the release changed the momentum by {dp:.3g} N s"
 
@@ -286,12 +351,20 @@ def _stand_run(pull, motor_force_limit, schedule, duration=1.0):
     from netsim.config import TetherConfig, WinchConfig
     from netsim.verify.cable import _ConstantPull, _run, _tip
 
-    tether = TetherConfig(enabled=True, radius=1e-3, young_modulus=1e10, max_length=0.0, segment_length=2.0,
-                          bending=False, attach_node=1)
+    tether = TetherConfig(
+        enabled=True, radius=1e-3, young_modulus=1e10, max_length=0.0, segment_length=2.0, bending=False, attach_node=1
+    )
     winch = WinchConfig(schedule=schedule, motor_force_limit=motor_force_limit, mass=2.0, radius=0.1)
     # the load 1.5 m out: above the reel-in end stop (min(L0, l_s / 2) = 1 m)
-    engine, sink, _ = _run(_tip([0.0, 0.0, -1.5], 0.2), tether, winch, 1e-3, duration, gravity=(0.0, 0.0, 0.0),
-                           extra_controllers=[_ConstantPull([0.0, 0.0, -pull])])
+    engine, sink, _ = _run(
+        _tip([0.0, 0.0, -1.5], 0.2),
+        tether,
+        winch,
+        1e-3,
+        duration,
+        gravity=(0.0, 0.0, 0.0),
+        extra_controllers=[_ConstantPull([0.0, 0.0, -pull])],
+    )
     t = np.array([s.t for s in sink.samples])
     L = sink.series("winch", "length_m")
     slip = sink.series("winch", "slipping")
@@ -310,7 +383,9 @@ def test_motor_force_limit_slips():
     t, L, slip = _stand_run(50.0, 20.0, schedule, duration=0.3)
     assert slip[t > 0.05].all(), "against 50 N a 20 N motor must slip"
     a = 2.0 * np.polyfit(t[t > 0.05], L[t > 0.05], 2)[0]
-    assert abs(a - 25.0) / 25.0 <= 1e-2, f"slipping drum accelerates at {a:.3f} m/s^2, expected (50 - 20)/(1 + 0.2) = 25"
+    assert abs(a - 25.0) / 25.0 <= 1e-2, (
+        f"slipping drum accelerates at {a:.3f} m/s^2, expected (50 - 20)/(1 + 0.2) = 25"
+    )
 
 
 @pytest.fixture(scope="module")
@@ -327,7 +402,8 @@ def test_s3_d6_books(s3_d6_run):
     assert m["momentum_drift_rel"] <= MOMENTUM_TOL, f"S3 D6: momentum drifted by {m['momentum_drift_rel']:.3g}"
     assert m["tether_length_final_m"] >= 0.1 + 2.0 * 3.0 - 0.05, f"paid out {m['tether_length_final_m']:.3f} m in 3 s"
     assert m["mechanical_energy_rise_at_releases_rel"] <= ENERGY_RISE_TOL, (
-        f"S3 D6: releases raised the books by {m['mechanical_energy_rise_at_releases_rel']:.3g} E0")
+        f"S3 D6: releases raised the books by {m['mechanical_energy_rise_at_releases_rel']:.3g} E0"
+    )
     assert m["mujoco_warnings"] == 0
 
 
@@ -345,12 +421,33 @@ def test_pd_on_tension_settles_at_the_analytic_rate():
         from netsim.config import TetherConfig, WinchConfig
         from netsim.verify.cable import _ConstantPull, _run, _tip
 
-        tether = TetherConfig(enabled=True, radius=1e-3, young_modulus=1e10, max_length=0.0, segment_length=2.0,
-                              bending=False, attach_node=1)
-        winch = WinchConfig(schedule=schedule, mass=2.0, radius=0.1, pd_quantity="tether_tension",
-                            pd_setpoint=T_set, pd_kp=kp, tension_limit=limit)
-        _, sink, _ = _run(_tip([0.0, 0.0, -1.5], 0.2), tether, winch, 1e-3, 2.0, gravity=(0.0, 0.0, 0.0),
-                          extra_controllers=[_ConstantPull([0.0, 0.0, -F])])
+        tether = TetherConfig(
+            enabled=True,
+            radius=1e-3,
+            young_modulus=1e10,
+            max_length=0.0,
+            segment_length=2.0,
+            bending=False,
+            attach_node=1,
+        )
+        winch = WinchConfig(
+            schedule=schedule,
+            mass=2.0,
+            radius=0.1,
+            pd_quantity="tether_tension",
+            pd_setpoint=T_set,
+            pd_kp=kp,
+            tension_limit=limit,
+        )
+        _, sink, _ = _run(
+            _tip([0.0, 0.0, -1.5], 0.2),
+            tether,
+            winch,
+            1e-3,
+            2.0,
+            gravity=(0.0, 0.0, 0.0),
+            extra_controllers=[_ConstantPull([0.0, 0.0, -F])],
+        )
         t = np.array([s.t for s in sink.samples])
         L = sink.series("winch", "length_m")
         return t, L
@@ -358,7 +455,8 @@ def test_pd_on_tension_settles_at_the_analytic_rate():
     t, L = run(None)
     rate = np.polyfit(t[t > 1.0], L[t > 1.0], 1)[0]
     assert abs(rate - kp * (F - T_set)) <= 1e-3 * kp * (F - T_set), (
-        f"PD pay-out {rate:.5f} m/s, expected K_P (F - T_set) = {kp * (F - T_set):.5f} m/s")
+        f"PD pay-out {rate:.5f} m/s, expected K_P (F - T_set) = {kp * (F - T_set):.5f} m/s"
+    )
     t, L = run(8.0)
     locked_rate = np.polyfit(t[t > 1.0], L[t > 1.0], 1)[0]
     assert locked_rate <= 0.25 * rate, f"with the tension lock the drum still paid out {locked_rate:.4f} m/s"

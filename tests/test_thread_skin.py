@@ -1,12 +1,13 @@
 """The threads' collision skin (net.thread_contact: skin, docs/notes/cable_net.md): a lumped net shot at a thin
 blade that lies between two columns of knots. With the knots alone the threads cut through it; with the
 skin they are caught, no deeper than the contact law lets a knot in, and the books stay closed."""
+
 from __future__ import annotations
 
 import pytest
 
 BLADE_M = (0.02, 6.0, 0.6)  # x, y, z: 2 cm thick, across the whole net, between the columns at x = -/+0.5 m
-SKIN_DEPTH_TOL_M = 0.02     # the deepest point of a thread inside the blade, with the skin
+SKIN_DEPTH_TOL_M = 0.02  # the deepest point of a thread inside the blade, with the skin
 #: the exact work-energy balance closes to the constraint solver's residual: 2e-11 of E0 with the skin at the
 #: knots' capped stiffness, 1.5e-9 with its implicit rows (stiff: the default cg stops at 20 iterations), measured
 ENERGY_BALANCE_TOL = 1e-8
@@ -24,9 +25,20 @@ def blade_runs(tmp_path_factory):
     trimesh.creation.box(BLADE_M).export(str(mesh))
     out = {}
     for contact in ("knots", "skin"):
-        cfg = load_config(None, ["target.kind=rigid", f"target.mesh={mesh}", "target.fixed=true", "target.density=2700",
-                                 "target.position=[0,0,-2.3]", "sim.duration=4", "sim.timestep=1e-3",
-                                 "output.period=0.01", f"net.thread_contact={contact}"])
+        cfg = load_config(
+            None,
+            [
+                "target.kind=rigid",
+                f"target.mesh={mesh}",
+                "target.fixed=true",
+                "target.density=2700",
+                "target.position=[0,0,-2.3]",
+                "sim.duration=4",
+                "sim.timestep=1e-3",
+                "output.period=0.01",
+                f"net.thread_contact={contact}",
+            ],
+        )
         from netsim.log.reader import read_log
 
         run = simulate(cfg, root / contact, progress=False).metrics
@@ -57,7 +69,8 @@ def test_the_skin_catches_the_threads(blade_runs):
     # sides hang lower: the knots' centroid ends below it)
     assert m["net_top_z_final_m"] > BLADE_BOTTOM_M, m["net_top_z_final_m"]
     assert m["thread_penetration_max_m"] <= SKIN_DEPTH_TOL_M, (
-        f"a thread went {m['thread_penetration_max_m']:.3f} m into the blade (tolerance {SKIN_DEPTH_TOL_M} m)")
+        f"a thread went {m['thread_penetration_max_m']:.3f} m into the blade (tolerance {SKIN_DEPTH_TOL_M} m)"
+    )
     assert m["energy_balance_rel_error"] <= ENERGY_BALANCE_TOL, m["energy_balance_rel_error"]
 
 
@@ -92,8 +105,16 @@ def _pressed_slide_energy_gain(boxes, load_g: float, ends: str) -> float:
     from netsim.verify.skin_edge import slide_energy_gain
 
     radius, row = ENDS[ends]
-    rise, _ = slide_energy_gain(_skin(), boxes, timestep=2e-3, gravity=-9.81 * load_g, slide_s=0.9, shift_x=-0.7,
-                                end_sphere_radius=radius, end_row=row)
+    rise, _ = slide_energy_gain(
+        _skin(),
+        boxes,
+        timestep=2e-3,
+        gravity=-9.81 * load_g,
+        slide_s=0.9,
+        shift_x=-0.7,
+        end_sphere_radius=radius,
+        end_row=row,
+    )
     return rise
 
 
@@ -114,13 +135,17 @@ def test_a_pressed_thread_releases_no_more_than_its_contacts_hold(overlap_m, loa
     release more than they hold; the gain is bounded by that elastic energy, measured on one face at rest."""
     from netsim.verify.skin_edge import pressed_elastic_energy
 
-    boxes = ONE_FACE if overlap_m is None else (
-        (1.0, 2.0, 0.5, -1.1, 0.0, -0.5), (0.5, 2.0, 0.5, 0.4 - overlap_m, 0.0, -0.5))
+    boxes = (
+        ONE_FACE
+        if overlap_m is None
+        else ((1.0, 2.0, 0.5, -1.1, 0.0, -0.5), (0.5, 2.0, 0.5, 0.4 - overlap_m, 0.0, -0.5))
+    )
     radius, row = ENDS[ends]
     held = pressed_elastic_energy(_skin(), 2e-3, -9.81 * load_g, end_sphere_radius=radius, end_row=row)
     gain = _pressed_slide_energy_gain(boxes, load_g, ends)
-    assert gain <= held, (f"the pressed slide gained {gain:.3g} of its slide energy, more than the {held:.3g} its "
-                          f"contacts hold at rest")
+    assert gain <= held, (
+        f"the pressed slide gained {gain:.3g} of its slide energy, more than the {held:.3g} its contacts hold at rest"
+    )
 
 
 def test_a_bare_skin_on_a_mesh_face_gets_one_contact():
@@ -161,14 +186,18 @@ def test_a_thread_met_within_a_step_is_stopped_at_the_surface(speed, start_gap):
     h = 2e-3
     reach_speed = 1.0
     sink, rebound = drop_on_ridge(_skin(), h, speed, margin=reach_speed * h, start_gap=start_gap)
-    assert sink <= SPECULATIVE_SINK_TOL_M, (f"at {speed} m/s from {start_gap * 1e3:.1f} mm the skin sank "
-                                            f"{sink * 1e3:.4f} mm (tolerance {SPECULATIVE_SINK_TOL_M * 1e3} mm)")
+    assert sink <= SPECULATIVE_SINK_TOL_M, (
+        f"at {speed} m/s from {start_gap * 1e3:.1f} mm the skin sank "
+        f"{sink * 1e3:.4f} mm (tolerance {SPECULATIVE_SINK_TOL_M * 1e3} mm)"
+    )
     assert rebound <= SPECULATIVE_REBOUND_TOL, f"it rebounded at {rebound:.3g} of its approach speed"
     late_sink, late_rebound = drop_on_ridge(_skin(), h, speed, margin=0.0, start_gap=start_gap)
     # the step that carries it in ends this deep, before any row exists
     expected = speed * h - (start_gap % (speed * h))
-    assert late_sink >= 0.99 * expected, (f"without the margin the skin sank only {late_sink * 1e3:.3f} mm, "
-                                          f"not the {expected * 1e3:.3f} mm of a contact found a step late")
+    assert late_sink >= 0.99 * expected, (
+        f"without the margin the skin sank only {late_sink * 1e3:.3f} mm, "
+        f"not the {expected * 1e3:.3f} mm of a contact found a step late"
+    )
     assert late_rebound >= 0.3, f"without the margin it rebounded at only {late_rebound:.3g} of its approach speed"
 
 
@@ -182,7 +211,9 @@ def test_the_headline_finds_its_skin_contacts_before_they_touch():
     from netsim.sim.simulate import make_engine
 
     cfg = load_config("configs/zenit.yaml", ["sim.duration=0.01"])
-    assert cfg.net.thread_contact == "skin" and cfg.contact.skin_reach_speed > 0, "the headline's skin is not speculative"
+    assert cfg.net.thread_contact == "skin" and cfg.contact.skin_reach_speed > 0, (
+        "the headline's skin is not speculative"
+    )
     net, engine, _ = make_engine(cfg)
     m = engine.model
     margin = cfg.contact.skin_reach_speed * cfg.sim.timestep

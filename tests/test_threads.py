@@ -1,4 +1,5 @@
 """One thread in MuJoCo against analytic values (netsim verify cases)."""
+
 import numpy as np
 import pytest
 
@@ -21,7 +22,9 @@ def test_hanging_mass_static_elongation(law, h):
     c = _measured(r)
     elongation, tension = 1.0 * G * 1.0 / 100.0, 1.0 * G
     err = abs(c["elongation_m"] - elongation) / elongation
-    assert err <= STATIC_TOL, f"{law}, h = {h:g}: elongation {c['elongation_m']:.6g} m vs {elongation:.6g} m ({100 * err:.3g} %)"
+    assert err <= STATIC_TOL, (
+        f"{law}, h = {h:g}: elongation {c['elongation_m']:.6g} m vs {elongation:.6g} m ({100 * err:.3g} %)"
+    )
     err = abs(c["tension_N"] - tension) / tension
     assert err <= STATIC_TOL, f"{law}, h = {h:g}: tension {c['tension_N']:.6g} N vs {tension:.6g} N ({100 * err:.3g} %)"
     assert r.passed, "; ".join(c.line() for c in r.checks)
@@ -52,17 +55,22 @@ def test_thread_pair_tension_law_and_motion(law, h):
     c = _measured(r)
     x_peak, v_rebound = _kelvin_voigt_snap(1.0, 2.0, 100.0, 2.0, 1.0)
     err = abs(c["max_elongation_m"] - x_peak) / x_peak
-    assert err <= PAIR_MOTION_TOL, f"{law}: peak stretch {c['max_elongation_m']:.6g} m vs {x_peak:.6g} m ({100 * err:.3g} %)"
+    assert err <= PAIR_MOTION_TOL, (
+        f"{law}: peak stretch {c['max_elongation_m']:.6g} m vs {x_peak:.6g} m ({100 * err:.3g} %)"
+    )
     err = abs(c["rebound_velocity_m_s"] - v_rebound) / abs(v_rebound)
-    assert err <= PAIR_MOTION_TOL, (f"{law}: rebound {c['rebound_velocity_m_s']:.6g} m/s vs {v_rebound:.6g} m/s "
-                                    f"({100 * err:.3g} %)")
+    assert err <= PAIR_MOTION_TOL, (
+        f"{law}: rebound {c['rebound_velocity_m_s']:.6g} m/s vs {v_rebound:.6g} m/s ({100 * err:.3g} %)"
+    )
     assert c["tension_law_max_rel_error"] <= TENSION_MAPPING_TOL, (
-        f"{law}: the tension departs from k dl + c v by {c['tension_law_max_rel_error']:.3g} of its peak")
+        f"{law}: the tension departs from k dl + c v by {c['tension_law_max_rel_error']:.3g} of its peak"
+    )
     assert r.passed, "; ".join(c.line() for c in r.checks)
 
 
-@pytest.mark.parametrize("x0,v0", [(-1e-4, -0.01), (-1e-4, 0.0), (-1e-4, 0.02)],
-                         ids=["going-slack", "still", "approaching-slowly"])
+@pytest.mark.parametrize(
+    "x0,v0", [(-1e-4, -0.01), (-1e-4, 0.0), (-1e-4, 0.02)], ids=["going-slack", "still", "approaching-slowly"]
+)
 def test_reach_and_retry_rows_meet_an_impulse_within_the_step(x0, v0):
     """A slack thread (x = -0.1 mm) that a force within the step carries taut: with the predictive law's
     reach, or with its retry, the row acts in that step with backward Euler's force,
@@ -92,14 +100,15 @@ def test_reach_and_retry_rows_meet_an_impulse_within_the_step(x0, v0):
         d = engine.data
         d.xfrc_applied[mujoco.mj_name2id(engine.model, mujoco.mjtObj.mjOBJ_BODY, names.node_body(1)), 0] = F
         engine.advance(1)
-        rows = d.efc_type[:d.nefc] == mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON
-        force = float(d.efc_force[:d.nefc][rows].sum())
+        rows = d.efc_type[: d.nefc] == mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON
+        force = float(d.efc_force[: d.nefc][rows].sum())
         p = engine.positions()
         results[mode] = (force, float(p[1, 0] - p[0, 0] - L0), p.copy(), engine.retried_steps, float(d.time))
     for mode in ("reach", "retry"):
         force, stretch_end = results[mode][:2]
-        assert expected > 0 and abs(force - expected) <= 1e-9 * expected, \
+        assert expected > 0 and abs(force - expected) <= 1e-9 * expected, (
             f"{mode} row force {force!r} N against backward Euler's {expected!r} N"
+        )
         assert stretch_end > 0, "the case must end the step taut"
     assert results["retry"][3] == 1 and results["reach"][3] == 0, "the retry takes the step exactly once more"
     assert results["retry"][4] == results["none"][4] == h, "a retried step starts again from the saved time"
@@ -127,13 +136,17 @@ def _spinning_section_energy_gain(h: float, turning: bool, duration: float = 1.0
 
     l0, m, K, v = 0.125, 2e-3, 4.4e5, 3.0
     net = _two_nodes([[-l0 / 2, 0, 0], [l0 / 2, 0, 0]], [[0, -v, 0], [0, v, 0]], [m, m], [False, False], K, 0.0, l0)
-    engine = MujocoEngine(build_scene(net, SceneSettings(timestep=h, thread_law="predictive", solver="newton",
-                                                         solver_tolerance=1e-12),
-                                      [NetComponent(net, "predictive", h, turning=turning)]))
+    engine = MujocoEngine(
+        build_scene(
+            net,
+            SceneSettings(timestep=h, thread_law="predictive", solver="newton", solver_tolerance=1e-12),
+            [NetComponent(net, "predictive", h, turning=turning)],
+        )
+    )
     engine.advance(int(round(duration / h)))
     x, u = engine.positions(), engine.velocities()
     stretch = max(float(np.linalg.norm(x[1] - x[0])) - l0, 0.0)
-    return (0.5 * m * float((u ** 2).sum()) + 0.5 * K * stretch ** 2) / (m * v * v) - 1.0
+    return (0.5 * m * float((u**2).sum()) + 0.5 * K * stretch**2) / (m * v * v) - 1.0
 
 
 def test_a_spinning_section_keeps_its_energy_with_the_turning_term():
@@ -146,7 +159,8 @@ def test_a_spinning_section_keeps_its_energy_with_the_turning_term():
     assert plain[1e-3] > 30 * TURNING_ENERGY_TOL, f"the linearised row gains only {plain[1e-3]:.3g}: no effect to fix"
     assert abs(turned[1e-3]) <= TURNING_ENERGY_TOL, (
         f"with the turning term the section still gains {turned[1e-3]:.3g} of its energy in 1 s at 1 ms "
-        f"(tolerance {TURNING_ENERGY_TOL:g}; without it {plain[1e-3]:.3g})")
+        f"(tolerance {TURNING_ENERGY_TOL:g}; without it {plain[1e-3]:.3g})"
+    )
     # the order in h: without the term a halved step gains ~16x less (h^4), with it ~4x (h^2)
     assert plain[1e-3] / plain[5e-4] > 10, plain
     assert 2.5 < turned[1e-3] / turned[5e-4] < 8, turned
