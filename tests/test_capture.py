@@ -1,4 +1,4 @@
-"""The capture assessment (netsim/metrics/capture.py) on constructed logs whose answers are known by
+"""The capture assessment (netsim/metrics/capture/) on constructed logs whose answers are known by
 design: envelopment and its duration, slip-off, fly-away, the distal-plane intervals of a rotating
 target, closure about a cylinder's axis."""
 

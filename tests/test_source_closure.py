@@ -7,7 +7,8 @@ import pytest
 
 from netsim import load_config, read_log, simulate
 from netsim.components.closing import SourceClosure
-from netsim.metrics.capture import _hull_equations, capture_quality, surface_samples
+from netsim.metrics.capture import capture_quality, surface_samples
+from netsim.metrics.capture.envelopment import _hull_equations
 
 CONFIGS = Path(__file__).resolve().parents[1] / "configs"
 MOMENTUM_TOL = 1e-9

@@ -159,7 +159,7 @@ class TargetConfig(ConfigModel):
 
 
 class CaptureConfig(ConfigModel):
-    """Thresholds of the capture assessment (docs/models/metrics.md "Capture"; netsim/metrics/capture.py)."""
+    """Thresholds of the capture assessment (docs/models/metrics.md "Capture"; netsim/metrics/capture/)."""
 
     closure_time_required: float = Field(
         10.0, gt=0, description="an envelopment at least this long is 'sufficient for closure' [s]"
