@@ -62,6 +62,7 @@ def test_cable_net_is_the_lumped_net_cut_into_sections(sections, mass):
     np.testing.assert_allclose(cable.rest_length.reshape(K, sections).sum(axis=1), lumped.rest_length, rtol=1e-12)
 
 
+@pytest.mark.slow  # a scenario-length run or a process-kill regression: the slow tier
 def test_cable_net_in_mujoco_follows_the_reference_integrator(tmp_path):
     """The same 4 x 4 cable net (2 sections, lumped-chain mass), 1 s of the S1c shot, in MuJoCo (2e-4 s,
     pgs 1e-10) and in the reference engine (adaptive, rtol 1e-10): every node, section points included,
@@ -142,12 +143,14 @@ def run_timestep(run) -> float:
     return float(yaml.safe_load((run.out_dir / "config.yaml").read_text())["sim"]["timestep"])
 
 
+@pytest.mark.slow  # a scenario-length run or a process-kill regression: the slow tier
 def test_s9b_lumped_threads_pass_through_the_panel(panel_runs):
     m = panel_runs["lumped"].metrics
     assert m["status"] == "completed", m["message"]
     assert m["threads_through_target_max"] > 0 and m["thread_penetration_max_m"] >= 0.9 * PANEL_HALF_THICKNESS_M, m
 
 
+@pytest.mark.slow  # the S9b panel runs: scenario-length
 @pytest.mark.parametrize("variant", ["lumped_skin", "cable_net"])
 def test_s9b_skin_wraps_the_panel_edges_within_the_contact_law(panel_runs, variant):
     """With the threads' skin (contact.skin_law implicit), lumped or cable net, no thread sinks deeper

@@ -213,7 +213,7 @@ def _tangential_stiffness(model: str, F_n: float) -> float:
     return 8 * np.sqrt(R_CM * delta) * G_star
 
 
-@pytest.mark.parametrize("model", ["bristle", "johnson"])
+@pytest.mark.parametrize("model", ["bristle", pytest.param("johnson", marks=pytest.mark.slow)])
 def test_friction_F1(model):
     """F1: the mass slides as Coulomb's and stops where Coulomb's does, within the change of the spring's
     deflection between re-stick and rest, 2 mu_s F_n / k (0.23 mm for the bristle, 1.0 um for Johnson's)."""

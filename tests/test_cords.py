@@ -6,6 +6,7 @@ from pathlib import Path
 
 import mujoco
 import numpy as np
+import pytest
 
 from netsim.components.cord import CordComponent, CordDesign
 from netsim.config_io import load_config
@@ -120,6 +121,7 @@ def test_closing_winch_case():
     assert r.passed, "\n".join(c.line() for c in r.checks if not c.passed)
 
 
+@pytest.mark.slow  # two closures run to the mouth's closure
 def test_standard_closures_close_the_mouth(tmp_path):
     """The S1 net with each standard closure, reeled in at 0.5 m/s from 2 s: the corner masses gather
     (their distance to their centroid falls at least as fast as a square's half-diagonal whose sides

@@ -134,6 +134,7 @@ def test_divergence_is_detected_and_reported(configs_dir, tmp_path):
     assert np.all(np.isfinite(log.pos)) and np.all(np.isfinite(log.vel)), "no NaN is ever logged"
 
 
+@pytest.mark.slow  # a scenario-length run or a process-kill regression: the slow tier
 def test_killed_run_leaves_a_readable_log(configs_dir, tmp_path):
     cmd = [
         sys.executable,

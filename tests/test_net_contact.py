@@ -145,7 +145,14 @@ def test_node_node_impact_conserves_momentum_and_restitution():
     assert zhang_sharf_z(e_expect) > 0
 
 
-@pytest.mark.parametrize("friction", ["bristle", "bristle_undamped", "johnson"])
+@pytest.mark.parametrize(
+    "friction",
+    [
+        "bristle",
+        pytest.param("bristle_undamped", marks=pytest.mark.slow),
+        pytest.param("johnson", marks=pytest.mark.slow),
+    ],
+)
 def test_friction_on_top_face_stops_a_sliding_node(friction):
     """A node pressed on the top face by gravity slides at v0 and stops after v0^2 / (2 mu_k g) (Coulomb
     sliding friction of each bristle-type law), then sticks. Started at the static Hertz penetration."""
@@ -169,6 +176,7 @@ def test_friction_on_top_face_stops_a_sliding_node(friction):
     assert bool(eng._cmode.stick.all()), f"{friction}: the nodes should stick after stopping"
 
 
+@pytest.mark.slow  # a scenario-length run or a process-kill regression: the slow tier
 def test_shipped_s4_config_loads_and_mujoco_runs_a_capture(tmp_path):
     """configs/capture_cylinder.yaml on the MuJoCo engine (linear contact, Coulomb friction): the net
     touches the cylinder, the metrics carry the S4 keys, and no node sinks into the target."""

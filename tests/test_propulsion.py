@@ -14,6 +14,7 @@ from netsim.verify.chaser import station_keeping
 ROOT = Path(__file__).resolve().parents[1]
 
 
+@pytest.mark.slow  # a scenario-length run or a process-kill regression: the slow tier
 def test_station_keeping_case():
     """A free chaser holds station against a constant 0.5 N inside the box its PD law and smallest pulse
     allow, and its thrusters' delta-v over the settled window is the disturbance's impulse over its mass."""

@@ -40,7 +40,7 @@ def test_scene_command(tmp_path):
 
 def test_verify_json():
     r = subprocess.run(
-        [sys.executable, "-m", "netsim.cli", "verify", "--json", "thread_hanging_mass", "thread_pair"],
+        [sys.executable, "-m", "netsim.cli", "verify", "--json", "thread_hanging_mass"],
         capture_output=True,
         text=True,
         timeout=120,
@@ -50,9 +50,9 @@ def test_verify_json():
     hanging = data["thread_hanging_mass"]["checks"]["elongation_m"]
     assert abs(hanging["measured"] - 0.0981) / 0.0981 < 0.01, f"elongation {hanging['measured']} m, not 0.0981 m"
     assert hanging["expected"] == 0.0981 and hanging["passed"], hanging
-    pair = data["thread_pair"]
-    assert pair["checks"]["tension_law_max_rel_error"]["measured"] < 0.02, pair["checks"]
-    assert pair["passed"] and data["thread_hanging_mass"]["passed"]
+    tension = data["thread_hanging_mass"]["checks"]["tension_N"]
+    assert abs(tension["measured"] - 9.81) / 9.81 < 0.01 and tension["rel_tol"] == 0.01, tension
+    assert data["thread_hanging_mass"]["passed"] and list(data) == ["thread_hanging_mass"]
 
 
 # packages that must not depend on the physics engine, and the one-way import order: every forbidden direction

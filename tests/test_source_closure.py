@@ -37,6 +37,7 @@ def source_closure_run(tmp_path_factory):
     return run, read_log(out / "run.mcap"), cfg
 
 
+@pytest.mark.slow  # a scenario-length run or a process-kill regression: the slow tier
 def test_source_closure_books_close(source_closure_run):
     """The pull is internal (equal and opposite on each pair): momentum stays exact, and its work is in
     the work-energy balance."""

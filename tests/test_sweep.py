@@ -189,6 +189,7 @@ def _alive(pid: int) -> bool:
         return False
 
 
+@pytest.mark.slow  # a scenario-length run or a process-kill regression: the slow tier
 @pytest.mark.skipif(not Path("/proc/self/stat").is_file(), reason="needs Linux /proc to watch the workers")
 @pytest.mark.parametrize("how", ["SIGTERM", "SIGKILL"])
 def test_killed_sweep_restarts_without_recomputing_or_losing_rows(tmp_path, how):
@@ -256,6 +257,7 @@ def test_killed_sweep_restarts_without_recomputing_or_losing_rows(tmp_path, how)
     assert f"{10 - len(before)} run now" in again.stdout, again.stdout
 
 
+@pytest.mark.slow  # a scenario-length run or a process-kill regression: the slow tier
 def test_dask_local_cluster_gives_the_process_pools_results(tmp_path):
     """The same six deployments (one invalid) through a process pool and through a local Dask cluster
     (LocalCluster, 2 worker processes, started by run_sweep): identical tables, metric for metric
@@ -395,6 +397,7 @@ def test_the_net_model_does_not_depend_on_the_blas_thread_count():
     assert outs["1"] and outs["1"] == outs["2"], "thread damping differs between 1 and 2 BLAS threads"
 
 
+@pytest.mark.slow  # resolves every shipped study's points: the slow tier
 def test_shipped_studies_resolve_and_share_their_draws():
     """Every point of the shipped capture studies is a valid config: the S5 robustness list (26 cases,
     scenario 2 through its variant) and the S4 Monte-Carlo, whose reference-engine sweep draws the
@@ -540,6 +543,7 @@ def test_a_base_axis_spans_configs_with_their_own_variants():
     assert by[("S8 safety 1 (300 s)", "source", 1.0)]["sim"]["duration"] == 300.0
 
 
+@pytest.mark.slow  # a scenario-length run or a process-kill regression: the slow tier
 def test_every_shipped_sweep_file_plans():
     """Every sweep under configs/sweeps/ loads (its table section checked) and every point is a valid
     config of its base."""

@@ -85,7 +85,9 @@ def test_asset_mass_properties_are_the_published_ones(name):
 
 
 @pytest.mark.parametrize("solid", ["reachable", "mesh"])
-@pytest.mark.parametrize("name", SHIPPED)
+@pytest.mark.parametrize(
+    "name", [n if n == "zenit2" else pytest.param(n, marks=pytest.mark.slow) for n in SHIPPED]
+)  # the headline's target in the fast tier, every asset in the slow one
 def test_shipped_hulls_are_current_and_cover_the_mesh(name, solid):
     """Both shipped decompositions are current; the reachable solid's hulls cover the surface a net can reach
     (the exterior: a filled cavity's walls are inside them), the mesh's hulls the whole surface."""
@@ -625,13 +627,12 @@ def _box_walls(lid: bool):
 REACHABLE_PARAMS = {"probe_radius": 0.05, "voxel_size": 0.02, "refit_band": None, "convex_tolerance": None}
 
 
-def test_reachable_solid_fills_a_sealed_cavity_and_keeps_an_open_one():
+def test_reachable_solid_fills_a_sealed_cavity():
     """The solid a net can reach (netsim/targets/reachable.py): a box of five thin walls closed by a lid with a
     1 cm slot round it (narrower than the 5 cm probe) is one solid block, one hull whose faces are the walls'
-    outer faces to the refit's rounding; the same box open at the top keeps its inside reachable: no hull holds the
-    point 30 cm inside the open box."""
+    outer faces to the refit's rounding."""
     from netsim.targets.assets import COACD_DEFAULTS
-    from netsim.targets.decompose import hull_halfspaces, split_params
+    from netsim.targets.decompose import split_params
     from netsim.targets.reachable import reachable_hulls
 
     REFIT_TOL_M = REFIT_ROUNDING_M
@@ -642,6 +643,16 @@ def test_reachable_solid_fills_a_sealed_cavity_and_keeps_an_open_one():
     assert np.allclose(v.min(axis=0), [-0.5, -0.5, -0.5], atol=REFIT_TOL_M) and np.allclose(
         v.max(axis=0), [0.5, 0.5, 0.5], atol=REFIT_TOL_M
     ), (v.min(axis=0), v.max(axis=0))
+
+
+@pytest.mark.slow  # CoACD decomposes the open box's thin walls into ~34 hulls: about 2 minutes
+def test_reachable_solid_keeps_an_open_cavity_reachable():
+    """The same box open at the top keeps its inside reachable: no hull holds the point 20 cm inside it."""
+    from netsim.targets.assets import COACD_DEFAULTS
+    from netsim.targets.decompose import hull_halfspaces, split_params
+    from netsim.targets.reachable import reachable_hulls
+
+    coacd, _ = split_params(dict(COACD_DEFAULTS))
     opened, _ = reachable_hulls(_box_walls(lid=False), REACHABLE_PARAMS, coacd)
     inside = np.array([0.0, 0.0, 0.2])
     holding = [

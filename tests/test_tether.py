@@ -109,7 +109,15 @@ def test_reel_in_stows_beads(reel_in_run):
     assert beads[log.t >= 4.99][-1] < beads[log.t <= 3.0].max(), f"no bead was stowed: {beads[::50]}"
 
 
-@pytest.mark.parametrize("case", ["free_run", "locked_run", "rate_run", "reel_in_run"])
+@pytest.mark.parametrize(
+    "case",
+    [
+        "free_run",
+        pytest.param("locked_run", marks=pytest.mark.slow),
+        pytest.param("rate_run", marks=pytest.mark.slow),
+        "reel_in_run",
+    ],
+)
 def test_system_momentum_conserved(case, request):
     run, log = request.getfixturevalue(case)
     drift = run.metrics["momentum_drift_rel"]
@@ -165,6 +173,7 @@ def test_tether_changes_the_deployment(free_run, locked_run):
     assert d_locked < 0.5 * d_free, f"the locked line held the net back only to {d_locked:.3f} m (free: {d_free:.3f} m)"
 
 
+@pytest.mark.slow  # a scenario-length run or a process-kill regression: the slow tier
 def test_cantilever_bending_B3_10N():
     """B3: EI = 50 N m^2, L0 = 1 m, 10 N at the tip, clamped at the winch: F L^3 / (3 EI) = 0.0667 m."""
     delta = cantilever_tip_deflection(10.0, 50.0, 1.0, 10)
@@ -220,7 +229,7 @@ def _books(case, spool, request):
     return run[0].metrics
 
 
-@pytest.mark.parametrize("spool", ["static", "drum"])
+@pytest.mark.parametrize("spool", ["static", pytest.param("drum", marks=pytest.mark.slow)])
 @pytest.mark.parametrize("case", ["free_run", "rate_run", "reel_in_run"])
 def test_energy_books_close(case, spool, request):
     """Work-energy balance of the whole system (the drum's kinetic energy included) with either spool.
@@ -243,7 +252,7 @@ def test_energy_books_close(case, spool, request):
         )
 
 
-@pytest.mark.parametrize("spool", ["static", "drum"])
+@pytest.mark.parametrize("spool", ["static", pytest.param("drum", marks=pytest.mark.slow)])
 @pytest.mark.parametrize("case", ["free_run", "rate_run", "reel_in_run"])
 def test_mechanical_energy_never_rises(case, spool, request):
     """The books (kinetic + strain energy, less the motor's work, plus the booked pick-up loss) never

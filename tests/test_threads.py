@@ -46,7 +46,14 @@ def _kelvin_voigt_snap(m1, m2, k, c, v0):
     return float(x(t_peak)), float(xdot(t_release))
 
 
-@pytest.mark.parametrize("law,h", [("implicit", 1e-4), ("predictive", 1e-4), ("explicit", 1e-4)])
+@pytest.mark.parametrize(
+    "law,h",
+    [
+        ("predictive", 1e-4),
+        pytest.param("implicit", 1e-4, marks=pytest.mark.slow),
+        pytest.param("explicit", 1e-4, marks=pytest.mark.slow),
+    ],
+)
 def test_thread_pair_tension_law_and_motion(law, h):
     """1 kg and 2 kg separating at 1 m/s on a slack thread (k = 100 N/m, c = 2 N s/m): the peak stretch and
     the rebound velocity are the closed-form Kelvin-Voigt snap's (0.06829 m, -0.6995 m/s), and the tension

@@ -210,7 +210,19 @@ def _deserialised_data(blob: bytes) -> mujoco.MjData:
 
 # ------------------------------------------------------------------ the file: arrays in npz, the rest in JSON
 def _class_path(cls: type) -> str:
-    return f"{cls.__module__}:{cls.__qualname__}"
+    """``module:name`` of a value class, by the shortest package that exports it (``netsim.config:NetConfig``,
+    not the section module it lives in), so that a checkpoint survives a module being split or moved."""
+    import sys
+
+    module = cls.__module__
+    parts = module.split(".")
+    for k in range(1, len(parts)):
+        candidate = ".".join(parts[:k])
+        package = sys.modules.get(candidate)
+        if package is not None and "." not in cls.__qualname__ and getattr(package, cls.__qualname__, None) is cls:
+            module = candidate
+            break
+    return f"{module}:{cls.__qualname__}"
 
 
 def _netsim_class(path: str, where: str) -> type[Any]:
