@@ -506,6 +506,11 @@ table:
     res = pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()
     assert rows[0] == f"| slow | 1.0 | {res[0]['mouth_area_max_ratio']:.4f} | completed |", rows[0]
     assert rows[2].startswith("| bad | -1.0 | — | invalid: "), rows[2]
+    import mujoco
+
+    # the table says which MuJoCo ran its points (the invalid point ran nothing)
+    assert res[0]["mujoco_version"] == mujoco.__version__ and res[2]["mujoco_version"] is None, res
+    assert any(line.endswith(f"; MuJoCo {mujoco.__version__}.") for line in md), md[:4]
     # a page quotes the table inside its marked block, and keeps the rest as it was
     from netsim.sweep.plots import embed_table
 

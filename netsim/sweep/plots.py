@@ -225,9 +225,11 @@ def declared_table(spec: dict, rows: list[dict], meta: dict, folder: Path, out_d
     """``plots/<name>.md`` (and ``.png`` with a figure) from the sweep's ``table:`` section."""
     done = sum(r["status"] == "completed" for r in rows)
     wall = sum(r.get("wall_time_s") or 0.0 for r in rows)
+    versions = sorted({str(r["mujoco_version"]) for r in rows if r.get("mujoco_version")})
+    ran_on = f"MuJoCo {', '.join(versions)}" if versions else "MuJoCo version not recorded"
     header = [
         f"`netsim sweep {meta.get('source', '<sweep file>')} --out {folder}` then `netsim sweep-plot {folder}`: "
-        f"{len(rows)} points, {done} completed, {wall / 60:.0f} min of run wall time in all."
+        f"{len(rows)} points, {done} completed, {wall / 60:.0f} min of run wall time in all; {ran_on}."
     ]
     name = meta.get("name") or folder.name
     md = out_dir / f"{name}.md"

@@ -396,6 +396,8 @@ def write_results(sweep: Sweep, planned, out: Path) -> int:
             "key": folder.name,
         }
         metrics = res.get("metrics", {})
+        # the MuJoCo version that ran the point (None: run before runs recorded it): a table says which ran it
+        row["mujoco_version"] = metrics.get("mujoco_version")
         for name in sweep.metrics or [k for k, v in metrics.items() if _is_cell(v)]:
             v = metrics.get(name)
             row[name] = v if _is_cell(v) else json.dumps(v)
