@@ -187,7 +187,7 @@ class CaptureConfig(ConfigModel):
         description="envelopment criterion (with the net in contact): 'quality_index', the share "
         "of the target's surface inside the nodes' convex hull and on the bag's side of the mouth is at least "
         "envelopment_threshold (the source's 'the net goes around the whole debris'); 'com_in_hull', the target's "
-        "centre of mass inside the nodes' convex hull (netsim's earlier criterion, docs/models/metrics.md's example)",
+        "centre of mass inside the nodes' convex hull (the reference metrics' example, docs/models/capture.md)",
     )
     envelopment_threshold: float = Field(
         0.8,
@@ -300,7 +300,7 @@ class ContactConfig(ConfigModel):
         "skin): 'skin', the threads' own (contact.skin_law): a section point is a point of its thread, and with the "
         "knots' soft row its sphere sinks under a load until the skin's single capsule-mesh contact takes the load and "
         "rocks along the section, feeding it energy (docs/notes/cable_net.md, 'The skin at a seam, re-measured'); "
-        "'knots', the knots' (contact.mujoco_law), netsim's before 2026-12-23 [-]",
+        "'knots', the knots' (contact.mujoco_law) [-]",
     )
     resolved_omega_h: float = Field(
         0.3,
