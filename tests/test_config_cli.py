@@ -136,13 +136,11 @@ def test_cli_bad_input_is_one_line_exit_2(tmp_path, configs_dir, case):
 
 
 def test_cli_plot_into_a_file_names_the_file(tmp_path, configs_dir):
-    run = tmp_path / "run"
-    assert (
-        netsim("run", str(configs_dir / "deploy_5m.yaml"), "--set", "sim.duration=0.02", "--out", str(run)).returncode
-        == 0
-    )
+    # the output folder is checked before the log is read: any existing file stands for the log here
+    log = tmp_path / "run.mcap"
+    log.write_bytes(b"")
     (tmp_path / "a_file").write_text("x")
-    r = netsim("plot", str(run / "run.mcap"), "--out", str(tmp_path / "a_file" / "plots"))
+    r = netsim("plot", str(log), "--out", str(tmp_path / "a_file" / "plots"))
     assert r.returncode == 2 and r.stderr.strip() == (
         f"error: --out {tmp_path / 'a_file' / 'plots'}: {tmp_path / 'a_file'} is a file, not a folder"
     ), r.stderr

@@ -148,7 +148,7 @@ def test_node_node_impact_conserves_momentum_and_restitution():
 @pytest.mark.parametrize(
     "friction",
     [
-        "bristle",
+        pytest.param("bristle", marks=pytest.mark.slow),
         pytest.param("bristle_undamped", marks=pytest.mark.slow),
         pytest.param("johnson", marks=pytest.mark.slow),
     ],
