@@ -641,6 +641,7 @@ axes:
         plan(load_sweep(write(bad)))
 
 
+@pytest.mark.slow  # runs and resumes a sweep of checkpointed points
 def test_a_from_axis_resumes_each_point_from_its_own_state(tmp_path):
     """A ``from`` axis gives each point its own state: zipped with a label, the two points resume two runs
     that ended at different times, each log starts at its own state's time, and a missing state is refused

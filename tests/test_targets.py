@@ -84,7 +84,7 @@ def test_asset_mass_properties_are_the_published_ones(name):
     assert np.all(m.geom_type[m.geom_bodyid == b] == mujoco.mjtGeom.mjGEOM_MESH)
 
 
-@pytest.mark.parametrize("solid", ["reachable", "mesh"])
+@pytest.mark.parametrize("solid", ["reachable", pytest.param("mesh", marks=pytest.mark.slow)])
 @pytest.mark.parametrize(
     "name", [n if n == "zenit2" else pytest.param(n, marks=pytest.mark.slow) for n in SHIPPED]
 )  # the headline's target in the fast tier, every asset in the slow one

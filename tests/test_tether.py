@@ -275,6 +275,7 @@ def test_mechanical_energy_never_rises(case, spool, request):
     )
 
 
+@pytest.mark.slow  # integrates the pick-up ODE and runs the spool: the slow tier
 def test_static_spool_pickup_matches_quadrature():
     """netsim verify spool_pickup: a load pulled off a static spool follows
     (m + m_d + rho_l L) dv/dt = F - rho_l v^2 within 1 %, with the loss rho_l/2 int v^3 dt booked;

@@ -49,7 +49,7 @@ def _kelvin_voigt_snap(m1, m2, k, c, v0):
 @pytest.mark.parametrize(
     "law,h",
     [
-        ("predictive", 1e-4),
+        pytest.param("predictive", 1e-4, marks=pytest.mark.slow),
         pytest.param("implicit", 1e-4, marks=pytest.mark.slow),
         pytest.param("explicit", 1e-4, marks=pytest.mark.slow),
     ],
