@@ -5,7 +5,8 @@
 #   scenario 2:             netsim run configs/apollo_tumbling.yaml -V scenario2
 #   a perturbation:         netsim run configs/apollo_tumbling.yaml -V scenario2 -V x_offset_4m
 #   the robustness table:   netsim sweep configs/sweeps/robustness.yaml --out runs/sweeps/robustness --workers 2
-# Bending stiffness of the threads (the source's second case) is not modelled yet (docs/models/bending.md#augmented-model).
+# Bending stiffness of the threads (the source's second case) is net.bending (docs/models/bending.md#augmented-model):
+# configs/sweeps/s5_bending.yaml runs both cases side by side.
 name: apollo_tumbling
 description: "S5: 20 m net thrown at an Apollo-like stage 10 m away spinning 5 deg/s, 120 s, no closing"
 net:

@@ -85,8 +85,8 @@ closing:
   cord_young_modulus: 70.0e+9
   slack: 1.0                   # rest length = the route in the flat deployed net
   tether_line: cords           # the cords are the line from the winch (the tether runs through the central ring)
-  # the source reels in from 15 s; netsim's net reaches the stage later (its drum has inertia: A_max
-  # 0.5 L^2 as in S3), so the reel-in starts 5 s after the first net-stage contact (~20 s)
+  # the source reels in from 15 s; netsim ties the reel-in to the net instead of the clock: it starts 5 s
+  # after the first net-stage contact (14.2 s), when the net has wrapped the stage (~19 s)
   activation: contact
   activation_delay: 5.0
 # d_ch 0.1 m (the realistic stand-off): the source's 7.25 m was a limitation of its engine

@@ -1,4 +1,4 @@
-# Issue #18 / docs/models/bending.md#augmented-model: how much the threads' bending changes S1c's deployment, against the mesh
+# docs/models/bending.md#augmented-model: how much the threads' bending changes S1c's deployment, against the mesh
 # length (0.25, 0.5, 1 m: Ns 21, 11, 6) and the braid model: the standard net (none), the two rope
 # limits (solid rod; independent fibres at packing 0.2, 0.3, 0.4) and the measured Technora braid
 # (given EI = 1.34e-6 N m^2). Every run keeps its log: tools/bending_study.py pairs each with the

@@ -1,4 +1,4 @@
-# Issue #19: does the measured braid's bending change the cable net's deployment? One run said 0.684 L²
+# does the measured braid's bending change the cable net's deployment? One run said 0.684 L²
 # against 0.623 without bending (S1c, 4 sections, 5e-4 s), but the same net moves by 0.035 between two
 # steps. The S4 study's 0.1 % corner-speed jitter, 8 draws each, the same draws in both groups.
 #   netsim sweep configs/sweeps/cable_bending_mc.yaml --out runs/sweeps/cable_bending_mc --workers 2

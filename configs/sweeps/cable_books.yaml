@@ -1,4 +1,4 @@
-# Issue #19: the cable net's energy books (S1c, 4 sections, no bending). The predictive law's two step-level
+# the cable net's energy books (S1c, 4 sections, no bending). The predictive law's two step-level
 # corrections, each on and off, at three steps: the reach (sim.thread_reach_speed, a section a kick within the
 # step carries taut gets its row in the step) and the turning term (sim.thread_turning_stretch, a section's row
 # built for the turning chord's second-order lengthening; netsim/laws/tendon_limit.py, "Turning").

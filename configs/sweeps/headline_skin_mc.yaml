@@ -1,4 +1,4 @@
-# Issue #19: the headline with the threads' collision skin was captured under the quality index in its
+# the headline with the threads' collision skin was captured under the quality index in its
 # one run (enclosed 100.6 s; the lumped net 7.4 s). The S4 study's 0.1 % corner-speed jitter, 10 draws,
 # both criteria, so the outcome is a frequency.
 #   netsim sweep configs/sweeps/headline_skin_mc.yaml --out runs/sweeps/headline_skin_mc --workers 2

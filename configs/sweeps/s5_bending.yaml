@@ -1,4 +1,4 @@
-# Issue #18: S5 (the tumbling Apollo-like stage, both scenarios) with and without the threads' bending,
+# S5 (the tumbling Apollo-like stage, both scenarios) with and without the threads' bending,
 # docs/models/bending.md#augmented-model: does the capture classification change? The standard net, the solid-rod limit and the
 # measured Technora braid, classified by both envelopment criteria.
 #   netsim sweep configs/sweeps/s5_bending.yaml --out runs/sweeps/s5_bending --workers 2

@@ -1,4 +1,4 @@
-# Issue #18: S5 scenario 2 with solid-rod threads flew away where the standard net never did in 20
+# S5 scenario 2 with solid-rod threads flew away where the standard net never did in 20
 # draws (docs/notes/validation.md, s5_nominal_mc: fly_away 0/20 under both criteria). The same 0.1 % corner-
 # speed jitter, 10 draws, so the outcome is a frequency, not a sample.
 #   netsim sweep configs/sweeps/s5_bending_mc.yaml --out runs/sweeps/s5_bending_mc --workers 2

@@ -1,4 +1,4 @@
-# Issue #19: S9 (Envisat, 60 s) with the fast cable net (-V cable_net_fast: 2 sections per thread at 1 ms, a reach
+# S9 (Envisat, 60 s) with the fast cable net (-V cable_net_fast: 2 sections per thread at 1 ms, a reach
 # of 10 m/s), the configuration that runs at >= 0.25x real time on one core. The S4 study's 0.1 % corner-speed
 # jitter, 4 draws, so that its books and its outcome are read over more than one path of a chaotic capture.
 #   netsim sweep configs/sweeps/s9_cable_fast_mc.yaml --out runs/sweeps/s9_cable_fast_mc --workers 2

@@ -1,4 +1,4 @@
-# Issue #19: S9 (Envisat, 60 s) with the 4-section cable net at 1 ms (-V cable_net --set sim.timestep=1e-3, the
+# S9 (Envisat, 60 s) with the 4-section cable net at 1 ms (-V cable_net --set sim.timestep=1e-3, the
 # variant's reach of 1 m/s and turning term), whose books closed to 1.2e-2 E0 on its one path: the same 4 draws of
 # the 0.1 % corner-speed jitter as s9_cable_fast_mc.yaml (the same seed), so the two nets are read over the same draws.
 #   netsim sweep configs/sweeps/s9_cable_mc.yaml --out runs/sweeps/s9_cable_mc --workers 2

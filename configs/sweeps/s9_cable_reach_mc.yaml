@@ -1,4 +1,4 @@
-# Issue #19: S9 with the 4-section cable net at 1 ms and the fast net's reach of 10 m/s (-V cable_net --set
+# S9 with the 4-section cable net at 1 ms and the fast net's reach of 10 m/s (-V cable_net --set
 # sim.timestep=1e-3 --set sim.thread_reach_speed=10): at the variant's 1 m/s its books rose by 0.05-20 E0 over the
 # same 4 draws (s9_cable_mc.yaml, one draw diverged at the cinch). The same seed, the same draws.
 #   netsim sweep configs/sweeps/s9_cable_reach_mc.yaml --out runs/sweeps/s9_cable_reach_mc --workers 2
