@@ -15,27 +15,12 @@ from scipy.optimize import minimize_scalar
 
 from netsim.log.sinks import MemorySink, RunHeader
 from netsim.metrics.energy import kinetic_energy, linear_momentum, strain_energy
-from netsim.net.model import LumpedNet
 from netsim.reference import ReferenceEngine
+from netsim.verify.threads import two_nodes
 
 ROOT = Path(__file__).resolve().parents[1]
 RTOL = 1e-9
 G = 9.81
-
-
-def _two_nodes(positions, velocities, masses, fixed, k, c, rest=1.0) -> LumpedNet:
-    return LumpedNet(
-        positions=np.asarray(positions, float),
-        velocities=np.asarray(velocities, float),
-        masses=np.asarray(masses, float),
-        radii=np.full(2, 0.02),
-        fixed=np.asarray(fixed, bool),
-        links=np.array([[0, 1]]),
-        rest_length=np.array([rest]),
-        stiffness=np.array([k]),
-        damping=np.array([c]),
-        is_corner_mass=np.zeros(2, bool),
-    )
 
 
 def _header() -> RunHeader:
@@ -92,7 +77,7 @@ def test_thread_pair_snap_matches_relative_ode():
     """Two free masses (1 kg, 2 kg) on a slack thread (k = 100 N/m, c = 2 N s/m, L0 = 1 m, 0.1 m slack)
     separating at 1 m/s: max elongation and rebound velocity match the 1-D relative-coordinate ODE."""
     m1, m2, k, c, L0, gap, v0, t_end = 1.0, 2.0, 100.0, 2.0, 1.0, 0.1, 1.0, 1.0
-    net = _two_nodes([[0, 0, 0], [L0 - gap, 0, 0]], [[0, 0, 0], [v0, 0, 0]], [m1, m2], [False, False], k, c, L0)
+    net = two_nodes([[0, 0, 0], [L0 - gap, 0, 0]], [[0, 0, 0], [v0, 0, 0]], [m1, m2], [False, False], k, c, L0)
     engine = ReferenceEngine(net, timestep=5e-4, rtol=RTOL)
     probe = _Stretch()
     engine.advance(int(round(t_end / engine.timestep)), controllers=[probe])
@@ -118,7 +103,7 @@ def test_hanging_mass_static_elongation():
     m, EA, L0 = 1.0, 100.0, 1.0
     k = EA / L0
     c = 2.0 * np.sqrt(k * m)
-    net = _two_nodes([[0, 0, 0], [0, 0, -L0]], np.zeros((2, 3)), [1.0, m], [True, False], k, c, L0)
+    net = two_nodes([[0, 0, 0], [0, 0, -L0]], np.zeros((2, 3)), [1.0, m], [True, False], k, c, L0)
     engine = ReferenceEngine(net, timestep=0.1, rtol=RTOL, gravity=(0.0, 0.0, -G))
     engine.advance(100)  # 10 s = 100 time constants
     p = engine.positions()

@@ -93,14 +93,14 @@ def test_reach_and_retry_rows_meet_an_impulse_within_the_step(x0, v0):
     from netsim.scene import names
     from netsim.scene.builder import SceneSettings, build_scene
     from netsim.sim.engine import MujocoEngine
-    from netsim.verify.threads import _two_nodes
+    from netsim.verify.threads import two_nodes
 
     K, C, L0, m, h, F = 1e4, 10.0, 1.0, 1.0, 1e-3, 200.0
     mu = m / 2.0
     expected = (K * x0 + (K * h + C) * (v0 + h * F / m)) / (1.0 + (K * h + C) * h / mu)
     results = {}
     for mode, reach, retries in (("none", 0.0, 0), ("reach", 1.0, 0), ("retry", 0.0, 2)):
-        net = _two_nodes([[0, 0, 0], [L0 + x0, 0, 0]], [[0, 0, 0], [v0, 0, 0]], [m, m], [False, False], K, C, L0)
+        net = two_nodes([[0, 0, 0], [L0 + x0, 0, 0]], [[0, 0, 0], [v0, 0, 0]], [m, m], [False, False], K, C, L0)
         settings = SceneSettings(timestep=h, thread_law="predictive")
         part = NetComponent(net, "predictive", h, reach_speed=reach, retries=retries)
         engine = MujocoEngine(build_scene(net, settings, [part]))
@@ -139,10 +139,10 @@ def _spinning_section_energy_gain(h: float, turning: bool, duration: float = 1.0
     from netsim.components.net import NetComponent
     from netsim.scene.builder import SceneSettings, build_scene
     from netsim.sim.engine import MujocoEngine
-    from netsim.verify.threads import _two_nodes
+    from netsim.verify.threads import two_nodes
 
     l0, m, K, v = 0.125, 2e-3, 4.4e5, 3.0
-    net = _two_nodes([[-l0 / 2, 0, 0], [l0 / 2, 0, 0]], [[0, -v, 0], [0, v, 0]], [m, m], [False, False], K, 0.0, l0)
+    net = two_nodes([[-l0 / 2, 0, 0], [l0 / 2, 0, 0]], [[0, -v, 0], [0, v, 0]], [m, m], [False, False], K, 0.0, l0)
     engine = MujocoEngine(
         build_scene(
             net,

@@ -16,7 +16,9 @@ from netsim.verify.checks import CaseResult, Check
 G = 9.81
 
 
-def _two_nodes(positions, velocities, masses, fixed, stiffness, damping, rest=1.0) -> LumpedNet:
+def two_nodes(positions, velocities, masses, fixed, stiffness, damping, rest=1.0) -> LumpedNet:
+    """Two knots joined by one thread (stiffness [N/m], damping [N s/m], rest length [m]): the thread cases'
+    net, for the verify cases and the tests."""
     return LumpedNet(
         positions=np.asarray(positions, float),
         velocities=np.asarray(velocities, float),
@@ -41,7 +43,7 @@ def hanging_mass(thread_law: str = "implicit", timestep: float = 1e-3) -> CaseRe
     m, EA, L0 = 1.0, 100.0, 1.0
     k = EA / L0
     c = 2.0 * np.sqrt(k * m)
-    net = _two_nodes([[0, 0, 0], [0, 0, -L0]], np.zeros((2, 3)), [1.0, m], [True, False], k, c, L0)
+    net = two_nodes([[0, 0, 0], [0, 0, -L0]], np.zeros((2, 3)), [1.0, m], [True, False], k, c, L0)
     engine = MujocoEngine(
         build_scene(
             net,
@@ -116,7 +118,7 @@ def thread_pair(thread_law: str = "implicit", timestep: float = 1e-4) -> CaseRes
     separating at 1 m/s: the thread snaps taut, stretches, releases. The simulated tension must follow
     k dl + c v while taut, and the motion must match the ODE solution."""
     m1, m2, k, c, L0, gap, v0, t_end = 1.0, 2.0, 100.0, 2.0, 1.0, 0.1, 1.0, 1.5
-    net = _two_nodes([[0, 0, 0], [L0 - gap, 0, 0]], [[0, 0, 0], [v0, 0, 0]], [m1, m2], [False, False], k, c, L0)
+    net = two_nodes([[0, 0, 0], [L0 - gap, 0, 0]], [[0, 0, 0], [v0, 0, 0]], [m1, m2], [False, False], k, c, L0)
     engine = MujocoEngine(
         build_scene(
             net, SceneSettings(timestep=timestep, thread_law=thread_law), [NetComponent(net, thread_law, timestep)]
