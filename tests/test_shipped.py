@@ -189,7 +189,7 @@ def test_the_engine_imports_no_component():
 
 def test_the_configuration_page_is_the_generated_reference():
     """docs/configuration.md is generated: its table is `netsim config-reference` of the schema as it is."""
-    from netsim.cli import CONFIG_REFERENCE_MARKER as marker
+    from netsim.config_io import CONFIG_REFERENCE_MARKER as marker
     from netsim.config_io import config_reference
 
     page = (ROOT / "docs" / "configuration.md").read_text()
