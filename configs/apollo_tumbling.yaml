@@ -57,6 +57,11 @@ sim:
 output:
   period: 0.04                 # [s]
 variants:
+  # the net that cannot cut through (the headline's model set, configs/zenit.yaml): the threads' collision skin on
+  # the reachable hulls, its contacts found 1 m/s x h before they touch, the predictive law's 1 m/s reach, and a
+  # step that carried threads taut without their rows taken again (up to twice, beyond 1 mJ)
+  skin: {net.thread_contact: skin, contact.skin_reach_speed: 1.0, sim.thread_reach_speed: 1.0,
+         sim.thread_retries: 2, sim.thread_retry_energy: 1.0e-3}
   # scenario 2: the longest axis perpendicular to the net plane (body z along world z), spinning about y
   scenario2: {target.orientation_deg: [0.0, 0.0, 0.0], target.angular_velocity_deg_s: [0.0, 5.0, 0.0]}
   partial_cm_failure: {ejection.perturbation.failed_corner: 1, ejection.perturbation.failed_corner_speed_factor: 0.5}

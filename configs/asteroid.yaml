@@ -74,6 +74,11 @@ sim:
 output:
   period: 0.02                 # [s]
 variants:
+  # the net that cannot cut through (the headline's model set, configs/zenit.yaml): the threads' collision skin on
+  # the reachable hulls, its contacts found 1 m/s x h before they touch, the predictive law's 1 m/s reach, and a
+  # step that carried threads taut without their rows taken again (up to twice, beyond 1 mJ)
+  skin: {net.thread_contact: skin, contact.skin_reach_speed: 1.0, sim.thread_reach_speed: 1.0,
+         sim.thread_retries: 2, sim.thread_retry_energy: 1.0e-3}
   drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum
   # the source's closure: a constant pull between adjacent closing-path nodes from activation, latched
   # within 1 m (netsim/components/closing.py); the default (cords) reels cords through rings

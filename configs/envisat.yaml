@@ -91,4 +91,8 @@ variants:
   # is 10 m/s (at 1 m/s the books rose 6 E0 at the cinch, at 10 m/s 5e-4 E0)
   cable_net_fast: {net.model: cable, net.cable_sections: 2, net.thread_contact: skin, sim.timestep: 1.0e-3,
                    sim.solver_tolerance: 1.0e-10, sim.thread_reach_speed: 10.0, sim.thread_turning_stretch: true}
-  skin: {net.thread_contact: skin}  # the lumped net with the threads' collision skin
+  # the net that cannot cut through (the headline's model set, configs/zenit.yaml): the threads' collision skin on
+  # the reachable hulls, its contacts found 1 m/s x h before they touch, the predictive law's 1 m/s reach, and a
+  # step that carried threads taut without their rows taken again (up to twice, beyond 1 mJ)
+  skin: {net.thread_contact: skin, contact.skin_reach_speed: 1.0, sim.thread_reach_speed: 1.0,
+         sim.thread_retries: 2, sim.thread_retry_energy: 1.0e-3}
