@@ -80,6 +80,7 @@ output:
   period: 0.02                 # [s]
 variants:
   drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum
+  split_spool: {winch.spool: split}  # the cable split off the line at the port, keeping its speed
   # the cable net (docs/models/cable_net.md#cable-model, docs/notes/cable_net.md): 4 sections per thread with the thread's mass along it, and the
   # threads' collision skin; 5e-4 s (the sections' axial mode), pgs 1e-10 (cg does not converge on the sections)
   # with the predictive law's reach and turning term (their light, short sections' books: docs/notes/cable_net.md, "The

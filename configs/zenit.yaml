@@ -118,6 +118,7 @@ output:
   period: 0.04                 # [s]
 variants:
   drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum
+  split_spool: {winch.spool: split}  # the cable split off the line at the port, keeping its speed
   many_rings: {closing.rings: every_node}
   step_1e-3: {sim.timestep: 1.0e-3}
   step_5e-4: {sim.timestep: 5.0e-4}

@@ -92,6 +92,7 @@ variants:
   skin: {net.thread_contact: skin, contact.skin_reach_speed: 1.0, sim.thread_reach_speed: 1.0,
          sim.thread_retries: 2, sim.thread_retry_energy: 1.0e-3}
   drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum
+  split_spool: {winch.spool: split}  # the cable split off the line at the port, keeping its speed
   # the source's closure: a constant pull between adjacent closing-path nodes from activation, latched
   # within 1 m (netsim/components/closing.py); the default (cords) reels cords through rings
   source_closure: {closing.model: source}

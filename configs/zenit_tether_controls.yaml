@@ -78,3 +78,4 @@ output:
   period: 0.02                 # [s]
 variants:
   drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum
+  split_spool: {winch.spool: split}  # the cable split off the line at the port, keeping its speed

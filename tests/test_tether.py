@@ -319,6 +319,49 @@ def test_static_spool_pickup_matches_quadrature():
     assert r.values["static_paid_out_length_ode_without_pickup_force_m"] > 1.1 * L
 
 
+def test_split_spool_brings_the_cable_energy_it_books():
+    """netsim verify spool_split: a load pulled off a split spool (the paid-out cable keeps the line's speed)
+    follows (m + m_d + rho_l L) dv/dt = F within 1 %, and the system gains exactly the energy the tether books
+    as the release transfer beyond the pull's work. Without that term the books would miss rho_l/2 int v^3 dt,
+    half the pull's work here; and the static spool's pick-up force would leave the load 20 % shorter."""
+    from scipy.integrate import solve_ivp
+
+    from netsim.verify.cable import spool_split
+
+    SPOOL_TOL = 0.01  # relative, on the paid-out length, speed and booked transfer after 2 s
+    BOOKS_TOL = 1e-3  # relative, the energy gained against the booked transfer (release steps, strain)
+    r = spool_split()
+    c = _measured(r)
+    # 1 kg pulled by 10 N, m_d = 0.05 kg, rho_l = 0.1 kg/m, 0.5 m out at rest: (m + m_d + rho_l L) v' = F, the
+    # energy the new cable brings rho_l / 2 int v^3 dt
+    F, m, m_d, rho = 10.0, 1.0, 0.05, 0.1
+    sol = solve_ivp(
+        lambda t, y: [y[1], F / (m + m_d + rho * y[0]), 0.5 * rho * y[1] ** 3],
+        (0.0, 2.0),
+        [0.5, 0.0, 0.0],
+        method="DOP853",
+        rtol=1e-11,
+        atol=1e-12,
+    )
+    L_exp, v_exp, brought = sol.y[:, -1]
+    for quantity, expected in (
+        ("split_paid_out_length_m", L_exp),
+        ("split_payout_speed_m_s", v_exp),
+        ("split_release_energy_J", brought),
+    ):
+        assert _rel(c[quantity], expected) <= SPOOL_TOL, (
+            f"{quantity}: {c[quantity]:.6g} vs {expected:.6g} ({100 * _rel(c[quantity], expected):.3g} %)"
+        )
+    booked = c["split_release_energy_J"]
+    gained = c["split_energy_gained_J"]
+    assert _rel(gained, booked) <= BOOKS_TOL, (
+        f"the system gained {gained:.6g} J beyond the pull's work, the tether booked {booked:.6g} J "
+        f"({_rel(gained, booked):.3g} relative)"
+    )
+    assert booked > 0.3 * F * (c["split_paid_out_length_m"] - 0.5), "the transfer is not a small term here"
+    assert r.extra["static_paid_out_length_ode_m"] < 0.9 * c["split_paid_out_length_m"]
+
+
 def test_released_bead_leaves_at_reel_speed():
     """A winch paying out at 2 m/s pushes cable out: a released bead leaves the port with the port's
     velocity plus the drum's surface speed along the line, and the chaser takes the recoil (the

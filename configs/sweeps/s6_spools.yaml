@@ -1,22 +1,22 @@
 # S6 (docs/models/scenarios.md S6): the tethered 22 m net against the non-rotating Zenit-2 stage under the capture
-# controls C1-C6 (docs/models/chaser_tether_winch.md#chaser), with each spool model (static, the source's; drum: -V drum_spool).
+# controls C1-C6 (docs/models/chaser_tether_winch.md#chaser), with each spool model (static, the source's; split: -V split_spool; drum: -V drum_spool).
 #   netsim sweep configs/sweeps/s6_spools.yaml --out runs/sweeps/s6_spools --workers 2
 #   netsim sweep-plot runs/sweeps/s6_spools          # -> plots/s6_spools.md and .png
 name: s6_spools
-description: "S6: capture controls C1-C6 against the non-rotating Zenit-2, both spool models"
+description: "S6: capture controls C1-C6 against the non-rotating Zenit-2, the three spool models"
 base: ../zenit_tether_controls.yaml
 axes:
   - zip:
-      - {path: label.spool, values: [static, drum]}
-      - {path: variants, values: [[], [drum_spool]]}
+      - {path: label.spool, values: [static, split, drum]}
+      - {path: variants, values: [[], [split_spool], [drum_spool]]}
   - {path: winch.control, values: [C1, C2, C3, C4, C5, C6]}
 metrics: [first_contact_s, beyond_distal_s, beyond_distal_total_s, closure_s, reopening_s, envelopment_s_com_in_hull,
           envelopment_s_quality_index, envelopment_duration_s_quality_index, capture_outcome_quality_index,
           capture_outcome_com_in_hull, max_tether_tension_N,
           min_chaser_target_clearance_m, momentum_drift_rel, energy_balance_rel_error, mechanical_energy_max_rise_rel,
-          pickup_loss_rel, wall_time_s]
+          pickup_loss_rel, release_energy_rel, wall_time_s]
 table:
-  title: "S6: capture controls against the non-rotating Zenit-2, both spool models"
+  title: "S6: capture controls against the non-rotating Zenit-2, the three spool models"
   columns:
     - {label: spool, value: label.spool}
     - {label: control, value: winch.control}
@@ -35,6 +35,7 @@ table:
     - {label: momentum drift, value: momentum_drift_rel, format: "{:.0e}"}
     - {label: "energy rise / E0", value: mechanical_energy_max_rise_rel, format: "{:.1e}"}
     - {label: "pick-up loss / E0", value: pickup_loss_rel, format: "{:.2f}"}
+    - {label: "release transfer / E0", value: release_energy_rel, format: "{:.3f}"}
     - {label: "wall [s]", value: wall_time_s, format: "{:.0f}"}
     - {label: status, value: status}
   notes: "The quality-index columns use the envelopment threshold each run recorded (capture.envelopment_threshold in its config.yaml)."

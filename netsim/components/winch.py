@@ -11,6 +11,9 @@ any armature), depends on where the stored cable is (``spool``, formulas in nets
   drum's dof (``qfrc_applied``, an internal force between the chaser and the slider, so momentum is
   untouched), whose work is booked (``pickup_work_J``). A bead then leaves at the line's speed and
   the chaser takes its recoil: over one segment the line has paid the bead's momentum.
+- ``split``: the static spool's drum, without the pick-up force: a bead leaves at the line's speed as
+  before, but the line has not paid for it; the kinetic energy it brings is the tether's booked release
+  transfer (``release_energy_J``).
 - ``drum``: the cable is wound on the turning drum; the armature is I(r) / r^2 of the drum with its
   windings, the radius r growing with the stored volume. The tether component moves a bead's mass
   between the drum and the bead when it leaves or returns (:meth:`WinchComponent.unwind`,

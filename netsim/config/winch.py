@@ -51,12 +51,14 @@ class WinchConfig(ConfigModel):
         description="stiffness of the winch's velocity servo (locked, rate, pd) about its integrated "
         "reference; critically damped on the drum's inertia [N/m]",
     )
-    spool: Literal["static", "drum"] = Field(
+    spool: Literal["static", "split", "drum"] = Field(
         "static",
-        description="where the stored cable is (netsim/tether/spool.py): 'static', the source's model, a "
-        "non-rotating spool (the line sees the drum's own inertia m_w / 2 and picks the cable up, a force rho_l v^2 "
-        "against pay-out with half its power lost), or 'drum', the cable wound on the turning drum (its inertia "
-        "and radius grow with the layers)",
+        description="where the stored cable is and how it enters the line (netsim/tether/spool.py): 'static', "
+        "the source's model, a non-rotating spool (the line sees the drum's own inertia m_w / 2 and picks the "
+        "cable up, a force rho_l v^2 against pay-out with half its power lost); 'split', the same drum, but a "
+        "released piece is split off the line at the port and keeps the line's speed, bringing its kinetic "
+        "energy rho_l v^3 / 2 with it (booked as the release transfer); or 'drum', the cable wound on the "
+        "turning drum (its inertia and radius grow with the layers)",
     )
     radius: float = Field(
         0.05,

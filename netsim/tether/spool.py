@@ -1,4 +1,4 @@
-"""Where the tether is stored (docs/models/chaser_tether_winch.md#chaser): the formulas of the two spool models, in one place. SI.
+"""Where the tether is stored (docs/models/chaser_tether_winch.md#chaser): the formulas of the three spool models, in one place. SI.
 
 ``static`` (the source's model, and how space-tether deployers are built): the stored cable lies still
 in the chaser and comes off the end of a non-rotating spool. The winch's inertia is the drum's own,
@@ -7,6 +7,12 @@ continuum limit that is a momentum flux: a force rho_l v^2 on the line at the po
 so that a line of mass rho_l L pulled by F obeys (m + m_d + rho_l L) dv/dt = F - rho_l v^2; of the
 power rho_l v^3 that force takes, half becomes the picked-up cable's kinetic energy and half is lost
 (the pick-up is a perfectly inelastic capture of cable at rest, spread over the pay-out).
+
+``split``: the same non-rotating drum, but the cable is not picked up from rest. A piece paid out at the
+port is split off the line there and keeps the line's speed, as an engine that adds parts to the cable at
+its end does. The line feels no pick-up force, (m + m_d + rho_l L) dv/dt = F, and the kinetic energy the
+new cable brings, rho_l v^3 / 2 per unit time, enters the system with it: the tether books it as the
+release transfer (``release_energy_J``), so the energy books still close.
 
 ``drum``: the cable is wound on a drum that turns with it. Its layers grow the radius,
 r^2 = r_w^2 + V_stored / (pi h_w p) (p the packing fraction of the windings), and the inertia seen by

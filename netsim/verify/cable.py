@@ -312,6 +312,7 @@ def spool_payout_ode(
     paying a cable out of the winch (quadrature, DOP853).
 
     static spool: (m + m_d + rho_l L) dv/dt = F - rho_l v^2, m_d = m_w / 2.
+    split spool: (m + m_d + rho_l L) dv/dt = F (the new cable brings its own momentum rho_l v^2).
     drum: the rim speed v = w r; the drum obeys I dw/dt = T r (a leaving piece takes its own angular
     momentum), the line (m + rho_l L) dv/dt = F - T, so (m_e + m + rho_l L) dv/dt = F + m_e v^2 r'(L) / r
     with m_e = I / r^2 and r'(L) = -A / (2 pi h_w p r) as the windings shrink (netsim.tether.spool)."""
@@ -322,8 +323,9 @@ def spool_payout_ode(
     def rhs(_t, y):
         L, v = y
         line = load_mass + linear_density * L
-        if winch.spool == "static":
-            pickup = linear_density * v * v if pickup_force else 0.0  # False: what the check must resolve
+        if winch.spool in ("static", "split"):
+            picked_up = winch.spool == "static" and pickup_force  # False: what the static check must resolve
+            pickup = linear_density * v * v if picked_up else 0.0
             return [v, (pull - pickup) / (line + m_d)]
         stored = max(stored_length - (L - L0), 0.0)
         r = spool_law.drum_radius(winch.radius, winch.height, winch.cable_packing, stored * area)
@@ -368,11 +370,18 @@ def _pulled_off_spool(
     t = np.array([s.t for s in sink.samples])
     L = sink.series("winch", "length_m")
     v = sink.series("winch", "speed_m_s")
-    loss = -(sink.series("winch", "pickup_work_J") + sink.series("tether", "release_energy_J"))
+    release = sink.series("tether", "release_energy_J")
+    loss = -(sink.series("winch", "pickup_work_J") + release)
+    # the books at the end: the energy the system holds (every body's and the drum's kinetic energy, the
+    # segments' strain) less the pull's work F (z0 - z) on the load, against the release transfer booked
+    load = engine.model.body("node_1").id
+    pull_work = pull * (-L0 - float(engine.data.xpos[load, 2]))  # the load starts at z = -L0, pulled along -z
+    held = engine.system_kinetic_energy() + float(sink.series("tether", "strain_energy_J")[-1])
+    books = {"energy_gained_J": held - pull_work, "release_energy_J": float(release[-1])}
     # the store holds every bead at first; those within L0 leave at t = 0 (the ODE's rho_l L0 out)
     stored0 = d.n_beads * d.segment_length - L0
     L_exp, v_exp = spool_payout_ode(pull, load_mass, winch, linear_density, area, stored0, L0, t)
-    return t, L, v, loss, L_exp, v_exp, winch
+    return t, L, v, loss, L_exp, v_exp, winch, books
 
 
 def spool_pickup(
@@ -387,13 +396,13 @@ def spool_pickup(
     (netsim.tether.spool). Static: (m + m_d + rho_l L) dv/dt = F - rho_l v^2, and the booked pick-up
     loss is rho_l/2 * integral of v^3 dt. Drum: the cable wound on the turning drum, its radius and
     inertia shrinking as it unwinds, and no loss. The bead chain must follow each quadrature within 1 %."""
-    t, L, v, loss, L_exp, v_exp, winch = _pulled_off_spool(
+    t, L, v, loss, L_exp, v_exp, winch, _ = _pulled_off_spool(
         "static", pull, load_mass, linear_density, segment_length, duration
     )
     t_fine = np.linspace(0.0, duration, 20001)
     _, v_fine = spool_payout_ode(pull, load_mass, winch, linear_density, 0.0, 0.0, 0.5, t_fine)
     loss_exp = float(np.trapezoid(0.5 * linear_density * v_fine**3, t_fine))
-    _, Ld, vd, lossd, Ld_exp, vd_exp, _ = _pulled_off_spool(
+    _, Ld, vd, lossd, Ld_exp, vd_exp, _, _ = _pulled_off_spool(
         "drum", pull, load_mass, linear_density, segment_length, duration
     )
     return CaseResult(
@@ -413,6 +422,53 @@ def spool_pickup(
             "terminal_speed_m_s": float(np.sqrt(pull / linear_density)),
             "static_paid_out_length_ode_without_pickup_force_m": float(
                 spool_payout_ode(pull, load_mass, winch, linear_density, 0.0, 0.0, 0.5, t, pickup_force=False)[0][-1]
+            ),
+        },
+    )
+
+
+def spool_split(
+    pull: float = 10.0,
+    load_mass: float = 1.0,
+    linear_density: float = 0.1,
+    segment_length: float = 0.1,
+    duration: float = 2.0,
+) -> CaseResult:
+    """The run of :func:`spool_pickup` off a split spool (netsim.tether.spool): the cable paid out is split
+    off the line at the port with the line's speed, so the line feels no pick-up force,
+    (m + m_d + rho_l L) dv/dt = F, and the new cable brings its kinetic energy, rho_l/2 * integral of v^3 dt,
+    which the tether books as the release transfer. The load must follow the quadrature within 1 %, the
+    booked transfer must be the quadrature's energy within 1 %, and the system must gain exactly the booked
+    energy beyond the pull's work (1e-3 of it: the segments' strain and the release steps' discreteness)."""
+    t, L, v, _, L_exp, v_exp, winch, books = _pulled_off_spool(
+        "split", pull, load_mass, linear_density, segment_length, duration
+    )
+    t_fine = np.linspace(0.0, duration, 20001)
+    _, v_fine = spool_payout_ode(pull, load_mass, winch, linear_density, 0.0, 0.0, 0.5, t_fine)
+    brought = float(np.trapezoid(0.5 * linear_density * v_fine**3, t_fine))
+    return CaseResult(
+        description=(
+            f"split spool: {load_mass:g} kg pulled by {pull:g} N, rho_l = {linear_density:g} kg/m, "
+            f"{segment_length:g} m segments, {duration:g} s"
+        ),
+        checks=[
+            Check("split_paid_out_length_m", float(L[-1]), float(L_exp[-1]), rel_tol=0.01, unit="m"),
+            Check("split_payout_speed_m_s", float(v[-1]), float(v_exp[-1]), rel_tol=0.01, unit="m/s"),
+            Check("split_release_energy_J", books["release_energy_J"], brought, rel_tol=0.01, unit="J"),
+            Check(
+                "split_energy_gained_J",
+                books["energy_gained_J"],
+                books["release_energy_J"],
+                rel_tol=1e-3,
+                unit="J",
+            ),
+        ],
+        extra={
+            "split_energy_brought_quadrature_J": brought,
+            "static_paid_out_length_ode_m": float(
+                spool_payout_ode(
+                    pull, load_mass, winch.model_copy(update={"spool": "static"}), linear_density, 0.0, 0.0, 0.5, t
+                )[0][-1]
             ),
         },
     )
