@@ -202,6 +202,70 @@ def test_point_chain_bending_kernel_is_the_chain_law():
             np.testing.assert_allclose(qfrc[qadr[i] : qadr[i] + 3], expected[i], rtol=1e-12, atol=1e-12)
 
 
+def test_chain_bending_damper_is_objective_and_dissipative():
+    """The chain law's damper (netsim.slender.chain_bending): on random joints its power is
+    -beta k theta_dot^2 (theta_dot by central differences of the joints' angles along the velocities,
+    to 1e-6), a rigid motion (any translation plus rotation) gives no force (1e-12 of a deforming
+    motion's), the forces sum to zero force and zero moment, and the compiled cable-net kernel deposits
+    exactly the numpy form's forces, in both sinks."""
+    from netsim.slender.chain_bending import bending_damping_forces, point_chain_damping
+
+    rng = np.random.default_rng(5)
+    J = 6
+    pa, pb, pc, va, vb, vc = (rng.normal(size=(J, 3)) for _ in range(6))
+    k_b, beta = rng.uniform(0.5, 2.0, J), rng.uniform(0.01, 0.1, J)
+    fa, fb, fc, power = bending_damping_forces(pa, pb, pc, va, vb, vc, k_b, beta, 1e-3, 1e-3)
+
+    def angle(a, b, c):
+        e1 = (b - a) / np.linalg.norm(b - a, axis=1, keepdims=True)
+        e2 = (c - b) / np.linalg.norm(c - b, axis=1, keepdims=True)
+        return np.arccos(np.clip(np.sum(e1 * e2, axis=1), -1.0, 1.0))
+
+    eps = 1e-6
+    theta_dot = (
+        angle(pa + eps * va, pb + eps * vb, pc + eps * vc) - angle(pa - eps * va, pb - eps * vb, pc - eps * vc)
+    ) / (2 * eps)
+    expected = -float(np.sum(beta * k_b * theta_dot**2))
+    assert power < 0 and abs(power - expected) <= 1e-6 * abs(expected), (power, expected)
+    assert np.abs(fa + fb + fc).max() <= 1e-12
+    moment = np.cross(pa, fa) + np.cross(pb, fb) + np.cross(pc, fc)
+    assert np.abs(moment).max() <= 1e-12 * np.abs(fa).max()
+    V, W = rng.normal(size=3), rng.normal(size=3)
+
+    def rigid(p):
+        return V + np.cross(W, p)
+
+    ra, rb, rc, rigid_power = bending_damping_forces(pa, pb, pc, rigid(pa), rigid(pb), rigid(pc), k_b, beta, 1e-3, 1e-3)
+    assert max(np.abs(ra).max(), np.abs(rb).max(), np.abs(rc).max()) <= 1e-12 * np.abs(fa).max()
+    assert abs(rigid_power) <= 1e-12 * abs(power)
+    # the compiled kernel on a chain of free and fixed bodies (fixed ones at rest)
+    n = 7
+    pos0 = rng.normal(size=(n, 3))
+    qadr = np.array([0, 3, -1, 6, 9, 12, -1], dtype=np.int64)
+    qpos, qvel = 0.1 * rng.normal(size=15), rng.normal(size=15)
+    joints = np.array([[0, 1, 2], [1, 2, 3], [3, 4, 5], [4, 5, 6]], dtype=np.int64)
+    kj, bj, ref = rng.uniform(0.5, 2.0, 4), rng.uniform(0.01, 0.1, 4), rng.uniform(0.2, 3.0, 4)
+    qfrc, sink = np.zeros(15), np.zeros(15)
+    kernel_power = point_chain_damping(qpos, qvel, qfrc, sink, pos0, qadr, joints, kj, bj, ref)
+    x, v = pos0.copy(), np.zeros((n, 3))
+    for i in range(n):
+        if qadr[i] >= 0:
+            x[i] += qpos[qadr[i] : qadr[i] + 3]
+            v[i] = qvel[qadr[i] : qadr[i] + 3]
+    a, b, c = joints[:, 0], joints[:, 1], joints[:, 2]
+    ga, gb, gc, p = bending_damping_forces(x[a], x[b], x[c], v[a], v[b], v[c], kj, bj, ref, ref)
+    assert abs(kernel_power - p) <= 1e-12 * abs(p)
+    expected_f = np.zeros((n, 3))
+    for j in range(len(joints)):
+        expected_f[a[j]] += ga[j]
+        expected_f[b[j]] += gb[j]
+        expected_f[c[j]] += gc[j]
+    for i in range(n):
+        if qadr[i] >= 0:
+            np.testing.assert_allclose(qfrc[qadr[i] : qadr[i] + 3], expected_f[i], rtol=1e-12, atol=1e-14)
+    np.testing.assert_array_equal(qfrc, sink)
+
+
 def test_cable_net_bending_is_booked_and_a_stiff_fold_refused(tmp_path):
     """A 4 x 4 cable net with the measured braid's bending (net.bending given): its bending energy is a
     declared potential, non-zero in the stowed zig-zag, and the work-energy balance closes; a solid rod's

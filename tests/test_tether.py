@@ -255,19 +255,11 @@ def test_energy_books_close(case, spool, request):
 @pytest.mark.parametrize("spool", ["static", pytest.param("drum", marks=pytest.mark.slow)])
 @pytest.mark.parametrize("case", ["free_run", "rate_run", "reel_in_run"])
 def test_mechanical_energy_never_rises(case, spool, request):
-    """The books (kinetic + strain energy, less the motor's work, plus the booked pick-up loss) never
-    rise by more than ENERGY_RISE_TOL E0 over their running minimum: damping only takes energy out."""
-    if case == "reel_in_run" and spool == "static":
-        request.applymarker(
-            pytest.mark.xfail(
-                strict=True,
-                reason=(
-                    "known: reeling in at 1 m/s the line snaps taut between stows and a released segment's strain "
-                    "readout (EA/l delta^2/2) at one sample exceeds what its row delivered (1.1e-3 E0); the drum case "
-                    "passes since the reel piece reads F delta/2; the exact balance closes to 3e-6"
-                ),
-            )
-        )
+    """The books (kinetic + strain energy, less the motor's work, plus the booked pick-up loss and bending
+    dampers' work) never rise by more than ENERGY_RISE_TOL E0 over their running minimum: damping only takes
+    energy out. Reeling in at 1 m/s off the static spool the line snaps taut between stows; without the
+    tether's bending dampers (tether.bending_damping_ratio 0) its books rose by 1.06e-3 E0 there, with
+    them by 2.0e-5 E0."""
     m = _books(case, spool, request)
     assert m["mechanical_energy_max_rise_rel"] <= ENERGY_RISE_TOL, (
         f"{case}/{spool}: mechanical energy (less motor work, plus booked losses) rose by "
@@ -360,6 +352,24 @@ def test_split_spool_brings_the_cable_energy_it_books():
     )
     assert booked > 0.3 * F * (c["split_paid_out_length_m"] - 0.5), "the transfer is not a small term here"
     assert r.extra["static_paid_out_length_ode_m"] < 0.9 * c["split_paid_out_length_m"]
+
+
+@pytest.mark.slow  # two 6 s runs at 1e-4 s: the slow tier
+def test_damped_cantilever_rings_down_at_the_stiffness_proportional_rate():
+    """netsim verify damped_cantilever: the clamped tether let go from a static tip deflection rings down
+    with the logarithmic decrement 2 pi xi / sqrt(1 - xi^2), xi = beta omega / 2, within 1 %; without its
+    bending dampers it decrements by less than a tenth of that; the dampers' booked work is negative."""
+    from netsim.verify.cable import damped_cantilever
+
+    DECREMENT_TOL = 0.01  # relative: the explicit dampers' lag over a step and the peaks' refinement
+    r = damped_cantilever()
+    c = {k.quantity: k for k in r.checks}
+    got, want = c["log_decrement"].measured, c["log_decrement"].expected
+    assert _rel(got, want) <= DECREMENT_TOL, (
+        f"log decrement {got:.5g} against {want:.5g} ({100 * _rel(got, want):.3g} %)"
+    )
+    assert abs(c["log_decrement_without_dampers"].measured) <= 0.1 * want, c["log_decrement_without_dampers"]
+    assert r.extra["damper_work_J"] < 0, r.extra
 
 
 def test_released_bead_leaves_at_reel_speed():

@@ -73,7 +73,7 @@ class NetComponent(NetReadout, Component):
         """Per thread 2 EI / l0 and the damping factor 2 xi_b / omega_b (netsim.slender.beam); the knots
         that carry a rotor (an end of a bending thread that is not pinned)."""
         cfg, net = self.config, self.net
-        self.chain_bending = False
+        self.chain_bending = self.chain_damping = False
         if net.model == "cable":
             self._cable_bending_design()
             return
@@ -120,20 +120,28 @@ class NetComponent(NetReadout, Component):
         """The cable net's bending (net.bending with net.model 'cable'): the chain law of the bead tether
         (netsim.slender.chain_bending) at every section point, k_b = EI / l_s with the thread's EI and
         its section length l_s, straight at rest; none across a knot (a knot is a free pivot between
-        threads) and no rotors. So the stowed zig-zag stores bending energy (docs/notes/cable_net.md), and the
-        law has no bending damping (net.bending_damping_ratio does not apply)."""
+        threads) and no rotors. So the stowed zig-zag stores bending energy (docs/notes/cable_net.md). The
+        joints' damping (netsim.slender.chain_bending) has the lumped net's beta = 2 xi_b / omega_b, omega_b
+        the whole thread's first cantilever mode: beta is the thread material's (a Kelvin-Voigt
+        eta / E), the same in both net models and for any number of sections."""
         cfg, net = self.config, self.net
         self.bending = False
         n = int(net.extra["sections_per_thread"])
         chains = net.links.reshape(-1, n, 2)
         ends = np.stack([chains[:, 0, 0], chains[:, -1, 1]], axis=1)
-        _, EI = self._thread_section(net.is_corner_mass[ends].any(axis=1))
+        radius, EI = self._thread_section(net.is_corner_mass[ends].any(axis=1))
         nodes = np.concatenate([chains[:, :, 0], chains[:, -1:, 1]], axis=1)  # [K0, n + 1] along each thread
         joints = np.stack([nodes[:, :-2], nodes[:, 1:-1], nodes[:, 2:]], axis=2).reshape(-1, 3)
         l_s = np.asarray(net.thread_rest_length, float) / n
         self._chain_joints = np.ascontiguousarray(joints, dtype=np.int64)
         self._chain_k = np.repeat(section.joint_bending_stiffness(EI, l_s), n - 1)
         self._chain_ref = np.repeat(0.5 * l_s, n - 1)  # the tether's fade: half a segment
+        mu = section.linear_density(cfg.density, radius)
+        l0 = np.asarray(net.thread_rest_length, float)
+        omega_b = np.array([beam.cantilever_frequency(ei, m, l) if ei > 0 else 1.0 for ei, m, l in zip(EI, mu, l0)])
+        self._chain_beta = np.repeat(2.0 * cfg.bending_damping_ratio / omega_b, n - 1)
+        self.chain_damping = bool(np.any(self._chain_beta * self._chain_k > 0))
+        self.bending_damping_work = 0.0  # J since t = 0 (<= 0): the joints' damping forces' work
         self.chain_bending = bool(np.any(self._chain_k > 0))
         self.applies_forces = self.chain_bending
         if self.chain_bending:
@@ -265,6 +273,9 @@ class NetComponent(NetReadout, Component):
             self._tangent = np.ascontiguousarray(d / np.linalg.norm(d, axis=1, keepdims=True))
         if self.bending or self.chain_bending:
             self._scratch = np.zeros(model.nv)  # the bending energy's force sink (bending_energy_now)
+        if self.chain_damping:
+            self._qfrc_damping = np.zeros(model.nv)  # this step's damping forces alone (their work is booked)
+            self._damping_power_before = 0.0
         if self.law == "predictive":
             links = net.links
             self._predictor = PointTendonPredictor(
@@ -297,6 +308,20 @@ class NetComponent(NetReadout, Component):
             self._beam(self._qfrc, self._beta)
         elif self.chain_bending:
             self._chain(self._qfrc)
+            if self.chain_damping:
+                self._qfrc_damping[:] = 0.0
+                self._damping_power_before = chain_bending.point_chain_damping(
+                    self._qpos,
+                    self._qvel,
+                    self._qfrc,
+                    self._qfrc_damping,
+                    self._pos0,
+                    self.qadr,
+                    self._chain_joints,
+                    self._chain_k,
+                    self._chain_beta,
+                    self._chain_ref,
+                )
 
     @property
     def needs_mid_step(self) -> bool:
@@ -357,10 +382,26 @@ class NetComponent(NetReadout, Component):
                     "the threads' bending energy (netsim.slender.beam)",
                 )
             )
+        if self.chain_damping:
+            from netsim.observe import Role, scalar
+
+            out.append(
+                scalar(
+                    "bending_damping_work_J",
+                    "J",
+                    lambda e: self.bending_damping_work,
+                    Role.LOSS_WORK,
+                    "the cable net's bending dampers' work since t = 0 (<= 0; netsim.slender.chain_bending)",
+                )
+            )
         return out
 
     def after_step(self, engine) -> None:
         d = self.data
+        if self.chain_damping:
+            # the forces were constant over the step: their work is h F . (v + v+) / 2, as the engine books it
+            after = float(self._qfrc_damping @ self._qvel)
+            self.bending_damping_work += 0.5 * self.h * (self._damping_power_before + after)
         if d.nefc:
             self.peak_tension = peak_limit_force(
                 d.efc_force, d.efc_type, d.efc_id, _LIMIT_TENDON, 0, self.net.n_threads, self.peak_tension

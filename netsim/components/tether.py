@@ -49,8 +49,9 @@ from netsim.lifecycle import Component, SceneParts
 from netsim.scene import names
 from netsim.scene.inertia import make_inertia_editable
 from netsim.slender import section as tp
+from netsim.slender.beam import cantilever_frequency
 from netsim.slender.point_body import add_point_body
-from netsim.tether.kernels import line_piece, reel_row, tether_bending
+from netsim.tether.kernels import line_piece, reel_row, tether_bending, tether_bending_damping
 
 if TYPE_CHECKING:  # pragma: no cover
     from netsim.components.net import NetComponent
@@ -89,6 +90,7 @@ class TetherDesign:
     clamped: bool = False  # the line leaves the port along -z of the chaser with a bending moment (cantilever)
     rings: tuple = ()  # world points the massless reel cord passes through while no bead is out
     area: float = 0.0  # m^2, the cable's cross-section (its windings' volume on a drum)
+    bending_beta: float = 0.0  # s, the joints' damping factor 2 xi_b / omega_b (netsim.slender.chain_bending)
 
     @property
     def rest_lengths(self) -> np.ndarray:
@@ -117,16 +119,19 @@ def design(tether: TetherConfig, net) -> TetherDesign:
     l_s = tether.segment_length
     m_bead = tp.linear_density(tether.density, tether.radius) * l_s
     EA = tp.axial_rigidity(tether.young_modulus, tether.radius)
+    EI = tp.bending_rigidity(tether.young_modulus, tether.radius)
+    omega_b = cantilever_frequency(EI, tp.linear_density(tether.density, tether.radius), l_s)
     return TetherDesign(
         n_beads=int(np.ceil(tether.max_length / l_s - 1e-9)),
         segment_length=l_s,
         bead_mass=m_bead,
         EA=EA,
-        EI=tp.bending_rigidity(tether.young_modulus, tether.radius),
+        EI=EI,
         segment_damping=tp.segment_axial_damping(EA, l_s, m_bead, tether.axial_damping_ratio),
         attach_node=int(attach),
         bending=tether.bending,
         area=float(np.pi * tether.radius**2),
+        bending_beta=2.0 * tether.bending_damping_ratio / omega_b if tether.bending else 0.0,
     )
 
 
@@ -167,6 +172,8 @@ class TetherComponent(Component):
         self.held = design.held_lengths
         self.released = 0
         self.bending_energy = 0.0
+        self.bending_damping_work = 0.0  # J since t = 0 (<= 0): the joints' dampers' work
+        self._damping_power_before = 0.0  # W: their power at the start of the step
         self.event_energy = 0.0  # J, kinetic-energy change made by releases and stows since t = 0
         # J, the gains among them: a release is energy-neutral to first order; a stow can only lose
         # (a bead that reaches the port faster than the drum winds is caught inelastically)
@@ -271,6 +278,7 @@ class TetherComponent(Component):
         )
         self.reel_invweight = model.tendon_invweight0[self.reel_ids].copy()
         self._qpos, self._qvel, self._qfrc = data.qpos, data.qvel, data.qfrc_applied
+        self._qfrc_damping = np.zeros(model.nv)  # this step's bending damping forces alone (their work is booked)
         self._predictor = None
         if self.law == "predictive" and n:
             qadr_a = np.concatenate([[self.node_qadr], self.bead_qadr[:-1]])
@@ -543,8 +551,42 @@ class TetherComponent(Component):
                 k_clamp,
                 self._pts,
             )
+            if d.bending_beta > 0.0:
+                self._qfrc_damping[:] = 0.0
+                self._damping_power_before = tether_bending_damping(
+                    self._qpos,
+                    self._qvel,
+                    self._qfrc,
+                    self._qfrc_damping,
+                    self.node_dadr,
+                    self.bead_dadr,
+                    k,
+                    v_port,
+                    ch._R,
+                    ch.qadr,
+                    ch.dadr,
+                    ch.centre,
+                    self.k_b,
+                    k_reel,
+                    d.bending_beta,
+                    self.rest,
+                    l_s,
+                    d.clamped,
+                    k_clamp,
+                    self._pts,
+                )
+            else:
+                self._damping_power_before = 0.0
         else:
             self.bending_energy = 0.0
+            self._damping_power_before = 0.0
+
+    def after_step(self, engine) -> None:
+        if self._damping_power_before:
+            # the dampers' forces were constant over the step: their work is h F . (v + v+) / 2, as the
+            # engine books every smooth force's
+            after = float(self._qfrc_damping @ self._qvel)
+            self.bending_damping_work += 0.5 * self.h * (self._damping_power_before + after)
 
     _reel_stiffness = 0.0
 
@@ -600,6 +642,13 @@ class TetherComponent(Component):
         return line_observables(self) + [
             scalar("released_beads", "1", lambda e: float(self.released)),
             scalar("bending_energy_J", "J", lambda e: self.bending_energy, Role.POTENTIAL_ENERGY),
+            scalar(
+                "bending_damping_work_J",
+                "J",
+                lambda e: self.bending_damping_work,
+                Role.LOSS_WORK,
+                "the bending dampers' work since t = 0 (<= 0; netsim.slender.chain_bending)",
+            ),
             scalar(
                 "strain_energy_J",
                 "J",

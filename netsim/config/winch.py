@@ -196,6 +196,13 @@ class TetherConfig(ConfigModel):
     )
     axial_damping_ratio: float = Field(0.5, ge=0, description="damping ratio of one segment's axial mode [-]")
     bending: bool = Field(True, description="bending stiffness EI = E pi r^4/4 between segments")
+    bending_damping_ratio: float = Field(
+        0.014,
+        ge=0,
+        description="xi_b, the tether's bending damping ratio (the source's S3 value): the joints' dampers have "
+        "beta = 2 xi_b / omega_b, omega_b one cantilevered segment's first mode, so each small planar mode of "
+        "frequency omega is damped at beta omega / 2 (netsim.slender.chain_bending) [-]",
+    )
     segment_length: float = Field(0.5, gt=0, description="length of one paid-out segment [m]")
     max_length: float = Field(60.0, ge=0, description="tether on the drum: deployable length [m] (0: a massless cord)")
     attach_node: int | None = Field(

@@ -1,5 +1,5 @@
-"""Compiled per-step kernels of the bead-chain tether: the chain's bending forces (each joint by
-netsim.slender.chain_bending.bending_joint) deposited on the beads, the net and the chaser, and the
+"""Compiled per-step kernels of the bead-chain tether: the chain's bending forces and their damping (each
+joint by netsim.slender.chain_bending.bending_joint and damping_joint) deposited on the beads, the net and the chaser, and the
 reel segment's row for the coming step. They read MjData state and write model and
 data fields in place; nothing is allocated per step."""
 
@@ -10,7 +10,7 @@ import numpy as np
 from netsim.jit import njit
 from netsim.laws.quaternion import quat_to_mat_into
 from netsim.laws.tendon_limit import implicit_row
-from netsim.slender.chain_bending import bending_joint
+from netsim.slender.chain_bending import bending_joint, damping_joint
 
 
 @njit(cache=True)
@@ -128,6 +128,108 @@ def tether_bending(
     if chaser_dadr >= 0:
         _add_chaser_force(qfrc, chaser_dadr, R, chaser_centre, port, port_force)
     return energy
+
+
+@njit(cache=True)
+def _point_velocity(qvel, p, k, node_dadr, bead_dadr, v_port, out):
+    """Velocity of chain point p (0: attach node, 1..k: beads, k+1: the port) into ``out`` [3]."""
+    for a in range(3):
+        if p == 0:
+            out[a] = qvel[node_dadr + a] if node_dadr >= 0 else 0.0
+        elif p == k + 1:
+            out[a] = v_port[a]
+        else:
+            out[a] = qvel[bead_dadr[p - 1] + a]
+
+
+@njit(cache=True)
+def tether_bending_damping(
+    qpos,
+    qvel,
+    qfrc,
+    qfrc_damping,
+    node_dadr,
+    bead_dadr,
+    n_released,
+    v_port,
+    R,
+    chaser_qadr,
+    chaser_dadr,
+    chaser_fixed_centre,
+    k_b,
+    k_reel,
+    beta,
+    rest,
+    segment_length,
+    clamped,
+    k_clamp,
+    pts,
+):
+    """The damping of :func:`tether_bending`'s joints (netsim.slender.chain_bending.damping_joint, beta [s])
+    at the chain points ``pts`` that it wrote this step, with the points' velocities (``v_port`` the port's),
+    added to ``qfrc`` and, alone, to ``qfrc_damping`` (the books); returns their power [W] (<= 0)."""
+    k = n_released
+    if k < 1 or beta == 0.0:
+        return 0.0
+    chaser_centre = qpos[chaser_qadr : chaser_qadr + 3] if chaser_qadr >= 0 else chaser_fixed_centre
+    va, vb, vc = np.empty(3), np.empty(3), np.empty(3)
+    fa, fb, fc = np.empty(3), np.empty(3), np.empty(3)
+    port_force = np.zeros(3)
+    port_twice = np.zeros(3)  # the second sink's copy of the port's share (port_force carries it)
+    power = 0.0
+    for j in range(k):
+        kj = k_b[j] if j < k - 1 else k_reel
+        r1 = 0.5 * rest[j]
+        r2 = 0.5 * rest[j + 1] if j < k - 1 else 0.25 * segment_length
+        _point_velocity(qvel, j, k, node_dadr, bead_dadr, v_port, va)
+        _point_velocity(qvel, j + 1, k, node_dadr, bead_dadr, v_port, vb)
+        _point_velocity(qvel, j + 2, k, node_dadr, bead_dadr, v_port, vc)
+        power += damping_joint(pts[j], pts[j + 1], pts[j + 2], va, vb, vc, kj, beta, r1, r2, fa, fb, fc)
+        _deposit(qfrc, j, fa, k, node_dadr, bead_dadr, port_force)
+        _deposit(qfrc, j + 1, fb, k, node_dadr, bead_dadr, port_force)
+        _deposit(qfrc, j + 2, fc, k, node_dadr, bead_dadr, port_force)
+        _deposit(qfrc_damping, j, fa, k, node_dadr, bead_dadr, port_twice)
+        _deposit(qfrc_damping, j + 1, fb, k, node_dadr, bead_dadr, port_twice)
+        _deposit(qfrc_damping, j + 2, fc, k, node_dadr, bead_dadr, port_twice)
+    if clamped:
+        # the virtual point moves with the chaser: v_port + omega x (virtual - port)
+        virtual = pts[k + 1] + 0.5 * segment_length * R[:, 2]
+        _point_velocity(qvel, k, k, node_dadr, bead_dadr, v_port, va)
+        arm = virtual - pts[k + 1]
+        if chaser_dadr >= 0:
+            wb = qvel[chaser_dadr + 3 : chaser_dadr + 6]
+            w = R @ wb
+            vc[0] = v_port[0] + w[1] * arm[2] - w[2] * arm[1]
+            vc[1] = v_port[1] + w[2] * arm[0] - w[0] * arm[2]
+            vc[2] = v_port[2] + w[0] * arm[1] - w[1] * arm[0]
+        else:
+            vc[:] = v_port
+        power += damping_joint(
+            pts[k],
+            pts[k + 1],
+            virtual,
+            va,
+            v_port,
+            vc,
+            k_clamp,
+            beta,
+            0.25 * segment_length,
+            0.25 * segment_length,
+            fa,
+            fb,
+            fc,
+        )
+        for a in range(3):
+            qfrc[bead_dadr[k - 1] + a] += fa[a]
+            qfrc_damping[bead_dadr[k - 1] + a] += fa[a]
+        port_force += fb
+        if chaser_dadr >= 0:
+            _add_chaser_force(qfrc, chaser_dadr, R, chaser_centre, virtual, fc)
+            _add_chaser_force(qfrc_damping, chaser_dadr, R, chaser_centre, virtual, fc)
+    if chaser_dadr >= 0:
+        _add_chaser_force(qfrc, chaser_dadr, R, chaser_centre, pts[k + 1], port_force)
+        _add_chaser_force(qfrc_damping, chaser_dadr, R, chaser_centre, pts[k + 1], port_force)
+    return power
 
 
 @njit(cache=True)

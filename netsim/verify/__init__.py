@@ -5,7 +5,16 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from netsim.verify.bending import bending_zero_equivalence, cantilever
-from netsim.verify.cable import cable_B1, cable_B2, cable_B3, spool_pickup, spool_split, winch_B4, winch_drum
+from netsim.verify.cable import (
+    cable_B1,
+    cable_B2,
+    cable_B3,
+    damped_cantilever,
+    spool_pickup,
+    spool_split,
+    winch_B4,
+    winch_drum,
+)
 from netsim.verify.chaser import station_keeping
 from netsim.verify.checks import CaseResult, Check
 from netsim.verify.cords import closing_winch, cord_ring
@@ -24,6 +33,7 @@ CASES: dict[str, Callable[[], CaseResult]] = {
     "winch_drum": winch_drum,
     "spool_pickup": spool_pickup,
     "spool_split": spool_split,
+    "damped_cantilever": damped_cantilever,
     "cord_ring": cord_ring,
     "closing_winch": closing_winch,
     "friction_F1": friction_F1,

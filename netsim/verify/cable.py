@@ -13,6 +13,7 @@ from netsim.net.model import LumpedNet
 from netsim.scene.builder import SceneSettings, build_scene
 from netsim.sim.engine import MujocoEngine
 from netsim.sim.runner import Runner
+from netsim.slender.beam import cantilever_frequency
 from netsim.tether import spool as spool_law
 from netsim.verify.checks import CaseResult, Check
 
@@ -45,6 +46,7 @@ def _run(
     gravity=(0.0, 0.0, -G),
     clamped=False,
     extra_controllers=(),
+    output_period: float = 0.01,
 ):
     """Run the real chaser/winch/tether components on the fixed stand with ``net`` as the load."""
     settings = SceneSettings(timestep=timestep, thread_law="implicit", gravity=gravity)
@@ -54,7 +56,7 @@ def _run(
     ]
     engine = MujocoEngine(build_scene(net, settings, components))
     sink = MemorySink()
-    Runner(engine, net, duration, output_period=0.01, sinks=[sink], controllers=list(extra_controllers)).run(
+    Runner(engine, net, duration, output_period=output_period, sinks=[sink], controllers=list(extra_controllers)).run(
         RunHeader(config_yaml="", scene_xml="", topology={}, metadata={})
     )
     return engine, sink, engine.component("tether").design
@@ -74,18 +76,25 @@ class _RampedTipForce:
         pass
 
 
+CANTILEVER_STEP_S = 1e-4
+
+
+def _stable_linear_density(EI: float, l_s: float, h: float = CANTILEVER_STEP_S) -> float:
+    """rho_l [kg/m] of the test stand's cantilever tether. The bead mass does not change the statics (no
+    gravity); it is chosen so that the explicit bending springs stay well inside their stability limit,
+    omega h <= 0.2 with omega^2 ~ k_b / (m l_s^2), k_b = EI / l_s."""
+    return max(1.0, EI / l_s * h**2 / (0.2**2 * l_s**2) / l_s)
+
+
 def cantilever_tip_deflection(force: float = 10.0, EI: float = 50.0, L0: float = 1.0, segments: int = 10) -> float:
     """Tip deflection [m] of the tether clamped at a fixed stand (no gravity) under a transverse tip
     force, loaded quasi-statically (ramped over 10 s, then the deflection averaged over 2 s)."""
     radius = 1e-3
     area = np.pi * radius**2
     E = EI / (np.pi * radius**4 / 4)
-    h = 1e-4
+    h = CANTILEVER_STEP_S
     l_s = L0 / segments
-    # the bead mass does not change the statics (no gravity); it is chosen so that the explicit bending
-    # springs stay well inside their stability limit, omega h <= 0.2 with omega^2 ~ k_b / (m l_s^2)
-    k_b = EI / l_s
-    rho_l = max(1.0, k_b * h**2 / (0.2**2 * l_s**2) / l_s)
+    rho_l = _stable_linear_density(EI, l_s, h)
     tether = TetherConfig(
         enabled=True,
         radius=radius,
@@ -112,6 +121,117 @@ def cantilever_tip_deflection(force: float = 10.0, EI: float = 50.0, L0: float =
     t = np.array([s.t for s in sink.samples])
     x = np.array([s.positions[0, 0] for s in sink.samples])
     return float(x[t >= 10.0].mean())
+
+
+class _ReleasedTipForce(_RampedTipForce):
+    """A transverse tip force ramped up, held, then let go at ``release_s`` (free vibration from rest)."""
+
+    def __init__(self, force, ramp_s: float, release_s: float):
+        super().__init__(force, ramp_s)
+        self.release = release_s
+
+    def before_step(self, engine) -> None:
+        if engine.time < self.release:
+            super().before_step(engine)
+        else:  # xfrc_applied persists between steps: let go explicitly
+            engine.data.xfrc_applied[engine.model.body("node_1").id, :3] = 0.0
+
+
+def _free_vibration(damping_ratio: float, EI: float, L0: float, segments: int, force: float, duration: float):
+    """(t [s], tip deflection [m], the tether's beta [s], the books' rise and the dampers' work [J]) of the
+    clamped tether's free vibration after a static tip force is let go at 2.5 s."""
+    radius = 1e-3
+    area = np.pi * radius**2
+    h = CANTILEVER_STEP_S
+    l_s = L0 / segments
+    rho_l = _stable_linear_density(EI, l_s, h)
+    tether = TetherConfig(
+        enabled=True,
+        radius=radius,
+        density=rho_l / area,
+        young_modulus=EI / (np.pi * radius**4 / 4),
+        axial_damping_ratio=1.0,
+        bending=True,
+        bending_damping_ratio=damping_ratio,
+        segment_length=l_s,
+        max_length=L0,
+        attach_node=1,
+    )
+    winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="locked"),))
+    engine, sink, design = _run(
+        _tip([0.0, 0.0, -L0], 0.1),
+        tether,
+        winch,
+        h,
+        duration,
+        gravity=(0.0, 0.0, 0.0),
+        clamped=True,
+        extra_controllers=[_ReleasedTipForce([force, 0.0, 0.0], 2.0, 2.5)],
+        output_period=1e-3,
+    )
+    t = np.array([s.t for s in sink.samples])
+    x = np.array([s.positions[0, 0] for s in sink.samples])
+    return t, x, design.bending_beta, float(sink.series("tether", "bending_damping_work_J")[-1])
+
+
+def _log_decrement(t: np.ndarray, x: np.ndarray, start: float) -> tuple[float, float]:
+    """(period [s], logarithmic decrement per cycle) of a decaying oscillation about 0 after ``start``:
+    the maxima, each refined by a parabola through its three samples, and a least-squares line through
+    their logarithms."""
+    keep = t >= start
+    t, x = t[keep], x[keep]
+    i = np.flatnonzero((x[1:-1] > x[:-2]) & (x[1:-1] >= x[2:]) & (x[1:-1] > 0)) + 1
+    a, b, c = x[i - 1], x[i], x[i + 1]
+    shift = 0.5 * (a - c) / (a - 2 * b + c)
+    peaks_t = t[i] + shift * (t[1] - t[0])
+    peaks_x = b - 0.25 * (a - c) * shift
+    period = float(np.mean(np.diff(peaks_t)))
+    slope = np.polyfit(peaks_t, np.log(peaks_x), 1)[0]
+    return period, float(-slope * period)
+
+
+def damped_cantilever(
+    modal_damping: float = 0.01, EI: float = 50.0, L0: float = 1.0, segments: int = 10, force: float = 1.0
+) -> CaseResult:
+    """The tether clamped at the stand (B3's cantilever, 10 segments, a 0.1 kg tip) deflected by a static
+    tip force and let go: its first mode rings down. The joints' dampers are stiffness-proportional
+    (netsim.slender.chain_bending), so the mode's damping ratio is xi = beta omega / 2 and its logarithmic
+    decrement 2 pi xi / sqrt(1 - xi^2), with omega the undamped frequency (from the measured period,
+    omega = 2 pi / T / sqrt(1 - xi^2)), within 1 % (the explicit dampers' lag over a step, h omega = 2e-3,
+    and the peaks' refinement). xi_b is set so that the first mode has about ``modal_damping``.
+    The same run without the dampers rings down by the segments' axial damping alone: it must decrement
+    by less than a tenth as much."""
+    l_s = L0 / segments
+    rho_l = _stable_linear_density(EI, l_s)
+    omega_estimate = np.sqrt(3 * EI / L0**3 / (0.1 + 0.2357 * rho_l * L0))  # a cantilever with a tip mass
+    omega_b = cantilever_frequency(EI, rho_l, l_s)
+    xi_b = modal_damping * omega_b / omega_estimate  # beta = 2 xi_b / omega_b = 2 modal_damping / omega
+    duration = 6.0
+    t, x, beta, damper_work = _free_vibration(xi_b, EI, L0, segments, force, duration)
+    period, delta = _log_decrement(t, x, 2.55)
+    # xi = beta omega / 2 with omega = omega_d / sqrt(1 - xi^2): solved for xi
+    omega_d = 2 * np.pi / period
+    xi = 0.5 * beta * omega_d / np.sqrt(1 + (0.5 * beta * omega_d) ** 2)
+    delta_expected = 2 * np.pi * xi / np.sqrt(1 - xi**2)
+    t0, x0, _, _ = _free_vibration(0.0, EI, L0, segments, force, duration)
+    _, delta_undamped = _log_decrement(t0, x0, 2.55)
+    return CaseResult(
+        description=(
+            f"damped cantilever: the clamped tether ({segments} segments, EI = {EI:g} N m^2, L0 = {L0:g} m, "
+            f"0.1 kg tip) let go from a {force:g} N tip force, xi_b = {xi_b:.3g}"
+        ),
+        checks=[
+            Check("log_decrement", delta, delta_expected, rel_tol=0.01, unit="1"),
+            Check("log_decrement_without_dampers", delta_undamped, None, abs_tol=0.1 * delta_expected, unit="1"),
+        ],
+        extra={
+            "period_s": period,
+            "beta_s": beta,
+            "modal_damping_ratio": float(xi),
+            "bending_damping_ratio": float(xi_b),
+            "damper_work_J": damper_work,
+        },
+    )
 
 
 def cable_B3(segments: int = 10) -> CaseResult:
