@@ -40,6 +40,7 @@ nav:
       - Configs, variants, overrides: guide/configs.md
       - Command line: guide/cli.md
       - Sweeps and clusters: guide/sweeps.md
+      - Designing a capture (optimize): guide/optimize.md
   - Scenarios:
       - scenarios/index.md
       - S1 basic deployment: scenarios/s01.md

@@ -359,6 +359,82 @@ def sweep_plot(
 
 
 @app.command()
+def optimize(
+    study_file: Path = typer.Argument(..., help="study YAML (configs/studies/)"),
+    out: Path = typer.Option(..., "--out", help="output folder (study.db, points/, trials.csv)"),
+    workers: int = typer.Option(1, "--workers", help="parallel runs (a trial's draws)"),
+    executor: str = typer.Option("process", "--executor", help="process (a local pool), dask, or inline"),
+    address: str | None = typer.Option(None, "--address", help="a Dask scheduler's address (default: a local cluster)"),
+    validate: int = typer.Option(
+        0,
+        "--validate",
+        help="then run the best design and the base config's own on this many fresh draws (the optimiser never saw "
+        "them) -> validation.json",
+    ),
+):
+    """Search a design space for the designs that meet a study's objectives under its uncertainty (Optuna);
+    resumable: the same command goes on where a killed study stopped."""
+    from netsim.optimize.run import best_trials, trial_rows
+    from netsim.optimize.run import optimize as run_study
+    from netsim.optimize.run import validate as validate_designs
+    from netsim.optimize.study import load_study
+
+    if executor not in ("process", "dask", "inline"):
+        fail(f"--executor: expected process, dask or inline, got {executor!r}")
+    try:
+        st = load_study(study_file)
+        done = run_study(st, out, workers=workers, executor=executor, address=address, log=typer.echo)
+        typer.echo(
+            f"{st.name}: {done.finished} trials finished ({done.run_now} now), {done.wall_time_s:.0f} s "
+            f"in all{'; stopped by the wall-time budget' if done.stopped_by == 'wall_time' else ''} -> {out}/trials.csv"
+        )
+        best = best_trials(st, trial_rows(st, out))
+        if not best:
+            typer.echo("no trial meets every constraint on every rung's draws: no best design")
+        else:
+            b = best[0]
+            typer.echo(
+                f"best: trial {b['trial']}: "
+                + ", ".join(f"{v.path}={b[v.path]}" for v in st.variables)
+                + " -> "
+                + ", ".join(f"{m.name} {b[m.name]:.4g}" for m in st.objectives)
+            )
+            if validate:
+                rows = validate_designs(
+                    st,
+                    out,
+                    {"best": {v.path: b[v.path] for v in st.variables}, "base": {}},
+                    validate,
+                    workers=workers,
+                    executor=executor,
+                    address=address,
+                )
+                for r in rows:
+                    typer.echo(
+                        f"{r['design']} on {r['draws']} fresh draws: "
+                        + ", ".join(f"{m.name} {r[m.name]:.4g}" for m in st.objectives)
+                        + ("" if r["feasible"] else " (breaks a constraint)")
+                    )
+    except ConfigError as exc:
+        fail(str(exc))
+
+
+@app.command("optimize-plot")
+def optimize_plot(folder: Path = typer.Argument(..., help="a study's output folder (with study.db)")):
+    """The study's report: best designs with their probability intervals, convergence, parameter importance,
+    slices and (several objectives) the Pareto front (DIR/plots/<name>.md and PNGs)."""
+    from netsim.optimize.report import study_report
+
+    if not (folder / "study.db").is_file() or not (folder / "study.json").is_file():
+        fail(f"{folder}: no study.db (run netsim optimize first)")
+    try:
+        for f in study_report(folder):
+            typer.echo(str(f))
+    except ConfigError as exc:
+        fail(str(exc))
+
+
+@app.command()
 def decompose(
     assets: list[str] | None = typer.Argument(None, help="asset names or folders (default: every shipped asset)"),
     solid: str | None = typer.Option(

@@ -12,6 +12,15 @@ from pydantic import BaseModel, ValidationError
 
 from netsim.config import Config, ConfigError
 
+# libyaml's parser where PyYAML was built with it: the same documents, parsed ~10x faster (a study plans
+# thousands of points, each a config file read)
+YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def parse_yaml(text: str) -> tuple[yaml.Node | None, Any]:
+    """(the node tree, for duplicate keys and line numbers; the data) of a YAML document."""
+    return yaml.compose(text, Loader=YAML_LOADER), yaml.load(text, Loader=YAML_LOADER)
+
 
 def refuse_duplicate_keys(root: yaml.Node | None, source: str) -> None:
     """ConfigError naming the first key set twice in one mapping (YAML would silently keep the last)."""
@@ -89,7 +98,7 @@ def parse_override(text: str) -> tuple[list[str], Any]:
     if not all(path):
         raise ConfigError(f"--set {text}: empty component in key {key!r}")
     try:
-        value = yaml.safe_load(raw) if raw.strip() else None
+        value = yaml.load(raw, Loader=YAML_LOADER) if raw.strip() else None
     except yaml.YAMLError as exc:
         raise ConfigError(f"--set {text}: value is not valid YAML ({exc.__class__.__name__})") from None
     return path, value
@@ -165,8 +174,7 @@ def load_config(
         except OSError as exc:
             raise ConfigError(f"{source}: cannot be read ({exc.strerror})") from None
         try:
-            root = yaml.compose(text)
-            data = yaml.safe_load(text)
+            root, data = parse_yaml(text)
         except yaml.YAMLError as exc:
             mark = getattr(exc, "problem_mark", None)
             line = f":{mark.line + 1}" if mark is not None else ""

@@ -57,7 +57,7 @@ def test_verify_json():
 
 # packages that must not depend on the physics engine, and the one-way import order: every forbidden direction
 # is named here. The layers, bottom up: observe, jit, laws, net, metrics, log | lifecycle (the components' hooks),
-# contact, slender, tether, targets | scene | components | sim | reference | replay, sweep, verify, cli
+# contact, slender, tether, targets | scene | components | sim | reference | replay, sweep, verify | optimize | cli
 FORBIDDEN = {
     # the schema is data: it imports no engine and no part of the simulation
     "netsim/config": {"mujoco", "netsim.sim", "netsim.components", "netsim.scene", "netsim.reference"},
@@ -79,6 +79,9 @@ FORBIDDEN = {
     # the reference integrator is independent of MuJoCo's scene and of its components
     "netsim/reference": {"mujoco", "netsim.scene", "netsim.components"},
     "netsim/replay": {"mujoco", "netsim.sim", "netsim.scene", "netsim.components"},
+    # the optimiser asks the sweep for points and reads their files: it runs nothing of the physics itself
+    "netsim/optimize": {"mujoco", "netsim.sim", "netsim.scene", "netsim.components", "netsim.reference"},
+    "netsim/sweep": {"netsim.optimize"},
 }
 
 

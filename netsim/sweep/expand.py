@@ -50,7 +50,7 @@ import numpy as np
 import yaml
 
 from netsim.config import ConfigError
-from netsim.config_io import refuse_duplicate_keys
+from netsim.config_io import parse_yaml, refuse_duplicate_keys
 
 DERIVED = ("derived.corner_mass_ratio",)
 _INDEXED = re.compile(r"^(?P<path>[A-Za-z_][\w.]*)\[(?P<index>\d+)\](?:\.(?P<field>[A-Za-z_]\w*))?$")
@@ -105,8 +105,8 @@ def load_sweep(path: str | Path) -> Sweep:
         raise ConfigError(f"{src}: no such sweep file")
     try:
         text = path.read_text(encoding="utf-8")
-        root = yaml.compose(text)
-        data = yaml.safe_load(text) or {}
+        root, data = parse_yaml(text)
+        data = data or {}
     except UnicodeDecodeError:
         raise ConfigError(f"{src}: not a YAML text file (it is not UTF-8 text)") from None
     except yaml.YAMLError as exc:
@@ -128,7 +128,7 @@ def load_sweep(path: str | Path) -> Sweep:
     if not isinstance(axes, list):
         raise _err(src, "axes", "expected a list of axes")
     for k, ax in enumerate(axes):
-        _check_axis(ax, src, f"axes[{k}]")
+        check_axis(ax, src, f"axes[{k}]")
     base_axis = [p for p in axis_parts(axes) if p["path"] == "base"]
     for p in base_axis:
         if "values" not in p:
@@ -197,7 +197,7 @@ def check_resume_states(states, src: str) -> None:
             raise _err(src, "from", str(exc)) from None
 
 
-def _check_axis(ax: Any, src: str, where: str) -> None:
+def check_axis(ax: Any, src: str, where: str) -> None:
     if not isinstance(ax, dict):
         raise _err(src, where, "expected a mapping")
     if "zip" in ax:
@@ -205,7 +205,7 @@ def _check_axis(ax: Any, src: str, where: str) -> None:
         if not isinstance(parts, list) or not parts:
             raise _err(src, where + ".zip", "expected a list of axes")
         for k, p in enumerate(parts):
-            _check_axis(p, src, f"{where}.zip[{k}]")
+            check_axis(p, src, f"{where}.zip[{k}]")
         lengths = {len(_values(p, np.random.default_rng(0), 1)) for p in parts if "distribution" not in p}
         if len(lengths) > 1:
             raise _err(src, where + ".zip", f"zipped axes have different lengths {sorted(lengths)}")

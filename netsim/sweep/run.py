@@ -200,7 +200,7 @@ def make_executor(kind: str, workers: int, address: str | None) -> Executor:
     raise ConfigError(f"--executor: unknown executor {kind!r} (process or dask)")
 
 
-def _close(ex: Executor, interrupted: bool) -> None:
+def close_executor(ex: Executor, interrupted: bool) -> None:
     """Shut the executor down; on an interrupt, drop the queued points and stop the ones in flight
     (they are unfinished: no result.json, so a restart runs them)."""
     client = getattr(ex, "_netsim_client", None)
@@ -306,7 +306,7 @@ def run_sweep(
             except KeyboardInterrupt:  # Ctrl-C, or SIGTERM through sigterm_as_interrupt
                 interrupted = True
             finally:
-                _close(ex, interrupted)
+                close_executor(ex, interrupted)
                 if bar:
                     bar.stop()
         if interrupted:

@@ -1,0 +1,27 @@
+# The headline's closing design (docs/guide/optimize.md): when the tether-actuated closure starts after the
+# first contact, the reel-in law's gains and the lock tension, for capture under the corner-speed jitter,
+# within the cords' strength and the chaser's safety.
+#   netsim optimize configs/studies/headline_closing.yaml --out runs/studies/headline_closing --workers 2 --validate 20
+#   netsim optimize-plot runs/studies/headline_closing  # -> plots/headline_closing.md and PNGs
+name: headline_closing
+description: "S7 (the headline): closing activation delay, reel-in gains and lock tension, for capture under the corner-speed jitter"
+base: ../zenit.yaml
+seed: 5
+variables:
+  - {path: closing.activation_delay, kind: float, low: 1.0, high: 15.0}   # after the first contact [s]
+  - {path: winch.pd_kp, kind: float, low: -0.5, high: -0.02}              # -K_P [1/s] (the shipped -0.1)
+  - {path: winch.pd_kd, kind: float, low: 0.0, high: 0.05}                # -K_D [-] (the shipped 0.01)
+  - {path: winch.tension_limit, kind: log_float, low: 0.3, high: 10.0}    # the lock [N] (the shipped 1)
+uncertainty:
+  - {path: "ejection.perturbation.corner_speed_factors[0]", distribution: {kind: normal, mean: 1.0, std: 0.001}}
+  - {path: "ejection.perturbation.corner_speed_factors[1]", distribution: {kind: normal, mean: 1.0, std: 0.001}}
+  - {path: "ejection.perturbation.corner_speed_factors[2]", distribution: {kind: normal, mean: 1.0, std: 0.001}}
+  - {path: "ejection.perturbation.corner_speed_factors[3]", distribution: {kind: normal, mean: 1.0, std: 0.001}}
+objectives:
+  - {metric: captured_quality_index, statistic: wilson_lower, direction: maximize, name: capture_probability_lower}
+constraints:
+  # a third of a 1 mm para-aramid cord's breaking load, 3.4e9 Pa x pi (1e-3 m)^2 / 3 (closing.cord_tensile_strength)
+  - {metric: max_cord_tension_N, statistic: max, le: 3560.0, name: cord_tension}
+  - {metric: min_chaser_target_clearance_m, statistic: min, ge: 2.5, name: chaser_clearance}
+budget: {trials: 30, draws: [4, 10, 20], wall_time_s: 21600}
+sampler: tpe

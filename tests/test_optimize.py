@@ -1,0 +1,209 @@
+"""netsim optimize (netsim.optimize): the optimiser finds a known optimum on an analytic stand-in for the
+simulation (tests/optimize_standin.py), never reports a design that breaks a constraint, prunes with
+its rungs, resumes after SIGKILL without running a finished point again and with the same trials, and
+gives the same trials on a process pool as inline."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+pytest.importorskip("optuna")
+
+import optimize_standin  # noqa: E402  (tests/: the stand-in the spawned workers import too)
+
+from netsim.config import ConfigError  # noqa: E402
+from netsim.optimize.run import best_trials, optimize, trial_rows, validate  # noqa: E402
+from netsim.optimize.study import load_study  # noqa: E402
+
+CONFIGS = Path(__file__).resolve().parents[1] / "configs"
+TESTS = Path(__file__).resolve().parent
+
+
+def _study_file(tmp_path: Path, name: str = "standin", **changes) -> Path:
+    data = {
+        "name": name,
+        "description": "the analytic stand-in",
+        "base": str(CONFIGS / "deploy_5m.yaml"),
+        "seed": 3,
+        "variables": [
+            {"path": "ejection.corner_speed", "kind": "float", "low": 0.5, "high": 4.0},
+            {"path": "ejection.shooting_angle_deg", "kind": "float", "low": 10.0, "high": 70.0},
+        ],
+        "uncertainty": [
+            {
+                "path": "ejection.perturbation.corner_speed_factors[0]",
+                "distribution": {"kind": "normal", "mean": 1.0, "std": 0.001},
+            }
+        ],
+        "objectives": [{"metric": "score", "statistic": "mean", "direction": "maximize", "name": "score"}],
+        "budget": {"trials": 40, "draws": [2]},
+    }
+    data.update(changes)
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def _run(path: Path, out: Path, **kw):
+    study = load_study(path)
+    optimize(study, out, executor=kw.pop("executor", "inline"), evaluate_point=optimize_standin.evaluate_point, **kw)
+    return study, trial_rows(study, out)
+
+
+def _designs(rows) -> list[tuple]:
+    """The designs of the trials that finished, in order (a failed trial is a killed one)."""
+    return [(r["ejection.corner_speed"], r["ejection.shooting_angle_deg"]) for r in rows if r["state"] != "fail"]
+
+
+def test_the_optimiser_finds_the_stand_ins_known_optimum(tmp_path):
+    """TPE on the paraboloid (maximum at v = 2.2 m/s, theta = 40 deg) within 40 trials: the best design
+    lies within SPEED_TOL and ANGLE_TOL of it."""
+    SPEED_TOL, ANGLE_TOL = 0.3, 8.0  # m/s, deg: a score within 0.25 of the maximum
+    study, rows = _run(_study_file(tmp_path), tmp_path / "out")
+    best = best_trials(study, rows)[0]
+    v, theta = best["ejection.corner_speed"], best["ejection.shooting_angle_deg"]
+    assert abs(v - 2.2) <= SPEED_TOL and abs(theta - 40.0) <= ANGLE_TOL, (
+        f"best design v = {v:.3f} m/s, theta = {theta:.2f} deg, score {best['score']:.4f}; the optimum is 2.2, 40"
+    )
+    assert len(rows) == 40 and all(r["state"] == "complete" for r in rows)
+
+
+def test_a_design_that_breaks_a_constraint_is_never_the_best(tmp_path):
+    """With tension_N = 100 v <= 150 the best design has v <= 1.5, though trials with higher scores (and
+    tensions) were found: the constraint decided."""
+    path = _study_file(
+        tmp_path, constraints=[{"metric": "tension_N", "statistic": "max", "le": 150.0, "name": "tension"}]
+    )
+    study, rows = _run(path, tmp_path / "out")
+    best = best_trials(study, rows)
+    assert best, "no feasible trial"
+    assert all(r["tension"] <= 150.0 for r in best), [r["tension"] for r in best[:3]]
+    assert best[0]["ejection.corner_speed"] <= 1.5
+    assert best[0]["ejection.corner_speed"] >= 1.2, f"the constrained optimum is v = 1.5: got {best[0]}"
+    better = [r for r in rows if r["state"] == "complete" and r["score"] > best[0]["score"]]
+    assert better and not any(r["feasible"] for r in better), "the constraint must have excluded better scores"
+
+
+@pytest.mark.slow  # tens of seconds: the slow tier
+def test_the_rungs_prune_and_the_best_ran_every_draw(tmp_path):
+    """A capture probability's Wilson lower bound with rungs of 2 and 8 draws: the successive-halving
+    pruner stops some trials after 2 draws; the best design ran all 8, and its probability lies near
+    the stand-in's best speed."""
+    path = _study_file(
+        tmp_path,
+        objectives=[
+            {"metric": "captured", "statistic": "wilson_lower", "direction": "maximize", "name": "p_capture_lower"}
+        ],
+        budget={"trials": 24, "draws": [2, 8]},
+    )
+    study, rows = _run(path, tmp_path / "out")
+    pruned = [r for r in rows if r["state"] == "pruned"]
+    assert pruned and all(r["draws"] == 2 for r in pruned), [(r["state"], r["draws"]) for r in rows]
+    best = best_trials(study, rows)[0]
+    assert best["draws"] == 8 and best["full_draws"]
+    assert 1.6 <= best["ejection.corner_speed"] <= 2.8, best
+    assert best["p_capture_lower_successes"] == 8 and best["p_capture_lower"] == pytest.approx(0.6756, abs=1e-3)
+    # the k-th draw is the same draw in every trial: a trial's first rung's points are its full rung's first two
+    by_trial = {r["trial"]: r for r in rows}
+    assert all(by_trial[r["trial"]]["draws"] in (2, 8) for r in rows)
+
+
+def test_a_killed_study_resumes_with_no_finished_point_run_again(tmp_path):
+    """SIGKILL a study mid-way, run the same study again: it finishes its budget, no point that had
+    finished is run (or rewritten) again, and its trials are those of a study never killed."""
+    path = _study_file(tmp_path, budget={"trials": 12, "draws": [2]})
+    out = tmp_path / "killed"
+    script = (
+        f"import sys; sys.path.insert(0, {str(TESTS)!r}); import optimize_standin;"
+        "from netsim.optimize.run import optimize; from netsim.optimize.study import load_study;"
+        f"optimize(load_study({str(path)!r}), {str(out)!r}, executor='inline', evaluate_point=optimize_standin.evaluate_point)"
+    )
+    env = {**os.environ, "NETSIM_STANDIN_SLEEP_S": "0.15"}
+    proc = subprocess.Popen([sys.executable, "-c", script], env=env)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and len(list(out.glob("points/*/result.json"))) < 9:
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    finished = {p.parent.name: p.stat().st_mtime_ns for p in out.glob("points/*/result.json")}
+    assert 9 <= len(finished) < 24, f"the study was killed after {len(finished)} points"
+    study, rows = _run(path, out)
+    calls = (out / "calls.log").read_text().split()
+    for key, mtime in finished.items():
+        assert calls.count(key) == 1, f"point {key} finished before the kill and ran {calls.count(key)} times"
+        assert (out / "points" / key / "result.json").stat().st_mtime_ns == mtime, f"point {key} was rewritten"
+    assert sum(r["state"] in ("complete", "pruned") for r in rows) == 12
+    _, fresh = _run(path, tmp_path / "fresh")
+    assert _designs(rows) == _designs(fresh), "the resumed study's trials differ from a study never killed"
+
+
+@pytest.mark.slow  # tens of seconds: the slow tier
+def test_the_same_seed_gives_the_same_trials_on_a_process_pool_and_dask(tmp_path):
+    """The same study inline, on a process pool of 2 and on a local Dask cluster of 2 (its draws in
+    parallel): the same designs in the same order, and the same values."""
+    path = _study_file(tmp_path, budget={"trials": 6, "draws": [2]})
+    _, inline = _run(path, tmp_path / "inline")
+    _, pooled = _run(path, tmp_path / "pool", executor="process", workers=2)
+    _, dask = _run(path, tmp_path / "dask", executor="dask", workers=2)
+    assert _designs(inline) == _designs(pooled) == _designs(dask)
+    assert [r["score"] for r in inline] == [r["score"] for r in pooled] == [r["score"] for r in dask]
+
+
+@pytest.mark.slow  # tens of seconds: the slow tier
+def test_validation_draws_are_fresh_and_the_report_is_written(tmp_path):
+    """--validate runs a design on draws from another stream (none of its points is an optimisation
+    point), and optimize-plot writes the report with its figures."""
+    from netsim.optimize.report import study_report
+
+    path = _study_file(tmp_path, budget={"trials": 8, "draws": [2]})
+    study, rows = _run(path, tmp_path / "out")
+    seen = set((tmp_path / "out" / "calls.log").read_text().split())
+    b = best_trials(study, rows)[0]
+    design = {v.path: b[v.path] for v in study.variables}
+    val = validate(
+        study, tmp_path / "out", {"best": design}, 5, executor="inline", evaluate_point=optimize_standin.evaluate_point
+    )
+    assert val[0]["draws"] == 5
+    calls = (tmp_path / "out" / "calls.log").read_text().split()
+    assert len(calls) == len(seen) + 5 and not set(calls[len(seen) :]) & seen
+    files = study_report(tmp_path / "out")
+    md = files[0].read_text()
+    assert "## Best designs" in md and "## On fresh draws" in md and all(f.is_file() for f in files)
+
+
+def test_a_metric_the_scenario_does_not_measure_is_a_one_line_error(tmp_path):
+    """A constraint on a metric that every finished draw reports as null (the stand-in has no clearance)."""
+    path = _study_file(
+        tmp_path,
+        budget={"trials": 2, "draws": [2]},
+        constraints=[{"metric": "min_chaser_target_clearance_m", "statistic": "min", "ge": 2.5}],
+    )
+    with pytest.raises(ConfigError, match="is not measured in this scenario"):
+        _run(path, tmp_path / "out")
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (
+            {"variables": [{"path": "ejection.corner_speed", "kind": "float", "low": 3.0, "high": 1.0}]},
+            "low 3 must be below high 1",
+        ),
+        ({"objectives": [{"metric": "score", "statistic": "median"}]}, "statistic: 'median'"),
+        ({"budget": {"trials": 5, "draws": [4, 2]}}, "budget.draws"),
+        ({"constraints": [{"metric": "tension_N", "statistic": "max"}]}, "exactly one bound"),
+        ({"sampler": "annealing"}, "sampler: 'annealing'"),
+    ],
+)
+def test_a_bad_study_is_a_one_line_error_naming_the_field(tmp_path, change, message):
+    with pytest.raises(ConfigError) as err:
+        load_study(_study_file(tmp_path, **change))
+    assert message in str(err.value) and "\n" not in str(err.value), str(err.value)
