@@ -71,7 +71,8 @@ def test_tethered_scene_hooks_and_declared_observables(tmp_path):
         ("system", "gravity_potential_J"),
     }, roles
     assert log.declared("supplied_work") == [("winch", "motor_work_J")]
-    assert log.declared("loss_work") == [("winch", "pickup_work_J")]
+    # the static spool's pick-up and the tether's bending dampers
+    assert set(log.declared("loss_work")) == {("winch", "pickup_work_J"), ("tether", "bending_damping_work_J")}
 
 
 def test_an_energy_is_a_scalar_in_joules():
