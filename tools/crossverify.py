@@ -3,7 +3,7 @@
     python tools/crossverify.py [--config configs/deploy_5m_fine.yaml] [--out runs/crossverify]
                                 [--timesteps 1e-3 5e-4 2e-4 1e-4 5e-5 2e-5 1e-5] [--laws implicit predictive]
                                 [--tight-rtol 1e-10] [--loose-rtol 1e-7]
-    python tools/crossverify.py --cable [--out runs/cable_deployment] [--quick]
+    python tools/crossverify.py --cable [--out runs/cable_deployment] [--quick] [--bending]
 
 Cross-verification study (issue #3): MuJoCo against the independent reference integrator on S1c.
 
@@ -21,7 +21,8 @@ straight the inner threads end (knot spacing / l0), and the section points' kine
 their knots (the threads' transverse waves). The source reports a max / mean RMSE of 0.12 / 0.084 m for
 its cable net against its lumped net. ``--quick`` skips the 2e-5 s source-mass case (minutes). Prints a
 Markdown table (docs/notes/cable_net.md quotes it); every run's folder stays under --out
-(default runs/cable_deployment).
+(default runs/cable_deployment). ``--bending``: both nets with the braid's bending and its damper
+(BENDING_CASES), against MuJoCo's lumped net at 2e-4 s (the reference engine has no bending).
 """
 
 from __future__ import annotations
@@ -64,6 +65,36 @@ CABLE_CASES = [
     (
         "cable 4 sections, source mass, 2e-5 s",
         ["net.model=cable", "net.cable_sections=4", "net.cable_mass=source", "sim.timestep=2e-5", *CONVERGED],
+    ),
+]
+
+
+#: --cable --bending: the same comparison with the braid's bending (net.bending given, EI 1.34e-6 N m^2) in
+#: both nets: the lumped net's beams and the cable net's chain law, each with its damper at the net's
+#: xi_b (and the cable net without it, to show what the damper does). The reference engine has no bending:
+#: the yardstick is the lumped net on MuJoCo at 2e-4 s.
+BENDING = ["net.bending=given"]
+BENDING_CASES = [
+    ("lumped, braid bending, MuJoCo 2e-4 s (yardstick)", ["sim.timestep=2e-4", *BENDING]),
+    ("lumped, braid bending, MuJoCo 1e-3 s", ["sim.timestep=1e-3", *BENDING]),
+    (
+        "cable 4 sections, lumped chain, braid bending, damped, 5e-4 s",
+        ["net.model=cable", "net.cable_sections=4", "sim.timestep=5e-4", *CONVERGED, *BENDING],
+    ),
+    (
+        "cable 4 sections, lumped chain, braid bending, undamped, 5e-4 s",
+        [
+            "net.model=cable",
+            "net.cable_sections=4",
+            "sim.timestep=5e-4",
+            *CONVERGED,
+            *BENDING,
+            "net.bending_damping_ratio=0",
+        ],
+    ),
+    (
+        "cable 4 sections, source mass, braid bending, damped, 2e-5 s",
+        ["net.model=cable", "net.cable_sections=4", "net.cable_mass=source", "sim.timestep=2e-5", *CONVERGED, *BENDING],
     ),
 ]
 
@@ -193,9 +224,15 @@ def main() -> None:
     ap.add_argument("--loose-rtol", default="1e-7")
     ap.add_argument("--cable", action="store_true", help="the cable net against the lumped net (CABLE_CASES) instead")
     ap.add_argument("--quick", action="store_true", help="--cable: skip the 2e-5 s source-mass case (minutes)")
+    ap.add_argument(
+        "--bending",
+        action="store_true",
+        help="--cable: both nets with the braid's bending and its damper (BENDING_CASES; the yardstick is MuJoCo's lumped net)",
+    )
     args = ap.parse_args()
     if args.cable:
-        cable_study(Path(args.out or "runs/cable_deployment"), args.quick)
+        default_out = "runs/cable_deployment_bending" if args.bending else "runs/cable_deployment"
+        cable_study(Path(args.out or default_out), args.quick, BENDING_CASES if args.bending else CABLE_CASES)
     else:
         mujoco_study(args, Path(args.out or "runs/crossverify"))
 

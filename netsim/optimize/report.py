@@ -15,7 +15,7 @@ import math
 from pathlib import Path
 
 from netsim.config import ConfigError
-from netsim.optimize.run import _optuna, best_trials, trial_rows
+from netsim.optimize.run import require_optuna, best_trials, storage_url, trial_rows
 from netsim.optimize.study import Study, load_study
 
 TOP = 5  # best designs in the table
@@ -186,8 +186,8 @@ def _importance(study: Study, folder: Path) -> dict[str, float]:
     """Importance of each variable for the first objective over the finished trials, by Optuna's default
     evaluator (PED-ANOVA, which ranks what achieves low values: a maximised objective is negated); {} when
     fewer than two trials finished or every value is the same."""
-    optuna = _optuna()
-    ostudy = optuna.load_study(study_name=study.name, storage=f"sqlite:///{(folder / 'study.db').resolve()}")
+    optuna = require_optuna()
+    ostudy = optuna.load_study(study_name=study.name, storage=storage_url(folder))
     finished = [t for t in ostudy.trials if t.state.name == "COMPLETE"]
     if len(finished) < 2 or len({t.values[0] for t in finished}) < 2:
         return {}

@@ -52,7 +52,18 @@ class InlineExecutor(Executor):
         return f
 
 
-def _optuna():
+def storage_url(out: Path) -> str:
+    """The study's Optuna storage in its folder: SQLite, DIR/study.db."""
+    return f"sqlite:///{(Path(out) / 'study.db').resolve()}"
+
+
+def _executor(kind: str, workers: int, address: str | None) -> Executor:
+    from netsim.sweep.run import make_executor
+
+    return InlineExecutor() if kind == "inline" else make_executor(kind, workers, address)
+
+
+def require_optuna():
     try:
         import optuna
     except ImportError:
@@ -193,7 +204,7 @@ def _finite(x: float, direction: str) -> float:
 
 
 def _sampler(study: Study, finished: int):
-    optuna = _optuna()
+    optuna = require_optuna()
     seed = study.seed * SAMPLER_SEED_STRIDE + finished
     # the constraints are the trials' own (Trial.set_constraint): TPE and NSGA-II sample around them
     if study.sampler == "tpe":
@@ -220,12 +231,11 @@ class StudyRun:
 
 
 def _load(study: Study, out: Path):
-    optuna = _optuna()
-    storage = f"sqlite:///{(out / 'study.db').resolve()}"
+    optuna = require_optuna()
     directions = [m.direction for m in study.objectives]
     return optuna.create_study(
         study_name=study.name,
-        storage=storage,
+        storage=storage_url(out),
         directions=directions,
         load_if_exists=True,
         # successive halving over draws: a trial goes on to the next rung if it is in the best third of
@@ -246,9 +256,9 @@ def optimize(
     """Run the study's trials not run yet into ``out_dir`` (resumable: the same call goes on where a
     killed one stopped). ``evaluate_point``: the job that runs one point (netsim.sweep.run.run_point; a
     stand-in in tests)."""
-    from netsim.sweep.run import close_executor, make_executor, run_point
+    from netsim.sweep.run import close_executor, run_point
 
-    _optuna()  # the install check and its logging level
+    require_optuna()  # the install check and its logging level
     from optuna.trial import TrialState
 
     out = Path(out_dir)
@@ -263,7 +273,7 @@ def optimize(
     elapsed_before = float(ostudy.user_attrs.get("wall_time_s", 0.0))
     t0 = time.perf_counter()
     run_now, stopped_by = 0, "trials"
-    ex = InlineExecutor() if executor == "inline" else make_executor(executor, workers, address)
+    ex = _executor(executor, workers, address)
     try:
         while True:
             done = ostudy.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.PRUNED))
@@ -329,8 +339,8 @@ def _write_meta(study: Study, out: Path) -> None:
 
 def trial_rows(study: Study, out: Path) -> list[dict]:
     """One row per trial: number, state, the design, draws, objectives, constraints, feasibility."""
-    optuna = _optuna()
-    ostudy = optuna.load_study(study_name=study.name, storage=f"sqlite:///{(out / 'study.db').resolve()}")
+    optuna = require_optuna()
+    ostudy = optuna.load_study(study_name=study.name, storage=storage_url(out))
     rows = []
     for t in ostudy.get_trials(deepcopy=False):
         row: dict[str, Any] = {"trial": t.number, "state": t.state.name.lower()}
@@ -415,11 +425,11 @@ def validate(
     """Each named design on ``draws`` fresh draws (the validation stream, never an optimisation draw):
     its objectives and constraints, the probability counts and Wilson intervals; written to
     ``DIR/validation.json``."""
-    from netsim.sweep.run import close_executor, make_executor, run_point
+    from netsim.sweep.run import close_executor, run_point
 
     out = Path(out_dir)
     (out / "points").mkdir(parents=True, exist_ok=True)
-    ex = InlineExecutor() if executor == "inline" else make_executor(executor, workers, address)
+    ex = _executor(executor, workers, address)
     results = []
     try:
         for label, design in designs.items():
