@@ -15,7 +15,7 @@ import math
 from pathlib import Path
 
 from netsim.config import ConfigError
-from netsim.optimize.run import require_optuna, best_trials, storage_url, trial_rows
+from netsim.optimize.run import best_trials, require_optuna, storage_url, trial_rows
 from netsim.optimize.study import Study, load_study
 
 TOP = 5  # best designs in the table
