@@ -52,13 +52,13 @@ def metrics_from_log(log: RunLog) -> dict:
     return m
 
 
-def _rise_at_events(energy: np.ndarray, released: np.ndarray) -> float:
+def _rise_at_events(energy: np.ndarray, released: np.ndarray, scale: float) -> float:
     """Largest rise of ``energy`` [T] over the sample intervals in which the released-bead count
-    changed, relative to energy[0] (0 if no bead moved)."""
+    changed, relative to ``scale`` [J] (0 if no bead moved)."""
     changed = np.flatnonzero(np.diff(released) != 0)
     if changed.size == 0:
         return 0.0
-    return float(max(0.0, float(np.max(energy[changed + 1] - energy[changed]))) / energy[0])
+    return float(max(0.0, float(np.max(energy[changed + 1] - energy[changed]))) / scale)
 
 
 def line_metrics(log: RunLog) -> dict:
@@ -86,7 +86,7 @@ def line_metrics(log: RunLog) -> dict:
                 "pickup_loss_rel": float(-(w["pickup_work_J"][-1] + release[-1]) / ke[0]),
                 # the largest gain of the books over a sample interval in which beads left or returned to the store
                 "mechanical_energy_rise_at_releases_rel": _rise_at_events(
-                    mechanical_energy(log), line["released_beads"]
+                    mechanical_energy(log), line["released_beads"], float(ke[0])
                 ),
             }
         )
