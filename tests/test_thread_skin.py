@@ -223,3 +223,51 @@ def test_the_headline_finds_its_skin_contacts_before_they_touch():
     knots = [m.geom(names.node_body(i)).id for i in range(net.n_nodes)]
     hulls = np.flatnonzero(m.geom_bodyid == m.body(names.TARGET_BODY).id)
     assert not np.any(m.geom_margin[knots]) and not np.any(m.geom_margin[hulls]), "a geom carries a margin"
+
+
+PYRAMIDAL_SKIN_XML = """
+<mujoco>
+  <option timestep="0.002" cone="pyramidal"/>
+  <worldbody>
+    <geom name="floor" type="box" size="1 1 0.1" pos="0 0 -0.1" condim="3"/>
+    <body name="a" pos="-0.2 0 0.0015"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/>
+      <joint type="slide" axis="0 0 1"/><geom type="sphere" size="0.0005" mass="0.01" contype="0" conaffinity="0"/></body>
+    <body name="b" pos="0.2 0 0.0015"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/>
+      <joint type="slide" axis="0 0 1"/><geom type="sphere" size="0.0005" mass="0.01" contype="0" conaffinity="0"/></body>
+    <body name="ball" pos="0.5 0.5 0.0095"><freejoint/><geom type="sphere" size="0.01" condim="3"/></body>
+  </worldbody>
+  <deformable>
+    <flex name="skin" dim="1" body="a b" vertex="0 0 0 0 0 0" element="0 1" radius="0.001">
+      <contact condim="3" margin="0.002" selfcollide="none"/>
+    </flex>
+  </deformable>
+</mujoco>"""
+
+
+def test_pyramidal_flex_contacts_have_every_edge_rewritten_to_the_true_separation():
+    """netsim.contact.speculative on a pyramidal cone with friction (condim 3): a skin edge lying 0.5 mm above a
+    box, within its 2 mm margin, has two contacts of 2 (dim - 1) = 4 rows each; every one of those rows, and no
+    row of a ball's geom-geom contact, is rewritten, to MuJoCo's reference at the true separation,
+    a_ref = -B v - K I pos (not pos - margin), to round-off."""
+    import mujoco
+    import numpy as np
+
+    from netsim.contact.speculative import flex_contact_rows, rows_at_true_separation
+
+    m = mujoco.MjModel.from_xml_string(PYRAMIDAL_SKIN_XML)
+    d = mujoco.MjData(m)
+    mujoco.mj_step1(m, d)
+    n = d.nefc
+    contacts = d.contact[: d.ncon]
+    flexed = [i for i in range(d.ncon) if (contacts.flex[i] >= 0).any()]
+    assert len(flexed) == 2 and all(contacts.dim[i] == 3 for i in flexed)
+    expected = sorted(r for r in range(n) if d.efc_id[r] in flexed)
+    rows = flex_contact_rows(m, d)
+    assert sorted(rows.tolist()) == expected and len(expected) == 8, (rows, d.efc_id[:n])
+    before = d.efc_aref[:n].copy()
+    assert rows_at_true_separation(m, d) == 8
+    K, B, imp = d.efc_KBIP[rows, 0], d.efc_KBIP[rows, 1], d.efc_KBIP[rows, 2]
+    true_law = -B * d.efc_vel[rows] - K * imp * d.efc_pos[rows]
+    np.testing.assert_allclose(d.efc_aref[rows], true_law, rtol=1e-12, atol=1e-12)
+    others = np.setdiff1d(np.arange(n), rows)
+    np.testing.assert_array_equal(d.efc_aref[others], before[others])
