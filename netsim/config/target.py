@@ -231,7 +231,8 @@ class ContactConfig(ConfigModel):
     friction: Literal["none", "bristle", "bristle_undamped", "johnson"] = Field(
         "bristle",
         description="node-target friction: none, damped bristle, undamped bristle (c_br = 0) or "
-        "Johnson micro-slip (the MuJoCo engine: Coulomb with mu_s for any of them but none)",
+        "Johnson micro-slip (the MuJoCo engine: Coulomb with the kinetic mu_k = mu_s / static_to_kinetic "
+        "for any of them but none; the reference engine resolves each law)",
     )
     node_node: bool = Field(False, description="frictionless sphere contacts between all pairs of nodes")
     hertz_divisor: float = Field(
