@@ -239,6 +239,12 @@ class ContactConfig(ConfigModel):
         10.0, ge=1, description="divide Hertz stiffnesses by this, the source's lumping correction (1: pure Hertz) [-]"
     )
     net_poisson_ratio: float = Field(0.36, ge=0, lt=0.5, description="nu_net [-]")
+    net_shear_modulus: float = Field(
+        2.9e9,
+        gt=0,
+        description="G_net, the knots' shear modulus in Johnson's micro-slip (the published material value; a "
+        "braid is not isotropic, and E_net / (2 (1 + nu_net)) would give 25.7 GPa) [Pa]",
+    )
     corner_mass_young_modulus: float = Field(69e9, gt=0, description="E_CM, corner-mass (aluminium) modulus [Pa]")
     corner_mass_poisson_ratio: float = Field(0.33, ge=0, lt=0.5, description="nu_CM [-]")
     restitution_slope_al_al: float = Field(

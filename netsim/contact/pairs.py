@@ -79,7 +79,9 @@ def target_pairs(net, contact, surface, young_modulus_net: float) -> PairSet:
     m = np.asarray(net.masses, float)
     E_T, nu_T = surface.young_modulus, surface.poisson_ratio
     E_star = effective_modulus(E, nu, E_T, nu_T)
-    G_star = effective_shear_modulus(E / (2 * (1 + nu)), nu, E_T / (2 * (1 + nu_T)), nu_T)
+    # the knots' shear modulus is the braid's measured one; the corner masses and the target are isotropic
+    G = np.where(corner, E / (2 * (1 + nu)), contact.net_shear_modulus)
+    G_star = effective_shear_modulus(G, nu, E_T / (2 * (1 + nu_T)), nu_T)
     k_bar = hertz_stiffness(r, E_star, contact.hertz_divisor)
     alpha = np.where(corner, surface.restitution_slope_corner, surface.restitution_slope_knot)
     mu_s = np.where(corner, surface.static_friction_corner, surface.static_friction_knot)
