@@ -292,14 +292,28 @@ def test_static_spool_pickup_matches_quadrature():
         atol=1e-12,
     )
     L_exp, v_exp, loss_exp = sol.y[:, -1]
-    # turning drum: its equation's quadrature (spool_payout_ode's docstring; DOP853 at rtol 1e-11) for the
-    # default 0.1 kg drum with the cable wound on it: 7.7116 m and 7.0625 m/s at 2 s, no loss
+    # turning drum, derived here: the default drum (m_w 0.1 kg, r_w 5 cm, h_w 2 cm, square packing) holds the
+    # 19.5 m of 1 mm cable not out at t = 0. The rim speed is v = w r; the drum turns by I dw/dt = T r (a
+    # leaving piece takes its own angular momentum) and the line obeys (m + rho L) dv/dt = F - T, with
+    # r^2 = r_w^2 + A S / (pi h_w p), I = m_w r_w^2 / 2 + rho S (r_w^2 + r^2) / 2 for S of cable stored
+    m_w, r_w, h_w, pack, area, S0 = 0.1, 0.05, 0.02, np.pi / 4, np.pi * 1e-6, 19.5
+
+    def drum(t, y):
+        L, v = y
+        S = S0 - (L - 0.5)
+        r = np.sqrt(r_w**2 + area * S / (np.pi * h_w * pack))
+        I_r2 = (0.5 * m_w * r_w**2 + 0.5 * rho * S * (r_w**2 + r**2)) / r**2
+        dr_dL = -area / (2.0 * np.pi * h_w * pack * r)  # the windings shrink as the line pays out
+        return [v, (F + I_r2 * v * v * dr_dL / r) / (I_r2 + m + rho * L)]
+
+    drum_sol = solve_ivp(drum, (0.0, 2.0), [0.5, 0.0], method="DOP853", rtol=1e-11, atol=1e-12)
+    Ld_exp, vd_exp = drum_sol.y[:, -1]
     for quantity, expected in (
         ("static_paid_out_length_m", L_exp),
         ("static_payout_speed_m_s", v_exp),
         ("static_pickup_loss_J", loss_exp),
-        ("drum_paid_out_length_m", 7.711625),
-        ("drum_payout_speed_m_s", 7.062513),
+        ("drum_paid_out_length_m", Ld_exp),
+        ("drum_payout_speed_m_s", vd_exp),
     ):
         assert _rel(c[quantity], expected) <= SPOOL_TOL, (
             f"{quantity}: {c[quantity]:.6g} vs {expected:.6g} ({100 * _rel(c[quantity], expected):.3g} %)"
