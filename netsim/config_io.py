@@ -22,6 +22,25 @@ def parse_yaml(text: str) -> tuple[yaml.Node | None, Any]:
     return yaml.compose(text, Loader=YAML_LOADER), yaml.load(text, Loader=YAML_LOADER)
 
 
+def read_yaml_file(path: Path, what: str, example: str) -> Any:
+    """The data of a YAML file named ``what`` (a sweep file, a study file), or a one-line ConfigError: a folder
+    given instead (``example`` shows a file), a missing file, text that is not UTF-8, invalid YAML, a key set
+    twice. An empty file reads as {}."""
+    src = str(path)
+    if path.is_dir():
+        raise ConfigError(f"{src}: is a folder, not a {what} (e.g. {example})")
+    if not path.is_file():
+        raise ConfigError(f"{src}: no such {what}")
+    try:
+        root, data = parse_yaml(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError:
+        raise ConfigError(f"{src}: not a YAML text file (it is not UTF-8 text)") from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{src}: invalid YAML: {getattr(exc, 'problem', exc)}") from None
+    refuse_duplicate_keys(root, src)
+    return data or {}
+
+
 def refuse_duplicate_keys(root: yaml.Node | None, source: str) -> None:
     """ConfigError naming the first key set twice in one mapping (YAML would silently keep the last)."""
     found = duplicate_key(root)

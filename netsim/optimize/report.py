@@ -36,6 +36,17 @@ def _interval(row: dict, name: str) -> str:
     return f" ({row.get(f'{name}_successes')}/{row.get('draws')}, 95 % Wilson {iv[0]:.2f}–{iv[1]:.2f})"
 
 
+def _save(fig, path: Path, files: list[Path]) -> Path:
+    """Write ``fig`` to ``path`` (PNG), close it and add it to ``files``."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    files.append(path)
+    return path
+
+
 def _study_of(folder: Path) -> Study:
     meta = json.loads((folder / "study.json").read_text())
     src = Path(meta["source"])
@@ -125,11 +136,7 @@ def study_report(folder: str | Path) -> list[Path]:
     ax.set_xlabel("trial")
     ax.set_ylabel(m0.name)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    conv = plots / f"{study.name}_convergence.png"
-    fig.savefig(conv, dpi=110)
-    plt.close(fig)
-    files.append(conv)
+    conv = _save(fig, plots / f"{study.name}_convergence.png", files)
     lines += ["## Convergence", "", f"![convergence]({conv.name})", ""]
     # importance
     importance = _importance(study, folder)
@@ -153,11 +160,7 @@ def study_report(folder: str | Path) -> list[Path]:
         if v.kind == "log_float":
             ax.set_xscale("log")
     axes[0][0].set_ylabel(m0.name)
-    fig.tight_layout()
-    sl = plots / f"{study.name}_slices.png"
-    fig.savefig(sl, dpi=110)
-    plt.close(fig)
-    files.append(sl)
+    sl = _save(fig, plots / f"{study.name}_slices.png", files)
     lines += ["## Slices", "", f"![slices]({sl.name})", ""]
     if len(study.objectives) == 2:
         m1 = study.objectives[1]
@@ -171,11 +174,7 @@ def study_report(folder: str | Path) -> list[Path]:
         ax.set_xlabel(m0.name)
         ax.set_ylabel(m1.name)
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        pf = plots / f"{study.name}_pareto.png"
-        fig.savefig(pf, dpi=110)
-        plt.close(fig)
-        files.append(pf)
+        pf = _save(fig, plots / f"{study.name}_pareto.png", files)
         lines += ["## Pareto front", "", f"![pareto]({pf.name})", ""]
     md = plots / f"{study.name}.md"
     md.write_text("\n".join(lines))

@@ -36,10 +36,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from netsim.config import ConfigError
-from netsim.config_io import parse_yaml, refuse_duplicate_keys
+from netsim.config_io import read_yaml_file
 
 KINDS = ("float", "log_float", "int", "choice")
 STATISTICS = ("probability", "wilson_lower", "wilson_upper", "mean", "min", "max")
@@ -190,19 +188,7 @@ def load_study(path: str | Path) -> Study:
 
     path = Path(path)
     src = str(path)
-    if path.is_dir():
-        raise ConfigError(f"{src}: is a folder, not a study file (e.g. configs/studies/s5_capture.yaml)")
-    if not path.is_file():
-        raise ConfigError(f"{src}: no such study file")
-    try:
-        text = path.read_text(encoding="utf-8")
-        root, data = parse_yaml(text)
-        data = data or {}
-    except UnicodeDecodeError:
-        raise ConfigError(f"{src}: not a YAML text file (it is not UTF-8 text)") from None
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{src}: invalid YAML: {getattr(exc, 'problem', exc)}") from None
-    refuse_duplicate_keys(root, src)
+    data = read_yaml_file(path, "study file", "configs/studies/s5_capture.yaml")
     if not isinstance(data, dict):
         raise ConfigError(f"{src}: a study file is a mapping (name, base, variables, objectives, ...)")
     unknown = set(data) - TOP_KEYS

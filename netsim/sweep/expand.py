@@ -47,10 +47,9 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from netsim.config import ConfigError
-from netsim.config_io import parse_yaml, refuse_duplicate_keys
+from netsim.config_io import read_yaml_file
 
 DERIVED = ("derived.corner_mass_ratio",)
 _INDEXED = re.compile(r"^(?P<path>[A-Za-z_][\w.]*)\[(?P<index>\d+)\](?:\.(?P<field>[A-Za-z_]\w*))?$")
@@ -99,19 +98,7 @@ def load_sweep(path: str | Path) -> Sweep:
     """Read and check a sweep file (one-line ConfigError on a problem)."""
     path = Path(path)
     src = str(path)
-    if path.is_dir():
-        raise ConfigError(f"{src}: is a folder, not a sweep file (e.g. configs/sweeps/headline_mc.yaml)")
-    if not path.is_file():
-        raise ConfigError(f"{src}: no such sweep file")
-    try:
-        text = path.read_text(encoding="utf-8")
-        root, data = parse_yaml(text)
-        data = data or {}
-    except UnicodeDecodeError:
-        raise ConfigError(f"{src}: not a YAML text file (it is not UTF-8 text)") from None
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{src}: invalid YAML: {getattr(exc, 'problem', exc)}") from None
-    refuse_duplicate_keys(root, src)
+    data = read_yaml_file(path, "sweep file", "configs/sweeps/headline_mc.yaml")
     if not isinstance(data, dict):
         raise ConfigError(f"{src}: expected a mapping (name:, base:, axes:, ...), got {type(data).__name__}")
     known = {"name", "description", "base", "set", "variants", "from", "seed", "samples", "axes", "metrics", "table"}

@@ -86,38 +86,53 @@ def _stable_linear_density(EI: float, l_s: float, h: float = CANTILEVER_STEP_S) 
     return max(1.0, EI / l_s * h**2 / (0.2**2 * l_s**2) / l_s)
 
 
-def cantilever_tip_deflection(force: float = 10.0, EI: float = 50.0, L0: float = 1.0, segments: int = 10) -> float:
-    """Tip deflection [m] of the tether clamped at a fixed stand (no gravity) under a transverse tip
-    force, loaded quasi-statically (ramped over 10 s, then the deflection averaged over 2 s)."""
+def _clamped_cantilever(
+    EI: float,
+    L0: float,
+    segments: int,
+    duration: float,
+    tip_force,
+    bending_damping_ratio: float | None = None,
+    output_period: float = 0.01,
+):
+    """Run the tether clamped at the fixed stand (no gravity, a locked winch, a 0.1 kg tip, CANTILEVER_STEP_S)
+    with the controller ``tip_force`` on the tip: (engine, sink, tether design). ``bending_damping_ratio``:
+    the tether's xi_b (None: the config's default)."""
     radius = 1e-3
     area = np.pi * radius**2
-    E = EI / (np.pi * radius**4 / 4)
-    h = CANTILEVER_STEP_S
     l_s = L0 / segments
-    rho_l = _stable_linear_density(EI, l_s, h)
+    rho_l = _stable_linear_density(EI, l_s)
+    damping = {} if bending_damping_ratio is None else {"bending_damping_ratio": bending_damping_ratio}
     tether = TetherConfig(
         enabled=True,
         radius=radius,
         density=rho_l / area,
-        young_modulus=E,
+        young_modulus=EI / (np.pi * radius**4 / 4),
         axial_damping_ratio=1.0,
         bending=True,
         segment_length=l_s,
         max_length=L0,
         attach_node=1,
+        **damping,
     )
     winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="locked"),))
-    net = _tip([0.0, 0.0, -L0], 0.1)
-    _, sink, _ = _run(
-        net,
+    return _run(
+        _tip([0.0, 0.0, -L0], 0.1),
         tether,
         winch,
-        h,
-        12.0,
+        CANTILEVER_STEP_S,
+        duration,
         gravity=(0.0, 0.0, 0.0),
         clamped=True,
-        extra_controllers=[_RampedTipForce([force, 0.0, 0.0], 10.0)],
+        extra_controllers=[tip_force],
+        output_period=output_period,
     )
+
+
+def cantilever_tip_deflection(force: float = 10.0, EI: float = 50.0, L0: float = 1.0, segments: int = 10) -> float:
+    """Tip deflection [m] of the tether clamped at a fixed stand (no gravity) under a transverse tip
+    force, loaded quasi-statically (ramped over 10 s, then the deflection averaged over 2 s)."""
+    _, sink, _ = _clamped_cantilever(EI, L0, segments, 12.0, _RampedTipForce([force, 0.0, 0.0], 10.0))
     t = np.array([s.t for s in sink.samples])
     x = np.array([s.positions[0, 0] for s in sink.samples])
     return float(x[t >= 10.0].mean())
@@ -138,35 +153,15 @@ class _ReleasedTipForce(_RampedTipForce):
 
 
 def _free_vibration(damping_ratio: float, EI: float, L0: float, segments: int, force: float, duration: float):
-    """(t [s], tip deflection [m], the tether's beta [s], the books' rise and the dampers' work [J]) of the
-    clamped tether's free vibration after a static tip force is let go at 2.5 s."""
-    radius = 1e-3
-    area = np.pi * radius**2
-    h = CANTILEVER_STEP_S
-    l_s = L0 / segments
-    rho_l = _stable_linear_density(EI, l_s, h)
-    tether = TetherConfig(
-        enabled=True,
-        radius=radius,
-        density=rho_l / area,
-        young_modulus=EI / (np.pi * radius**4 / 4),
-        axial_damping_ratio=1.0,
-        bending=True,
-        bending_damping_ratio=damping_ratio,
-        segment_length=l_s,
-        max_length=L0,
-        attach_node=1,
-    )
-    winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="locked"),))
-    engine, sink, design = _run(
-        _tip([0.0, 0.0, -L0], 0.1),
-        tether,
-        winch,
-        h,
+    """(t [s], tip deflection [m], the tether's beta [s], the dampers' work [J]) of the clamped tether's free
+    vibration after a static tip force is let go at 2.5 s."""
+    _, sink, design = _clamped_cantilever(
+        EI,
+        L0,
+        segments,
         duration,
-        gravity=(0.0, 0.0, 0.0),
-        clamped=True,
-        extra_controllers=[_ReleasedTipForce([force, 0.0, 0.0], 2.0, 2.5)],
+        _ReleasedTipForce([force, 0.0, 0.0], 2.0, 2.5),
+        bending_damping_ratio=damping_ratio,
         output_period=1e-3,
     )
     t = np.array([s.t for s in sink.samples])
