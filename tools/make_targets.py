@@ -398,20 +398,40 @@ def decomposition_section(t: Target) -> str:
 
 
 def manifest_section(t: Target) -> str:
-    """The shipped decomposition as `netsim decompose` recorded it in hulls/manifest.json."""
+    """The shipped decompositions as `netsim decompose` recorded them in hulls/ (the solid a net can reach, the
+    default) and hulls_mesh/ (the mesh as drawn, `target.hulls: mesh`), each from its manifest.json."""
+    rows = []
+    for folder, solid, what in (
+        ("hulls", "reachable", "the solid a net can reach (the default)"),
+        ("hulls_mesh", "mesh", "the mesh as drawn (`target.decomposition.solid: mesh`)"),
+    ):
+        mf = SCENES / t.name / folder / "manifest.json"
+        if not mf.is_file():
+            rows.append(
+                f"| `{folder}/` | {what} | not decomposed yet: `netsim decompose {t.name} --solid {solid}` |||||"
+            )
+            continue
+        man = json.loads(mf.read_text())
+        cov, v = man["coverage"], man["hull_vertices"]
+        longest = cov.get("longest_hull_m")
+        seams = cov.get("seam_faces")
+        surface = "exterior" if cov.get("surface") == "exterior" else "whole"
+        rows.append(
+            f"| `{folder}/` | {what} | {len(v)} | {min(v)}–{max(v)} | "
+            f"{'—' if longest is None else f'{longest:.2f} m'} | {'—' if seams is None else seams} | "
+            f"{100 * cov['surface_covered_fraction']:.2f} % of the {surface} surface within "
+            f"{100 * cov['tolerance_m']:.0f} cm ({cov['surface_samples'] if 'surface_samples' in cov else '—'} samples) | "
+            f"{cov['largest_gap_m'] * 1e3:.2f} mm |"
+        )
+    version = ""
     mf = SCENES / t.name / "hulls" / "manifest.json"
-    if not mf.is_file():
-        return "Not decomposed yet: run `netsim decompose " + t.name + "`.\n"
-    man = json.loads(mf.read_text())
-    cov = man["coverage"]
-    v = man["hull_vertices"]
+    if mf.is_file():
+        version = f" with CoACD {json.loads(mf.read_text())['coacd_version']}"
     return (
-        f"Written by `netsim decompose {t.name}` with CoACD {man['coacd_version']} (`hulls/`, one STL per "
-        f"hull; `manifest.json` holds the cache key, the parameters and this check):\n\n"
-        f"| hulls | vertices per hull | hull volume / mesh volume | surface within {100 * cov['tolerance_m']:.0f} cm of a hull "
-        f"| largest gap |\n|---|---|---|---|---|\n"
-        f"| {len(v)} | {min(v)}–{max(v)} | {cov['volume_ratio']:.3f} | {100 * cov['surface_covered_fraction']:.2f} % "
-        f"({cov['surface_samples']} area-weighted samples) | {cov['largest_gap_m']:.3f} m |\n\n"
+        f"Written by `netsim decompose {t.name}`{version} (one STL per hull; each folder's `manifest.json` holds "
+        "the cache key, the parameters and this check):\n\n"
+        "| folder | solid | hulls | vertices per hull | longest hull | seam faces | coverage | largest gap |\n"
+        "|---|---|---|---|---|---|---|---|\n" + "\n".join(rows) + "\n\n"
         "The hulls carry no mass; the body's mass properties are the published ones above.\n"
     )
 
