@@ -240,3 +240,37 @@ def test_tools_are_few_and_use_only_public_names():
         if private.search(line)
     ]
     assert not offenders, f"tools reach into netsim's private names: {offenders[:5]}"
+
+
+#: the net that cannot cut through, as the headline runs it (configs/zenit.yaml's defaults)
+SKIN_MODEL_SET = (
+    "net.thread_contact",
+    "contact.skin_law",
+    "contact.skin_reach_speed",
+    "sim.thread_law",
+    "sim.thread_reach_speed",
+    "sim.thread_retries",
+    "sim.thread_retry_energy",
+)
+
+
+def _at(cfg, path: str):
+    value = cfg
+    for part in path.split("."):
+        value = getattr(value, part)
+    return value
+
+
+@pytest.mark.parametrize("name", ["zenit_standard_closure", "envisat", "asteroid", "apollo_tumbling"])
+def test_every_capture_configs_skin_variant_is_the_headlines_model_set(name):
+    """-V skin on the configs that keep the source's knots-only net is the headline's net, field by field, so
+    a table's "skin" rows mean one model set."""
+    root = ROOT / "configs"
+    headline = load_config(root / "zenit.yaml")
+    skin = load_config(root / f"{name}.yaml", variants=["skin"])
+    knots = load_config(root / f"{name}.yaml")
+    assert knots.net.thread_contact == "knots", f"{name} ships the source's net"
+    for path in SKIN_MODEL_SET:
+        assert _at(skin, path) == _at(headline, path), (
+            f"{name} -V skin: {path} = {_at(skin, path)!r}, the headline's {_at(headline, path)!r}"
+        )
