@@ -499,6 +499,14 @@ def _pulled_off_spool(
     return t, L, v, loss, L_exp, v_exp, winch, books
 
 
+def _cable_kinetic_flux(pull: float, load_mass: float, winch: WinchConfig, linear_density: float, duration: float):
+    """rho_l/2 * integral of v^3 dt [J] over ``duration`` along the quadrature of :func:`spool_payout_ode` (0.5 m
+    out at rest): the static spool's pick-up loss, the split spool's energy brought by the new cable."""
+    t_fine = np.linspace(0.0, duration, 20001)
+    _, v_fine = spool_payout_ode(pull, load_mass, winch, linear_density, 0.0, 0.0, 0.5, t_fine)
+    return float(np.trapezoid(0.5 * linear_density * v_fine**3, t_fine))
+
+
 def spool_pickup(
     pull: float = 10.0,
     load_mass: float = 1.0,
@@ -514,9 +522,7 @@ def spool_pickup(
     t, L, v, loss, L_exp, v_exp, winch, _ = _pulled_off_spool(
         "static", pull, load_mass, linear_density, segment_length, duration
     )
-    t_fine = np.linspace(0.0, duration, 20001)
-    _, v_fine = spool_payout_ode(pull, load_mass, winch, linear_density, 0.0, 0.0, 0.5, t_fine)
-    loss_exp = float(np.trapezoid(0.5 * linear_density * v_fine**3, t_fine))
+    loss_exp = _cable_kinetic_flux(pull, load_mass, winch, linear_density, duration)
     _, Ld, vd, lossd, Ld_exp, vd_exp, _, _ = _pulled_off_spool(
         "drum", pull, load_mass, linear_density, segment_length, duration
     )
@@ -558,9 +564,7 @@ def spool_split(
     t, L, v, _, L_exp, v_exp, winch, books = _pulled_off_spool(
         "split", pull, load_mass, linear_density, segment_length, duration
     )
-    t_fine = np.linspace(0.0, duration, 20001)
-    _, v_fine = spool_payout_ode(pull, load_mass, winch, linear_density, 0.0, 0.0, 0.5, t_fine)
-    brought = float(np.trapezoid(0.5 * linear_density * v_fine**3, t_fine))
+    brought = _cable_kinetic_flux(pull, load_mass, winch, linear_density, duration)
     return CaseResult(
         description=(
             f"split spool: {load_mass:g} kg pulled by {pull:g} N, rho_l = {linear_density:g} kg/m, "
