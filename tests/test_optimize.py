@@ -116,6 +116,48 @@ def test_the_rungs_prune_and_the_best_ran_every_draw(tmp_path):
     assert all(by_trial[r["trial"]]["draws"] in (2, 8) for r in rows)
 
 
+def test_every_rung_prunes_not_only_the_first(tmp_path):
+    """Rungs of 2, 4 and 8 draws: some trials stop after 4, at the middle rung. (Optuna's own pruner puts
+    its rungs at 2 x 3^k draws, so it would check a trial at 2 draws only and send every survivor to 8.)"""
+    path = _study_file(
+        tmp_path,
+        objectives=[{"metric": "score", "statistic": "mean", "direction": "maximize", "name": "score"}],
+        budget={"trials": 30, "draws": [2, 4, 8]},
+    )
+    study, rows = _run(path, tmp_path / "out")
+    draws = [r["draws"] for r in rows if r["state"] == "pruned"]
+    assert 2 in draws and 4 in draws, f"pruned trials' draws {sorted(draws)}: each rung but the last must prune"
+    full = [r for r in rows if r["state"] == "complete"]
+    assert full and all(r["draws"] == 8 for r in full)
+    # the best third goes on: far fewer designs reach the last rung than start
+    assert len(full) <= len(rows) // 2, f"{len(full)} of {len(rows)} trials ran every rung"
+
+
+def test_a_tie_break_orders_designs_the_objective_cannot_tell_apart(tmp_path):
+    """An objective that is 0 for every design (a capture no design achieves: the stand-in's captured is
+    never 'never') with the score as its tie-break: the sampler and the rungs follow the score, the best
+    design lies at the score's optimum (2.2 m/s, 40 deg) within the first test's tolerances, and the
+    first rung prunes (without the tie-break every trial ties and goes on)."""
+    SPEED_TOL, ANGLE_TOL = 0.3, 8.0  # m/s, deg
+    objective = {
+        "metric": "captured",
+        "equals": "never",
+        "statistic": "wilson_lower",
+        "direction": "maximize",
+        "name": "p_lower",
+        "tie_break": [{"metric": "score", "statistic": "mean", "direction": "maximize", "name": "score"}],
+    }
+    path = _study_file(tmp_path, objectives=[objective], budget={"trials": 40, "draws": [2, 4]})
+    study, rows = _run(path, tmp_path / "out")
+    assert all(r["p_lower"] == 0.0 for r in rows if r["state"] != "fail")
+    best = best_trials(study, rows)[0]
+    v, theta = best["ejection.corner_speed"], best["ejection.shooting_angle_deg"]
+    assert abs(v - 2.2) <= SPEED_TOL and abs(theta - 40.0) <= ANGLE_TOL, f"best v = {v:.3f}, theta = {theta:.2f}"
+    finished = [r for r in rows if r["state"] == "complete"]
+    assert max(finished, key=lambda r: r["score"])["trial"] == best["trial"], "the tie-break decides the best"
+    assert any(r["state"] == "pruned" for r in rows), "ties broken: the first rung prunes"
+
+
 def test_a_killed_study_resumes_with_no_finished_point_run_again(tmp_path):
     """SIGKILL a study mid-way, run the same study again: it finishes its budget, no point that had
     finished is run (or rewritten) again, and its trials are those of a study never killed."""
@@ -201,6 +243,20 @@ def test_a_metric_the_scenario_does_not_measure_is_a_one_line_error(tmp_path):
         ({"budget": {"trials": 5, "draws": [4, 2]}}, "budget.draws"),
         ({"constraints": [{"metric": "tension_N", "statistic": "max"}]}, "exactly one bound"),
         ({"sampler": "annealing"}, "sampler: 'annealing'"),
+        (
+            {"objectives": [{"metric": "score", "tie_break": [{"metric": "tension_N", "tie_break": []}]}]},
+            "objectives[0].tie_break[0]: unknown key(s) ['tie_break']",
+        ),
+        ({"objectives": [{"metric": "score", "tie_break": {"metric": "tension_N"}}]}, "objectives[0].tie_break"),
+        (
+            {
+                "objectives": [
+                    {"metric": "score", "tie_break": [{"metric": "tension_N"}]},
+                    {"metric": "tension_N", "direction": "minimize"},
+                ]
+            },
+            "tie_break orders one objective's ties",
+        ),
     ],
 )
 def test_a_bad_study_is_a_one_line_error_naming_the_field(tmp_path, change, message):

@@ -18,7 +18,13 @@ uncertainty:
   - {path: "ejection.perturbation.corner_speed_factors[2]", distribution: {kind: normal, mean: 1.0, std: 0.001}}
   - {path: "ejection.perturbation.corner_speed_factors[3]", distribution: {kind: normal, mean: 1.0, std: 0.001}}
 objectives:
-  - {metric: captured_quality_index, statistic: wilson_lower, direction: maximize, name: capture_probability_lower}
+  # designs that capture equally often are told apart by how long they keep the stage enclosed
+  - metric: captured_quality_index
+    statistic: wilson_lower
+    direction: maximize
+    name: capture_probability_lower
+    tie_break:
+      - {metric: enclosed_duration_s_quality_index, statistic: mean, direction: maximize, name: mean_enclosed_s}
 constraints:
   # a third of a 1 mm para-aramid cord's breaking load, 3.4e9 Pa x pi (1e-3 m)^2 / 3 (closing.cord_tensile_strength)
   - {metric: max_cord_tension_N, statistic: max, le: 3560.0, name: cord_tension}

@@ -6,6 +6,10 @@
 name: s5_capture
 description: "S5 scenario 1: shot speed and angle, corner mass and a corner-only closure time, for capture under the corner-speed jitter and the stage's spin phase"
 base: ../apollo_tumbling.yaml
+# the net that cannot cut through (the headline's model set): the source's knots-only threads pass 0.2-0.3 m into
+# this stage in every S5 case (docs/scenarios/s05.md), and a design that held the stage by cutting into it is not a
+# design
+variants: [skin]
 seed: 11
 variables:
   - {path: ejection.corner_speed, kind: float, low: 1.5, high: 5.0}         # v_e [m/s]
@@ -25,6 +29,14 @@ uncertainty:
 objectives:
   # enveloped under the quality index from closure to the end of the 120 s run, in how many draws: the
   # 95 % Wilson lower bound, so a design seen to capture on few draws does not outrank one seen on many
-  - {metric: captured_quality_index, statistic: wilson_lower, direction: maximize, name: capture_probability_lower}
+  # designs that capture in no draw (most of them, early on) are told apart by how long they keep the stage
+  # enclosed, then enveloped: without it the sampler searches a flat zero at random and every tie passes a rung
+  - metric: captured_quality_index
+    statistic: wilson_lower
+    direction: maximize
+    name: capture_probability_lower
+    tie_break:
+      - {metric: enclosed_duration_s_quality_index, statistic: mean, direction: maximize, name: mean_enclosed_s}
+      - {metric: envelopment_duration_s_quality_index, statistic: mean, direction: maximize, name: mean_enveloped_s}
 budget: {trials: 40, draws: [4, 10, 20], wall_time_s: 10800}
 sampler: tpe

@@ -31,13 +31,14 @@ from pathlib import Path
 from typing import Any
 
 from netsim.config import ConfigError
-from netsim.optimize.study import Measure, Study
+from netsim.optimize.study import TIE_BREAK_WEIGHT, Measure, Study
 from netsim.sweep.expand import Sweep
 from netsim.sweep.table import wilson
 
 VALIDATION_SEED_OFFSET = 1_000_003  # the fresh draws' generator: seed + this (never an optimisation draw)
 SAMPLER_SEED_STRIDE = 7919  # trial n's sampler seed: seed * stride + n (distinct per study and per trial)
 CONSTRAINTS_KEY = "constraints"
+RUNG_REDUCTION = 3  # successive halving: the best third of the designs at a rung go on to the next
 
 
 class InlineExecutor(Executor):
@@ -178,6 +179,9 @@ def _summary(study: Study, rows: list[dict]) -> dict:
             k = sum(_met(m, r) for r in rows)
             lo, hi = wilson(k, len(rows))
             out[f"{m.name}_successes"], out[f"{m.name}_interval"] = k, [lo, hi]
+    for m in study.objectives:
+        for t in m.tie_break:
+            out[t.name] = statistic(t, rows)
     for c in study.constraints:
         out[c.name] = statistic(c, rows)
     out[CONSTRAINTS_KEY] = [c.violation(out[c.name]) for c in study.constraints]
@@ -201,6 +205,46 @@ def _finite(x: float, direction: str) -> float:
     if math.isfinite(x):
         return x
     return -1e300 if direction == "maximize" else 1e300
+
+
+def _tie_terms(m: Measure, values: dict) -> list[float]:
+    """The objective's tie-breaks as terms in [-1, 1), larger better: each value squashed by x / (1 + |x|)
+    and signed by its direction relative to the objective's; a missing or NaN value is the worst, -1."""
+    terms = []
+    for t in m.tie_break:
+        x = values.get(t.name)
+        if isinstance(x, (int, float)) and math.isfinite(x):
+            terms.append((1.0 if t.direction == "maximize" else -1.0) * x / (1.0 + abs(x)))
+        else:
+            terms.append(-1.0)
+    return terms
+
+
+def sampler_value(m: Measure, values: dict) -> float:
+    """The value of objective ``m`` that the sampler and the rungs compare: the objective (NaN the worst)
+    plus its tie-breaks, each TIE_BREAK_WEIGHT^k below the last (netsim.optimize.study)."""
+    v = _finite(values[m.name], m.direction)
+    if not m.tie_break or not math.isfinite(values[m.name]):
+        return v
+    sign = 1.0 if m.direction == "maximize" else -1.0
+    return v + sign * sum(TIE_BREAK_WEIGHT ** (k + 1) * x for k, x in enumerate(_tie_terms(m, values)))
+
+
+def _promoted(ostudy, trial, m: Measure, n: int, value: float) -> bool:
+    """Successive halving at the rung of ``n`` draws: whether the trial's ``value`` is among the best
+    1/RUNG_REDUCTION of the values every trial reached at this rung (itself included; with fewer than
+    RUNG_REDUCTION there, only the best goes on: nothing yet to compare against but the trials so far)."""
+    key = f"rung_{n}"
+    trial.set_user_attr(key, value)
+    from optuna.trial import TrialState
+
+    # a killed trial's design is asked again (optimize): count its measurement once
+    others = [t for t in ostudy.get_trials(deepcopy=False) if t.number != trial.number and t.state != TrialState.FAIL]
+    competing = [t.user_attrs[key] for t in others if key in t.user_attrs] + [value]
+    keep = max(len(competing) // RUNG_REDUCTION, 1)
+    ranked = sorted(competing, reverse=m.direction == "maximize")
+    cutoff = ranked[keep - 1]
+    return value >= cutoff if m.direction == "maximize" else value <= cutoff
 
 
 def _sampler(study: Study, finished: int):
@@ -238,9 +282,9 @@ def _load(study: Study, out: Path):
         storage=storage_url(out),
         directions=directions,
         load_if_exists=True,
-        # successive halving over draws: a trial goes on to the next rung if it is in the best third of
-        # the trials at its rung
-        pruner=optuna.pruners.SuccessiveHalvingPruner(min_resource=study.draws[0], reduction_factor=3),
+        # successive halving over the study's own rungs (_promoted): Optuna's pruner places its rungs at
+        # min_resource x 3^k draws, so rungs of [4, 10, 20] would be checked only at 4
+        pruner=optuna.pruners.NopPruner(),
     )
 
 
@@ -315,11 +359,12 @@ def _evaluate_trial(study, ostudy, trial, design, out, ex, evaluate_point) -> tu
         trial.set_user_attr("points", [r["key"] for r in rows])
         if len(rungs) > 1:
             m = study.objectives[0]
-            trial.report(_finite(summary[m.name], m.direction), n)  # the resource: the draws run
-            if step < len(rungs) - 1 and trial.should_prune():
+            value = sampler_value(m, summary)
+            trial.report(value, n)  # the resource: the draws run
+            if step < len(rungs) - 1 and not _promoted(ostudy, trial, m, n, value):
                 return "pruned", []
     trial.set_user_attr("full_draws", True)
-    return "complete", [_finite(summary[m.name], m.direction) for m in study.objectives]
+    return "complete", [sampler_value(m, summary) for m in study.objectives]
 
 
 # ---------------------------------------------------------------------------------------------- readout
@@ -347,7 +392,7 @@ def trial_rows(study: Study, out: Path) -> list[dict]:
         row.update(t.params)
         a = t.user_attrs
         row["draws"] = a.get("draws")
-        for m in (*study.objectives, *study.constraints):
+        for m in (*study.objectives, *(t for o in study.objectives for t in o.tie_break), *study.constraints):
             row[m.name] = a.get(m.name)
         for m in study.objectives:
             if f"{m.name}_interval" in a:
@@ -385,7 +430,7 @@ def best_trials(study: Study, rows: list[dict]) -> list[dict]:
 
     if len(study.objectives) == 1:
         m = study.objectives[0]
-        return sorted(cands, key=lambda r: (-score(r, m), r["trial"]))
+        return sorted(cands, key=lambda r: (-score(r, m), *(-x for x in _tie_terms(m, r)), r["trial"]))
     front = []
     for r in cands:
         s = [score(r, m) for m in study.objectives]

@@ -17,7 +17,8 @@ A study file, in the sweep files' style (netsim.sweep.expand)::
       - {path: "ejection.perturbation.corner_speed_factors[0]", distribution: {kind: normal, mean: 1, std: 0.001}}
     objectives:                          # one (TPE, CMA-ES) or several (NSGA-II)
       - {metric: capture_outcome_quality_index, equals: enveloped_sufficient, statistic: wilson_lower,
-         direction: maximize, name: capture_probability_lower_bound}
+         direction: maximize, name: capture_probability_lower_bound,
+         tie_break: [{metric: envelopment_duration_s_quality_index, statistic: mean, direction: maximize}]}
     constraints:                         # a design that breaks one is never the best
       - {metric: max_cord_tension_N, statistic: max, le: 400.0, name: cord_tension}
     budget: {trials: 40, draws: [4, 12, 20], wall_time_s: 10800}
@@ -27,7 +28,15 @@ Statistics over an evaluation's draws: ``probability`` (the fraction whose metri
 true without it), ``wilson_lower`` / ``wilson_upper`` (its 95 % Wilson interval's bounds), ``mean``,
 ``min``, ``max``. A draw that failed (diverged, invalid) counts as not meeting ``equals`` and as breaking
 every constraint. ``budget.draws`` are the multi-fidelity rungs: every trial is evaluated on the first
-rung's draws, and the pruner (successive halving) decides which go on to the next.
+rung's draws, and successive halving decides which go on to the next (the best third at each rung).
+
+``tie_break`` (one objective only): measures that order designs whose objective is equal, in turn. A
+probability over a few draws takes few values (0 of 4 captures is 0 for most designs of a hard problem),
+and a sampler and a pruner that see a flat objective search at random and promote every tie. The value
+the sampler sees is the objective plus ``TIE_BREAK_WEIGHT`` times each tie-break squashed into (-1, 1),
+``TIE_BREAK_WEIGHT`` squared for the second: below the smallest step between two Wilson bounds on up to a
+thousand draws, so a tie-break never outranks a difference in the objective. The objective reported is the
+objective itself.
 """
 
 from __future__ import annotations
@@ -42,6 +51,8 @@ from netsim.config_io import read_yaml_file
 KINDS = ("float", "log_float", "int", "choice")
 STATISTICS = ("probability", "wilson_lower", "wilson_upper", "mean", "min", "max")
 SAMPLERS = ("tpe", "cmaes", "nsga2", "random")
+MAX_TIE_BREAKS = 2
+TIE_BREAK_WEIGHT = 1e-6
 TOP_KEYS = {
     "name",
     "description",
@@ -81,6 +92,7 @@ class Measure:
     direction: str = "maximize"
     le: float | None = None
     ge: float | None = None
+    tie_break: tuple[Measure, ...] = ()
 
     def violation(self, value: float) -> float:
         """How far ``value`` breaks the bound (<= 0: met), in the metric's unit."""
@@ -113,7 +125,8 @@ class Study:
     @property
     def metrics(self) -> tuple[str, ...]:
         """Every metric the study reads."""
-        return tuple(dict.fromkeys(m.metric for m in (*self.objectives, *self.constraints)))
+        measures = (*self.objectives, *(t for m in self.objectives for t in m.tie_break), *self.constraints)
+        return tuple(dict.fromkeys(m.metric for m in measures))
 
 
 def _err(src: str, where: str, msg: str) -> ConfigError:
@@ -152,10 +165,12 @@ def _variable(v: Any, src: str, where: str) -> Variable:
     return Variable(path=str(v["path"]), kind=kind, low=low, high=high)
 
 
-def _measure(m: Any, src: str, where: str, constraint: bool) -> Measure:
+def _measure(m: Any, src: str, where: str, constraint: bool, tie_break_allowed: bool = True) -> Measure:
     if not isinstance(m, dict) or "metric" not in m:
         raise _err(src, where, "expected {metric, statistic, ...}")
     allowed = {"metric", "statistic", "equals", "name"} | ({"le", "ge"} if constraint else {"direction"})
+    if not constraint and tie_break_allowed:
+        allowed.add("tie_break")
     unknown = set(m) - allowed
     if unknown:
         raise _err(src, where, f"unknown key(s) {sorted(unknown)}")
@@ -179,7 +194,20 @@ def _measure(m: Any, src: str, where: str, constraint: bool) -> Measure:
     direction = m.get("direction", "maximize")
     if direction not in ("maximize", "minimize"):
         raise _err(src, where + ".direction", f"{direction!r}: expected maximize or minimize")
-    return Measure(name=name, metric=str(m["metric"]), statistic=statistic, equals=m.get("equals"), direction=direction)
+    ties = m.get("tie_break") or []
+    if not isinstance(ties, list) or len(ties) > MAX_TIE_BREAKS:
+        raise _err(src, where + ".tie_break", f"expected a list of at most {MAX_TIE_BREAKS} measures")
+    tie_break = tuple(
+        _measure(t, src, f"{where}.tie_break[{k}]", False, tie_break_allowed=False) for k, t in enumerate(ties)
+    )
+    return Measure(
+        name=name,
+        metric=str(m["metric"]),
+        statistic=statistic,
+        equals=m.get("equals"),
+        direction=direction,
+        tie_break=tie_break,
+    )
 
 
 def load_study(path: str | Path) -> Study:
@@ -218,6 +246,11 @@ def load_study(path: str | Path) -> Study:
     if not isinstance(objectives, list) or not objectives:
         raise _err(src, "objectives", "expected a list of at least one objective")
     obj = tuple(_measure(m, src, f"objectives[{k}]", False) for k, m in enumerate(objectives))
+    if len(obj) > 1 and any(m.tie_break for m in obj):
+        raise _err(src, "objectives", "tie_break orders one objective's ties; with several, the Pareto front decides")
+    names = [m.name for m in obj] + [t.name for m in obj for t in m.tie_break]
+    if len(set(names)) != len(names):
+        raise _err(src, "objectives", "two measures have the same name (give the tie-break a name)")
     cons = tuple(_measure(m, src, f"constraints[{k}]", True) for k, m in enumerate(data.get("constraints") or []))
     budget = data["budget"]
     if not isinstance(budget, dict) or "trials" not in budget:
