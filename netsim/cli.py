@@ -288,19 +288,31 @@ def sweep(
         "--remeasure",
         help="recompute the finished points' metrics from their kept logs with the current code (runs nothing)",
     ),
+    set_: list[str] = typer.Option(
+        [],
+        "--set",
+        help="with --remeasure: judge the logs by another capture threshold, capture.KEY=VALUE (repeatable; needs --into)",
+    ),
+    into: Path | None = typer.Option(
+        None, "--into", help="with --remeasure --set: the folder that gets that table (the recorded one stays)"
+    ),
 ):
     """Run a parameter sweep or Monte-Carlo study; resumable (finished points are skipped)."""
     from netsim.sweep.expand import load_sweep
-    from netsim.sweep.run import SweepInterrupted, plan, run_sweep
+    from netsim.sweep.run import SweepInterrupted, capture_overrides, plan, run_sweep
     from netsim.sweep.run import remeasure as remeasure_points
 
     try:
         sw = load_sweep(sweep_file)
+        if (set_ or into is not None) and not remeasure:
+            raise ConfigError("--set and --into go with --remeasure (a sweep's own settings are in its file)")
         if remeasure:
-            c = remeasure_points(sw, out, workers)
+            overrides = capture_overrides(set_)
+            c = remeasure_points(sw, out, workers, overrides=overrides, into=into)
             typer.echo(
-                f"{sw.name}: {c['remeasured']} of {c['points']} points remeasured from their logs, "
-                f"{c['without_log']} finished without a kept log -> {out}/results.parquet"
+                f"{sw.name}: {c['remeasured']} of {c['points']} points remeasured from their logs"
+                + (f" with {', '.join(f'capture.{k}={v}' for k, v in overrides.items())}" if overrides else "")
+                + f", {c['without_log']} finished without a kept log -> {into or out}/results.parquet"
             )
             return
         if dry_run:

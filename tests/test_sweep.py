@@ -598,6 +598,61 @@ metrics: [mouth_area_max_ratio, distance_travelled_m]
     assert moved.name in {r["key"] for r in rows}
 
 
+def test_remeasure_judges_kept_logs_by_another_capture_threshold_into_another_table(tmp_path):
+    """--remeasure --set capture.envelopment_threshold=X --into DIR: S4's net on the cylinder (3 s) reaches a
+    capture-quality index of M; judged at a threshold above M nothing is enveloped, below it envelopment
+    starts no later than at the recorded 0.8. The recorded table stays as it was, and a path outside the
+    capture thresholds is a one-line error."""
+    import pyarrow.parquet as pq
+
+    from netsim.sweep.run import capture_overrides, remeasure, run_sweep
+
+    path = tmp_path / "cyl.yaml"
+    path.write_text(
+        f"""base: {ROOT / "configs/capture_cylinder.yaml"}
+set: [engine=mujoco, sim.duration=3.0, sim.timestep=1.0e-3, output.period=0.02]
+axes:
+  - {{path: ejection.corner_speed, values: [2.0]}}
+metrics: [max_capture_quality, envelopment_s_quality_index]
+"""
+    )
+    sw = load_sweep(path)
+    out = tmp_path / "out"
+    run_sweep(sw, out, workers=1, keep_logs=True)
+    recorded = pq.read_table(out / "results.parquet").to_pylist()
+    (row,) = recorded
+    top, t_env = row["max_capture_quality"], row["envelopment_s_quality_index"]
+    assert t_env is not None and 0.8 <= top < 0.99, row  # the case needs an envelopment below a reachable index
+
+    def judged(threshold: float, name: str) -> dict:
+        counts = remeasure(
+            sw, out, overrides=capture_overrides([f"capture.envelopment_threshold={threshold}"]), into=tmp_path / name
+        )
+        assert counts == {"points": 1, "remeasured": 1, "without_log": 0}, counts
+        (r,) = pq.read_table(tmp_path / name / "results.parquet").to_pylist()
+        return r
+
+    above = judged(round(top + 0.01, 4), "above")
+    assert above["envelopment_s_quality_index"] is None, f"enveloped at an index above the run's peak {top:.4f}"
+    below = judged(0.5, "below")
+    assert below["envelopment_s_quality_index"] is not None and below["envelopment_s_quality_index"] <= t_env, (
+        below["envelopment_s_quality_index"],
+        t_env,
+    )
+    assert below["max_capture_quality"] == pytest.approx(top, rel=1e-12), "the index does not depend on the threshold"
+    assert pq.read_table(out / "results.parquet").to_pylist() == recorded, "the recorded table changed"
+    for bad, says in [
+        ("sim.timestep=1e-3", "only the capture thresholds"),
+        ("capture.nope=1", "only the capture thresholds"),
+        ("capture.envelopment_threshold=high", "is a number"),
+    ]:
+        with pytest.raises(ConfigError) as err:
+            capture_overrides([bad])
+        assert says in str(err.value) and "\n" not in str(err.value), str(err.value)
+    with pytest.raises(ConfigError, match="--into"):
+        remeasure(sw, out, overrides={"envelopment_threshold": 0.7})
+
+
 def test_a_field_of_a_list_element_and_a_sweep_that_resumes_a_state(tmp_path):
     """``a.b[k].f`` sets one field of a mapping element (its other fields and the other elements stay);
     ``from:`` makes every point resume the same checkpoint, which belongs in the point's key; each point

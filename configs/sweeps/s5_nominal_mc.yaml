@@ -4,7 +4,7 @@
 # corner, 20 draws. Both envelopment criteria are read from the same runs (capture_outcome_com_in_hull,
 # capture_outcome_quality_index). Each draw runs with the source's knots-only net and with the net that cannot
 # cut through (label.net: knots, skin; the headline's model set), so the two nets meet the same draws.
-#   netsim sweep configs/sweeps/s5_nominal_mc.yaml --out runs/sweeps/s5_nominal_mc --workers 2
+#   netsim sweep configs/sweeps/s5_nominal_mc.yaml --out runs/sweeps/s5_nominal_mc --workers 2 --keep-logs
 #   netsim sweep-plot runs/sweeps/s5_nominal_mc      # -> plots/s5_nominal_mc.md and .png
 name: s5_nominal_mc
 description: "S5 nominal, both scenarios and both nets: capture outcome over 20 draws of the corner-speed jitter"

@@ -18,9 +18,12 @@ from __future__ import annotations
 import json
 import time
 import traceback
+from collections.abc import Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from pathlib import Path
 from typing import Any
+
+import yaml
 
 from netsim.config import ConfigError
 from netsim.config_io import dump_config, load_config
@@ -320,8 +323,46 @@ def run_sweep(
     return {"points": len(planned), "run": len(todo), "skipped": done_before, "failed_now": failures, "rows": rows}
 
 
-def _remeasure_point(folder: str | Path) -> bool:
-    """Recompute one finished point's metrics from its kept log (a worker's job); False without a log."""
+def capture_overrides(items: Sequence[str]) -> dict:
+    """``capture.KEY=VALUE`` items (the metrics' thresholds, netsim.metrics.capture.thresholds) as
+    {KEY: value}; a one-line ConfigError for anything else: what a log records is fixed, only how its
+    capture is judged can change."""
+    from netsim.metrics.capture.thresholds import DEFAULT_THRESHOLDS
+
+    out = {}
+    for item in items:
+        path, eq, text = item.partition("=")
+        key = path.removeprefix("capture.")
+        if not eq or not path.startswith("capture.") or key not in DEFAULT_THRESHOLDS:
+            raise ConfigError(
+                f"--set {item!r}: a remeasure changes only the capture thresholds, capture.KEY=VALUE with KEY one of "
+                + ", ".join(sorted(DEFAULT_THRESHOLDS))
+            )
+        value = yaml.safe_load(text)
+        default = DEFAULT_THRESHOLDS[key]
+        if isinstance(default, float) and (isinstance(value, bool) or not isinstance(value, (int, float))):
+            raise ConfigError(f"--set {item!r}: capture.{key} is a number, got {text!r}")
+        if isinstance(default, str) and not isinstance(value, str):
+            raise ConfigError(f"--set {item!r}: capture.{key} is a name, got {text!r}")
+        out[key] = value
+    return out
+
+
+def _judged_by(log, overrides: dict):
+    """``log`` with its recorded config's capture section updated by ``overrides`` (the metrics read their
+    thresholds there)."""
+    if overrides:
+        cfg = yaml.safe_load(log.config_yaml) if log.config_yaml else {}
+        cfg = cfg or {}
+        cfg["capture"] = {**(cfg.get("capture") or {}), **overrides}
+        log.config_yaml = yaml.safe_dump(cfg, sort_keys=False)
+    return log
+
+
+def _remeasure_point(folder: str | Path, overrides: dict | None = None, into: str | Path | None = None) -> bool:
+    """Recompute one finished point's metrics from its kept log (a worker's job); False without a log.
+    ``overrides``: capture thresholds to judge the log by; ``into``: the folder that gets the new
+    result.json (and the point's point.json), instead of the point's own."""
     from netsim.log.reader import read_log
     from netsim.metrics.summary import metrics_from_log
 
@@ -330,27 +371,56 @@ def _remeasure_point(folder: str | Path) -> bool:
     if not log.is_file():
         return False
     res = json.loads((folder / "result.json").read_text())
-    fresh = {k: v for k, v in metrics_from_log(read_log(log)).items() if k not in ("status", "message")}
+    fresh = {
+        k: v
+        for k, v in metrics_from_log(_judged_by(read_log(log), overrides or {})).items()
+        if k not in ("status", "message")
+    }
     # what only the run knew (wall time, MuJoCo warnings) stays; everything measured from the log is new
     res["metrics"] = {**{k: v for k, v in res.get("metrics", {}).items() if k not in fresh}, **fresh}
     res["remeasured"] = True
-    tmp = folder / "result.json.tmp"
+    if overrides:
+        res["capture_overrides"] = overrides
+    target = Path(into) if into is not None else folder
+    target.mkdir(parents=True, exist_ok=True)
+    if into is not None and (folder / "point.json").is_file():
+        (target / "point.json").write_text((folder / "point.json").read_text())
+    tmp = target / "result.json.tmp"
     tmp.write_text(json.dumps(res, indent=1, default=float))
-    tmp.replace(folder / "result.json")
+    tmp.replace(target / "result.json")
     return True
 
 
-def remeasure(sweep: Sweep, out_dir: str | Path, workers: int = 1) -> dict:
+def remeasure(
+    sweep: Sweep,
+    out_dir: str | Path,
+    workers: int = 1,
+    overrides: dict | None = None,
+    into: str | Path | None = None,
+) -> dict:
     """Recompute the metrics of every finished point from its kept ``run.mcap`` with the metrics code as
     it is now (each log's own recorded config sets its thresholds), and rewrite the results table: a
     metric improved after a sweep ran does not need the runs again. Points run without --keep-logs
-    are counted and left as they are."""
+    are counted and left as they are.
+
+    ``overrides`` (capture thresholds, :func:`capture_overrides`) judge every log by other thresholds
+    than it recorded, for a sensitivity study; their table goes to the sweep folder ``into``
+    (points/<key>/result.json, results.parquet, results.csv, sweep.json), never over the recorded one."""
     out = Path(out_dir)
+    if overrides and into is None:
+        raise ConfigError("a remeasure with other capture thresholds writes its table elsewhere: give --into DIR")
+    if into is not None and Path(into).resolve() == out.resolve():
+        raise ConfigError(f"--into {into}: that is the sweep's own folder; give another")
     planned = plan(sweep)
-    done = [str(f) for f in point_folders(sweep, planned, out) if (f / "result.json").is_file()]
+    done = [f for f in point_folders(sweep, planned, out) if (f / "result.json").is_file()]
+    targets = [None if into is None else str(Path(into) / "points" / f.name) for f in done]
     with ProcessPoolExecutor(max_workers=max(1, workers)) as pool:
-        measured = list(pool.map(_remeasure_point, done))
-    write_results(sweep, planned, out)
+        measured = list(pool.map(_remeasure_point, [str(f) for f in done], [overrides] * len(done), targets))
+    table = out if into is None else Path(into)
+    if into is not None and (out / "sweep.json").is_file():
+        table.mkdir(parents=True, exist_ok=True)
+        (table / "sweep.json").write_text((out / "sweep.json").read_text())
+    write_results(sweep, planned, table)
     return {"points": len(planned), "remeasured": sum(measured), "without_log": len(measured) - sum(measured)}
 
 
