@@ -121,6 +121,8 @@ METRICS_SHOWN = [
     ("momentum_drift_rel", "momentum drift (rel)", "{:.2e}"),
     ("energy_balance_rel_error", "work-energy balance error (rel)", "{:.2e}"),
     ("mechanical_energy_max_rise_rel", "mechanical energy rise (rel)", "{:.2e}"),
+    ("solver_iterations_mean", "solver iterations a step, mean", "{:.1f}"),
+    ("solver_capped_steps", "steps the solver stopped at its cap", "{:d}"),
     ("sim_duration_s", "simulated [s]", "{:.3f}"),
     ("wall_time_s", "wall time [s]", "{:.2f}"),
 ]

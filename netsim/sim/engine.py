@@ -124,6 +124,12 @@ class MujocoEngine:
         self._retry = [c.missed_rows for c in checked]
         self.max_retries = max((c.retries for c in checked), default=0)
         self.retried_steps = 0  # steps taken again since t = 0
+        # the constraint solver's iterations a step (the largest over the islands; a step taken again counts
+        # once, as taken): how hard the solve is, and how often it stopped at sim.solver_iterations unconverged
+        self.solver_iterations_total = 0
+        self.solver_steps = 0
+        self.solver_iterations_max = 0
+        self.solver_capped_steps = 0
         self._state_spec = mujoco.mjtState.mjSTATE_INTEGRATION
         self._saved_state = np.empty(mujoco.mj_stateSize(m, self._state_spec))
         self._after = self.parts.with_hook("after_step")
@@ -168,6 +174,7 @@ class MujocoEngine:
         after = self._after + [c.after_step for c in controllers]
         w_c = w_e = 0.0
         applied = d.qfrc_applied
+        cap = m.opt.iterations
         for _ in range(n_steps):
             # qfrc_applied is rebuilt every step: each component adds its forces (several may act on one
             # body, e.g. two tethers on the chaser); user forces go through xfrc_applied
@@ -187,6 +194,13 @@ class MujocoEngine:
                     self.retried_steps += 1
             except mujoco.FatalError as err:  # MuJoCo aborts a step whose stack outgrows the arena
                 raise EngineStopped(self._fatal_message(err)) from None
+            niter = int(d.solver_niter[: min(max(d.nisland, 1), mujoco.mjNISLAND)].max())
+            self.solver_iterations_total += niter
+            self.solver_steps += 1
+            if niter > self.solver_iterations_max:
+                self.solver_iterations_max = niter
+            if niter >= cap:
+                self.solver_capped_steps += 1
             a, b = step_work(qfrc_constraint, qfrc_smooth, damping, prev, qvel, track_external)
             w_c += a
             w_e += b
@@ -275,7 +289,13 @@ class MujocoEngine:
         return [*self.parts, self._books]
 
     def diagnostics(self) -> dict:
-        out = {"mujoco_warnings": self.warning_count()}
+        out = {
+            "mujoco_warnings": self.warning_count(),
+            # over the steps since t = 0 (the counters travel in a checkpoint, as retried_steps does)
+            "solver_iterations_mean": self.solver_iterations_total / max(self.solver_steps, 1),
+            "solver_iterations_max": self.solver_iterations_max,
+            "solver_capped_steps": self.solver_capped_steps,
+        }
         if self._retry:  # the predictive law's retries (netsim.laws.tendon_limit, "Retry")
             out["retried_steps"] = self.retried_steps
         return out
