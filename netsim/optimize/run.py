@@ -446,7 +446,11 @@ def best_trials(study: Study, rows: list[dict]) -> list[dict]:
 
 def _trial_line(study: Study, t) -> str:
     design = ", ".join(f"{k}={_fmt(v)}" for k, v in t.params.items())
-    values = ", ".join(f"{m.name} {_fmt(t.user_attrs.get(m.name))}" for m in study.objectives)
+    values = ", ".join(
+        f"{m.name} {_fmt(t.user_attrs.get(m.name))}"
+        + (f" ({', '.join(f'{b.name} {_fmt(t.user_attrs.get(b.name))}' for b in m.tie_break)})" if m.tie_break else "")
+        for m in study.objectives
+    )
     feasible = "" if t.user_attrs.get("feasible", True) else ", breaks a constraint"
     return (
         f"trial {t.number} ({t.state.name.lower()}, {t.user_attrs.get('draws')} draws): {design} -> {values}{feasible}"
