@@ -11,7 +11,7 @@
     python tools/bench.py --case hulls [--thresholds 0.05 0.03 0.02 0.01] [--window 15 25]
     python tools/bench.py --case orbit [--config configs/zenit.yaml] [--seconds 2]
     python tools/bench.py --case reference [--only S1 S1c] [--method DOP853] [--rtol 1e-9] [--duration S] [--scipy]
-    python tools/bench.py --case skin RUN@40 [RUN@80 ...] [--config configs/zenit.yaml] [--variants skin,seams]
+    python tools/bench.py --case skin RUN@40 [RUN@80 ...] [--config configs/zenit.yaml] [--variants V1,V2]
                           [--set KEY=VALUE ...] [--steps 200]
 
 The benchmark harness: every case prints one machine line (CPU, cores, MuJoCo, Python, date), then a Markdown
@@ -59,13 +59,15 @@ Run it on an idle machine: a table is only as good as the other cores are quiet.
 - ``reference``: the speed of the reference integrator (netsim.reference) on the S1 deployments: case, stepper,
   nodes, threads, simulated s, wall s, RHS evaluations, accepted steps, switching events, and the work-energy
   closure |KE - KE0 - W_thread| / KE0 at the end; ``--scipy`` also runs scipy's DOP853 class (not compiled).
-- ``skin`` (issue #17, docs/notes/cable_net.md): where a step of a skinned run goes. Make the checkpoints first, e.g.
-  ``netsim run configs/zenit.yaml -V skin -V seams --set 'output.checkpoints=[40.0,80.0]' --out runs/zenit_skin_seams``
-  then ``--case skin runs/zenit_skin_seams@40 runs/zenit_skin_seams@80`` (another scene:
+- ``skin`` (docs/notes/cable_net.md): where a step of a skinned run goes. Make the checkpoints first, e.g.
+  ``netsim run configs/zenit.yaml --set 'output.checkpoints=[40.0,80.0]' --out runs/zenit``
+  then ``--case skin runs/zenit@40 runs/zenit@80`` (another scene:
   ``--case skin RUN@15 --config configs/envisat.yaml --variants cable_net --set sim.timestep=1e-3``). At each
   checkpoint the run is restored and stepped 20 steps on; then, on copies of its data (the run itself is stepped
   by the engine, with its hooks), each stage is timed over ``--steps`` steps: the kinematics, the flex and tendon
-  pass, the collision, the constraint build, ``mj_step1`` and ``mj_step2`` whole. Then the collision alone at the
+  pass, the collision, the constraint build, ``mj_step1`` and ``mj_step2`` whole, and the constraint rows with
+  the nonzeros of their rows of A R, which each pgs iteration sweeps (``--set`` may change the solver: its
+  settings are applied after the checkpoint's own are restored). Then the collision alone at the
   state: as built, with the skin's contype cleared (the knots' spheres only), with the hulls limited to fewer
   vertices (``maxhullvert``), with looser convex-collision settings, and with the net moved 100 m away (the
   broadphase alone). The element-hull candidate pairs are counted as MuJoCo's midphase passes them: a thread's
@@ -140,7 +142,7 @@ HULLS_CONFIG = "configs/apollo_tumbling.yaml"
 #: the reference case's deployments: config, simulated time [s]
 REFERENCE_CASES = {"S1": ("configs/deploy_5m.yaml", 6.0), "S1c": ("configs/deploy_5m_fine.yaml", 3.0)}
 #: the default --variants per case
-DEFAULT_VARIANTS = {"cable-net": "cable_net,cable_net_fast", "skin": "skin,seams"}
+DEFAULT_VARIANTS = {"cable-net": "cable_net,cable_net_fast", "skin": ""}
 
 
 # ------------------------------------------------------------------ shared helpers
@@ -537,6 +539,10 @@ def restored_engine(source: str, config: str, sets: list[str], variants: list[st
     cfg = load_config(config, sets, variants)
     net, engine, _ = make_engine(cfg)
     ckpt_io.restore(engine, ckpt_io.load(ckpt_io.find(source)))
+    # the checkpoint restores its own run's solver options: --set's solver settings are applied after it
+    opt = engine.model.opt
+    opt.solver = getattr(mujoco.mjtSolver, f"mjSOL_{cfg.sim.solver.upper()}")
+    opt.tolerance, opt.iterations = cfg.sim.solver_tolerance, cfg.sim.solver_iterations
     engine.advance(20)
     return net, engine
 
@@ -629,6 +635,16 @@ def collision_levers(engine, scene_xml: str) -> list[tuple[str, float, int]]:
     return out
 
 
+def solve_matrix(model, data) -> list[tuple[str, int, int]]:
+    """(constraint kind, rows, nonzeros of the rows of A R = J M^-1 J^T + R): what one pgs iteration
+    sweeps. A contact row on a rigid target couples, through the target's 6 dofs, to every other
+    contact row on it."""
+    types = data.efc_type[: data.nefc]
+    nnz = data.efc_AR_rownnz[: data.nefc]
+    names = {int(v): k.removeprefix("mjCNSTR_").lower() for k, v in mujoco.mjtConstraint.__members__.items()}
+    return [(names.get(int(t), str(t)), int((types == t).sum()), int(nnz[types == t].sum())) for t in np.unique(types)]
+
+
 def skin_tables(sources: list[str], config: str, sets: list[str], variants: list[str], steps: int) -> None:
     """Per checkpoint: the stages' cost a step, the candidate pairs, the collision under each lever."""
     from netsim.sim import checkpoint as ckpt_io
@@ -640,6 +656,9 @@ def skin_tables(sources: list[str], config: str, sets: list[str], variants: list
         print("| stage | ms a step |\n|---|---|")
         for k, v in stage_costs(engine, steps).items():
             print(f"| {k} | {v:.3f} |")
+        print("\n| constraint rows | rows | nonzeros of their rows of A R (a pgs iteration's work) |\n|---|---|---|")
+        for kind, rows, nnz in solve_matrix(engine.model, engine.data):
+            print(f"| {kind} | {rows} | {nnz} |")
         xml_path = ckpt_io.find(source).parents[1] / "scene.xml"
         levers = collision_levers(engine, xml_path.read_text())
         pairs = candidate_pairs(net, engine)
@@ -685,7 +704,7 @@ def main(argv=None) -> None:
         "--variants",
         default=None,
         help="comma-separated; cable-net: the cable-net variants (default "
-        f"{DEFAULT_VARIANTS['cable-net']}); skin: the run's variants (default {DEFAULT_VARIANTS['skin']})",
+        f"{DEFAULT_VARIANTS['cable-net']}); skin: the run's variants (default: none, the config as shipped)",
     )
     g.add_argument("--config", default=None, help="orbit, skin: the scene (default configs/zenit.yaml)")
     g.add_argument("--set", dest="sets", action="append", default=[], help="skin: the run's --set overrides, KEY=VALUE")
