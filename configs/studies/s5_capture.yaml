@@ -38,5 +38,7 @@ objectives:
     tie_break:
       - {metric: enclosed_duration_s_quality_index, statistic: mean, direction: maximize, name: mean_enclosed_s}
       - {metric: envelopment_duration_s_quality_index, statistic: mean, direction: maximize, name: mean_enveloped_s}
-budget: {trials: 40, draws: [4, 10, 20], wall_time_s: 10800}
+# two hours of search, then about 40 min for --validate 20 (the best design and the shipped one, 40 skinned draws on
+# 2 workers): the whole study within the 3 h it is given on a 2-core machine
+budget: {trials: 40, draws: [4, 10, 20], wall_time_s: 7200}
 sampler: tpe
