@@ -120,6 +120,11 @@ variants:
   drum_spool: {winch.spool: drum}  # netsim's alternative: the cable wound on the turning drum
   split_spool: {winch.spool: split}  # the cable split off the line at the port, keeping its speed
   many_rings: {closing.rings: every_node}
+  # pgs stopped at 1e-6 instead of 1e-8: half the iterations a step (23.8 against 47.6 on average) and 1.60x less run
+  # wall time, side by side on one machine, with the same capture (enclosed 100.6 s, no thread through) and the books
+  # still within the headline's bounds (rise 1.1e-4 against 3.3e-5 E0; 102 steps taken again against 13):
+  # BENCHMARKS.md, "The headline's solver tolerance"
+  solve_1e-6: {sim.solver_tolerance: 1.0e-6}
   step_1e-3: {sim.timestep: 1.0e-3}
   step_5e-4: {sim.timestep: 5.0e-4}
   # the cable net (docs/models/cable_net.md#cable-model, docs/notes/cable_net.md): 4 sections per thread with the thread's mass along it, and the
