@@ -644,7 +644,8 @@ metrics: [max_capture_quality, envelopment_s_quality_index]
     for bad, says in [
         ("sim.timestep=1e-3", "only the capture thresholds"),
         ("capture.nope=1", "only the capture thresholds"),
-        ("capture.envelopment_threshold=high", "is a number"),
+        ("capture.envelopment_threshold=high", "a valid number"),
+        ("capture.envelopment_threshold=1.5", "less than or equal to 1"),
     ]:
         with pytest.raises(ConfigError) as err:
             capture_overrides([bad])

@@ -324,27 +324,29 @@ def run_sweep(
 
 
 def capture_overrides(items: Sequence[str]) -> dict:
-    """``capture.KEY=VALUE`` items (the metrics' thresholds, netsim.metrics.capture.thresholds) as
-    {KEY: value}; a one-line ConfigError for anything else: what a log records is fixed, only how its
-    capture is judged can change."""
-    from netsim.metrics.capture.thresholds import DEFAULT_THRESHOLDS
+    """``capture.KEY=VALUE`` items (the ``capture:`` section's thresholds, netsim.config.target.CaptureConfig)
+    as {KEY: value}, parsed as ``--set`` is and checked by that section's own schema; a one-line ConfigError
+    for anything else: what a log records is fixed, only how its capture is judged can change."""
+    from pydantic import ValidationError
+
+    from netsim.config.target import CaptureConfig
+    from netsim.config_io import parse_override
 
     out = {}
     for item in items:
-        path, eq, text = item.partition("=")
-        key = path.removeprefix("capture.")
-        if not eq or not path.startswith("capture.") or key not in DEFAULT_THRESHOLDS:
+        path, value = parse_override(item)
+        if len(path) != 2 or path[0] != "capture" or path[1] not in CaptureConfig.model_fields:
             raise ConfigError(
                 f"--set {item!r}: a remeasure changes only the capture thresholds, capture.KEY=VALUE with KEY one of "
-                + ", ".join(sorted(DEFAULT_THRESHOLDS))
+                + ", ".join(sorted(CaptureConfig.model_fields))
             )
-        value = yaml.safe_load(text)
-        default = DEFAULT_THRESHOLDS[key]
-        if isinstance(default, float) and (isinstance(value, bool) or not isinstance(value, (int, float))):
-            raise ConfigError(f"--set {item!r}: capture.{key} is a number, got {text!r}")
-        if isinstance(default, str) and not isinstance(value, str):
-            raise ConfigError(f"--set {item!r}: capture.{key} is a name, got {text!r}")
-        out[key] = value
+        out[path[1]] = value
+    try:
+        CaptureConfig.model_validate(out)
+    except ValidationError as err:
+        first = err.errors()[0]
+        key = str(first["loc"][0])
+        raise ConfigError(f"--set capture.{key}={out[key]!r}: {first['msg']}") from None
     return out
 
 
