@@ -234,10 +234,10 @@ def _promoted(ostudy, trial, m: Measure, n: int, value: float) -> bool:
     """Successive halving at the rung of ``n`` draws: whether the trial's ``value`` is among the best
     1/RUNG_REDUCTION of the values every trial reached at this rung (itself included; with fewer than
     RUNG_REDUCTION there, only the best goes on: nothing yet to compare against but the trials so far)."""
-    key = f"rung_{n}"
-    trial.set_user_attr(key, value)
     from optuna.trial import TrialState
 
+    key = f"rung_{n}"
+    trial.set_user_attr(key, value)
     # a killed trial's design is asked again (optimize): count its measurement once
     others = [t for t in ostudy.get_trials(deepcopy=False) if t.number != trial.number and t.state != TrialState.FAIL]
     competing = [t.user_attrs[key] for t in others if key in t.user_attrs] + [value]
