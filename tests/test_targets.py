@@ -261,7 +261,7 @@ def test_sphere_dropped_on_every_face_collides(name):
     # the outward normal of the hull face each sphere last touched: a hull face need not be parallel to the
     # mesh face the sphere was dropped on (a facet across a curved end), and a sphere that glances off it keeps
     # its speed along that facet; it has turned back when it leaves the surface it touched
-    hull_normal = -direction.copy()
+    hull_normal = -direction
     for _ in range(int(4 * gap / speed / m.opt.timestep)):
         mujoco.mj_step(m, data)
         for c in range(data.ncon):
