@@ -92,7 +92,7 @@ import mujoco
 import numpy as np
 
 from netsim.config_io import load_config
-from netsim.scene.builder import _SOLVERS  # the config name -> mjtSolver mapping the scene is built with
+from netsim.scene.builder import SOLVERS  # the config name -> mjtSolver mapping the scene is built with
 from netsim.sim.simulate import build, make_engine, simulate
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -542,7 +542,7 @@ def restored_engine(source: str, config: str, sets: list[str], variants: list[st
     ckpt_io.restore(engine, ckpt_io.load(ckpt_io.find(source)))
     # the checkpoint restores its own run's solver options: --set's solver settings are applied after it
     opt = engine.model.opt
-    opt.solver = _SOLVERS[cfg.sim.solver]
+    opt.solver = SOLVERS[cfg.sim.solver]
     opt.tolerance, opt.iterations = cfg.sim.solver_tolerance, cfg.sim.solver_iterations
     engine.advance(20)
     return net, engine

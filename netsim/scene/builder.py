@@ -26,7 +26,7 @@ def _quiet_skin(call):
 
 
 _INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER, "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST}
-_SOLVERS = {"cg": mujoco.mjtSolver.mjSOL_CG, "newton": mujoco.mjtSolver.mjSOL_NEWTON, "pgs": mujoco.mjtSolver.mjSOL_PGS}
+SOLVERS = {"cg": mujoco.mjtSolver.mjSOL_CG, "newton": mujoco.mjtSolver.mjSOL_NEWTON, "pgs": mujoco.mjtSolver.mjSOL_PGS}
 
 
 @dataclass(frozen=True)
@@ -81,7 +81,7 @@ def new_spec(settings: SceneSettings, model_name: str = "netsim") -> mujoco.MjSp
     opt = spec.option
     opt.timestep = settings.timestep
     opt.integrator = _INTEGRATORS[settings.integrator]
-    opt.solver = _SOLVERS[settings.solver]
+    opt.solver = SOLVERS[settings.solver]
     opt.iterations = settings.solver_iterations
     opt.tolerance = settings.solver_tolerance
     opt.gravity = np.asarray(settings.gravity, float)
