@@ -4,19 +4,12 @@ from __future__ import annotations
 
 import yaml
 
+from netsim.config.target import CaptureConfig
 from netsim.log.reader import RunLog
 
-DEFAULT_THRESHOLDS = {
-    "closure_time_required": 10.0,
-    "contact_loss_time": 1.0,
-    "fly_away_distance": 2.0,
-    "closed_mouth_radius": 1.0,
-    "envelopment": "quality_index",
-    "envelopment_threshold": 0.8,
-    "quality_period": 0.1,
-    "tow_strength_factor": 3.0,
-    "tow_keep_out_distance": 2.5,
-}
+# one place owns the defaults: the config model (netsim/config/target.py), so a run without a capture: section
+# is judged by the same thresholds a validated config would get
+DEFAULT_THRESHOLDS = CaptureConfig().model_dump()
 
 
 def thresholds(log: RunLog) -> dict:
