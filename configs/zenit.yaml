@@ -109,8 +109,9 @@ sim:
   thread_retries: 2
   thread_retry_energy: 1.0e-3
   integrator: euler
-  # the cheapest converged solver for this 533-node net at 1 ms (docs/notes/solver_study.md, BENCHMARKS.md):
-  # pgs at 1e-8 closes the work-energy balance to 1e-14; newton costs 1.3 ms a step here, pgs 0.8 ms
+  # pgs, the dual solve: its contact forces are exactly those that moved the bodies, so the work-energy balance closes
+  # to round-off (3.3e-9 over 120 s); newton takes 1.21x less wall time here but books 1.3e-3 E0 of unconverged
+  # residual as unexplained work (BENCHMARKS.md, "The headline's solver")
   solver: pgs
   solver_tolerance: 1.0e-8
   solver_iterations: 200
@@ -123,8 +124,12 @@ variants:
   # pgs stopped at 1e-6 instead of 1e-8: half the iterations a step (23.8 against 47.6 on average) and 1.60x less run
   # wall time, side by side on one machine, with the same capture (enclosed 100.6 s, no thread through) and the books
   # still within the headline's bounds (rise 1.1e-4 against 3.3e-5 E0; 102 steps taken again against 13):
-  # BENCHMARKS.md, "The headline's solver tolerance"
+  # BENCHMARKS.md, "The headline's solver"
   solve_1e-6: {sim.solver_tolerance: 1.0e-6}
+  # newton's sparse primal solve does not sweep the stage's dense block of contact rows: 2.5x cheaper a step in the
+  # bag, dearer before it; its work books miss the unconverged residual, which the dual pgs has none of
+  # (BENCHMARKS.md, "The headline's solver")
+  solve_newton: {sim.solver: newton, sim.solver_tolerance: 1.0e-10, sim.solver_iterations: 50}
   step_1e-3: {sim.timestep: 1.0e-3}
   step_5e-4: {sim.timestep: 5.0e-4}
   # the cable net (docs/models/cable_net.md#cable-model, docs/notes/cable_net.md): 4 sections per thread with the thread's mass along it, and the

@@ -133,6 +133,9 @@ CONTACT_CASES = [
     ("threads' skin, speculative contacts (default)", []),
     ("knots only (-V knots)", ["knots"]),
     ("skin, late contacts (-V skin_late_contacts)", ["skin_late_contacts"]),
+    # the solver at the shipped contact model: what the bagged state's solve costs (BENCHMARKS.md)
+    ("skin, pgs at 1e-6 (-V solve_1e-6)", ["solve_1e-6"]),
+    ("skin, newton at 1e-10 (-V solve_newton)", ["solve_newton"]),
 ]
 #: the sweep case's executors: (executor, workers)
 SWEEP_EXECUTORS = (("process", 1), ("process", 2), ("dask", 2))
@@ -264,9 +267,10 @@ def contact_table(repeats: int) -> None:
     print(
         "| model | nodes | simulated [s] | run wall time [s] | / the first row | captured (quality index) | enclosed [s] "
         "| threads through, most at once | deepest thread in the stage [mm] | most target contacts "
-        "| mechanical-energy rise [E0] | balance [E0] |"
+        "| mechanical-energy rise [E0] | balance [E0] | solver iterations a step, mean | steps at the cap "
+        "| steps taken again |"
     )
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     first = None
     for label, variants in CONTACT_CASES:
         cfg = load_config("configs/zenit.yaml", ["output.progress=false"], variants)
@@ -279,7 +283,8 @@ def contact_table(repeats: int) -> None:
             f"| {m.get('captured_quality_index')} | {m.get('enclosed_duration_s_quality_index') or 0.0:.1f} "
             f"| {m.get('threads_through_target_max')} | {1e3 * (m.get('thread_penetration_max_m') or 0.0):.2f} "
             f"| {m.get('max_target_contacts')} | {m.get('mechanical_energy_max_rise_rel', float('nan')):.2g} "
-            f"| {m.get('energy_balance_rel_error', float('nan')):.2g} |",
+            f"| {m.get('energy_balance_rel_error', float('nan')):.2g} | {m.get('solver_iterations_mean', float('nan')):.1f} "
+            f"| {m.get('solver_capped_steps')} | {m.get('retried_steps')} |",
             flush=True,
         )
 

@@ -1,30 +1,31 @@
 # S6 (docs/models/scenarios.md S6): the tethered 22 m net against the non-rotating Zenit-2 stage under the capture
 # controls C1-C6 (docs/models/chaser_tether_winch.md#chaser), with each spool model (static, the source's; split: -V split_spool; drum: -V drum_spool),
-# at the shipped 1 ms step, and the split and drum spools at 2e-4 s.
+# at the shipped 1 ms step and again at 2e-4 s.
 #   netsim sweep configs/sweeps/s6_spools.yaml --out runs/sweeps/s6_spools --workers 2
 #   netsim sweep-plot runs/sweeps/s6_spools          # -> plots/s6_spools.md and .png
 name: s6_spools
 description: "S6: capture controls C1-C6 against the non-rotating Zenit-2, the three spool models"
 base: ../zenit_tether_controls.yaml
 axes:
-  # every spool at the shipped 1 ms step; the split and drum spools again at 2e-4 s, which resolves the line's snap
-  # when a control reverses the drum (S3's D2/D3: docs/scenarios/s03.md)
+  # every spool at the shipped 1 ms step, and again at 2e-4 s, which resolves the line's snap when a control reverses
+  # the drum (S3's D2/D3: docs/scenarios/s03.md): the spools compared at one converged step
   - zip:
       - {path: sim.timestep, values: [1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3,
                                      1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4,
-                                     2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4]}
+                                     2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4, 2.0e-4]}
       - {path: label.spool, values: [static, static, static, static, static, static, split, split, split, split, split, split,
                                      drum, drum, drum, drum, drum, drum, split, split, split, split, split, split,
-                                     drum, drum, drum, drum, drum, drum]}
+                                     drum, drum, drum, drum, drum, drum, static, static, static, static, static, static]}
       - {path: winch.control, values: [C1, C2, C3, C4, C5, C6, C1, C2, C3, C4, C5, C6,
                                      C1, C2, C3, C4, C5, C6, C1, C2, C3, C4, C5, C6,
-                                     C1, C2, C3, C4, C5, C6]}
+                                     C1, C2, C3, C4, C5, C6, C1, C2, C3, C4, C5, C6]}
       - path: variants
         values: [[], [], [], [], [], [],
                  [split_spool], [split_spool], [split_spool], [split_spool], [split_spool], [split_spool],
                  [drum_spool], [drum_spool], [drum_spool], [drum_spool], [drum_spool], [drum_spool],
                  [split_spool], [split_spool], [split_spool], [split_spool], [split_spool], [split_spool],
-                 [drum_spool], [drum_spool], [drum_spool], [drum_spool], [drum_spool], [drum_spool]]
+                 [drum_spool], [drum_spool], [drum_spool], [drum_spool], [drum_spool], [drum_spool],
+                 [], [], [], [], [], []]
 metrics: [first_contact_s, beyond_distal_s, beyond_distal_total_s, closure_s, reopening_s, envelopment_s_com_in_hull,
           envelopment_s_quality_index, envelopment_duration_s_quality_index, capture_outcome_quality_index,
           capture_outcome_com_in_hull, max_tether_tension_N,
