@@ -56,5 +56,5 @@ table:
     - {label: "wall [s]", value: wall_time_s, format: "{:.0f}"}
     - {label: status, value: status}
   notes: "The quality-index columns use the envelopment threshold each run recorded (capture.envelopment_threshold in its config.yaml)."
-  figure: {kind: bars, group: winch.control, series: [label.spool],
+  figure: {kind: bars, group: winch.control, series: [sim.timestep, label.spool],
            values: [beyond_distal_total_s, max_tether_tension_N, min_chaser_target_clearance_m]}
