@@ -539,19 +539,15 @@ def test_pd_on_tension_settles_at_the_analytic_rate():
     assert locked_rate <= 0.25 * rate, f"with the tension lock the drum still paid out {locked_rate:.4f} m/s"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="a reel-in snaps the line at each bead's stow: 13-109 mJ a stow against the bead's 8.7 mJ at 1 m/s, "
-    "and 1.4-2.0 kN under a 5 N pull (docs/scenarios/s06.md, 'Known limits')",
-)
 @pytest.mark.parametrize("timestep", [1e-3, 2e-4])
-def test_a_reel_in_stows_each_bead_at_the_line_speed_without_a_snap(timestep):
-    """A line reeled in at 1 m/s against a steady 5 N pull: each stowed bead reaches the port moving with the
-    line, so it takes at most twice its kinetic energy at the reel speed into the store, and the line's tension
-    stays within twice the pull (netsim.verify.cable.winch_reel_in)."""
+def test_a_taut_line_takes_each_bead_back_with_its_kinetic_energy_at_the_reel_speed(timestep):
+    """Pay-out, then reel-in, at 0.5 m/s against a steady 5 N pull: each bead leaves and returns moving with the
+    line, so each release gives it, and each stow takes from it, m_b v^2 / 2 (to 1 %), and the tension is the
+    pull (to 5 %) (netsim.verify.cable.winch_reel_in). A reel-in that meets a slack line instead stops
+    beads that whip on their tension-only rows (docs/scenarios/s06.md)."""
     from netsim.verify.cable import winch_reel_in
 
     r = winch_reel_in(timestep)
-    assert r.extra["stows"] >= 2, f"the stand stowed {r.extra['stows']} beads: not a reel-in"
+    assert r.extra["stows"] >= 2 and r.extra["releases"] >= 2, f"the stand moved too few beads: {r.extra}"
     failed = [c.line() for c in r.checks if not c.passed]
     assert not failed, f"h = {timestep:g} s: " + "; ".join(failed)

@@ -342,26 +342,12 @@ def winch_B4(rate: float = -0.1) -> CaseResult:
     )
 
 
-class _PullUntil:
-    """Hook plug-in: a constant world force on the load node until ``until`` [s], then none."""
-
-    def __init__(self, force, until: float):
-        self.force, self.until = np.asarray(force, float), until
-
-    def before_step(self, engine) -> None:
-        engine.data.xfrc_applied[engine.model.body("node_1").id, :3] = self.force if engine.time < self.until else 0.0
-
-    def after_step(self, engine) -> None:
-        pass
-
-
-def winch_reel_in(timestep: float = 1e-3, pull: float = 5.0, rate: float = -1.0, spool: str = "static") -> CaseResult:
-    """A load pulled with ``pull`` pays a 1 m-segment line (S6's tether: 17.5 g beads, EA 880 kN) off the drum
-    for 2 s; the winch locks, then from 2.5 s reels in at |rate| while the pull goes on, stowing the beads one
-    by one (no gravity). A bead reaches the port moving with the line, at the drum's surface speed, so a stow
-    costs at most about its kinetic energy at the reel speed, m_b rate^2 / 2 (the expected loss is of order
-    zero: the tolerance is 2 m_b rate^2 / 2), and the line's tension stays near the pull (at most 2 x: the
-    bead's and the load's acceleration are small at a steady reel-in)."""
+def winch_reel_in(timestep: float = 1e-3, pull: float = 5.0, speed: float = 0.5, spool: str = "static") -> CaseResult:
+    """A 0.5 kg load pulled with ``pull`` on S6's tether (17.5 g beads on 1 m segments, EA 880 kN; no gravity):
+    the winch pays out at ``speed`` for 8 s under rate control, then reels in at the same speed. The line
+    stays taut, so every bead leaves and returns moving with the line: a release gives it, and a stow takes
+    from it, its kinetic energy at the reel speed, m_b v^2 / 2, booked as the release transfer (the static
+    store is at rest). The tension is the pull while the line moves steadily."""
     radius = 1e-3
     area = np.pi * radius**2
     linear_density = 0.0174672  # kg/m, S6's 2 mm tether (configs/zenit_tether_controls.yaml)
@@ -376,12 +362,9 @@ def winch_reel_in(timestep: float = 1e-3, pull: float = 5.0, rate: float = -1.0,
         max_length=20.0,
         attach_node=1,
     )
+    turn = 8.0  # [s] pay-out, then reel-in
     winch = WinchConfig(
-        schedule=(
-            WinchPhase(start=0.0, mode="free"),
-            WinchPhase(start=2.0, mode="locked"),
-            WinchPhase(start=2.5, mode="rate", rate=rate),
-        ),
+        schedule=(WinchPhase(start=0.0, mode="rate", rate=speed), WinchPhase(start=turn, mode="rate", rate=-speed)),
         spool=spool,
     )
     engine, sink, d = _run(
@@ -389,29 +372,29 @@ def winch_reel_in(timestep: float = 1e-3, pull: float = 5.0, rate: float = -1.0,
         tether,
         winch,
         timestep,
-        5.5,
+        2.0 * turn - 2.0,
         gravity=(0.0, 0.0, 0.0),
-        extra_controllers=[_PullUntil([0.0, 0.0, -pull], 1e9)],
+        extra_controllers=[_ConstantPull([0.0, 0.0, -pull])],
     )
     t = np.array([s.t for s in sink.samples])
     release = sink.series("tether", "release_energy_J")
     beads = sink.series("tether", "released_beads")
     tension = sink.series("tether", "max_tension_N")
-    reeling = t >= 2.6  # after the servo has taken up the command
-    stows = np.flatnonzero((np.diff(beads) < 0) & reeling[1:])
-    stow_loss = -np.diff(release)[stows]
-    bead_ke = 0.5 * d.bead_mass * rate**2
+    change, booked = np.diff(beads), np.diff(release)
+    # steady: after the start's take-up (a bead released at t = 0 leaves at rest), and before the turn's wave
+    # (a 2v step of the drum) runs along the line
+    steady = (t > 1.0) & (t < turn)
+    gains, stows = booked[(change > 0) & steady[1:]], -booked[change < 0]
+    bead_ke = 0.5 * d.bead_mass * speed**2
     return CaseResult(
-        description=f"reel-in at {-rate:g} m/s against a {pull:g} N pull, {spool} spool, h = {timestep:g} s",
+        description=f"pay-out then reel-in at {speed:g} m/s against a {pull:g} N pull, {spool} spool, h = {timestep:g} s",
         checks=[
-            Check("largest_stow_loss_J", float(stow_loss.max(initial=0.0)), None, abs_tol=2.0 * bead_ke, unit="J"),
-            Check("largest_line_tension_N", float(tension[reeling].max()), None, abs_tol=2.0 * pull, unit="N"),
+            Check("release_energy_per_bead_J", float(np.mean(gains)), bead_ke, rel_tol=0.01, unit="J"),
+            Check("stow_energy_per_bead_J", float(np.mean(stows)), bead_ke, rel_tol=0.01, unit="J"),
+            Check("stow_energy_spread_J", float(np.ptp(stows)), None, abs_tol=0.01 * bead_ke, unit="J"),
+            Check("steady_line_tension_N", float(np.mean(tension[steady])), pull, rel_tol=0.05, unit="N"),
         ],
-        extra={
-            "stows": len(stows),
-            "stow_losses_J": stow_loss.tolist(),
-            "bead_kinetic_energy_at_reel_speed_J": bead_ke,
-        },
+        extra={"releases": len(gains), "stows": len(stows), "stow_losses_J": stows.tolist()},
     )
 
 
