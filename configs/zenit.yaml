@@ -109,9 +109,9 @@ sim:
   thread_retries: 2
   thread_retry_energy: 1.0e-3
   integrator: euler
-  # pgs, the dual solve: its contact forces are exactly those that moved the bodies, so the work-energy balance closes
-  # to round-off (3.3e-9 over 120 s); newton takes 1.21x less wall time here but books 1.3e-3 E0 of unconverged
-  # residual as unexplained work (BENCHMARKS.md, "The headline's solver")
+  # pgs, the dual solve: its contact forces are exactly those that moved the bodies (no residual to book); newton
+  # takes 1.21x less wall time here, and the work its unconverged residual does is booked (1.5e-4 E0 in 30 s); it
+  # has not run the 20-draw Monte-Carlo (BENCHMARKS.md, "The headline's solver")
   solver: pgs
   solver_tolerance: 1.0e-8
   solver_iterations: 200
@@ -127,8 +127,7 @@ variants:
   # BENCHMARKS.md, "The headline's solver"
   solve_1e-6: {sim.solver_tolerance: 1.0e-6}
   # newton's sparse primal solve does not sweep the stage's dense block of contact rows: 2.5x cheaper a step in the
-  # bag, dearer before it; its work books miss the unconverged residual, which the dual pgs has none of
-  # (BENCHMARKS.md, "The headline's solver")
+  # bag, dearer before it (BENCHMARKS.md, "The headline's solver")
   solve_newton: {sim.solver: newton, sim.solver_tolerance: 1.0e-10, sim.solver_iterations: 50}
   step_1e-3: {sim.timestep: 1.0e-3}
   step_5e-4: {sim.timestep: 5.0e-4}

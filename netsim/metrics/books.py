@@ -4,7 +4,8 @@ Every run logs the engine's books (component ``system``: kinetic energy of every
 momentum, gravity's potential, the work of the constraint and of the smooth forces) and each
 component's energies with their roles (netsim.observe.Role). From them:
 
-- work-energy balance: KE - KE0 = W_constraint + W_smooth + sum(transfer_energy). Semi-implicit Euler
+- work-energy balance: KE - KE0 = W_constraint + W_smooth + W_residual + sum(transfer_energy), W_residual the
+  work of a primal solver's unconverged residual (netsim.sim.engine; 0 under pgs). Semi-implicit Euler
   satisfies it exactly step by step (netsim.sim.engine.step_work), so its error is round-off plus what
   a component failed to book;
 - mechanical energy: E = KE + sum(potential_energy) - sum(supplied_work) - sum(loss_work)
@@ -70,8 +71,12 @@ def energy_books(log: RunLog, gravity_free: bool = True) -> dict:
     transfer = _sum_role(log, Role.TRANSFER_ENERGY, n)
     if E0 > 0:
         # works since the first sample (a resumed run's log starts with the works of its first part)
+        # a primal solver's residual (cg, newton) is a force that acted; logs from before it was booked have none
+        residual = sysb.get("solver_residual_work_J")
+        residual = np.zeros(n) if residual is None else residual[:n] - residual[0]
         work = sysb["constraint_work_J"] + sysb["smooth_work_J"] + transfer
-        work = work - work[0]
+        work = work - work[0] + residual
+        out["solver_residual_work_rel"] = float(np.abs(residual).max() / E0)
         mech = mechanical_energy(log)
         out["energy_balance_rel_error"] = float(np.abs(ke - ke[0] - work).max() / E0)
         out["mechanical_energy_max_rise_rel"] = float((mech - np.minimum.accumulate(mech)).max() / E0)

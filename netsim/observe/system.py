@@ -11,7 +11,7 @@ class SystemBooks(Publisher):
     """The whole system's books, published by the engine: kinetic energy of every body, linear
     momentum, gravity's potential, and the work of the constraint and the smooth forces. With the
     components' declared energies (netsim.metrics.books) they close the work-energy balance
-    KE - KE0 = W_constraint + W_smooth + sum(transfer energies)."""
+    KE - KE0 = W_constraint + W_smooth + W_residual + sum(transfer energies)."""
 
     kind = "system"
 
@@ -47,5 +47,12 @@ class SystemBooks(Publisher):
                 "J",
                 lambda _: e.external_work,
                 doc="work of every smooth force since t = 0 (gravity, applied forces, motors at their limit)",
+            ),
+            scalar(
+                "solver_residual_work_J",
+                "J",
+                lambda _: getattr(e, "residual_work", 0.0),
+                doc="work of a primal solver's unconverged residual M a - f_smooth - J'f since t = 0 (cg, newton; "
+                "0 under pgs and on the reference engine)",
             ),
         ]

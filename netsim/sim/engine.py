@@ -106,6 +106,12 @@ class MujocoEngine:
         self.thread_work = 0.0  # J, work of all constraint forces since t = 0 (threads, tether, winch servo, brake)
         self.external_work = 0.0  # J, work of the smooth forces (gravity, bending, motor at its limit) since t = 0
         self.tracks_external_work = False  # set per advance(): whether the smooth forces' work is booked
+        # J since t = 0: the work of a primal solver's residual. cg and newton iterate on the accelerations a and
+        # derive the constraint forces f from them, so M a - f_smooth - J'f is what the solve left unconverged:
+        # a force that moved the bodies and that no component books. pgs iterates on f and sets a from it: its
+        # residual is round-off, and it is not computed.
+        self.residual_work = 0.0
+        self.step_residual = np.zeros(m.nv)  # [N] per dof, the last step's: for a component that re-integrates dofs
         self.steps = 0
         # the model as compiled, before the components edit it: MuJoCo serialises a data with its model,
         # and refuses one whose run-time edits (netsim.scene.inertia) no longer match its sparsity
@@ -143,6 +149,7 @@ class MujocoEngine:
         )
         self._books = SystemBooks(self, anchored=any(c.anchored for c in self.parts))
         self._qvel_prev = np.empty(m.nv)
+        self._m_dv = np.empty(m.nv)
         mujoco.mj_forward(m, d)
 
     def after_restore(self) -> None:
@@ -172,8 +179,11 @@ class MujocoEngine:
         get_state, set_state, saved, spec = mujoco.mj_getState, mujoco.mj_setState, self._saved_state, self._state_spec
         before = self._before + [c.before_step for c in controllers]
         after = self._after + [c.after_step for c in controllers]
-        w_c = w_e = 0.0
+        w_c = w_e = w_r = 0.0
         applied = d.qfrc_applied
+        # checked per advance: a checkpoint restores its run's solver options
+        primal = m.opt.solver != mujoco.mjtSolver.mjSOL_PGS
+        residual, m_dv, inv_h = self.step_residual, self._m_dv, 1.0 / m.opt.timestep
         cap = m.opt.iterations
         for _ in range(n_steps):
             # qfrc_applied is rebuilt every step: each component adds its forces (several may act on one
@@ -204,10 +214,18 @@ class MujocoEngine:
             a, b = step_work(qfrc_constraint, qfrc_smooth, damping, prev, qvel, track_external)
             w_c += a
             w_e += b
+            if primal:
+                # the force that acted, M (v+ - v) / h (qM is the step's: it is computed before the integration),
+                # less the smooth force that acted (damping at v+, as step_work) and J'f
+                dv = qvel - prev
+                mujoco.mj_mulM(m, d, m_dv, dv)
+                np.subtract(m_dv * inv_h - qfrc_smooth + damping * dv, qfrc_constraint, out=residual)
+                w_r += float(residual @ (prev + qvel))
             for hook in after:
                 hook(self)
         self.thread_work += half_h * w_c
         self.external_work += half_h * w_e
+        self.residual_work += half_h * w_r
         self.steps += n_steps
 
     def _one_step(self) -> None:
