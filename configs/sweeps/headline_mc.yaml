@@ -10,6 +10,11 @@ seed: 23
 samples: 20
 axes:
   - {path: label.threads, values: [skin]}
+  # the shipped pgs, and newton (1.21x less wall time, its residual's work booked: BENCHMARKS.md, "The headline's
+  # solver") on the same draws, before newton may become the default
+  - zip:
+      - {path: label.solver, values: [pgs, newton]}
+      - {path: variants, values: [[], [solve_newton]]}
   - {path: "ejection.perturbation.corner_speed_factors[0]", distribution: {kind: normal, mean: 1.0, std: 0.001}}
   - {path: "ejection.perturbation.corner_speed_factors[1]", distribution: {kind: normal, mean: 1.0, std: 0.001}}
   - {path: "ejection.perturbation.corner_speed_factors[2]", distribution: {kind: normal, mean: 1.0, std: 0.001}}
@@ -20,6 +25,6 @@ metrics: [captured_quality_index, captured_com_in_hull, enclosed_duration_s, clo
 table:
   title: "S7 headline as shipped: capture over 20 draws of a 0.1 % corner-speed jitter"
   probabilities:
-    group_by: [label.threads]
+    group_by: [label.threads, label.solver]
     outcome: [captured_quality_index, captured_com_in_hull]
   figure: {kind: probabilities}
