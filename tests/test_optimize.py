@@ -187,6 +187,38 @@ def test_a_killed_study_resumes_with_no_finished_point_run_again(tmp_path):
     assert _designs(rows) == _designs(fresh), "the resumed study's trials differ from a study never killed"
 
 
+def test_a_killed_trial_keeps_the_wall_time_of_its_finished_points(tmp_path):
+    """SIGKILL a study inside its only trial (one rung of 12 draws, each 0.15 s): the study's summed wall time
+    already holds the finished points' time, which a resume adds to (the budget counts it), instead of
+    losing everything since the last finished trial."""
+    import optuna
+
+    from netsim.optimize.run import storage_url
+
+    SLEEP_S, KILL_AFTER = 0.15, 6
+    path = _study_file(tmp_path, budget={"trials": 1, "draws": [12]})
+    out = tmp_path / "killed"
+    script = (
+        f"import sys; sys.path.insert(0, {str(TESTS)!r}); import optimize_standin;"
+        "from netsim.optimize.run import optimize; from netsim.optimize.study import load_study;"
+        f"optimize(load_study({str(path)!r}), {str(out)!r}, executor='inline', evaluate_point=optimize_standin.evaluate_point)"
+    )
+    proc = subprocess.Popen([sys.executable, "-c", script], env={**os.environ, "NETSIM_STANDIN_SLEEP_S": str(SLEEP_S)})
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and len(list(out.glob("points/*/result.json"))) < KILL_AFTER:
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    finished = len(list(out.glob("points/*/result.json")))
+    assert KILL_AFTER <= finished < 12, f"the study was killed after {finished} points"
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    stored = float(optuna.load_study(study_name=None, storage=storage_url(out)).user_attrs.get("wall_time_s", 0.0))
+    # every finished point slept SLEEP_S inside the study's clock (the last may finish unrecorded)
+    assert stored >= (finished - 1) * SLEEP_S, (
+        f"{finished} points of {SLEEP_S} s finished before the kill, but the study's wall time holds {stored:.2f} s"
+    )
+
+
 @pytest.mark.slow  # tens of seconds: the slow tier
 def test_the_same_seed_gives_the_same_trials_on_a_process_pool_and_dask(tmp_path):
     """The same study inline, on a process pool of 2 and on a local Dask cluster of 2 (its draws in

@@ -93,10 +93,17 @@ def design_sweep(study: Study, design: dict, draws: int, seed: int) -> Sweep:
 
 
 def run_design(
-    study: Study, design: dict, draws: int, seed: int, out: Path, ex: Executor, evaluate_point: Callable
+    study: Study,
+    design: dict,
+    draws: int,
+    seed: int,
+    out: Path,
+    ex: Executor,
+    evaluate_point: Callable,
+    on_point: Callable[[], None] | None = None,
 ) -> list[dict]:
     """Run (or read) the points of one design on ``draws`` draws; their result.json contents, in draw order,
-    each with its folder's ``key``."""
+    each with its folder's ``key``. ``on_point`` is called as each point run now is waited for."""
     from netsim.sweep.run import plan
 
     planned = plan(design_sweep(study, design, draws, seed))
@@ -112,6 +119,8 @@ def run_design(
                 str(folder),
                 False,
             )
+            if on_point is not None and jobs[key].done():  # an inline executor runs the point at submit
+                on_point()
     results = []
     for _p, key, resolved in planned:
         if resolved is None:  # the design makes an invalid config: every draw is a failed row
@@ -119,6 +128,8 @@ def run_design(
             continue
         if key in jobs:
             jobs[key].result()
+            if on_point is not None:
+                on_point()
         r = json.loads((out / "points" / key / "result.json").read_text())
         r["key"] = key
         results.append(r)
@@ -316,6 +327,12 @@ def optimize(
         ostudy.enqueue_trial(t.params, user_attrs={"resumed_from_trial": t.number})
     elapsed_before = float(ostudy.user_attrs.get("wall_time_s", 0.0))
     t0 = time.perf_counter()
+
+    def mark_time() -> None:
+        # stored as each point finishes, not only at a trial's end: a kill then loses at most the points in
+        # flight from the study's summed wall time, and the resumed trial reads the finished ones
+        ostudy.set_user_attr("wall_time_s", elapsed_before + time.perf_counter() - t0)
+
     run_now, stopped_by = 0, "trials"
     ex = _executor(executor, workers, address)
     try:
@@ -329,12 +346,12 @@ def optimize(
             ostudy.sampler = _sampler(study, len(done))
             trial = ostudy.ask()
             design = {v.path: _suggest(trial, v) for v in study.variables}
-            state, values = _evaluate_trial(study, ostudy, trial, design, out, ex, evaluate_point)
+            state, values = _evaluate_trial(study, ostudy, trial, design, out, ex, evaluate_point, mark_time)
             if state == "pruned":
                 ostudy.tell(trial, state=TrialState.PRUNED)
             else:
                 ostudy.tell(trial, values)
-            ostudy.set_user_attr("wall_time_s", elapsed_before + time.perf_counter() - t0)
+            mark_time()
             run_now += 1
             write_trials(study, out)
             if log:
@@ -345,12 +362,13 @@ def optimize(
     return StudyRun(len(done), run_now, elapsed_before + time.perf_counter() - t0, stopped_by)
 
 
-def _evaluate_trial(study, ostudy, trial, design, out, ex, evaluate_point) -> tuple[str, list[float]]:
-    """Evaluate a design rung by rung; ('pruned', []) or ('complete', objective values)."""
+def _evaluate_trial(study, ostudy, trial, design, out, ex, evaluate_point, mark_time) -> tuple[str, list[float]]:
+    """Evaluate a design rung by rung; ('pruned', []) or ('complete', objective values). ``mark_time`` stores
+    the study's wall time as each point finishes."""
     rungs = study.draws if len(study.objectives) == 1 else study.draws[-1:]
     summary: dict = {}
     for step, n in enumerate(rungs):
-        rows = run_design(study, design, n, study.seed, out, ex, evaluate_point)
+        rows = run_design(study, design, n, study.seed, out, ex, evaluate_point, on_point=mark_time)
         summary = _summary(study, rows)
         for key, value in summary.items():
             trial.set_user_attr(key, value)
