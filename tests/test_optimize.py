@@ -158,23 +158,28 @@ def test_a_tie_break_orders_designs_the_objective_cannot_tell_apart(tmp_path):
     assert any(r["state"] == "pruned" for r in rows), "ties broken: the first rung prunes"
 
 
-def test_a_killed_study_resumes_with_no_finished_point_run_again(tmp_path):
-    """SIGKILL a study mid-way, run the same study again: it finishes its budget, no point that had
-    finished is run (or rewritten) again, and its trials are those of a study never killed."""
-    path = _study_file(tmp_path, budget={"trials": 12, "draws": [2]})
-    out = tmp_path / "killed"
+def _kill_study_after(path: Path, out: Path, points: int, sleep_s: float) -> None:
+    """Run the study file ``path`` into ``out`` in its own process (inline, the stand-in sleeping ``sleep_s`` a
+    point) and SIGKILL it once ``points`` points have finished (or after 120 s)."""
     script = (
         f"import sys; sys.path.insert(0, {str(TESTS)!r}); import optimize_standin;"
         "from netsim.optimize.run import optimize; from netsim.optimize.study import load_study;"
         f"optimize(load_study({str(path)!r}), {str(out)!r}, executor='inline', evaluate_point=optimize_standin.evaluate_point)"
     )
-    env = {**os.environ, "NETSIM_STANDIN_SLEEP_S": "0.15"}
-    proc = subprocess.Popen([sys.executable, "-c", script], env=env)
+    proc = subprocess.Popen([sys.executable, "-c", script], env={**os.environ, "NETSIM_STANDIN_SLEEP_S": str(sleep_s)})
     deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and len(list(out.glob("points/*/result.json"))) < 9:
+    while time.monotonic() < deadline and len(list(out.glob("points/*/result.json"))) < points:
         time.sleep(0.05)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
+
+
+def test_a_killed_study_resumes_with_no_finished_point_run_again(tmp_path):
+    """SIGKILL a study mid-way, run the same study again: it finishes its budget, no point that had
+    finished is run (or rewritten) again, and its trials are those of a study never killed."""
+    path = _study_file(tmp_path, budget={"trials": 12, "draws": [2]})
+    out = tmp_path / "killed"
+    _kill_study_after(path, out, points=9, sleep_s=0.15)
     finished = {p.parent.name: p.stat().st_mtime_ns for p in out.glob("points/*/result.json")}
     assert 9 <= len(finished) < 24, f"the study was killed after {len(finished)} points"
     study, rows = _run(path, out)
@@ -198,17 +203,7 @@ def test_a_killed_trial_keeps_the_wall_time_of_its_finished_points(tmp_path):
     SLEEP_S, KILL_AFTER = 0.15, 6
     path = _study_file(tmp_path, budget={"trials": 1, "draws": [12]})
     out = tmp_path / "killed"
-    script = (
-        f"import sys; sys.path.insert(0, {str(TESTS)!r}); import optimize_standin;"
-        "from netsim.optimize.run import optimize; from netsim.optimize.study import load_study;"
-        f"optimize(load_study({str(path)!r}), {str(out)!r}, executor='inline', evaluate_point=optimize_standin.evaluate_point)"
-    )
-    proc = subprocess.Popen([sys.executable, "-c", script], env={**os.environ, "NETSIM_STANDIN_SLEEP_S": str(SLEEP_S)})
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and len(list(out.glob("points/*/result.json"))) < KILL_AFTER:
-        time.sleep(0.05)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    _kill_study_after(path, out, points=KILL_AFTER, sleep_s=SLEEP_S)
     finished = len(list(out.glob("points/*/result.json")))
     assert KILL_AFTER <= finished < 12, f"the study was killed after {finished} points"
     optuna.logging.set_verbosity(optuna.logging.WARNING)

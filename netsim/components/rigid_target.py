@@ -294,11 +294,10 @@ class RigidTarget(Component):
         book's, not the motion's. (No applied torque acts on the target: its smooth force is the bias.)"""
         half_h = 0.5 * self.h  # w_start = I^-1 Pi, from torque_free_step (the law owns Pi)
         engine.thread_work += half_h * float(torque_constraint @ (w_start - w_plus))
-        if getattr(engine, "residual_work", None) is not None:
-            # Pi takes tau_c = J'f alone: a primal solver's residual on these dofs never acted, so its work is
-            # taken out of the engine's book (zero under pgs)
-            rot = slice(self._vadr + 3, self._vadr + 6)
-            engine.residual_work -= half_h * float(engine.step_residual[rot] @ (self._w0 + w_plus))
+        # Pi takes tau_c = J'f alone: a primal solver's residual on these dofs never acted, so its work is taken out
+        # of the engine's book (zero under pgs)
+        rot = slice(self._vadr + 3, self._vadr + 6)
+        engine.residual_work -= half_h * float(engine.step_residual[rot] @ (self._w0 + w_plus))
         if engine.tracks_external_work:
             engine.external_work -= half_h * float(torque_smooth @ (self._w0 + w_plus))
 

@@ -51,7 +51,7 @@ class SystemBooks(Publisher):
             scalar(
                 "solver_residual_work_J",
                 "J",
-                lambda _: getattr(e, "residual_work", 0.0),
+                lambda _: e.residual_work,
                 doc="work of a primal solver's unconverged residual M a - f_smooth - J'f since t = 0 (cg, newton; "
                 "0 under pgs and on the reference engine)",
             ),

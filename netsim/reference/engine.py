@@ -170,6 +170,12 @@ class ReferenceEngine:
         return float(self._y[self.dyn.i_external_work])
 
     @property
+    def residual_work(self) -> float:
+        """0 [J]: the reference engine integrates the forces themselves; it has no constraint solver to leave a
+        residual."""
+        return 0.0
+
+    @property
     def contact_work(self) -> float:
         """Work of the contact forces on the nodes since t = 0 [J] (0 without contacts)."""
         return float(self._y[self.contacts.i_work]) if self.contacts is not None else 0.0

@@ -38,6 +38,7 @@ class Engine(Protocol):
     name: str
     thread_work: float  # J since t = 0: the work of every constraint force (threads, contacts, servos)
     external_work: float  # J since t = 0: the work of every smooth force (gravity, applied forces, motors)
+    residual_work: float  # J since t = 0: the work of a primal constraint solver's unconverged residual (0 if none)
 
     @property
     def time(self) -> float: ...

@@ -342,40 +342,60 @@ def winch_B4(rate: float = -0.1) -> CaseResult:
     )
 
 
+def _pulled_line(
+    linear_density: float,
+    EA: float,
+    segment_length: float,
+    winch: WinchConfig,
+    timestep: float,
+    duration: float,
+    pull: float,
+    load_mass: float,
+    L0: float = 0.5,
+    max_length: float = 20.0,
+):
+    """The fixed stand's line pulled off its winch: a 2 mm (radius 1 mm) tether of ``linear_density`` [kg/m] and
+    axial stiffness ``EA`` [N] (axial damping ratio 0.5, no bending) to a load of ``load_mass`` [kg] at ``L0`` [m]
+    below the port, pulled along -z with a constant ``pull`` [N], no gravity. Returns ``_run``'s (engine, sink,
+    tether design) and the tether's cross-section area [m^2]."""
+    radius = 1e-3
+    area = np.pi * radius**2
+    tether = TetherConfig(
+        enabled=True,
+        radius=radius,
+        density=linear_density / area,
+        young_modulus=EA / area,
+        axial_damping_ratio=0.5,
+        bending=False,
+        segment_length=segment_length,
+        max_length=max_length,
+        attach_node=1,
+    )
+    engine, sink, d = _run(
+        _tip([0.0, 0.0, -L0], load_mass),
+        tether,
+        winch,
+        timestep,
+        duration,
+        gravity=(0.0, 0.0, 0.0),
+        extra_controllers=[_ConstantPull([0.0, 0.0, -pull])],
+    )
+    return engine, sink, d, area
+
+
 def winch_reel_in(timestep: float = 1e-3, pull: float = 5.0, speed: float = 0.5, spool: str = "static") -> CaseResult:
     """A 0.5 kg load pulled with ``pull`` on S6's tether (17.5 g beads on 1 m segments, EA 880 kN; no gravity):
     the winch pays out at ``speed`` for 8 s under rate control, then reels in at the same speed. The line
     stays taut, so every bead leaves and returns moving with the line: a release gives it, and a stow takes
     from it, its kinetic energy at the reel speed, m_b v^2 / 2, booked as the release transfer (the static
     store is at rest). The tension is the pull while the line moves steadily."""
-    radius = 1e-3
-    area = np.pi * radius**2
-    linear_density = 0.0174672  # kg/m, S6's 2 mm tether (configs/zenit_tether_controls.yaml)
-    tether = TetherConfig(
-        enabled=True,
-        radius=radius,
-        density=linear_density / area,
-        young_modulus=879645.943 / area,
-        axial_damping_ratio=0.5,
-        bending=False,
-        segment_length=1.0,
-        max_length=20.0,
-        attach_node=1,
-    )
     turn = 8.0  # [s] pay-out, then reel-in
     winch = WinchConfig(
         schedule=(WinchPhase(start=0.0, mode="rate", rate=speed), WinchPhase(start=turn, mode="rate", rate=-speed)),
         spool=spool,
     )
-    engine, sink, d = _run(
-        _tip([0.0, 0.0, -0.5], 0.5),
-        tether,
-        winch,
-        timestep,
-        2.0 * turn - 2.0,
-        gravity=(0.0, 0.0, 0.0),
-        extra_controllers=[_ConstantPull([0.0, 0.0, -pull])],
-    )
+    # S6's 2 mm tether (configs/zenit_tether_controls.yaml): 17.5 g/m, EA 880 kN
+    _, sink, d, _ = _pulled_line(0.0174672, 879645.943, 1.0, winch, timestep, 2.0 * turn - 2.0, pull, 0.5)
     t = np.array([s.t for s in sink.samples])
     release = sink.series("tether", "release_energy_J")
     beads = sink.series("tether", "released_beads")
@@ -513,31 +533,10 @@ def _pulled_off_spool(
 ):
     """The fixed-stand run of :func:`spool_pickup` with one spool model: (t, L, v, booked pick-up loss,
     the ODE's L and v at the samples, the winch config)."""
-    radius = 1e-3
-    area = np.pi * radius**2
-    L0, max_length = 0.5, 20.0
+    L0 = 0.5
     EA = 1e4  # stiff against the 10 N pull (strain 1e-3); the implicit law holds it at any step
-    tether = TetherConfig(
-        enabled=True,
-        radius=radius,
-        density=linear_density / area,
-        young_modulus=EA / area,
-        axial_damping_ratio=0.5,
-        bending=False,
-        segment_length=segment_length,
-        max_length=max_length,
-        attach_node=1,
-    )
     winch = WinchConfig(schedule=(WinchPhase(start=0.0, mode="free"),), spool=spool)
-    engine, sink, d = _run(
-        _tip([0.0, 0.0, -L0], load_mass),
-        tether,
-        winch,
-        2e-4,
-        duration,
-        gravity=(0.0, 0.0, 0.0),
-        extra_controllers=[_ConstantPull([0.0, 0.0, -pull])],
-    )
+    engine, sink, d, area = _pulled_line(linear_density, EA, segment_length, winch, 2e-4, duration, pull, load_mass, L0)
     t = np.array([s.t for s in sink.samples])
     L = sink.series("winch", "length_m")
     v = sink.series("winch", "speed_m_s")
