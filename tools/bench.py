@@ -125,6 +125,13 @@ BENDING_CASES = [
 #: sim.threads 1 against 2 (issue #32), whole runs side by side
 THREAD_CASES = [
     ("S7 zenit.yaml (headline), 120 s", "configs/zenit.yaml", []),
+    # netsim disables constraint islands (netsim/scene/builder.py), so a second thread splits only the collision;
+    # under newton the collision is a larger share of the bagged step than under pgs
+    (
+        "S7 headline, newton (-V solve_newton), 120 s",
+        "configs/zenit.yaml",
+        ["sim.solver=newton", "sim.solver_tolerance=1e-10", "sim.solver_iterations=50"],
+    ),
     ("S5 scenario 1 (default), 120 s", "configs/apollo_tumbling.yaml", []),
     ("S3 D1 (default), 30 s", "configs/deploy_tether_22m.yaml", []),
 ]

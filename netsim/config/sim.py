@@ -78,7 +78,7 @@ class SimConfig(ConfigModel):
         ge=1,
         le=64,
         description="MuJoCo's worker threads for one run (mju_threadpool: collision detection and "
-        "the constraint solve across islands, which MuJoCo builds for newton and cg, not for pgs); default: the cores this process may use, at most "
+        "the constraint solve across islands, which netsim turns off for the momentum books, so only the collision); default: the cores this process may use, at most "
         "netsim.sim.engine.THREADS_THAT_PAY, divided between a sweep's workers. A run is bit-identical at any count "
         "on MuJoCo 4.2 (tests/test_engine_threads.py); not part of a sweep point's key [-]",
     )

@@ -26,8 +26,8 @@ if TYPE_CHECKING:  # pragma: no cover
     from netsim.net.readout import NetReadout
 
 #: the most worker threads a run gets by default: MuJoCo threads collision detection and the constraint
-#: solve across islands, and a net on a target is one large island with a few small ones, so more
-#: threads than this are expected to buy little (not yet benchmarked beyond 2: the skinned headline took
+#: solve across islands; netsim solves without islands (netsim/scene/builder.py), so only the collision
+#: splits, and more threads than this are expected to buy little (not yet benchmarked beyond 2: the skinned headline took
 #: 106 s on 1 thread and 91 s on 2 on a 2-core machine)
 THREADS_THAT_PAY = 2
 #: set by a sweep's workers (netsim.sweep.run): the threads each of its runs gets, the cores divided
