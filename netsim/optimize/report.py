@@ -61,6 +61,7 @@ def study_report(folder: str | Path) -> list[Path]:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 
     folder = Path(folder)
     study = _study_of(folder)
@@ -159,6 +160,10 @@ def study_report(folder: str | Path) -> list[Path]:
         ax.set_xlabel(v.path, fontsize=8)
         if v.kind == "log_float":
             ax.set_xscale("log")
+            # a range under a decade gets a labelled minor tick at every digit, and the labels overlap
+            ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+            ax.xaxis.set_major_locator(matplotlib.ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
+            ax.xaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
     axes[0][0].set_ylabel(m0.name)
     sl = _save(fig, plots / f"{study.name}_slices.png", files)
     lines += ["## Slices", "", f"![slices]({sl.name})", ""]
