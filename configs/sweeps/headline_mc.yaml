@@ -11,7 +11,7 @@ samples: 20
 axes:
   - {path: label.threads, values: [skin]}
   # the shipped pgs, and newton (1.21x less wall time, its residual's work booked: BENCHMARKS.md, "The headline's
-  # solver") on the same draws, before newton may become the default
+  # solver") on the same draws: whether the cheaper solve keeps the capture and the books (docs/notes/validation.md)
   - zip:
       - {path: label.solver, values: [pgs, newton]}
       - {path: variants, values: [[], [solve_newton]]}
