@@ -122,16 +122,12 @@ BENDING_CASES = [
     ("S5 scenario 1, first 40 s (deployment + first contacts)", "configs/apollo_tumbling.yaml", ["sim.duration=40"]),
     ("S5 scenario 1, 120 s", "configs/apollo_tumbling.yaml", []),
 ]
-#: sim.threads 1 against 2 (issue #32), whole runs side by side
+#: sim.threads 1 against 2 (issue #32), whole runs side by side: label, config, variants
 THREAD_CASES = [
     ("S7 zenit.yaml (headline), 120 s", "configs/zenit.yaml", []),
     # netsim disables constraint islands (netsim/scene/builder.py), so a second thread splits only the collision;
     # under newton the collision is a larger share of the bagged step than under pgs
-    (
-        "S7 headline, newton (-V solve_newton), 120 s",
-        "configs/zenit.yaml",
-        ["sim.solver=newton", "sim.solver_tolerance=1e-10", "sim.solver_iterations=50"],
-    ),
+    ("S7 headline, newton (-V solve_newton), 120 s", "configs/zenit.yaml", ["solve_newton"]),
     ("S5 scenario 1 (default), 120 s", "configs/apollo_tumbling.yaml", []),
     ("S3 D1 (default), 30 s", "configs/deploy_tether_22m.yaml", []),
 ]
@@ -300,12 +296,12 @@ def threads_table(repeats: int, only) -> None:
     """Each case at sim.threads 1 and 2, whole runs side by side, best of ``repeats``."""
     print("| case | nodes | simulated [s] | 1 thread [s] | 2 threads [s] | 1 / 2 |")
     print("|---|---|---|---|---|---|")
-    for label, path, overrides in THREAD_CASES:
+    for label, path, variants in THREAD_CASES:
         if only and label not in only:
             continue
         walls = []
         for n in (1, 2):
-            cfg = load_config(path, overrides + ["output.progress=false", f"sim.threads={n}"])
+            cfg = load_config(path, ["output.progress=false", f"sim.threads={n}"], variants)
             walls.append(min(full_run(cfg)[0] for _ in range(repeats)))
         ns = cfg.net.nodes_per_side
         print(
