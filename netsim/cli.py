@@ -385,6 +385,12 @@ def optimize(
         help="then run the best design and the base config's own on this many fresh draws (the optimiser never saw "
         "them) -> validation.json",
     ),
+    search: bool = typer.Option(
+        True,
+        "--search/--no-search",
+        help="--no-search: run no trial, only the validation (--validate N) of the best trial so far and the base "
+        "config's design; the validation's points are cached, so a later search's validation reuses them",
+    ),
 ):
     """Search a design space for the designs that meet a study's objectives under its uncertainty (Optuna);
     resumable: the same command goes on where a killed study stopped."""
@@ -397,12 +403,16 @@ def optimize(
         fail(f"--executor: expected process, dask or inline, got {executor!r}")
     try:
         st = load_study(study_file)
-        done = run_study(st, out, workers=workers, executor=executor, address=address, log=typer.echo)
-        typer.echo(
-            f"{st.name}: {done.finished} trials finished ({done.run_now} now), {done.wall_time_s:.0f} s "
-            f"in all{'; stopped by the wall-time budget' if done.stopped_by == 'wall_time' else ''} -> {out}/trials.csv"
-        )
+        if not search and not validate:
+            fail("--no-search: nothing to do without --validate N")
+        if search:
+            done = run_study(st, out, workers=workers, executor=executor, address=address, log=typer.echo)
+            typer.echo(
+                f"{st.name}: {done.finished} trials finished ({done.run_now} now), {done.wall_time_s:.0f} s in all"
+                f"{'; stopped by the wall-time budget' if done.stopped_by == 'wall_time' else ''} -> {out}/trials.csv"
+            )
         best = best_trials(st, trial_rows(st, out))
+        designs: dict[str, dict] = {}
         if not best:
             typer.echo("no trial meets every constraint on every rung's draws: no best design")
         else:
@@ -413,22 +423,16 @@ def optimize(
                 + " -> "
                 + ", ".join(f"{m.name} {b[m.name]:.4g}" for m in st.objectives)
             )
-            if validate:
-                rows = validate_designs(
-                    st,
-                    out,
-                    {"best": {v.path: b[v.path] for v in st.variables}, "base": {}},
-                    validate,
-                    workers=workers,
-                    executor=executor,
-                    address=address,
+            designs["best"] = {v.path: b[v.path] for v in st.variables}
+        designs["base"] = {}
+        if validate:
+            rows = validate_designs(st, out, designs, validate, workers=workers, executor=executor, address=address)
+            for r in rows:
+                typer.echo(
+                    f"{r['design']} on {r['draws']} fresh draws: "
+                    + ", ".join(f"{m.name} {r[m.name]:.4g}" for m in st.objectives)
+                    + ("" if r["feasible"] else " (breaks a constraint)")
                 )
-                for r in rows:
-                    typer.echo(
-                        f"{r['design']} on {r['draws']} fresh draws: "
-                        + ", ".join(f"{m.name} {r[m.name]:.4g}" for m in st.objectives)
-                        + ("" if r["feasible"] else " (breaks a constraint)")
-                    )
     except ConfigError as exc:
         fail(str(exc))
 

@@ -19,6 +19,8 @@ import os
 import time
 from pathlib import Path
 
+BASE_CORNER_SPEED_M_S = 2.5  # deploy_5m.yaml's v_e: a design without overrides (--validate's "base" row)
+
 
 def _values(overrides) -> dict:
     out = {}
@@ -35,7 +37,7 @@ def evaluate_point(base, variants, overrides, folder, keep_log, resume_from=None
         f.write(out.name + "\n")
     time.sleep(float(os.environ.get("NETSIM_STANDIN_SLEEP_S", "0")))
     vals = _values(overrides)
-    v = float(vals["ejection.corner_speed"])
+    v = float(vals.get("ejection.corner_speed", BASE_CORNER_SPEED_M_S))
     theta = float(vals.get("ejection.shooting_angle_deg", 40.0))
     factors = vals.get("ejection.perturbation.corner_speed_factors", [1.0, 1.0, 1.0, 1.0])
     f = float(factors[0])

@@ -5,6 +5,7 @@ gives the same trials on a process pool as inline."""
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
@@ -290,3 +291,40 @@ def test_a_bad_study_is_a_one_line_error_naming_the_field(tmp_path, change, mess
     with pytest.raises(ConfigError) as err:
         load_study(_study_file(tmp_path, **change))
     assert message in str(err.value) and "\n" not in str(err.value), str(err.value)
+
+
+def test_no_search_validates_the_best_so_far_and_the_base_without_a_trial(tmp_path, monkeypatch):
+    """`netsim optimize --no-search --validate N` runs no trial: it validates the best trial already found
+    and the base config's design (only the base in a folder with no study yet); without --validate it is a
+    one-line error."""
+    from typer.testing import CliRunner
+
+    import netsim.optimize.run as run_module
+    from netsim.cli import app
+
+    real_validate = run_module.validate
+
+    def standin_validate(study, out, designs, draws, **kw):
+        return real_validate(
+            study, out, designs, draws, executor="inline", evaluate_point=optimize_standin.evaluate_point
+        )
+
+    monkeypatch.setattr(run_module, "validate", standin_validate)
+    path = _study_file(tmp_path, budget={"trials": 4, "draws": [2]})
+    out = tmp_path / "out"
+    study, rows = _run(path, out)
+    calls_before = len((out / "calls.log").read_text().split())
+    result = CliRunner().invoke(app, ["optimize", str(path), "--out", str(out), "--no-search", "--validate", "3"])
+    assert result.exit_code == 0, result.output
+    assert len(trial_rows(study, out)) == len(rows), "a trial ran under --no-search"
+    validated = json.loads((out / "validation.json").read_text())
+    assert [v["design"] for v in validated] == ["best", "base"] and all(v["draws"] == 3 for v in validated)
+    assert len((out / "calls.log").read_text().split()) == calls_before + 6, "expected 3 draws for each design"
+
+    fresh = tmp_path / "fresh"
+    result = CliRunner().invoke(app, ["optimize", str(path), "--out", str(fresh), "--no-search", "--validate", "2"])
+    assert result.exit_code == 0, result.output
+    assert [v["design"] for v in json.loads((fresh / "validation.json").read_text())] == ["base"]
+
+    result = CliRunner().invoke(app, ["optimize", str(path), "--out", str(fresh), "--no-search"])
+    assert result.exit_code != 0 and "--no-search" in result.output and "Traceback" not in result.output

@@ -401,9 +401,15 @@ def _write_meta(study: Study, out: Path) -> None:
 
 
 def trial_rows(study: Study, out: Path) -> list[dict]:
-    """One row per trial: number, state, the design, draws, objectives, constraints, feasibility."""
+    """One row per trial: number, state, the design, draws, objectives, constraints, feasibility (none when
+    the folder holds no study yet)."""
     optuna = require_optuna()
-    ostudy = optuna.load_study(study_name=study.name, storage=storage_url(out))
+    if not (Path(out) / "study.db").is_file():
+        return []
+    try:
+        ostudy = optuna.load_study(study_name=study.name, storage=storage_url(out))
+    except KeyError:  # the folder's storage holds another study's trials, none of this one's
+        return []
     rows = []
     for t in ostudy.get_trials(deepcopy=False):
         row: dict[str, Any] = {"trial": t.number, "state": t.state.name.lower()}
