@@ -29,9 +29,10 @@ constraints:
   # a third of a 1 mm para-aramid cord's breaking load, 3.4e9 Pa x pi (1e-3 m)^2 / 3 (closing.cord_tensile_strength)
   - {metric: max_cord_tension_N, statistic: max, le: 3560.0, name: cord_tension}
   - {metric: min_chaser_target_clearance_m, statistic: min, ge: 2.5, name: chaser_clearance}
-# three hours of search (about 45 headline draws at ~8 min on each of 2 cores), then --validate 20: 40 draws, about
-# 2.7 h (the base design's 20 can run first, on their own: --no-search --validate 20). Three hours, because
-# the shipped closing captures in 20 of 20 draws (lower bound 0.84, the most 20 draws can show), so a design can
-# tie with it at best, and the search maps which closing designs still capture rather than climbing a slope
-budget: {trials: 30, draws: [4, 10, 20], wall_time_s: 10800}
+# The shipped closing captures in 20 of 20 draws (lower bound 0.84, the most 20 draws can show): a design can tie
+# with it at best, so the search maps which closing designs still capture rather than climbing a slope, and the
+# 20 fresh draws of --validate, not the search's, judge the best. Hence rungs of 4 and 10 draws and two hours of
+# search (about 30 headline draws at ~8 min on each of 2 cores; the first trial runs every rung), then
+# --validate 20: 40 draws, about 2.7 h (the base design's 20 can run first, on their own: --no-search --validate 20)
+budget: {trials: 30, draws: [4, 10], wall_time_s: 7200}
 sampler: tpe
