@@ -328,3 +328,23 @@ def test_no_search_validates_the_best_so_far_and_the_base_without_a_trial(tmp_pa
 
     result = CliRunner().invoke(app, ["optimize", str(path), "--out", str(fresh), "--no-search"])
     assert result.exit_code != 0 and "--no-search" in result.output and "Traceback" not in result.output
+
+
+def test_a_design_that_breaks_a_max_constraint_for_good_spends_no_more_draws(tmp_path):
+    """tension_N = 100 v <= 150 on rungs of 2 and 8 draws: the maximum over more draws can only grow, so every
+    design with v > 1.5 m/s is pruned at 2 draws (pruned_by constraint) whatever its score, and the best
+    design is still the constrained optimum near v = 1.5."""
+    path = _study_file(
+        tmp_path,
+        constraints=[{"metric": "tension_N", "statistic": "max", "le": 150.0, "name": "tension"}],
+        budget={"trials": 30, "draws": [2, 8]},
+    )
+    study, rows = _run(path, tmp_path / "out")
+    broken = [r for r in rows if r["tension"] is not None and r["tension"] > 150.0]
+    assert broken, "the sampler never tried v > 1.5 m/s: the test shows nothing"
+    assert all(r["state"] == "pruned" and r["draws"] == 2 for r in broken), [
+        (r["trial"], r["state"], r["draws"], r["tension"]) for r in broken
+    ]
+    best = best_trials(study, rows)
+    assert best and best[0]["draws"] == 8 and best[0]["tension"] <= 150.0
+    assert best[0]["ejection.corner_speed"] >= 1.2, f"the constrained optimum is v = 1.5: got {best[0]}"

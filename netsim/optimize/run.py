@@ -7,8 +7,9 @@
 - **Common draws.** Every trial's k-th draw is the same draw (one seeded generator, sample by sample), so
   designs are compared on the same uncertainty; a rung adds draws and keeps the ones already run. The
   validation draws come from another stream (``VALIDATION_SEED_OFFSET``): the optimiser never saw them.
-- **Multi-fidelity.** Every trial is evaluated on the first rung's draws; Optuna's successive-halving
-  pruner decides, rung by rung, which go on (one objective; several objectives use every rung).
+- **Multi-fidelity.** Every trial is evaluated on the first rung's draws; successive halving over the
+  study's own rungs (``_promoted``) decides, rung by rung, which go on (one objective; several objectives
+  use every rung).
 - **Resumable and seeded.** The study is SQLite in ``DIR/study.db``. Trials run one at a time (their
   draws in parallel), and the sampler of each trial is seeded by the study's seed and the number of trials
   finished before it, so the same seed and budget give the same trials on any executor and after a
@@ -16,6 +17,8 @@
   its finished draws are read from their folders.
 - **Constraints.** A trial's constraint violations are Optuna's constraints (``Trial.set_constraint``:
   TPE and NSGA-II sample around them); a design that breaks one, or that was not evaluated on every rung, is never the best.
+  A design whose constraint no further draw can mend (``broken_for_good``: a max above its bound, a min below
+  it, a failed draw) is pruned at the rung that shows it, whatever its objective.
 """
 
 from __future__ import annotations
@@ -241,13 +244,37 @@ def sampler_value(m: Measure, values: dict) -> float:
     return v + sign * sum(TIE_BREAK_WEIGHT ** (k + 1) * x for k, x in enumerate(_tie_terms(m, values)))
 
 
+def _rung_key(n: int) -> str:
+    """The user attribute of a trial's value at the rung of ``n`` draws (successive halving)."""
+    return f"rung_{n}"
+
+
+#: the rung value of a trial pruned because a constraint is broken for good: below every design that can
+#: still be feasible, so it counts at the rung without taking one of its places
+BROKEN_RUNG_VALUE = 1e300
+
+
+def broken_for_good(study: Study, summary: dict) -> bool:
+    """Whether a constraint is broken so that no further draw can mend it: a ``max`` over the draws above
+    its upper bound or a ``min`` below its lower bound (more draws only widen them), or a draw that gave no
+    value (a failed run breaks every constraint, and it stays among the draws)."""
+    for c, violation in zip(study.constraints, summary[CONSTRAINTS_KEY]):
+        if violation > 0 and (
+            math.isinf(violation)
+            or (c.statistic == "max" and c.le is not None)
+            or (c.statistic == "min" and c.ge is not None)
+        ):
+            return True
+    return False
+
+
 def _promoted(ostudy, trial, m: Measure, n: int, value: float) -> bool:
     """Successive halving at the rung of ``n`` draws: whether the trial's ``value`` is among the best
     1/RUNG_REDUCTION of the values every trial reached at this rung (itself included; with fewer than
     RUNG_REDUCTION there, only the best goes on: nothing yet to compare against but the trials so far)."""
     from optuna.trial import TrialState
 
-    key = f"rung_{n}"
+    key = _rung_key(n)
     trial.set_user_attr(key, value)
     # a killed trial's design is asked again (optimize): count its measurement once
     others = [t for t in ostudy.get_trials(deepcopy=False) if t.number != trial.number and t.state != TrialState.FAIL]
@@ -372,17 +399,31 @@ def _evaluate_trial(study, ostudy, trial, design, out, ex, evaluate_point, mark_
         summary = _summary(study, rows)
         for key, value in summary.items():
             trial.set_user_attr(key, value)
-        for c, violation in zip(study.constraints, summary[CONSTRAINTS_KEY]):
-            trial.set_constraint(c.name, violation if math.isfinite(violation) else 1e300)
         trial.set_user_attr("points", [r["key"] for r in rows])
         if len(rungs) > 1:
             m = study.objectives[0]
             value = sampler_value(m, summary)
             trial.report(value, n)  # the resource: the draws run
+            if step < len(rungs) - 1 and broken_for_good(study, summary):
+                # it can never be the best: spend no more draws on it
+                trial.set_user_attr("pruned_by", "constraint")
+                worst = -BROKEN_RUNG_VALUE if m.direction == "maximize" else BROKEN_RUNG_VALUE
+                trial.set_user_attr(_rung_key(n), worst)
+                _set_constraints(trial, study, summary)
+                return "pruned", []
             if step < len(rungs) - 1 and not _promoted(ostudy, trial, m, n, value):
+                _set_constraints(trial, study, summary)
                 return "pruned", []
     trial.set_user_attr("full_draws", True)
+    _set_constraints(trial, study, summary)
     return "complete", [sampler_value(m, summary) for m in study.objectives]
+
+
+def _set_constraints(trial, study: Study, summary: dict) -> None:
+    """The trial's constraint violations on the draws it ended with, for the sampler (Optuna keeps the first
+    value set, so this is called once, as the trial ends)."""
+    for c, violation in zip(study.constraints, summary[CONSTRAINTS_KEY]):
+        trial.set_constraint(c.name, violation if math.isfinite(violation) else 1e300)
 
 
 # ---------------------------------------------------------------------------------------------- readout
