@@ -107,7 +107,9 @@ def test_the_rungs_prune_and_the_best_ran_every_draw(tmp_path):
     )
     study, rows = _run(path, tmp_path / "out")
     pruned = [r for r in rows if r["state"] == "pruned"]
-    assert pruned and all(r["draws"] == 2 for r in pruned), [(r["state"], r["draws"]) for r in rows]
+    assert pruned and all(r["draws"] == 2 and r["pruned_by"] == "halving" for r in pruned), [
+        (r["state"], r["draws"], r["pruned_by"]) for r in rows
+    ]
     best = best_trials(study, rows)[0]
     assert best["draws"] == 8 and best["full_draws"]
     assert 1.6 <= best["ejection.corner_speed"] <= 2.8, best
@@ -342,8 +344,8 @@ def test_a_design_that_breaks_a_max_constraint_for_good_spends_no_more_draws(tmp
     study, rows = _run(path, tmp_path / "out")
     broken = [r for r in rows if r["tension"] is not None and r["tension"] > 150.0]
     assert broken, "the sampler never tried v > 1.5 m/s: the test shows nothing"
-    assert all(r["state"] == "pruned" and r["draws"] == 2 for r in broken), [
-        (r["trial"], r["state"], r["draws"], r["tension"]) for r in broken
+    assert all(r["state"] == "pruned" and r["draws"] == 2 and r["pruned_by"] == "constraint" for r in broken), [
+        (r["trial"], r["state"], r["draws"], r["tension"], r["pruned_by"]) for r in broken
     ]
     best = best_trials(study, rows)
     assert best and best[0]["draws"] == 8 and best[0]["tension"] <= 150.0

@@ -77,9 +77,8 @@ def study_report(folder: str | Path) -> list[Path]:
         "",
         study.description,
         "",
-        f"`netsim optimize {study.source} --out {folder}`: {len(rows)} trials "
-        f"({sum(r['state'] == 'complete' for r in rows)} complete, {sum(r['state'] == 'pruned' for r in rows)} pruned "
-        f"by the successive-halving pruner), draws per rung {list(study.draws)}, sampler {study.sampler}, seed {study.seed}.",
+        f"`netsim optimize {study.source} --out {folder}`: {len(rows)} trials ({_trial_counts(rows)}), "
+        f"draws per rung {list(study.draws)}, sampler {study.sampler}, seed {study.seed}.",
         "",
         "## Best designs",
         "",
@@ -184,6 +183,21 @@ def study_report(folder: str | Path) -> list[Path]:
     md = plots / f"{study.name}.md"
     md.write_text("\n".join(lines))
     return [md, *files]
+
+
+def _trial_counts(rows: list[dict]) -> str:
+    """How the trials ended: complete, pruned by the successive halving, pruned for a constraint broken for
+    good, failed (killed, then asked again), running."""
+    n = {
+        "complete": sum(r["state"] == "complete" for r in rows),
+        "pruned by the successive halving": sum(
+            r["state"] == "pruned" and r["pruned_by"] != "constraint" for r in rows
+        ),
+        "pruned for a constraint broken for good": sum(r["pruned_by"] == "constraint" for r in rows),
+        "failed or killed": sum(r["state"] == "fail" for r in rows),
+        "running": sum(r["state"] == "running" for r in rows),
+    }
+    return ", ".join(f"{v} {k}" for k, v in n.items() if v or k == "complete")
 
 
 def _importance(study: Study, folder: Path) -> dict[str, float]:

@@ -465,6 +465,8 @@ def trial_rows(study: Study, out: Path) -> list[dict]:
                 row[f"{m.name}_interval"] = a[f"{m.name}_interval"]
         row["feasible"] = a.get("feasible")
         row["full_draws"] = bool(a.get("full_draws"))
+        # why a pruned trial stopped: "constraint" (broken for good) or the successive halving
+        row["pruned_by"] = a.get("pruned_by", "halving") if row["state"] == "pruned" else None
         row["wall_s"] = t.duration.total_seconds() if t.duration is not None else None
         rows.append(row)
     return rows
