@@ -401,10 +401,10 @@ def optimize(
 
     if executor not in ("process", "dask", "inline"):
         fail(f"--executor: expected process, dask or inline, got {executor!r}")
+    if not search and not validate:
+        fail("--no-search: nothing to do without --validate N")
     try:
         st = load_study(study_file)
-        if not search and not validate:
-            fail("--no-search: nothing to do without --validate N")
         if search:
             done = run_study(st, out, workers=workers, executor=executor, address=address, log=typer.echo)
             typer.echo(

@@ -190,9 +190,7 @@ def _trial_counts(rows: list[dict]) -> str:
     good, failed (killed, then asked again), running."""
     n = {
         "complete": sum(r["state"] == "complete" for r in rows),
-        "pruned by the successive halving": sum(
-            r["state"] == "pruned" and r["pruned_by"] != "constraint" for r in rows
-        ),
+        "pruned by the successive halving": sum(r["pruned_by"] == "halving" for r in rows),
         "pruned for a constraint broken for good": sum(r["pruned_by"] == "constraint" for r in rows),
         "failed or killed": sum(r["state"] == "fail" for r in rows),
         "running": sum(r["state"] == "running" for r in rows),

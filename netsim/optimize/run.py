@@ -394,6 +394,7 @@ def _evaluate_trial(study, ostudy, trial, design, out, ex, evaluate_point, mark_
     the study's wall time as each point finishes."""
     rungs = study.draws if len(study.objectives) == 1 else study.draws[-1:]
     summary: dict = {}
+    pruned = False
     for step, n in enumerate(rungs):
         rows = run_design(study, design, n, study.seed, out, ex, evaluate_point, on_point=mark_time)
         summary = _summary(study, rows)
@@ -404,26 +405,25 @@ def _evaluate_trial(study, ostudy, trial, design, out, ex, evaluate_point, mark_
             m = study.objectives[0]
             value = sampler_value(m, summary)
             trial.report(value, n)  # the resource: the draws run
-            if step < len(rungs) - 1 and broken_for_good(study, summary):
-                # it can never be the best: spend no more draws on it
-                trial.set_user_attr("pruned_by", "constraint")
-                worst = -BROKEN_RUNG_VALUE if m.direction == "maximize" else BROKEN_RUNG_VALUE
-                trial.set_user_attr(_rung_key(n), worst)
-                _set_constraints(trial, study, summary)
-                return "pruned", []
-            if step < len(rungs) - 1 and not _promoted(ostudy, trial, m, n, value):
-                _set_constraints(trial, study, summary)
-                return "pruned", []
-    trial.set_user_attr("full_draws", True)
-    _set_constraints(trial, study, summary)
-    return "complete", [sampler_value(m, summary) for m in study.objectives]
-
-
-def _set_constraints(trial, study: Study, summary: dict) -> None:
-    """The trial's constraint violations on the draws it ended with, for the sampler (Optuna keeps the first
-    value set, so this is called once, as the trial ends)."""
+            if step < len(rungs) - 1:
+                if broken_for_good(study, summary):
+                    # it can never be the best: spend no more draws on it, and rank it below every other here
+                    trial.set_user_attr("pruned_by", "constraint")
+                    trial.set_user_attr(
+                        _rung_key(n), -BROKEN_RUNG_VALUE if m.direction == "maximize" else BROKEN_RUNG_VALUE
+                    )
+                    pruned = True
+                else:
+                    pruned = not _promoted(ostudy, trial, m, n, value)
+                if pruned:
+                    break
+    # the violations on the draws the trial ended with, set once: Optuna keeps the first value it is given
     for c, violation in zip(study.constraints, summary[CONSTRAINTS_KEY]):
         trial.set_constraint(c.name, violation if math.isfinite(violation) else 1e300)
+    if pruned:
+        return "pruned", []
+    trial.set_user_attr("full_draws", True)
+    return "complete", [sampler_value(m, summary) for m in study.objectives]
 
 
 # ---------------------------------------------------------------------------------------------- readout
